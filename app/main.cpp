@@ -1,0 +1,195 @@
+// The `vgas` command line: thin, no physics (DESIGN.md). Exit codes: 0 success, 2 bad input,
+// 1 runtime failure.
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "bench/bench.hpp"
+#include "compare/commands.hpp"
+#include "compare/levels.hpp"
+#include "core/errors.hpp"
+#include "core/result_io.hpp"
+#include "core/scene_io.hpp"
+#include "core/value_range.hpp"
+
+using namespace vgas;
+
+namespace {
+
+struct SceneArgs {
+  std::string path;  // empty: the embedded default scene
+  std::vector<std::string> overrides;
+  void add_to(CLI::App* cmd, bool required) {
+    auto* opt = cmd->add_option("scene", path, "scene TOML file" + std::string(required ? "" : " (default: the embedded default scene)"));
+    if (required) opt->required();
+    cmd->add_option("--set", overrides, "override a scene value, e.g. --set piston.frequency=20")->type_name("KEY=VALUE");
+  }
+  Scene load() const { return path.empty() ? default_scene(overrides) : load_scene(path, overrides); }
+};
+
+void ensure_parent(const std::string& path) {
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+}
+
+int print_result(const Result& r) {
+  fmt::print("level {}  ({} disks, n = {:g}, f = {:g} Hz, V = {:.3g} m/s){}\n", r.level, r.scene.disk_count(),
+             r.scene.grains.layers, r.scene.piston.frequency, r.scene.piston_speed(), r.complete ? "" : "  INCOMPLETE");
+  for (auto& [k, e] : r.observables) fmt::print("  {:<14} {:>12.5g} +- {:<10.3g}\n", k, e.value, e.stderr_);
+  for (auto& [k, e] : r.power) fmt::print("  power.{:<8} {:>12.5g} +- {:<10.3g} W\n", k, e.value, e.stderr_);
+  fmt::print("  cost: {:.3f} s wall, {} events, {} steps\n", r.cost.wall_s, r.cost.events, r.cost.steps);
+  for (auto& [k, m] : r.messages) fmt::print("  {}: {}\n", k, m);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vgas: strongly vibrated granular gases at three levels (particles, DSMC, hydrodynamics)"};
+  app.require_subcommand(1);
+  bool quiet = false;
+  int threads = 0;
+  app.add_flag("--quiet,-q", quiet, "no progress output");
+  app.add_option("--threads,-j", threads, "threads for scans (default: all cores)");
+
+  SceneArgs check_args;
+  auto* check = app.add_subcommand("check", "print a scene's derived quantities and effects, or its error");
+  check_args.add_to(check, false);
+
+  SceneArgs run_args;
+  std::string run_level = "particles", run_out, run_json;
+  auto* run = app.add_subcommand("run", "run one level on a scene");
+  run_args.add_to(run, false);
+  run->add_option("--level,-l", run_level, "particles, dsmc or hydro")->capture_default_str();
+  run->add_option("--out,-o", run_out, "HDF5 result file");
+  run->add_option("--json", run_json, "JSON summary file");
+
+  SceneArgs scan_args;
+  std::string scan_layers = "0.5:3:0.5", scan_freq = "10:30:2", scan_levels = "particles", scan_out = "scan.h5", scan_json;
+  auto* scan = app.add_subcommand("scan", "scan (n, f) on one or more levels; resumable; fits theta(n)");
+  scan_args.add_to(scan, true);
+  scan->add_option("--layers", scan_layers, "layers n as A:B:STEP or a list")->capture_default_str();
+  scan->add_option("--freq", scan_freq, "frequencies f (Hz) as A:B:STEP or a list")->capture_default_str();
+  scan->add_option("--levels", scan_levels, "comma-separated levels")->capture_default_str();
+  scan->add_option("--out,-o", scan_out, "scan HDF5 file")->capture_default_str();
+  scan->add_option("--json", scan_json, "JSON summary of the fits");
+
+  SceneArgs compare_args;
+  std::string compare_levels = "particles,dsmc,hydro", compare_out = "results/compare";
+  auto* compare = app.add_subcommand("compare", "the levels side by side on one scene");
+  compare_args.add_to(compare, false);
+  compare->add_option("--levels", compare_levels, "comma-separated levels")->capture_default_str();
+  compare->add_option("--out,-o", compare_out, "output folder")->capture_default_str();
+
+  bool paper_quick = false, paper_full = false;
+  std::vector<std::string> paper_figures;
+  std::string paper_levels = "particles,dsmc,hydro", paper_out = "results/paper";
+  auto* paper = app.add_subcommand("paper", "reproduce the figures of McNamara & Falcon (2005)");
+  paper->add_flag("--quick", paper_quick, "reduced resolution, under 10 minutes on 2 cores (default)");
+  paper->add_flag("--full", paper_full, "the paper's resolution");
+  paper->add_option("--figure", paper_figures, "only these figures (1, 2b, 2c, 2d, 3, 4a, 4b, 4c, 4d, checks)");
+  paper->add_option("--levels", paper_levels, "comma-separated levels")->capture_default_str();
+  paper->add_option("--out,-o", paper_out, "output folder")->capture_default_str();
+
+  SceneArgs accuracy_args;
+  std::string accuracy_levels = "particles,dsmc,hydro", accuracy_out = "results/accuracy";
+  auto* accuracy = app.add_subcommand("accuracy", "accuracy against cost for each level on a scene");
+  accuracy_args.add_to(accuracy, false);
+  accuracy->add_option("--levels", accuracy_levels, "comma-separated levels")->capture_default_str();
+  accuracy->add_option("--out,-o", accuracy_out, "output folder")->capture_default_str();
+
+  bench::BenchOptions bench_opts;
+  std::string bench_json;
+  auto* bench = app.add_subcommand("bench", "benchmarks of a level (figures, never a pass/fail)");
+  bench->add_option("level", bench_opts.level, "particles, dsmc or hydro")->required()->check(
+      CLI::IsMember({"particles", "dsmc", "hydro"}));
+  bench->add_option("--json", bench_json, "write the rows as JSON");
+  bench->add_flag("--quick", bench_opts.quick, "fewer, shorter rows");
+
+  compare::PlotOptions plot_opts;
+  auto* plot = app.add_subcommand("plot", "draw a result file (snapshot to scale, profiles) as PNG and SVG");
+  plot->add_option("file", plot_opts.input, "result HDF5 file")->required();
+  plot->add_option("--out,-o", plot_opts.output, "output PNG (default: beside the input)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  try {
+    compare::CommonOptions common{threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), quiet};
+    if (*check) {
+      fmt::print("{}", describe_scene(check_args.load()));
+      return 0;
+    }
+    if (*run) {
+      const Scene scene = run_args.load();
+      auto solve = compare::solver_for(run_level);
+      Progress progress = Progress::for_stderr(quiet, run_level);
+      RunControl control;
+      Result r = solve(scene, control, progress);
+      progress.finish();
+      if (!run_out.empty()) ensure_parent(run_out), write_result_file(run_out, r);
+      if (!run_json.empty()) ensure_parent(run_json), write_json_file(run_json, result_to_json(r));
+      print_result(r);
+      return r.complete ? 0 : 1;
+    }
+    if (*scan) {
+      compare::ScanOptions o;
+      o.common = common;
+      o.scene = scan_args.load();
+      o.layers = parse_value_range(scan_layers, "--layers");
+      o.frequencies = parse_value_range(scan_freq, "--freq");
+      o.levels = compare::parse_level_list(scan_levels);
+      o.out = scan_out;
+      if (!scan_json.empty()) o.json = scan_json;
+      return compare::run_scan(o);
+    }
+    if (*compare) {
+      compare::CompareOptions o;
+      o.common = common;
+      o.scene = compare_args.load();
+      o.levels = compare::parse_level_list(compare_levels);
+      o.out_dir = compare_out;
+      return compare::run_compare(o);
+    }
+    if (*paper) {
+      if (paper_quick && paper_full) throw InputError("paper", "--quick/--full", "give one of them, not both");
+      compare::PaperOptions o;
+      o.common = common;
+      o.resolution = paper_full ? compare::PaperOptions::Resolution::full : compare::PaperOptions::Resolution::quick;
+      o.figures = paper_figures;
+      o.levels = compare::parse_level_list(paper_levels);
+      o.out_dir = paper_out;
+      return compare::run_paper(o);
+    }
+    if (*accuracy) {
+      compare::AccuracyOptions o;
+      o.common = common;
+      o.scene = accuracy_args.load();
+      o.levels = compare::parse_level_list(accuracy_levels);
+      o.out_dir = accuracy_out;
+      return compare::run_accuracy(o);
+    }
+    if (*bench) {
+      if (!bench_json.empty()) bench_opts.json = bench_json;
+      if (bench_opts.level == "particles") return bench::run_particles(bench_opts);
+      if (bench_opts.level == "dsmc") return bench::run_dsmc(bench_opts);
+      return bench::run_hydro(bench_opts);
+    }
+    if (*plot) return compare::run_plot(plot_opts);
+  } catch (const InputError& e) {
+    fmt::print(stderr, "vgas: error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "vgas: failed: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

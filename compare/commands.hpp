@@ -1,0 +1,57 @@
+#pragma once
+// The comparison layer's jobs, as the CLI calls them. Each takes plain options (no CLI types).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/scene.hpp"
+
+namespace vgas::compare {
+
+struct CommonOptions {
+  int threads = 0;     // 0: the machine's cores
+  bool quiet = false;
+};
+
+struct ScanOptions {
+  CommonOptions common;
+  Scene scene;
+  std::vector<double> layers, frequencies;
+  std::vector<std::string> levels{"particles"};
+  std::string out = "scan.h5";
+  std::optional<std::string> json;
+};
+int run_scan(const ScanOptions& options);
+
+struct CompareOptions {
+  CommonOptions common;
+  Scene scene;
+  std::vector<std::string> levels{"particles", "dsmc", "hydro"};
+  std::string out_dir = "results/compare";
+};
+int run_compare(const CompareOptions& options);
+
+struct PaperOptions {
+  CommonOptions common;
+  enum class Resolution { quick, full } resolution = Resolution::quick;
+  std::vector<std::string> figures;  // empty: all
+  std::vector<std::string> levels{"particles", "dsmc", "hydro"};
+  std::string out_dir = "results/paper";
+};
+int run_paper(const PaperOptions& options);
+
+struct AccuracyOptions {
+  CommonOptions common;
+  Scene scene;
+  std::vector<std::string> levels{"particles", "dsmc", "hydro"};
+  std::string out_dir = "results/accuracy";
+};
+int run_accuracy(const AccuracyOptions& options);
+
+struct PlotOptions {
+  std::string input;   // a result or scan HDF5 file
+  std::string output;  // PNG (and SVG beside it); empty: next to the input
+};
+int run_plot(const PlotOptions& options);
+
+}  // namespace vgas::compare

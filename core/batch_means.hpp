@@ -1,0 +1,32 @@
+#pragma once
+// Time averages with standard errors from batch means over whole cycles (PHYSICS.md §3).
+// A solver records one total per cycle (e.g. lid impulse, time integral of E_kin); the cycles are
+// grouped into batches at the end, so the batch count can be chosen after the run.
+#include <vector>
+
+#include "core/result.hpp"
+
+namespace vgas {
+
+class CycleSeries {
+ public:
+  void add(double per_cycle_total) { values_.push_back(per_cycle_total); }
+  std::size_t size() const { return values_.size(); }
+  const std::vector<double>& values() const { return values_; }
+  // Mean per cycle, with the standard error from `batches` batches of consecutive cycles.
+  Estimate mean(int batches) const;
+  // Batch sums of consecutive cycles (the last partial batch is folded into the previous ones).
+  std::vector<double> batch_means(int batches) const;
+
+ private:
+  std::vector<double> values_;
+};
+
+// Mean and standard error of independent samples.
+Estimate mean_and_stderr(const std::vector<double>& samples);
+// Ratio of means sum(num)/sum(den) with the delta-method standard error over paired batches.
+Estimate ratio_of_means(const std::vector<double>& num, const std::vector<double>& den);
+// scale * estimate
+Estimate scaled(Estimate e, double factor);
+
+}  // namespace vgas

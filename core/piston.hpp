@@ -1,0 +1,82 @@
+#pragma once
+// Piston waveforms (PHYSICS.md §1). Position z_p(t), velocity, acceleration, and for the parabolic
+// waveform the piecewise-constant-acceleration segments that make the particle engine exact.
+#include <cmath>
+#include <numbers>
+#include <variant>
+
+namespace vgas {
+
+// Two parabolas joined: the piston velocity is a triangle wave, |a_p| = 16 A f^2, max|v_p| = 4 A f.
+struct ParabolicPiston {
+  double stroke = 0.025;    // A, peak to peak (m)
+  double frequency = 30.0;  // f (Hz)
+
+  double period() const { return 1.0 / frequency; }
+  double t0() const { return 0.25 / frequency; }
+  double max_speed() const { return 4.0 * stroke * frequency; }
+  double max_acceleration() const { return 16.0 * stroke * frequency * frequency; }
+
+  // Phase time in [-t0, 3 t0).
+  double reduced(double t) const {
+    const double tau = period(), s = t0();
+    double u = std::fmod(t + s, tau);
+    if (u < 0) u += tau;
+    return u - s;
+  }
+  double position(double t) const {
+    const double u = reduced(t), s = t0();
+    if (u <= s) return 0.5 * stroke * (u * u / (s * s) - 1.0);
+    const double w = u - 2.0 * s;
+    return 0.5 * stroke * (1.0 - w * w / (s * s));
+  }
+  double velocity(double t) const {
+    const double u = reduced(t), s = t0();
+    if (u <= s) return stroke * u / (s * s);
+    return -stroke * (u - 2.0 * s) / (s * s);
+  }
+  double acceleration(double t) const {
+    const double u = reduced(t), s = t0();
+    return (u < s ? 1.0 : -1.0) * stroke / (s * s);
+  }
+  // The first time strictly after t at which the acceleration changes sign (u = t0 or u = 3t0).
+  double next_switch(double t) const {
+    const double u = reduced(t), s = t0();
+    const double base = t - u;  // time at which u = 0 of this cycle
+    return (u < s) ? base + s : base + 3.0 * s;
+  }
+};
+
+// z_p = (A/2) sin(2 pi f t); max|v_p| = pi A f.
+struct SinePiston {
+  double stroke = 0.025;
+  double frequency = 30.0;
+
+  double period() const { return 1.0 / frequency; }
+  double omega() const { return 2.0 * std::numbers::pi * frequency; }
+  double max_speed() const { return std::numbers::pi * stroke * frequency; }
+  double max_acceleration() const { return 0.5 * stroke * omega() * omega(); }
+  double position(double t) const { return 0.5 * stroke * std::sin(omega() * t); }
+  double velocity(double t) const { return 0.5 * stroke * omega() * std::cos(omega() * t); }
+  double acceleration(double t) const { return -0.5 * stroke * omega() * omega() * std::sin(omega() * t); }
+};
+
+using PistonMotion = std::variant<ParabolicPiston, SinePiston>;
+
+inline double piston_position(const PistonMotion& p, double t) {
+  return std::visit([t](const auto& w) { return w.position(t); }, p);
+}
+inline double piston_velocity(const PistonMotion& p, double t) {
+  return std::visit([t](const auto& w) { return w.velocity(t); }, p);
+}
+inline double piston_acceleration(const PistonMotion& p, double t) {
+  return std::visit([t](const auto& w) { return w.acceleration(t); }, p);
+}
+inline double piston_max_speed(const PistonMotion& p) {
+  return std::visit([](const auto& w) { return w.max_speed(); }, p);
+}
+inline double piston_period(const PistonMotion& p) {
+  return std::visit([](const auto& w) { return w.period(); }, p);
+}
+
+}  // namespace vgas

@@ -1,0 +1,83 @@
+#pragma once
+// The Result every level returns (DESIGN.md, "The one idea"): observables with standard errors,
+// power balance, profiles, snapshots, time series, diagnostics and cost.
+#include <cmath>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/scene.hpp"
+
+namespace vgas {
+
+struct Estimate {
+  double value = std::numeric_limits<double>::quiet_NaN();
+  double stderr_ = std::numeric_limits<double>::quiet_NaN();  // one standard error
+  bool known() const { return std::isfinite(value); }
+  double relative_error() const { return stderr_ / std::abs(value); }
+};
+
+// Names of the common observables (PHYSICS.md §3). Levels fill what they can.
+namespace obs {
+inline constexpr const char* pressure = "P";              // N/m, on the lid
+inline constexpr const char* lid_rate = "N_c";            // lid collisions per second
+inline constexpr const char* lid_impulse = "dI";          // mean impulse per lid collision (N s)
+inline constexpr const char* T_total = "T_total";         // <E_kin>/N (J)
+inline constexpr const char* T_bed = "T_bed";             // sum n T / sum n (J)
+inline constexpr const char* piston_force = "piston_force";  // mean force per length on the piston (N/m)
+}  // namespace obs
+
+namespace power {
+inline constexpr const char* injected = "injected";          // W per box, by the piston (net)
+inline constexpr const char* dissipated = "dissipated";      // total of the three channels
+inline constexpr const char* disks = "dissipated_disks";     // in disk-disk collisions
+inline constexpr const char* lid = "dissipated_lid";
+inline constexpr const char* piston = "dissipated_piston";   // inelastic loss at the piston
+}  // namespace power
+
+// Profiles on a fixed z grid (bin centres). Fields: "n" (1/m^2), "T", "T_x", "T_z" (J), "u_z" (m/s),
+// and at the continuum level also "Kn". Each field has one value per bin; errors where known.
+struct ProfileSet {
+  std::vector<double> z;
+  std::map<std::string, std::vector<double>> field;
+  std::map<std::string, std::vector<double>> field_stderr;
+  double phase_lo = 0, phase_hi = 1;  // piston-phase window of this set ([0,1) = time average)
+};
+
+struct Snapshot {
+  double time = 0, phase = 0, piston_z = 0;
+  std::vector<double> x, z;
+};
+
+struct TimeSeries {
+  std::vector<double> t;
+  std::map<std::string, std::vector<double>> value;
+};
+
+struct Cost {
+  double wall_s = 0;
+  long long events = 0;  // particle level: all events (collisions and bookkeeping)
+  long long steps = 0;   // DSMC time steps, Newton iterations, ...
+};
+
+struct Result {
+  std::string level;  // "particles", "dsmc" or "hydro"
+  Scene scene;
+  std::map<std::string, Estimate> observables;
+  std::map<std::string, Estimate> power;
+  std::vector<ProfileSet> profiles;  // [0]: time average; then phase bins if asked
+  std::vector<Snapshot> snapshots;
+  TimeSeries time_series;
+  std::map<std::string, double> diagnostics;
+  std::map<std::string, std::string> messages;  // e.g. "stopped": why a run ended early
+  Cost cost;
+  bool complete = true;
+
+  Estimate get(const std::string& name) const {
+    auto it = observables.find(name);
+    return it == observables.end() ? Estimate{} : it->second;
+  }
+};
+
+}  // namespace vgas

@@ -1,0 +1,137 @@
+#pragma once
+// A Scene: one physical setup and what to measure (DESIGN.md, "Scenes"). Every level takes the same
+// Scene. An absent optional section means the effect is off and costs nothing.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/piston.hpp"
+#include "core/restitution.hpp"
+
+namespace vgas {
+
+struct BoxSpec {
+  double width = 0.20;  // L (m), periodic in x
+  double gap = 0.015;   // h - h0 (m); the lid height follows from the bed
+  std::optional<double> height;  // h (m) from the piston's highest position; overrides gap
+};
+
+struct GrainSpec {
+  double diameter = 0.002;  // d (m)
+  double mass = 3e-5;       // m (kg)
+  double layers = 1.0;      // n = N d / L
+};
+
+enum class Waveform { parabolic, sine };
+
+struct PistonSpec {
+  double stroke = 0.025;    // A, peak to peak (m); 0 = piston at rest
+  double frequency = 30.0;  // f (Hz); also the cycle used for time averages when A = 0
+  Waveform waveform = Waveform::parabolic;
+};
+
+struct GravitySpec {
+  double g = 9.8;  // m/s^2, pointing to -z
+};
+
+struct RotationSpec {
+  double tangential = -1.0;  // r_t in [-1, 1]; -1 smooth, +1 perfectly rough
+  double inertia = 0.5;      // q: I = q m (d/2)^2
+};
+
+struct TcSpec {
+  double time = 1e-5;  // t_c (s): a collision is elastic if a partner collided less than t_c ago
+};
+
+// How a run starts: disks placed without overlap in `region`, Maxwellian velocities of scale `speed`.
+struct InitialSpec {
+  enum class Region { bed, box } region = Region::bed;
+  std::optional<double> speed;  // sqrt(T/m) (m/s); absent: V/2, or 0.1 m/s for a piston at rest
+};
+
+struct RunSpec {
+  int cycles = 400;                // measured cycles (fixed-length runs)
+  int transient = 100;             // discarded cycles
+  std::uint64_t seed = 1;
+  std::optional<double> rel_error;  // run until stderr(P)/P reaches this (then max_cycles caps it)
+  int max_cycles = 20000;
+  int batches = 20;                     // batch means over whole cycles
+  double max_events_per_disk_cycle = 2e5;  // Zeno / collapse guard
+  std::optional<double> wall_time;      // s; stop (flagged incomplete) after this much wall time
+};
+
+struct ProfileSpec {
+  int bins = 60;        // fixed z grid from the piston's lowest position to the lid
+  int phase_bins = 0;   // 0: time-averaged only; k > 0: also k bins of the piston phase
+};
+struct SnapshotSpec {
+  double phase = 0.0;  // piston phase in [0, 1); 0 = piston at its lowest position
+  int count = 4;       // snapshots spread evenly over the measured cycles
+};
+struct TimeSeriesSpec {
+  double interval = 1e-3;  // s between samples of T_total, T_x, T_z, E
+};
+struct MeasureSpec {
+  std::optional<ProfileSpec> profiles;
+  std::optional<SnapshotSpec> snapshots;
+  std::optional<TimeSeriesSpec> time_series;
+  bool clustering = false;
+};
+
+// Accuracy knobs of the DSMC level (PHYSICS.md §6).
+struct DsmcSpec {
+  double sim_per_real = 4.0;        // N_sim / N (>= 1)
+  double cell_per_mfp = 0.33;       // cell size / local mean free path where dense
+  double dt_per_collision = 0.2;    // time step / local mean collision time
+  int steps_per_period = 200;       // time step <= period / this
+  int min_per_cell = 20;            // simulated disks per occupied cell
+  int cells_x = 0;                  // 0: 1D cells spanning the width; k > 0: k cells along x
+};
+
+// Knobs of the continuum level (PHYSICS.md §5).
+struct HydroSpec {
+  int cells = 200;
+  double grading = 1.0;       // ratio of the largest to the smallest mass cell
+  double tolerance = 1e-10;   // scaled residual tolerance of Newton
+  bool sonine = false;        // keep the a2 correction in the cooling rate
+  enum class Bottom { mean, lowest } bottom = Bottom::mean;  // time-averaged piston position
+};
+
+struct Scene {
+  BoxSpec box;
+  GrainSpec grains;
+  PistonSpec piston;
+  std::optional<GravitySpec> gravity;
+  RestitutionLaw restitution = VelocityDependentRestitution{};
+  std::optional<RestitutionLaw> wall_restitution;  // piston and lid; absent: same as disks
+  std::optional<RotationSpec> rotation;
+  std::optional<TcSpec> tc;
+  InitialSpec initial;
+  RunSpec run;
+  MeasureSpec measure;
+  DsmcSpec dsmc;
+  HydroSpec hydro;
+
+  std::string source_file;  // where it came from ("<embedded default>" for the built-in scene)
+  std::string source_text;  // the TOML text as read
+  std::vector<std::string> overrides;  // the --set KEY=VALUE applied on top of it
+
+  // --- derived quantities (PHYSICS.md §1) ---
+  int disk_count() const;            // N = round(n L / d)
+  double bed_height() const;         // h0 = n d  [choice]
+  double lid_gap() const;            // h, from the piston's highest position
+  double lid_height() const;         // z_lid = A/2 + h
+  double piston_speed() const;       // V
+  double gravity_g() const { return gravity ? gravity->g : 0.0; }
+  double reduced_acceleration() const;  // Gamma = max|a_p| / g (inf without gravity)
+  double area_fraction() const;      // N pi d^2/4 over the mean box area L z_lid
+  double knudsen_estimate() const;   // mean free path at mean density over the mean box height
+  double period() const { return 1.0 / piston.frequency; }
+  PistonMotion piston_motion() const;
+  const RestitutionLaw& wall_law() const { return wall_restitution ? *wall_restitution : restitution; }
+  // Piston phase in [0, 1), 0 = piston at its lowest position, for either waveform.
+  double piston_phase(double t) const;
+};
+
+}  // namespace vgas

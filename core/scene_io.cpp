@@ -1,0 +1,392 @@
+#include "core/scene_io.hpp"
+
+#include <fmt/core.h>
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "core/embedded_default_scene.hpp"
+#include "core/errors.hpp"
+
+namespace vgas {
+namespace {
+
+// Reads one table, remembering which keys were used so that unknown keys can be rejected.
+class TableReader {
+ public:
+  TableReader(const toml::table* table, std::string path, const std::string& file)
+      : table_(table), path_(std::move(path)), file_(file) {}
+
+  bool has(const std::string& key) const { return table_ && table_->contains(key); }
+
+  double number(const std::string& key, double fallback, double lo, double hi, bool lo_open, bool hi_open,
+                const std::string& range_text) {
+    const toml::node* node = take(key);
+    if (!node) return fallback;
+    double v;
+    if (auto i = node->as_integer()) v = static_cast<double>(i->get());
+    else if (auto f = node->as_floating_point()) v = f->get();
+    else fail(key, node, "must be a number; allowed: " + range_text);
+    const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+    if (!ok) fail(key, node, fmt::format("{} is out of range; allowed: {}", v, range_text));
+    return v;
+  }
+  int integer(const std::string& key, int fallback, long long lo, long long hi) {
+    const toml::node* node = take(key);
+    if (!node) return fallback;
+    auto i = node->as_integer();
+    const std::string range = fmt::format("an integer in [{}, {}]", lo, hi);
+    if (!i) fail(key, node, "must be an integer; allowed: " + range);
+    if (i->get() < lo || i->get() > hi) fail(key, node, fmt::format("{} is out of range; allowed: {}", i->get(), range));
+    return static_cast<int>(i->get());
+  }
+  std::string word(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed) {
+    const toml::node* node = take(key);
+    if (!node) return fallback;
+    auto s = node->as_string();
+    std::string list;
+    for (auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
+    if (!s) fail(key, node, "must be a string; allowed: " + list);
+    for (auto& a : allowed)
+      if (s->get() == a) return a;
+    fail(key, node, fmt::format("\"{}\" is not allowed; allowed: {}", s->get(), list));
+  }
+  bool boolean(const std::string& key, bool fallback) {
+    const toml::node* node = take(key);
+    if (!node) return fallback;
+    auto b = node->as_boolean();
+    if (!b) fail(key, node, "must be true or false");
+    return b->get();
+  }
+  // A sub-table (inline or not); `true` also switches on a sub-table with default values.
+  std::optional<TableReader> sub(const std::string& key) {
+    const toml::node* node = take(key);
+    if (!node) return std::nullopt;
+    if (auto b = node->as_boolean()) {
+      if (b->get()) return TableReader(nullptr, child(key), file_);
+      return std::nullopt;
+    }
+    auto t = node->as_table();
+    if (!t) fail(key, node, "must be a table such as { bins = 60 }, or true for the defaults");
+    return TableReader(t, child(key), file_);
+  }
+  void reject_unknown(const std::vector<std::string>& known_for_message) {
+    if (!table_) return;
+    for (auto&& [k, node] : *table_) {
+      const std::string key(k.str());
+      if (!used_.count(key)) {
+        std::string list;
+        for (auto& a : known_for_message) list += (list.empty() ? "" : ", ") + a;
+        fail(key, &node, "unknown key; allowed keys here: " + list);
+      }
+    }
+  }
+  [[noreturn]] void fail(const std::string& key, const toml::node* node, const std::string& why) const {
+    const int line = node ? static_cast<int>(node->source().begin.line) : 0;
+    throw InputError(file_, child(key), why, line);
+  }
+  const std::string& path() const { return path_; }
+  std::string child(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+ private:
+  const toml::node* take(const std::string& key) {
+    used_.insert(key);
+    return table_ ? table_->get(key) : nullptr;
+  }
+  const toml::table* table_;
+  std::string path_;
+  const std::string& file_;
+  std::set<std::string> used_;
+};
+
+RestitutionLaw read_law(TableReader& t) {
+  const std::string law = t.word("law", "velocity-dependent", {"velocity-dependent", "constant"});
+  RestitutionLaw out;
+  if (law == "constant") {
+    out = ConstantRestitution{t.number("r", 0.95, 0, 1, true, false, "0 < r <= 1")};
+  } else {
+    out = VelocityDependentRestitution{t.number("r0", 0.95, 0, 1, true, false, "0 < r0 <= 1"),
+                                       t.number("v0", 0.3, 0, 1e6, true, false, "v0 > 0 (m/s)")};
+  }
+  if (law == "constant" && (t.has("r0") || t.has("v0")))
+    t.number("r0", 0, -1e300, 1e300, false, false, ""), t.fail("r0", nullptr, "r0 and v0 belong to law = \"velocity-dependent\"");
+  if (law != "constant" && t.has("r")) t.fail("r", nullptr, "r belongs to law = \"constant\"");
+  t.reject_unknown({"law", "r", "r0", "v0"});
+  return out;
+}
+
+void apply_override(toml::table& root, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set", assignment, "expected KEY=VALUE, e.g. piston.frequency=20");
+  std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+  auto trim = [](std::string s) {
+    const auto a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
+    return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+  };
+  key = trim(key);
+  value = trim(value);
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    parsed = toml::parse("v = \"" + value + "\"");  // a bare word: a string
+  }
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  if (parts.size() < 2) throw InputError("--set", key, "expected SECTION.KEY, e.g. piston.frequency");
+  toml::table* t = &root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    toml::node* next = t->get(parts[i]);
+    if (!next) {
+      t->insert(parts[i], toml::table{});
+      next = t->get(parts[i]);
+    } else if (next->is_boolean()) {  // e.g. profiles = true, then --set measure.profiles.bins=40
+      t->insert_or_assign(parts[i], toml::table{});
+      next = t->get(parts[i]);
+    }
+    t = next->as_table();
+    if (!t) throw InputError("--set", key, "'" + parts[i] + "' is not a section");
+  }
+  t->insert_or_assign(parts.back(), *parsed.get("v"));
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw InputError(source, "", std::string(e.description()), static_cast<int>(e.source().begin.line));
+  }
+  for (auto& o : overrides) apply_override(root, o);
+
+  Scene s;
+  s.source_file = source;
+  s.source_text = text;
+  s.overrides = overrides;
+
+  TableReader top(&root, "", source);
+  const double inf = 1e300;
+  if (auto t = top.sub("box")) {
+    s.box.width = t->number("width", s.box.width, 0, inf, true, false, "width > 0 (m)");
+    if (t->has("height") && t->has("gap")) t->fail("height", nullptr, "give either gap or height, not both");
+    s.box.gap = t->number("gap", s.box.gap, 0, inf, true, false, "gap > 0 (m)");
+    if (t->has("height")) s.box.height = t->number("height", 0, 0, inf, true, false, "height > 0 (m)");
+    t->reject_unknown({"width", "gap", "height"});
+  }
+  if (auto t = top.sub("grains")) {
+    s.grains.diameter = t->number("diameter", s.grains.diameter, 0, inf, true, false, "diameter > 0 (m)");
+    s.grains.mass = t->number("mass", s.grains.mass, 0, inf, true, false, "mass > 0 (kg)");
+    s.grains.layers = t->number("layers", s.grains.layers, 0, inf, true, false, "layers > 0");
+    t->reject_unknown({"diameter", "mass", "layers"});
+  }
+  if (auto t = top.sub("piston")) {
+    s.piston.stroke = t->number("stroke", s.piston.stroke, 0, inf, false, false, "stroke >= 0 (m; 0 = at rest)");
+    s.piston.frequency = t->number("frequency", s.piston.frequency, 0, inf, true, false, "frequency > 0 (Hz)");
+    s.piston.waveform =
+        t->word("waveform", "parabolic", {"parabolic", "sine"}) == "sine" ? Waveform::sine : Waveform::parabolic;
+    t->reject_unknown({"stroke", "frequency", "waveform"});
+  }
+  if (auto t = top.sub("gravity")) {
+    s.gravity = GravitySpec{t->number("g", 9.8, 0, inf, false, false, "g >= 0 (m/s^2)")};
+    t->reject_unknown({"g"});
+  }
+  if (auto t = top.sub("restitution")) s.restitution = read_law(*t);
+  if (auto t = top.sub("wall_restitution")) s.wall_restitution = read_law(*t);
+  if (auto t = top.sub("rotation")) {
+    RotationSpec r;
+    r.tangential = t->number("tangential", r.tangential, -1, 1, false, false, "-1 <= tangential <= 1");
+    r.inertia = t->number("inertia", r.inertia, 0, 1, true, false, "0 < inertia <= 1 (q in I = q m (d/2)^2)");
+    t->reject_unknown({"tangential", "inertia"});
+    s.rotation = r;
+  }
+  if (auto t = top.sub("tc")) {
+    s.tc = TcSpec{t->number("time", 1e-5, 0, inf, true, false, "time > 0 (s)")};
+    t->reject_unknown({"time"});
+  }
+  if (auto t = top.sub("initial")) {
+    s.initial.region = t->word("region", "bed", {"bed", "box"}) == "box" ? InitialSpec::Region::box
+                                                                        : InitialSpec::Region::bed;
+    if (t->has("speed")) s.initial.speed = t->number("speed", 0, 0, inf, true, false, "speed > 0 (m/s)");
+    t->reject_unknown({"region", "speed"});
+  }
+  if (auto t = top.sub("run")) {
+    RunSpec& r = s.run;
+    r.cycles = t->integer("cycles", r.cycles, 1, 100000000);
+    r.transient = t->integer("transient", r.transient, 0, 100000000);
+    r.seed = static_cast<std::uint64_t>(t->integer("seed", static_cast<int>(r.seed), 0, 2147483647));
+    if (t->has("rel_error")) r.rel_error = t->number("rel_error", 0, 0, 1, true, true, "0 < rel_error < 1");
+    r.max_cycles = t->integer("max_cycles", r.max_cycles, 1, 100000000);
+    r.batches = t->integer("batches", r.batches, 2, 10000);
+    r.max_events_per_disk_cycle =
+        t->number("max_events_per_disk_cycle", r.max_events_per_disk_cycle, 0, inf, true, false, "> 0");
+    if (t->has("wall_time")) r.wall_time = t->number("wall_time", 0, 0, inf, true, false, "wall_time > 0 (s)");
+    t->reject_unknown({"cycles", "transient", "seed", "rel_error", "max_cycles", "batches",
+                       "max_events_per_disk_cycle", "wall_time"});
+    if (r.cycles < r.batches && !r.rel_error)
+      t->fail("cycles", nullptr, fmt::format("{} cycles cannot make {} batches; allowed: cycles >= batches", r.cycles, r.batches));
+  }
+  if (auto t = top.sub("measure")) {
+    if (auto p = t->sub("profiles")) {
+      ProfileSpec ps;
+      ps.bins = p->integer("bins", ps.bins, 1, 100000);
+      ps.phase_bins = p->integer("phase_bins", ps.phase_bins, 0, 1000);
+      p->reject_unknown({"bins", "phase_bins"});
+      s.measure.profiles = ps;
+    }
+    if (auto p = t->sub("snapshots")) {
+      SnapshotSpec ss;
+      ss.phase = p->number("phase", ss.phase, 0, 1, false, true, "0 <= phase < 1 (0 = piston lowest)");
+      ss.count = p->integer("count", ss.count, 1, 100000);
+      p->reject_unknown({"phase", "count"});
+      s.measure.snapshots = ss;
+    }
+    if (auto p = t->sub("time_series")) {
+      TimeSeriesSpec ts;
+      ts.interval = p->number("interval", ts.interval, 0, inf, true, false, "interval > 0 (s)");
+      p->reject_unknown({"interval"});
+      s.measure.time_series = ts;
+    }
+    s.measure.clustering = t->boolean("clustering", false);
+    t->reject_unknown({"profiles", "snapshots", "time_series", "clustering"});
+  }
+  if (auto t = top.sub("dsmc")) {
+    DsmcSpec& d = s.dsmc;
+    d.sim_per_real = t->number("sim_per_real", d.sim_per_real, 1, 1e6, false, false, "sim_per_real >= 1");
+    d.cell_per_mfp = t->number("cell_per_mfp", d.cell_per_mfp, 0, 100, true, false, "0 < cell_per_mfp <= 100");
+    d.dt_per_collision = t->number("dt_per_collision", d.dt_per_collision, 0, 10, true, false, "0 < dt_per_collision <= 10");
+    d.steps_per_period = t->integer("steps_per_period", d.steps_per_period, 10, 10000000);
+    d.min_per_cell = t->integer("min_per_cell", d.min_per_cell, 2, 1000000);
+    d.cells_x = t->integer("cells_x", d.cells_x, 0, 100000);
+    t->reject_unknown({"sim_per_real", "cell_per_mfp", "dt_per_collision", "steps_per_period", "min_per_cell", "cells_x"});
+  }
+  if (auto t = top.sub("hydro")) {
+    HydroSpec& h = s.hydro;
+    h.cells = t->integer("cells", h.cells, 10, 1000000);
+    h.grading = t->number("grading", h.grading, 1, 1e6, false, false, "grading >= 1");
+    h.tolerance = t->number("tolerance", h.tolerance, 0, 1e-2, true, false, "0 < tolerance <= 1e-2");
+    h.sonine = t->boolean("sonine", h.sonine);
+    h.bottom = t->word("bottom", "mean", {"mean", "lowest"}) == "lowest" ? HydroSpec::Bottom::lowest
+                                                                           : HydroSpec::Bottom::mean;
+    t->reject_unknown({"cells", "grading", "tolerance", "sonine", "bottom"});
+  }
+  top.reject_unknown({"box", "grains", "piston", "gravity", "restitution", "wall_restitution", "rotation", "tc",
+                      "initial", "run", "measure", "dsmc", "hydro"});
+
+  // Cross-checks: the bed must fit.
+  const double d = s.grains.diameter;
+  if (s.disk_count() < 1)
+    throw InputError(source, "grains.layers",
+                     fmt::format("gives N = round(n L / d) = 0 disks; allowed: layers >= {:.3g}", 0.5 * d / s.box.width));
+  if (s.lid_gap() <= d)
+    throw InputError(source, s.box.height ? "box.height" : "box.gap",
+                     fmt::format("the lid is {:.4g} m above the piston's top, not more than one diameter ({:.4g} m); "
+                                 "allowed: h > d", s.lid_gap(), d));
+  const double packed = s.disk_count() * M_PI * d * d / 4.0 / (s.box.width * (s.lid_gap() - 0.0));
+  if (packed >= 0.8)
+    throw InputError(source, s.box.height ? "box.height" : "grains.layers",
+                     fmt::format("the bed cannot fit under the lid: area fraction {:.3f} with the piston at its top; "
+                                 "allowed: < 0.8", packed));
+  if (s.box.width < 3 * d)
+    throw InputError(source, "box.width", fmt::format("{} m is narrower than 3 diameters; allowed: width >= 3 d", s.box.width));
+  return s;
+}
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", "cannot open the scene file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_scene(ss.str(), path, overrides);
+}
+
+const std::string& default_scene_text() {
+  static const std::string text(embedded_default_scene);
+  return text;
+}
+
+Scene default_scene(const std::vector<std::string>& overrides) {
+  return parse_scene(default_scene_text(), "<embedded default>", overrides);
+}
+
+nlohmann::json scene_to_json(const Scene& s) {
+  using nlohmann::json;
+  auto law_json = [](const RestitutionLaw& law) {
+    if (auto c = std::get_if<ConstantRestitution>(&law)) return json{{"law", "constant"}, {"r", c->r}};
+    auto v = std::get<VelocityDependentRestitution>(law);
+    return json{{"law", "velocity-dependent"}, {"r0", v.r0}, {"v0", v.v0}};
+  };
+  json j;
+  j["box"] = {{"width", s.box.width}, {"gap", s.lid_gap() - s.bed_height()}, {"height", s.lid_gap()}};
+  j["grains"] = {{"diameter", s.grains.diameter}, {"mass", s.grains.mass}, {"layers", s.grains.layers}};
+  j["piston"] = {{"stroke", s.piston.stroke}, {"frequency", s.piston.frequency},
+                 {"waveform", s.piston.waveform == Waveform::sine ? "sine" : "parabolic"}};
+  if (s.gravity) j["gravity"] = {{"g", s.gravity->g}};
+  j["restitution"] = law_json(s.restitution);
+  if (s.wall_restitution) j["wall_restitution"] = law_json(*s.wall_restitution);
+  if (s.rotation) j["rotation"] = {{"tangential", s.rotation->tangential}, {"inertia", s.rotation->inertia}};
+  if (s.tc) j["tc"] = {{"time", s.tc->time}};
+  j["run"] = {{"cycles", s.run.cycles}, {"transient", s.run.transient}, {"seed", s.run.seed},
+              {"batches", s.run.batches}, {"max_cycles", s.run.max_cycles}};
+  if (s.run.rel_error) j["run"]["rel_error"] = *s.run.rel_error;
+  json m = json::object();
+  if (s.measure.profiles) m["profiles"] = {{"bins", s.measure.profiles->bins}, {"phase_bins", s.measure.profiles->phase_bins}};
+  if (s.measure.snapshots) m["snapshots"] = {{"phase", s.measure.snapshots->phase}, {"count", s.measure.snapshots->count}};
+  if (s.measure.time_series) m["time_series"] = {{"interval", s.measure.time_series->interval}};
+  m["clustering"] = s.measure.clustering;
+  j["measure"] = m;
+  j["derived"] = {{"N", s.disk_count()},           {"h0", s.bed_height()},
+                  {"h", s.lid_gap()},              {"z_lid", s.lid_height()},
+                  {"area_fraction", s.area_fraction()}, {"V", s.piston_speed()},
+                  {"Gamma", std::isfinite(s.reduced_acceleration()) ? json(s.reduced_acceleration()) : json(nullptr)},
+                  {"knudsen", s.knudsen_estimate()}};
+  return j;
+}
+
+std::string describe_scene(const Scene& s) {
+  std::string out;
+  auto line = [&out](const std::string& a, const std::string& b) { out += fmt::format("  {:<26} {}\n", a, b); };
+  out += fmt::format("scene {}\n", s.source_file);
+  line("disks N", fmt::format("{}  (n = {:g} layers, L = {:g} m, d = {:g} m)", s.disk_count(), s.grains.layers,
+                              s.box.width, s.grains.diameter));
+  line("bed at rest h0", fmt::format("{:.4g} m", s.bed_height()));
+  line("lid gap h", fmt::format("{:.4g} m above the piston's top (h - h0 = {:.4g} m)", s.lid_gap(), s.lid_gap() - s.bed_height()));
+  line("lid height z_lid", fmt::format("{:.4g} m", s.lid_height()));
+  line("area fraction", fmt::format("{:.4f} (N pi d^2/4 over L z_lid)", s.area_fraction()));
+  line("piston", fmt::format("{} waveform, A = {:g} m, f = {:g} Hz", s.piston.waveform == Waveform::sine ? "sine" : "parabolic",
+                             s.piston.stroke, s.piston.frequency));
+  line("max piston speed V", fmt::format("{:.4g} m/s", s.piston_speed()));
+  line("Gamma = a_max / g", std::isfinite(s.reduced_acceleration()) ? fmt::format("{:.4g}", s.reduced_acceleration())
+                                                                     : std::string("(no gravity)"));
+  line("Knudsen (estimate)", fmt::format("{:.3g} (mean free path at mean density / z_lid)", s.knudsen_estimate()));
+  out += "effects:\n";
+  line("gravity", s.gravity ? fmt::format("on, g = {:g} m/s^2", s.gravity->g) : "off");
+  auto law_text = [](const RestitutionLaw& law) {
+    if (auto c = std::get_if<ConstantRestitution>(&law)) return fmt::format("constant r = {:g}", c->r);
+    auto v = std::get<VelocityDependentRestitution>(law);
+    return fmt::format("r(v), r0 = {:g}, v0 = {:g} m/s", v.r0, v.v0);
+  };
+  line("restitution (disks)", law_text(s.restitution));
+  line("restitution (walls)", s.wall_restitution ? law_text(*s.wall_restitution) : "same as disks");
+  line("rotation", s.rotation ? fmt::format("on, r_t = {:g}, q = {:g}", s.rotation->tangential, s.rotation->inertia) : "off");
+  line("TC model", s.tc ? fmt::format("on, t_c = {:g} s", s.tc->time) : "off");
+  line("profiles", s.measure.profiles ? fmt::format("{} bins, {} phase bins", s.measure.profiles->bins,
+                                                    s.measure.profiles->phase_bins) : "off");
+  line("snapshots", s.measure.snapshots ? fmt::format("{} at phase {:g}", s.measure.snapshots->count,
+                                                      s.measure.snapshots->phase) : "off");
+  line("time series", s.measure.time_series ? fmt::format("every {:g} s", s.measure.time_series->interval) : "off");
+  line("clustering", s.measure.clustering ? "on" : "off");
+  line("run", s.run.rel_error ? fmt::format("until stderr(P)/P < {:g} (max {} cycles), {} transient", *s.run.rel_error,
+                                            s.run.max_cycles, s.run.transient)
+                              : fmt::format("{} cycles after {} transient, seed {}", s.run.cycles, s.run.transient, s.run.seed));
+  return out;
+}
+
+}  // namespace vgas

@@ -1,0 +1,26 @@
+#pragma once
+// Reading a Scene from TOML (toml++) with validation, and describing it (DESIGN.md, "Scenes").
+// Every rejection is an InputError naming the file, the line, the key and the allowed range.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/scene.hpp"
+
+namespace vgas {
+
+// `overrides` are "section.key=value" strings (the CLI's --set), applied on top of the file and
+// validated like it; value is TOML (a number, "string", true, { inline = 1 }) or a bare word.
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+Scene parse_scene(const std::string& toml_text, const std::string& source_name,
+                  const std::vector<std::string>& overrides = {});
+// The default demo scene (data/scenes/default.toml, embedded at build time).
+Scene default_scene(const std::vector<std::string>& overrides = {});
+const std::string& default_scene_text();
+
+// The parsed values, one object per section, in SI units (for JSON and HDF5 attributes).
+nlohmann::json scene_to_json(const Scene& scene);
+// Derived quantities and the effects the scene turns on, for `vgas check`.
+std::string describe_scene(const Scene& scene);
+
+}  // namespace vgas

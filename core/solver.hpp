@@ -1,0 +1,25 @@
+#pragma once
+// The contract every level implements (DESIGN.md):
+//   Result <level>::solve(const Scene&, const RunControl&, Progress&);
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "core/progress.hpp"
+#include "core/result.hpp"
+#include "core/scene.hpp"
+
+namespace vgas {
+
+// How to run, as opposed to what to simulate (the Scene).
+struct RunControl {
+  int threads = 1;                      // a level may use several threads for one run
+  std::optional<double> wall_time;      // s; overrides scene.run.wall_time
+  std::function<bool()> cancelled;      // polled now and then; true stops the run (flagged incomplete)
+  // Warm start for continuation (hydro): the previous Result of a neighbouring scene, or null.
+  const Result* previous = nullptr;
+};
+
+using SolveFunction = std::function<Result(const Scene&, const RunControl&, Progress&)>;
+
+}  // namespace vgas

@@ -1,0 +1,9 @@
+#include "particles/solve.hpp"
+
+#include "core/errors.hpp"
+
+namespace vgas::particles {
+
+Result solve(const Scene&, const RunControl&, Progress&) { throw NotBuilt("the particles level"); }
+
+}  // namespace vgas::particles
