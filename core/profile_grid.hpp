@@ -1,0 +1,79 @@
+#pragma once
+// Profiles on a fixed z grid (PHYSICS.md §3), accumulated from samples of disk states, with
+// standard errors from batch means. Shared by the particle and DSMC levels.
+//
+// Usage: for each sampling instant, call add() once per disk with the weight (time) the sample
+// stands for, and add_time() once with that weight; call next_batch() at batch boundaries
+// (whole cycles). Time-uniform averages follow from sampling at regular times.
+#include <vector>
+
+#include "core/result.hpp"
+
+namespace vgas {
+
+class ProfileAccumulator {
+ public:
+  // z grid of `bins` bins over [z_lo, z_hi]; `width` = L (for a number density per m^2); `mass` for
+  // temperatures; `phase_bins` > 0 also keeps profiles per bin of the piston phase (0 = lowest).
+  ProfileAccumulator(double z_lo, double z_hi, int bins, double width, double mass, int phase_bins = 0);
+
+  void add(double z, double vx, double vz, double weight, double phase = 0.0) {
+    const int b = bin_of(z);
+    if (b < 0) return;
+    accumulate(sets_[0], b, vx, vz, weight);
+    if (phase_bins_ > 0) accumulate(sets_[1 + phase_bin(phase)], b, vx, vz, weight);
+  }
+  void add_time(double weight, double phase = 0.0);
+  void next_batch();  // close the current batch (call at whole-cycle boundaries)
+
+  // [0]: time average; then one set per phase bin. Fields n, T, T_x, T_z, u_z with stderr.
+  std::vector<ProfileSet> result() const;
+  // T_bed = sum n T / sum n (PHYSICS.md §3), with a batch-mean standard error.
+  Estimate bed_temperature() const;
+
+  int bins() const { return bins_; }
+  int bin_of(double z) const {
+    const int b = static_cast<int>((z - z_lo_) * inv_dz_);
+    return (b >= 0 && b < bins_) ? b : -1;
+  }
+
+ private:
+  struct Sums {  // per batch, per bin: weight-summed moments
+    std::vector<double> w, vx2, vz, vz2;
+  };
+  struct Set {
+    std::vector<Sums> batches;   // closed batches
+    Sums current;
+    std::vector<double> time;    // sampled time per closed batch
+    double current_time = 0;
+    double phase_lo = 0, phase_hi = 1;
+  };
+  static void accumulate(Set& s, int b, double vx, double vz, double w) {
+    s.current.w[b] += w;
+    s.current.vx2[b] += w * vx * vx;
+    s.current.vz[b] += w * vz;
+    s.current.vz2[b] += w * vz * vz;
+  }
+  int phase_bin(double phase) const {
+    int k = static_cast<int>(phase * phase_bins_);
+    return k < 0 ? 0 : (k >= phase_bins_ ? phase_bins_ - 1 : k);
+  }
+  Sums empty_sums() const;
+  ProfileSet finish(const Set& s) const;
+
+  double z_lo_, z_hi_, inv_dz_, width_, mass_;
+  int bins_, phase_bins_;
+  std::vector<Set> sets_;
+};
+
+// Horizontal clustering (PHYSICS.md §3): the coefficient of variation of disk counts in `columns`
+// equal columns over x, divided by its value for independent uniform positions
+// (sqrt(columns / N)), so 1 means "as uniform as random" and >> 1 a cluster; and the fraction
+// of disks in the densest quarter of the columns (contiguous, periodic).
+struct Clustering {
+  double contrast = 0;
+  double densest_quarter_fraction = 0;
+};
+Clustering clustering_measure(const std::vector<double>& x, double width, int columns);
+
+}  // namespace vgas
