@@ -51,6 +51,7 @@ int print_result(const Result& r) {
 int main(int argc, char** argv) {
   CLI::App app{"vgas: strongly vibrated granular gases at three levels (particles, DSMC, hydrodynamics)"};
   app.require_subcommand(1);
+  app.fallthrough();  // --quiet and --threads also after the subcommand
   bool quiet = false;
   int threads = 0;
   app.add_flag("--quiet,-q", quiet, "no progress output");

@@ -4,7 +4,6 @@
 
 namespace vgas::compare {
 
-int run_scan(const ScanOptions&) { throw NotBuilt("vgas scan"); }
 int run_compare(const CompareOptions&) { throw NotBuilt("vgas compare"); }
 int run_paper(const PaperOptions&) { throw NotBuilt("vgas paper"); }
 int run_accuracy(const AccuracyOptions&) { throw NotBuilt("vgas accuracy"); }

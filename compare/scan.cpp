@@ -1,0 +1,99 @@
+#include "compare/scan.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <thread>
+
+#include "core/errors.hpp"
+
+namespace vgas::compare {
+
+bool uses_continuation(const std::string& level) { return level == "hydro"; }
+
+std::vector<ScanPoint> scan_grid(const std::vector<std::string>& levels, const std::vector<double>& layers,
+                                 const std::vector<double>& frequencies) {
+  std::vector<ScanPoint> points;
+  for (auto& level : levels)
+    for (double n : layers)
+      for (double f : frequencies) points.push_back(ScanPoint{level, n, f});
+  return points;
+}
+
+ScanSummary execute_scan(const Scene& base, const std::vector<ScanPoint>& points, ScanStore& store,
+                         const SolverLookup& lookup, int threads, Progress& progress,
+                         const std::function<bool()>& cancelled) {
+  ScanSummary summary;
+  summary.requested = static_cast<int>(points.size());
+  // Chains of points run in order by one thread: a continuing level's frequency sweep at one n,
+  // or a single point otherwise.
+  std::vector<std::vector<ScanPoint>> chains;
+  std::map<std::pair<std::string, double>, std::size_t> chain_of;
+  for (const ScanPoint& p : points) {
+    if (store.has(p.key())) {
+      ++summary.skipped;
+      continue;
+    }
+    if (uses_continuation(p.level)) {
+      auto [it, fresh] = chain_of.try_emplace({p.level, p.layers}, chains.size());
+      if (fresh) chains.emplace_back();
+      chains[it->second].push_back(p);
+    } else {
+      chains.push_back({p});
+    }
+  }
+  for (auto& c : chains)
+    std::sort(c.begin(), c.end(), [](const ScanPoint& a, const ScanPoint& b) { return a.frequency < b.frequency; });
+  // Longest chains first keeps the threads busy to the end.
+  std::stable_sort(chains.begin(), chains.end(), [](auto& a, auto& b) { return a.size() > b.size(); });
+
+  const int to_run = summary.requested - summary.skipped;
+  progress.set_total(to_run, "points");
+  if (summary.skipped) progress.message(fmt::format("{} of {} points already in {}", summary.skipped, summary.requested, store.path()));
+
+  std::atomic<std::size_t> next{0};
+  std::mutex summary_mutex;
+  auto worker = [&]() {
+    for (std::size_t c = next++; c < chains.size(); c = next++) {
+      const Result* previous = nullptr;
+      Result last;
+      for (const ScanPoint& p : chains[c]) {
+        if (cancelled && cancelled()) return;
+        try {
+          const Scene scene = p.scene(base);
+          RunControl control;
+          control.cancelled = cancelled;
+          control.previous = previous;
+          Progress quiet;  // per-point progress would interleave; the scan reports points
+          Result r = lookup(p.level)(scene, control, quiet);
+          if (cancelled && cancelled()) return;  // an interrupted point is not stored
+          {
+            std::lock_guard lock(summary_mutex);
+            ++summary.ran;
+            if (!r.complete) ++summary.incomplete;
+          }
+          last = r;
+          previous = &last;
+          store.add(p.key(), std::move(r));
+        } catch (const std::exception& e) {
+          std::lock_guard lock(summary_mutex);
+          ++summary.failed;
+          summary.failures.push_back(p.key() + ": " + e.what());
+          progress.message(fmt::format("point {} failed: {}", p.key(), e.what()));
+          previous = nullptr;
+        }
+        progress.add(1);
+      }
+    }
+  };
+  const int n = std::max(1, std::min<int>(threads, static_cast<int>(chains.size())));
+  std::vector<std::thread> pool;
+  for (int i = 1; i < n; ++i) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  progress.finish();
+  return summary;
+}
+
+}  // namespace vgas::compare

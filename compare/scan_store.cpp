@@ -1,0 +1,120 @@
+#include "compare/scan_store.hpp"
+
+#include <filesystem>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "core/hdf5_util.hpp"
+#include "core/result_io.hpp"
+
+namespace vgas::compare {
+namespace {
+
+std::string joined(const std::vector<std::string>& lines) {
+  std::string s;
+  for (auto& l : lines) s += l + "\n";
+  return s;
+}
+
+std::map<std::string, Result> read_points(hid_t file) {
+  std::map<std::string, Result> out;
+  if (!h5::exists(file, "points")) return out;
+  auto points = h5::open_group(file, "points");
+  for (auto& level : h5::children(points.id())) {
+    auto lg = h5::open_group(points.id(), level);
+    for (auto& name : h5::children(lg.id())) {
+      auto g = h5::open_group(lg.id(), name);
+      out[level + "/" + name] = read_result(g.id());
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+ScanStore::ScanStore(std::string path, const Scene& base) : path_(std::move(path)), base_(base) {
+  if (!std::filesystem::exists(path_)) return;
+  auto file = h5::open_file_readonly(path_);
+  if (!h5::has_attr(file.id(), "kind") || h5::read_attr_string(file.id(), "kind") != "scan")
+    throw InputError(path_, "--out", "exists and is not a vgas scan file; allowed: a new path or an earlier scan");
+  const std::string toml = h5::read_attr_string(file.id(), "base_toml");
+  const std::string overrides = h5::read_attr_string(file.id(), "base_overrides");
+  if (toml != base.source_text || overrides != joined(base.overrides))
+    throw InputError(path_, "--out",
+                     "holds a scan of a different scene (or different --set values); allowed: the same scene "
+                     "and overrides to resume, or another --out path");
+  results_ = read_points(file.id());
+  loaded_ = static_cast<int>(results_.size());
+}
+
+bool ScanStore::has(const std::string& key) const {
+  std::lock_guard lock(mutex_);
+  return results_.count(key) > 0;
+}
+
+void ScanStore::add(const std::string& key, Result result) {
+  std::lock_guard lock(mutex_);
+  results_[key] = std::move(result);
+  write_locked();
+}
+
+void ScanStore::set_fits(std::vector<ExponentFit> fits) {
+  std::lock_guard lock(mutex_);
+  fits_ = std::move(fits);
+  write_locked();
+}
+
+std::map<std::string, Result> ScanStore::results() const {
+  std::lock_guard lock(mutex_);
+  return results_;
+}
+
+void ScanStore::write_locked() const {
+  const std::filesystem::path parent = std::filesystem::path(path_).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+  const std::string tmp = path_ + ".tmp";
+  {
+    auto file = h5::create_file(tmp);
+    h5::write_attr(file.id(), "kind", std::string("scan"));
+    h5::write_attr(file.id(), "version", std::string(VGAS_VERSION));
+    h5::write_attr(file.id(), "base_toml", base_.source_text);
+    h5::write_attr(file.id(), "base_source", base_.source_file);
+    h5::write_attr(file.id(), "base_overrides", joined(base_.overrides));
+    auto points = h5::create_group(file.id(), "points");
+    for (auto& [key, r] : results_) {
+      auto g = h5::create_group(points.id(), key);  // "<level>/n=..,f=.."
+      h5::write_attr(g.id(), "layers", r.scene.grains.layers);
+      h5::write_attr(g.id(), "frequency", r.scene.piston.frequency);
+      h5::write_attr(g.id(), "V", r.scene.piston_speed());
+      write_result(g.id(), r);
+    }
+    if (!fits_.empty()) {
+      // /fits/<level>/<observable>: one row per n.
+      std::map<std::pair<std::string, std::string>, std::vector<const ExponentFit*>> rows;
+      for (auto& f : fits_) rows[{f.level, f.observable}].push_back(&f);
+      auto fg = h5::create_group(file.id(), "fits");
+      for (auto& [k, list] : rows) {
+        auto g = h5::create_group(fg.id(), k.first + "/" + k.second);
+        std::vector<double> n, theta, err, resid, ok;
+        for (auto* f : list) {
+          n.push_back(f->layers), theta.push_back(f->fit.theta), err.push_back(f->fit.theta_stderr);
+          resid.push_back(f->fit.max_log_residual), ok.push_back(f->fit.is_power_law ? 1 : 0);
+        }
+        h5::write_vector(g.id(), "layers", n);
+        h5::write_vector(g.id(), "theta", theta);
+        h5::write_vector(g.id(), "theta_stderr", err);
+        h5::write_vector(g.id(), "max_log_residual", resid);
+        h5::write_vector(g.id(), "is_power_law", ok);
+      }
+    }
+  }
+  std::filesystem::rename(tmp, path_);
+}
+
+std::map<std::string, Result> read_scan_points(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw InputError(path, "", "no such scan file");
+  auto file = h5::open_file_readonly(path);
+  return read_points(file.id());
+}
+
+}  // namespace vgas::compare

@@ -1,0 +1,42 @@
+#pragma once
+// Thin RAII helpers over the HDF5 C API, shared by result files and scan files. Every call is
+// checked once here (a failure throws RuntimeFailure naming the call).
+#include <hdf5.h>
+
+#include <string>
+#include <vector>
+
+namespace vgas::h5 {
+
+class Object {  // owns an HDF5 id and closes it
+ public:
+  Object(hid_t id, herr_t (*closer)(hid_t), const std::string& what);
+  Object(Object&& o) noexcept : id_(o.id_), closer_(o.closer_) { o.id_ = -1; }
+  Object(const Object&) = delete;
+  Object& operator=(const Object&) = delete;
+  ~Object();
+  hid_t id() const { return id_; }
+
+ private:
+  hid_t id_;
+  herr_t (*closer_)(hid_t);
+};
+
+Object create_file(const std::string& path);  // truncates
+Object open_file_readonly(const std::string& path);
+Object create_group(hid_t parent, const std::string& name);  // intermediate groups created too
+Object open_group(hid_t parent, const std::string& name);
+bool exists(hid_t parent, const std::string& name);
+std::vector<std::string> children(hid_t group);
+
+void write_attr(hid_t obj, const std::string& name, double value);
+void write_attr(hid_t obj, const std::string& name, const std::string& value);
+bool has_attr(hid_t obj, const std::string& name);
+double read_attr_double(hid_t obj, const std::string& name);
+std::string read_attr_string(hid_t obj, const std::string& name);
+std::vector<std::string> attr_names(hid_t obj);
+
+void write_vector(hid_t group, const std::string& name, const std::vector<double>& values);
+std::vector<double> read_vector(hid_t group, const std::string& name);
+
+}  // namespace vgas::h5
