@@ -86,6 +86,7 @@ class TableReader {
     }
   }
   [[noreturn]] void fail(const std::string& key, const toml::node* node, const std::string& why) const {
+    if (!node && table_) node = table_->get(key);  // cross-key checks: still point at the key's line
     const int line = node ? static_cast<int>(node->source().begin.line) : 0;
     throw InputError(file_, child(key), why, line);
   }
@@ -112,9 +113,11 @@ RestitutionLaw read_law(TableReader& t) {
     out = VelocityDependentRestitution{t.number("r0", 0.95, 0, 1, true, false, "0 < r0 <= 1"),
                                        t.number("v0", 0.3, 0, 1e6, true, false, "v0 > 0 (m/s)")};
   }
-  if (law == "constant" && (t.has("r0") || t.has("v0")))
-    t.number("r0", 0, -1e300, 1e300, false, false, ""), t.fail("r0", nullptr, "r0 and v0 belong to law = \"velocity-dependent\"");
-  if (law != "constant" && t.has("r")) t.fail("r", nullptr, "r belongs to law = \"constant\"");
+  for (const char* key : {"r0", "v0"})
+    if (law == "constant" && t.has(key))
+      t.fail(key, nullptr, "r0 and v0 belong to law = \"velocity-dependent\"; allowed with law = \"constant\": r");
+  if (law != "constant" && t.has("r"))
+    t.fail("r", nullptr, "r belongs to law = \"constant\"; allowed with law = \"velocity-dependent\": r0, v0");
   t.reject_unknown({"law", "r", "r0", "v0"});
   return out;
 }
@@ -154,6 +157,16 @@ void apply_override(toml::table& root, const std::string& assignment) {
     if (!t) throw InputError("--set", key, "'" + parts[i] + "' is not a section");
   }
   t->insert_or_assign(parts.back(), *parsed.get("v"));
+  // Switching the restitution law from the command line drops the file's parameters of the other
+  // law (e.g. --set restitution.law=constant on a file with r0 and v0); override nodes have no line.
+  if (parts.back() == "law") {
+    const auto* law = t->get_as<std::string>("law");
+    const bool constant = law && law->get() == "constant";
+    for (const char* other : constant ? std::vector<const char*>{"r0", "v0"} : std::vector<const char*>{"r"}) {
+      const toml::node* n = t->get(other);
+      if (n && n->source().begin.line > 0) t->erase(other);
+    }
+  }
 }
 
 }  // namespace
