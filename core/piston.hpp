@@ -40,10 +40,14 @@ struct ParabolicPiston {
     return (u < s ? 1.0 : -1.0) * stroke / (s * s);
   }
   // The first time strictly after t at which the acceleration changes sign (u = t0 or u = 3t0).
+  // Switches sit at odd multiples of t0; an integer index keeps this strictly after t even when t is
+  // itself a (rounded) switch time, where the fmod in reduced() can land on either side.
   double next_switch(double t) const {
-    const double u = reduced(t), s = t0();
-    const double base = t - u;  // time at which u = 0 of this cycle
-    return (u < s) ? base + s : base + 3.0 * s;
+    const double s = t0();
+    double k = std::floor((t + s) / (2.0 * s));  // segment [(2k-1) t0, (2k+1) t0] holds t
+    while ((2.0 * k + 1.0) * s <= t) k += 1.0;
+    while ((2.0 * k - 1.0) * s > t) k -= 1.0;
+    return (2.0 * k + 1.0) * s;
   }
 };
 
