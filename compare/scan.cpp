@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <map>
+#include <mutex>
 #include <thread>
+#include <tuple>
 
 #include "core/errors.hpp"
 
@@ -24,33 +27,42 @@ std::vector<ScanPoint> scan_grid(const std::vector<std::string>& levels, const s
 ScanSummary execute_scan(const Scene& base, const std::vector<ScanPoint>& points, ScanStore& store,
                          const SolverLookup& lookup, int threads, Progress& progress,
                          const std::function<bool()>& cancelled) {
+  std::vector<ScanTask> tasks;
+  for (const ScanPoint& p : points) tasks.push_back({&base, &store, p});
+  return execute_tasks(tasks, lookup, threads, progress, cancelled);
+}
+
+ScanSummary execute_tasks(const std::vector<ScanTask>& tasks, const SolverLookup& lookup, int threads,
+                          Progress& progress, const std::function<bool()>& cancelled) {
   ScanSummary summary;
-  summary.requested = static_cast<int>(points.size());
-  // Chains of points run in order by one thread: a continuing level's frequency sweep at one n,
-  // or a single point otherwise.
-  std::vector<std::vector<ScanPoint>> chains;
-  std::map<std::pair<std::string, double>, std::size_t> chain_of;
-  for (const ScanPoint& p : points) {
-    if (store.has(p.key())) {
+  summary.requested = static_cast<int>(tasks.size());
+  // Chains of tasks run in order by one thread: a continuing level's frequency sweep at one n of
+  // one scan, or a single point otherwise.
+  std::vector<std::vector<ScanTask>> chains;
+  std::map<std::tuple<const ScanStore*, std::string, double>, std::size_t> chain_of;
+  for (const ScanTask& t : tasks) {
+    if (t.store->has(t.point.key())) {
       ++summary.skipped;
       continue;
     }
-    if (uses_continuation(p.level)) {
-      auto [it, fresh] = chain_of.try_emplace({p.level, p.layers}, chains.size());
+    if (uses_continuation(t.point.level)) {
+      auto [it, fresh] = chain_of.try_emplace({t.store, t.point.level, t.point.layers}, chains.size());
       if (fresh) chains.emplace_back();
-      chains[it->second].push_back(p);
+      chains[it->second].push_back(t);
     } else {
-      chains.push_back({p});
+      chains.push_back({t});
     }
   }
   for (auto& c : chains)
-    std::sort(c.begin(), c.end(), [](const ScanPoint& a, const ScanPoint& b) { return a.frequency < b.frequency; });
-  // Longest chains first keeps the threads busy to the end.
-  std::stable_sort(chains.begin(), chains.end(), [](auto& a, auto& b) { return a.size() > b.size(); });
+    std::sort(c.begin(), c.end(), [](const ScanTask& a, const ScanTask& b) { return a.point.frequency < b.point.frequency; });
+  // Largest beds and longest chains first keeps the threads busy to the end.
+  std::stable_sort(chains.begin(), chains.end(), [](auto& a, auto& b) {
+    return a.size() * a.front().point.layers > b.size() * b.front().point.layers;
+  });
 
   const int to_run = summary.requested - summary.skipped;
   progress.set_total(to_run, "points");
-  if (summary.skipped) progress.message(fmt::format("{} of {} points already in {}", summary.skipped, summary.requested, store.path()));
+  if (summary.skipped) progress.message(fmt::format("{} of {} points already stored", summary.skipped, summary.requested));
 
   std::atomic<std::size_t> next{0};
   std::mutex summary_mutex;
@@ -58,15 +70,15 @@ ScanSummary execute_scan(const Scene& base, const std::vector<ScanPoint>& points
     for (std::size_t c = next++; c < chains.size(); c = next++) {
       const Result* previous = nullptr;
       Result last;
-      for (const ScanPoint& p : chains[c]) {
+      for (const ScanTask& t : chains[c]) {
         if (cancelled && cancelled()) return;
         try {
-          const Scene scene = p.scene(base);
+          const Scene scene = t.point.scene(*t.base);
           RunControl control;
           control.cancelled = cancelled;
           control.previous = previous;
           Progress quiet;  // per-point progress would interleave; the scan reports points
-          Result r = lookup(p.level)(scene, control, quiet);
+          Result r = lookup(t.point.level)(scene, control, quiet);
           if (cancelled && cancelled()) return;  // an interrupted point is not stored
           {
             std::lock_guard lock(summary_mutex);
@@ -75,12 +87,12 @@ ScanSummary execute_scan(const Scene& base, const std::vector<ScanPoint>& points
           }
           last = r;
           previous = &last;
-          store.add(p.key(), std::move(r));
+          t.store->add(t.point.key(), std::move(r));
         } catch (const std::exception& e) {
           std::lock_guard lock(summary_mutex);
           ++summary.failed;
-          summary.failures.push_back(p.key() + ": " + e.what());
-          progress.message(fmt::format("point {} failed: {}", p.key(), e.what()));
+          summary.failures.push_back(t.point.key() + ": " + e.what());
+          progress.message(fmt::format("point {} failed: {}", t.point.key(), e.what()));
           previous = nullptr;
         }
         progress.add(1);
@@ -91,7 +103,7 @@ ScanSummary execute_scan(const Scene& base, const std::vector<ScanPoint>& points
   std::vector<std::thread> pool;
   for (int i = 1; i < n; ++i) pool.emplace_back(worker);
   worker();
-  for (auto& t : pool) t.join();
+  for (auto& th : pool) th.join();
   progress.finish();
   return summary;
 }

@@ -4,9 +4,6 @@
 
 namespace vgas::compare {
 
-int run_compare(const CompareOptions&) { throw NotBuilt("vgas compare"); }
-int run_paper(const PaperOptions&) { throw NotBuilt("vgas paper"); }
 int run_accuracy(const AccuracyOptions&) { throw NotBuilt("vgas accuracy"); }
-int run_plot(const PlotOptions&) { throw NotBuilt("vgas plot"); }
 
 }  // namespace vgas::compare

@@ -1,0 +1,172 @@
+#include "compare/level_comparison.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <mutex>
+#include <thread>
+
+#include "compare/csv_table.hpp"
+#include "compare/gnuplot.hpp"
+#include "compare/knudsen_map.hpp"
+#include "compare/levels.hpp"
+#include "compare/profile_distance.hpp"
+#include "core/result_io.hpp"
+#include "core/scene_io.hpp"
+
+namespace vgas::compare {
+namespace {
+
+const std::vector<std::string> compared{"P", "N_c", "dI", "T_total", "T_bed", "piston_force"};
+
+Scene with_profiles(const Scene& s) {
+  if (s.measure.profiles) return s;
+  std::vector<std::string> overrides = s.overrides;
+  overrides.push_back("measure.profiles.bins=60");
+  return parse_scene(s.source_text, s.source_file, overrides);
+}
+
+}  // namespace
+
+LevelComparison compare_results(const Scene& scene, std::map<std::string, Result> results) {
+  LevelComparison c;
+  c.scene = scene;
+  c.results = std::move(results);
+  c.reference = c.results.count("particles") ? "particles" : (c.results.empty() ? "" : c.results.begin()->first);
+  if (c.reference.empty()) return c;
+  const Result& ref = c.results.at(c.reference);
+  for (auto& [level, r] : c.results) {
+    if (level == c.reference || r.profiles.empty() || ref.profiles.empty()) continue;
+    for (const char* field : {"n", "T"}) {
+      auto a = ref.profiles[0].field.find(field);
+      auto b = r.profiles[0].field.find(field);
+      if (a == ref.profiles[0].field.end() || b == r.profiles[0].field.end()) continue;
+      c.profile_distance[level][field] = profile_distance(ref.profiles[0].z, a->second, r.profiles[0].z, b->second);
+    }
+  }
+  return c;
+}
+
+LevelComparison compare_levels(const Scene& scene_in, const std::vector<std::string>& levels, int threads, bool quiet) {
+  const Scene scene = with_profiles(scene_in);
+  std::map<std::string, Result> results;
+  std::map<std::string, std::string> failures;
+  std::mutex m;
+  auto run_one = [&](const std::string& level) {
+    try {
+      Progress progress = Progress::for_stderr(quiet, level);
+      Result r = solver_for(level)(scene, RunControl{}, progress);
+      std::lock_guard lock(m);
+      results[level] = std::move(r);
+    } catch (const std::exception& e) {
+      std::lock_guard lock(m);
+      failures[level] = e.what();
+    }
+  };
+  std::vector<std::thread> pool;
+  std::size_t next = 0;
+  while (next < levels.size()) {
+    pool.clear();
+    for (int t = 0; t < std::max(1, threads) && next < levels.size(); ++t) pool.emplace_back(run_one, levels[next++]);
+    for (auto& t : pool) t.join();
+  }
+  LevelComparison c = compare_results(scene, std::move(results));
+  c.failures = failures;
+  return c;
+}
+
+void write_comparison_table(const LevelComparison& c, const std::string& path) {
+  CsvTable t({"level", "observable", "value", "stderr", "reference", "relative_difference", "difference_in_stderr"});
+  const Result* ref = c.results.count(c.reference) ? &c.results.at(c.reference) : nullptr;
+  for (auto& [level, r] : c.results)
+    for (auto& name : compared) {
+      const Estimate e = r.get(name);
+      const Estimate f = ref ? ref->get(name) : Estimate{};
+      const double rel = (e.value - f.value) / f.value;
+      const double sig = (e.value - f.value) / std::hypot(std::isfinite(e.stderr_) ? e.stderr_ : 0.0,
+                                                          std::isfinite(f.stderr_) ? f.stderr_ : 0.0);
+      t.row({level, name, CsvTable::num(e.value), CsvTable::num(e.stderr_), c.reference, CsvTable::num(rel), CsvTable::num(sig)});
+    }
+  t.write(path);
+}
+
+std::string comparison_markdown(const LevelComparison& c) {
+  std::string md = fmt::format("# Levels compared on {}\n\n", c.scene.source_file);
+  md += fmt::format("N = {}, n = {:g}, f = {:g} Hz, V = {:.3g} m/s; reference level: {}\n\n", c.scene.disk_count(),
+                    c.scene.grains.layers, c.scene.piston.frequency, c.scene.piston_speed(), c.reference);
+  md += "| observable |";
+  for (auto& [level, r] : c.results) md += " " + level + " |";
+  md += "\n|---|";
+  for (std::size_t i = 0; i < c.results.size(); ++i) md += "---|";
+  md += "\n";
+  const Result* ref = c.results.count(c.reference) ? &c.results.at(c.reference) : nullptr;
+  for (auto& name : compared) {
+    md += "| " + name + " |";
+    for (auto& [level, r] : c.results) {
+      const Estimate e = r.get(name);
+      std::string cell = e.known() ? fmt::format("{:.4g} ± {:.2g}", e.value, e.stderr_) : "—";
+      if (ref && level != c.reference && e.known() && ref->get(name).known())
+        cell += fmt::format(" ({:+.1f}%)", 100 * (e.value / ref->get(name).value - 1));
+      md += " " + cell + " |";
+    }
+    md += "\n";
+  }
+  md += "| wall time (s) |";
+  for (auto& [level, r] : c.results) md += fmt::format(" {:.3g} |", r.cost.wall_s);
+  md += "\n\n";
+  if (!c.profile_distance.empty()) {
+    md += "Profile distances to the reference (D = ||a − b||₂ / mean of the norms; 0 = identical):\n\n";
+    for (auto& [level, d] : c.profile_distance)
+      for (auto& [field, v] : d) md += fmt::format("- {} {}(z): D = {:.3f}\n", level, field, v);
+    md += "\n";
+  }
+  for (auto& [level, r] : c.results) {
+    if (r.profiles.empty()) continue;
+    const auto kn = knudsen_profile(r.profiles[0], c.scene);
+    double kmax = 0;
+    int above = 0, counted = 0;
+    for (double k : kn)
+      if (std::isfinite(k)) kmax = std::max(kmax, k), above += k > 0.1, ++counted;
+    md += fmt::format("- Knudsen map from the {} profile: max Kn = {:.3g}; Kn > 0.1 in {} of {} occupied bins\n", level, kmax,
+                      above, counted);
+  }
+  for (auto& [level, why] : c.failures) md += fmt::format("- {} did not run: {}\n", level, why);
+  return md + "\n";
+}
+
+bool draw_comparison_profiles(const LevelComparison& c, const std::string& stem) {
+  std::string data, nplot, tplot, kplot;
+  int block = 0;
+  for (auto& [level, r] : c.results) {
+    if (r.profiles.empty()) continue;
+    const ProfileSet& p = r.profiles[0];
+    const auto kn = knudsen_profile(p, c.scene);
+    data += fmt::format("# {}: z n T Kn\n", level);
+    for (std::size_t i = 0; i < p.z.size(); ++i) {
+      auto get = [&](const char* f) {
+        auto it = p.field.find(f);
+        return it != p.field.end() && i < it->second.size() ? it->second[i] : std::nan("");
+      };
+      data += fmt::format("{} {} {} {}\n", CsvTable::num(p.z[i]), CsvTable::num(get("n")), CsvTable::num(get("T")),
+                          CsvTable::num(kn[i]));
+    }
+    data += "\n\n";
+    const std::string sep = block ? ", " : "plot ";
+    const std::string file = gp_quote(stem + ".dat");
+    nplot += fmt::format("{}{} index {} using 2:1 with linespoints title '{}'", sep, file, block, level);
+    tplot += fmt::format("{}{} index {} using 3:1 with linespoints title '{}'", sep, file, block, level);
+    kplot += fmt::format("{}{} index {} using 4:1 with linespoints title '{}'", sep, file, block, level);
+    ++block;
+  }
+  if (!block) return true;
+  write_text_file_atomic(stem + ".dat", data);
+  const std::string cmds = fmt::format(
+      "set multiplot layout 1,3 title 'n = {:g}, f = {:g} Hz: time-averaged profiles of each level'\nset grid\n"
+      "set ylabel 'z (m)'\nset xlabel 'n(z) (1/m^2)'\n{}\nset xlabel 'T(z) (J)'\n{}\n"
+      "set xlabel 'local Knudsen number'\nset logscale x\nset arrow from 0.1, graph 0 to 0.1, graph 1 nohead dt 2\n{}\n"
+      "unset multiplot\n",
+      c.scene.grains.layers, c.scene.piston.frequency, nplot, tplot, kplot);
+  return render_figure(stem, cmds, 1500, 600);
+}
+
+}  // namespace vgas::compare

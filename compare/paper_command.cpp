@@ -1,0 +1,142 @@
+// `vgas paper`: the paper's figures and REPORT.md (docs/paper.md explains how to read them).
+#include <fmt/core.h>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+
+#include "compare/commands.hpp"
+#include "compare/csv_table.hpp"
+#include "compare/gnuplot.hpp"
+#include "compare/interrupt.hpp"
+#include "compare/levels.hpp"
+#include "compare/paper_claims.hpp"
+#include "compare/paper_plan.hpp"
+#include "compare/scan.hpp"
+#include "compare/scan_outputs.hpp"
+#include "compare/snapshot_figure.hpp"
+#include "core/result_io.hpp"
+#include "core/scene_io.hpp"
+
+namespace vgas::compare {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Fig. 1: r(v) of Eq. (1) with r0 = 0.95, v0 = 0.3 m/s, and the constant laws for reference.
+std::string draw_restitution_figure(const std::string& dir) {
+  const VelocityDependentRestitution law{0.95, 0.3};
+  std::string data = "# v (m/s) r(v)\n";
+  for (int i = 0; i <= 400; ++i) {
+    const double v = std::pow(10.0, -4 + 5.0 * i / 400);
+    data += fmt::format("{:.6g} {:.6g}\n", v, law(v));
+  }
+  const std::string stem = dir + "/fig1_restitution";
+  write_text_file_atomic(stem + ".dat", data);
+  render_figure(stem, fmt::format("set title 'Fig. 1: r(v), r0 = 0.95, v0 = 0.3 m/s'\nset logscale x\nset xlabel 'impact speed v (m/s)'\n"
+                                  "set ylabel 'r'\nset yrange [0.4:1.02]\nset grid\nset arrow from 0.3, graph 0 to 0.3, graph 1 nohead dt 2\n"
+                                  "plot {} using 1:2 with lines lw 2 title 'r(v), Eq. (1)', 0.95 dt 2 title 'r = 0.95', 0.7 dt 3 title 'r = 0.7'\n",
+                                  gp_quote(stem + ".dat")));
+  return stem + ".png";
+}
+
+}  // namespace
+
+int run_paper(const PaperOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  const PaperPlan plan = paper_plan(o);
+  const std::string data_dir = o.out_dir + "/data", fig_dir = o.out_dir + "/figures";
+  fs::create_directories(data_dir);
+  fs::create_directories(fig_dir);
+
+  // One pool over every point of every scan; each scan has its own resumable store.
+  std::vector<Scene> bases;
+  std::vector<std::unique_ptr<ScanStore>> stores;
+  bases.reserve(plan.scans.size());
+  for (const PaperScan& s : plan.scans) {
+    std::vector<std::string> overrides = plan.run_overrides;
+    overrides.insert(overrides.end(), s.overrides.begin(), s.overrides.end());
+    bases.push_back(load_scene(scenes_directory() + "/" + s.scene_file, overrides));
+    stores.push_back(std::make_unique<ScanStore>(data_dir + "/" + s.id + ".h5", bases.back()));
+  }
+  std::vector<ScanTask> tasks;
+  for (std::size_t i = 0; i < plan.scans.size(); ++i)
+    for (const ScanPoint& p : scan_grid(plan.scans[i].levels, plan.scans[i].layers, plan.scans[i].frequencies))
+      tasks.push_back({&bases[i], stores[i].get(), p});
+  Progress progress = Progress::for_stderr(o.common.quiet, "paper");
+  InterruptGuard interrupt;
+  const ScanSummary summary = execute_tasks(tasks, solver_for, o.common.threads, progress, interrupt.flag());
+  if (interrupt.fired()) {
+    fmt::print("interrupted: finished points are in {}; rerun the same command to resume\n", data_dir);
+    return 1;
+  }
+
+  // Fits, summaries and figures per scan.
+  std::map<std::string, ScanData> scans;
+  std::map<std::string, std::vector<std::string>> figure_files;
+  figure_files["1"].push_back(draw_restitution_figure(fig_dir));
+  for (std::size_t i = 0; i < plan.scans.size(); ++i) {
+    const PaperScan& s = plan.scans[i];
+    ScanData d;
+    d.points = stores[i]->results();
+    std::vector<Result> all;
+    for (auto& [k, r] : d.points) all.push_back(r);
+    d.fits = fit_exponents(all);
+    stores[i]->set_fits(d.fits);
+    write_points_csv(d.points, data_dir + "/" + s.id + ".csv");
+    write_fits_csv(d.fits, data_dir + "/" + s.id + "_fits.csv");
+    if (s.id.rfind("fig3", 0) == 0) {
+      for (auto& [k, r] : d.points)
+        for (std::size_t j = 0; j < r.snapshots.size() && j < 1; ++j) {
+          const std::string stem = fmt::format("{}/{}_{}_snapshot", fig_dir, s.id, r.level);
+          draw_snapshot(r.snapshots[j], r.scene, stem,
+                        fmt::format("Fig. 3{}: {} level, n = 3, f = 30 Hz, {}, piston lowest", s.id.back(), r.level,
+                                    s.id == "fig3a" ? "r(v)" : "r = 0.7"));
+          figure_files["3"].push_back(stem + ".png");
+        }
+    } else if (s.id.rfind("check", 0) != 0) {
+      const ScanFigures f = draw_scan_figures(d.points, d.fits, fig_dir + "/" + s.id, s.scene_file);
+      for (auto& fig : s.figures)
+        for (auto& file : f.files)
+          if ((fig[0] == '2' && file.find("_P.png") != std::string::npos) ||
+              (fig[0] == '4' && file.find("_theta.png") != std::string::npos))
+            figure_files[fig].push_back(file);
+    }
+    scans[s.id] = std::move(d);
+  }
+
+  const std::vector<Claim> claims = evaluate_claims(scans, o.levels);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  int agree = 0, disagree = 0, unmeasured = 0;
+  for (auto& c : claims) (c.verdict == Verdict::agrees ? agree : c.verdict == Verdict::disagrees ? disagree : unmeasured)++;
+
+  std::string md = "# vgas paper report: McNamara & Falcon, Phys. Rev. E 71, 031302 (2005)\n\n";
+  md += fmt::format("Resolution: **{}** ({}); levels: {}; {} points ({} reused from earlier runs, {} failed); "
+                    "wall time {:.0f} s on {} threads.\n\n",
+                    o.resolution == PaperOptions::Resolution::full ? "full" : "quick",
+                    fmt::join(plan.run_overrides, ", "), fmt::join(o.levels, ", "), summary.requested, summary.skipped,
+                    summary.failed, wall, o.common.threads);
+  md += fmt::format("Claims: {} agree, {} disagree, {} not measured. Quick resolution runs few cycles and frequencies: "
+                    "its error bars are wide and a verdict there is indicative; `vgas paper --full` uses the paper's grid.\n\n",
+                    agree, disagree, unmeasured);
+  md += "| figure | level | the paper says | vgas measured | verdict |\n|---|---|---|---|---|\n";
+  for (auto& c : claims)
+    md += fmt::format("| {} | {} | {} | {} | {} |\n", c.figure, c.level, c.statement, c.measured, verdict_text(c.verdict));
+  md += "\n## Figures\n\n";
+  for (auto& [fig, files] : figure_files)
+    for (auto& f : files) md += fmt::format("- Fig. {}: [{}]({})\n", fig, fs::path(f).filename().string(),
+                                            fs::relative(f, o.out_dir).string());
+  md += "\nData: `data/<scan>.h5` (HDF5, one group per point; docs/hdf5-layout.md), `data/<scan>.csv` and "
+        "`data/<scan>_fits.csv`. Figures: `figures/*.png|svg` with their gnuplot scripts (`.gp`) and data (`.dat`).\n";
+  if (!summary.failures.empty()) {
+    md += "\n## Points that failed\n\n";
+    for (auto& f : summary.failures) md += "- " + f + "\n";
+  }
+  write_text_file_atomic(o.out_dir + "/REPORT.md", md);
+  fmt::print("{}\nreport: {}/REPORT.md\n", md, o.out_dir);
+  return 0;
+}
+
+}  // namespace vgas::compare

@@ -1,0 +1,71 @@
+#include "compare/paper_plan.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+
+#include "core/errors.hpp"
+
+namespace vgas::compare {
+
+std::string scenes_directory() {
+  if (const char* env = std::getenv("VGAS_DATA")) return std::string(env) + "/scenes";
+  return std::string(VGAS_SOURCE_DIR) + "/data/scenes";
+}
+
+PaperPlan paper_plan(const PaperOptions& o) {
+  const bool full = o.resolution == PaperOptions::Resolution::full;
+  PaperPlan plan;
+  // Quick: 5 frequencies (V = 1 ... 3 m/s) and 5 bed sizes, 40 cycles; full: the paper's grid.
+  const std::vector<double> f_grid = full ? std::vector<double>{10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30}
+                                          : std::vector<double>{10, 15, 20, 25, 30};
+  const std::vector<double> n_grid = full ? std::vector<double>{0.25, 0.5, 0.75, 1, 1.5, 2, 2.5, 3, 4, 5, 6}
+                                          : std::vector<double>{0.5, 1, 2, 3, 4};
+  const std::vector<double> n_checks = full ? std::vector<double>{0.5, 1, 1.5, 2, 3, 4} : std::vector<double>{0.5, 1, 2, 3};
+  plan.run_overrides = full ? std::vector<std::string>{"run.cycles=400", "run.transient=100"}
+                            : std::vector<std::string>{"run.cycles=40", "run.transient=20", "run.batches=10"};
+  const std::vector<std::string> all = o.levels;
+  const std::vector<std::string> particles_only{"particles"};
+  auto want = [&](std::initializer_list<const char*> figs) {
+    if (o.figures.empty()) return true;
+    for (auto f : figs)
+      if (std::find(o.figures.begin(), o.figures.end(), std::string(f)) != o.figures.end()) return true;
+    return false;
+  };
+  auto levels_if = [&](const std::vector<std::string>& lv) {
+    std::vector<std::string> out;
+    for (auto& l : lv)
+      if (std::find(o.levels.begin(), o.levels.end(), l) != o.levels.end()) out.push_back(l);
+    return out;
+  };
+  if (want({"2b", "4d"})) plan.scans.push_back({"gravity_rv", "fig2b.toml", {}, n_grid, f_grid, all, {"2b", "4d"}});
+  if (want({"2c", "4c"})) plan.scans.push_back({"gravity_r095", "fig2c.toml", {}, n_grid, f_grid, all, {"2c", "4c"}});
+  if (want({"2d"})) plan.scans.push_back({"gravity_r070", "fig2d.toml", {"tc.time=1e-5"}, n_grid, f_grid, all, {"2d"}});
+  if (want({"4a"})) plan.scans.push_back({"nogravity_r095", "fig4a.toml", {}, n_grid, f_grid, all, {"4a"}});
+  if (want({"4b"})) plan.scans.push_back({"nogravity_rv", "fig4b.toml", {}, n_grid, f_grid, all, {"4b"}});
+  if (want({"3"})) {
+    const auto lv = levels_if({"particles", "dsmc"});
+    plan.scans.push_back({"fig3a", "fig3a.toml", {}, {3}, {30}, lv, {"3"}});
+    plan.scans.push_back({"fig3b", "fig3b.toml", {}, {3}, {30}, lv, {"3"}});
+  }
+  if (want({"checks"})) {
+    const auto lv = levels_if(particles_only);
+    for (const char* gap : {"0.005", "0.015", "0.05"})
+      plan.scans.push_back({std::string("check_gap_") + gap, "fig2b.toml", {std::string("box.gap=") + gap}, n_checks, {20}, lv, {"checks"}});
+    for (const char* rt : {"-1", "-0.9", "0", "0.9"})
+      plan.scans.push_back({std::string("check_rt_") + rt, "fig2c.toml", {std::string("rotation.tangential=") + rt},
+                            n_checks, {20}, lv, {"checks"}});
+    for (const char* width : {"0.1", "0.2", "0.4"})
+      plan.scans.push_back({std::string("check_width_") + width, "fig2b.toml", {std::string("box.width=") + width}, {1, 2},
+                            {20}, lv, {"checks"}});
+    plan.scans.push_back({"check_f20", "fig2b.toml", {}, {1, 2}, {20}, lv, {"checks"}});
+    plan.scans.push_back({"check_f200_A2.5mm", "fig2b.toml", {"piston.stroke=0.0025"}, {1, 2}, {200}, lv, {"checks"}});
+  }
+  for (auto& f : o.figures)
+    if (!(f == "1" || f == "2b" || f == "2c" || f == "2d" || f == "3" || f == "4a" || f == "4b" || f == "4c" || f == "4d" ||
+          f == "checks"))
+      throw InputError("paper", "--figure", "\"" + f + "\"; allowed: 1, 2b, 2c, 2d, 3, 4a, 4b, 4c, 4d, checks");
+  return plan;
+}
+
+}  // namespace vgas::compare

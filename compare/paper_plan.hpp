@@ -1,0 +1,29 @@
+#pragma once
+// What `vgas paper` runs: one scan per scene of the paper (shared between the figures that use
+// the same scene, e.g. Fig. 2b and Fig. 4d), the snapshots of Fig. 3 and the checks of Sec. 3.3,
+// at quick or full resolution.
+#include <string>
+#include <vector>
+
+#include "compare/commands.hpp"
+
+namespace vgas::compare {
+
+struct PaperScan {
+  std::string id;          // file stem under data/, e.g. "gravity_rv"
+  std::string scene_file;  // data/scenes/<...>.toml
+  std::vector<std::string> overrides;
+  std::vector<double> layers, frequencies;
+  std::vector<std::string> levels;
+  std::vector<std::string> figures;  // which figures use it ("2b", "4d", "checks", ...)
+};
+
+struct PaperPlan {
+  std::vector<PaperScan> scans;
+  std::vector<std::string> run_overrides;  // cycles, transient for the resolution
+};
+
+PaperPlan paper_plan(const PaperOptions& options);
+std::string scenes_directory();  // VGAS_DATA/scenes, or the source tree's data/scenes
+
+}  // namespace vgas::compare

@@ -1,0 +1,38 @@
+// `vgas plot F.h5`: snapshots to scale and profiles of one result file.
+#include <fmt/core.h>
+
+#include <filesystem>
+
+#include "compare/commands.hpp"
+#include "compare/snapshot_figure.hpp"
+#include "core/errors.hpp"
+#include "core/result_io.hpp"
+
+namespace vgas::compare {
+
+int run_plot(const PlotOptions& o) {
+  const Result r = read_result_file(o.input);
+  std::filesystem::path out = o.output.empty() ? std::filesystem::path(o.input).replace_extension("") : std::filesystem::path(o.output);
+  if (out.extension() == ".png" || out.extension() == ".svg") out.replace_extension("");
+  const std::string stem = out.string();
+  if (r.snapshots.empty() && r.profiles.empty())
+    throw InputError(o.input, "", "has neither snapshots nor profiles to draw; allowed: a result of a scene whose "
+                                  "[measure] asks for snapshots or profiles");
+  bool ok = true;
+  for (std::size_t i = 0; i < r.snapshots.size(); ++i) {
+    const Snapshot& s = r.snapshots[i];
+    const std::string name = r.snapshots.size() == 1 ? stem : fmt::format("{}_snapshot{}", stem, i);
+    const std::string title = fmt::format("{} level, n = {:g}, f = {:g} Hz, t = {:.4f} s, piston phase {:.2f}", r.level,
+                                          r.scene.grains.layers, r.scene.piston.frequency, s.time, s.phase);
+    ok &= draw_snapshot(s, r.scene, name, title);
+    fmt::print("{}.png\n", name);
+  }
+  if (!r.profiles.empty()) {
+    ok &= draw_profiles(r, stem + "_profiles");
+    fmt::print("{}_profiles.png\n", stem);
+  }
+  if (!ok) throw RuntimeFailure("gnuplot failed; the .gp scripts and .dat files are beside " + stem);
+  return 0;
+}
+
+}  // namespace vgas::compare
