@@ -1,0 +1,150 @@
+// Scans: resumption after an interruption, reproducible seeds, fits of theta(n).
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+#include "compare/exponents.hpp"
+#include "compare/scan.hpp"
+#include "core/scene_io.hpp"
+
+using namespace vgas;
+using namespace vgas::compare;
+
+namespace {
+
+// A deterministic stand-in level: P = c V^2 with noise drawn from the point's seed, so a point's
+// value depends only on its scene, never on the order or the thread it ran in.
+Result fake_solve(const Scene& s, std::atomic<int>& calls) {
+  ++calls;
+  std::mt19937_64 rng(s.run.seed);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  Result r;
+  r.level = "fake";
+  r.scene = s;
+  const double V = s.piston_speed();
+  r.observables["P"] = Estimate{3.0 * s.grains.layers * V * V * (1 + noise(rng)), 0.01};
+  r.observables["T_total"] = Estimate{1e-5 * V * V * (1 + noise(rng)), 1e-7};
+  return r;
+}
+
+std::string temp_path(const std::string& name) {
+  auto dir = std::filesystem::temp_directory_path() / "vgas_tests";
+  std::filesystem::create_directories(dir);
+  auto p = dir / name;
+  std::filesystem::remove(p);
+  return p.string();
+}
+
+}  // namespace
+
+TEST_CASE("an interrupted scan resumes without recomputing finished points", "[compare][scan]") {
+  const Scene base = parse_scene("[run]\ncycles = 40\n", "scan-test");
+  const auto points = scan_grid({"fake"}, {1, 2}, {10, 15, 20, 25});
+  std::atomic<int> calls{0};
+  SolverLookup lookup = [&](const std::string&) -> SolveFunction {
+    return [&](const Scene& s, const RunControl&, Progress&) { return fake_solve(s, calls); };
+  };
+
+  // Uninterrupted reference scan.
+  const std::string ref_path = temp_path("ref.h5");
+  ScanStore ref_store(ref_path, base);
+  Progress quiet;
+  execute_scan(base, points, ref_store, lookup, 2, quiet);
+  REQUIRE(calls == 8);
+
+  // Interrupted after 3 points, then rerun.
+  const std::string path = temp_path("resumed.h5");
+  calls = 0;
+  {
+    ScanStore store(path, base);
+    auto cancel_after_three = [&] { return calls >= 3; };
+    const ScanSummary s = execute_scan(base, points, store, lookup, 1, quiet, cancel_after_three);
+    CHECK(s.ran + s.failed < 8);
+  }
+  const int done_before = [&] {
+    ScanStore reopened(path, base);
+    return reopened.loaded_points();
+  }();
+  CHECK(done_before >= 2);
+  CHECK(done_before < 8);
+  calls = 0;
+  ScanStore store(path, base);
+  const ScanSummary s = execute_scan(base, points, store, lookup, 2, quiet);
+  CHECK(s.skipped == done_before);
+  CHECK(calls == 8 - done_before);  // finished points were not recomputed
+
+  // The resumed scan equals the uninterrupted one, point by point.
+  const auto a = read_scan_points(ref_path), b = read_scan_points(path);
+  REQUIRE(a.size() == 8);
+  REQUIRE(b.size() == 8);
+  for (auto& [key, r] : a) {
+    REQUIRE(b.count(key));
+    CHECK(b.at(key).get("P").value == r.get("P").value);
+    CHECK(b.at(key).scene.run.seed == r.scene.run.seed);
+  }
+}
+
+TEST_CASE("a scan file of another scene is refused", "[compare][scan]") {
+  const Scene base = parse_scene("[run]\ncycles = 40\n", "scan-test");
+  const std::string path = temp_path("other.h5");
+  std::atomic<int> calls{0};
+  SolverLookup lookup = [&](const std::string&) -> SolveFunction {
+    return [&](const Scene& s, const RunControl&, Progress&) { return fake_solve(s, calls); };
+  };
+  {
+    ScanStore store(path, base);
+    Progress quiet;
+    execute_scan(base, scan_grid({"fake"}, {1}, {10}), store, lookup, 1, quiet);
+  }
+  const Scene other = parse_scene("[run]\ncycles = 50\n", "scan-test");
+  CHECK_THROWS_WITH(ScanStore(path, other), Catch::Contains("different scene"));
+}
+
+TEST_CASE("point seeds depend only on the base seed and (n, f)", "[compare][scan]") {
+  CHECK(point_seed(1, 2.0, 20.0) == point_seed(1, 2.0, 20.0));
+  CHECK(point_seed(1, 2.0, 20.0) != point_seed(2, 2.0, 20.0));
+  CHECK(point_seed(1, 2.0, 20.0) != point_seed(1, 2.0, 22.0));
+  CHECK(point_seed(1, 2.0, 20.0) != point_seed(1, 2.5, 20.0));
+  const Scene base = parse_scene("", "seed-test");
+  const Scene s = ScanPoint{"particles", 2.5, 22}.scene(base);
+  CHECK(s.grains.layers == 2.5);
+  CHECK(s.piston.frequency == 22);
+  CHECK(s.run.seed == point_seed(base.run.seed, 2.5, 22));
+}
+
+TEST_CASE("theta(n) fits recover the exponents of synthetic power laws", "[compare][fit]") {
+  const Scene base = parse_scene("", "fit-test");
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  std::vector<Result> results;
+  for (double n : {1.0, 2.0})
+    for (double f = 10; f <= 30; f += 2) {
+      Result r;
+      r.level = "synthetic";
+      r.scene = ScanPoint{"synthetic", n, f}.scene(base);
+      const double V = r.scene.piston_speed();
+      const double theta = n == 1.0 ? 2.0 : 1.3;
+      r.observables["P"] = Estimate{0.7 * std::pow(V, theta) * std::exp(noise(rng)), 0.0};
+      // A broken power law: a jump of 0.5 in ln X halfway through.
+      r.observables["N_c"] = Estimate{50 * V * (f > 20 ? std::exp(0.5) : 1.0), 0.0};
+      results.push_back(r);
+    }
+  const auto fits = fit_exponents(results);
+  int seen = 0;
+  for (auto& f : fits) {
+    if (f.observable == "P") {
+      ++seen;
+      const double expected = f.layers == 1.0 ? 2.0 : 1.3;
+      CHECK(std::abs(f.fit.theta - expected) < 3 * f.fit.theta_stderr);
+      CHECK(f.fit.theta_stderr > 0);
+      CHECK(f.fit.theta_stderr < 0.1);
+      CHECK(f.fit.is_power_law);
+      CHECK(f.fit.points == 11);
+    }
+    if (f.observable == "N_c") CHECK_FALSE(f.fit.is_power_law);  // the 0.25 rule fires
+  }
+  CHECK(seen == 2);
+}
