@@ -21,7 +21,9 @@ double first_closing_root(double c0, double c1, double c2, double tau_max, doubl
     if (c2 >= 0) return no_contact;  // opening forever
     // Roots of c2 t^2 + c1 t + c0 with c2 < 0: the larger root is where the gap closes again.
     const double disc = c1 * c1 - 4.0 * c2 * c0;
-    if (disc < 0) return no_contact;
+    // No real root: the gap peaks below zero, so it never opens (an overlap by round-off, pulled
+    // back in): the contact is now, or the disk would tunnel into the wall.
+    if (disc < 0) return 0.0;
     const double sq = std::sqrt(disc);
     // q has the sign of c1 (>= 0 here), so no cancellation.
     const double q = -0.5 * (c1 + sq);
@@ -64,7 +66,31 @@ double next_lid_contact(const Flight& f, double radius, double z_lid, double t_m
   return tau == no_contact ? no_contact : f.t + tau;
 }
 
+namespace {
+// The search for a piston contact can stop once the flight has come down to the piston's lowest
+// surface (z_p >= -A/2, so it has met the piston by then), or, without gravity, once it has risen out
+// of the piston's reach; a period of margin. Bounds the segment loops when t_max is +infinity.
+// Returns false when no contact is possible at all (above the reach and never descending).
+bool cap_piston_horizon(const Flight& f, double radius, double stroke, double period, double& t_max) {
+  const double half = 0.5 * stroke;
+  const double above_lowest = f.z - radius + half;
+  double tau = 0;
+  if (f.g > 0) {
+    const double disc = f.v * f.v + 2.0 * f.g * above_lowest;
+    if (disc > 0) tau = (f.v + std::sqrt(disc)) / f.g;
+  } else if (f.v < 0) {
+    tau = std::max(above_lowest, 0.0) / -f.v;
+  } else {
+    if (f.z - radius > half) return false;
+    if (f.v > 0) tau = (half - (f.z - radius)) / f.v;
+  }
+  t_max = std::min(t_max, f.t + std::max(tau, 0.0) + period);
+  return true;
+}
+}  // namespace
+
 double next_piston_contact(const Flight& f, double radius, const ParabolicPiston& p, double t_max) {
+  if (!cap_piston_horizon(f, radius, p.stroke, p.period(), t_max)) return no_contact;
   const double tol = contact_tolerance(2 * radius);
   const double s = p.t0();
   // Segment k spans [(2k-1) t0, (2k+1) t0]; the acceleration is +A/t0^2 for even k, -A/t0^2 for odd k.
@@ -73,7 +99,7 @@ double next_piston_contact(const Flight& f, double radius, const ParabolicPiston
   double ta = f.t;
   while (ta <= t_max) {
     const double tb = std::min((2.0 * static_cast<double>(k) + 1.0) * s, t_max);
-    if (tb > ta) {
+    if (tb >= ta) {  // a zero-length window still sees a contact "now"
       const double ap = (k % 2 == 0 ? 1.0 : -1.0) * p.stroke / (s * s);
       const double c0 = f.position(ta) - radius - p.position(ta);
       const double c1 = f.velocity(ta) - p.velocity(ta);
@@ -117,10 +143,16 @@ double brent(double (*fn)(double, void*), void* params, double lo, double hi) {
 }  // namespace
 
 double next_piston_contact(const Flight& f, double radius, const SinePiston& p, double t_max) {
+  if (!cap_piston_horizon(f, radius, p.stroke, p.period(), t_max)) return no_contact;
   const double tol = contact_tolerance(2 * radius);
   SineGap sg{&f, &p, radius};
   const double g0 = sg.gap(f.t), r0 = sg.rate(f.t);
-  if (g0 <= tol && r0 < 0) return f.t;
+  // Touching and approaching (or at relative rest and accelerating into the piston): now.
+  const double k0 = sg.curvature(f.t);
+  const bool closing_now = r0 < 0 || (r0 == 0 && k0 < 0);
+  // Receding so slowly that the gap peaks below zero (first_closing_root's disc < 0): also now.
+  const bool never_opens = r0 > 0 && k0 < 0 && g0 + r0 * r0 / (-2.0 * k0) < 0;
+  if (g0 <= tol && (closing_now || never_opens)) return f.t;
   if (p.stroke == 0) {
     const double tau = first_closing_root(g0, r0, -0.5 * f.g, t_max - f.t, tol);
     return tau == no_contact ? no_contact : f.t + tau;
@@ -134,7 +166,8 @@ double next_piston_contact(const Flight& f, double radius, const SinePiston& p, 
   const double step = 0.25 * p.period();  // quarter periods also bound each search
   for (double t = f.t + step; t < t_max; t += step) cuts.push_back(t);
   if (f.g < amp) {
-    const double phi = std::asin(-f.g / amp);  // sin(w t) = -g/amp at w t = phi, pi - phi (mod 2 pi)
+    // curvature = -g - a_p = -g + amp sin(w t) vanishes at sin(w t) = g / amp: w t = phi, pi - phi (mod 2 pi)
+    const double phi = std::asin(f.g / amp);
     const double two_pi = 2.0 * std::numbers::pi;
     for (double base : {phi, std::numbers::pi - phi}) {
       double k = std::ceil((w * f.t - base) / two_pi);
@@ -159,11 +192,14 @@ double next_piston_contact(const Flight& f, double radius, const SinePiston& p, 
   for (std::size_t i = 0; i + 1 < pieces.size(); ++i) {
     const double lo = pieces[i], hi = pieces[i + 1];
     const double glo = sg.gap(lo), ghi = sg.gap(hi);
-    if (i == 0 && glo <= tol) {
-      if (sg.rate(lo) < 0) return lo;
-      continue;  // touching and receding: the piece starts opening
+    if (i == 0 && glo <= tol) continue;  // touching and receding (closing was handled above)
+    // Still touching where a closing piece starts (a gap that opened by less than round-off, e.g.
+    // touching and receding very slowly against the curvature): touching and approaching, now.
+    if (glo <= tol) {
+      if (ghi < glo) return lo;
+      continue;
     }
-    if (glo > 0 && ghi <= 0) return brent(gap_fn, &sg, lo, hi);
+    if (ghi <= 0) return brent(gap_fn, &sg, lo, hi);
   }
   return no_contact;
 }
