@@ -33,8 +33,9 @@ class ProfileAccumulator {
 
   int bins() const { return bins_; }
   int bin_of(double z) const {
-    const int b = static_cast<int>((z - z_lo_) * inv_dz_);
-    return (b >= 0 && b < bins_) ? b : -1;
+    // Compare before truncating: a cast rounds toward zero, which would put z just below z_lo in bin 0.
+    const double u = (z - z_lo_) * inv_dz_;
+    return (u >= 0 && u < bins_) ? static_cast<int>(u) : -1;
   }
 
  private:

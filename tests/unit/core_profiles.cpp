@@ -1,0 +1,200 @@
+// ProfileAccumulator (n, T_x, T_z, u_z, T, T_bed with batch errors) and the clustering measure
+// (PHYSICS.md §3) on synthetic samples with known answers.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "core/profile_grid.hpp"
+
+using namespace vgas;
+
+namespace {
+constexpr double z_lo = 0.0, z_hi = 0.1, width = 0.2, mass = 3e-5;
+constexpr int bins = 10;
+constexpr double dz = (z_hi - z_lo) / bins;
+double centre(int b) { return z_lo + (b + 0.5) * dz; }
+// Known per-bin moments of the deterministic test: count, |v_x|, mean v_z, spread of v_z.
+int count_in(int b) { return b + 1; }
+double vx_of(int b) { return 0.1 + 0.05 * b; }
+double uz_of(int b) { return -0.2 + 0.04 * b; }
+double cz_of(int b) { return 0.3 - 0.02 * b; }
+}  // namespace
+
+TEST_CASE("profiles: known samples give the expected n, T_x, T_z, u_z, T", "[profiles]") {
+  ProfileAccumulator acc(z_lo, z_hi, bins, width, mass);
+  CHECK(acc.bins() == bins);
+  const double dt = 1e-3;
+  for (int batch = 0; batch < 20; ++batch) {
+    for (int sample = 0; sample < 30; ++sample) {
+      for (int b = 0; b < bins; ++b) {
+        // count_in(b) pairs: (+vx, uz + cz) and (-vx, uz - cz), anywhere inside the bin.
+        for (int k = 0; k < count_in(b); ++k) {
+          const double z = z_lo + (b + (k + 0.5) / count_in(b)) * dz;
+          acc.add(z, vx_of(b), uz_of(b) + cz_of(b), dt);
+          acc.add(z, -vx_of(b), uz_of(b) - cz_of(b), dt);
+        }
+      }
+      // Samples outside the grid are ignored.
+      acc.add(z_hi + 1e-3, 5.0, 5.0, dt);
+      acc.add(z_lo - 1e-3, 5.0, 5.0, dt);
+      acc.add_time(dt);
+    }
+    acc.next_batch();
+  }
+  const auto sets = acc.result();
+  REQUIRE(sets.size() == 1);
+  const ProfileSet& p = sets[0];
+  REQUIRE(p.z.size() == static_cast<std::size_t>(bins));
+  double num = 0, den = 0;
+  for (int b = 0; b < bins; ++b) {
+    INFO("bin " << b);
+    CHECK(p.z[b] == Approx(centre(b)).epsilon(1e-14));
+    const double n = 2.0 * count_in(b) / (width * dz);  // disks per m^2, present all the time
+    const double Tx = mass * vx_of(b) * vx_of(b), Tz = mass * cz_of(b) * cz_of(b);
+    CHECK(p.field.at("n")[b] == Approx(n).epsilon(1e-12));
+    CHECK(p.field.at("u_z")[b] == Approx(uz_of(b)).epsilon(1e-12));
+    CHECK(p.field.at("T_x")[b] == Approx(Tx).epsilon(1e-12));
+    CHECK(p.field.at("T_z")[b] == Approx(Tz).epsilon(1e-9));
+    CHECK(p.field.at("T")[b] == Approx(0.5 * (Tx + Tz)).epsilon(1e-9));
+    // Identical batches: zero scatter.
+    CHECK(p.field_stderr.at("n")[b] == Approx(0.0).margin(1e-9 * n));
+    CHECK(p.field_stderr.at("T")[b] == Approx(0.0).margin(1e-9 * Tx));
+    num += n * 0.5 * (Tx + Tz);
+    den += n;
+  }
+  const Estimate Tbed = acc.bed_temperature();
+  CHECK(Tbed.value == Approx(num / den).epsilon(1e-9));
+  CHECK(Tbed.stderr_ == Approx(0.0).margin(1e-9 * Tbed.value));
+}
+
+TEST_CASE("profiles: empty bins and no batches give NaN, not garbage", "[profiles]") {
+  ProfileAccumulator acc(z_lo, z_hi, bins, width, mass);
+  auto none = acc.result();
+  REQUIRE(none.size() == 1);
+  CHECK(std::isnan(none[0].field.at("n")[0]));
+  acc.add(centre(3), 0.1, 0.1, 1.0);
+  acc.add_time(1.0);
+  acc.next_batch();
+  acc.add(centre(3), 0.1, 0.1, 1.0);
+  acc.add_time(1.0);
+  acc.next_batch();
+  const auto one = acc.result();
+  CHECK(one[0].field.at("n")[0] == 0.0);  // an empty bin has zero density ...
+  CHECK(std::isnan(one[0].field.at("T")[0]));  // ... and no temperature
+  CHECK(one[0].field.at("n")[3] == Approx(1.0 / (width * dz)));
+  CHECK(one[0].field.at("T_z")[3] == Approx(0.0).margin(1e-20));
+}
+
+TEST_CASE("profiles: phase bins keep their own profiles; the time average combines them", "[profiles]") {
+  ProfileAccumulator acc(z_lo, z_hi, bins, width, mass, 2);
+  const double dt = 1e-3;
+  for (int batch = 0; batch < 10; ++batch) {
+    for (int sample = 0; sample < 10; ++sample) {
+      // First half of the cycle: 4 disks in bin 2 at v_x = +-0.1; second half: 2 disks in bin 7 at v_x = +-0.3.
+      for (int k = 0; k < 2; ++k) acc.add(centre(2), 0.1, 0.0, dt, 0.25), acc.add(centre(2), -0.1, 0.0, dt, 0.25);
+      acc.add_time(dt, 0.25);
+      acc.add(centre(7), 0.3, 0.0, dt, 0.75), acc.add(centre(7), -0.3, 0.0, dt, 0.75);
+      acc.add_time(dt, 0.75);
+    }
+    acc.next_batch();
+  }
+  const auto sets = acc.result();
+  REQUIRE(sets.size() == 3);
+  CHECK(sets[1].phase_lo == 0.0);
+  CHECK(sets[1].phase_hi == 0.5);
+  CHECK(sets[2].phase_lo == 0.5);
+  CHECK(sets[2].phase_hi == 1.0);
+  const double cell = width * dz;
+  CHECK(sets[1].field.at("n")[2] == Approx(4 / cell));
+  CHECK(sets[1].field.at("n")[7] == 0.0);
+  CHECK(sets[2].field.at("n")[7] == Approx(2 / cell));
+  CHECK(sets[2].field.at("n")[2] == 0.0);
+  CHECK(sets[0].field.at("n")[2] == Approx(2 / cell));  // present half of the time
+  CHECK(sets[0].field.at("n")[7] == Approx(1 / cell));
+  CHECK(sets[1].field.at("T_x")[2] == Approx(mass * 0.01));
+  CHECK(sets[2].field.at("T_x")[7] == Approx(mass * 0.09));
+  CHECK(sets[0].field.at("T_x")[7] == Approx(mass * 0.09));
+}
+
+TEST_CASE("profiles: the batch standard errors match the actual scatter", "[profiles][slow]") {
+  // Poisson numbers of disks per bin with Maxwellian velocities (T/m = 0.04, drift 0.1 m/s).
+  std::mt19937_64 rng(123);
+  std::normal_distribution<double> gauss(0.0, 0.2);
+  const int repetitions = 300;
+  std::vector<double> lambda(bins);
+  for (int b = 0; b < bins; ++b) lambda[b] = 2.0 + b;
+  std::vector<double> sum(bins), sum2(bins), reported(bins), sumT(bins), sumT2(bins), reportedT(bins);
+  for (int r = 0; r < repetitions; ++r) {
+    ProfileAccumulator acc(z_lo, z_hi, bins, width, mass);
+    for (int batch = 0; batch < 20; ++batch) {
+      for (int sample = 0; sample < 20; ++sample) {
+        for (int b = 0; b < bins; ++b) {
+          const int k = std::poisson_distribution<int>(lambda[b])(rng);
+          for (int i = 0; i < k; ++i) acc.add(centre(b), gauss(rng), 0.1 + gauss(rng), 1.0);
+        }
+        acc.add_time(1.0);
+      }
+      acc.next_batch();
+    }
+    const ProfileSet p = acc.result()[0];
+    for (int b = 0; b < bins; ++b) {
+      const double n = p.field.at("n")[b], T = p.field.at("T_x")[b];
+      sum[b] += n, sum2[b] += n * n, reported[b] += std::pow(p.field_stderr.at("n")[b], 2);
+      sumT[b] += T, sumT2[b] += T * T, reportedT[b] += std::pow(p.field_stderr.at("T_x")[b], 2);
+    }
+  }
+  double ratio_n = 0, ratio_T = 0;
+  for (int b = 0; b < bins; ++b) {
+    const double mean = sum[b] / repetitions, var = sum2[b] / repetitions - mean * mean;
+    const double exact = lambda[b] / (width * dz);
+    // Unbiased within 4 standard errors of the mean over repetitions.
+    CHECK(std::abs(mean - exact) < 4 * std::sqrt(var / repetitions));
+    const double meanT = sumT[b] / repetitions, varT = sumT2[b] / repetitions - meanT * meanT;
+    CHECK(std::abs(meanT - mass * 0.04) < 4 * std::sqrt(varT / repetitions) + 1e-3 * mass * 0.04);
+    ratio_n += reported[b] / repetitions / var / bins;
+    ratio_T += reportedT[b] / repetitions / varT / bins;
+  }
+  // Each variance ratio has a relative error ~ sqrt(2/300); averaged over 10 bins ~ 2.6%.
+  CHECK(ratio_n == Approx(1.0).margin(0.12));
+  CHECK(ratio_T == Approx(1.0).margin(0.12));
+}
+
+TEST_CASE("clustering: ~1 for uniform random positions, >> 1 for a cluster", "[profiles]") {
+  std::mt19937_64 rng(2024);
+  const int N = 300, columns = 20, draws = 4000;
+  std::uniform_real_distribution<double> U(0.0, width);
+  double sum2 = 0, sum4 = 0, sum_c = 0, sum_q = 0;
+  for (int i = 0; i < draws; ++i) {
+    std::vector<double> x(N);
+    for (double& xi : x) xi = U(rng);
+    const Clustering c = clustering_measure(x, width, columns);
+    sum2 += c.contrast * c.contrast;
+    sum4 += std::pow(c.contrast, 4);
+    sum_c += c.contrast;
+    sum_q += c.densest_quarter_fraction;
+  }
+  // E[contrast^2] = 1 exactly for multinomial counts; E[contrast] is ~1 - 1/(4(c-1)) by Jensen.
+  const double mean2 = sum2 / draws, err2 = std::sqrt((sum4 / draws - mean2 * mean2) / draws);
+  CHECK(mean2 == Approx(1.0).margin(4 * err2));
+  CHECK(sum_c / draws == Approx(1.0).margin(0.03));
+  CHECK(sum_q / draws > 0.25);
+  CHECK(sum_q / draws < 0.35);
+
+  // A cluster: every disk within 2 of the 20 columns.
+  std::vector<double> cluster(N);
+  std::uniform_real_distribution<double> narrow(0.31 * width, 0.31 * width + 0.1 * width);
+  for (double& xi : cluster) xi = narrow(rng);
+  const Clustering c = clustering_measure(cluster, width, columns);
+  // Counts: at most 3 columns non-empty -> cv >= sqrt((c/3 - 1) c / (c - 1)), i.e. contrast >= 2.3 sqrt(N/c).
+  CHECK(c.contrast > 2.0 * std::sqrt(double(N) / columns));
+  CHECK(c.contrast > 5.0);
+  CHECK(c.densest_quarter_fraction == 1.0);
+  // Periodic: shifting every position by a box width changes nothing.
+  std::vector<double> shifted = cluster;
+  for (double& xi : shifted) xi -= 3 * width;
+  CHECK(clustering_measure(shifted, width, columns).contrast == Approx(c.contrast));
+  // Degenerate input.
+  CHECK(clustering_measure({}, width, columns).contrast == 0.0);
+}
