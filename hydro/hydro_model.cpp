@@ -1,0 +1,201 @@
+#include "hydro/hydro_model.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "core/errors.hpp"
+
+namespace vgas::hydro {
+
+HydroModel::HydroModel(const GranularGas& gas, BottomWall bottom, TopWall top, MassGrid grid, ModelGeometry geometry)
+    : gas_(gas), bottom_(std::move(bottom)), top_(std::move(top)), grid_(std::move(grid)), geo_(geometry) {
+  const int K = grid_.cells();
+  M_.resize(K + 1);
+  dM_.resize(K);
+  dMcv_.assign(K + 1, 0.0);
+  for (int i = 0; i <= K; ++i) M_[i] = geo_.mass_per_width * grid_.s[i];
+  for (int i = 0; i < K; ++i) {
+    dM_[i] = M_[i + 1] - M_[i];
+    dMcv_[i] += 0.5 * dM_[i];
+    dMcv_[i + 1] += 0.5 * dM_[i];
+  }
+}
+
+double HydroModel::pressure_at(int node, double p_lid) const {
+  return p_lid + gas_.mass() * geo_.g * (geo_.mass_per_width - M_[node]);
+}
+
+bool HydroModel::residual(const double* y, double* F, const double* ydot) const {
+  const int K = grid_.cells();
+  const double m = gas_.mass(), H = geo_.z_lid - geo_.z_bottom;
+  // Node values.
+  thread_local std::vector<double> T, n, zeta, q, sink, cond;
+  T.resize(K + 1);
+  n.resize(K + 1);
+  zeta.resize(K + 1);
+  q.resize(K + 2);
+  sink.resize(K + 1);
+  cond.assign(K + 1, 0.0);
+  for (int i = 0; i <= K; ++i) {
+    const double theta = y[3 * i + 1], lam = y[3 * i + 2];
+    if (!std::isfinite(theta) || !std::isfinite(lam) || std::abs(theta) > 700 || std::abs(lam) > 700) return false;
+    T[i] = m * std::exp(theta);
+    const double p = pressure_at(i, std::exp(lam));
+    n[i] = gas_.number_density(p, T[i]);
+    if (!(n[i] > 0)) return false;
+    zeta[i] = gas_.transport(n[i], T[i]).zeta;
+    sink[i] = dMcv_[i] * zeta[i] * T[i];
+  }
+  // Faces: interior fluxes at the cell midpoints.
+  for (int i = 0; i < K; ++i) {
+    const double Tm = 0.5 * (T[i] + T[i + 1]);
+    const double lam = 0.5 * (y[3 * i + 2] + y[3 * i + 5]);
+    const double pm = std::exp(lam) + m * geo_.g * (geo_.mass_per_width - 0.5 * (M_[i] + M_[i + 1]));
+    const double nm = gas_.number_density(pm, Tm);
+    const auto tr = gas_.transport(nm, Tm);
+    q[i + 1] = -nm * (tr.kappa * (T[i + 1] - T[i]) + tr.mu * (n[i + 1] - n[i])) / dM_[i];
+    const double c = nm * tr.kappa * Tm / dM_[i];
+    cond[i] += 0.5 * c;
+    cond[i + 1] += 0.5 * c;
+  }
+  q[0] = std::visit(
+      [&](const auto& w) -> double {
+        if constexpr (std::is_same_v<std::decay_t<decltype(w)>, PistonWall>) return w.power_into_gas(n[0], T[0]);
+        else return 0.0;
+      },
+      bottom_);
+  q[K + 1] = std::visit(
+      [&](const auto& w) -> double {
+        if constexpr (std::is_same_v<std::decay_t<decltype(w)>, LidWall>) return w.loss(n[K], T[K]);
+        else return 0.0;
+      },
+      top_);
+
+  for (int i = 0; i <= K; ++i) {
+    // z rows
+    if (i == 0) F[0] = y[0];
+    else {
+      const double dz = dM_[i - 1] * 0.5 * (1.0 / n[i - 1] + 1.0 / n[i]);
+      F[3 * i] = (y[3 * i] - y[3 * i - 3]) * H / dz - 1.0;
+    }
+    // energy rows
+    const double scale = std::sqrt(q[i] * q[i] + q[i + 1] * q[i + 1] + sink[i] * sink[i] + cond[i] * cond[i]) +
+                         std::numeric_limits<double>::min();
+    double r = (q[i + 1] - q[i] + sink[i]) / scale;
+    if (ydot) r += dMcv_[i] * T[i] * ydot[3 * i + 1] / scale;
+    F[3 * i + 1] = r;
+    // p_lid copies, and the lid height closing the system
+    F[3 * i + 2] = i < K ? y[3 * i + 2] - y[3 * i + 5] : y[3 * K] - 1.0;
+  }
+  // Isothermal walls own their energy rows outright.
+  if (auto w = std::get_if<IsothermalWall>(&bottom_)) F[1] = y[1] - std::log(w->temperature / m);
+  if (auto w = std::get_if<IsothermalWall>(&top_)) F[3 * K + 1] = y[3 * K + 1] - std::log(w->temperature / m);
+  for (int k = 0; k < size(); ++k)
+    if (!std::isfinite(F[k])) return false;
+  return true;
+}
+
+std::vector<double> HydroModel::differential_ids() const {
+  std::vector<double> id(size(), 0.0);
+  for (int i = 0; i < nodes(); ++i) id[3 * i + 1] = 1.0;
+  if (std::holds_alternative<IsothermalWall>(bottom_)) id[1] = 0.0;
+  if (std::holds_alternative<IsothermalWall>(top_)) id[3 * (nodes() - 1) + 1] = 0.0;
+  return id;
+}
+
+HydroFields HydroModel::fields(const double* y) const {
+  const int K = grid_.cells();
+  const double m = gas_.mass(), H = geo_.z_lid - geo_.z_bottom;
+  HydroFields f;
+  f.M = M_;
+  f.z.resize(K + 1);
+  f.T.resize(K + 1);
+  f.n.resize(K + 1);
+  f.p.resize(K + 1);
+  f.zeta.resize(K + 1);
+  f.q.assign(K + 2, 0.0);
+  f.p_lid = std::exp(y[3 * K + 2]);
+  for (int i = 0; i <= K; ++i) {
+    f.z[i] = geo_.z_bottom + H * y[3 * i];
+    f.T[i] = m * std::exp(y[3 * i + 1]);
+    f.p[i] = pressure_at(i, std::exp(y[3 * i + 2]));
+    f.n[i] = gas_.number_density(f.p[i], f.T[i]);
+    f.zeta[i] = gas_.transport(f.n[i], f.T[i]).zeta;
+    f.bulk_loss += dMcv_[i] * f.zeta[i] * f.T[i];
+  }
+  for (int i = 0; i < K; ++i) {
+    const double Tm = 0.5 * (f.T[i] + f.T[i + 1]);
+    const double pm = std::exp(0.5 * (y[3 * i + 2] + y[3 * i + 5])) +
+                      m * geo_.g * (geo_.mass_per_width - 0.5 * (M_[i] + M_[i + 1]));
+    const double nm = gas_.number_density(pm, Tm);
+    const auto tr = gas_.transport(nm, Tm);
+    f.q[i + 1] = -nm * (tr.kappa * (f.T[i + 1] - f.T[i]) + tr.mu * (f.n[i + 1] - f.n[i])) / dM_[i];
+  }
+  if (auto w = std::get_if<PistonWall>(&bottom_)) {
+    const auto pd = w->per_density(f.T[0]);
+    f.power_into_gas = f.n[0] * pd.net();
+    f.piston_work = f.n[0] * pd.work;
+    f.piston_loss = f.n[0] * pd.loss;
+    f.q[0] = f.power_into_gas;
+  } else {
+    f.q[0] = f.q[1] + 0.5 * dM_[0] * f.zeta[0] * f.T[0];  // what the thermal wall supplies
+    f.power_into_gas = f.q[0];
+  }
+  if (auto w = std::get_if<LidWall>(&top_)) {
+    f.lid_loss = w->loss(f.n[K], f.T[K]);
+    f.q[K + 1] = f.lid_loss;
+  } else {
+    f.q[K + 1] = f.q[K] - 0.5 * dM_[K - 1] * f.zeta[K] * f.T[K];
+    f.lid_loss = f.q[K + 1];
+  }
+  return f;
+}
+
+double HydroModel::height_for(const std::vector<double>& T, double p_lid) const {
+  const int K = grid_.cells();
+  double z = 0, inv_prev = 1.0 / gas_.number_density(pressure_at(0, p_lid), T[0]);
+  for (int i = 1; i <= K; ++i) {
+    const double inv = 1.0 / gas_.number_density(pressure_at(i, p_lid), T[i]);
+    z += dM_[i - 1] * 0.5 * (inv_prev + inv);
+    inv_prev = inv;
+  }
+  return z;
+}
+
+double HydroModel::lid_pressure_for(const std::vector<double>& T) const {
+  // The height decreases monotonically with p_lid: bracket in ln p_lid, then bisect (robust, and
+  // cheap next to a Newton solve).
+  const double H = geo_.z_lid - geo_.z_bottom;
+  double Tmean = 0;
+  for (double t : T) Tmean += t / T.size();
+  double lo = std::log(geo_.mass_per_width * Tmean / H) - 2.0, hi = lo + 4.0;
+  for (int k = 0; k < 200 && height_for(T, std::exp(lo)) < H; ++k) lo -= 4.0;
+  for (int k = 0; k < 200 && height_for(T, std::exp(hi)) > H; ++k) hi += 4.0;
+  for (int k = 0; k < 200 && hi - lo > 1e-14 * std::max(1.0, std::abs(lo)); ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (height_for(T, std::exp(mid)) > H ? lo : hi) = mid;
+  }
+  const double p = std::exp(0.5 * (lo + hi));
+  if (!std::isfinite(p) || !(p > 0)) throw RuntimeFailure("hydro: no lid pressure fits the bed under the lid");
+  return p;
+}
+
+std::vector<double> HydroModel::state_from(const std::vector<double>& T, double p_lid) const {
+  const int K = grid_.cells();
+  const double m = gas_.mass(), H = geo_.z_lid - geo_.z_bottom;
+  std::vector<double> y(size());
+  double z = 0, inv_prev = 1.0 / gas_.number_density(pressure_at(0, p_lid), T[0]);
+  for (int i = 0; i <= K; ++i) {
+    if (i > 0) {
+      const double inv = 1.0 / gas_.number_density(pressure_at(i, p_lid), T[i]);
+      z += dM_[i - 1] * 0.5 * (inv_prev + inv);
+      inv_prev = inv;
+    }
+    y[3 * i] = z / H;
+    y[3 * i + 1] = std::log(T[i] / m);
+    y[3 * i + 2] = std::log(p_lid);
+  }
+  return y;
+}
+
+}  // namespace vgas::hydro

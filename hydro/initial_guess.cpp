@@ -1,0 +1,72 @@
+#include "hydro/initial_guess.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vgas::hydro {
+
+std::optional<double> dilute_balance_temperature(const HydroModel& model) {
+  const auto& gas = model.gas();
+  const auto& geo = model.geometry();
+  const double m = gas.mass();
+  const double nbar = geo.mass_per_width / (geo.z_lid - geo.z_bottom);
+  auto budget = [&](double x) {  // x = ln(T/m)
+    const double T = m * std::exp(x);
+    double in = std::visit(
+        [&](const auto& w) -> double {
+          if constexpr (std::is_same_v<std::decay_t<decltype(w)>, PistonWall>) return w.power_into_gas(nbar, T);
+          else return 0.0;
+        },
+        model.bottom());
+    double out = gas.transport(nbar, T).zeta * T * geo.mass_per_width;
+    if (auto lid = std::get_if<LidWall>(&model.top())) out += lid->loss(nbar, T);
+    return in - out;
+  };
+  double lo = EffectiveRestitution::log_lo, hi = EffectiveRestitution::log_hi;
+  if (budget(hi) > 0 || budget(lo) < 0) return std::nullopt;
+  for (int k = 0; k < 100 && hi - lo > 1e-10; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (budget(mid) > 0 ? lo : hi) = mid;
+  }
+  return m * std::exp(0.5 * (lo + hi));
+}
+
+std::vector<double> isothermal_state(const HydroModel& model, double T) {
+  std::vector<double> Ts(model.nodes(), T);
+  return model.state_from(Ts, model.lid_pressure_for(Ts));
+}
+
+std::optional<std::vector<double>> previous_temperatures(const HydroModel& model, const Result& previous) {
+  const auto& s = model.grid().s;
+  if (!previous.profiles.empty()) {
+    const auto& p = previous.profiles.front();
+    auto n = p.field.find("n"), T = p.field.find("T");
+    if (n != p.field.end() && T != p.field.end() && p.z.size() >= 2) {
+      // Cumulative mass over the bins (piecewise constant n), normalised to [0, 1].
+      const std::size_t B = p.z.size();
+      std::vector<double> mass(B), temp(B);
+      double total = 0;
+      for (std::size_t b = 0; b < B; ++b) {
+        const double w = b + 1 < B ? p.z[b + 1] - p.z[b] : p.z[b] - p.z[b - 1];
+        total += std::max(0.0, n->second[b]) * w;
+        mass[b] = total;
+        temp[b] = T->second[b];
+      }
+      if (total > 0) {
+        for (auto& x : mass) x /= total;
+        std::vector<double> out(s.size());
+        for (std::size_t i = 0; i < s.size(); ++i) {
+          const auto it = std::lower_bound(mass.begin(), mass.end(), s[i]);
+          const std::size_t b = std::min<std::size_t>(it - mass.begin(), B - 1);
+          out[i] = temp[b] > 0 && std::isfinite(temp[b]) ? temp[b] : previous.get("T_bed").value;
+        }
+        if (std::all_of(out.begin(), out.end(), [](double t) { return t > 0 && std::isfinite(t); })) return out;
+      }
+    }
+  }
+  const double Tbed = previous.get("T_bed").value;
+  if (std::isfinite(Tbed) && Tbed > 0) return std::vector<double>(s.size(), Tbed);
+  return std::nullopt;
+}
+
+}  // namespace vgas::hydro

@@ -1,0 +1,80 @@
+#include "hydro/quadrature.hpp"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/errors.hpp"
+
+namespace vgas::hydro {
+namespace {
+
+double trampoline(double x, void* params) { return (*static_cast<const std::function<double(double)>*>(params))(x); }
+
+// GSL's default handler aborts; we check the status codes instead. Same pattern as core/flight.cpp.
+struct GslHandlerOff {
+  gsl_error_handler_t* old = gsl_set_error_handler_off();
+  ~GslHandlerOff() { gsl_set_error_handler(old); }
+};
+
+void check(int status, const char* what, double result) {
+  // A round-off or iteration-limit warning still returns the best estimate, good to far below the
+  // discretisation error of the continuum model; anything else is a failure.
+  if (status == GSL_SUCCESS || status == GSL_EROUND || status == GSL_EMAXITER || status == GSL_ESING) {
+    if (std::isfinite(result)) return;
+  }
+  throw RuntimeFailure(std::string("hydro: GSL quadrature failed in ") + what + ": " + gsl_strerror(status));
+}
+
+}  // namespace
+
+Quadrature::Quadrature(double rel_tol, std::size_t limit)
+    : rel_tol_(rel_tol), limit_(limit), workspace_(gsl_integration_workspace_alloc(limit)) {}
+
+Quadrature::~Quadrature() {
+  gsl_integration_workspace_free(static_cast<gsl_integration_workspace*>(workspace_));
+  if (qaws_table_) gsl_integration_qaws_table_free(static_cast<gsl_integration_qaws_table*>(qaws_table_));
+}
+
+double Quadrature::finite(const std::function<double(double)>& f, double a, double b, std::vector<double> breaks) {
+  if (!(b > a)) return 0.0;
+  GslHandlerOff guard;
+  std::vector<double> pts{a};
+  std::sort(breaks.begin(), breaks.end());
+  for (double x : breaks)
+    if (x > a && x < b && x > pts.back()) pts.push_back(x);
+  pts.push_back(b);
+  gsl_function F{&trampoline, const_cast<std::function<double(double)>*>(&f)};
+  double result = 0, error = 0;
+  const int status = gsl_integration_qagp(&F, pts.data(), pts.size(), 0.0, rel_tol_, limit_,
+                                          static_cast<gsl_integration_workspace*>(workspace_), &result, &error);
+  check(status, "qagp", result);
+  return result;
+}
+
+double Quadrature::to_infinity(const std::function<double(double)>& f, double a) {
+  GslHandlerOff guard;
+  gsl_function F{&trampoline, const_cast<std::function<double(double)>*>(&f)};
+  double result = 0, error = 0;
+  const int status = gsl_integration_qagiu(&F, a, 0.0, rel_tol_, limit_,
+                                           static_cast<gsl_integration_workspace*>(workspace_), &result, &error);
+  check(status, "qagiu", result);
+  return result;
+}
+
+double Quadrature::arcsine_weighted(const std::function<double(double)>& f, double a, double b) {
+  GslHandlerOff guard;
+  if (!qaws_table_) qaws_table_ = gsl_integration_qaws_table_alloc(-0.5, -0.5, 0, 0);
+  gsl_function F{&trampoline, const_cast<std::function<double(double)>*>(&f)};
+  double result = 0, error = 0;
+  const int status = gsl_integration_qaws(&F, a, b, static_cast<gsl_integration_qaws_table*>(qaws_table_), 0.0,
+                                          rel_tol_, limit_, static_cast<gsl_integration_workspace*>(workspace_),
+                                          &result, &error);
+  check(status, "qaws", result);
+  return result;
+}
+
+}  // namespace vgas::hydro

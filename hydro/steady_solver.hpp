@@ -1,0 +1,52 @@
+#pragma once
+// The steady solver (PHYSICS.md §5; Cantera's fallback ladder): Newton with line search and a
+// banded difference-quotient Jacobian (KINSOL); when Newton fails, pseudo-transient continuation of
+// the energy equation, dT/dt = -(dq/dM + zeta T), integrated by IDA (the z and p rows stay
+// algebraic), with a Newton attempt after each stage of pseudo time; then Newton again. The solver
+// statistics come back as data.
+#include <string>
+#include <vector>
+
+#include "hydro/hydro_model.hpp"
+
+namespace vgas::hydro {
+
+struct SolverOptions {
+  double tolerance = 1e-10;   // max-norm of the dimensionless residual
+  int max_newton_iterations = 60;
+  int pseudo_stages = 14;     // stages of pseudo time, each ~ 4x longer than the last
+  bool allow_pseudo_transient = true;
+};
+
+struct SolverStats {
+  bool converged = false;
+  long newton_iterations = 0;  // all KINSOL iterations, over every attempt
+  long function_evaluations = 0;
+  long pseudo_steps = 0;       // IDA steps
+  int newton_attempts = 0;
+  int fallbacks_used = 0;      // pseudo-transient stages used
+  double residual_norm = 0;    // max-norm of the dimensionless residual at the returned state
+  std::string failure;         // why it did not converge (empty when it did)
+  std::string path;            // the ladder taken, e.g. "newton" or "newton>ida(3)>newton"
+};
+
+class SteadySolver {
+ public:
+  SteadySolver(const HydroModel& model, SolverOptions options);
+  ~SteadySolver();
+  SteadySolver(const SteadySolver&) = delete;
+  SteadySolver& operator=(const SteadySolver&) = delete;
+
+  // Solves in place from the initial state y; on failure y holds the best state found (finite).
+  SolverStats solve(std::vector<double>& y);
+  double residual_norm(const std::vector<double>& y) const;
+
+ private:
+  bool newton(std::vector<double>& y, SolverStats& stats);
+  bool pseudo_transient(std::vector<double>& y, SolverStats& stats);
+  const HydroModel& model_;
+  SolverOptions options_;
+  void* context_ = nullptr;  // SUNContext
+};
+
+}  // namespace vgas::hydro
