@@ -271,9 +271,13 @@ Result read_result(hid_t group) {
 
 void write_result_file(const std::string& path, const Result& result) {
   const std::string tmp = path + ".tmp";
-  {
+  try {
     Handle f{check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), ("H5Fcreate " + tmp).c_str()), H5Fclose};
     write_result(f.id, result);
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);  // a failed write leaves no partial file behind
+    throw;
   }
   std::filesystem::rename(tmp, path);
 }
@@ -326,7 +330,12 @@ void write_text_file_atomic(const std::string& path, const std::string& text) {
     std::ofstream out(tmp, std::ios::binary);
     if (!out) throw RuntimeFailure("cannot write " + tmp);
     out << text;
-    if (!out) throw RuntimeFailure("cannot write " + tmp);
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw RuntimeFailure("cannot write " + tmp);
+    }
   }
   std::filesystem::rename(tmp, path);
 }
