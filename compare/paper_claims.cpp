@@ -191,20 +191,17 @@ std::vector<Claim> evaluate_claims(const std::map<std::string, ScanData>& scans,
     {
       const ScanData* a = scan("fig3a");
       const ScanData* b = scan("fig3b");
-      auto contrast = [&](const ScanData* s) -> const Result* {
-        if (!s) return nullptr;
-        for (auto& [k, r] : s->points)
-          if (r.level == level && r.diagnostics.count("clustering_contrast")) return &r;
-        return nullptr;
+      auto contrast = [&](const ScanData* s) -> Estimate {
+        if (s)
+          for (auto& [k, r] : s->points)
+            if (r.level == level && r.get("clustering_contrast").known()) return r.get("clustering_contrast");
+        return Estimate{};
       };
-      const Result* ra = contrast(a);
-      const Result* rb = contrast(b);
-      if (ra && rb) {
-        const double ca = ra->diagnostics.at("clustering_contrast"), cb = rb->diagnostics.at("clustering_contrast");
+      const Estimate ca = contrast(a), cb = contrast(b);
+      if (ca.known() && cb.known())
         claims.push_back({"3", level, "n = 3, f = 30 Hz: r(v) spreads the disks horizontally, r = 0.7 forms a tight cluster",
-                          fmt::format("clustering contrast (1 = uniform random): r(v) {:.2f}, r = 0.7 {:.2f}", ca, cb),
-                          cb > 2 * ca && ca < 3 ? Verdict::agrees : Verdict::disagrees});
-      }
+                          fmt::format("clustering contrast (1 = uniform random): r(v) {}, r = 0.7 {}", pm(ca), pm(cb)),
+                          cb.value > 2 * ca.value && ca.value < 3 ? Verdict::agrees : Verdict::disagrees});
     }
     // Sec. 3.3 checks (particle level).
     {
