@@ -1,8 +1,111 @@
+// `vgas bench particles`: events and collisions per second of the event-driven engine on one core
+// (issue 3, "Speed"): n = 1, 3, 6 at f = 20 Hz with r(v) and gravity; the N-scaling at n = 3 for
+// L = 0.1 ... 3.2 m; memory per disk; and the cost of each effect alone against the plainest scene.
+// Collisions are disk-disk and disk-wall collisions; cell crossings and other bookkeeping events
+// are counted separately. Prints figures, never fails a build.
+#include <fmt/core.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
 #include "bench/bench.hpp"
-#include "core/errors.hpp"
+#include "core/scene_io.hpp"
+#include "particles/solve.hpp"
 
 namespace vgas::bench {
+namespace {
 
-int run_particles(const BenchOptions&) { throw NotBuilt("vgas bench particles"); }
+struct Row {
+  std::string group, label;
+  double layers = 0;
+  int N = 0;
+  double events_per_s = 0, collisions_per_s = 0, bytes_per_disk = 0, wall_s = 0, crossings_per_collision = 0;
+  long long events = 0, collisions = 0;
+};
+
+// The paper's box (PHYSICS.md §1) with the given effects; `cycles` measured after `transient`.
+std::string scene_text(double layers, double width, bool gravity, bool rv, bool rotation, bool profiles, int cycles,
+                       int transient) {
+  std::string t = fmt::format("[box]\nwidth = {}\ngap = 0.015\n[grains]\nlayers = {}\n[piston]\nfrequency = 20\n", width, layers);
+  if (gravity) t += "[gravity]\ng = 9.8\n";
+  t += rv ? "[restitution]\nlaw = \"velocity-dependent\"\n" : "[restitution]\nlaw = \"constant\"\nr = 0.95\n";
+  if (rotation) t += "[rotation]\ntangential = 0.5\ninertia = 0.5\n";
+  t += fmt::format("[run]\ncycles = {}\ntransient = {}\nbatches = 2\n", cycles, transient);
+  if (profiles) t += "[measure]\nprofiles = { bins = 60 }\n";
+  return t;
+}
+
+Row measure(const std::string& group, const std::string& label, double layers, double width, bool gravity, bool rv,
+            bool rotation, bool profiles, int cycles, int transient) {
+  const Scene s = parse_scene(scene_text(layers, width, gravity, rv, rotation, profiles, cycles, transient), "bench");
+  Progress quiet;
+  const Result r = particles::solve(s, RunControl{}, quiet);
+  Row row;
+  row.group = group;
+  row.label = label;
+  row.layers = layers;
+  row.N = s.disk_count();
+  row.wall_s = r.cost.wall_s;
+  row.events = r.cost.events;
+  row.collisions = static_cast<long long>(r.diagnostics.at("collisions"));
+  row.events_per_s = r.diagnostics.at("events_per_wall_s");
+  row.collisions_per_s = r.diagnostics.at("collisions_per_wall_s");
+  row.bytes_per_disk = r.diagnostics.at("bytes_per_disk");
+  row.crossings_per_collision = r.diagnostics.at("events_cell_crossing") / std::max(1.0, r.diagnostics.at("collisions"));
+  if (!r.complete) row.label += " (" + r.messages.at("stopped").substr(0, 40) + ")";
+  return row;
+}
+
+void print(const Row& r) {
+  fmt::print("  {:<26} n = {:<4g} N = {:<6d} {:>10.3g} events/s {:>10.3g} collisions/s  {:>5.2f} crossings/collision "
+             "{:>5.0f} B/disk  ({:.2f} s, {} collisions)\n",
+             r.label, r.layers, r.N, r.events_per_s, r.collisions_per_s, r.crossings_per_collision, r.bytes_per_disk,
+             r.wall_s, r.collisions);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int run_particles(const BenchOptions& options) {
+  const bool quick = options.quick;
+  std::vector<Row> rows;
+  auto add = [&rows](Row r) {
+    print(r);
+    rows.push_back(std::move(r));
+  };
+  const int cyc = quick ? 4 : 40, tr = quick ? 2 : 10;
+  fmt::print("vgas bench particles: one core, f = 20 Hz, A = 25 mm, h - h0 = 15 mm, d = 2 mm{}\n",
+             quick ? " (quick)" : "");
+  fmt::print("layers, r(v) and gravity, L = 0.2 m:\n");
+  for (double n : {1.0, 3.0, 6.0}) add(measure("layers", "r(v), gravity", n, 0.2, true, true, false, false, cyc, tr));
+  fmt::print("N-scaling at n = 3 (r(v), gravity):\n");
+  std::vector<double> widths{0.1, 0.2, 0.4, 0.8, 1.6, 3.2};
+  if (quick) widths = {0.1, 0.4, 1.6};
+  for (double L : widths) {
+    const int scale = std::max(1, static_cast<int>(L / 0.2));
+    add(measure("scaling", fmt::format("L = {:g} m", L), 3.0, L, true, true, false, false, std::max(2, cyc / scale),
+                std::max(1, tr / scale)));
+  }
+  fmt::print("effects one at a time at n = 3, L = 0.2 m, against the plainest scene (no gravity, r = 0.95, smooth, no profiles):\n");
+  add(measure("effects", "plainest", 3.0, 0.2, false, false, false, false, cyc, tr));
+  add(measure("effects", "+ gravity", 3.0, 0.2, true, false, false, false, cyc, tr));
+  add(measure("effects", "+ rotation", 3.0, 0.2, false, false, true, false, cyc, tr));
+  add(measure("effects", "+ r(v)", 3.0, 0.2, false, true, false, false, cyc, tr));
+  add(measure("effects", "+ profiles", 3.0, 0.2, false, false, false, true, cyc, tr));
+  if (options.json) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const Row& r : rows)
+      j.push_back({{"group", r.group}, {"label", r.label}, {"layers", r.layers}, {"N", r.N},
+                   {"events_per_s", r.events_per_s}, {"collisions_per_s", r.collisions_per_s},
+                   {"bytes_per_disk", r.bytes_per_disk}, {"crossings_per_collision", r.crossings_per_collision},
+                   {"wall_s", r.wall_s}, {"events", r.events}, {"collisions", r.collisions}});
+    std::ofstream out(*options.json);
+    out << j.dump(2) << "\n";
+    fmt::print("rows written to {}\n", *options.json);
+  }
+  return 0;
+}
 
 }  // namespace vgas::bench

@@ -1,0 +1,599 @@
+#pragma once
+// The event-driven hard-disk engine (PHYSICS.md §1-3; design in docs/particles.md).
+//
+// One template instantiation per combination of effects (flight policy, smooth/rough, TC on/off,
+// disk and wall restitution laws), chosen once per run in engine_dispatch.cpp: the hot loop never
+// branches on scene options.
+//
+// Machinery: one pending event per disk in a tournament tree; each disk keeps its state at its own
+// last event time (lazy update) and an invalidation counter bumped whenever its trajectory
+// changes; a pair event stores the partner's counter and is discarded when it no longer matches.
+// A disk's plan holds its earliest "hit" (pair, piston or lid contact) and, separately, its next
+// cell crossing, so a crossing only searches the newly adjacent cells. Only disks in rows the
+// piston can reach predict piston contacts (up to their next crossing, which bounds the search over
+// the piston's constant-acceleration segments); only disks in the top row predict lid contacts.
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "core/errors.hpp"
+#include "core/flight.hpp"
+#include "core/profile_grid.hpp"
+#include "core/solver.hpp"
+#include "particles/cell_grid.hpp"
+#include "particles/collision_rules.hpp"
+#include "particles/cycle_record.hpp"
+#include "particles/event_tree.hpp"
+#include "particles/flight_policy.hpp"
+#include "particles/initial_state.hpp"
+#include "particles/run_schedule.hpp"
+#include "particles/zeno_guard.hpp"
+
+namespace vgas::particles {
+
+template <class FlightT, bool Rough, bool Tc, class DiskLaw, class WallLaw>
+struct Effects {
+  using Flight = FlightT;
+  static constexpr bool rough = Rough;
+  static constexpr bool tc = Tc;
+  using disk_law = DiskLaw;
+  using wall_law = WallLaw;
+};
+
+template <class E>
+class Engine {
+  using Flight = typename E::Flight;
+  static constexpr bool kRough = E::rough;
+  static constexpr bool kTc = E::tc;
+  static constexpr double inf = std::numeric_limits<double>::infinity();
+
+ public:
+  Engine(const Scene& scene, const RunControl& control, Progress& progress);
+  Result run();
+
+ private:
+  // ---- state ----
+  struct Disk {
+    double t, x, z, vx, vz;   // state at the disk's own last update time t
+    std::int32_t column, row;
+    std::uint32_t counter;    // bumped at every change of trajectory
+  };
+  enum Hit : std::int8_t { hit_none, hit_pair, hit_piston, hit_lid };
+  enum Cross : std::int8_t { cross_none, cross_right, cross_left, cross_up, cross_down, cross_recheck };
+  struct Plan {
+    double t_hit = inf, t_cross = inf;
+    std::int32_t partner = -1;
+    std::uint32_t partner_counter = 0;
+    Hit hit = hit_none;
+    Cross cross = cross_none;
+  };
+
+  // ---- kinematics ----
+  double x_at(const Disk& a, double t) const { return a.x + a.vx * (t - a.t); }
+  double z_at(const Disk& a, double t) const { return flight_.height(a.z, a.vz, t - a.t); }
+  double vz_at(const Disk& a, double t) const { return flight_.vertical_speed(a.vz, t - a.t); }
+  void bring_to(Disk& a, double t) {
+    a.x = x_at(a, t);
+    a.z = z_at(a, t);
+    a.vz = vz_at(a, t);
+    a.t = t;
+  }
+  double piston_z(double t) const { return piston_position(motion_, t); }
+
+  // ---- prediction ----
+  void predict_full(int i);
+  void search_cells(int i, int column_lo, int column_hi, int row_lo, int row_hi);
+  void search_pair(int i, const Disk& a, double xa, double za, double vza, int j, double shift);
+  void predict_crossing(int i);
+  void predict_walls(int i);
+  void schedule(int i) { tree_.set(i, std::min(plan_[i].t_hit, plan_[i].t_cross)); }
+
+  // ---- processing ----
+  void process_next();
+  void process_crossing(int i);
+  void collide_pair(int i, int j);
+  void collide_piston(int i);
+  void collide_lid(int i);
+  bool elastic_by_tc(int i, int j) const;
+  void count_collision(int i);
+
+  // ---- bookkeeping and measurement ----
+  void advance_sums(double t);
+  void resync_sums();
+  double stored_energy() const;
+  double total_z_momentum() const;
+  void end_cycle();
+  void sample_profiles(double t);
+  void sample_series(double t);
+  void take_snapshot(double t);
+  void sample_clustering(double t);
+  void check_invariants(Result& out);
+  std::size_t bytes_per_disk() const;
+  void stop(const std::string& why);
+  Result finish();
+
+  // ---- scene ----
+  const Scene& scene_;
+  const RunControl& control_;
+  Progress& progress_;
+  int N_;
+  double L_, d_, radius_, d2_, mass_, z_lid_, period_;
+  Flight flight_;
+  PistonMotion motion_;
+  bool piston_moves_;
+  typename E::disk_law disk_law_;
+  typename E::wall_law wall_law_;
+  RoughParams rough_;
+  double tc_time_ = 0;
+  double contact_tol2_;  // squared-distance tolerance for "touching"
+
+  // ---- engine state ----
+  CellGrid grid_;
+  std::vector<Disk> disk_;
+  std::vector<Plan> plan_;
+  std::vector<double> spin_;            // rough disks only
+  std::vector<double> last_collision_;  // TC only
+  EventTree tree_;
+  int piston_rows_;  // rows [0, piston_rows_) can meet the piston
+  double now_ = 0;
+
+  // ---- counters ----
+  long long events_ = 0, pair_events_ = 0, piston_events_ = 0, lid_events_ = 0, crossing_events_ = 0,
+            recheck_events_ = 0, stale_events_ = 0, tc_activations_ = 0;
+  double max_overlap_ = 0;  // in units of d
+
+  // ---- measurement ----
+  RunSchedule schedule_;
+  ZenoGuard guard_;
+  CycleTotals cycle_;
+  CycleRecord record_;
+  double sums_t_ = 0, kinetic_ = 0, vz_sum_ = 0;  // running translational E_kin and sum of v_z
+  double cycle_start_energy_ = 0, cycle_start_momentum_ = 0;
+  std::optional<ProfileAccumulator> profiles_;  // asked-for profiles, or the internal T_bed grid
+  bool user_profiles_ = false;
+  CycleSeries cluster_contrast_, cluster_quarter_;
+  std::vector<double> cluster_contrast_cycle_, cluster_quarter_cycle_;
+  Result result_;
+  std::chrono::steady_clock::time_point wall_start_;
+  bool stopped_ = false;
+};
+
+// ============================================================================================
+template <class E>
+Engine<E>::Engine(const Scene& scene, const RunControl& control, Progress& progress)
+    : scene_(scene),
+      control_(control),
+      progress_(progress),
+      N_(scene.disk_count()),
+      L_(scene.box.width),
+      d_(scene.grains.diameter),
+      radius_(0.5 * d_),
+      d2_(d_ * d_),
+      mass_(scene.grains.mass),
+      z_lid_(scene.lid_height()),
+      period_(scene.period()),
+      flight_{scene.gravity_g()},
+      motion_(scene.piston_motion()),
+      piston_moves_(scene.piston.stroke > 0),
+      disk_law_(std::get<typename E::disk_law>(scene.restitution)),
+      wall_law_(std::get<typename E::wall_law>(scene.wall_law())),
+      contact_tol2_(2.0 * contact_tolerance(d_) * d_),
+      grid_(scene.box.width, -0.5 * scene.piston.stroke, scene.lid_height(), scene.grains.diameter,
+            scene.disk_count()),
+      tree_(scene.disk_count()),
+      schedule_(scene),
+      guard_(scene.run.max_events_per_disk_cycle, scene.disk_count()) {
+  if constexpr (kRough) rough_ = RoughParams{scene.rotation->tangential, scene.rotation->inertia, radius_};
+  if constexpr (kTc) tc_time_ = scene.tc->time;
+  // Rows whose bottom edge lies below the highest centre that can touch the piston (A/2 + d/2).
+  const double reach = 0.5 * scene.piston.stroke + radius_ + 1e-9 * d_;
+  piston_rows_ = 0;
+  while (piston_rows_ < grid_.rows() && grid_.row_bottom(piston_rows_) < reach) ++piston_rows_;
+}
+
+// ---------------------------------------------------------------------------- prediction ----
+template <class E>
+void Engine<E>::search_pair(int i, const Disk& a, double xa, double za, double vza, int j, double shift) {
+  const Disk& b = disk_[j];
+  const double tb = now_ - b.t;
+  const double rx = xa - (b.x + b.vx * tb) + shift;
+  const double rz = za - flight_.height(b.z, b.vz, tb);
+  const double vx = a.vx - b.vx;
+  const double vz = vza - flight_.vertical_speed(b.vz, tb);
+  const double rv = rx * vx + rz * vz;
+  if (rv >= 0) return;  // receding: no contact on straight relative motion
+  const double gap2 = rx * rx + rz * rz - d2_;
+  double t;
+  if (gap2 <= contact_tol2_) {
+    t = now_;  // touching (or overlapping by round-off) and approaching: now
+  } else {
+    const double vv = vx * vx + vz * vz;
+    const double disc = rv * rv - vv * gap2;
+    if (disc < 0) return;
+    t = now_ + gap2 / (-rv + std::sqrt(disc));  // the smaller root, without cancellation
+  }
+  Plan& p = plan_[i];
+  if (t < p.t_hit) {
+    p.t_hit = t;
+    p.hit = hit_pair;
+    p.partner = j;
+    p.partner_counter = b.counter;
+  }
+}
+
+template <class E>
+void Engine<E>::search_cells(int i, int column_lo, int column_hi, int row_lo, int row_hi) {
+  const Disk& a = disk_[i];
+  const double ta = now_ - a.t;
+  const double xa = a.x + a.vx * ta, za = flight_.height(a.z, a.vz, ta), vza = flight_.vertical_speed(a.vz, ta);
+  row_lo = std::max(row_lo, 0);
+  row_hi = std::min(row_hi, grid_.rows() - 1);
+  const int nc = grid_.columns();
+  for (int r = row_lo; r <= row_hi; ++r) {
+    for (int c = column_lo; c <= column_hi; ++c) {
+      // Periodic columns: the image of a disk across the seam is shifted by -+L.
+      int cc = c;
+      double shift = 0;
+      if (cc < 0) cc += nc, shift = L_;
+      else if (cc >= nc) cc -= nc, shift = -L_;
+      for (int j = grid_.first(grid_.cell(cc, r)); j >= 0; j = grid_.next(j))
+        if (j != i) search_pair(i, a, xa, za, vza, j, shift);
+    }
+  }
+}
+
+template <class E>
+void Engine<E>::predict_crossing(int i) {
+  const Disk& a = disk_[i];
+  Plan& p = plan_[i];
+  const double ta = now_ - a.t;
+  const double xa = a.x + a.vx * ta, za = flight_.height(a.z, a.vz, ta), vza = flight_.vertical_speed(a.vz, ta);
+  // Horizontal: straight.
+  double tx = inf;
+  Cross kx = cross_none;
+  if (a.vx > 0) {
+    tx = std::max((grid_.column_left(a.column + 1) - xa) / a.vx, 0.0);
+    kx = cross_right;
+  } else if (a.vx < 0) {
+    tx = std::max((grid_.column_left(a.column) - xa) / a.vx, 0.0);
+    kx = cross_left;
+  }
+  // Vertical: rows are bounded by the piston and the lid, so the grid's outer edges are never crossed.
+  const double lo = a.row > 0 ? grid_.row_bottom(a.row) : -inf;
+  const double hi = a.row + 1 < grid_.rows() ? grid_.row_bottom(a.row + 1) : inf;
+  int dir = 0;
+  double tz = inf;
+  if constexpr (Flight::has_gravity) {
+    // Gravity always brings a disk down: use the finite edges only.
+    const double up = std::isfinite(hi) ? first_closing_root(hi - za, -vza, 0.5 * flight_.g, inf, 1e-13 * d_) : inf;
+    const double down = std::isfinite(lo) ? first_closing_root(za - lo, vza, -0.5 * flight_.g, inf, 1e-13 * d_) : inf;
+    if (up <= down) tz = up, dir = std::isfinite(up) ? 1 : 0;
+    else tz = down, dir = -1;
+  } else {
+    if (vza > 0 && std::isfinite(hi)) tz = std::max((hi - za) / vza, 0.0), dir = 1;
+    else if (vza < 0 && std::isfinite(lo)) tz = std::max((lo - za) / vza, 0.0), dir = -1;
+  }
+  if (tx <= tz) {
+    p.t_cross = now_ + tx;
+    p.cross = kx;
+  } else {
+    p.t_cross = now_ + tz;
+    p.cross = dir > 0 ? cross_up : cross_down;
+  }
+  // Bound the piston search: a disk that stays in a piston row is re-examined every period.
+  if (a.row < piston_rows_ && piston_moves_ && p.t_cross > now_ + period_) {
+    p.t_cross = now_ + period_;
+    p.cross = cross_recheck;
+  }
+}
+
+template <class E>
+void Engine<E>::predict_walls(int i) {
+  const Disk& a = disk_[i];
+  Plan& p = plan_[i];
+  if (a.row < piston_rows_) {
+    const ::vgas::Flight f{now_, z_at(a, now_), vz_at(a, now_), flight_.g};
+    const double horizon = std::isfinite(p.t_cross) ? p.t_cross : now_ + period_;
+    const double t = next_piston_contact(f, radius_, motion_, horizon);
+    if (t < p.t_hit) p.t_hit = t, p.hit = hit_piston;
+  }
+  if (a.row == grid_.rows() - 1) {
+    const double t = next_lid_contact(::vgas::Flight{now_, z_at(a, now_), vz_at(a, now_), flight_.g}, radius_, z_lid_, inf);
+    if (t < p.t_hit) p.t_hit = t, p.hit = hit_lid;
+  }
+}
+
+template <class E>
+void Engine<E>::predict_full(int i) {
+  Plan& p = plan_[i];
+  p.t_hit = inf;
+  p.hit = hit_none;
+  p.partner = -1;
+  predict_crossing(i);
+  predict_walls(i);
+  const Disk& a = disk_[i];
+  search_cells(i, a.column - 1, a.column + 1, a.row - 1, a.row + 1);
+  schedule(i);
+}
+
+// ---------------------------------------------------------------------------- processing ----
+template <class E>
+void Engine<E>::process_next() {
+  const int i = tree_.top();
+  now_ = tree_.top_time();
+  ++events_;
+  Plan& p = plan_[i];
+  if (p.t_cross <= p.t_hit) {
+    process_crossing(i);
+    return;
+  }
+  switch (p.hit) {
+    case hit_pair: {
+      const int j = p.partner;
+      if (disk_[j].counter != p.partner_counter) {
+        ++stale_events_;
+        predict_full(i);
+      } else {
+        collide_pair(i, j);
+      }
+      break;
+    }
+    case hit_piston: collide_piston(i); break;
+    case hit_lid: collide_lid(i); break;
+    default: predict_full(i); break;
+  }
+}
+
+template <class E>
+void Engine<E>::process_crossing(int i) {
+  Disk& a = disk_[i];
+  Plan& p = plan_[i];
+  const Cross kind = p.cross;
+  ++crossing_events_;
+  int col_lo = 0, col_hi = -1, row_lo = 0, row_hi = -1;  // the newly adjacent cells
+  const int nc = grid_.columns();
+  switch (kind) {
+    case cross_right:
+      grid_.remove(i);
+      if (++a.column == nc) a.column = 0, a.x -= L_;
+      grid_.insert(i, grid_.cell(a.column, a.row));
+      col_lo = col_hi = a.column + 1, row_lo = a.row - 1, row_hi = a.row + 1;
+      break;
+    case cross_left:
+      grid_.remove(i);
+      if (--a.column < 0) a.column = nc - 1, a.x += L_;
+      grid_.insert(i, grid_.cell(a.column, a.row));
+      col_lo = col_hi = a.column - 1, row_lo = a.row - 1, row_hi = a.row + 1;
+      break;
+    case cross_up:
+      grid_.remove(i);
+      ++a.row;
+      grid_.insert(i, grid_.cell(a.column, a.row));
+      col_lo = a.column - 1, col_hi = a.column + 1, row_lo = row_hi = a.row + 1;
+      break;
+    case cross_down:
+      grid_.remove(i);
+      --a.row;
+      grid_.insert(i, grid_.cell(a.column, a.row));
+      col_lo = a.column - 1, col_hi = a.column + 1, row_lo = row_hi = a.row - 1;
+      break;
+    default:
+      --crossing_events_;
+      ++recheck_events_;
+      break;
+  }
+  // The kept hit stays valid (its partner's counter is checked when it fires); a piston hit could
+  // only lie before the old crossing, so it has fired already.
+  if (p.hit == hit_piston) p.t_hit = inf, p.hit = hit_none;
+  predict_crossing(i);
+  predict_walls(i);
+  if (col_hi >= col_lo && row_hi >= row_lo) search_cells(i, col_lo, col_hi, row_lo, row_hi);
+  schedule(i);
+}
+
+template <class E>
+bool Engine<E>::elastic_by_tc(int i, int j) const {
+  if constexpr (kTc) {
+    return now_ - last_collision_[i] < tc_time_ || (j >= 0 && now_ - last_collision_[j] < tc_time_);
+  } else {
+    (void)i, (void)j;
+    return false;
+  }
+}
+
+template <class E>
+void Engine<E>::count_collision(int i) {
+  ++disk_[i].counter;
+  if constexpr (kTc) last_collision_[i] = now_;
+  if (guard_.count(i)) [[unlikely]] {
+    const Disk& a = disk_[i];
+    const double x = x_at(a, now_), z = z_at(a, now_);
+    stop(guard_.diagnose_disk(i, x, z, z - piston_z(now_) - radius_, z_lid_ - radius_ - z, d_, now_, period_));
+  }
+}
+
+template <class E>
+void Engine<E>::collide_pair(int i, int j) {
+  Disk& a = disk_[i];
+  Disk& b = disk_[j];
+  bring_to(a, now_);
+  bring_to(b, now_);
+  double rx = a.x - b.x;
+  if (rx > 0.5 * L_) rx -= L_;
+  else if (rx < -0.5 * L_) rx += L_;
+  const double rz = a.z - b.z;
+  const double dist = std::sqrt(rx * rx + rz * rz);
+  const double nx = rx / dist, nz = rz / dist;
+  const double gn = (a.vx - b.vx) * nx + (a.vz - b.vz) * nz;
+  if (gn >= 0) {  // not approaching after all (round-off at grazing): nothing happens
+    ++stale_events_;
+    predict_full(i);
+    predict_full(j);
+    return;
+  }
+  ++pair_events_;
+  max_overlap_ = std::max(max_overlap_, (d_ - dist) / d_);
+  advance_sums(now_);
+  Motion ma{a.vx, a.vz, 0.0}, mb{b.vx, b.vz, 0.0};
+  if constexpr (kRough) ma.spin = spin_[i], mb.spin = spin_[j];
+  const double before = 0.5 * (a.vx * a.vx + a.vz * a.vz + b.vx * b.vx + b.vz * b.vz);
+  const bool elastic = elastic_by_tc(i, j);
+  if (elastic) ++tc_activations_;
+  const double r = elastic ? 1.0 : disk_law_(-gn);
+  collide_disks<kRough>(ma, mb, nx, nz, gn, r, rough_, !elastic);
+  a.vx = ma.vx, a.vz = ma.vz, b.vx = mb.vx, b.vz = mb.vz;
+  const double after = 0.5 * (a.vx * a.vx + a.vz * a.vz + b.vx * b.vx + b.vz * b.vz);
+  double loss = mass_ * (before - after);
+  kinetic_ += mass_ * (after - before);
+  if constexpr (kRough) {
+    const double inertia = rough_.q * radius_ * radius_;  // I / m
+    loss += 0.5 * mass_ * inertia * (spin_[i] * spin_[i] + spin_[j] * spin_[j] - ma.spin * ma.spin - mb.spin * mb.spin);
+    spin_[i] = ma.spin, spin_[j] = mb.spin;
+  }
+  cycle_.loss_disks += loss;
+  count_collision(i);
+  count_collision(j);
+  predict_full(i);
+  predict_full(j);
+}
+
+template <class E>
+void Engine<E>::collide_piston(int i) {
+  Disk& a = disk_[i];
+  bring_to(a, now_);
+  const double u = piston_velocity(motion_, now_);
+  const double w = a.vz - u;
+  if (w >= 0) {  // receding from the piston (round-off): nothing happens
+    ++stale_events_;
+    predict_full(i);
+    return;
+  }
+  ++piston_events_;
+  max_overlap_ = std::max(max_overlap_, (piston_z(now_) + radius_ - a.z) / d_);
+  advance_sums(now_);
+  const bool elastic = elastic_by_tc(i, -1);
+  if (elastic) ++tc_activations_;
+  const double r = elastic ? 1.0 : wall_law_(-w);
+  Motion ma{a.vx, a.vz, 0.0};
+  if constexpr (kRough) ma.spin = spin_[i];
+  collide_wall<kRough>(ma, +1.0, u, r, rough_, !elastic);
+  const double before = 0.5 * (a.vx * a.vx + a.vz * a.vz), after = 0.5 * (ma.vx * ma.vx + ma.vz * ma.vz);
+  const double impulse = mass_ * (ma.vz - a.vz);
+  double gain = mass_ * (after - before);
+  kinetic_ += gain;
+  vz_sum_ += ma.vz - a.vz;
+  if constexpr (kRough) {
+    const double inertia = rough_.q * radius_ * radius_;
+    gain += 0.5 * mass_ * inertia * (ma.spin * ma.spin - spin_[i] * spin_[i]);
+    spin_[i] = ma.spin;
+  }
+  a.vx = ma.vx, a.vz = ma.vz;
+  cycle_.piston_impulse += impulse;
+  cycle_.piston_work += impulse * u;  // the wall's force times its velocity
+  cycle_.loss_piston += impulse * u - gain;
+  count_collision(i);
+  predict_full(i);
+}
+
+template <class E>
+void Engine<E>::collide_lid(int i) {
+  Disk& a = disk_[i];
+  bring_to(a, now_);
+  if (a.vz <= 0) {
+    ++stale_events_;
+    predict_full(i);
+    return;
+  }
+  ++lid_events_;
+  max_overlap_ = std::max(max_overlap_, (a.z - (z_lid_ - radius_)) / d_);
+  advance_sums(now_);
+  const bool elastic = elastic_by_tc(i, -1);
+  if (elastic) ++tc_activations_;
+  const double r = elastic ? 1.0 : wall_law_(a.vz);
+  Motion ma{a.vx, a.vz, 0.0};
+  if constexpr (kRough) ma.spin = spin_[i];
+  collide_wall<kRough>(ma, -1.0, 0.0, r, rough_, !elastic);
+  const double before = 0.5 * (a.vx * a.vx + a.vz * a.vz), after = 0.5 * (ma.vx * ma.vx + ma.vz * ma.vz);
+  double loss = mass_ * (before - after);
+  kinetic_ -= loss;
+  vz_sum_ += ma.vz - a.vz;
+  if constexpr (kRough) {
+    const double inertia = rough_.q * radius_ * radius_;
+    loss += 0.5 * mass_ * inertia * (spin_[i] * spin_[i] - ma.spin * ma.spin);
+    spin_[i] = ma.spin;
+  }
+  cycle_.lid_impulse += mass_ * (a.vz - ma.vz);
+  cycle_.lid_hits += 1;
+  cycle_.loss_lid += loss;
+  a.vx = ma.vx, a.vz = ma.vz;
+  count_collision(i);
+  predict_full(i);
+}
+
+// ---------------------------------------------------------------------------- bookkeeping ----
+template <class E>
+void Engine<E>::advance_sums(double t) {
+  // Between collisions every v_z falls at rate g, so E_kin(t) is a quadratic in t; integrate it
+  // exactly (T_total is a uniform time average, PHYSICS.md §3).
+  const double dt = t - sums_t_;
+  if (dt <= 0) return;
+  if constexpr (Flight::has_gravity) {
+    const double g = flight_.g;
+    cycle_.kinetic_integral += kinetic_ * dt - 0.5 * mass_ * g * vz_sum_ * dt * dt + mass_ * N_ * g * g * dt * dt * dt / 6.0;
+    kinetic_ += -mass_ * g * vz_sum_ * dt + 0.5 * mass_ * N_ * g * g * dt * dt;
+    vz_sum_ -= N_ * g * dt;
+  } else {
+    cycle_.kinetic_integral += kinetic_ * dt;
+  }
+  sums_t_ = t;
+}
+
+template <class E>
+void Engine<E>::resync_sums() {
+  double k = 0, s = 0;
+  for (const Disk& a : disk_) {
+    const double vz = vz_at(a, sums_t_);
+    k += 0.5 * mass_ * (a.vx * a.vx + vz * vz);
+    s += vz;
+  }
+  kinetic_ = k;
+  vz_sum_ = s;
+}
+
+template <class E>
+double Engine<E>::stored_energy() const {
+  double e = 0;
+  for (int i = 0; i < N_; ++i) {
+    const Disk& a = disk_[i];
+    const double vz = vz_at(a, now_);
+    e += 0.5 * mass_ * (a.vx * a.vx + vz * vz);
+    if constexpr (Flight::has_gravity) e += mass_ * flight_.g * z_at(a, now_);
+    if constexpr (kRough) e += 0.5 * mass_ * rough_.q * radius_ * radius_ * spin_[i] * spin_[i];
+  }
+  return e;
+}
+
+template <class E>
+double Engine<E>::total_z_momentum() const {
+  double p = 0;
+  for (const Disk& a : disk_) p += mass_ * vz_at(a, now_);
+  return p;
+}
+
+template <class E>
+void Engine<E>::stop(const std::string& why) {
+  if (stopped_) return;
+  stopped_ = true;
+  result_.complete = false;
+  result_.messages["stopped"] = why;
+}
+
+}  // namespace vgas::particles
+
+#include "particles/engine_run.hpp"

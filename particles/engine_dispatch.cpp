@@ -1,0 +1,24 @@
+#include <type_traits>
+#include <variant>
+
+#include "particles/engine.hpp"
+#include "particles/engine_entry.hpp"
+
+namespace vgas::particles {
+
+Result run_selected_engine(const Scene& scene, const RunControl& control, Progress& progress) {
+  using Flight = std::variant<StraightFlight, GravityFlight>;
+  using Switch = std::variant<std::false_type, std::true_type>;
+  // A [gravity] section with g = 0 is a straight flight too: nothing to pay for.
+  const Flight flight = scene.gravity_g() > 0 ? Flight(GravityFlight{scene.gravity_g()}) : Flight(StraightFlight{});
+  const Switch rough = scene.rotation ? Switch(std::true_type{}) : Switch(std::false_type{});
+  const Switch tc = scene.tc ? Switch(std::true_type{}) : Switch(std::false_type{});
+  return std::visit(
+      [&](auto f, auto r, auto t, auto disk_law, auto wall_law) {
+        using E = Effects<decltype(f), decltype(r)::value, decltype(t)::value, decltype(disk_law), decltype(wall_law)>;
+        return run_engine<E>(scene, control, progress);
+      },
+      flight, rough, tc, scene.restitution, scene.wall_law());
+}
+
+}  // namespace vgas::particles

@@ -1,0 +1,270 @@
+#pragma once
+// The engine's run loop, measurements and end-of-run checks (included by engine.hpp).
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace vgas::particles {
+
+template <class E>
+Result Engine<E>::run() {
+  wall_start_ = std::chrono::steady_clock::now();
+  result_.level = "particles";
+  result_.scene = scene_;
+
+  // ---- the start ----
+  std::mt19937_64 rng(scene_.run.seed);
+  const InitialDisks start = initial_disks(scene_, rng);
+  disk_.resize(N_);
+  plan_.assign(N_, Plan{});
+  if constexpr (kRough) spin_ = start.spin;
+  if constexpr (kTc) last_collision_.assign(N_, -inf);
+  for (int i = 0; i < N_; ++i) {
+    Disk& a = disk_[i];
+    a = Disk{0.0, start.x[i], start.z[i], start.vx[i], start.vz[i], grid_.column_of(start.x[i]),
+             grid_.row_of(start.z[i]), 0u};
+    grid_.insert(i, grid_.cell(a.column, a.row));
+  }
+  now_ = 0;
+  for (int i = 0; i < N_; ++i) predict_full(i);
+  sums_t_ = 0;
+  resync_sums();
+  cycle_start_energy_ = stored_energy();
+  cycle_start_momentum_ = total_z_momentum();
+
+  // ---- measurement operations from [measure] ----
+  const double z_lo = -0.5 * scene_.piston.stroke;
+  if (scene_.measure.profiles) {
+    user_profiles_ = true;
+    profiles_.emplace(z_lo, z_lid_, scene_.measure.profiles->bins, L_, mass_, scene_.measure.profiles->phase_bins);
+  } else {
+    // T_bed needs a z grid even when no profiles are asked: a coarse internal one [choice].
+    profiles_.emplace(z_lo, z_lid_, 30, L_, mass_, 0);
+  }
+
+  const int transient = scene_.run.transient;
+  const bool until_precise = scene_.run.rel_error.has_value();
+  const int target = until_precise ? scene_.run.max_cycles : scene_.run.cycles;
+  progress_.set_total(transient + target, "cycles");
+  const double wall_limit = control_.wall_time ? *control_.wall_time
+                            : scene_.run.wall_time ? *scene_.run.wall_time : inf;
+  const int batches = scene_.run.batches;
+  const int cycles_per_batch = std::max(1, scene_.run.cycles / batches);
+  const int snapshot_count = scene_.measure.snapshots ? scene_.measure.snapshots->count : 0;
+
+  int cycle = 0;  // cycles completed
+  while (!stopped_) {
+    // ---- the inner loop: disk events until the next timed operation ----
+    const double t_op = schedule_.next_time();
+    while (tree_.top_time() < t_op && !stopped_) {
+      process_next();
+      if ((events_ & 0xFFFF) == 0) [[unlikely]] {
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+        if (wall > wall_limit) stop(fmt::format("wall time limit of {:g} s reached at t = {:.6g} s (cycle {})", wall_limit, now_, cycle));
+        if (control_.cancelled && control_.cancelled()) stop(fmt::format("cancelled at t = {:.6g} s (cycle {})", now_, cycle));
+      }
+    }
+    if (stopped_) break;
+    now_ = t_op;
+    const Trigger kind = schedule_.next_kind();
+    schedule_.advance();
+    const bool measuring = cycle >= transient;
+    switch (kind) {
+      case Trigger::cycle_end: {
+        advance_sums(now_);
+        const double e = stored_energy(), p = total_z_momentum();
+        cycle_.energy_change = e - cycle_start_energy_;
+        cycle_.momentum_change = p - cycle_start_momentum_;
+        cycle_.duration = period_;
+        cycle_start_energy_ = e, cycle_start_momentum_ = p;
+        resync_sums();  // remove the round-off drift of the running sums once per cycle
+        if (measuring) {
+          record_.add(cycle_);
+          for (std::size_t k = 0; k < cluster_contrast_cycle_.size(); ++k) {
+            cluster_contrast_.add(cluster_contrast_cycle_[k]);
+            cluster_quarter_.add(cluster_quarter_cycle_[k]);
+          }
+          if ((cycle - transient + 1) % cycles_per_batch == 0) profiles_->next_batch();
+        }
+        cluster_contrast_cycle_.clear();
+        cluster_quarter_cycle_.clear();
+        cycle_ = CycleTotals{};
+        guard_.new_cycle();
+        ++cycle;
+        progress_.advance_to(cycle);
+        const int measured = cycle - transient;
+        if (measured >= target) {
+          if (until_precise) {
+            result_.messages["cap"] = fmt::format(
+                "run.max_cycles = {} reached before stderr(P)/P < {:g}", scene_.run.max_cycles, *scene_.run.rel_error);
+            result_.diagnostics["rel_error_cap_hit"] = 1;
+          }
+          stopped_ = true;  // normal end (complete stays true)
+        } else if (until_precise && measured >= 2 * batches) {
+          const Estimate P = record_.pressure(L_, batches);
+          if (P.known() && std::isfinite(P.stderr_) && P.stderr_ <= *scene_.run.rel_error * std::abs(P.value))
+            stopped_ = true;
+        }
+        break;
+      }
+      case Trigger::profile_sample:
+        if (measuring) sample_profiles(now_);
+        break;
+      case Trigger::series_sample: sample_series(now_); break;
+      case Trigger::phase_sample:
+        if (measuring) {
+          const int measured = cycle - transient;
+          if (snapshot_count > 0) {
+            // Snapshots spread evenly over the measured cycles.
+            const int spacing = std::max(1, scene_.run.cycles / snapshot_count);
+            if (measured % spacing == spacing / 2 && static_cast<int>(result_.snapshots.size()) < snapshot_count)
+              take_snapshot(now_);
+          }
+          if (scene_.measure.clustering) sample_clustering(now_);
+        }
+        break;
+    }
+  }
+  result_.diagnostics["cycles_completed"] = cycle;
+  result_.diagnostics["measured_cycles"] = std::max(0, cycle - transient);
+  return finish();
+}
+
+template <class E>
+void Engine<E>::sample_profiles(double t) {
+  const double weight = period_ / (user_profiles_ ? RunSchedule::profile_samples_per_cycle
+                                                  : RunSchedule::bed_samples_per_cycle);
+  const double phase = scene_.piston_phase(t);
+  for (const Disk& a : disk_) profiles_->add(z_at(a, t), a.vx, vz_at(a, t), weight, phase);
+  profiles_->add_time(weight, phase);
+}
+
+template <class E>
+void Engine<E>::sample_series(double t) {
+  double kx = 0, kz = 0, energy = 0, rot = 0;
+  for (int i = 0; i < N_; ++i) {
+    const Disk& a = disk_[i];
+    const double vz = vz_at(a, t);
+    kx += mass_ * a.vx * a.vx;
+    kz += mass_ * vz * vz;
+    if constexpr (Flight::has_gravity) energy += mass_ * flight_.g * z_at(a, t);
+    if constexpr (kRough) rot += 0.5 * mass_ * rough_.q * radius_ * radius_ * spin_[i] * spin_[i];
+  }
+  energy += 0.5 * (kx + kz) + rot;
+  auto& ts = result_.time_series;
+  ts.t.push_back(t);
+  ts.value["T_total"].push_back(0.5 * (kx + kz) / N_);
+  ts.value["T_x"].push_back(kx / N_);
+  ts.value["T_z"].push_back(kz / N_);
+  ts.value["E"].push_back(energy);
+  if constexpr (kRough) ts.value["T_rot"].push_back(rot / N_);
+}
+
+template <class E>
+void Engine<E>::take_snapshot(double t) {
+  Snapshot s;
+  s.time = t;
+  s.phase = scene_.piston_phase(t);
+  s.piston_z = piston_z(t);
+  for (const Disk& a : disk_) {
+    double x = std::fmod(x_at(a, t), L_);
+    if (x < 0) x += L_;
+    s.x.push_back(x);
+    s.z.push_back(z_at(a, t));
+  }
+  result_.snapshots.push_back(std::move(s));
+}
+
+template <class E>
+void Engine<E>::sample_clustering(double t) {
+  std::vector<double> x(N_);
+  for (int i = 0; i < N_; ++i) x[i] = x_at(disk_[i], t);
+  // Columns about five diameters wide [choice, docs/particles.md].
+  const int columns = std::max(4, static_cast<int>(L_ / (5.0 * d_)));
+  const Clustering c = clustering_measure(x, L_, columns);
+  cluster_contrast_cycle_.push_back(c.contrast);
+  cluster_quarter_cycle_.push_back(c.densest_quarter_fraction);
+}
+
+template <class E>
+void Engine<E>::check_invariants(Result& out) {
+  // Everybody inside the box and no overlap, with all disks brought to the same time.
+  double worst_overlap = 0, worst_outside = 0;
+  const double zp = piston_z(now_);
+  const int nc = grid_.columns();
+  for (int i = 0; i < N_; ++i) {
+    const Disk& a = disk_[i];
+    const double x = x_at(a, now_), z = z_at(a, now_);
+    worst_outside = std::max({worst_outside, (zp + radius_ - z) / d_, (z - (z_lid_ - radius_)) / d_,
+                              (grid_.column_left(a.column) - x) / d_ - 1e-9, (x - grid_.column_left(a.column + 1)) / d_ - 1e-9});
+    for (int r = std::max(0, a.row - 1); r <= std::min(grid_.rows() - 1, a.row + 1); ++r)
+      for (int c = a.column - 1; c <= a.column + 1; ++c) {
+        const int cc = (c + nc) % nc;
+        for (int j = grid_.first(grid_.cell(cc, r)); j >= 0; j = grid_.next(j)) {
+          if (j <= i) continue;
+          double rx = x - x_at(disk_[j], now_);
+          rx -= L_ * std::round(rx / L_);
+          const double rz = z - z_at(disk_[j], now_);
+          const double dist = std::sqrt(rx * rx + rz * rz);
+          worst_overlap = std::max(worst_overlap, (d_ - dist) / d_);
+        }
+      }
+  }
+  max_overlap_ = std::max(max_overlap_, worst_overlap);
+  out.diagnostics["max_overlap_over_d"] = max_overlap_;
+  out.diagnostics["max_outside_over_d"] = std::max(worst_outside, 0.0);
+  if (max_overlap_ > 1e-9 || worst_outside > 1e-9)
+    throw RuntimeFailure(fmt::format(
+        "particles: invariant broken at t = {:.9g} s: largest overlap {:.3g} d (ever seen), largest excursion "
+        "outside the box {:.3g} d (allowed: 1e-9 d)",
+        now_, max_overlap_, worst_outside));
+}
+
+template <class E>
+std::size_t Engine<E>::bytes_per_disk() const {
+  std::size_t b = disk_.capacity() * sizeof(Disk) + plan_.capacity() * sizeof(Plan) + tree_.bytes() + grid_.bytes() +
+                  guard_.bytes() + spin_.capacity() * sizeof(double) + last_collision_.capacity() * sizeof(double);
+  return b / static_cast<std::size_t>(N_);
+}
+
+template <class E>
+Result Engine<E>::finish() {
+  Result& out = result_;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  check_invariants(out);
+  record_.fill(out, L_, N_, mass_, flight_.g, scene_.run.batches);
+  if (record_.cycles() > 0) {
+    out.observables[obs::T_bed] = profiles_->bed_temperature();
+    if (user_profiles_) out.profiles = profiles_->result();
+  }
+  if (cluster_contrast_.size() > 0) {
+    out.observables["clustering_contrast"] = cluster_contrast_.mean(scene_.run.batches);
+    out.observables["densest_quarter_fraction"] = cluster_quarter_.mean(scene_.run.batches);
+  }
+  const long long collisions = pair_events_ + piston_events_ + lid_events_;
+  auto& dg = out.diagnostics;
+  dg["events"] = static_cast<double>(events_);
+  dg["events_pair"] = static_cast<double>(pair_events_);
+  dg["events_piston"] = static_cast<double>(piston_events_);
+  dg["events_lid"] = static_cast<double>(lid_events_);
+  dg["events_cell_crossing"] = static_cast<double>(crossing_events_);
+  dg["events_recheck"] = static_cast<double>(recheck_events_);
+  dg["events_stale"] = static_cast<double>(stale_events_);
+  dg["collisions"] = static_cast<double>(collisions);
+  dg["tc_activations"] = static_cast<double>(tc_activations_);
+  dg["events_per_wall_s"] = wall > 0 ? events_ / wall : 0.0;
+  dg["collisions_per_wall_s"] = wall > 0 ? collisions / wall : 0.0;
+  dg["bytes_per_disk"] = static_cast<double>(bytes_per_disk());
+  dg["disks"] = N_;
+  dg["simulated_time"] = now_;
+  dg["grid_columns"] = grid_.columns();
+  dg["grid_rows"] = grid_.rows();
+  dg["piston_rows"] = piston_rows_;
+  out.cost.wall_s = wall;
+  out.cost.events = events_;
+  out.cost.steps = 0;
+  progress_.finish();
+  return out;
+}
+
+}  // namespace vgas::particles

@@ -1,0 +1,65 @@
+#pragma once
+// The engine's timed operations (HOOMD-style triggers created from the scene): the end of each
+// cycle, profile and T_bed samples at regular times within a cycle, time-series samples, and one
+// sample per cycle at the snapshot phase (snapshots and clustering). Only what the scene asks for
+// is scheduled; the engine compares one cached time with its event queue per event.
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "core/scene.hpp"
+
+namespace vgas::particles {
+
+enum class Trigger { cycle_end, profile_sample, series_sample, phase_sample };
+
+class RunSchedule {
+ public:
+  // Samples per cycle of the profiles (or of the internal T_bed grid when profiles are not asked).
+  static constexpr int profile_samples_per_cycle = 64;
+  static constexpr int bed_samples_per_cycle = 16;
+
+  explicit RunSchedule(const Scene& s) {
+    const double tau = s.period();
+    add(Trigger::cycle_end, tau, tau);
+    const int k = s.measure.profiles ? profile_samples_per_cycle : bed_samples_per_cycle;
+    add(Trigger::profile_sample, 0.5 * tau / k, tau / k);
+    if (s.measure.time_series) add(Trigger::series_sample, 0.0, s.measure.time_series->interval);
+    if (s.measure.snapshots || s.measure.clustering) {
+      const double phase = s.measure.snapshots ? s.measure.snapshots->phase : 0.0;
+      // Phase 0 = piston lowest: t = 0 for the parabolic waveform, 3 tau / 4 for the sine.
+      double offset = phase + (s.piston.waveform == Waveform::sine ? 0.75 : 0.0);
+      offset -= std::floor(offset);
+      add(Trigger::phase_sample, offset * tau, tau);
+    }
+    pick();
+  }
+  double next_time() const { return next_time_; }
+  Trigger next_kind() const { return items_[next_].kind; }
+  // Moves the trigger that is due to its next time. Times are k * step + first (no accumulation).
+  void advance() {
+    Item& it = items_[next_];
+    ++it.count;
+    it.time = it.first + static_cast<double>(it.count) * it.step;
+    pick();
+  }
+
+ private:
+  struct Item {
+    Trigger kind;
+    double first, step, time;
+    long long count;
+  };
+  void add(Trigger kind, double first, double step) { items_.push_back(Item{kind, first, step, first, 0}); }
+  void pick() {
+    next_ = 0;
+    for (std::size_t k = 1; k < items_.size(); ++k)
+      if (items_[k].time < items_[next_].time) next_ = k;
+    next_time_ = items_[next_].time;
+  }
+  std::vector<Item> items_;
+  std::size_t next_ = 0;
+  double next_time_ = std::numeric_limits<double>::infinity();
+};
+
+}  // namespace vgas::particles
