@@ -1,5 +1,6 @@
 #include "hydro/constitutive.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -13,8 +14,11 @@ GarzoDuftyStar garzo_dufty_2d(double nu, double chi, double e) {
   g.zeta_star = 0.5 * chi * (1.0 - e * e);
   g.nu_kappa_star = 0.5 * ope * chi * (0.5 + 15.0 / 8.0 * (1.0 - e));
   // nu_kappa* - 2 zeta* = chi (1 + e)(1/4 - (1 - e)/16) > 0 for every e in [0, 1]: no singularity.
-  g.kappa_k_star = 0.5 * (1.0 + 3.0 / 8.0 * ope * ope * nu * chi * (2.0 * e - 1.0)) /
-                   (g.nu_kappa_star - 2.0 * g.zeta_star);
+  // [choice] For e < 1/2 the numerator 1 + (3/8)(1 + e)^2 nu chi (2e - 1) turns negative in a dense
+  // gas (nu chi > 8/3 at e = 0): a negative conductivity, where the expansion has left its range. It
+  // is floored at 0, leaving the (positive) collisional conductivity.
+  const double numerator = std::max(0.0, 1.0 + 3.0 / 8.0 * ope * ope * nu * chi * (2.0 * e - 1.0));
+  g.kappa_k_star = 0.5 * numerator / (g.nu_kappa_star - 2.0 * g.zeta_star);
   // 2 nu_kappa* - 3 zeta* = chi (1 + e)(1/2 + 3 (1 - e)/8) > 0 as well.
   g.mu_k_star = 2.0 * g.zeta_star * g.kappa_k_star / (2.0 * g.nu_kappa_star - 3.0 * g.zeta_star);
   const double collisional = 1.0 + 0.75 * ope * nu * chi;
@@ -56,8 +60,8 @@ double GranularGas::number_density(double p, double T) const {
     const double disc = std::sqrt(B * B - 4.0 * A * Cq);
     // The positive root; B > 0 here (a >= lhs(nu_f) > nu_c), so use the form without cancellation.
     double delta = (2.0 * (-Cq)) / (B + disc);
-    delta = std::min(std::max(delta, 0.0), nuc - nuf);
-    if (delta <= 0) delta = 1e-300;  // p = infinity only; nu stays below nu_c
+    // Keep nu a few ulps below nu_c even for absurd pressures, so chi stays finite.
+    delta = std::min(std::max(delta, 1e-15), nuc - nuf);
     return to_n * (nuc - delta);
   }
   // Below freezing: safeguarded Newton on [0, nu_f], starting from the ideal gas.
