@@ -250,7 +250,7 @@ TEST_CASE("unparsable TOML is an InputError with the line", "[scene]") {
   CHECK_THROWS_AS(load_scene("/nonexistent/scene.toml"), InputError);
 }
 
-TEST_CASE("--set overrides", "[scene]") {
+TEST_CASE("scene overrides (--set KEY=VALUE)", "[scene]") {
   SECTION("valid overrides change the value and are remembered") {
     const Scene s = default_scene({"piston.frequency=20", "grains.layers=3", "restitution.law=constant",
                                    "restitution.r=0.7", "gravity.g=0", "run.seed=7"});
