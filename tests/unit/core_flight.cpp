@@ -382,3 +382,35 @@ TEST_CASE("piston contact with an unbounded horizon (t_max = inf)", "[flight]") 
     if (g == 0 && f.v > piston_max_speed(p)) CHECK(t_inf == no_contact);
   }
 }
+
+TEST_CASE("touching conventions: approaching -> now, receding -> not now, round-off overlap", "[flight]") {
+  const double r = 0.001, z_lid = 0.05, g = 9.8;
+  SECTION("lid") {
+    for (double overlap : {0.0, 1e-16, -1e-16, 0.5 * contact_tolerance(2 * r)}) {
+      INFO("overlap " << overlap);
+      const double z = z_lid - r + overlap;
+      CHECK(next_lid_contact(Flight{1.0, z, 0.5, g}, r, z_lid, 2.0) == 1.0);   // moving up into the lid
+      CHECK(next_lid_contact(Flight{1.0, z, -0.5, g}, r, z_lid, 2.0) == no_contact);  // leaving it
+      CHECK(next_lid_contact(Flight{1.0, z, -0.5, 0.0}, r, z_lid, 2.0) == no_contact);
+      CHECK(next_lid_contact(Flight{1.0, z, 0.0, g}, r, z_lid, 2.0) == no_contact);  // apex at the lid
+    }
+    // A straight flight up meets the lid once, at gap / speed.
+    CHECK(next_lid_contact(Flight{0.0, z_lid - r - 0.01, 1.0, 0.0}, r, z_lid, 1.0) == Approx(0.01).epsilon(1e-13));
+  }
+  SECTION("pistons") {
+    const ParabolicPiston para{0.025, 20};
+    const SinePiston sine{0.025, 20};
+    for (const PistonMotion& p : {PistonMotion{para}, PistonMotion{sine}}) {
+      for (double t0 : {0.0123, 0.031, 1.7777}) {
+        for (double overlap : {0.0, 1e-16, -1e-16}) {
+          INFO("t0 = " << t0 << ", overlap " << overlap);
+          const double z = piston_position(p, t0) + r - overlap, vp = piston_velocity(p, t0);
+          CHECK(next_piston_contact(Flight{t0, z, vp - 0.3, g}, r, p, t0 + 0.2) == t0);
+          const double later = next_piston_contact(Flight{t0, z, vp + 0.3, g}, r, p, t0 + 0.5);
+          CHECK(later > t0 + 1e-3);  // it leaves, then comes down again under gravity
+          CHECK(std::isfinite(later));
+        }
+      }
+    }
+  }
+}
