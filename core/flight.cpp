@@ -22,8 +22,12 @@ double first_closing_root(double c0, double c1, double c2, double tau_max, doubl
     // Roots of c2 t^2 + c1 t + c0 with c2 < 0: the larger root is where the gap closes again.
     const double disc = c1 * c1 - 4.0 * c2 * c0;
     // No real root: the gap peaks below zero, so it never opens (an overlap by round-off, pulled
-    // back in): the contact is now, or the disk would tunnel into the wall.
-    if (disc < 0) return 0.0;
+    // back in). The contact is where it stops receding (the peak, touching and at relative rest,
+    // then approaching): without it the disk would tunnel into the wall.
+    if (disc < 0) {
+      const double tau_peak = -c1 / (2.0 * c2);
+      return tau_peak <= tau_max ? tau_peak : no_contact;
+    }
     const double sq = std::sqrt(disc);
     // q has the sign of c1 (>= 0 here), so no cancellation.
     const double q = -0.5 * (c1 + sq);
@@ -150,9 +154,13 @@ double next_piston_contact(const Flight& f, double radius, const SinePiston& p, 
   // Touching and approaching (or at relative rest and accelerating into the piston): now.
   const double k0 = sg.curvature(f.t);
   const bool closing_now = r0 < 0 || (r0 == 0 && k0 < 0);
-  // Receding so slowly that the gap peaks below zero (first_closing_root's disc < 0): also now.
-  const bool never_opens = r0 > 0 && k0 < 0 && g0 + r0 * r0 / (-2.0 * k0) < 0;
-  if (g0 <= tol && (closing_now || never_opens)) return f.t;
+  if (g0 <= tol && closing_now) return f.t;
+  // Receding so slowly that the gap peaks below zero (first_closing_root's disc < 0): the contact is
+  // at the peak, where it starts approaching.
+  if (g0 <= tol && r0 > 0 && k0 < 0 && g0 + r0 * r0 / (-2.0 * k0) < 0) {
+    const double t_peak = f.t + r0 / -k0;
+    return t_peak <= t_max ? t_peak : no_contact;
+  }
   if (p.stroke == 0) {
     const double tau = first_closing_root(g0, r0, -0.5 * f.g, t_max - f.t, tol);
     return tau == no_contact ? no_contact : f.t + tau;

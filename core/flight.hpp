@@ -27,8 +27,8 @@ struct Flight {
 
 // Smallest tau in [0, tau_max] at which the gap s(tau) = c0 + c1 tau + c2 tau^2 closes, i.e.
 // s(tau) = 0 with s'(tau) < 0. A touching gap (|c0| <= tol) that is closing counts as tau = 0;
-// a touching gap that is opening does not, unless it peaks below zero (never opens: 0). An overlapping
-// closing gap (c0 < -tol) also gives 0.
+// a touching gap that is opening does not; if it peaks below zero (never opens) the contact is at the
+// peak, where it starts closing. An overlapping closing gap (c0 < -tol) also gives 0.
 // Roots are computed without cancellation. Returns +inf if none.
 double first_closing_root(double c0, double c1, double c2, double tau_max, double tol);
 

@@ -50,8 +50,12 @@ template <class Gap>
 double brute_force_contact(const Gap& G, double t0, double t_max, double tol, int steps, std::vector<double> hints) {
   const double g0 = G.gap(t0), r0 = G.rate(t0), k0 = G.curvature(t0);
   if (g0 <= tol && (r0 < 0 || (r0 == 0 && k0 < 0))) return t0;
-  // Touching and receding so slowly that the gap peaks below zero: it never opens, contact now.
-  if (g0 <= tol && r0 > 0 && k0 < 0 && g0 + r0 * r0 / (-2 * k0) < 0) return t0;
+  // Touching and receding so slowly that the gap peaks below zero: it never opens; the contact is
+  // where it stops receding (then touching and approaching).
+  if (g0 <= tol && r0 > 0 && k0 < 0 && g0 + r0 * r0 / (-2 * k0) < 0) {
+    const double t_peak = t0 + r0 / -k0;
+    return t_peak <= t_max ? t_peak : no_contact;
+  }
   if (g0 <= tol && r0 > 0 && k0 < 0) {
     // It opens, then closes again very soon: resolve that excursion.
     const double t_peak = t0 + r0 / -k0;
@@ -203,6 +207,9 @@ TEST_CASE("first_closing_root: edge cases", "[flight]") {
   CHECK(first_closing_root(0.0, 2.0, -4.0, 10.0, tol) == Approx(0.5).epsilon(1e-15));
   CHECK(first_closing_root(0.5 * tol, 2.0, -4.0, 10.0, tol) == Approx(0.5).epsilon(1e-12));
   CHECK(first_closing_root(0.0, 2.0, -4.0, 0.4, tol) == inf);  // beyond tau_max
+  // Overlapping by round-off and receding too slowly to open: the contact is at the peak of the gap.
+  CHECK(first_closing_root(-1e-15, 1e-9, -1.0, 1.0, tol) == Approx(5e-10).epsilon(1e-15));
+  CHECK(first_closing_root(-1e-15, 1e-9, -1.0, 1e-10, tol) == inf);
   CHECK(first_closing_root(0.0, 0.0, 1.0, 1.0, tol) == inf);   // at rest, accelerating away
   CHECK(first_closing_root(0.0, 0.0, 0.0, 1.0, tol) == inf);   // at rest, touching forever
   // Open gap, straight flight.
