@@ -1,8 +1,134 @@
+// `vgas bench dsmc`: particle-steps and collisions per second of the DSMC level on one core
+// (issue 4, "Speed"), for 1e4, 1e5 and 1e6 simulated disks:
+//  - "standard": the case comparable with other DSMC codes: elastic, gravity-free, ~10 simulated
+//    disks per cell, ~0.07 collisions per disk per step, a periodic box (streaming, sort, collide);
+//  - "vibrated": the default scene (n = 2, f = 20 Hz, r(v), gravity) with dsmc.sim_per_real set to
+//    reach the simulated disk count (full run: walls, graded cells, measurements).
+// Prints figures, never fails a build.
+#include <fmt/core.h>
+
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <string>
+#include <vector>
+
 #include "bench/bench.hpp"
-#include "core/errors.hpp"
+#include "core/scene_io.hpp"
+#include "dsmc/periodic_box.hpp"
+#include "dsmc/solve.hpp"
 
 namespace vgas::bench {
+namespace {
 
-int run_dsmc(const BenchOptions&) { throw NotBuilt("vgas bench dsmc"); }
+// CPU seconds of this process: the machine is shared, so rates per CPU second of one core are the
+// figures that mean something (wall seconds are reported beside them).
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+struct Row {
+  std::string kind;
+  long long sim_disks = 0;
+  double particle_steps_per_s = 0, collisions_per_s = 0, collisions_per_disk_step = 0, disks_per_cell = 0;
+  double acceptance = 0, cpu_s = 0;
+  long long steps = 0;
+};
+
+Row standard_case(int sims, double particle_steps_budget) {
+  // Cells of 2 d on a side at area fraction 0.05 (mean free path ~ 5 d), weight chosen for 10
+  // simulated disks per cell; dt = 0.07 / (Enskog collision frequency).
+  const double d = 0.002;
+  const int cells_side = static_cast<int>(std::lround(std::sqrt(sims / 10.0)));
+  dsmc::PeriodicBoxSpec s;
+  s.sim_disks = sims;
+  s.columns = s.rows = cells_side;
+  s.width = s.height = 2.0 * d * cells_side;
+  s.area_fraction = 0.05;
+  s.law = ConstantRestitution{1.0};
+  s.speed = 1.0;
+  dsmc::PeriodicBox box(s);
+  const double dt = 0.07 / box.collision_frequency();
+  box.advance(dt, 3);  // warm-up (first touches of memory)
+  const auto c0 = box.tally();
+  const int steps = std::max(5, static_cast<int>(particle_steps_budget / sims));
+  const double t0 = cpu_seconds();
+  box.advance(dt, steps);
+  const double cpu = cpu_seconds() - t0;
+  const auto c1 = box.tally();
+  Row r;
+  r.kind = "standard";
+  r.sim_disks = sims;
+  r.steps = steps;
+  r.cpu_s = cpu;
+  const double coll = static_cast<double>(c1.collisions - c0.collisions);
+  r.particle_steps_per_s = double(steps) * sims / cpu;
+  r.collisions_per_s = coll / cpu;
+  r.collisions_per_disk_step = 2.0 * coll / (double(steps) * sims);
+  r.disks_per_cell = double(sims) / (cells_side * cells_side);
+  r.acceptance = coll / std::max(1.0, double(c1.candidates - c0.candidates));
+  return r;
+}
+
+Row vibrated_case(int sims, int cycles) {
+  const Scene base = default_scene();
+  const double spr = double(sims) / base.disk_count();
+  const Scene s = default_scene({fmt::format("dsmc.sim_per_real={}", spr), fmt::format("run.cycles={}", cycles),
+                                 "run.transient=1", "run.batches=2"});
+  Progress quiet;
+  const double t0 = cpu_seconds();
+  const Result res = dsmc::solve(s, RunControl{}, quiet);
+  const double cpu = cpu_seconds() - t0;
+  Row r;
+  r.kind = "vibrated";
+  r.sim_disks = static_cast<long long>(res.diagnostics.at("sim_disks"));
+  r.steps = res.cost.steps;
+  r.cpu_s = cpu;
+  r.particle_steps_per_s = double(res.cost.steps) * res.diagnostics.at("sim_disks") / cpu;
+  r.collisions_per_s = res.diagnostics.at("collisions") / cpu;
+  r.collisions_per_disk_step = res.diagnostics.at("collisions_per_disk_per_step");
+  r.disks_per_cell = res.diagnostics.at("sim_disks") / std::max(1.0, res.diagnostics.at("mean_cells"));
+  r.acceptance = res.diagnostics.at("acceptance");
+  return r;
+}
+
+void print(const Row& r) {
+  fmt::print("  {:<9} {:>8d} sim disks {:>10.3g} particle-steps/s {:>10.3g} collisions/s  {:>6.3f} coll/disk/step "
+             "{:>6.1f} disks/cell  acceptance {:>5.3f}  ({} steps, {:.2f} CPU s)\n",
+             r.kind, r.sim_disks, r.particle_steps_per_s, r.collisions_per_s, r.collisions_per_disk_step,
+             r.disks_per_cell, r.acceptance, r.steps, r.cpu_s);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int run_dsmc(const BenchOptions& options) {
+  const bool quick = options.quick;
+  fmt::print("vgas bench dsmc: one core, rates per CPU second{}\n", quick ? " (quick)" : "");
+  std::vector<Row> rows;
+  auto add = [&rows](Row r) {
+    print(r);
+    rows.push_back(std::move(r));
+  };
+  const std::vector<int> sizes = quick ? std::vector<int>{10000, 100000} : std::vector<int>{10000, 100000, 1000000};
+  fmt::print("standard case: elastic, no gravity, periodic box, ~10 disks per cell, ~0.07 collisions per disk per step\n");
+  for (int n : sizes) add(standard_case(n, quick ? 5e6 : 1e8));
+  fmt::print("vibrated box: default scene (n = 2, f = 20 Hz, r(v), gravity), dsmc.sim_per_real scaled\n");
+  for (int n : sizes) add(vibrated_case(n, quick ? 2 : (n >= 1000000 ? 2 : 10)));
+  if (options.json) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const Row& r : rows)
+      j.push_back({{"case", r.kind}, {"sim_disks", r.sim_disks}, {"particle_steps_per_s", r.particle_steps_per_s},
+                   {"collisions_per_s", r.collisions_per_s}, {"collisions_per_disk_per_step", r.collisions_per_disk_step},
+                   {"disks_per_cell", r.disks_per_cell}, {"acceptance", r.acceptance}, {"steps", r.steps},
+                   {"cpu_s", r.cpu_s}});
+    std::ofstream(*options.json) << j.dump(2) << "\n";
+  }
+  return 0;
+}
 
 }  // namespace vgas::bench

@@ -1,0 +1,73 @@
+#pragma once
+// The collision cells of the DSMC level (PHYSICS.md §6): rows along z with arbitrary (graded) edges,
+// each row split into `columns` equal columns over the periodic width (columns = 1: cells spanning
+// the full width). x is always periodic; z is periodic only for the homogeneous test box.
+//
+// Each cell knows its "reach": the cells that can hold the partner of a disk in it, i.e. every cell
+// within one diameter (the Enskog partner sits at distance d, PHYSICS.md §6). The majorants of the
+// collision rate are maxima over the reach.
+#include <cmath>
+#include <vector>
+
+namespace vgas::dsmc {
+
+class CellGrid {
+ public:
+  // `z_edges` ascending (rows k span [z_edges[k], z_edges[k+1])); `reach` = d.
+  CellGrid(std::vector<double> z_edges, int columns, double width, double reach, bool periodic_z);
+
+  int rows() const { return static_cast<int>(edges_.size()) - 1; }
+  int columns() const { return columns_; }
+  int cells() const { return rows() * columns_; }
+  double width() const { return width_; }
+  double column_width() const { return column_width_; }
+  double z_lo() const { return edges_.front(); }
+  double z_hi() const { return edges_.back(); }
+  double row_lo(int k) const { return edges_[k]; }
+  double row_hi(int k) const { return edges_[k + 1]; }
+  const std::vector<double>& edges() const { return edges_; }
+
+  // Row of a height inside [z_lo, z_hi) (clamped to the first/last row outside).
+  int row_of_clamped(double z) const {
+    int f = static_cast<int>((z - edges_.front()) * inv_fine_);
+    f = f < 0 ? 0 : (f >= fine_bins_ ? fine_bins_ - 1 : f);
+    int k = fine_to_row_[f];
+    while (k > 0 && z < edges_[k]) --k;  // the fine lookup is a hint; the edges are exact
+    while (k + 1 < rows() && z >= edges_[k + 1]) ++k;
+    return k;
+  }
+  int column_of(double x) const {
+    int c = static_cast<int>(x * inv_column_width_);
+    return c < 0 ? 0 : (c >= columns_ ? columns_ - 1 : c);
+  }
+  // Cell of a disk centre (clamped into the grid: disks are always inside the box).
+  int cell_of_disk(double x, double z) const { return row_of_clamped(z) * columns_ + column_of(x); }
+  // Cell of an arbitrary point (e.g. where an Enskog partner must sit): x wraps; z wraps for a
+  // periodic grid, otherwise -1 outside [z_lo, z_hi) (no partner beyond a wall).
+  int cell_of_point(double x, double z) const {
+    if (x < 0 || x >= width_) x -= width_ * std::floor(x / width_);
+    if (z < edges_.front() || z >= edges_.back()) {
+      if (!periodic_z_) return -1;
+      const double h = edges_.back() - edges_.front();
+      z -= h * std::floor((z - edges_.front()) / h);
+      if (z >= edges_.back()) z = edges_.front();
+    }
+    return row_of_clamped(z) * columns_ + column_of(x);
+  }
+
+  // Rows and columns within one reach of row k / column c (including themselves).
+  const std::vector<int>& rows_in_reach(int k) const { return row_reach_[k]; }
+  const std::vector<int>& columns_in_reach(int c) const { return column_reach_[c]; }
+
+ private:
+  std::vector<double> edges_;
+  int columns_;
+  double width_, column_width_, inv_column_width_;
+  bool periodic_z_;
+  int fine_bins_ = 1;
+  double inv_fine_ = 0;
+  std::vector<int> fine_to_row_;
+  std::vector<std::vector<int>> row_reach_, column_reach_;
+};
+
+}  // namespace vgas::dsmc

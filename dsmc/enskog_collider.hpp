@@ -1,0 +1,159 @@
+#pragma once
+// The Enskog DSMC collision step (PHYSICS.md §6; Montanero & Santos, PRE 54, 438, 1996; Frezzotti,
+// Phys. Fluids 9, 1329, 1997). Per cell c with N_c simulated disks,
+//   M_c = 1/2 N_c 2 pi d (chi n)_max w_max dt
+// candidate pairs (randomly rounded); for each: i uniform in c, s uniform on the circle, partner j
+// uniform in the cell holding x_i + d s; accepted with probability
+//   chi(nu at x_i + d s / 2) n(cell of j) Theta(G) G / ((chi n)_max w_max),  G = (v_i - v_j).s.
+// n is the REAL number density (weight * simulated count / area). The majorants are exact bounds
+// over the cell's reach, refreshed every step: w_max = dev_c + max_c' (|u_c - u_c'| + dev_c'),
+// dev = the largest |v - u| in a cell, so |v_i - v_j| <= w_max; post-collision velocities inside
+// the step can exceed it (rarely): such candidates are counted as violations (acceptance capped at 1).
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "core/kinetic.hpp"
+#include "dsmc/cell_grid.hpp"
+#include "dsmc/cell_sort.hpp"
+#include "dsmc/pair_collision.hpp"
+#include "dsmc/particle_arrays.hpp"
+#include "dsmc/random_stream.hpp"
+
+namespace vgas::dsmc {
+
+// Cap of the area fraction used in chi, below random close packing where chi diverges (PHYSICS.md §4).
+inline constexpr double chi_area_fraction_cap = 0.81;
+
+inline double norm(double a, double b) { return std::sqrt(a * a + b * b); }
+
+struct CollisionTally {
+  long long candidates = 0;
+  long long collisions = 0;
+  long long violations = 0;  // candidates whose acceptance probability exceeded 1
+  double dissipated = 0;     // J, in simulated-disk units
+  // The largest local Enskog collision frequency 2 n d chi sqrt(pi T/m) over the cells holding at
+  // least `rate_min_count` disks (T from the cell's own velocity scatter): sets the time step.
+  double peak_rate = 0;
+  void clear() { *this = CollisionTally{}; }
+};
+
+template <class Law, bool Spin>
+class EnskogCollider {
+ public:
+  EnskogCollider(double diameter, double mass, Law law, RoughContact rough = {-1.0, 0.5, 0.0})
+      : d_(diameter), m_(mass), law_(law), rough_(rough) {
+    rough_.diameter = diameter;
+  }
+
+  // `density` holds the real number density of every cell (1/m^2).
+  void collide(ParticleArrays& p, const CellGrid& grid, const CellOccupancy& occ, const std::vector<double>& density,
+               double dt, RandomStream& rng, CollisionTally& tally);
+
+  // Per-cell values of the last step (for diagnostics and tests).
+  const std::vector<double>& chi() const { return chi_; }
+  // Cells with fewer disks do not enter CollisionTally::peak_rate (too noisy).
+  void set_rate_min_count(int n) { rate_min_count_ = n; }
+
+ private:
+  double cell_moments(const ParticleArrays& p, const CellOccupancy& occ, const std::vector<double>& density);
+
+  double d_, m_;
+  Law law_;
+  RoughContact rough_;
+  int rate_min_count_ = 10;
+  std::vector<double> ux_, uz_, dev_, chi_;
+};
+
+template <class Law, bool Spin>
+double EnskogCollider<Law, Spin>::cell_moments(const ParticleArrays& p, const CellOccupancy& occ,
+                                               const std::vector<double>& density) {
+  const int cells = static_cast<int>(occ.count.size());
+  double peak = 0;
+  ux_.resize(cells), uz_.resize(cells), dev_.resize(cells), chi_.resize(cells);
+  for (int c = 0; c < cells; ++c) {
+    const int a = occ.start[c], n = occ.count[c];
+    double sx = 0, sz = 0;
+    for (int i = a; i < a + n; ++i) sx += p.vx[i], sz += p.vz[i];
+    const double ux = n > 0 ? sx / n : 0.0, uz = n > 0 ? sz / n : 0.0;
+    double dev2 = 0, sum2 = 0;
+    for (int i = a; i < a + n; ++i) {
+      const double dx = p.vx[i] - ux, dz = p.vz[i] - uz;
+      const double c2 = dx * dx + dz * dz;
+      dev2 = std::max(dev2, c2);
+      sum2 += c2;
+    }
+    ux_[c] = ux, uz_[c] = uz, dev_[c] = std::sqrt(dev2);
+    const double nu = std::min(area_fraction_of(density[c], d_), chi_area_fraction_cap);
+    chi_[c] = pair_correlation(nu);
+    if (n >= rate_min_count_) {
+      const double T_over_m = 0.5 * sum2 / (n - 1);  // per degree of freedom
+      peak = std::max(peak, 2.0 * density[c] * d_ * chi_[c] * std::sqrt(std::numbers::pi * T_over_m));
+    }
+  }
+  return peak;
+}
+
+template <class Law, bool Spin>
+void EnskogCollider<Law, Spin>::collide(ParticleArrays& p, const CellGrid& grid, const CellOccupancy& occ,
+                                        const std::vector<double>& density, double dt, RandomStream& rng,
+                                        CollisionTally& tally) {
+  tally.peak_rate = std::max(tally.peak_rate, cell_moments(p, occ, density));
+  const int cols = grid.columns();
+  const double rate_factor = std::numbers::pi * d_ * dt;  // 1/2 * 2 pi d dt
+  for (int c = 0; c < grid.cells(); ++c) {
+    const int nc = occ.count[c];
+    if (nc == 0) continue;
+    const int row = c / cols, col = c % cols;
+    double chi_max = 0, n_max = 0, far = 0;
+    for (int k : grid.rows_in_reach(row))
+      for (int q : grid.columns_in_reach(col)) {
+        const int cc = k * cols + q;
+        if (occ.count[cc] == 0) continue;
+        chi_max = std::max(chi_max, chi_[cc]);
+        n_max = std::max(n_max, density[cc]);
+        const double du = norm(ux_[c] - ux_[cc], uz_[c] - uz_[cc]);
+        far = std::max(far, du + dev_[cc]);
+      }
+    const double w_max = dev_[c] + far;
+    const double majorant = chi_max * n_max * w_max;
+    if (!(majorant > 0)) continue;
+    const double expected = rate_factor * nc * majorant;
+    const long long m = static_cast<long long>(expected + rng.uniform());
+    tally.candidates += m;
+    const double inv_majorant = 1.0 / majorant;
+    const int a = occ.start[c];
+    for (long long k = 0; k < m; ++k) {
+      const std::uint64_t bits = rng.word();  // low half picks i, high half picks j
+      const int i = a + static_cast<int>(RandomStream::index_from(static_cast<std::uint32_t>(bits), nc));
+      double sx, sz;
+      rng.unit_vector(sx, sz);
+      const int cp = grid.cell_of_point(p.x[i] + d_ * sx, p.z[i] + d_ * sz);
+      if (cp < 0) continue;
+      const int np = occ.count[cp];
+      if (np == 0) continue;
+      const int j = occ.start[cp] + static_cast<int>(RandomStream::index_from(static_cast<std::uint32_t>(bits >> 32), np));
+      if (j == i) continue;
+      const double G = (p.vx[i] - p.vx[j]) * sx + (p.vz[i] - p.vz[j]) * sz;
+      if (G <= 0) continue;
+      int cm = grid.cell_of_point(p.x[i] + 0.5 * d_ * sx, p.z[i] + 0.5 * d_ * sz);
+      if (cm < 0) cm = c;
+      const double accept = chi_[cm] * density[cp] * G * inv_majorant;
+      if (accept > 1.0) ++tally.violations;
+      if (rng.uniform() >= accept) continue;
+      ++tally.collisions;
+      if constexpr (Spin) {
+        tally.dissipated += collide_rough(law_, rough_, m_, sx, sz, G, p.vx[i], p.vz[i], p.spin[i], p.vx[j], p.vz[j],
+                                          p.spin[j]);
+      } else {
+        tally.dissipated += collide_smooth(law_, m_, sx, sz, G, p.vx[i], p.vz[i], p.vx[j], p.vz[j]);
+      }
+      // Keep the bounds of the two cells valid for the cells still to come.
+      dev_[c] = std::max(dev_[c], norm(p.vx[i] - ux_[c], p.vz[i] - uz_[c]));
+      dev_[cp] = std::max(dev_[cp], norm(p.vx[j] - ux_[cp], p.vz[j] - uz_[cp]));
+    }
+  }
+}
+
+}  // namespace vgas::dsmc

@@ -1,0 +1,400 @@
+#include "dsmc/vibrated_box.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "core/errors.hpp"
+#include "core/kinetic.hpp"
+
+namespace vgas::dsmc {
+
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr int max_steps_per_cycle = 2000000;
+constexpr int rebuild_every_cycle_until = 10;  // cycles; then every `rebuild_interval` cycles
+constexpr int rebuild_interval = 10;
+
+int simulated_count(const Scene& s) {
+  const double n = std::round(s.dsmc.sim_per_real * s.disk_count());
+  if (n > 5e7)
+    throw InputError(s.source_file, "dsmc.sim_per_real",
+                     fmt::format("gives {:.3g} simulated disks; allowed: sim_per_real * N <= 5e7", n));
+  return std::max(1, static_cast<int>(n));
+}
+
+// Columns of the cells: the scene's dsmc.cells_x, or when the scene asks for horizontal structure
+// (clustering) about five diameters per column, keeping >= 8 rows' worth of disks [choice].
+int cell_columns(const Scene& s, int sims) {
+  if (s.dsmc.cells_x > 0) return s.dsmc.cells_x;
+  if (!s.measure.clustering) return 1;
+  const int by_width = static_cast<int>(s.box.width / (5.0 * s.grains.diameter));
+  const int by_count = sims / (8 * s.dsmc.min_per_cell);
+  return std::max(1, std::min(by_width, by_count));
+}
+
+int fine_bins(double height, double d) {
+  return static_cast<int>(std::clamp(std::ceil(height / (d / 16.0)), 64.0, 20000.0));
+}
+
+}  // namespace
+
+VibratedBox::VibratedBox(const Scene& scene, const RunControl& control, Progress& progress)
+    : scene_(scene),
+      control_(control),
+      progress_(progress),
+      real_disks_(scene.disk_count()),
+      weight_(static_cast<double>(scene.disk_count()) / simulated_count(scene)),
+      diameter_(scene.grains.diameter),
+      radius_(0.5 * scene.grains.diameter),
+      mass_(scene.grains.mass),
+      width_(scene.box.width),
+      z_lid_(scene.lid_height()),
+      period_(scene.period()),
+      g_(scene.gravity_g()),
+      columns_(cell_columns(scene, simulated_count(scene))),
+      streamer_(scene_),
+      rng_(scene.run.seed),
+      histogram_(-0.5 * scene.piston.stroke + 0.5 * scene.grains.diameter, scene.lid_height() - 0.5 * scene.grains.diameter,
+                 fine_bins(scene.lid_height() + 0.5 * scene.piston.stroke - scene.grains.diameter, scene.grains.diameter)),
+      measurements_(scene_, weight_, simulated_count(scene)) {
+  knobs_.cell_per_mfp = scene.dsmc.cell_per_mfp;
+  knobs_.min_per_cell = scene.dsmc.min_per_cell;
+  knobs_.columns = columns_;
+  knobs_.diameter = diameter_;
+  knobs_.mass = mass_;
+  knobs_.weight = weight_;
+  knobs_.width = width_;
+  knobs_.gravity = g_;
+  p_.resize(simulated_count(scene), scene.rotation.has_value());
+  if (scene.tc)
+    result_.messages["tc"] = "[tc] ignored: the TC model is an event-driven remedy for inelastic collapse, which "
+                             "the DSMC collision step cannot produce";
+}
+
+void VibratedBox::place_initial_disks() {
+  const double zp = piston_position(scene_.piston_motion(), 0.0) + radius_;
+  const double top = z_lid_ - radius_;
+  double hi = top;
+  if (scene_.initial.region == InitialSpec::Region::bed)
+    hi = std::min(top, zp + 2.0 * std::max(scene_.bed_height(), diameter_));
+  const double V = scene_.piston_speed();
+  const double speed = scene_.initial.speed ? *scene_.initial.speed : (V > 0 ? 0.5 * V : 0.1);
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    p_.x[i] = rng_.uniform() * width_;
+    p_.z[i] = zp + rng_.uniform() * (hi - zp);
+    p_.vx[i] = speed * rng_.normal();
+    p_.vz[i] = speed * rng_.normal();
+  }
+  if (p_.has_spin()) {
+    const double q = scene_.rotation->inertia;
+    const double spin_scale = speed / (std::sqrt(q) * radius_);  // equipartition with translation
+    for (double& w : p_.spin) w = spin_scale * rng_.normal();
+  }
+}
+
+void VibratedBox::sample_histogram() {
+  for (std::size_t i = 0; i < p_.size(); ++i) histogram_.add(p_.z[i], p_.vx[i] * p_.vx[i] + p_.vz[i] * p_.vz[i]);
+  histogram_.close_sample(streamer_.lowest_centre(t_));
+}
+
+void VibratedBox::plan_grid() {
+  grid_.emplace(plan_row_edges(histogram_, knobs_), columns_, width_, diameter_, false);
+  cell_density_.assign(grid_->cells(), 0.0);
+  const double tau = shortest_collision_time(histogram_, grid_->edges(), knobs_);
+  histogram_rate_ = std::isfinite(tau) && tau > 0 ? 1.0 / tau : 0.0;
+  histogram_.clear();
+  ++rebuilds_;
+}
+
+int VibratedBox::steps_for(double time, double rate) {
+  // Time step (PHYSICS.md §6): <= dt_per_collision x the shortest local collision time and
+  // <= period / steps_per_period.
+  double k = std::ceil(time / period_ * scene_.dsmc.steps_per_period - 1e-9);
+  if (rate > 0) k = std::max(k, std::ceil(time * rate / scene_.dsmc.dt_per_collision));
+  if (k > max_steps_per_cycle) k = max_steps_per_cycle, ++steps_cap_hits_;
+  return std::max(1, static_cast<int>(k));
+}
+
+void VibratedBox::update_cell_density() {
+  // Real density per cell: weight x simulated count / open area, the open height of the rows the
+  // piston sweeps being what lies above the lowest possible centre (at least a tenth of the row,
+  // so that a sliver does not fake a huge density) [choice].
+  const double low = streamer_.lowest_centre(t_);
+  const int cols = grid_->columns(), rows = grid_->rows();
+  const double cw = grid_->column_width();
+  int first = 0;  // the row the piston is in
+  while (first + 1 < rows && grid_->row_hi(first) <= low) ++first;
+  for (int k = first; k < rows; ++k) {
+    const double lo = grid_->row_lo(k), hi = grid_->row_hi(k);
+    const double factor = weight_ / ((hi - std::max(lo, low)) * cw);
+    for (int c = k * cols; c < (k + 1) * cols; ++c) cell_density_[c] = factor * occ_.count[c];
+  }
+  for (int k = 0; k < first; ++k)
+    for (int c = k * cols; c < (k + 1) * cols; ++c) cell_density_[c] = 0.0;  // under the piston: empty
+  // A row the piston leaves less than half open is pooled with the row above for its density, so
+  // that a sliver does not fake a huge density (and a huge majorant for its neighbours) [choice].
+  const double open = grid_->row_hi(first) - std::max(grid_->row_lo(first), low);
+  if (first + 1 < rows && open < 0.5 * (grid_->row_hi(first) - grid_->row_lo(first))) {
+    const double h = grid_->row_hi(first + 1) - grid_->row_lo(first + 1) + open;
+    for (int q = 0; q < cols; ++q) {
+      const int a = first * cols + q, b = (first + 1) * cols + q;
+      const double n = weight_ * (occ_.count[a] + occ_.count[b]) / (h * cw);
+      cell_density_[a] = cell_density_[b] = n;
+    }
+  }
+}
+
+double VibratedBox::stored_energy() const {
+  double e = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    e += 0.5 * mass_ * (p_.vx[i] * p_.vx[i] + p_.vz[i] * p_.vz[i]) + mass_ * g_ * p_.z[i];
+  if (p_.has_spin()) {
+    const double I = scene_.rotation->inertia * mass_ * radius_ * radius_;
+    for (double w : p_.spin) e += 0.5 * I * w * w;
+  }
+  return e;
+}
+
+double VibratedBox::momentum_z() const {
+  double s = 0;
+  for (double v : p_.vz) s += mass_ * v;
+  return s;
+}
+
+void VibratedBox::record_time_series() {
+  double kx = 0, kz = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) kx += mass_ * p_.vx[i] * p_.vx[i], kz += mass_ * p_.vz[i] * p_.vz[i];
+  const double n = static_cast<double>(p_.size());
+  auto& ts = result_.time_series;
+  ts.t.push_back(t_);
+  ts.value["T_total"].push_back(0.5 * (kx + kz) / n);
+  ts.value["T_x"].push_back(kx / n);
+  ts.value["T_z"].push_back(kz / n);
+  ts.value["E"].push_back(weight_ * stored_energy());
+}
+
+void VibratedBox::take_snapshot() {
+  Snapshot s;
+  s.time = t_;
+  s.phase = scene_.piston_phase(t_);
+  s.piston_z = piston_position(scene_.piston_motion(), t_);
+  s.x = p_.x;
+  s.z = p_.z;
+  result_.snapshots.push_back(std::move(s));
+}
+
+template <bool Gravity, class Law, bool Spin>
+double VibratedBox::step(EnskogCollider<Law, Spin>& collider, CycleTotals& cycle) {
+  streamer_.stream<Gravity, Spin>(p_, t_, dt_, cycle.walls);
+  t_ += dt_;
+  const VelocitySums v = sorter_.sort<Spin>(p_, *grid_, occ_);
+  cycle.kinetic_integral += 0.5 * mass_ * (v.vx2 + v.vz2) * dt_;
+  update_cell_density();
+  CollisionTally tally;
+  collider.collide(p_, *grid_, occ_, cell_density_, dt_, rng_, tally);
+  cycle.disk_loss += tally.dissipated;
+  collisions_.candidates += tally.candidates, collisions_.collisions += tally.collisions;
+  collisions_.violations += tally.violations;
+  if (measuring_) {
+    measured_collisions_.candidates += tally.candidates, measured_collisions_.collisions += tally.collisions;
+    measured_collisions_.violations += tally.violations;
+    ++measured_steps_;
+    int occupied = 0;
+    for (int c : occ_.count) occupied += c > 0;
+    occupied_cells_sum_ += occupied;
+  }
+  if (measuring_)
+    max_collisions_per_disk_step_ =
+        std::max(max_collisions_per_disk_step_, 2.0 * tally.collisions / static_cast<double>(p_.size()));
+  ++steps_;
+  return tally.peak_rate;
+}
+
+template <bool Gravity, class Law, bool Spin>
+Result VibratedBox::run_with(const Law& law) {
+  const RoughContact rough{scene_.rotation ? scene_.rotation->tangential : -1.0,
+                           scene_.rotation ? scene_.rotation->inertia : 0.5, diameter_};
+  EnskogCollider<Law, Spin> collider(diameter_, mass_, law, rough);
+  collider.set_rate_min_count(scene_.dsmc.min_per_cell);
+
+  const int transient = scene_.run.transient;
+  const bool until_precise = scene_.run.rel_error.has_value();
+  const int target = until_precise ? scene_.run.max_cycles : scene_.run.cycles;
+  const int batches = scene_.run.batches;
+  progress_.set_total(transient + target, "cycles");
+  const double wall_limit = control_.wall_time ? *control_.wall_time : scene_.run.wall_time ? *scene_.run.wall_time : inf;
+  const int snapshot_count = scene_.measure.snapshots ? scene_.measure.snapshots->count : 0;
+  const int snapshot_spacing = std::max(1, scene_.run.cycles / std::max(snapshot_count, 1));
+  next_series_ = 0;
+
+  int cycle = 0;
+  bool stopped = false;
+  while (!stopped) {
+    measuring_ = cycle >= transient;
+    const int measured = cycle - transient;
+    const bool snapshot_cycle = measuring_ && snapshot_count > 0 && measured % snapshot_spacing == snapshot_spacing / 2 &&
+                                static_cast<int>(result_.snapshots.size()) < snapshot_count;
+    bool snapshot_taken = false;
+    CycleTotals totals;
+    const double e0 = stored_energy(), p0 = momentum_z();
+    const double cycle_end = (cycle + 1) * period_;
+    const int samples = scene_.measure.profiles ? 100 : 30;
+    const int stride = std::max(1, steps_per_cycle_ / samples);
+    int left = steps_per_cycle_, since_sample = 0;
+    double time_since_sample = 0, cycle_peak = 0;
+    while (left > 0) {
+      dt_ = (cycle_end - t_) / left;
+      const double peak = step<Gravity, Law, Spin>(collider, totals);
+      --left;
+      cycle_peak = std::max(cycle_peak, peak);
+      // The gas got denser or hotter than the step was planned for: finer steps for the rest of the cycle.
+      if (left > 0 && peak * dt_ > 2.0 * scene_.dsmc.dt_per_collision) {
+        const int more = steps_for(cycle_end - t_, peak);
+        if (more > left) left = more, ++refinements_;
+      }
+      ++since_sample, time_since_sample += dt_;
+      const bool sample = since_sample >= stride;
+      if (sample) {
+        sample_histogram();
+        if (measuring_) measurements_.sample_profiles(p_, scene_.piston_phase(t_), time_since_sample);
+        since_sample = 0, time_since_sample = 0;
+      }
+      if (scene_.measure.time_series && t_ >= next_series_) {
+        record_time_series();
+        while (next_series_ <= t_) next_series_ += scene_.measure.time_series->interval;
+      }
+      if (snapshot_cycle && !snapshot_taken) {
+        double gap = std::abs(scene_.piston_phase(t_) - scene_.measure.snapshots->phase);
+        gap = std::min(gap, 1.0 - gap);
+        if (gap <= 0.5 * dt_ / period_ + 1e-12) take_snapshot(), snapshot_taken = true;
+      }
+      if ((steps_ & 255) == 0) {
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+        if (wall > wall_limit) {
+          result_.messages["stopped"] = fmt::format("wall time limit of {:g} s reached at t = {:.6g} s (cycle {})", wall_limit, t_, cycle);
+          stopped = true;
+        } else if (control_.cancelled && control_.cancelled()) {
+          result_.messages["stopped"] = fmt::format("cancelled at t = {:.6g} s (cycle {})", t_, cycle);
+          stopped = true;
+        }
+        if (stopped) break;
+      }
+    }
+    if (stopped) {
+      result_.complete = false;
+      break;
+    }
+    t_ = cycle_end;  // remove the round-off of the summed steps
+    totals.energy_change = stored_energy() - e0;
+    totals.momentum_change = momentum_z() - p0;
+    totals.duration = period_;
+    sticks_ += totals.walls.sticks;
+    outside_ = std::max(outside_, totals.walls.outside);
+    if (measuring_) {
+      measurements_.add_cycle(totals);
+      if (scene_.measure.clustering) measurements_.sample_clustering(p_);
+      // Profile batches of whole cycles (one per cycle when the run length is open).
+      const int m = measured + 1;
+      if (until_precise || (static_cast<long long>(m) * batches / scene_.run.cycles !=
+                            static_cast<long long>(m - 1) * batches / scene_.run.cycles))
+        measurements_.next_profile_batch();
+    }
+    ++cycle;
+    progress_.advance_to(cycle);
+    if (cycle <= rebuild_every_cycle_until || cycle % rebuild_interval == 0) plan_grid();
+    steps_per_cycle_ = steps_for(period_, std::max(cycle_peak, histogram_rate_));
+    peak_rate_ = cycle_peak;
+    const int done = cycle - transient;
+    if (done >= target) {
+      if (until_precise) {
+        result_.messages["cap"] = fmt::format("run.max_cycles = {} reached before stderr(P)/P < {:g}",
+                                              scene_.run.max_cycles, *scene_.run.rel_error);
+        result_.diagnostics["rel_error_cap_hit"] = 1;
+      }
+      stopped = true;
+    } else if (until_precise && done >= 2 * batches) {
+      const Estimate P = measurements_.pressure();
+      if (P.known() && std::isfinite(P.stderr_) && P.stderr_ <= *scene_.run.rel_error * std::abs(P.value)) stopped = true;
+    }
+  }
+  result_.diagnostics["cycles_completed"] = cycle;
+  result_.diagnostics["measured_cycles"] = std::max(0, cycle - transient);
+  finish(result_);
+  return result_;
+}
+
+Result VibratedBox::run() {
+  wall_start_ = std::chrono::steady_clock::now();
+  result_.level = "dsmc";
+  result_.scene = scene_;
+  place_initial_disks();
+  sample_histogram();
+  plan_grid();
+  steps_per_cycle_ = steps_for(period_, histogram_rate_);
+  const bool spin = scene_.rotation.has_value();
+  const bool gravity = g_ > 0;
+  auto go = [&](const auto& law) -> Result {
+    using Law = std::decay_t<decltype(law)>;
+    if (gravity) return spin ? run_with<true, Law, true>(law) : run_with<true, Law, false>(law);
+    return spin ? run_with<false, Law, true>(law) : run_with<false, Law, false>(law);
+  };
+  return std::visit(go, scene_.restitution);
+}
+
+void VibratedBox::finish(Result& out) {
+  measurements_.fill(out);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  auto& dg = out.diagnostics;
+  const double ms = static_cast<double>(std::max<long long>(measured_steps_, 1));
+  dg["steps"] = static_cast<double>(steps_);
+  dg["steps_per_cycle"] = steps_per_cycle_;
+  dg["time_step"] = dt_;
+  dg["peak_collision_rate"] = peak_rate_;  // largest local Enskog collision frequency of the last cycle (1/s)
+  dg["dt_over_collision_time"] = dt_ * peak_rate_;
+  dg["step_refinements"] = static_cast<double>(refinements_);
+  dg["steps_cap_hits"] = steps_cap_hits_;
+  dg["collisions"] = static_cast<double>(collisions_.collisions);
+  dg["candidates"] = static_cast<double>(collisions_.candidates);
+  dg["collisions_per_step"] = measured_collisions_.collisions / ms;
+  dg["candidates_per_step"] = measured_collisions_.candidates / ms;
+  dg["collisions_per_disk_per_step"] = 2.0 * measured_collisions_.collisions / ms / static_cast<double>(p_.size());
+  dg["max_collisions_per_disk_per_step"] = max_collisions_per_disk_step_;
+  dg["acceptance"] = measured_collisions_.candidates > 0
+                         ? static_cast<double>(measured_collisions_.collisions) / measured_collisions_.candidates
+                         : 0.0;
+  dg["majorant_refreshes"] = static_cast<double>(steps_);  // (chi n)_max and w_max: every step, every cell
+  dg["majorant_violations"] = static_cast<double>(collisions_.violations);
+  dg["mean_cells"] = occupied_cells_sum_ / ms;  // occupied cells per step
+  dg["cells"] = grid_->cells();
+  dg["cell_rows"] = grid_->rows();
+  dg["cell_columns"] = grid_->columns();
+  dg["grid_rebuilds"] = static_cast<double>(rebuilds_);
+  dg["sim_disks"] = static_cast<double>(p_.size());
+  dg["disks"] = real_disks_;
+  dg["weight"] = weight_;
+  dg["wall_rides"] = static_cast<double>(sticks_);
+  dg["max_outside_over_d"] = outside_ / diameter_;
+  dg["simulated_time"] = t_;
+  dg["particle_steps_per_wall_s"] = wall > 0 ? steps_ * static_cast<double>(p_.size()) / wall : 0.0;
+  dg["collisions_per_wall_s"] = wall > 0 ? collisions_.collisions / wall : 0.0;
+  if (steps_cap_hits_ > 0)
+    out.messages["time_step"] = fmt::format("steps per cycle capped at {} {} times: dt exceeds dt_per_collision x "
+                                            "the collision time", max_steps_per_cycle, steps_cap_hits_);
+  // Invariant (DESIGN.md): nobody outside the box.
+  const double low = streamer_.lowest_centre(t_) - 1e-9 * diameter_, high = streamer_.highest_centre() + 1e-9 * diameter_;
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    if (p_.z[i] < low || p_.z[i] > high || p_.x[i] < 0 || p_.x[i] >= width_)
+      throw RuntimeFailure(fmt::format("dsmc: disk {} outside the box at t = {:.9g} s: x = {:.9g}, z = {:.9g} "
+                                       "(allowed z in [{:.9g}, {:.9g}])", i, t_, p_.x[i], p_.z[i], low, high));
+  out.cost.wall_s = wall;
+  out.cost.steps = steps_;
+  out.cost.events = collisions_.collisions;
+  progress_.finish();
+}
+
+}  // namespace vgas::dsmc
