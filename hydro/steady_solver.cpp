@@ -7,6 +7,7 @@
 #include <sunmatrix/sunmatrix_band.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
@@ -77,7 +78,7 @@ double SteadySolver::residual_norm(const std::vector<double>& y) const {
   return r;
 }
 
-bool SteadySolver::newton(std::vector<double>& y, SolverStats& stats) {
+bool SteadySolver::newton(std::vector<double>& y, SolverStats& stats, bool line_search) {
   const int n = model_.size();
   SUNContext ctx = ctx_of(context_);
   SundialsObjects s;
@@ -93,12 +94,14 @@ bool SteadySolver::newton(std::vector<double>& y, SolverStats& stats) {
   sundials_check(KINSetLinearSolver(s.kinsol, s.linear, s.matrix), "KINSetLinearSolver");
   sundials_check(KINSetFuncNormTol(s.kinsol, options_.tolerance), "KINSetFuncNormTol");
   sundials_check(KINSetScaledStepTol(s.kinsol, 1e-15), "KINSetScaledStepTol");
-  sundials_check(KINSetNumMaxIters(s.kinsol, options_.max_newton_iterations), "KINSetNumMaxIters");
+  // Full steps converge fast or not at all: give them fewer iterations than the line search.
+  sundials_check(KINSetNumMaxIters(s.kinsol, line_search ? options_.max_newton_iterations : 25), "KINSetNumMaxIters");
   sundials_check(KINSetMaxSetupCalls(s.kinsol, 1), "KINSetMaxSetupCalls");  // exact Newton: robust
   // A step may change ln T by a few units per node at most (rms), so that one bad direction cannot
   // throw the iterate into an unphysical corner.
   sundials_check(KINSetMaxNewtonStep(s.kinsol, 3.0 * std::sqrt(double(n))), "KINSetMaxNewtonStep");
-  const int flag = KINSol(s.kinsol, u, KIN_LINESEARCH, scale, scale);
+  if (std::getenv("VGAS_KINSOL_PRINT")) KINSetPrintLevel(s.kinsol, 1);
+  const int flag = KINSol(s.kinsol, u, line_search ? KIN_LINESEARCH : KIN_NONE, scale, scale);
   long iters = 0, fevals = 0;
   KINGetNumNonlinSolvIters(s.kinsol, &iters);
   KINGetNumFuncEvals(s.kinsol, &fevals);
@@ -111,8 +114,9 @@ bool SteadySolver::newton(std::vector<double>& y, SolverStats& stats) {
   // KINSOL may stop on a tiny step with the residual at its round-off floor: accept that floor.
   const bool ok = (flag >= 0) && norm <= 10.0 * options_.tolerance;
   if (std::isfinite(norm) && norm <= residual_norm(y)) y = candidate;
-  if (!ok && stats.failure.empty())
-    stats.failure = fmt::format("Newton (KINSOL flag {}) stopped with residual {:.3g}", flag, norm);
+  if (!ok)
+    stats.failure += fmt::format("{}Newton ({}, KINSOL flag {}) stopped with residual {:.3g}",
+                                 stats.failure.empty() ? "" : "; ", line_search ? "line search" : "full steps", flag, norm);
   return ok;
 }
 
@@ -166,13 +170,14 @@ bool SteadySolver::pseudo_transient(std::vector<double>& y, SolverStats& stats) 
       return false;
     }
     stats.path += fmt::format(">ida({})", stage + 1);
+
     SolverStats attempt;
     std::vector<double> polished = trial;
-    const bool ok = newton(polished, attempt);
+    const bool ok = newton_ladder(polished, attempt);
     stats.newton_iterations += attempt.newton_iterations;
     stats.function_evaluations += attempt.function_evaluations;
     stats.newton_attempts += attempt.newton_attempts;
-    stats.path += ">newton";
+    stats.path += ">" + attempt.path;
     if (ok) {
       y = polished;
       return true;
@@ -184,10 +189,23 @@ bool SteadySolver::pseudo_transient(std::vector<double>& y, SolverStats& stats) 
   return false;
 }
 
+bool SteadySolver::newton_ladder(std::vector<double>& y, SolverStats& stats) {
+  // Full Newton steps first: the dimensionless rows are not balanced well enough for the L2 merit
+  // function of the line search, which then creeps (tests/physics/hydro_barometric.cpp showed 140
+  // damped steps where 4 full ones converge). The line search is the fallback from the same start.
+  std::vector<double> start = y;
+  stats.path += stats.path.empty() ? "newton" : ">newton";
+  if (newton(y, stats, false)) return true;
+  std::vector<double> damped = start;
+  stats.path += ">newton-ls";
+  const bool ok = newton(damped, stats, true);
+  if (ok || residual_norm(damped) < residual_norm(y)) y = damped;
+  return ok;
+}
+
 SolverStats SteadySolver::solve(std::vector<double>& y) {
   SolverStats stats;
-  stats.path = "newton";
-  stats.converged = newton(y, stats);
+  stats.converged = newton_ladder(y, stats);
   if (!stats.converged && options_.allow_pseudo_transient) stats.converged = pseudo_transient(y, stats);
   if (stats.converged) stats.failure.clear();
   stats.residual_norm = residual_norm(y);

@@ -1,6 +1,6 @@
 #pragma once
-// The steady solver (PHYSICS.md §5; Cantera's fallback ladder): Newton with line search and a
-// banded difference-quotient Jacobian (KINSOL); when Newton fails, pseudo-transient continuation of
+// The steady solver (PHYSICS.md §5; Cantera's fallback ladder): Newton with a banded
+// difference-quotient Jacobian (KINSOL), full steps first, then with line search; when Newton fails, pseudo-transient continuation of
 // the energy equation, dT/dt = -(dq/dM + zeta T), integrated by IDA (the z and p rows stay
 // algebraic), with a Newton attempt after each stage of pseudo time; then Newton again. The solver
 // statistics come back as data.
@@ -27,7 +27,7 @@ struct SolverStats {
   int fallbacks_used = 0;      // pseudo-transient stages used
   double residual_norm = 0;    // max-norm of the dimensionless residual at the returned state
   std::string failure;         // why it did not converge (empty when it did)
-  std::string path;            // the ladder taken, e.g. "newton" or "newton>ida(3)>newton"
+  std::string path;            // the ladder taken, e.g. "newton" or "newton>newton-ls>ida(1)>newton"
 };
 
 class SteadySolver {
@@ -42,7 +42,8 @@ class SteadySolver {
   double residual_norm(const std::vector<double>& y) const;
 
  private:
-  bool newton(std::vector<double>& y, SolverStats& stats);
+  bool newton(std::vector<double>& y, SolverStats& stats, bool line_search);
+  bool newton_ladder(std::vector<double>& y, SolverStats& stats);
   bool pseudo_transient(std::vector<double>& y, SolverStats& stats);
   const HydroModel& model_;
   SolverOptions options_;
