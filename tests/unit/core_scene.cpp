@@ -99,6 +99,124 @@ TEST_CASE("defaults are the paper's scene (PHYSICS.md §1)", "[scene]") {
   CHECK(m.measure.snapshots->phase == 0.0);
 }
 
+TEST_CASE("every key reaches its field", "[scene]") {
+  const Scene s = parse_scene(R"(
+[box]
+width = 0.1
+height = 0.04
+[grains]
+diameter = 0.003
+mass = 4e-5
+layers = 1.5
+[piston]
+stroke = 0.02
+frequency = 12
+waveform = "sine"
+[gravity]
+g = 1.62
+[restitution]
+law = "constant"
+r = 0.8
+[wall_restitution]
+law = "velocity-dependent"
+r0 = 0.9
+v0 = 0.5
+[rotation]
+tangential = 0.4
+inertia = 0.4
+[tc]
+time = 7e-6
+[initial]
+region = "box"
+speed = 0.7
+[run]
+cycles = 300
+transient = 30
+seed = 123456
+rel_error = 0.02
+max_cycles = 5000
+batches = 10
+max_events_per_disk_cycle = 1e4
+wall_time = 60
+[measure]
+profiles = { bins = 30, phase_bins = 4 }
+snapshots = { phase = 0.25, count = 3 }
+time_series = { interval = 2e-3 }
+clustering = true
+[dsmc]
+sim_per_real = 2
+cell_per_mfp = 0.5
+dt_per_collision = 0.1
+steps_per_period = 400
+min_per_cell = 30
+cells_x = 8
+[hydro]
+cells = 100
+grading = 5
+tolerance = 1e-8
+sonine = true
+bottom = "lowest"
+)",
+                              "all.toml");
+  CHECK(s.box.width == 0.1);
+  REQUIRE(s.box.height.has_value());
+  CHECK(*s.box.height == 0.04);
+  CHECK(s.grains.diameter == 0.003);
+  CHECK(s.grains.mass == 4e-5);
+  CHECK(s.grains.layers == 1.5);
+  CHECK(s.disk_count() == 50);
+  CHECK(s.piston.stroke == 0.02);
+  CHECK(s.piston.frequency == 12);
+  CHECK(s.piston.waveform == Waveform::sine);
+  CHECK(s.gravity_g() == 1.62);
+  REQUIRE(std::holds_alternative<ConstantRestitution>(s.restitution));
+  CHECK(std::get<ConstantRestitution>(s.restitution).r == 0.8);
+  REQUIRE(s.wall_restitution.has_value());
+  REQUIRE(std::holds_alternative<VelocityDependentRestitution>(s.wall_law()));
+  CHECK(std::get<VelocityDependentRestitution>(s.wall_law()).r0 == 0.9);
+  CHECK(std::get<VelocityDependentRestitution>(s.wall_law()).v0 == 0.5);
+  REQUIRE(s.rotation.has_value());
+  CHECK(s.rotation->tangential == 0.4);
+  CHECK(s.rotation->inertia == 0.4);
+  REQUIRE(s.tc.has_value());
+  CHECK(s.tc->time == 7e-6);
+  CHECK(s.initial.region == InitialSpec::Region::box);
+  REQUIRE(s.initial.speed.has_value());
+  CHECK(*s.initial.speed == 0.7);
+  CHECK(s.run.cycles == 300);
+  CHECK(s.run.transient == 30);
+  CHECK(s.run.seed == 123456u);
+  REQUIRE(s.run.rel_error.has_value());
+  CHECK(*s.run.rel_error == 0.02);
+  CHECK(s.run.max_cycles == 5000);
+  CHECK(s.run.batches == 10);
+  CHECK(s.run.max_events_per_disk_cycle == 1e4);
+  REQUIRE(s.run.wall_time.has_value());
+  CHECK(*s.run.wall_time == 60);
+  REQUIRE(s.measure.profiles.has_value());
+  CHECK(s.measure.profiles->bins == 30);
+  CHECK(s.measure.profiles->phase_bins == 4);
+  REQUIRE(s.measure.snapshots.has_value());
+  CHECK(s.measure.snapshots->phase == 0.25);
+  CHECK(s.measure.snapshots->count == 3);
+  REQUIRE(s.measure.time_series.has_value());
+  CHECK(s.measure.time_series->interval == 2e-3);
+  CHECK(s.measure.clustering);
+  CHECK(s.dsmc.sim_per_real == 2);
+  CHECK(s.dsmc.cell_per_mfp == 0.5);
+  CHECK(s.dsmc.dt_per_collision == 0.1);
+  CHECK(s.dsmc.steps_per_period == 400);
+  CHECK(s.dsmc.min_per_cell == 30);
+  CHECK(s.dsmc.cells_x == 8);
+  CHECK(s.hydro.cells == 100);
+  CHECK(s.hydro.grading == 5);
+  CHECK(s.hydro.tolerance == 1e-8);
+  CHECK(s.hydro.sonine);
+  CHECK(s.hydro.bottom == HydroSpec::Bottom::lowest);
+  // Integers are accepted where a real number goes.
+  CHECK(parse_scene("[piston]\nfrequency = 25\n", "i.toml").piston.frequency == 25.0);
+}
+
 TEST_CASE("derived quantities (PHYSICS.md §1)", "[scene]") {
   const double d = 0.002, A = 0.025, gap = 0.015, g = 9.8;
   SECTION("parabolic piston") {
