@@ -14,7 +14,7 @@ static double to_number(const std::string& s, const std::string& option, const s
     if (used != s.size() || !std::isfinite(v)) throw std::invalid_argument(s);
     return v;
   } catch (const std::exception&) {
-    throw InputError(option, option, "\"" + text + "\" is not a number list; allowed: A:B:STEP, A or A,B,C");
+    throw InputError("command line", option, "\"" + text + "\" is not a number list; allowed: A:B:STEP, A or A,B,C");
   }
 }
 
@@ -24,19 +24,19 @@ std::vector<double> parse_value_range(const std::string& text, const std::string
     std::vector<std::string> parts;
     std::stringstream ss(text);
     for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
-    if (parts.size() != 3) throw InputError(option, option, "\"" + text + "\": allowed form A:B:STEP");
+    if (parts.size() != 3) throw InputError("command line", option, "\"" + text + "\": allowed form A:B:STEP");
     const double a = to_number(parts[0], option, text), b = to_number(parts[1], option, text),
                  step = to_number(parts[2], option, text);
-    if (!(step > 0) || b < a) throw InputError(option, option, "\"" + text + "\": allowed: STEP > 0 and B >= A");
+    if (!(step > 0) || b < a) throw InputError("command line", option, "\"" + text + "\": allowed: STEP > 0 and B >= A");
     const int count = static_cast<int>(std::floor((b - a) / step + 1e-9)) + 1;
     for (int i = 0; i < count; ++i) out.push_back(a + i * step);
   } else {
     std::stringstream ss(text);
     for (std::string p; std::getline(ss, p, ',');) out.push_back(to_number(p, option, text));
   }
-  if (out.empty()) throw InputError(option, option, "empty; allowed: A:B:STEP, A or A,B,C");
+  if (out.empty()) throw InputError("command line", option, "empty; allowed: A:B:STEP, A or A,B,C");
   for (double v : out)
-    if (!(v > 0)) throw InputError(option, option, "\"" + text + "\": values must be > 0");
+    if (!(v > 0)) throw InputError("command line", option, "\"" + text + "\": values must be > 0");
   return out;
 }
 
