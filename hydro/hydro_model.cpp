@@ -9,6 +9,11 @@ namespace vgas::hydro {
 
 HydroModel::HydroModel(const GranularGas& gas, BottomWall bottom, TopWall top, MassGrid grid, ModelGeometry geometry)
     : gas_(gas), bottom_(std::move(bottom)), top_(std::move(top)), grid_(std::move(grid)), geo_(geometry) {
+  set_mass_per_width(geo_.mass_per_width);
+}
+
+void HydroModel::set_mass_per_width(double mass_per_width) {
+  geo_.mass_per_width = mass_per_width;
   const int K = grid_.cells();
   M_.resize(K + 1);
   dM_.resize(K);

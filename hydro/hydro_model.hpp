@@ -65,6 +65,10 @@ class HydroModel {
   // The p_lid that makes the trapezoid heights of the given T profile reach the lid exactly.
   double lid_pressure_for(const std::vector<double>& T) const;
 
+  // The continuation parameter of the solver's last rung (continuation in the number of disks):
+  // the same walls and tables, another N / L; the state vector keeps its meaning on the s grid.
+  void set_mass_per_width(double mass_per_width);
+
   const GranularGas& gas() const { return gas_; }
   const MassGrid& grid() const { return grid_; }
   const ModelGeometry& geometry() const { return geo_; }

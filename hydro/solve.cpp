@@ -1,13 +1,16 @@
 #include "hydro/solve.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
 #include "core/errors.hpp"
+#include "core/kinetic.hpp"
 #include "hydro/constitutive.hpp"
 #include "hydro/hydro_model.hpp"
 #include "hydro/initial_guess.hpp"
+#include "hydro/mass_continuation.hpp"
 #include "hydro/result_builder.hpp"
 #include "hydro/steady_solver.hpp"
 
@@ -27,12 +30,55 @@ double bottom_height(const Scene& scene) {
   return scene.hydro.bottom == HydroSpec::Bottom::mean ? 0.0 : -0.5 * scene.piston.stroke;
 }
 
+// No driving (piston at rest): every disk ends at rest on the bottom, T = 0, and the lid feels
+// nothing. That is the steady state; the continuum equations (T > 0) are not needed for it.
+Result rest_state(const Scene& scene) {
+  Result r;
+  r.level = "hydro";
+  r.scene = scene;
+  const double weight = scene.disk_count() * scene.grains.mass * scene.gravity_g() / scene.box.width;
+  for (const char* name : {obs::pressure, obs::lid_rate, obs::lid_impulse, obs::T_total, obs::T_bed})
+    r.observables[name] = Estimate{0.0, 0.0};
+  r.observables[obs::piston_force] = Estimate{weight, 0.0};
+  for (const char* name : {power::injected, power::dissipated, power::disks, power::lid, power::piston})
+    r.power[name] = Estimate{0.0, 0.0};
+  for (const char* name : {"newton_iterations", "residual_norm", "fallbacks_used", "energy_balance_rel",
+                           "mass_rel_error", "max_knudsen"})
+    r.diagnostics[name] = 0.0;
+  r.messages["validity"] = "no energy input (piston at rest): the steady state is the bed at rest, T = 0";
+  r.messages["solver_path"] = "rest state (no solve)";
+  if (scene.measure.profiles) {
+    // The bed packed at random close packing on the bottom.
+    ProfileSet p;
+    const int bins = scene.measure.profiles->bins;
+    const double lo = -0.5 * scene.piston.stroke, hi = scene.lid_height(), dz = (hi - lo) / bins;
+    const double n_packed = random_close_packing * 4.0 / (M_PI * scene.grains.diameter * scene.grains.diameter);
+    const double top = bottom_height(scene) + scene.disk_count() / scene.box.width / n_packed;
+    for (int b = 0; b < bins; ++b) {
+      const double a = lo + b * dz, c = a + dz;
+      const double overlap = std::max(0.0, std::min(c, top) - std::max(a, bottom_height(scene)));
+      p.z.push_back(a + 0.5 * dz);
+      p.field["n"].push_back(n_packed * overlap / dz);
+    }
+    for (const char* f : {"T", "T_x", "T_z", "u_z", "Kn"}) p.field[f] = std::vector<double>(bins, 0.0);
+    for (const auto& [name, values] : p.field) p.field_stderr[name] = std::vector<double>(values.size(), 0.0);
+    r.profiles.push_back(std::move(p));
+  }
+  return r;
+}
+
 }  // namespace
 
 Result solve(const Scene& scene, const RunControl& control, Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
   reject_unsupported(scene);
   progress.set_total(1, "solve");
+  if (scene.piston.stroke == 0.0) {
+    Result r = rest_state(scene);
+    progress.advance_to(1);
+    progress.finish();
+    return r;
+  }
 
   const GranularGas gas(scene.grains.mass, scene.grains.diameter, scene.restitution, scene.hydro.sonine);
   PistonWall piston(scene.wall_law(), scene.piston.waveform, scene.piston_speed(), scene.grains.mass);
@@ -62,8 +108,21 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
 
   SolverOptions options;
   options.tolerance = scene.hydro.tolerance;
-  SteadySolver solver(model, options);
-  SolverStats stats = solver.solve(y);
+  SolverStats stats;
+  {
+    SteadySolver solver(model, options);
+    stats = solver.solve(y);
+  }
+  if (!stats.converged) {
+    std::vector<double> continued = y;
+    if (continue_in_mass(model, options, continued, stats)) {
+      y = continued;
+      stats.converged = true;
+      stats.failure.clear();
+    }
+    SteadySolver check(model, options);
+    stats.residual_norm = check.residual_norm(y);
+  }
 
   Result result = build_result(scene, model, y, stats);
   result.messages["initial_state"] = start_from;

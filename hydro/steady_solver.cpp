@@ -144,7 +144,8 @@ bool SteadySolver::pseudo_transient(std::vector<double>& y, SolverStats& stats) 
   s.linear = sundials_handle(SUNLinSol_Band(yy, s.matrix, ctx), "SUNLinSol_Band");
   sundials_check(IDASetLinearSolver(s.ida, s.linear, s.matrix), "IDASetLinearSolver");
   sundials_check(IDASetId(s.ida, id), "IDASetId");
-  sundials_check(IDASetMaxNumSteps(s.ida, 20000), "IDASetMaxNumSteps");
+  // IDA steps are costly (a banded DQ Jacobian each): a budget, after which the next rung is tried.
+  sundials_check(IDASetMaxNumSteps(s.ida, options_.pseudo_steps_per_stage), "IDASetMaxNumSteps");
 
   // Pseudo-time scale: the flight time across the box at the mean temperature.
   double Tmean = 0;

@@ -15,6 +15,7 @@ struct SolverOptions {
   double tolerance = 1e-10;   // max-norm of the dimensionless residual
   int max_newton_iterations = 60;
   int pseudo_stages = 14;     // stages of pseudo time, each ~ 4x longer than the last
+  int pseudo_steps_per_stage = 300;
   bool allow_pseudo_transient = true;
 };
 

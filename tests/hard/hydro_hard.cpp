@@ -1,0 +1,113 @@
+// Hard cases of the continuum level (issue 5): each converges without NaN, T <= 0 or nu >= nu_c,
+// or, where no steady solution is found, says so and why, with finite fields.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "core/kinetic.hpp"
+#include "core/scene_io.hpp"
+#include "hydro/solve.hpp"
+
+using namespace vgas;
+
+namespace {
+
+Result run(const std::vector<std::string>& overrides) {
+  Progress progress;
+  auto o = overrides;
+  o.push_back("measure.profiles.bins=80");
+  return hydro::solve(default_scene(o), RunControl{}, progress);
+}
+
+void check_sane(const Result& r) {
+  for (const auto& [name, e] : r.observables) {
+    INFO(name);
+    CHECK(std::isfinite(e.value));
+  }
+  for (const auto& [name, e] : r.power) {
+    INFO(name);
+    CHECK(std::isfinite(e.value));
+  }
+  for (const auto& [name, v] : r.diagnostics) {
+    INFO(name);
+    CHECK(std::isfinite(v));
+  }
+  REQUIRE(r.profiles.size() == 1);
+  for (double T : r.profiles[0].field.at("T")) CHECK(T > 0);
+  for (double n : r.profiles[0].field.at("n")) CHECK((n >= 0 && std::isfinite(n)));
+  CHECK(r.diagnostics.at("nu_max") < random_close_packing);
+  CHECK(r.get("T_bed").value > 0);
+  CHECK(r.get("P").value > 0);
+  CHECK(r.messages.count("validity") == 1);
+}
+
+void check_converged(const Result& r) {
+  INFO("path " << r.messages.at("solver_path") << (r.complete ? "" : " stopped: " + r.messages.at("stopped")));
+  REQUIRE(r.complete);
+  check_sane(r);
+  CHECK(r.diagnostics.at("residual_norm") <= 10 * r.scene.hydro.tolerance);
+  CHECK(r.diagnostics.at("energy_balance_rel") < 1e-5);
+}
+
+}  // namespace
+
+TEST_CASE("Hard: n = 10 under gravity (a dense slab)", "[hydro][hard]") { check_converged(run({"grains.layers=10"})); }
+
+TEST_CASE("Hard: n = 10 without gravity (a dense cluster under the lid)", "[hydro][hard]") {
+  const Result r = run({"grains.layers=10", "gravity.g=0"});
+  check_converged(r);
+  // The cluster sits at the lid: density rises towards it.
+  const auto& n = r.profiles[0].field.at("n");
+  CHECK(n.back() > 5 * n[n.size() / 2 - 10]);
+}
+
+TEST_CASE("Hard: constant r = 0.7 (n = 3, gravity)", "[hydro][hard]") {
+  check_converged(run({"restitution.law=constant", "restitution.r=0.7", "grains.layers=3"}));
+}
+
+TEST_CASE("Hard: r(v) at f = 50 Hz", "[hydro][hard]") { check_converged(run({"piston.frequency=50"})); }
+
+TEST_CASE("Hard: n = 0.1 (Knudsen regime, flagged)", "[hydro][hard]") {
+  const Result r = run({"grains.layers=0.1"});
+  check_converged(r);
+  CHECK(r.diagnostics.at("max_knudsen") > 0.1);
+  CHECK(r.messages.at("validity").find("not valid") != std::string::npos);
+}
+
+TEST_CASE("Hard: the dense-cluster and extreme-driving scenes of data/scenes/hard", "[hydro][hard]") {
+  for (const char* file : {"data/scenes/hard/dense_cluster.toml", "data/scenes/hard/extreme_driving.toml",
+                           "data/scenes/hard/inelastic_collapse.toml"}) {
+    INFO(file);
+    Progress progress;
+    const Result r = hydro::solve(load_scene(file, {"measure.profiles.bins=50"}), RunControl{}, progress);
+    check_converged(r);
+  }
+}
+
+TEST_CASE("Hard: the piston at rest gives the bed at rest, T = 0, without a solve", "[hydro][hard]") {
+  Progress progress;
+  const Result r = hydro::solve(load_scene("data/scenes/hard/near_zero_temperature.toml"), RunControl{}, progress);
+  CHECK(r.complete);
+  CHECK(r.get("T_bed").value == 0.0);
+  CHECK(r.get("P").value == 0.0);
+  const Scene& s = r.scene;
+  CHECK(r.get("piston_force").value == Approx(s.disk_count() * s.grains.mass * s.gravity_g() / s.box.width));
+}
+
+TEST_CASE("Hard: n = 10, r = 0.7 under gravity: no steady branch reached, reported with finite fields",
+          "[hydro][hard][slow]") {
+  const Result r = run({"grains.layers=10", "restitution.law=constant", "restitution.r=0.7"});
+  if (r.complete) {
+    check_converged(r);  // should a later solver reach it, it must still be a clean solution
+  } else {
+    check_sane(r);
+    CHECK_FALSE(r.messages.at("stopped").empty());
+    CHECK(r.messages.at("stopped").find("did not converge") != std::string::npos);
+  }
+}
+
+TEST_CASE("Hard: rough disks are refused with the key named", "[hydro][hard]") {
+  Progress progress;
+  Scene s = default_scene({"rotation.tangential=0.5"});
+  CHECK_THROWS_AS(hydro::solve(s, RunControl{}, progress), InputError);
+}
