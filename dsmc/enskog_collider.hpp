@@ -47,9 +47,10 @@ class EnskogCollider {
     rough_.diameter = diameter;
   }
 
-  // `density` holds the real number density of every cell (1/m^2).
+  // `density` holds the real number density of every cell (1/m^2), `area` its open area (m^2),
+  // `weight` the real disks per simulated disk.
   void collide(ParticleArrays& p, const CellGrid& grid, const CellOccupancy& occ, const std::vector<double>& density,
-               double dt, RandomStream& rng, CollisionTally& tally);
+               const std::vector<double>& area, double weight, double dt, RandomStream& rng, CollisionTally& tally);
 
   // Per-cell values of the last step (for diagnostics and tests).
   const std::vector<double>& chi() const { return chi_; }
@@ -57,7 +58,8 @@ class EnskogCollider {
   void set_rate_min_count(int n) { rate_min_count_ = n; }
 
  private:
-  double cell_moments(const ParticleArrays& p, const CellOccupancy& occ, const std::vector<double>& density);
+  double cell_moments(const ParticleArrays& p, const CellGrid& grid, const CellOccupancy& occ,
+                      const std::vector<double>& area, double weight);
 
   double d_, m_;
   Law law_;
@@ -66,10 +68,14 @@ class EnskogCollider {
   std::vector<double> ux_, uz_, dev_, chi_;
 };
 
+// chi is evaluated at the density averaged over the cell's reach (the cells within one diameter,
+// weighted by open area): thin rows hold few disks, and chi of a fluctuating count would be biased
+// upwards (chi is convex) and would inflate the majorant [choice, docs/dsmc.md].
 template <class Law, bool Spin>
-double EnskogCollider<Law, Spin>::cell_moments(const ParticleArrays& p, const CellOccupancy& occ,
-                                               const std::vector<double>& density) {
+double EnskogCollider<Law, Spin>::cell_moments(const ParticleArrays& p, const CellGrid& grid, const CellOccupancy& occ,
+                                               const std::vector<double>& area, double weight) {
   const int cells = static_cast<int>(occ.count.size());
+  const int cols = grid.columns();
   double peak = 0;
   ux_.resize(cells), uz_.resize(cells), dev_.resize(cells), chi_.resize(cells);
   for (int c = 0; c < cells; ++c) {
@@ -85,11 +91,16 @@ double EnskogCollider<Law, Spin>::cell_moments(const ParticleArrays& p, const Ce
       sum2 += c2;
     }
     ux_[c] = ux, uz_[c] = uz, dev_[c] = std::sqrt(dev2);
-    const double nu = std::min(area_fraction_of(density[c], d_), chi_area_fraction_cap);
+    const int row = c / cols, col = c % cols;
+    double count = 0, open = 0;
+    for (int k : grid.rows_in_reach(row))
+      for (int q : grid.columns_in_reach(col)) count += occ.count[k * cols + q], open += area[k * cols + q];
+    const double smooth = open > 0 ? weight * count / open : 0.0;
+    const double nu = std::min(area_fraction_of(smooth, d_), chi_area_fraction_cap);
     chi_[c] = pair_correlation(nu);
     if (n >= rate_min_count_) {
       const double T_over_m = 0.5 * sum2 / (n - 1);  // per degree of freedom
-      peak = std::max(peak, 2.0 * density[c] * d_ * chi_[c] * std::sqrt(std::numbers::pi * T_over_m));
+      peak = std::max(peak, 2.0 * smooth * d_ * chi_[c] * std::sqrt(std::numbers::pi * T_over_m));
     }
   }
   return peak;
@@ -97,9 +108,9 @@ double EnskogCollider<Law, Spin>::cell_moments(const ParticleArrays& p, const Ce
 
 template <class Law, bool Spin>
 void EnskogCollider<Law, Spin>::collide(ParticleArrays& p, const CellGrid& grid, const CellOccupancy& occ,
-                                        const std::vector<double>& density, double dt, RandomStream& rng,
-                                        CollisionTally& tally) {
-  tally.peak_rate = std::max(tally.peak_rate, cell_moments(p, occ, density));
+                                        const std::vector<double>& density, const std::vector<double>& area,
+                                        double weight, double dt, RandomStream& rng, CollisionTally& tally) {
+  tally.peak_rate = std::max(tally.peak_rate, cell_moments(p, grid, occ, area, weight));
   const int cols = grid.columns();
   const double rate_factor = std::numbers::pi * d_ * dt;  // 1/2 * 2 pi d dt
   for (int c = 0; c < grid.cells(); ++c) {

@@ -105,6 +105,7 @@ void VibratedBox::sample_histogram() {
 void VibratedBox::plan_grid() {
   grid_.emplace(plan_row_edges(histogram_, knobs_), columns_, width_, diameter_, false);
   cell_density_.assign(grid_->cells(), 0.0);
+  cell_area_.assign(grid_->cells(), 0.0);
   const double tau = shortest_collision_time(histogram_, grid_->edges(), knobs_);
   histogram_rate_ = std::isfinite(tau) && tau > 0 ? 1.0 / tau : 0.0;
   histogram_.clear();
@@ -131,11 +132,11 @@ void VibratedBox::update_cell_density() {
   while (first + 1 < rows && grid_->row_hi(first) <= low) ++first;
   for (int k = first; k < rows; ++k) {
     const double lo = grid_->row_lo(k), hi = grid_->row_hi(k);
-    const double factor = weight_ / ((hi - std::max(lo, low)) * cw);
-    for (int c = k * cols; c < (k + 1) * cols; ++c) cell_density_[c] = factor * occ_.count[c];
+    const double a = (hi - std::max(lo, low)) * cw;
+    for (int c = k * cols; c < (k + 1) * cols; ++c) cell_density_[c] = weight_ * occ_.count[c] / a, cell_area_[c] = a;
   }
   for (int k = 0; k < first; ++k)
-    for (int c = k * cols; c < (k + 1) * cols; ++c) cell_density_[c] = 0.0;  // under the piston: empty
+    for (int c = k * cols; c < (k + 1) * cols; ++c) cell_density_[c] = 0.0, cell_area_[c] = 0.0;  // under the piston
   // A row the piston leaves less than half open is pooled with the row above for its density, so
   // that a sliver does not fake a huge density (and a huge majorant for its neighbours) [choice].
   const double open = grid_->row_hi(first) - std::max(grid_->row_lo(first), low);
@@ -196,7 +197,7 @@ double VibratedBox::step(EnskogCollider<Law, Spin>& collider, CycleTotals& cycle
   cycle.kinetic_integral += 0.5 * mass_ * (v.vx2 + v.vz2) * dt_;
   update_cell_density();
   CollisionTally tally;
-  collider.collide(p_, *grid_, occ_, cell_density_, dt_, rng_, tally);
+  collider.collide(p_, *grid_, occ_, cell_density_, cell_area_, weight_, dt_, rng_, tally);
   cycle.disk_loss += tally.dissipated;
   collisions_.candidates += tally.candidates, collisions_.collisions += tally.collisions;
   collisions_.violations += tally.violations;

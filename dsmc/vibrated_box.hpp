@@ -27,6 +27,8 @@ class VibratedBox {
   Result run();
 
   int simulated_disks() const { return static_cast<int>(p_.size()); }
+  // The simulated disks (after run(): the final state), for tests.
+  const ParticleArrays& particles() const { return p_; }
   double weight() const { return weight_; }
 
  private:
@@ -58,7 +60,7 @@ class VibratedBox {
   std::optional<CellGrid> grid_;
   CellSorter sorter_;
   CellOccupancy occ_;
-  std::vector<double> cell_density_;
+  std::vector<double> cell_density_, cell_area_;
   WallStreamer streamer_;
   RandomStream rng_;
   DensityHistogram histogram_;

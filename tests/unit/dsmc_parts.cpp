@@ -1,0 +1,180 @@
+// Unit tests of the DSMC level's parts: collision maps, wall bounce, cells, sort, layout, RNG.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <set>
+
+#include "core/restitution.hpp"
+#include "dsmc/cell_grid.hpp"
+#include "dsmc/cell_layout.hpp"
+#include "dsmc/cell_sort.hpp"
+#include "dsmc/pair_collision.hpp"
+#include "dsmc/random_stream.hpp"
+#include "dsmc/wall_bounce.hpp"
+
+using namespace vgas;
+using namespace vgas::dsmc;
+
+TEST_CASE("smooth collision: momentum kept, normal speed reversed times r, energy loss (m/4)(1-r^2)G^2", "[dsmc][unit]") {
+  const double m = 3e-5;
+  RandomStream rng(7);
+  for (int k = 0; k < 100; ++k) {
+    double sx, sz;
+    rng.unit_vector(sx, sz);
+    double vxi = rng.normal(), vzi = rng.normal(), vxj = rng.normal(), vzj = rng.normal();
+    const double G = (vxi - vxj) * sx + (vzi - vzj) * sz;
+    if (G <= 0) continue;
+    const double px = vxi + vxj, pz = vzi + vzj;
+    const double e0 = 0.5 * m * (vxi * vxi + vzi * vzi + vxj * vxj + vzj * vzj);
+    const VelocityDependentRestitution law{0.95, 0.3};
+    const double loss = collide_smooth(law, m, sx, sz, G, vxi, vzi, vxj, vzj);
+    const double e1 = 0.5 * m * (vxi * vxi + vzi * vzi + vxj * vxj + vzj * vzj);
+    CHECK(vxi + vxj == Approx(px).margin(1e-14));
+    CHECK(vzi + vzj == Approx(pz).margin(1e-14));
+    const double G1 = (vxi - vxj) * sx + (vzi - vzj) * sz;
+    CHECK(G1 == Approx(-law(G) * G).margin(1e-14));
+    CHECK(e0 - e1 == Approx(loss).margin(1e-18));
+    CHECK(loss == Approx(0.25 * m * (1 - law(G) * law(G)) * G * G));
+  }
+}
+
+TEST_CASE("rough collision: tangential contact speed times -r_t, momentum and energy bookkeeping", "[dsmc][unit]") {
+  const double m = 3e-5, d = 0.002, q = 0.5;
+  const RoughContact c{0.4, q, d};
+  const double I = q * m * d * d / 4;
+  RandomStream rng(11);
+  for (int k = 0; k < 100; ++k) {
+    double sx, sz;
+    rng.unit_vector(sx, sz);
+    double vxi = rng.normal(), vzi = rng.normal(), vxj = rng.normal(), vzj = rng.normal();
+    double wi = 500 * rng.normal(), wj = 500 * rng.normal();
+    const double G = (vxi - vxj) * sx + (vzi - vzj) * sz;
+    if (G <= 0) continue;
+    const double tx = sz, tz = -sx;  // t = (-n_z, n_x) with n = -s
+    auto gt = [&] { return (vxi - vxj - 0.5 * d * (wi + wj) * tx) * tx + (vzi - vzj - 0.5 * d * (wi + wj) * tz) * tz; };
+    const double gt0 = gt();
+    const double px = vxi + vxj, pz = vzi + vzj;
+    auto energy = [&] { return 0.5 * m * (vxi * vxi + vzi * vzi + vxj * vxj + vzj * vzj) + 0.5 * I * (wi * wi + wj * wj); };
+    const double e0 = energy();
+    const double loss = collide_rough(ConstantRestitution{0.8}, c, m, sx, sz, G, vxi, vzi, wi, vxj, vzj, wj);
+    CHECK(gt() == Approx(-0.4 * gt0).margin(1e-12));
+    CHECK((vxi - vxj) * sx + (vzi - vzj) * sz == Approx(-0.8 * G).margin(1e-13));
+    CHECK(vxi + vxj == Approx(px).margin(1e-14));
+    CHECK(vzi + vzj == Approx(pz).margin(1e-14));
+    CHECK(e0 - energy() == Approx(loss).epsilon(1e-9).margin(1e-18));
+  }
+}
+
+TEST_CASE("wall bounce: v' = u - r (v - u), impulse, work and loss close the energy", "[dsmc][unit]") {
+  const double m = 3e-5, d = 0.002;
+  double vx = 0.3, vz = -1.0, u = 0.5;
+  const auto b = bounce_off_wall(ConstantRestitution{0.7}, std::nullopt, d, m, +1.0, u, vx, vz, nullptr);
+  CHECK(vz == Approx(0.5 + 0.7 * 1.5));
+  CHECK(b.impulse_z == Approx(m * (vz + 1.0)));
+  CHECK(b.work == Approx(b.impulse_z * u));
+  CHECK(b.loss == Approx(b.work - 0.5 * m * (vz * vz - 1.0)));
+  CHECK(b.loss > 0);
+  // Rough wall: tangential contact speed reversed times r_t.
+  double wx = 0.3, wz = 1.0, spin = 100.0;
+  const RotationSpec rot{0.5, 0.5};
+  const double I = 0.5 * m * d * d / 4;
+  const double t_x = 1.0;  // lid: n = -z, t = (-n_z, n_x) = (1, 0)
+  const double gt0 = (wx - 0.5 * d * spin * t_x) * t_x;
+  const double e0 = 0.5 * m * (wx * wx + wz * wz) + 0.5 * I * spin * spin;
+  const auto r = bounce_off_wall(ConstantRestitution{0.9}, rot, d, m, -1.0, 0.0, wx, wz, &spin);
+  CHECK((wx - 0.5 * d * spin * t_x) * t_x == Approx(-0.5 * gt0));
+  CHECK(wz == Approx(-0.9));
+  CHECK(r.loss == Approx(e0 - 0.5 * m * (wx * wx + wz * wz) - 0.5 * I * spin * spin));
+}
+
+TEST_CASE("cell grid: lookup matches the edges; reach covers one diameter", "[dsmc][unit]") {
+  const std::vector<double> edges{0.0, 0.001, 0.0015, 0.004, 0.01, 0.02};
+  const CellGrid g(edges, 4, 0.2, 0.002, false);
+  RandomStream rng(3);
+  for (int k = 0; k < 10000; ++k) {
+    const double z = rng.uniform() * 0.02, x = rng.uniform() * 0.2;
+    const int c = g.cell_of_disk(x, z);
+    const int row = c / 4, col = c % 4;
+    CHECK(z >= g.row_lo(row));
+    CHECK(z < g.row_hi(row));
+    CHECK(col == static_cast<int>(x / 0.05));
+  }
+  CHECK(g.cell_of_point(0.1, -1e-9) == -1);
+  CHECK(g.cell_of_point(0.1, 0.02) == -1);
+  CHECK(g.cell_of_point(-0.01, 0.0005) == 3);  // x wraps
+  // Row 1 [1, 1.5] mm: rows within 2 mm are 0, 1, 2 ([1.5, 4]) and not 3 ([4, 10]).
+  CHECK(g.rows_in_reach(1) == std::vector<int>{0, 1, 2});
+  CHECK(g.rows_in_reach(4) == std::vector<int>{3, 4});
+  const CellGrid periodic({0.0, 0.01, 0.02, 0.03, 0.04}, 1, 0.1, 0.002, true);
+  CHECK(periodic.rows_in_reach(0) == std::vector<int>{0, 1, 3});
+  CHECK(periodic.cell_of_point(0.0, 0.041) == 0);
+}
+
+TEST_CASE("counting sort: a permutation grouped by cell", "[dsmc][unit]") {
+  const CellGrid g({0.0, 0.005, 0.01}, 3, 0.3, 0.002, false);
+  ParticleArrays p;
+  p.resize(1000, false);
+  RandomStream rng(5);
+  for (int i = 0; i < 1000; ++i) p.x[i] = rng.uniform() * 0.3, p.z[i] = rng.uniform() * 0.01, p.vx[i] = i, p.vz[i] = -i;
+  CellSorter sorter;
+  CellOccupancy occ;
+  const VelocitySums s = sorter.sort<false>(p, g, occ);
+  std::set<double> seen(p.vx.begin(), p.vx.end());
+  CHECK(seen.size() == 1000);
+  CHECK(std::accumulate(occ.count.begin(), occ.count.end(), 0) == 1000);
+  for (int c = 0; c < g.cells(); ++c)
+    for (int i = occ.start[c]; i < occ.start[c] + occ.count[c]; ++i) {
+      CHECK(g.cell_of_disk(p.x[i], p.z[i]) == c);
+      CHECK(p.vz[i] == -p.vx[i]);
+    }
+  CHECK(s.vx2 == Approx(999.0 * 1000.0 * 1999.0 / 6.0));
+}
+
+TEST_CASE("layout: rows no taller than cell_per_mfp x the mean free path unless that leaves too few disks", "[dsmc][unit]") {
+  DensityHistogram h(0.0, 0.04, 400);
+  // A dense bottom half (nu ~ 0.4) and a dilute top half; 1 sample.
+  RandomStream rng(9);
+  const int sims = 20000;
+  for (int i = 0; i < sims; ++i) {
+    const double z = i < 0.9 * sims ? rng.uniform() * 0.02 : 0.02 + rng.uniform() * 0.02;
+    h.add(z, 1.0);
+  }
+  h.close_sample(0.0);
+  LayoutKnobs k;
+  k.weight = 0.05;  // 1000 real disks, 900 of them in 0.2 m x 0.02 m: nu = 0.71 ... dense
+  k.min_per_cell = 20;
+  const auto edges = plan_row_edges(h, k);
+  REQUIRE(edges.front() == 0.0);
+  REQUIRE(edges.back() == Approx(0.04));
+  for (std::size_t r = 0; r + 1 < edges.size(); ++r) {
+    CHECK(edges[r + 1] > edges[r]);
+    const double zc = 0.5 * (edges[r] + edges[r + 1]);
+    const double n = (zc < 0.02 ? 0.9 : 0.1) * sims * k.weight / (0.2 * 0.02);
+    const double count = (zc < 0.02 ? 0.9 : 0.1) * sims * (edges[r + 1] - edges[r]) / 0.02;
+    const double nu = std::min(M_PI * n * 4e-6 / 4, 0.81);
+    const double chi = (1 - 7 * nu / 16) / ((1 - nu) * (1 - nu));
+    const double mfp = 1 / (std::sqrt(8.0) * n * 0.002 * (nu < 0.69 ? chi : 0));
+    INFO("row " << r << " height " << edges[r + 1] - edges[r] << " count " << count << " mfp " << mfp);
+    if (count > 2 * k.min_per_cell) CHECK(edges[r + 1] - edges[r] <= k.cell_per_mfp * mfp * 1.2 + 1e-4);
+    CHECK(count >= 0.5 * k.min_per_cell);
+  }
+}
+
+TEST_CASE("random stream: same seed, same numbers; unit vectors are unit and uniform", "[dsmc][unit]") {
+  RandomStream a(42), b(42);
+  for (int k = 0; k < 100; ++k) CHECK(a.uniform() == b.uniform());
+  double mx = 0, mz = 0, mxx = 0;
+  const int n = 200000;
+  for (int k = 0; k < n; ++k) {
+    double x, z;
+    a.unit_vector(x, z);
+    CHECK(std::abs(x * x + z * z - 1) < 1e-12);
+    mx += x, mz += z, mxx += x * x;
+  }
+  // Uniform on the circle: <x> = <z> = 0, <x^2> = 1/2 (standard errors 1/sqrt(2n), 1/sqrt(8n)).
+  CHECK(std::abs(mx / n) < 4 / std::sqrt(2.0 * n));
+  CHECK(std::abs(mz / n) < 4 / std::sqrt(2.0 * n));
+  CHECK(std::abs(mxx / n - 0.5) < 4 / std::sqrt(8.0 * n));
+}
