@@ -35,6 +35,14 @@
 #include "particles/run_schedule.hpp"
 #include "particles/zeno_guard.hpp"
 
+// Event tracing for debugging (compiled out unless VGAS_PARTICLES_TRACE is defined).
+#ifdef VGAS_PARTICLES_TRACE
+#include <cstdio>
+#define VGAS_TRACE(...) std::fprintf(stderr, __VA_ARGS__)
+#else
+#define VGAS_TRACE(...) ((void)0)
+#endif
+
 namespace vgas::particles {
 
 template <class FlightT, bool Rough, bool Tc, class DiskLaw, class WallLaw>
@@ -131,6 +139,7 @@ class Engine {
   typename E::wall_law wall_law_;
   RoughParams rough_;
   double tc_time_ = 0;
+  double wall_floor_speed_;  // smallest rebound speed off the piston (m/s)
   double contact_tol2_;  // squared-distance tolerance for "touching"
 
   // ---- engine state ----
@@ -145,7 +154,8 @@ class Engine {
 
   // ---- counters ----
   long long events_ = 0, pair_events_ = 0, piston_events_ = 0, lid_events_ = 0, crossing_events_ = 0,
-            recheck_events_ = 0, stale_events_ = 0, tc_activations_ = 0;
+            recheck_events_ = 0, stale_events_ = 0, tc_activations_ = 0,
+            floor_activations_ = 0;
   double max_overlap_ = 0;  // in units of d
 
   // ---- measurement ----
@@ -189,6 +199,8 @@ Engine<E>::Engine(const Scene& scene, const RunControl& control, Progress& progr
       tree_(scene.disk_count()),
       schedule_(scene),
       guard_(scene.run.max_events_per_disk_cycle, scene.disk_count()) {
+  // 1e-4 of the velocity scale of the run (V, or the initial speed for a piston at rest).
+  wall_floor_speed_ = 1e-4 * (piston_moves_ ? scene.piston_speed() : initial_speed(scene));
   if constexpr (kRough) rough_ = RoughParams{scene.rotation->tangential, scene.rotation->inertia, radius_};
   if constexpr (kTc) tc_time_ = scene.tc->time;
   // Rows whose bottom edge lies below the highest centre that can touch the piston (A/2 + d/2).
@@ -337,6 +349,7 @@ void Engine<E>::process_next() {
     case hit_pair: {
       const int j = p.partner;
       if (disk_[j].counter != p.partner_counter) {
+        VGAS_TRACE("stale pair %d-%d at %.17g\n", i, j, now_);
         ++stale_events_;
         predict_full(i);
       } else {
@@ -432,6 +445,7 @@ void Engine<E>::collide_pair(int i, int j) {
   const double nx = rx / dist, nz = rz / dist;
   const double gn = (a.vx - b.vx) * nx + (a.vz - b.vz) * nz;
   if (gn >= 0) {  // not approaching after all (round-off at grazing): nothing happens
+    VGAS_TRACE("receding pair %d-%d at %.17g gn %g gap %g\n", i, j, now_, gn, dist - d_);
     ++stale_events_;
     predict_full(i);
     predict_full(j);
@@ -469,7 +483,8 @@ void Engine<E>::collide_piston(int i) {
   bring_to(a, now_);
   const double u = piston_velocity(motion_, now_);
   const double w = a.vz - u;
-  if (w >= 0) {  // receding from the piston (round-off): nothing happens
+  if (w > wall_floor_speed_) {  // receding from the piston (round-off): nothing happens
+    VGAS_TRACE("receding piston %d at %.17g w %g gap %g\n", i, now_, w, a.z - radius_ - piston_z(now_));
     ++stale_events_;
     predict_full(i);
     return;
@@ -479,10 +494,21 @@ void Engine<E>::collide_piston(int i) {
   advance_sums(now_);
   const bool elastic = elastic_by_tc(i, -1);
   if (elastic) ++tc_activations_;
-  const double r = elastic ? 1.0 : wall_law_(-w);
+  const double impact = std::max(-w, 0.0);
+  double r = elastic ? 1.0 : wall_law_(impact);
+  // A disk carried by the accelerating piston meets it at ever smaller relative speeds (a Zeno
+  // cascade ending at relative rest, where no free flight can leave it). The rebound speed is
+  // therefore never below wall_floor_speed_ [choice, docs/particles.md]: the disk rides the piston
+  // on bounces of that size and leaves it when the piston decelerates.
+  bool floored = false;
+  if (r * impact < wall_floor_speed_) floored = true, ++floor_activations_;
   Motion ma{a.vx, a.vz, 0.0};
   if constexpr (kRough) ma.spin = spin_[i];
-  collide_wall<kRough>(ma, +1.0, u, r, rough_, !elastic);
+  if (floored) {
+    ma.vz = u + wall_floor_speed_;  // normal rebound at the floor speed; no tangential impulse
+  } else {
+    collide_wall<kRough>(ma, +1.0, u, r, rough_, !elastic);
+  }
   const double before = 0.5 * (a.vx * a.vx + a.vz * a.vz), after = 0.5 * (ma.vx * ma.vx + ma.vz * ma.vz);
   const double impulse = mass_ * (ma.vz - a.vz);
   double gain = mass_ * (after - before);
@@ -506,6 +532,7 @@ void Engine<E>::collide_lid(int i) {
   Disk& a = disk_[i];
   bring_to(a, now_);
   if (a.vz <= 0) {
+    VGAS_TRACE("receding lid %d at %.17g\n", i, now_);
     ++stale_events_;
     predict_full(i);
     return;

@@ -252,6 +252,8 @@ Result Engine<E>::finish() {
   dg["events_stale"] = static_cast<double>(stale_events_);
   dg["collisions"] = static_cast<double>(collisions);
   dg["tc_activations"] = static_cast<double>(tc_activations_);
+  dg["piston_floor_rebounds"] = static_cast<double>(floor_activations_);
+  dg["piston_floor_speed"] = wall_floor_speed_;
   dg["events_per_wall_s"] = wall > 0 ? events_ / wall : 0.0;
   dg["collisions_per_wall_s"] = wall > 0 ? collisions / wall : 0.0;
   dg["bytes_per_disk"] = static_cast<double>(bytes_per_disk());

@@ -1,0 +1,38 @@
+#pragma once
+// Helpers shared by the particle engine's physics tests: run a scene given as TOML text, block
+// means of a time series, and small GSL fits.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/batch_means.hpp"
+#include "core/scene_io.hpp"
+#include "particles/solve.hpp"
+
+namespace particles_test {
+
+inline vgas::Result run_scene(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  const vgas::Scene s = vgas::parse_scene(text, "test", overrides);
+  vgas::Progress quiet;
+  return vgas::particles::solve(s, vgas::RunControl{}, quiet);
+}
+
+// Mean and standard error of `values` from `blocks` block means (consecutive samples).
+inline vgas::Estimate block_mean(const std::vector<double>& values, int blocks, std::size_t skip = 0) {
+  std::vector<double> means;
+  const std::size_t n = values.size() - skip;
+  for (int b = 0; b < blocks; ++b) {
+    const std::size_t lo = skip + b * n / blocks, hi = skip + (b + 1) * n / blocks;
+    double s = 0;
+    for (std::size_t i = lo; i < hi; ++i) s += values[i];
+    means.push_back(s / double(hi - lo));
+  }
+  return vgas::mean_and_stderr(means);
+}
+
+// |a - b| in units of their combined standard error.
+inline double separation(const vgas::Estimate& a, const vgas::Estimate& b) {
+  return std::abs(a.value - b.value) / std::hypot(a.stderr_, b.stderr_);
+}
+
+}  // namespace particles_test

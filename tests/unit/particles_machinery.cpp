@@ -1,0 +1,232 @@
+// The particle engine's machinery: the event tree, the cell grid, the collision rules, the start,
+// and the whole engine against an O(N^2) brute-force event-driven oracle (OpenMM-style: one test
+// body, a simple independent implementation as the reference).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "core/flight.hpp"
+#include "core/scene_io.hpp"
+#include "particles/cell_grid.hpp"
+#include "particles/collision_rules.hpp"
+#include "particles/event_tree.hpp"
+#include "particles/initial_state.hpp"
+#include "particles/solve.hpp"
+
+using namespace vgas;
+using namespace vgas::particles;
+
+TEST_CASE("event tree: the root is always the earliest leaf", "[particles][unit]") {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int n : {1, 2, 3, 7, 64, 1000}) {
+    EventTree tree(n);
+    std::vector<double> t(n, std::numeric_limits<double>::infinity());
+    for (int k = 0; k < 5000; ++k) {
+      const int i = static_cast<int>(rng() % n);
+      t[i] = u(rng) < 0.1 ? std::numeric_limits<double>::infinity() : u(rng);
+      tree.set(i, t[i]);
+      const auto it = std::min_element(t.begin(), t.end());
+      REQUIRE(tree.top_time() == *it);
+      REQUIRE(t[tree.top()] == *it);
+    }
+  }
+}
+
+TEST_CASE("cell grid: insertion, removal and iteration", "[particles][unit]") {
+  CellGrid grid(0.02, -0.01, 0.03, 0.002, 50);
+  CHECK(grid.columns() == 10);
+  CHECK(grid.rows() == 20);
+  CHECK(grid.cell_width() >= 0.002);
+  CHECK(grid.cell_height() >= 0.002);
+  std::vector<int> cell_of(50);
+  for (int i = 0; i < 50; ++i) grid.insert(i, cell_of[i] = i % 7);
+  for (int i = 0; i < 50; i += 3) grid.remove(i), grid.insert(i, cell_of[i] = 9);
+  for (int c = 0; c < 10; ++c) {
+    std::vector<int> listed;
+    for (int j = grid.first(c); j >= 0; j = grid.next(j)) listed.push_back(j);
+    std::vector<int> expected;
+    for (int i = 0; i < 50; ++i)
+      if (cell_of[i] == c) expected.push_back(i);
+    std::sort(listed.begin(), listed.end());
+    CHECK(listed == expected);
+  }
+}
+
+TEST_CASE("collision rules: momentum, restitution and energy (PHYSICS.md §2)", "[particles][unit]") {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g(0, 1);
+  for (int k = 0; k < 200; ++k) {
+    const double phi = g(rng);
+    const double nx = std::cos(phi), nz = std::sin(phi);
+    Motion a{g(rng), g(rng), 10 * g(rng)}, b{g(rng), g(rng), 10 * g(rng)};
+    double gn = (a.vx - b.vx) * nx + (a.vz - b.vz) * nz;
+    if (gn >= 0) std::swap(a, b), gn = -gn;
+    const Motion a0 = a, b0 = b;
+    const double r = 0.7;
+    collide_disks<false>(a, b, nx, nz, gn, r, RoughParams{}, true);
+    CHECK(a.vx + b.vx == Approx(a0.vx + b0.vx).margin(1e-12));
+    CHECK(a.vz + b.vz == Approx(a0.vz + b0.vz).margin(1e-12));
+    const double gn_after = (a.vx - b.vx) * nx + (a.vz - b.vz) * nz;
+    CHECK(gn_after == Approx(-r * gn).margin(1e-12));
+    const double e0 = 0.5 * (a0.vx * a0.vx + a0.vz * a0.vz + b0.vx * b0.vx + b0.vz * b0.vz);
+    const double e1 = 0.5 * (a.vx * a.vx + a.vz * a.vz + b.vx * b.vx + b.vz * b.vz);
+    CHECK(e0 - e1 == Approx(0.25 * (1 - r * r) * gn * gn).margin(1e-12));  // per unit mass
+
+    // Rough, r = 1, r_t = +1: the contact velocity is reversed and the energy (with spin) kept.
+    const RoughParams rp{1.0, 0.5, 0.001};
+    Motion c = a0, e = b0;
+    collide_disks<true>(c, e, nx, nz, gn, 1.0, rp, true);
+    const double tx = -nz, tz = nx;
+    const double gt0 = (a0.vx - b0.vx) * tx + (a0.vz - b0.vz) * tz - rp.radius * (a0.spin + b0.spin);
+    const double gt1 = (c.vx - e.vx) * tx + (c.vz - e.vz) * tz - rp.radius * (c.spin + e.spin);
+    CHECK(gt1 == Approx(-gt0).margin(1e-9));
+    const double I = rp.q * rp.radius * rp.radius;
+    const double E0 = e0 + 0.5 * I * (a0.spin * a0.spin + b0.spin * b0.spin);
+    const double E1 = 0.5 * (c.vx * c.vx + c.vz * c.vz + e.vx * e.vx + e.vz * e.vz) + 0.5 * I * (c.spin * c.spin + e.spin * e.spin);
+    CHECK(E1 == Approx(E0).epsilon(1e-12));
+
+    // Wall: v_n' = u - r (v_n - u).
+    Motion w{a0.vx, -std::abs(a0.vz) - 1.0, 0.0};
+    const double vz0 = w.vz, uw = 0.3;
+    collide_wall<false>(w, +1.0, uw, r, RoughParams{}, true);
+    CHECK(w.vz == Approx(uw - r * (vz0 - uw)));
+    CHECK(w.vx == a0.vx);
+  }
+}
+
+TEST_CASE("initial state: no overlap, inside the box, zero x-momentum, reproducible", "[particles][unit]") {
+  for (const char* region : {"bed", "box"}) {
+    const Scene s = default_scene({std::string("initial.region=") + region, "grains.layers=4"});
+    std::mt19937_64 rng(1), rng2(1);
+    const InitialDisks a = initial_disks(s, rng), b = initial_disks(s, rng2);
+    const int N = s.disk_count();
+    REQUIRE(static_cast<int>(a.x.size()) == N);
+    CHECK(a.x == b.x);
+    CHECK(a.vz == b.vz);
+    const double d = s.grains.diameter, L = s.box.width;
+    double px = 0, worst = 1e9;
+    for (int i = 0; i < N; ++i) {
+      px += a.vx[i];
+      CHECK(a.z[i] >= -0.5 * s.piston.stroke + 0.5 * d);
+      CHECK(a.z[i] <= s.lid_height() - 0.5 * d);
+      for (int j = i + 1; j < N; ++j) {
+        double dx = a.x[i] - a.x[j];
+        dx -= L * std::round(dx / L);
+        worst = std::min(worst, std::hypot(dx, a.z[i] - a.z[j]));
+      }
+    }
+    CHECK(worst > d);
+    CHECK(std::abs(px) < 1e-12);
+  }
+}
+
+namespace {
+// The oracle: all pairs and all periodic images, walls solved with the core contact solvers;
+// straight or parabolic flights, constant r. Advances the disks to time t_end.
+struct Oracle {
+  double L, d, g, z_lid, r_disk, r_wall;
+  ParabolicPiston piston;
+  std::vector<double> t, x, z, vx, vz;
+  int N() const { return static_cast<int>(x.size()); }
+  void bring(int i, double now) {
+    const double tau = now - t[i];
+    x[i] += vx[i] * tau;
+    z[i] += vz[i] * tau - 0.5 * g * tau * tau;
+    vz[i] -= g * tau;
+    t[i] = now;
+  }
+  void run(double t_end) {
+    double now = 0;
+    for (;;) {
+      double best = t_end;
+      int kind = 0, bi = -1, bj = -1;
+      for (int i = 0; i < N(); ++i) bring(i, now);
+      for (int i = 0; i < N(); ++i) {
+        const Flight f{now, z[i], vz[i], g};
+        const double tp = next_piston_contact(f, 0.5 * d, piston, best);
+        if (tp < best) best = tp, kind = 1, bi = i;
+        const double tl = next_lid_contact(f, 0.5 * d, z_lid, best);
+        if (tl < best) best = tl, kind = 2, bi = i;
+        for (int j = i + 1; j < N(); ++j)
+          for (double shift : {-L, 0.0, L}) {
+            const double rx = x[i] - x[j] + shift, rz = z[i] - z[j];
+            const double wx = vx[i] - vx[j], wz = vz[i] - vz[j];
+            const double tau = first_closing_root(rx * rx + rz * rz - d * d, 2 * (rx * wx + rz * wz), wx * wx + wz * wz,
+                                                  best - now, 2e-10 * d * d);
+            if (now + tau < best) best = now + tau, kind = 3, bi = i, bj = j;
+          }
+      }
+      if (kind == 0) {
+        for (int i = 0; i < N(); ++i) bring(i, t_end);
+        return;
+      }
+      now = best;
+      bring(bi, now);
+      if (kind == 1) {
+        const double u = piston.velocity(now);
+        vz[bi] = u - r_wall * (vz[bi] - u);
+      } else if (kind == 2) {
+        vz[bi] = -r_wall * vz[bi];
+      } else {
+        bring(bj, now);
+        double rx = x[bi] - x[bj];
+        rx -= L * std::round(rx / L);
+        const double rz = z[bi] - z[bj], dist = std::hypot(rx, rz), nx = rx / dist, nz = rz / dist;
+        const double gn = (vx[bi] - vx[bj]) * nx + (vz[bi] - vz[bj]) * nz;
+        const double j = -0.5 * (1 + r_disk) * gn;
+        vx[bi] += j * nx, vz[bi] += j * nz, vx[bj] -= j * nx, vz[bj] -= j * nz;
+      }
+    }
+  }
+};
+}  // namespace
+
+TEST_CASE("the engine follows the brute-force oracle disk by disk", "[particles][unit]") {
+  for (const char* gravity : {"", "[gravity]\ng = 9.8\n"}) {
+    const std::string text = std::string(R"(
+[box]
+width = 0.02
+height = 0.016
+[grains]
+layers = 2
+[piston]
+stroke = 0.004
+frequency = 40
+[restitution]
+law = "constant"
+r = 0.8
+[run]
+cycles = 1
+transient = 0
+batches = 1
+[measure]
+snapshots = { phase = 0.3, count = 1 }
+)") + gravity;
+    // A bed on a vibrating piston: pair, piston and lid collisions and many cell crossings.
+    const Scene s = parse_scene(text, "oracle", {"run.batches=2", "run.cycles=2"});
+    Progress quiet;
+    const Result r = particles::solve(s, RunControl{}, quiet);
+    REQUIRE(r.snapshots.size() == 1);
+    const Snapshot& snap = r.snapshots[0];
+    std::mt19937_64 rng(s.run.seed);
+    const InitialDisks start = initial_disks(s, rng);
+    Oracle o{s.box.width, s.grains.diameter, s.gravity_g(), s.lid_height(), 0.8, 0.8,
+             ParabolicPiston{s.piston.stroke, s.piston.frequency}, std::vector<double>(start.x.size(), 0.0),
+             start.x, start.z, start.vx, start.vz};
+    o.run(snap.time);
+    double worst = 0;
+    for (int i = 0; i < o.N(); ++i) {
+      double dx = o.x[i] - snap.x[i];
+      dx -= o.L * std::round(dx / o.L);
+      worst = std::max({worst, std::abs(dx), std::abs(o.z[i] - snap.z[i])});
+    }
+    INFO("gravity: " << (*gravity ? "on" : "off") << ", collisions " << r.diagnostics.at("collisions")
+                     << ", largest position difference " << worst << " m at t = " << snap.time);
+    CHECK(r.diagnostics.at("collisions") > 50);
+    CHECK(worst < 1e-9);
+  }
+}
