@@ -17,7 +17,7 @@ TEST_CASE("hard cases end cleanly at every level", "[hard][levels][slow]") {
     for (const std::string& name : scenes) {
       DYNAMIC_SECTION(level << " on " << name) {
         // A wall-time cap turns a hang into a stopped run; the cap itself must be honoured.
-        const Scene s = load_scene("data/scenes/hard/" + name + ".toml", {"run.wall_time=20"});
+        const Scene s = load_scene("data/scenes/hard/" + name + ".toml", {"run.wall_time=10"});
         Progress quiet;
         const auto start = std::chrono::steady_clock::now();
         Result r;
@@ -30,7 +30,7 @@ TEST_CASE("hard cases end cleanly at every level", "[hard][levels][slow]") {
           continue;
         }
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        CHECK(wall < 60);
+        CHECK(wall < 30);
         if (!r.complete) {
           INFO("stopped without saying why");
           CHECK(r.messages.count("stopped"));
