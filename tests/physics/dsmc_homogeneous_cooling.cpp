@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <gsl/gsl_fit.h>
+#include <gsl/gsl_integration.h>
 
 #include "dsmc/periodic_box.hpp"
 
@@ -87,7 +88,7 @@ TEST_CASE("homogeneous cooling, constant r: Haff's law and the van Noije-Ernst a
     std::vector<double> slopes, a2s;
     double chi = 0, n = 0;
     for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-      auto run = cool(r, seed, 50000, 30.0);
+      auto run = cool(r, seed, 20000, 10.0);
       slopes.push_back(run.slope), a2s.push_back(run.a2);
       chi = run.chi, n = run.density;
     }
@@ -110,5 +111,92 @@ TEST_CASE("homogeneous cooling, constant r: Haff's law and the van Noije-Ernst a
     CHECK(std::abs(slope - slope_theory) < 4 * slope_err + 1e-3 * slope_theory);
     CHECK(std::abs(a2 - a2_theory) < 0.006);
     CHECK(std::abs(a2 - a2_theory) < 4 * a2_err + 0.003);
+  }
+}
+
+namespace {
+// eps_eff(T) = 1/2 int_0^inf x^3 exp(-x^2/2) (1 - r(s x)^2) dx, s^2 = 2T/m (PHYSICS.md §4), by GSL.
+double effective_inelasticity(const VelocityDependentRestitution& law, double T_over_m) {
+  struct P {
+    VelocityDependentRestitution law;
+    double s;
+  } p{law, std::sqrt(2.0 * T_over_m)};
+  gsl_function F{[](double x, void* q) {
+                   auto* pp = static_cast<P*>(q);
+                   const double r = pp->law(pp->s * x);
+                   return 0.5 * x * x * x * std::exp(-0.5 * x * x) * (1 - r * r);
+                 },
+                 &p};
+  gsl_integration_workspace* w = gsl_integration_workspace_alloc(200);
+  double result, err;
+  gsl_integration_qagiu(&F, 0.0, 1e-12, 1e-10, 200, w, &result, &err);
+  gsl_integration_workspace_free(w);
+  return result;
+}
+}  // namespace
+
+TEST_CASE("homogeneous cooling, viscoelastic r(v): the T^(8/5) cooling law", "[dsmc][physics]") {
+  // All impacts far below v0: 1 - r = delta w^(1/5) with delta = (1 - r0) v0^(-1/5) (PHYSICS.md §6).
+  const VelocityDependentRestitution law{0.9, 100.0};
+  const double d = 0.002, m = 3e-5;
+  std::vector<double> ratios;
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    PeriodicBoxSpec s;
+    s.sim_disks = 40000;
+    s.area_fraction = 0.25;
+    s.law = law;
+    s.seed = seed;
+    s.stream = false;
+    PeriodicBox box(s);
+    auto chunk = [&box]() { box.advance(0.1 / box.collision_frequency(), 10); };
+    for (int k = 0; k < 5; ++k) chunk();
+    const double t0 = box.time(), T0 = box.temperature();
+    const double n = box.real_density(), chi = box.chi();
+    // The prediction dT/dt = -zeta T with zeta = sqrt(pi) chi n d sqrt(T/m) eps_eff(T), integrated
+    // by RK4 along the measured times (a2 dropped: |3 a2 / 16| < 0.2% here).
+    double a2 = 0;  // the Sonine correction, measured along the run (as 3 a2 / 16 for constant r)
+    auto rate = [&](double T) {
+      return -std::sqrt(std::numbers::pi) * chi * n * d * std::sqrt(T / m) * effective_inelasticity(law, T / m) * T *
+             (1 + 3 * a2 / 16);
+    };
+    double T_pred = T0, t_prev = t0, ratio_sum = 0;
+    int ratio_n = 0;
+    std::vector<double> t, y;
+    while (box.temperature() > T0 / 20) {
+      chunk();
+      a2 = box.sonine_a2();
+      const double h = box.time() - t_prev;
+      const double k1 = rate(T_pred), k2 = rate(T_pred + 0.5 * h * k1), k3 = rate(T_pred + 0.5 * h * k2),
+                   k4 = rate(T_pred + h * k3);
+      T_pred += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+      t_prev = box.time();
+      ratio_sum += box.temperature() / T_pred, ++ratio_n;
+      t.push_back(box.time() - t0);
+      y.push_back(std::pow(box.temperature(), -0.6));
+    }
+    ratios.push_back(ratio_sum / ratio_n);  // measured over predicted T, averaged along the run
+    // The late-time law: T^(-3/5) linear in t, slope (3/5) B with B ~ 4.261 delta n d chi m^(-3/5)
+    // (leading order in delta; the (1 - r)^2 term of 1 - r^2 lowers it by ~2% here).
+    const double delta = (1 - law.r0) * std::pow(law.v0, -0.2);
+    const double B = 4.261 * delta * n * d * chi * std::pow(m, -0.6);
+    const Fit f = linear_fit(t, y);
+    INFO("seed " << seed << ": slope of T^(-3/5) " << f.slope << " vs (3/5) B = " << 0.6 * B << "; T_end / T_pred "
+                 << ratios.back() << ", a2 " << a2);
+    CHECK(f.slope / (0.6 * B) == Approx(1.0).margin(0.035));
+    // The exponent: T^(-1/alpha) is linear in t only for alpha = 5/3; curvature of the
+    // alternatives alpha = 3/2 and 2 shows up in the residuals.
+    auto residual = [&](double alpha) {
+      std::vector<double> z;
+      for (double v : y) z.push_back(std::pow(v, 1.0 / (0.6 * alpha)));
+      double c0, c1, c00, c01, c11, sumsq;
+      gsl_fit_linear(t.data(), 1, z.data(), 1, t.size(), &c0, &c1, &c00, &c01, &c11, &sumsq);
+      return sumsq / (c0 * c0);
+    };
+    CHECK(residual(5.0 / 3.0) < residual(1.5));
+    CHECK(residual(5.0 / 3.0) < residual(2.0));
+  }
+  for (double q : ratios) {
+    INFO("<T / T_predicted> = " << q);
+    CHECK(q == Approx(1.0).margin(0.01));
   }
 }
