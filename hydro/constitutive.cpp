@@ -64,17 +64,22 @@ double GranularGas::number_density(double p, double T) const {
     delta = std::min(std::max(delta, 1e-15), nuc - nuf);
     return to_n * (nuc - delta);
   }
-  // Below freezing: safeguarded Newton on [0, nu_f], starting from the ideal gas.
-  double lo = 0, hi = nuf, nu = std::min(a, 0.5 * nuf);
-  for (int it = 0; it < 100; ++it) {
-    const double h = 1e-7 * std::max(nu, 1e-12);
-    const double f = lhs(nu) - a;
+  // Below freezing: safeguarded Newton on [0, nu_f] with the analytic derivative of
+  // nu + c nu^2 chi_H(nu), chi_H = (1 - 7 nu/16)/(1 - nu)^2, from the second-virial guess.
+  double lo = 0, hi = nuf, nu = std::min(2.0 * a / (1.0 + std::sqrt(1.0 + 4.0 * c * a)), 0.9 * nuf);
+  for (int it = 0; it < 60; ++it) {
+    const double om = 1.0 - nu;
+    const double chi = (1.0 - 7.0 * nu / 16.0) / (om * om);
+    const double dchi = (-7.0 / 16.0 * om + 2.0 * (1.0 - 7.0 * nu / 16.0)) / (om * om * om);
+    const double f = nu * (1.0 + c * nu * chi) - a;
     if (f > 0) hi = nu; else lo = nu;
-    const double df = (lhs(nu + h) - lhs(nu - h)) / (2 * h);
+    const double df = 1.0 + c * (2.0 * nu * chi + nu * nu * dchi);
     double next = nu - f / df;
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - nu) <= 1e-15 * nu) { nu = next; break; }
+    // Quadratic convergence: a step of 1e-13 leaves an error of ~1e-26, below round-off.
+    const bool done = std::abs(next - nu) <= 1e-13 * nu;
     nu = next;
+    if (done) break;
   }
   return to_n * nu;
 }

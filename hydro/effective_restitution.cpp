@@ -1,5 +1,7 @@
 #include "hydro/effective_restitution.hpp"
 
+#include <gsl/gsl_integration.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -13,7 +15,7 @@ namespace {
 // irrelevant, so a finite upper limit replaces qagiu when the kink lies far out.
 template <class H>
 double gauss_moment(Quadrature& q, int k, double x0, H h) {
-  auto f = [k, &h](double x) { return std::pow(x, k) * std::exp(-0.5 * x * x) * h(x); };
+  auto f = [k, &h](double x) { return (k == 3 ? x * x * x : x * x) * std::exp(-0.5 * x * x) * h(x); };
   const double cut = 40.0;
   if (!(x0 > 0) || x0 >= cut) return q.finite(f, 0.0, cut);
   return q.finite(f, 0.0, x0) + q.to_infinity(f, x0);
@@ -26,9 +28,9 @@ double kink_of(const RestitutionLaw& law, double speed) {
 
 }  // namespace
 
-double rayleigh_inelasticity(const RestitutionLaw& law, double s) {
+double rayleigh_inelasticity(const RestitutionLaw& law, double s, double rel_tol) {
   if (auto c = std::get_if<ConstantRestitution>(&law)) return 1.0 - c->r * c->r;
-  Quadrature q(1e-11);
+  Quadrature q(rel_tol);
   const auto& r = std::get<VelocityDependentRestitution>(law);
   return 0.5 * gauss_moment(q, 3, kink_of(law, s), [&](double x) {
            const double e = r(s * x);
@@ -36,9 +38,9 @@ double rayleigh_inelasticity(const RestitutionLaw& law, double s) {
          });
 }
 
-double rayleigh_pressure_factor(const RestitutionLaw& law, double s) {
+double rayleigh_pressure_factor(const RestitutionLaw& law, double s, double rel_tol) {
   if (auto c = std::get_if<ConstantRestitution>(&law)) return 1.0 + c->r;
-  Quadrature q(1e-11);
+  Quadrature q(rel_tol);
   const auto& r = std::get<VelocityDependentRestitution>(law);
   return std::sqrt(2.0 / std::numbers::pi) *
          gauss_moment(q, 2, kink_of(law, s), [&](double x) { return 1.0 + r(s * x); });
@@ -50,6 +52,58 @@ double viscoelastic_inelasticity(const VelocityDependentRestitution& law, double
   return moment * (1.0 - law.r0) * std::pow(s / law.v0, 0.2);
 }
 
+namespace {
+
+// eps and 1 + e_p together by fixed Gauss–Legendre panels (for the tables): breaks at the kink and
+// across the Gaussian, which is below e^-98 beyond x = 14.
+std::pair<double, double> rayleigh_pair_gauss_legendre(const VelocityDependentRestitution& r, double s,
+                                                       const gsl_integration_glfixed_table* table) {
+  std::vector<double> pts{0.0, 1.0, 2.0, 3.0, 4.5, 6.5, 9.0, 14.0};
+  const double x0 = r.v0 / s;
+  if (x0 > 0 && x0 < 14.0) pts.push_back(x0);
+  std::sort(pts.begin(), pts.end());
+  double eps = 0, pf = 0;
+  for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
+    for (std::size_t j = 0; j < table->n; ++j) {
+      double x, w;
+      gsl_integration_glfixed_point(pts[k], pts[k + 1], j, &x, &w, table);
+      const double g = std::exp(-0.5 * x * x), e = r(s * x);
+      eps += w * x * x * x * g * (1.0 - e * e);
+      pf += w * x * x * g * (1.0 + e);
+    }
+  }
+  return {0.5 * eps, std::sqrt(2.0 / std::numbers::pi) * pf};
+}
+
+struct RayleighNodes {
+  std::vector<std::pair<double, double>> values;
+  RayleighNodes(const VelocityDependentRestitution& law) {
+    gsl_integration_glfixed_table* gl = gsl_integration_glfixed_table_alloc(16);
+    const std::size_t n = static_cast<std::size_t>(std::ceil((EffectiveRestitution::log_hi - EffectiveRestitution::log_lo) *
+                                                             EffectiveRestitution::nodes_per_unit)) + 1;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double y = EffectiveRestitution::log_lo +
+                       (EffectiveRestitution::log_hi - EffectiveRestitution::log_lo) * double(i) / double(n - 1);
+      values.push_back(rayleigh_pair_gauss_legendre(law, std::sqrt(std::exp(y)), gl));
+    }
+    gsl_integration_glfixed_table_free(gl);
+  }
+};
+
+LogTable table_of(const RayleighNodes& nodes, bool second) {
+  std::size_t k = 0;
+  return LogTable([&](double) { const auto& v = nodes.values[k++]; return second ? v.second : v.first; },
+                  EffectiveRestitution::log_lo, EffectiveRestitution::log_hi, EffectiveRestitution::nodes_per_unit);
+}
+
+}  // namespace
+
+RayleighTables::RayleighTables(const RestitutionLaw& law) {
+  const RayleighNodes nodes(std::get<VelocityDependentRestitution>(law));
+  inelasticity = table_of(nodes, false);
+  pressure_factor = table_of(nodes, true);
+}
+
 EffectiveRestitution::EffectiveRestitution(const RestitutionLaw& law, double mass, ImpactScale scale)
     : mass_(mass), factor_(scale == ImpactScale::pair ? 2.0 : 1.0) {
   if (auto c = std::get_if<ConstantRestitution>(&law)) {
@@ -57,27 +111,27 @@ EffectiveRestitution::EffectiveRestitution(const RestitutionLaw& law, double mas
     pf_const_ = 1.0 + c->r;
     return;
   }
-  // Tabulate in x = ln(T/m); s = sqrt(factor e^x).
-  const double f = factor_;
-  eps_table_.emplace([&](double x) { return rayleigh_inelasticity(law, std::sqrt(f * std::exp(x))); }, log_lo,
-                     log_hi, nodes_per_unit);
-  pf_table_.emplace([&](double x) { return rayleigh_pressure_factor(law, std::sqrt(f * std::exp(x))); }, log_lo,
-                    log_hi, nodes_per_unit);
+  tables_ = std::make_shared<const RayleighTables>(law);
+}
+
+EffectiveRestitution::EffectiveRestitution(const EffectiveRestitution& same_law, ImpactScale scale)
+    : EffectiveRestitution(same_law) {
+  factor_ = scale == ImpactScale::pair ? 2.0 : 1.0;
 }
 
 double EffectiveRestitution::speed(double T) const { return std::sqrt(factor_ * T / mass_); }
 
 double EffectiveRestitution::inelasticity(double T) const {
-  if (!eps_table_) return eps_const_;
-  return std::clamp((*eps_table_)(std::log(T / mass_)), 0.0, 1.0);
+  if (!tables_) return eps_const_;
+  return std::clamp(tables_->inelasticity(std::log(factor_ * T / mass_)), 0.0, 1.0);
 }
 double EffectiveRestitution::restitution(double T) const { return std::sqrt(1.0 - inelasticity(T)); }
 double EffectiveRestitution::pressure_factor(double T) const {
-  if (!pf_table_) return pf_const_;
-  return std::clamp((*pf_table_)(std::log(T / mass_)), 1.0, 2.0);
+  if (!tables_) return pf_const_;
+  return std::clamp(tables_->pressure_factor(std::log(factor_ * T / mass_)), 1.0, 2.0);
 }
 std::size_t EffectiveRestitution::clamped() const {
-  return eps_table_ ? eps_table_->clamped() + pf_table_->clamped() : 0;
+  return tables_ ? tables_->inelasticity.clamped() + tables_->pressure_factor.clamped() : 0;
 }
 
 }  // namespace vgas::hydro

@@ -6,6 +6,7 @@
 // s^2 = 2T/m), s^2 = T/m for a disk on a wall at rest (then D and Delta I of the lid follow, see
 // wall_flux.hpp). The integrals are split at the kink x0 = v0/s (GSL) and tabulated in ln T; a
 // constant r is the exact special case eps = 1 - r^2, e_p = r, with no table and no quadrature.
+#include <memory>
 #include <optional>
 
 #include "core/restitution.hpp"
@@ -16,32 +17,42 @@ namespace vgas::hydro {
 enum class ImpactScale { pair, wall };  // s^2 = 2T/m or T/m
 
 // Direct quadrature (no table), for tests and for building the table. `speed` is s (m/s).
-double rayleigh_inelasticity(const RestitutionLaw& law, double speed);    // eps
-double rayleigh_pressure_factor(const RestitutionLaw& law, double speed);  // 1 + e_p
+double rayleigh_inelasticity(const RestitutionLaw& law, double speed, double rel_tol = 1e-11);    // eps
+double rayleigh_pressure_factor(const RestitutionLaw& law, double speed, double rel_tol = 1e-11);  // 1 + e_p
 // The viscoelastic limit eps ~ 2.2432 (1 - r0) (s/v0)^(1/5) (s << v0), PHYSICS.md §4.
 double viscoelastic_inelasticity(const VelocityDependentRestitution& law, double speed);
+
+// eps and 1 + e_p tabulated in ln(s^2) for one r(v) law: shared by the disk pairs (s^2 = 2T/m)
+// and the walls (s^2 = T/m) when they obey the same law, so the quadrature is done once (by fixed
+// Gauss–Legendre panels split at the kink; the adaptive functions above are the reference).
+struct RayleighTables {
+  RayleighTables(const RestitutionLaw& law);
+  LogTable inelasticity, pressure_factor;
+};
 
 class EffectiveRestitution {
  public:
   EffectiveRestitution(const RestitutionLaw& law, double mass, ImpactScale scale);
+  // The same law at another impact scale, sharing the tables.
+  EffectiveRestitution(const EffectiveRestitution& same_law, ImpactScale scale);
 
   double inelasticity(double T) const;      // eps = 1 - e_eff^2
   double restitution(double T) const;       // e_eff
   double pressure_factor(double T) const;   // 1 + e_p
-  bool constant() const { return !eps_table_; }
+  bool constant() const { return !tables_; }
   std::size_t clamped() const;               // table queries outside its range
   double speed(double T) const;              // s(T)
 
-  // The table covers T/m in [1e-14, 1e4] m^2/s^2 (cold clusters to far above any piston speed).
+  // The tables cover s^2 in [1e-14, 2e4] m^2/s^2 (cold clusters to far above any piston speed).
   static constexpr double log_lo = -32.236191301916641;  // ln 1e-14
-  static constexpr double log_hi = 9.2103403719761836;   // ln 1e4
+  static constexpr double log_hi = 9.9034875525361272;   // ln 2e4
   static constexpr double nodes_per_unit = 4.0;          // ~9 per decade
 
  private:
   double mass_;
   double factor_;  // s^2 = factor T/m
   double eps_const_ = 0, pf_const_ = 2;
-  std::optional<LogTable> eps_table_, pf_table_;
+  std::shared_ptr<const RayleighTables> tables_;
 };
 
 }  // namespace vgas::hydro

@@ -1,5 +1,8 @@
 #include "hydro/wall_flux.hpp"
 
+#include <gsl/gsl_integration.h>
+
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -38,23 +41,42 @@ struct TriangleKernels {
 
 }  // namespace
 
-PistonPowerPerDensity piston_power_per_density(const RestitutionLaw& wall_law, Waveform waveform, double V,
-                                               double mass, double T) {
-  const double sigma = std::sqrt(T / mass);
-  Quadrature q(1e-9), inner(1e-10);
-  std::vector<double> breaks{V, V - 5 * sigma, V + 5 * sigma, V - sigma, V + sigma};
-  if (auto v = std::get_if<VelocityDependentRestitution>(&wall_law)) breaks.push_back(v->v0);
-  const double top = V + 40.0 * sigma;
-  auto kernels = [&](double w, double& a0, double& a1) {
+namespace {
+
+// The kernels A0, A1 for either waveform at approach speed w.
+struct PistonKernels {
+  Waveform waveform;
+  double V, sigma;
+  Quadrature* inner;  // for the sine waveform only
+  void operator()(double w, double& a0, double& a1) const {
     if (waveform == Waveform::parabolic || V == 0.0) {
       TriangleKernels{V, sigma}(w, a0, a1);
       return;
     }
     // Arcsine: u = V cos(phi), density 1 / (pi sqrt(V^2 - u^2)) on [-V, V] (GSL qaws).
     auto f = [&](double u) { return std::exp(-0.5 * (u - w) * (u - w) / (sigma * sigma)) / (sqrt2pi * sigma); };
-    a0 = inner.arcsine_weighted(f, -V, V) / std::numbers::pi;
-    a1 = inner.arcsine_weighted([&](double u) { return u * f(u); }, -V, V) / std::numbers::pi;
-  };
+    a0 = inner->arcsine_weighted(f, -V, V) / std::numbers::pi;
+    a1 = inner->arcsine_weighted([&](double u) { return u * f(u); }, -V, V) / std::numbers::pi;
+  }
+};
+
+// Where the integrands over w change character: the kink v0 of r(v), and w = V (the edge of the
+// piston's velocity range) blurred over a few sigma.
+std::vector<double> piston_breaks(const RestitutionLaw& wall_law, double V, double sigma) {
+  std::vector<double> b{V, V - 5 * sigma, V + 5 * sigma, V - sigma, V + sigma};
+  if (auto v = std::get_if<VelocityDependentRestitution>(&wall_law)) b.push_back(v->v0);
+  return b;
+}
+
+}  // namespace
+
+PistonPowerPerDensity piston_power_per_density(const RestitutionLaw& wall_law, Waveform waveform, double V,
+                                               double mass, double T) {
+  const double sigma = std::sqrt(T / mass);
+  Quadrature q(1e-9), inner(1e-10);
+  const PistonKernels kernels{waveform, V, sigma, &inner};
+  const std::vector<double> breaks = piston_breaks(wall_law, V, sigma);
+  const double top = V + 40.0 * sigma;
   PistonPowerPerDensity out;
   std::visit(
       [&](const auto& r) {
@@ -80,9 +102,45 @@ PistonPowerPerDensity piston_power_per_density(const RestitutionLaw& wall_law, W
   return out;
 }
 
+PistonPowerPerDensity piston_power_gauss_legendre(const RestitutionLaw& wall_law, Waveform waveform, double V,
+                                                  double mass, double T, const void* gl_table) {
+  // Both integrals in one pass of fixed Gauss–Legendre panels between the breaks (the integrands
+  // are smooth on each panel); beyond V + 12 sigma the Maxwellian is below e^-72.
+  const auto* table = static_cast<const gsl_integration_glfixed_table*>(gl_table);
+  const double sigma = std::sqrt(T / mass);
+  Quadrature inner(1e-10);
+  const PistonKernels kernels{waveform, V, sigma, &inner};
+  std::vector<double> pts{0.0, V + 12.0 * sigma};
+  for (double b : piston_breaks(wall_law, V, sigma))
+    if (b > 0 && b < pts[1]) pts.push_back(b);
+  std::sort(pts.begin(), pts.end());
+  PistonPowerPerDensity out;
+  std::visit(
+      [&](const auto& r) {
+        for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
+          if (!(pts[k + 1] > pts[k])) continue;
+          for (std::size_t j = 0; j < table->n; ++j) {
+            double w, weight, a0, a1;
+            gsl_integration_glfixed_point(pts[k], pts[k + 1], j, &w, &weight, table);
+            kernels(w, a0, a1);
+            const double e = r(w);
+            out.work += weight * w * w * (1.0 + e) * a1;
+            out.loss += weight * 0.5 * w * w * w * (1.0 - e * e) * a0;
+          }
+        }
+      },
+      wall_law);
+  out.work *= mass;
+  out.loss *= mass;
+  return out;
+}
+
 PistonWall::PistonWall(const RestitutionLaw& wall_law, Waveform waveform, double V, double mass)
     : mass_(mass), V_(V) {
-  const double lo = EffectiveRestitution::log_lo, hi = EffectiveRestitution::log_hi;
+  // Below T/m = 1e-10 V^2 the gas is cold next to the piston and the normalised values no longer
+  // change (V >> sigma limit), so the table may stop there: clamping is exact to O(sigma/V).
+  const double lo = V > 0 ? std::max(EffectiveRestitution::log_lo, std::log(1e-10 * V * V)) : EffectiveRestitution::log_lo;
+  const double hi = EffectiveRestitution::log_hi;
   // Sine kernels cost an inner quadrature each: a coarser table (still smooth in ln T).
   const double per_unit = waveform == Waveform::sine ? 2.0 : EffectiveRestitution::nodes_per_unit;
   std::vector<PistonPowerPerDensity> values;
@@ -91,11 +149,13 @@ PistonWall::PistonWall(const RestitutionLaw& wall_law, Waveform waveform, double
     return mass_ * s * s * s;
   };
   // Compute each node once for both tables.
+  gsl_integration_glfixed_table* gl = gsl_integration_glfixed_table_alloc(24);
   auto compute = [&](double x) {
-    values.push_back(piston_power_per_density(wall_law, waveform, V, mass, mass * std::exp(x)));
+    values.push_back(piston_power_gauss_legendre(wall_law, waveform, V, mass, mass * std::exp(x), gl));
     return values.back().work / scale(x);
   };
   work_ = LogTable(compute, lo, hi, per_unit);
+  gsl_integration_glfixed_table_free(gl);
   std::size_t k = 0;
   loss_ = LogTable([&](double x) { return values[k++].loss / scale(x); }, lo, hi, per_unit);
 }
@@ -108,6 +168,7 @@ PistonPowerPerDensity PistonWall::per_density(double T) const {
 }
 
 LidWall::LidWall(const RestitutionLaw& wall_law, double mass) : mass_(mass), law_(wall_law, mass, ImpactScale::wall) {}
+LidWall::LidWall(const EffectiveRestitution& disk_law, double mass) : mass_(mass), law_(disk_law, ImpactScale::wall) {}
 
 double LidWall::loss(double n, double T) const {
   return n * T * std::sqrt(T / (2.0 * std::numbers::pi * mass_)) * law_.inelasticity(T);

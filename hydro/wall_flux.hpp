@@ -21,7 +21,11 @@ struct PistonPowerPerDensity {
   double net() const { return work - loss; }
 };
 PistonPowerPerDensity piston_power_per_density(const RestitutionLaw& wall_law, Waveform waveform, double V,
-                                               double mass, double T);
+                                               double mass, double T);  // adaptive (the reference)
+// The same by fixed Gauss–Legendre panels between the breaks (for the table); gl_table is a
+// gsl_integration_glfixed_table*.
+PistonPowerPerDensity piston_power_gauss_legendre(const RestitutionLaw& wall_law, Waveform waveform, double V,
+                                                  double mass, double T, const void* gl_table);
 
 // The vibrating bottom wall, time averaged: power into the gas <Pi>(n_w, T_w), tabulated in ln T.
 class PistonWall {
@@ -41,6 +45,8 @@ class PistonWall {
 class LidWall {
  public:
   LidWall(const RestitutionLaw& wall_law, double mass);
+  // A lid obeying the disks' law: shares their tables.
+  LidWall(const EffectiveRestitution& disk_law, double mass);
   double power_into_gas(double n, double T) const { return -loss(n, T); }
   double loss(double n, double T) const;
   double impulse_per_collision(double T) const;
