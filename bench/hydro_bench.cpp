@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -18,6 +19,8 @@
 
 namespace vgas::bench {
 namespace {
+
+double cpu_seconds() { return double(std::clock()) / CLOCKS_PER_SEC; }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -40,11 +43,13 @@ int run_hydro(const BenchOptions& options) {
   const Scene one = default_scene({"hydro.cells=200"});
   std::vector<double> ms;
   Result last;
+  const double cpu0 = cpu_seconds();
   for (int k = 0; k < repeats; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     last = hydro::solve(one, RunControl{}, quiet);
     ms.push_back(1e3 * seconds_since(t0));
   }
+  const double solve_cpu_ms = 1e3 * (cpu_seconds() - cpu0) / repeats;
   std::sort(ms.begin(), ms.end());
   const double solve_ms = ms[ms.size() / 2];
   // The same solve warm-started from its own solution (the cost of Newton alone, as in a scan).
@@ -59,10 +64,11 @@ int run_hydro(const BenchOptions& options) {
   std::sort(warm.begin(), warm.end());
   fmt::print("hydro bench (1 core)\n");
   fmt::print("  one steady solve, 200 cells, default scene (n = 2, f = 20 Hz, r(v), gravity):\n");
-  fmt::print("    from scratch  {:8.2f} ms (median of {}; {} Newton iterations, path {})\n", solve_ms, repeats,
-             last.diagnostics.at("newton_iterations"), last.messages.at("solver_path"));
+  fmt::print("    from scratch  {:8.2f} ms wall (median of {}), {:.2f} ms CPU (mean); {} Newton iterations, path {}\n",
+             solve_ms, repeats, solve_cpu_ms, last.diagnostics.at("newton_iterations"), last.messages.at("solver_path"));
   fmt::print("    warm start    {:8.2f} ms (previous solution as the guess)\n", warm[warm.size() / 2]);
   out["solve_ms"] = solve_ms;
+  out["solve_cpu_ms"] = solve_cpu_ms;
   out["solve_warm_ms"] = warm[warm.size() / 2];
   out["solve_newton_iterations"] = last.diagnostics.at("newton_iterations");
 
@@ -74,6 +80,7 @@ int run_hydro(const BenchOptions& options) {
     for (double f = 10; f <= 30.0001; f += 2) freqs.push_back(f);
   }
   const auto t0 = std::chrono::steady_clock::now();
+  const double scan_cpu0 = cpu_seconds();
   int failures = 0;
   long newton = 0;
   nlohmann::json rows = nlohmann::json::array();
@@ -114,10 +121,12 @@ int run_hydro(const BenchOptions& options) {
     fmt::print("    {:5.1f} {} {} {} {} {:8d}\n", n, theta(T), theta(P), theta(Nc), theta(dI), failed_here);
     rows.push_back({{"n", n}, {"V", V}, {"T_bed", T}, {"P", P}, {"N_c", Nc}, {"dI", dI}, {"failed", failed_here}});
   }
-  const double scan_s = seconds_since(t0);
-  fmt::print("    whole scan    {:8.3f} s ({:.2f} ms per solve, {} Newton iterations in all, {} not converged)\n",
-             scan_s, 1e3 * scan_s / double(layers.size() * freqs.size()), newton, failures);
+  const double scan_s = seconds_since(t0), scan_cpu_s = cpu_seconds() - scan_cpu0;
+  fmt::print("    whole scan    {:8.3f} s wall, {:.3f} s CPU ({:.2f} ms per solve, {} Newton iterations in all, {} not "
+             "converged)\n",
+             scan_s, scan_cpu_s, 1e3 * scan_s / double(layers.size() * freqs.size()), newton, failures);
   out["scan_s"] = scan_s;
+  out["scan_cpu_s"] = scan_cpu_s;
   out["scan_points"] = layers.size() * freqs.size();
   out["scan_failures"] = failures;
   out["scan_newton_iterations"] = newton;

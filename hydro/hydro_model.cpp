@@ -168,19 +168,33 @@ double HydroModel::height_for(const std::vector<double>& T, double p_lid) const 
 }
 
 double HydroModel::lid_pressure_for(const std::vector<double>& T) const {
-  // The height decreases monotonically with p_lid: bracket in ln p_lid, then bisect (robust, and
-  // cheap next to a Newton solve).
+  // The height decreases monotonically and smoothly with ln p_lid: bracket, then regula falsi
+  // (Illinois) on ln(height / H), which is nearly linear in ln p_lid for a dilute top.
   const double H = geo_.z_lid - geo_.z_bottom;
   double Tmean = 0;
   for (double t : T) Tmean += t / T.size();
-  double lo = std::log(geo_.mass_per_width * Tmean / H) - 2.0, hi = lo + 4.0;
-  for (int k = 0; k < 200 && height_for(T, std::exp(lo)) < H; ++k) lo -= 4.0;
-  for (int k = 0; k < 200 && height_for(T, std::exp(hi)) > H; ++k) hi += 4.0;
-  for (int k = 0; k < 200 && hi - lo > 1e-14 * std::max(1.0, std::abs(lo)); ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (height_for(T, std::exp(mid)) > H ? lo : hi) = mid;
+  auto g = [&](double x) { return std::log(height_for(T, std::exp(x)) / H); };
+  double lo = std::log(geo_.mass_per_width * Tmean / H) - 1.0, hi = lo + 2.0;
+  double glo = g(lo), ghi = g(hi);
+  for (int k = 0; k < 200 && glo < 0; ++k) hi = lo, ghi = glo, lo -= 4.0, glo = g(lo);
+  for (int k = 0; k < 200 && ghi > 0; ++k) lo = hi, glo = ghi, hi += 4.0, ghi = g(hi);
+  int side = 0;
+  double x = 0.5 * (lo + hi);
+  for (int k = 0; k < 100; ++k) {
+    x = (lo * ghi - hi * glo) / (ghi - glo);
+    const double gx = g(x);
+    if (std::abs(gx) < 1e-15 || hi - lo < 1e-15 * std::max(1.0, std::abs(x))) break;
+    if (gx > 0) {
+      lo = x, glo = gx;
+      if (side == +1) ghi *= 0.5;
+      side = +1;
+    } else {
+      hi = x, ghi = gx;
+      if (side == -1) glo *= 0.5;
+      side = -1;
+    }
   }
-  const double p = std::exp(0.5 * (lo + hi));
+  const double p = std::exp(x);
   if (!std::isfinite(p) || !(p > 0)) throw RuntimeFailure("hydro: no lid pressure fits the bed under the lid");
   return p;
 }

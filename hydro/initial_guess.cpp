@@ -42,25 +42,30 @@ std::optional<std::vector<double>> previous_temperatures(const HydroModel& model
     const auto& p = previous.profiles.front();
     auto n = p.field.find("n"), T = p.field.find("T");
     if (n != p.field.end() && T != p.field.end() && p.z.size() >= 2) {
-      // Cumulative mass over the bins (piecewise constant n), normalised to [0, 1].
+      // Each occupied bin's mass centre in the normalised mass coordinate, and its temperature;
+      // linear interpolation between them (the bins hold mass exactly, result_builder.cpp).
       const std::size_t B = p.z.size();
-      std::vector<double> mass(B), temp(B);
+      std::vector<double> centre, temp;
       double total = 0;
-      for (std::size_t b = 0; b < B; ++b) {
-        const double w = b + 1 < B ? p.z[b + 1] - p.z[b] : p.z[b] - p.z[b - 1];
-        total += std::max(0.0, n->second[b]) * w;
-        mass[b] = total;
-        temp[b] = T->second[b];
+      for (std::size_t b = 0; b < B; ++b) total += std::max(0.0, n->second[b]);
+      double below = 0;
+      for (std::size_t b = 0; b < B && total > 0; ++b) {
+        const double mass = std::max(0.0, n->second[b]);
+        if (mass > 0 && T->second[b] > 0 && std::isfinite(T->second[b])) {
+          centre.push_back((below + 0.5 * mass) / total);
+          temp.push_back(T->second[b]);
+        }
+        below += mass;
       }
-      if (total > 0) {
-        for (auto& x : mass) x /= total;
+      if (centre.size() >= 2) {
         std::vector<double> out(s.size());
         for (std::size_t i = 0; i < s.size(); ++i) {
-          const auto it = std::lower_bound(mass.begin(), mass.end(), s[i]);
-          const std::size_t b = std::min<std::size_t>(it - mass.begin(), B - 1);
-          out[i] = temp[b] > 0 && std::isfinite(temp[b]) ? temp[b] : previous.get("T_bed").value;
+          const std::size_t j = std::clamp<std::size_t>(std::lower_bound(centre.begin(), centre.end(), s[i]) - centre.begin(),
+                                                        1, centre.size() - 1);
+          const double w = std::clamp((s[i] - centre[j - 1]) / (centre[j] - centre[j - 1]), 0.0, 1.0);
+          out[i] = temp[j - 1] + w * (temp[j] - temp[j - 1]);
         }
-        if (std::all_of(out.begin(), out.end(), [](double t) { return t > 0 && std::isfinite(t); })) return out;
+        return out;
       }
     }
   }

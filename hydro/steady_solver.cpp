@@ -95,8 +95,10 @@ bool SteadySolver::newton(std::vector<double>& y, SolverStats& stats, bool line_
   sundials_check(KINSetFuncNormTol(s.kinsol, options_.tolerance), "KINSetFuncNormTol");
   sundials_check(KINSetScaledStepTol(s.kinsol, 1e-15), "KINSetScaledStepTol");
   // Full steps converge fast or not at all: give them fewer iterations than the line search.
-  sundials_check(KINSetNumMaxIters(s.kinsol, line_search ? options_.max_newton_iterations : 25), "KINSetNumMaxIters");
-  sundials_check(KINSetMaxSetupCalls(s.kinsol, 1), "KINSetMaxSetupCalls");  // exact Newton: robust
+  sundials_check(KINSetNumMaxIters(s.kinsol, line_search ? options_.max_newton_iterations : std::min(25, options_.max_newton_iterations)), "KINSetNumMaxIters");
+  // Full steps reuse the Jacobian for 3 iterations (measured fastest, docs/hydro.md); with the line
+  // search, the fallback, an exact Newton step each time.
+  sundials_check(KINSetMaxSetupCalls(s.kinsol, line_search ? 1 : 3), "KINSetMaxSetupCalls");
   // A step may change ln T by a few units per node at most (rms), so that one bad direction cannot
   // throw the iterate into an unphysical corner.
   sundials_check(KINSetMaxNewtonStep(s.kinsol, 3.0 * std::sqrt(double(n))), "KINSetMaxNewtonStep");
