@@ -140,6 +140,7 @@ class Engine {
   RoughParams rough_;
   double tc_time_ = 0;
   double wall_floor_speed_;  // smallest rebound speed off the piston (m/s)
+  double piston_speed_;      // V, the largest piston speed
   double contact_tol2_;  // squared-distance tolerance for "touching"
 
   // ---- engine state ----
@@ -200,6 +201,7 @@ Engine<E>::Engine(const Scene& scene, const RunControl& control, Progress& progr
       schedule_(scene),
       guard_(scene.run.max_events_per_disk_cycle, scene.disk_count()) {
   // 1e-4 of the velocity scale of the run (V, or the initial speed for a piston at rest).
+  piston_speed_ = scene.piston_speed();
   wall_floor_speed_ = 1e-4 * (piston_moves_ ? scene.piston_speed() : initial_speed(scene));
   if constexpr (kRough) rough_ = RoughParams{scene.rotation->tangential, scene.rotation->inertia, radius_};
   if constexpr (kTc) tc_time_ = scene.tc->time;
@@ -282,11 +284,20 @@ void Engine<E>::predict_crossing(int i) {
   int dir = 0;
   double tz = inf;
   if constexpr (Flight::has_gravity) {
-    // Gravity always brings a disk down: use the finite edges only.
-    const double up = std::isfinite(hi) ? first_closing_root(hi - za, -vza, 0.5 * flight_.g, inf, 1e-13 * d_) : inf;
-    const double down = std::isfinite(lo) ? first_closing_root(za - lo, vza, -0.5 * flight_.g, inf, 1e-13 * d_) : inf;
-    if (up <= down) tz = up, dir = std::isfinite(up) ? 1 : 0;
-    else tz = down, dir = -1;
+    // z(tau) = za + vza tau - g tau^2 / 2. Up through hi if the apex gets there, else down through
+    // lo (roots in the cancellation-free forms; a disk on an edge it has just crossed is handled
+    // by the signs, so there is no zero-time loop).
+    const double g = flight_.g;
+    const double rise = hi - za;  // +inf in the top row
+    const double disc_up = vza * vza - 2.0 * g * rise;
+    if (vza > 0 && std::isfinite(hi) && disc_up >= 0) {
+      tz = std::max(rise, 0.0) * 2.0 / (vza + std::sqrt(disc_up));
+      dir = 1;
+    } else if (std::isfinite(lo)) {
+      const double disc_down = vza * vza + 2.0 * g * (za - lo);
+      tz = (vza + std::sqrt(std::max(disc_down, 0.0))) / g;
+      dir = -1;
+    }
   } else {
     if (vza > 0 && std::isfinite(hi)) tz = std::max((hi - za) / vza, 0.0), dir = 1;
     else if (vza < 0 && std::isfinite(lo)) tz = std::max((lo - za) / vza, 0.0), dir = -1;
@@ -309,9 +320,12 @@ template <class E>
 void Engine<E>::predict_walls(int i) {
   const Disk& a = disk_[i];
   Plan& p = plan_[i];
-  if (a.row < piston_rows_) {
+  const double horizon = std::isfinite(p.t_cross) ? p.t_cross : now_ + period_;
+  // Only rows the piston can reach, and only if the piston can come up to the disk's row before
+  // the disk leaves it (the piston moves at most V (t - now) in that time).
+  if (a.row < piston_rows_ &&
+      grid_.row_bottom(a.row) <= piston_z(now_) + radius_ + piston_speed_ * (horizon - now_) + 1e-9 * d_) {
     const ::vgas::Flight f{now_, z_at(a, now_), vz_at(a, now_), flight_.g};
-    const double horizon = std::isfinite(p.t_cross) ? p.t_cross : now_ + period_;
     const double t = next_piston_contact(f, radius_, motion_, horizon);
     if (t < p.t_hit) p.t_hit = t, p.hit = hit_piston;
   }

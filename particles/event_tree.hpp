@@ -26,7 +26,10 @@ class EventTree {
     while (k > 1) {
       const std::size_t sibling = k ^ 1u;
       const std::size_t parent = k >> 1;
-      node_[parent] = node_[sibling].time < node_[k].time ? node_[sibling] : node_[k];
+      const Node winner = node_[sibling].time < node_[k].time ? node_[sibling] : node_[k];
+      // Nothing above changes once a parent keeps its winner (same disk, same time).
+      if (winner.id == node_[parent].id && winner.time == node_[parent].time) break;
+      node_[parent] = winner;
       k = parent;
     }
   }

@@ -134,3 +134,32 @@ TEST_CASE("particles: wall time and cancellation stop a run, flagged incomplete"
   CHECK_FALSE(b.complete);
   CHECK(b.messages.at("stopped").find("cancelled") != std::string::npos);
 }
+
+TEST_CASE("particles: every combination of effects and both waveforms run cleanly", "[particles][hard]") {
+  int runs = 0;
+  for (const char* waveform : {"parabolic", "sine"})
+    for (bool gravity : {false, true})
+      for (bool rotation : {false, true})
+        for (bool tc : {false, true})
+          for (const char* law : {"law = \"constant\"\nr = 0.9\n", "law = \"velocity-dependent\"\n"})
+            for (const char* wall : {"", "[wall_restitution]\nlaw = \"constant\"\nr = 0.8\n"}) {
+              std::string text = std::string("[grains]\nlayers = 1\n[piston]\nfrequency = 25\nwaveform = \"") + waveform +
+                                 "\"\n[restitution]\n" + law + wall +
+                                 "[run]\ncycles = 4\ntransient = 1\nbatches = 2\n[measure]\nprofiles = { bins = 20, phase_bins = 2 }\n"
+                                 "snapshots = { phase = 0.5, count = 1 }\nclustering = true\ntime_series = { interval = 0.01 }\n";
+              if (gravity) text += "[gravity]\ng = 9.8\n";
+              if (rotation) text += "[rotation]\ntangential = 0.3\ninertia = 0.4\n";
+              if (tc) text += "[tc]\ntime = 1e-5\n";
+              const Result r = run(parse_scene(text, "combination"));
+              INFO(text);
+              CHECK(r.complete);
+              CHECK(r.diagnostics.at("max_overlap_over_d") <= 1e-9);
+              CHECK(r.get(obs::pressure).known());
+              CHECK(r.profiles.size() == 3);
+              CHECK(r.snapshots.size() == 1);
+              CHECK(r.get("clustering_contrast").known());
+              CHECK(std::abs(r.diagnostics.at("energy_identity_residual")) < 1e-9);
+              ++runs;
+            }
+  CHECK(runs == 64);
+}

@@ -151,15 +151,22 @@ TEST_CASE("particles: homogeneous cooling on the viscoelastic branch of r(v): T 
     const Gas g = gas_of(res);
     const double B_theory = 4.261 * delta * g.n * g.d * g.chi * std::pow(g.m, -0.6);
     B_ratio.push_back(std::exp(p[1]) / B_theory);
-    // A free exponent: T = T0 (1 + t / t1)^(-p).
-    const auto q = fit_curve(t, lnT, {std::log(T.front()), 10.0, 1.5}, [](const gsl_vector* x, double tt) {
+    // A free exponent, T = T0 (1 + t / t1)^(-p), fitted after the first tenth of the run (the
+    // relaxation from the Maxwellian start to the cooling state).
+    std::vector<double> t_late, lnT_late;
+    for (std::size_t k = 0; k < t.size(); ++k)
+      if (t[k] >= 0.1 * t.back()) t_late.push_back(t[k]), lnT_late.push_back(lnT[k]);
+    const auto q = fit_curve(t_late, lnT_late, {std::log(T.front()), 10.0, 1.5}, [](const gsl_vector* x, double tt) {
       return gsl_vector_get(x, 0) - gsl_vector_get(x, 2) * std::log1p(tt / gsl_vector_get(x, 1));
     });
     exponent.push_back(q[2]);
   }
   const Estimate B = mean_and_stderr(B_ratio), p = mean_and_stderr(exponent);
   INFO("B(fit) / B(theory) = " << B.value << " +- " << B.stderr_ << ", exponent " << p.value << " +- " << p.stderr_);
-  CHECK(std::abs(B.value - 1.0) < 0.03 + 3 * B.stderr_);
-  CHECK(std::abs(p.value - 5.0 / 3.0) < 3 * p.stderr_ + 0.02);
+  // Theory margins: Enskog at area fraction 0.05 (a few per cent, as for Haff's law), and the
+  // next order in delta of 1 - r^2 = 2 delta w^(1/5) - delta^2 w^(2/5), which slows the cooling by
+  // ~2% here and shifts the effective exponent by about as much.
+  CHECK(std::abs(B.value - 1.0) < 0.05 + 3 * B.stderr_);
+  CHECK(std::abs(p.value - 5.0 / 3.0) < 3 * p.stderr_ + 0.03);
   CHECK(p.stderr_ < 0.05);
 }
