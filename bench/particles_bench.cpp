@@ -5,6 +5,8 @@
 // are counted separately. Prints figures, never fails a build.
 #include <fmt/core.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -59,10 +61,10 @@ Row measure(const std::string& group, const std::string& label, double layers, d
 }
 
 void print(const Row& r) {
-  fmt::print("  {:<26} n = {:<4g} N = {:<6d} {:>10.3g} events/s {:>10.3g} collisions/s  {:>5.2f} crossings/collision "
-             "{:>5.0f} B/disk  ({:.2f} s, {} collisions)\n",
-             r.label, r.layers, r.N, r.events_per_s, r.collisions_per_s, r.crossings_per_collision, r.bytes_per_disk,
-             r.wall_s, r.collisions);
+  fmt::print("  {:<16} n = {:<3g} N = {:<5d} {:>9.3g} events/s {:>9.3g} collisions/s {:>6.0f} ns/collision "
+             "{:>5.2f} crossings/collision {:>4.0f} B/disk ({:.2f} s, {} collisions)\n",
+             r.label, r.layers, r.N, r.events_per_s, r.collisions_per_s, 1e9 / std::max(r.collisions_per_s, 1.0),
+             r.crossings_per_collision, r.bytes_per_disk, r.wall_s, r.collisions);
   std::fflush(stdout);
 }
 
@@ -75,7 +77,7 @@ int run_particles(const BenchOptions& options) {
     print(r);
     rows.push_back(std::move(r));
   };
-  const int cyc = quick ? 4 : 40, tr = quick ? 2 : 10;
+  const int cyc = quick ? 4 : 150, tr = quick ? 2 : 20;
   fmt::print("vgas bench particles: one core, f = 20 Hz, A = 25 mm, h - h0 = 15 mm, d = 2 mm{}\n",
              quick ? " (quick)" : "");
   fmt::print("layers, r(v) and gravity, L = 0.2 m:\n");
