@@ -51,6 +51,10 @@ bool continue_in_mass(HydroModel& model, const SolverOptions& options, std::vect
   double step = fraction;
   int steps = 0;
   while (fraction < 1.0 && steps < 60) {
+    if (const auto why = options.stop_reason()) {
+      stats.failure += "; continuation in N stopped: " + *why;
+      break;
+    }
     const double next = std::min(1.0, fraction + step);
     model.set_mass_per_width(next * target);
     std::vector<double> trial = refit(model, state);

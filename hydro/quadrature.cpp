@@ -14,10 +14,11 @@ namespace {
 
 double trampoline(double x, void* params) { return (*static_cast<const std::function<double(double)>*>(params))(x); }
 
-// GSL's default handler aborts; we check the status codes instead. Same pattern as core/flight.cpp.
+// GSL's default handler aborts; we check the status codes instead. The handler is process-wide
+// state and scans solve points on several threads at once, so it is switched off and never
+// restored: restoring could re-arm abort() under another thread's integration.
 struct GslHandlerOff {
-  gsl_error_handler_t* old = gsl_set_error_handler_off();
-  ~GslHandlerOff() { gsl_set_error_handler(old); }
+  GslHandlerOff() { gsl_set_error_handler_off(); }
 };
 
 void check(int status, const char* what, double result) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <numbers>
 
 #include "hydro/knudsen.hpp"
 
@@ -42,9 +43,7 @@ double mean_temperature(const HydroFields& f, double a, double b) {
 
 }  // namespace
 
-ProfileSet profile_on_bins(const HydroModel& model, const HydroFields& f, const std::vector<double>& Kn, double z_lo,
-                           double z_hi, int bins) {
-  (void)model;
+ProfileSet profile_on_bins(const HydroFields& f, const std::vector<double>& Kn, double z_lo, double z_hi, int bins) {
   ProfileSet p;
   const double dz = (z_hi - z_lo) / bins;
   auto& n = p.field["n"];
@@ -77,7 +76,7 @@ Result build_result(const Scene& scene, const HydroModel& model, const std::vect
 
   // --- observables (PHYSICS.md §4, "lid observables at the continuum level") ---
   const double P = f.p_lid;
-  double impulse = 2.0 * std::sqrt(m * f.T[K]) * std::sqrt(M_PI / 2.0);
+  double impulse = 2.0 * std::sqrt(m * f.T[K]) * std::sqrt(std::numbers::pi / 2.0);
   if (auto lid = std::get_if<LidWall>(&model.top())) impulse = lid->impulse_per_collision(f.T[K]);
   double T_bed = 0;
   for (int i = 0; i < K; ++i) T_bed += 0.5 * (f.T[i] + f.T[i + 1]) * (f.M[i + 1] - f.M[i]);
@@ -140,7 +139,7 @@ Result build_result(const Scene& scene, const HydroModel& model, const std::vect
 
   if (scene.measure.profiles) {
     const int bins = scene.measure.profiles->bins;
-    r.profiles.push_back(profile_on_bins(model, f, Kn, -0.5 * scene.piston.stroke, scene.lid_height(), bins));
+    r.profiles.push_back(profile_on_bins(f, Kn, -0.5 * scene.piston.stroke, scene.lid_height(), bins));
     if (scene.measure.profiles->phase_bins > 0)
       r.messages["profiles"] = "phase-resolved profiles do not exist at the continuum level (time-averaged model); "
                                "only the time average is given";

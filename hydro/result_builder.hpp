@@ -13,7 +13,6 @@ Result build_result(const Scene& scene, const HydroModel& model, const std::vect
 
 // The solution on the bins of a fixed z grid [z_lo, z_hi]: n is the mass in each bin over its width
 // (mass exact), T the mass-weighted mean, Kn interpolated; zero density below the model's bottom.
-ProfileSet profile_on_bins(const HydroModel& model, const HydroFields& f, const std::vector<double>& Kn, double z_lo,
-                           double z_hi, int bins);
+ProfileSet profile_on_bins(const HydroFields& f, const std::vector<double>& Kn, double z_lo, double z_hi, int bins);
 
 }  // namespace vgas::hydro

@@ -1,9 +1,11 @@
 #include "hydro/solve.hpp"
 
 #include <chrono>
+#include <optional>
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <numbers>
 
 #include "core/errors.hpp"
 #include "core/kinetic.hpp"
@@ -52,7 +54,7 @@ Result rest_state(const Scene& scene) {
     ProfileSet p;
     const int bins = scene.measure.profiles->bins;
     const double lo = -0.5 * scene.piston.stroke, hi = scene.lid_height(), dz = (hi - lo) / bins;
-    const double n_packed = random_close_packing * 4.0 / (M_PI * scene.grains.diameter * scene.grains.diameter);
+    const double n_packed = random_close_packing * 4.0 / (std::numbers::pi * scene.grains.diameter * scene.grains.diameter);
     const double top = bottom_height(scene) + scene.disk_count() / scene.box.width / n_packed;
     for (int b = 0; b < bins; ++b) {
       const double a = lo + b * dz, c = a + dz;
@@ -110,12 +112,20 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
 
   SolverOptions options;
   options.tolerance = scene.hydro.tolerance;
+  // Between rungs of the ladder the solver asks whether to stop: cancelled, or out of wall time.
+  const std::optional<double> wall_time = control.wall_time ? control.wall_time : scene.run.wall_time;
+  options.should_stop = [&control, wall_time, start]() -> std::optional<std::string> {
+    if (control.cancelled && control.cancelled()) return std::string("cancelled");
+    if (wall_time && std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > *wall_time)
+      return fmt::format("out of wall time ({:g} s)", *wall_time);
+    return std::nullopt;
+  };
   SolverStats stats;
   {
     SteadySolver solver(model, options);
     stats = solver.solve(y);
   }
-  if (!stats.converged) {
+  if (!stats.converged && !options.stop_reason()) {
     std::vector<double> continued = y;
     if (continue_in_mass(model, options, continued, stats)) {
       y = continued;

@@ -159,6 +159,10 @@ bool SteadySolver::pseudo_transient(std::vector<double>& y, SolverStats& stats) 
     return false;
   }
   for (int stage = 0; stage < options_.pseudo_stages; ++stage, t_out *= 4.0) {
+    if (const auto why = options_.stop_reason()) {
+      stats.failure += "; stopped during pseudo-transient continuation: " + *why;
+      return false;
+    }
     realtype t_reached = 0;
     const int flag = IDASolve(s.ida, t_out, &t_reached, yy, yp, IDA_NORMAL);
     long steps = 0;
@@ -209,7 +213,10 @@ bool SteadySolver::newton_ladder(std::vector<double>& y, SolverStats& stats) {
 SolverStats SteadySolver::solve(std::vector<double>& y) {
   SolverStats stats;
   stats.converged = newton_ladder(y, stats);
-  if (!stats.converged && options_.allow_pseudo_transient) stats.converged = pseudo_transient(y, stats);
+  if (!stats.converged && options_.allow_pseudo_transient) {
+    if (const auto why = options_.stop_reason()) stats.failure += "; stopped before pseudo-transient continuation: " + *why;
+    else stats.converged = pseudo_transient(y, stats);
+  }
   if (stats.converged) stats.failure.clear();
   stats.residual_norm = residual_norm(y);
   return stats;

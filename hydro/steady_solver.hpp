@@ -4,6 +4,8 @@
 // the energy equation, dT/dt = -(dq/dM + zeta T), integrated by IDA (the z and p rows stay
 // algebraic), with a Newton attempt after each stage of pseudo time; then Newton again. The solver
 // statistics come back as data.
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,9 @@ struct SolverOptions {
   int pseudo_stages = 14;     // stages of pseudo time, each ~ 4x longer than the last
   int pseudo_steps_per_stage = 300;
   bool allow_pseudo_transient = true;
+  // Asked between rungs and stages: a reason to stop (cancelled, out of wall time), or nothing.
+  std::function<std::optional<std::string>()> should_stop;
+  std::optional<std::string> stop_reason() const { return should_stop ? should_stop() : std::nullopt; }
 };
 
 struct SolverStats {

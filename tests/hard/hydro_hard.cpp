@@ -106,6 +106,19 @@ TEST_CASE("Hard: n = 10, r = 0.7 under gravity: no steady branch reached, report
   }
 }
 
+TEST_CASE("Hard: a cancelled solve stops between rungs and says so", "[hydro][hard]") {
+  Progress progress;
+  RunControl control;
+  control.cancelled = [] { return true; };
+  const Result r = hydro::solve(default_scene({"grains.layers=10", "restitution.law=constant", "restitution.r=0.7",
+                                               "measure.profiles.bins=40"}),
+                                control, progress);
+  if (!r.complete) {
+    CHECK(r.messages.at("stopped").find("cancelled") != std::string::npos);
+    check_sane(r);
+  }
+}
+
 TEST_CASE("Hard: rough disks are refused with the key named", "[hydro][hard]") {
   Progress progress;
   Scene s = default_scene({"rotation.tangential=0.5"});

@@ -19,9 +19,15 @@ Result run(const std::vector<std::string>& overrides) {
 
 TEST_CASE("Mass, energy and momentum balance of the steady solution", "[hydro][physics]") {
   for (const auto& overrides : std::vector<std::vector<std::string>>{
-           {}, {"grains.layers=4", "piston.frequency=26"}, {"restitution.law=constant", "restitution.r=0.9"}}) {
+           {},
+           {"grains.layers=4", "piston.frequency=26"},
+           {"restitution.law=constant", "restitution.r=0.9"},
+           {"hydro.bottom=lowest", "wall_restitution.law=constant", "wall_restitution.r=0.8"},
+           {"piston.waveform=sine", "hydro.sonine=true", "hydro.grading=4"}}) {
     const Result r = run(overrides);
     INFO("overrides: " << (overrides.empty() ? "none" : overrides.front()) << " path " << r.messages.at("solver_path"));
+    const double z_bottom = r.scene.hydro.bottom == HydroSpec::Bottom::lowest ? -0.5 * r.scene.piston.stroke : 0.0;
+    CHECK(r.diagnostics.at("z_bottom") == z_bottom);
     REQUIRE(r.complete);
     const double tol = r.scene.hydro.tolerance;
     CHECK(r.diagnostics.at("residual_norm") <= 10 * tol);
