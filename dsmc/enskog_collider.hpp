@@ -133,11 +133,17 @@ void EnskogCollider<Law, Spin>::collide(ParticleArrays& p, const CellGrid& grid,
     const double expected = rate_factor * nc * majorant;
     const long long m = static_cast<long long>(expected + rng.uniform());
     tally.candidates += m;
-    const double inv_majorant = 1.0 / majorant;
+    const double inv_chi_n = 1.0 / (chi_max * n_max);
+    const double ux = ux_[c], uz = uz_[c];
     const int a = occ.start[c];
     for (long long k = 0; k < m; ++k) {
       const std::uint64_t bits = rng.word();  // low half picks i, high half picks j
       const int i = a + static_cast<int>(RandomStream::index_from(static_cast<std::uint32_t>(bits), nc));
+      // Thinning: G <= w_i = |v_i - u_c| + far <= w_max, so accept w_i / w_max first (cheap, before
+      // the partner is looked up) and w_max by w_i in the final test: the product is unchanged.
+      const double w_i = norm(p.vx[i] - ux, p.vz[i] - uz) + far;
+      const double u_thin = rng.uniform() * w_max;
+      if (u_thin >= w_i) continue;
       double sx, sz;
       rng.unit_vector(sx, sz);
       const int cp = grid.cell_of_point(p.x[i] + d_ * sx, p.z[i] + d_ * sz);
@@ -150,9 +156,10 @@ void EnskogCollider<Law, Spin>::collide(ParticleArrays& p, const CellGrid& grid,
       if (G <= 0) continue;
       int cm = grid.cell_of_point(p.x[i] + 0.5 * d_ * sx, p.z[i] + 0.5 * d_ * sz);
       if (cm < 0) cm = c;
-      const double accept = chi_[cm] * density[cp] * G * inv_majorant;
+      const double accept = chi_[cm] * density[cp] * G * inv_chi_n / w_i;
       if (accept > 1.0) ++tally.violations;
-      if (rng.uniform() >= accept) continue;
+      // u_thin / w_i is uniform on [0, 1) given that i passed the thinning: reuse it.
+      if (u_thin / w_i >= accept) continue;
       ++tally.collisions;
       if constexpr (Spin) {
         tally.dissipated += collide_rough(law_, rough_, m_, sx, sz, G, p.vx[i], p.vz[i], p.spin[i], p.vx[j], p.vz[j],
