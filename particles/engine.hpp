@@ -158,6 +158,7 @@ class Engine {
             recheck_events_ = 0, stale_events_ = 0, tc_activations_ = 0,
             floor_activations_ = 0;
   double max_overlap_ = 0;  // in units of d
+  long long cycle_start_events_ = 0;
 
   // ---- measurement ----
   RunSchedule schedule_;

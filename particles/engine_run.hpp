@@ -62,6 +62,11 @@ Result Engine<E>::run() {
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
         if (wall > wall_limit) stop(fmt::format("wall time limit of {:g} s reached at t = {:.6g} s (cycle {})", wall_limit, now_, cycle));
         if (control_.cancelled && control_.cancelled()) stop(fmt::format("cancelled at t = {:.6g} s (cycle {})", now_, cycle));
+        // All events (bookkeeping included) are bounded too, so no loop of any kind can hang a run.
+        if (static_cast<double>(events_ - cycle_start_events_) > 20.0 * scene_.run.max_events_per_disk_cycle * N_ + 1e7)
+          stop(fmt::format("Zeno guard: {} events (collisions and bookkeeping) in cycle {} at t = {:.6g} s, over 20 x "
+                           "run.max_events_per_disk_cycle x N; no single disk broke the collision bound",
+                           events_ - cycle_start_events_, cycle, now_));
       }
     }
     if (stopped_) break;
@@ -90,6 +95,7 @@ Result Engine<E>::run() {
         cluster_quarter_cycle_.clear();
         cycle_ = CycleTotals{};
         guard_.new_cycle();
+        cycle_start_events_ = events_;
         ++cycle;
         progress_.advance_to(cycle);
         const int measured = cycle - transient;

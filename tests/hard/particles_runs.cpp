@@ -23,7 +23,7 @@ TEST_CASE("particles: every shipped scene runs with no overlap and nobody outsid
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".toml") continue;
-    const Scene s = load_scene(entry.path().string(), {"run.cycles=40", "run.transient=10", "run.batches=4"});
+    const Scene s = load_scene(entry.path().string(), {"run.cycles=100", "run.transient=20", "run.batches=4"});
     const Result r = run(s);
     INFO(entry.path().filename().string() << ": " << (r.messages.count("stopped") ? r.messages.at("stopped") : "complete")
                                           << ", events " << r.cost.events);

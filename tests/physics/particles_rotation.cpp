@@ -27,7 +27,13 @@ batches = 20
 
 TEST_CASE("particles: rough disks with r_t = -1 reproduce the smooth statistics", "[particles][physics]") {
   const Result smooth = run_scene(vibrated);
-  const Result rough = run_scene(std::string(vibrated) + "[rotation]\ntangential = -1\ninertia = 0.5\n");
+  const std::string rough_text = std::string(vibrated) + "[rotation]\ntangential = -1\ninertia = 0.5\n";
+  // Same seed: the same trajectory exactly (the spins never act back on the translation) ...
+  const Result same = run_scene(rough_text);
+  CHECK(same.get(obs::pressure).value == smooth.get(obs::pressure).value);
+  CHECK(same.cost.events == smooth.cost.events);
+  // ... and another seed: the same statistics within errors.
+  const Result rough = run_scene(rough_text, {"run.seed=11"});
   REQUIRE(smooth.complete);
   REQUIRE(rough.complete);
   for (auto name : {obs::pressure, obs::T_total, obs::lid_rate, obs::lid_impulse, obs::piston_force}) {
