@@ -12,6 +12,11 @@ HydroModel::HydroModel(const GranularGas& gas, BottomWall bottom, TopWall top, M
   set_mass_per_width(geo_.mass_per_width);
 }
 
+void HydroModel::set_grid(MassGrid grid) {
+  grid_ = std::move(grid);
+  set_mass_per_width(geo_.mass_per_width);
+}
+
 void HydroModel::set_mass_per_width(double mass_per_width) {
   geo_.mass_per_width = mass_per_width;
   const int K = grid_.cells();

@@ -68,6 +68,8 @@ class HydroModel {
   // The continuation parameter of the solver's last rung (continuation in the number of disks):
   // the same walls and tables, another N / L; the state vector keeps its meaning on the s grid.
   void set_mass_per_width(double mass_per_width);
+  // Another grid (the regrid rung); states must be mapped onto it (adaptive_grid.hpp).
+  void set_grid(MassGrid grid);
 
   const GranularGas& gas() const { return gas_; }
   const MassGrid& grid() const { return grid_; }

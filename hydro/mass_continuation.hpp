@@ -8,8 +8,9 @@
 
 namespace vgas::hydro {
 
-// On success y holds the solution at the model's original N / L (the model is left at that value
-// either way) and stats are updated (newton counts, path, fallbacks_used); returns convergence.
+// On success y holds the solution at the model's original N / L, on a grid adapted to it along the
+// way (the model is left on that grid); on failure the model is back on its original grid and y is
+// untouched. stats are updated (newton counts, path, fallbacks_used); returns convergence.
 bool continue_in_mass(HydroModel& model, const SolverOptions& options, std::vector<double>& y, SolverStats& stats);
 
 }  // namespace vgas::hydro

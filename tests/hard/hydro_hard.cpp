@@ -1,6 +1,7 @@
 // Hard cases of the continuum level (issue 5): each converges without NaN, T <= 0 or nu >= nu_c,
 // or, where no steady solution is found, says so and why, with finite fields.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 
 #include "core/errors.hpp"
@@ -94,16 +95,15 @@ TEST_CASE("Hard: the piston at rest gives the bed at rest, T = 0, without a solv
   CHECK(r.get("piston_force").value == Approx(s.disk_count() * s.grains.mass * s.gravity_g() / s.box.width));
 }
 
-TEST_CASE("Hard: n = 10, r = 0.7 under gravity: no steady branch reached, reported with finite fields",
+TEST_CASE("Hard: n = 10, r = 0.7 under gravity: a floating cluster, reached by continuation in N",
           "[hydro][hard][slow]") {
   const Result r = run({"grains.layers=10", "restitution.law=constant", "restitution.r=0.7"});
-  if (r.complete) {
-    check_converged(r);  // should a later solver reach it, it must still be a clean solution
-  } else {
-    check_sane(r);
-    CHECK_FALSE(r.messages.at("stopped").empty());
-    CHECK(r.messages.at("stopped").find("did not converge") != std::string::npos);
-  }
+  check_converged(r);
+  CHECK(r.messages.at("solver_path").find("continuation-N") != std::string::npos);
+  // The cluster is close to random close packing, and far colder than the gas at the piston.
+  CHECK(r.diagnostics.at("nu_max") > freezing_fraction);
+  CHECK(r.diagnostics.at("T_piston") > 100 * *std::min_element(r.profiles[0].field.at("T").begin(),
+                                                                r.profiles[0].field.at("T").end()));
 }
 
 TEST_CASE("Hard: a cancelled solve stops between rungs and says so", "[hydro][hard]") {

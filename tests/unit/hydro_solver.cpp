@@ -45,14 +45,17 @@ TEST_CASE("Pseudo-transient continuation (IDA) rescues a Newton that is given to
 
 TEST_CASE("Continuation in N reaches the same solution as plain Newton", "[hydro][solver]") {
   Setup s;
-  std::vector<double> reference = isothermal_state(s.model, s.T0);
-  SteadySolver plain(s.model, SolverOptions{});
-  REQUIRE(plain.solve(reference).converged);
   std::vector<double> y;
   SolverStats stats;
+  const auto uniform = s.model.grid().s;
   REQUIRE(continue_in_mass(s.model, SolverOptions{}, y, stats));
   CHECK(stats.fallbacks_used > 0);
   CHECK(s.model.geometry().mass_per_width == Approx(s.scene.disk_count() / s.scene.box.width));
+  // The continuation regrids as it goes: compare with plain Newton on the grid it ended on.
+  CHECK(s.model.grid().s != uniform);
+  std::vector<double> reference = isothermal_state(s.model, s.T0);
+  SteadySolver plain(s.model, SolverOptions{});
+  REQUIRE(plain.solve(reference).converged);
   CHECK(lid_pressure(s.model, y) == Approx(lid_pressure(s.model, reference)).epsilon(1e-8));
 }
 
