@@ -52,8 +52,10 @@ Row measure(const std::string& group, const std::string& label, double layers, d
   row.wall_s = r.cost.wall_s;
   row.events = r.cost.events;
   row.collisions = static_cast<long long>(r.diagnostics.at("collisions"));
-  row.events_per_s = r.diagnostics.at("events_per_wall_s");
-  row.collisions_per_s = r.diagnostics.at("collisions_per_wall_s");
+  // Rates per second of the run's own CPU time (one core): fair on a machine shared with other jobs.
+  row.events_per_s = r.diagnostics.at("events_per_cpu_s");
+  row.collisions_per_s = r.diagnostics.at("collisions_per_cpu_s");
+  row.wall_s = r.diagnostics.at("cpu_s");
   row.bytes_per_disk = r.diagnostics.at("bytes_per_disk");
   row.crossings_per_collision = r.diagnostics.at("events_cell_crossing") / std::max(1.0, r.diagnostics.at("collisions"));
   if (!r.complete) row.label += " (" + r.messages.at("stopped").substr(0, 40) + ")";
@@ -62,7 +64,7 @@ Row measure(const std::string& group, const std::string& label, double layers, d
 
 void print(const Row& r) {
   fmt::print("  {:<16} n = {:<3g} N = {:<5d} {:>9.3g} events/s {:>9.3g} collisions/s {:>6.0f} ns/collision "
-             "{:>5.2f} crossings/collision {:>4.0f} B/disk ({:.2f} s, {} collisions)\n",
+             "{:>5.2f} crossings/collision {:>4.0f} B/disk ({:.2f} s CPU, {} collisions)\n",
              r.label, r.layers, r.N, r.events_per_s, r.collisions_per_s, 1e9 / std::max(r.collisions_per_s, 1.0),
              r.crossings_per_collision, r.bytes_per_disk, r.wall_s, r.collisions);
   std::fflush(stdout);
@@ -78,7 +80,8 @@ int run_particles(const BenchOptions& options) {
     rows.push_back(std::move(r));
   };
   const int cyc = quick ? 4 : 150, tr = quick ? 2 : 20;
-  fmt::print("vgas bench particles: one core, f = 20 Hz, A = 25 mm, h - h0 = 15 mm, d = 2 mm{}\n",
+  fmt::print("vgas bench particles: one core (rates per CPU second of the run), f = 20 Hz, A = 25 mm, h - h0 = 15 mm, "
+             "d = 2 mm{}\n",
              quick ? " (quick)" : "");
   fmt::print("layers, r(v) and gravity, L = 0.2 m:\n");
   for (double n : {1.0, 3.0, 6.0}) add(measure("layers", "r(v), gravity", n, 0.2, true, true, false, false, cyc, tr));
@@ -102,7 +105,7 @@ int run_particles(const BenchOptions& options) {
       j.push_back({{"group", r.group}, {"label", r.label}, {"layers", r.layers}, {"N", r.N},
                    {"events_per_s", r.events_per_s}, {"collisions_per_s", r.collisions_per_s},
                    {"bytes_per_disk", r.bytes_per_disk}, {"crossings_per_collision", r.crossings_per_collision},
-                   {"wall_s", r.wall_s}, {"events", r.events}, {"collisions", r.collisions}});
+                   {"cpu_s", r.wall_s}, {"events", r.events}, {"collisions", r.collisions}});
     std::ofstream out(*options.json);
     out << j.dump(2) << "\n";
     fmt::print("rows written to {}\n", *options.json);

@@ -173,6 +173,7 @@ class Engine {
   std::vector<double> cluster_contrast_cycle_, cluster_quarter_cycle_;
   Result result_;
   std::chrono::steady_clock::time_point wall_start_;
+  double cpu_start_ = 0;
   bool stopped_ = false;
 };
 

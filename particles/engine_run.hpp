@@ -4,11 +4,21 @@
 #include <cmath>
 #include <string>
 
+#include <ctime>
+
 namespace vgas::particles {
+
+// CPU time of the calling thread (s).
+inline double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 template <class E>
 Result Engine<E>::run() {
   wall_start_ = std::chrono::steady_clock::now();
+  cpu_start_ = thread_cpu_seconds();
   result_.level = "particles";
   result_.scene = scene_;
 
@@ -237,6 +247,7 @@ template <class E>
 Result Engine<E>::finish() {
   Result& out = result_;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  const double cpu = thread_cpu_seconds() - cpu_start_;
   check_invariants(out);
   record_.fill(out, L_, N_, mass_, flight_.g, scene_.run.batches);
   if (record_.cycles() > 0) {
@@ -262,6 +273,10 @@ Result Engine<E>::finish() {
   dg["piston_floor_speed"] = wall_floor_speed_;
   dg["events_per_wall_s"] = wall > 0 ? events_ / wall : 0.0;
   dg["collisions_per_wall_s"] = wall > 0 ? collisions / wall : 0.0;
+  // On a shared machine the thread's CPU time is the fair measure of the engine's speed.
+  dg["cpu_s"] = cpu;
+  dg["events_per_cpu_s"] = cpu > 0 ? events_ / cpu : 0.0;
+  dg["collisions_per_cpu_s"] = cpu > 0 ? collisions / cpu : 0.0;
   dg["bytes_per_disk"] = static_cast<double>(bytes_per_disk());
   dg["disks"] = N_;
   dg["simulated_time"] = now_;
