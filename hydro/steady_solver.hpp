@@ -1,9 +1,10 @@
 #pragma once
 // The steady solver (PHYSICS.md §5; Cantera's fallback ladder): Newton with a banded
-// difference-quotient Jacobian (KINSOL), full steps first, then with line search; when Newton fails, pseudo-transient continuation of
-// the energy equation, dT/dt = -(dq/dM + zeta T), integrated by IDA (the z and p rows stay
-// algebraic), with a Newton attempt after each stage of pseudo time; then Newton again. The solver
-// statistics come back as data.
+// difference-quotient Jacobian (KINSOL), full steps first, then with line search; when Newton
+// fails, pseudo-transient continuation of the energy equation, dT/dt = -(dq/dM + zeta T),
+// integrated by IDA (the z and p rows stay algebraic), with Newton again after each stage of
+// pseudo time. The last rung, continuation in N with regridding, is mass_continuation.hpp. The
+// solver statistics come back as data.
 #include <functional>
 #include <optional>
 #include <string>
