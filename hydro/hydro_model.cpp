@@ -1,5 +1,6 @@
 #include "hydro/hydro_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -20,6 +21,10 @@ void HydroModel::set_grid(MassGrid grid) {
 void HydroModel::set_mass_per_width(double mass_per_width) {
   geo_.mass_per_width = mass_per_width;
   const int K = grid_.cells();
+  // The memo is keyed on the unknowns only: the pressures behind it change with M and N / L.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  node_memo_.assign(K + 1, NodeMemo{nan, nan, 0, 0});
+  cell_memo_.assign(K, CellMemo{{nan, nan, nan, nan}, 0, 0, 0});
   M_.resize(K + 1);
   dM_.resize(K);
   dMcv_.assign(K + 1, 0.0);
@@ -50,21 +55,34 @@ bool HydroModel::residual(const double* y, double* F, const double* ydot) const 
     const double theta = y[3 * i + 1], lam = y[3 * i + 2];
     if (!std::isfinite(theta) || !std::isfinite(lam) || std::abs(theta) > 700 || std::abs(lam) > 700) return false;
     T[i] = m * std::exp(theta);
-    const double p = pressure_at(i, std::exp(lam));
-    n[i] = gas_.number_density(p, T[i]);
+    auto& memo = node_memo_[i];
+    if (memo.theta != theta || memo.lam != lam) {
+      const double p = pressure_at(i, std::exp(lam));
+      memo = {theta, lam, gas_.number_density(p, T[i]), 0.0};
+      memo.zeta = memo.n > 0 ? gas_.transport(memo.n, T[i]).zeta : 0.0;
+    }
+    n[i] = memo.n;
     if (!(n[i] > 0)) return false;
-    zeta[i] = gas_.transport(n[i], T[i]).zeta;
+    zeta[i] = memo.zeta;
     sink[i] = dMcv_[i] * zeta[i] * T[i];
   }
   // Faces: interior fluxes at the cell midpoints.
   for (int i = 0; i < K; ++i) {
     const double Tm = 0.5 * (T[i] + T[i + 1]);
-    const double lam = 0.5 * (y[3 * i + 2] + y[3 * i + 5]);
-    const double pm = std::exp(lam) + m * geo_.g * (geo_.mass_per_width - 0.5 * (M_[i] + M_[i + 1]));
-    const double nm = gas_.number_density(pm, Tm);
-    const auto tr = gas_.transport(nm, Tm);
-    q[i + 1] = -nm * (tr.kappa * (T[i + 1] - T[i]) + tr.mu * (n[i + 1] - n[i])) / dM_[i];
-    const double c = nm * tr.kappa * Tm / dM_[i];
+    auto& memo = cell_memo_[i];
+    const double keys[4] = {y[3 * i + 1], y[3 * i + 4], y[3 * i + 2], y[3 * i + 5]};
+    if (!std::equal(keys, keys + 4, memo.keys)) {
+      const double lam = 0.5 * (keys[2] + keys[3]);
+      const double pm = std::exp(lam) + m * geo_.g * (geo_.mass_per_width - 0.5 * (M_[i] + M_[i + 1]));
+      std::copy(keys, keys + 4, memo.keys);
+      memo.n = gas_.number_density(pm, Tm);
+      const auto tr = gas_.transport(memo.n, Tm);
+      memo.kappa = tr.kappa;
+      memo.mu = tr.mu;
+    }
+    const double nm = memo.n;
+    q[i + 1] = -nm * (memo.kappa * (T[i + 1] - T[i]) + memo.mu * (n[i + 1] - n[i])) / dM_[i];
+    const double c = nm * memo.kappa * Tm / dM_[i];
     cond[i] += 0.5 * c;
     cond[i + 1] += 0.5 * c;
   }

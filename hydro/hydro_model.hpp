@@ -80,6 +80,19 @@ class HydroModel {
 
  private:
   double height_for(const std::vector<double>& T, double p_lid) const;
+  // Memo of the equation of state and the transport coefficients, keyed on the unknowns they
+  // depend on (bitwise): a difference-quotient Jacobian perturbs a few columns per residual, so
+  // most nodes and cells repeat their last inputs. A pure-function cache, not state: one model is
+  // used by one thread at a time.
+  struct NodeMemo {
+    double theta, lam, n, zeta;
+  };
+  struct CellMemo {
+    double keys[4];  // theta_i, theta_{i+1}, lambda_i, lambda_{i+1}
+    double n, kappa, mu;
+  };
+  mutable std::vector<NodeMemo> node_memo_;
+  mutable std::vector<CellMemo> cell_memo_;
   const GranularGas& gas_;
   BottomWall bottom_;
   TopWall top_;
