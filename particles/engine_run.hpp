@@ -180,7 +180,9 @@ template <class E>
 void Engine<E>::take_snapshot(double t) {
   Snapshot s;
   s.time = t;
-  s.phase = scene_.piston_phase(t);
+  // The schedule puts snapshots at the asked phase; report it as asked (piston_phase(t) of an
+  // exact multiple of the period can round to 1 - 1e-16).
+  s.phase = scene_.measure.snapshots ? scene_.measure.snapshots->phase : scene_.piston_phase(t);
   s.piston_z = piston_z(t);
   for (const Disk& a : disk_) {
     double x = std::fmod(x_at(a, t), L_);

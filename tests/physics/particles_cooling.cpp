@@ -55,14 +55,14 @@ std::vector<double> fit_curve(const std::vector<double>& t, const std::vector<do
   return out;
 }
 
-// A dilute box (area fraction ~0.05) of elastic walls, piston at rest, no gravity.
+// A dilute box (area fraction ~0.05, 50 diameters high) of elastic walls, piston at rest, no gravity.
 std::string cooling_scene(const std::string& law, double speed, int seconds, int seed) {
   return fmt::format(R"(
 [box]
 width = 0.2
-height = 0.05
+height = 0.1
 [grains]
-layers = 1.6
+layers = 3.2
 [piston]
 stroke = 0
 frequency = 1
@@ -163,9 +163,9 @@ TEST_CASE("particles: homogeneous cooling on the viscoelastic branch of r(v): T 
   }
   const Estimate B = mean_and_stderr(B_ratio), p = mean_and_stderr(exponent);
   INFO("B(fit) / B(theory) = " << B.value << " +- " << B.stderr_ << ", exponent " << p.value << " +- " << p.stderr_);
-  // Theory margins: Enskog at area fraction 0.05 (a few per cent, as for Haff's law), and the
-  // next order in delta of 1 - r^2 = 2 delta w^(1/5) - delta^2 w^(2/5), which slows the cooling by
-  // ~2% here and shifts the effective exponent by about as much.
+  // Theory margins: Enskog at area fraction 0.05 (a few per cent: Haff's t_H comes out ~2% long
+  // here), plus the next order in delta of 1 - r^2 = 2 delta w^(1/5) - delta^2 w^(2/5), which the
+  // leading-order B leaves out and which slows the cooling by another ~2%.
   CHECK(std::abs(B.value - 1.0) < 0.05 + 3 * B.stderr_);
   CHECK(std::abs(p.value - 5.0 / 3.0) < 3 * p.stderr_ + 0.03);
   CHECK(p.stderr_ < 0.05);
