@@ -56,3 +56,7 @@ TEST_CASE("particles: momentum and energy balances with r(v)", "[particles][phys
 TEST_CASE("particles: momentum and energy balances with r = 0.95", "[particles][physics]") {
   check_balances(run_scene(steady_scene("[restitution]\nlaw = \"constant\"\nr = 0.95\n")));
 }
+
+TEST_CASE("particles: momentum and energy balances with the sine waveform", "[particles][physics]") {
+  check_balances(run_scene(steady_scene("[restitution]\nlaw = \"velocity-dependent\"\n"), {"piston.waveform=sine"}));
+}
