@@ -37,7 +37,6 @@ Quadrature::Quadrature(double rel_tol, std::size_t limit)
 
 Quadrature::~Quadrature() {
   gsl_integration_workspace_free(static_cast<gsl_integration_workspace*>(workspace_));
-  if (qaws_table_) gsl_integration_qaws_table_free(static_cast<gsl_integration_qaws_table*>(qaws_table_));
 }
 
 double Quadrature::finite(const std::function<double(double)>& f, double a, double b, std::vector<double> breaks) {
@@ -63,18 +62,6 @@ double Quadrature::to_infinity(const std::function<double(double)>& f, double a)
   const int status = gsl_integration_qagiu(&F, a, 0.0, rel_tol_, limit_,
                                            static_cast<gsl_integration_workspace*>(workspace_), &result, &error);
   check(status, "qagiu", result);
-  return result;
-}
-
-double Quadrature::arcsine_weighted(const std::function<double(double)>& f, double a, double b) {
-  GslHandlerOff guard;
-  if (!qaws_table_) qaws_table_ = gsl_integration_qaws_table_alloc(-0.5, -0.5, 0, 0);
-  gsl_function F{&trampoline, const_cast<std::function<double(double)>*>(&f)};
-  double result = 0, error = 0;
-  const int status = gsl_integration_qaws(&F, a, b, static_cast<gsl_integration_qaws_table*>(qaws_table_), 0.0,
-                                          rel_tol_, limit_, static_cast<gsl_integration_workspace*>(workspace_),
-                                          &result, &error);
-  check(status, "qaws", result);
   return result;
 }
 

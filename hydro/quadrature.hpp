@@ -19,14 +19,11 @@ class Quadrature {
   double finite(const std::function<double(double)>& f, double a, double b, std::vector<double> breaks = {});
   // Integral of f over [a, +inf).
   double to_infinity(const std::function<double(double)>& f, double a);
-  // Integral of f(u) / sqrt((u - a)(b - u)) over [a, b] (the arcsine weight, GSL qaws).
-  double arcsine_weighted(const std::function<double(double)>& f, double a, double b);
 
  private:
   double rel_tol_;
   std::size_t limit_;
   void* workspace_;  // gsl_integration_workspace*
-  void* qaws_table_ = nullptr;  // gsl_integration_qaws_table*
 };
 
 }  // namespace vgas::hydro

@@ -47,16 +47,38 @@ namespace {
 struct PistonKernels {
   Waveform waveform;
   double V, sigma;
-  Quadrature* inner;  // for the sine waveform only
+  Quadrature* inner;                              // sine, the reference: adaptive on the window
+  const gsl_integration_glfixed_table* gl = nullptr;  // sine, for the tables: fixed Gauss–Legendre
   void operator()(double w, double& a0, double& a1) const {
     if (waveform == Waveform::parabolic || V == 0.0) {
       TriangleKernels{V, sigma}(w, a0, a1);
       return;
     }
-    // Arcsine: u = V cos(phi), density 1 / (pi sqrt(V^2 - u^2)) on [-V, V] (GSL qaws).
-    auto f = [&](double u) { return std::exp(-0.5 * (u - w) * (u - w) / (sigma * sigma)) / (sqrt2pi * sigma); };
-    a0 = inner->arcsine_weighted(f, -V, V) / std::numbers::pi;
-    a1 = inner->arcsine_weighted([&](double u) { return u * f(u); }, -V, V) / std::numbers::pi;
+    // Arcsine: u = V cos(phi), phi uniform on [0, pi]: A_k = (1/pi) int u^k f(u - w) dphi. In phi
+    // the integrand is smooth (the arcsine singularity is gone), but f is a peak of width sigma:
+    // integrate only over the window |u - w| < 12 sigma, where an adaptive rule cannot miss it.
+    const double c_hi = std::min(1.0, (w + 12.0 * sigma) / V), c_lo = std::max(-1.0, (w - 12.0 * sigma) / V);
+    a0 = a1 = 0.0;
+    if (c_lo >= c_hi) return;
+    const double phi_a = std::acos(c_hi), phi_b = std::acos(c_lo);
+    auto g = [&](double phi) {
+      const double u = V * std::cos(phi);
+      return std::exp(-0.5 * (u - w) * (u - w) / (sigma * sigma)) / (sqrt2pi * sigma);
+    };
+    if (gl) {
+      for (std::size_t j = 0; j < gl->n; ++j) {
+        double phi, weight;
+        gsl_integration_glfixed_point(phi_a, phi_b, j, &phi, &weight, gl);
+        const double v = weight * g(phi);
+        a0 += v;
+        a1 += v * V * std::cos(phi);
+      }
+    } else {
+      a0 = inner->finite(g, phi_a, phi_b);
+      a1 = inner->finite([&](double phi) { return V * std::cos(phi) * g(phi); }, phi_a, phi_b);
+    }
+    a0 /= std::numbers::pi;
+    a1 /= std::numbers::pi;
   }
 };
 
@@ -109,10 +131,14 @@ PistonPowerPerDensity piston_power_gauss_legendre(const RestitutionLaw& wall_law
   const auto* table = static_cast<const gsl_integration_glfixed_table*>(gl_table);
   const double sigma = std::sqrt(T / mass);
   Quadrature inner(1e-10);
-  const PistonKernels kernels{waveform, V, sigma, &inner};
+  gsl_integration_glfixed_table* window_rule = gsl_integration_glfixed_table_alloc(48);
+  const PistonKernels kernels{waveform, V, sigma, &inner, window_rule};
   std::vector<double> pts{0.0, V + 12.0 * sigma};
   for (double b : piston_breaks(wall_law, V, sigma))
     if (b > 0 && b < pts[1]) pts.push_back(b);
+  // The arcsine density grows like (V - w)^(-1/2) up to w ~ V - sigma: geometric panels towards V.
+  if (waveform == Waveform::sine)
+    for (double gap = 5.0 * sigma; gap < V; gap *= 3.0) pts.push_back(V - gap);
   std::sort(pts.begin(), pts.end());
   PistonPowerPerDensity out;
   std::visit(
@@ -130,6 +156,7 @@ PistonPowerPerDensity piston_power_gauss_legendre(const RestitutionLaw& wall_law
         }
       },
       wall_law);
+  gsl_integration_glfixed_table_free(window_rule);
   out.work *= mass;
   out.loss *= mass;
   return out;

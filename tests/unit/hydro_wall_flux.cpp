@@ -68,11 +68,30 @@ TEST_CASE("The triangle-wave reduction equals (1/2V) int Pi(u) du of PHYSICS.md"
 TEST_CASE("The sine waveform averages Pi(u) over the arcsine distribution", "[hydro][walls]") {
   const RestitutionLaw law = ConstantRestitution{0.9};
   Quadrature outer(1e-9);
-  const double T = m * 0.3, V = 1.5;
-  const double direct =
-      outer.finite([&](double phi) { return power_at(law, V * std::cos(phi), T); }, 0.0, std::numbers::pi) /
-      std::numbers::pi;
-  CHECK(piston_power_per_density(law, Waveform::sine, V, m, T).net() == Approx(direct).epsilon(1e-6));
+  const double V = 1.5;
+  // A warm gas, and a cold one (sigma = V/1500: the kernel's peak is narrow and must not be missed).
+  for (double T_over_m : {0.3, 1e-6}) {
+    const double T = m * T_over_m;
+    const double direct =
+        outer.finite([&](double phi) { return power_at(law, V * std::cos(phi), T); }, 0.0, std::numbers::pi) /
+        std::numbers::pi;
+    INFO("T/m = " << T_over_m);
+    CHECK(piston_power_per_density(law, Waveform::sine, V, m, T).net() == Approx(direct).epsilon(1e-6));
+  }
+}
+
+TEST_CASE("The sine piston table agrees with the adaptive (qaws) reference", "[hydro][walls]") {
+  const RestitutionLaw law = VelocityDependentRestitution{0.95, 0.3};
+  const double V = 2.5;
+  PistonWall wall(law, Waveform::sine, V, m);
+  for (double T_over_m : {1e-6, 2e-3, 0.05, 0.8, 6.0}) {  // cold (qaws) and warm (midpoint rule) kernels
+    const double T = m * T_over_m;
+    const auto direct = piston_power_per_density(law, Waveform::sine, V, m, T);
+    const auto table = wall.per_density(T);
+    INFO("T/m = " << T_over_m);
+    CHECK(table.work == Approx(direct.work).epsilon(1e-4));
+    CHECK(table.loss == Approx(direct.loss).epsilon(1e-4));
+  }
 }
 
 TEST_CASE("A piston at rest is a lid: its loss is D and it does no work", "[hydro][walls]") {
