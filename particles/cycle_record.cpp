@@ -35,7 +35,10 @@ void CycleRecord::fill(Result& out, double width, int disks, double mass, double
   // P = sum of lid impulses / (time L); N_c = lid hits / time; dI = impulse / hits (PHYSICS.md §3).
   out.observables[obs::pressure] = pressure(width, b);
   out.observables[obs::lid_rate] = rate(lid_hits_, duration_, b);
-  out.observables[obs::lid_impulse] = ratio_of_means(lid_impulse_.batch_means(b), lid_hits_.batch_means(b));
+  double hits = 0;
+  for (double h : lid_hits_.values()) hits += h;
+  // dI is undefined without a lid collision: left out (unknown) rather than 0/0.
+  if (hits > 0) out.observables[obs::lid_impulse] = ratio_of_means(lid_impulse_.batch_means(b), lid_hits_.batch_means(b));
   out.observables[obs::T_total] = scaled(rate(kinetic_integral_, duration_, b), 1.0 / disks);
   out.observables[obs::piston_force] = scaled(rate(piston_impulse_, duration_, b), 1.0 / width);
 

@@ -109,7 +109,7 @@ class Engine {
   void collide_piston(int i);
   void collide_lid(int i);
   bool elastic_by_tc(int i, int j) const;
-  void count_collision(int i);
+  void count_collision(int i, bool at_wall);
 
   // ---- bookkeeping and measurement ----
   void advance_sums(double t);
@@ -437,13 +437,13 @@ bool Engine<E>::elastic_by_tc(int i, int j) const {
 }
 
 template <class E>
-void Engine<E>::count_collision(int i) {
+void Engine<E>::count_collision(int i, bool at_wall) {
   ++disk_[i].counter;
   if constexpr (kTc) last_collision_[i] = now_;
   if (guard_.count(i)) [[unlikely]] {
     const Disk& a = disk_[i];
     const double x = x_at(a, now_), z = z_at(a, now_);
-    stop(guard_.diagnose_disk(i, x, z, z - piston_z(now_) - radius_, z_lid_ - radius_ - z, d_, now_, period_));
+    stop(guard_.diagnose_disk(i, x, z, z - piston_z(now_) - radius_, z_lid_ - radius_ - z, d_, now_, period_, at_wall));
   }
 }
 
@@ -487,8 +487,8 @@ void Engine<E>::collide_pair(int i, int j) {
     spin_[i] = ma.spin, spin_[j] = mb.spin;
   }
   cycle_.loss_disks += loss;
-  count_collision(i);
-  count_collision(j);
+  count_collision(i, false);
+  count_collision(j, false);
   predict_full(i);
   predict_full(j);
 }
@@ -539,7 +539,7 @@ void Engine<E>::collide_piston(int i) {
   cycle_.piston_impulse += impulse;
   cycle_.piston_work += impulse * u;  // the wall's force times its velocity
   cycle_.loss_piston += impulse * u - gain;
-  count_collision(i);
+  count_collision(i, true);
   predict_full(i);
 }
 
@@ -575,7 +575,7 @@ void Engine<E>::collide_lid(int i) {
   cycle_.lid_hits += 1;
   cycle_.loss_lid += loss;
   a.vx = ma.vx, a.vz = ma.vz;
-  count_collision(i);
+  count_collision(i, true);
   predict_full(i);
 }
 

@@ -253,6 +253,7 @@ Result Engine<E>::finish() {
   check_invariants(out);
   record_.fill(out, L_, N_, mass_, flight_.g, scene_.run.batches);
   if (record_.cycles() > 0) {
+    profiles_->next_batch();  // a run that stopped between batch boundaries keeps its last samples
     out.observables[obs::T_bed] = profiles_->bed_temperature();
     if (user_profiles_) out.profiles = profiles_->result();
   }

@@ -28,13 +28,17 @@ class ZenoGuard {
   }
   std::size_t bytes() const { return count_.capacity() * sizeof(std::uint32_t); }
 
-  // What went wrong, from the disk that broke the bound: gaps to the piston and the lid say whether
-  // it is pinned to a wall or caught in an inelastic collapse among disks.
+  // What went wrong, from the disk that broke the bound: the kind of its last collision and its gaps
+  // to the piston and the lid say whether it is pinned to a wall or caught in an inelastic collapse
+  // among disks, and where.
   std::string diagnose_disk(int i, double x, double z, double piston_gap, double lid_gap, double d, double t,
-                            double period) const {
+                            double period, bool at_wall) const {
+    const bool near_piston = piston_gap < 1e-3 * d, near_lid = lid_gap < 1e-3 * d;
     std::string cause;
-    if (piston_gap < 1e-3 * d) cause = "a disk pinned to the piston (a Zeno cascade of ever smaller bounces)";
-    else if (lid_gap < 1e-3 * d) cause = "a disk pinned to the lid (a Zeno cascade of ever smaller bounces)";
+    if (at_wall && near_piston) cause = "a disk pinned to the piston (a Zeno cascade of ever smaller bounces)";
+    else if (at_wall && near_lid) cause = "a disk pinned to the lid (a Zeno cascade of ever smaller bounces)";
+    else if (near_piston) cause = "inelastic collapse against the piston (an unbounded cascade of disk-disk collisions)";
+    else if (near_lid) cause = "inelastic collapse against the lid (an unbounded cascade of disk-disk collisions)";
     else cause = "inelastic collapse (an unbounded cascade of disk-disk collisions)";
     return fmt::format(
         "Zeno guard: {} at x = {:.5g} m, z = {:.5g} m (disk {}), t = {:.6g} s (cycle {}); disk {} had {} collisions "

@@ -3,6 +3,7 @@
 // instead of hanging; run control (rel_error with its cap, wall time, cancellation).
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 
 #include "core/errors.hpp"
@@ -162,4 +163,31 @@ TEST_CASE("particles: every combination of effects and both waveforms run cleanl
               ++runs;
             }
   CHECK(runs == 64);
+}
+
+TEST_CASE("particles: the shipped hard cases stop or finish cleanly", "[particles][hard]") {
+  const std::filesystem::path dir = std::filesystem::path(VGAS_SOURCE_DIR) / "data" / "scenes" / "hard";
+  if (!std::filesystem::exists(dir)) return;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".toml") continue;
+    const Scene s = load_scene(entry.path().string(), {"run.wall_time=60"});
+    const Result r = run(s);
+    INFO(entry.path().filename().string() << ": " << (r.messages.count("stopped") ? r.messages.at("stopped") : "complete"));
+    CHECK(r.diagnostics.at("max_overlap_over_d") <= 1e-9);
+    if (!r.complete) CHECK(r.messages.at("stopped").find("Zeno guard") != std::string::npos);
+    for (auto& [name, e] : r.observables) {
+      CHECK(std::isfinite(e.value));
+      if (name.rfind("T_", 0) == 0) CHECK(e.value >= 0);
+    }
+  }
+  // Inelastic collapse: stopped by the guard without the TC model, run to the end with it.
+  const std::string collapse = (dir / "inelastic_collapse.toml").string();
+  if (std::filesystem::exists(collapse)) {
+    const Result a = run(load_scene(collapse, {}));
+    CHECK_FALSE(a.complete);
+    CHECK(a.messages.at("stopped").find("inelastic collapse") != std::string::npos);
+    const Result b = run(load_scene(collapse, {"tc.time=1e-5"}));
+    CHECK(b.complete);
+    CHECK(b.diagnostics.at("tc_activations") > 0);
+  }
 }
