@@ -186,10 +186,11 @@ struct Oracle {
 }  // namespace
 
 TEST_CASE("the engine follows the brute-force oracle disk by disk", "[particles][unit]") {
+  for (const char* width : {"0.02", "0.007"})  // 10 columns, and 3 (both periodic images are neighbours)
   for (const char* gravity : {"", "[gravity]\ng = 9.8\n"}) {
     const std::string text = std::string(R"(
 [box]
-width = 0.02
+width = )") + width + R"(
 height = 0.016
 [grains]
 layers = 2
@@ -205,7 +206,7 @@ transient = 0
 batches = 1
 [measure]
 snapshots = { phase = 0.3, count = 1 }
-)") + gravity;
+)" + std::string(gravity);
     // A bed on a vibrating piston: pair, piston and lid collisions and many cell crossings.
     const Scene s = parse_scene(text, "oracle", {"run.batches=2", "run.cycles=2"});
     Progress quiet;
@@ -224,7 +225,7 @@ snapshots = { phase = 0.3, count = 1 }
       dx -= o.L * std::round(dx / o.L);
       worst = std::max({worst, std::abs(dx), std::abs(o.z[i] - snap.z[i])});
     }
-    INFO("gravity: " << (*gravity ? "on" : "off") << ", collisions " << r.diagnostics.at("collisions")
+    INFO("width " << width << ", gravity: " << (*gravity ? "on" : "off") << ", collisions " << r.diagnostics.at("collisions")
                      << ", largest position difference " << worst << " m at t = " << snap.time);
     CHECK(r.diagnostics.at("collisions") > 50);
     CHECK(worst < 1e-9);
