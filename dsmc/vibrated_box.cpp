@@ -15,7 +15,10 @@ namespace vgas::dsmc {
 namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
-constexpr int max_steps_per_cycle = 2000000;
+// At most this many times steps_per_period steps per cycle: a gas collapsing to T -> 0 onto a wall
+// (point disks have no hard core, PHYSICS.md §6) drives the Enskog collision frequency up without
+// bound; beyond the cap the run goes on with a message instead of stalling [choice].
+constexpr int max_steps_factor = 100;
 constexpr int rebuild_every_cycle_until = 10;  // cycles; then every `rebuild_interval` cycles
 constexpr int rebuild_interval = 10;
 
@@ -117,7 +120,8 @@ int VibratedBox::steps_for(double time, double rate) {
   // <= period / steps_per_period.
   double k = std::ceil(time / period_ * scene_.dsmc.steps_per_period - 1e-9);
   if (rate > 0) k = std::max(k, std::ceil(time * rate / scene_.dsmc.dt_per_collision));
-  if (k > max_steps_per_cycle) k = max_steps_per_cycle, ++steps_cap_hits_;
+  const double cap = std::ceil(time / period_ * max_steps_factor * scene_.dsmc.steps_per_period);
+  if (k > cap) k = cap, ++steps_cap_hits_;
   return std::max(1, static_cast<int>(k));
 }
 
@@ -384,8 +388,9 @@ void VibratedBox::finish(Result& out) {
   dg["particle_steps_per_wall_s"] = wall > 0 ? steps_ * static_cast<double>(p_.size()) / wall : 0.0;
   dg["collisions_per_wall_s"] = wall > 0 ? collisions_.collisions / wall : 0.0;
   if (steps_cap_hits_ > 0)
-    out.messages["time_step"] = fmt::format("steps per cycle capped at {} {} times: dt exceeds dt_per_collision x "
-                                            "the collision time", max_steps_per_cycle, steps_cap_hits_);
+    out.messages["time_step"] = fmt::format("steps per cycle capped at {} x steps_per_period {} times: dt exceeded "
+                                            "dsmc.dt_per_collision x the shortest local collision time (a collapsing, "
+                                            "overpacked layer?)", max_steps_factor, steps_cap_hits_);
   // Invariant (DESIGN.md): nobody outside the box.
   const double low = streamer_.lowest_centre(t_) - 1e-9 * diameter_, high = streamer_.highest_centre() + 1e-9 * diameter_;
   for (std::size_t i = 0; i < p_.size(); ++i)

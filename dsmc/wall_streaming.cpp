@@ -5,7 +5,7 @@ namespace vgas::dsmc {
 namespace {
 // Bounces allowed within one step before a Zeno cascade (a disk coming to rest on an inelastic
 // wall that pushes it) is ended by letting the disk ride the wall.
-constexpr int max_bounces_per_step = 64;
+constexpr int max_bounces_per_step = 16;
 }  // namespace
 
 void WallStreamer::stream_near_walls(double t, double dt, double& x, double& z, double& vx, double& vz, double* spin,
