@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/errors.hpp"
 #include "core/scene_io.hpp"
 #include "dsmc/solve.hpp"
 
@@ -95,7 +96,7 @@ TEST_CASE("dsmc: rough disks, constant r, sine piston, with every optional measu
   CHECK(r.diagnostics.at("cell_columns") > 1);  // clustering asks for horizontal structure: 2D cells
 }
 
-TEST_CASE("dsmc: same seed gives the same result whatever the thread count; another seed differs", "[dsmc][levels]") {
+TEST_CASE("dsmc: same seed gives the same result whatever the thread count and another seed differs", "[dsmc][levels]") {
   const std::string short_run =
       "[box]\nwidth = 0.1\ngap = 0.015\n[grains]\nlayers = 2\n[piston]\nfrequency = 20\n[gravity]\ng = 9.8\n"
       "[run]\ncycles = 6\ntransient = 2\nbatches = 3\nseed = 5\n";
@@ -119,4 +120,16 @@ TEST_CASE("dsmc: wall-time limit stops a run flagged incomplete with the reason"
   const Result r = dsmc::solve(s, RunControl{}, quiet);
   CHECK_FALSE(r.complete);
   CHECK(r.messages.count("stopped") == 1);
+}
+
+TEST_CASE("dsmc: knobs it cannot honour are input errors naming the key", "[dsmc][levels]") {
+  const Scene s = parse_scene(vibrated_rv, "test", {"dsmc.sim_per_real=1e6"});
+  Progress quiet;
+  try {
+    dsmc::solve(s, RunControl{}, quiet);
+    FAIL("expected an InputError");
+  } catch (const InputError& e) {
+    CHECK(e.key() == "dsmc.sim_per_real");
+    CHECK(std::string(e.what()).find("allowed") != std::string::npos);
+  }
 }

@@ -90,7 +90,7 @@ CoolingRun cool(double r, std::uint64_t seed, int sims, int chunks) {
 
 }  // namespace
 
-TEST_CASE("homogeneous cooling, constant r: Haff's law and the van Noije-Ernst a2", "[dsmc][physics]") {
+TEST_CASE("homogeneous cooling, constant r: Haff's law and the van Noije-Ernst a2", "[dsmc][physics][slow]") {
   const double d = 0.002, m = 3e-5;
   for (double r : {0.9, 0.8, 0.6}) {
     std::vector<double> slopes, a2s;

@@ -89,7 +89,7 @@ TEST_CASE("wall bounce: v' = u - r (v - u), impulse, work and loss close the ene
   CHECK(r.loss == Approx(e0 - 0.5 * m * (wx * wx + wz * wz) - 0.5 * I * spin * spin));
 }
 
-TEST_CASE("cell grid: lookup matches the edges; reach covers one diameter", "[dsmc][unit]") {
+TEST_CASE("cell grid: lookup matches the edges and the reach covers one diameter", "[dsmc][unit]") {
   const std::vector<double> edges{0.0, 0.001, 0.0015, 0.004, 0.01, 0.02};
   const CellGrid g(edges, 4, 0.2, 0.002, false);
   RandomStream rng(3);
@@ -162,7 +162,7 @@ TEST_CASE("layout: rows no taller than cell_per_mfp x the mean free path unless 
   }
 }
 
-TEST_CASE("random stream: same seed, same numbers; unit vectors are unit and uniform", "[dsmc][unit]") {
+TEST_CASE("random stream: same seed gives same numbers and unit vectors are unit and uniform", "[dsmc][unit]") {
   RandomStream a(42), b(42);
   for (int k = 0; k < 100; ++k) CHECK(a.uniform() == b.uniform());
   double mx = 0, mz = 0, mxx = 0;
