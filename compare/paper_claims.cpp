@@ -155,8 +155,38 @@ std::vector<Claim> evaluate_claims(const std::map<std::string, ScanData>& scans,
                           ok ? Verdict::agrees : Verdict::disagrees});
       }
     }
-    // Fig. 4c and 4d: exponents decrease with n; with r(v) and gravity no power law for n >= 3.
-    for (auto [id, fig] : {std::pair{"gravity_r095", "4c"}, std::pair{"gravity_rv", "4d"}}) {
+    // Fig. 4c and 4d: with gravity the exponents become functions of n (a departure from the
+    // classical 2, 2, 1, 1), much more so with r(v) (4d) than with constant r (4c).
+    auto largest_departure = [&](const ScanData& s, double& sigmas) {
+      const std::vector<std::pair<std::string, double>> classical{{"P", 2}, {"T_total", 2}, {"N_c", 1}, {"dI", 1}};
+      double worst = 0;
+      sigmas = 0;
+      for (double n : fitted_layers(s, level))
+        for (auto& [obs, theta] : classical)
+          if (const ExponentFit* f = find_fit(s, level, n, obs)) {
+            const double dev = std::abs(f->fit.theta - theta);
+            if (dev > worst) worst = dev, sigmas = dev / std::max(f->fit.theta_stderr, 1e-12);
+          }
+      return worst;
+    };
+    {
+      const ScanData* c = scan("gravity_r095");
+      const ScanData* d = scan("gravity_rv");
+      double sc = 0, sd = 0;
+      if (c && !fitted_layers(*c, level).empty()) {
+        const double dc = largest_departure(*c, sc);
+        claims.push_back({"4c", level, "gravity, r = 0.95: the exponents become functions of n (depart from 2, 2, 1, 1 beyond 3 standard errors)",
+                          fmt::format("largest |θ − classical| = {:.3f} ({:.1f} standard errors)", dc, sc),
+                          sc > 3 ? Verdict::agrees : Verdict::disagrees});
+        if (d && !fitted_layers(*d, level).empty()) {
+          const double dd = largest_departure(*d, sd);
+          claims.push_back({"4d", level, "the departure from the classical scaling is much larger with r(v) (4d) than with r = 0.95 (4c)",
+                            fmt::format("largest |θ − classical|: r(v) {:.3f}, r = 0.95 {:.3f}", dd, dc),
+                            dd > 2 * dc ? Verdict::agrees : Verdict::disagrees});
+        }
+      }
+    }
+    for (auto [id, fig] : {std::pair{"gravity_rv", "4d"}}) {
       const ScanData* s = scan(id);
       if (!s) continue;
       const auto ns = fitted_layers(*s, level);
@@ -165,8 +195,7 @@ std::vector<Claim> evaluate_claims(const std::map<std::string, ScanData>& scans,
       const ExponentFit* hi = find_fit(*s, level, ns.back(), "P");
       if (lo && hi) {
         const bool dec = lo->fit.theta - hi->fit.theta > 2 * std::hypot(lo->fit.theta_stderr, hi->fit.theta_stderr);
-        claims.push_back({fig, level, fmt::format("{}: θ_P decreases with n (departure from the classical 2)",
-                                                  std::string(fig) == "4c" ? "gravity, r = 0.95" : "gravity, r(v)"),
+        claims.push_back({fig, level, "gravity, r(v): θ_P decreases strongly with n (as in the experiment, Fig. 5)",
                           fmt::format("θ_P(n = {:g}) = {:.3f} ± {:.3f}, θ_P(n = {:g}) = {:.3f} ± {:.3f}", ns.front(), lo->fit.theta,
                                       lo->fit.theta_stderr, ns.back(), hi->fit.theta, hi->fit.theta_stderr),
                           dec ? Verdict::agrees : Verdict::disagrees});
