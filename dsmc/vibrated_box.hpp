@@ -24,6 +24,8 @@ class VibratedBox {
  public:
   // Throws InputError for knobs the level cannot honour.
   VibratedBox(const Scene& scene, const RunControl& control, Progress& progress);
+  VibratedBox(const VibratedBox&) = delete;  // the measurements refer to the owned scene
+  VibratedBox& operator=(const VibratedBox&) = delete;
   Result run();
 
   int simulated_disks() const { return static_cast<int>(p_.size()); }
