@@ -24,9 +24,10 @@ class EventTree {
     std::size_t k = static_cast<std::size_t>(leaves_ + id);
     node_[k].time = time;
     while (k > 1) {
-      const std::size_t sibling = k ^ 1u;
       const std::size_t parent = k >> 1;
-      const Node winner = node_[sibling].time < node_[k].time ? node_[sibling] : node_[k];
+      // The winner's index without a branch on the times (the sibling is k ^ 1; ties keep k).
+      const std::size_t w = k ^ static_cast<std::size_t>(node_[k ^ 1u].time < node_[k].time);
+      const Node winner = node_[w];
       // Nothing above changes once a parent keeps its winner (same disk, same time).
       if (winner.id == node_[parent].id && winner.time == node_[parent].time) break;
       node_[parent] = winner;
