@@ -20,7 +20,7 @@ PaperPlan paper_plan(const PaperOptions& o) {
   const std::vector<double> f_grid = full ? std::vector<double>{10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30}
                                           : std::vector<double>{10, 15, 20, 25, 30};
   const std::vector<double> n_grid = full ? std::vector<double>{0.25, 0.5, 0.75, 1, 1.5, 2, 2.5, 3, 4, 5, 6}
-                                          : std::vector<double>{0.5, 1, 2, 3, 4, 6};
+                                          : std::vector<double>{0.5, 1, 2, 3, 4};
   const std::vector<double> n_checks = full ? std::vector<double>{0.5, 1, 1.5, 2, 3, 4} : std::vector<double>{0.5, 1, 2, 3};
   plan.run_overrides = full ? std::vector<std::string>{"run.cycles=400", "run.transient=100"}
                             : std::vector<std::string>{"run.cycles=40", "run.transient=20", "run.batches=10"};

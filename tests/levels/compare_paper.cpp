@@ -39,5 +39,5 @@ TEST_CASE("vgas paper --quick on Fig. 1 and 2b writes a complete report", "[comp
     CHECK(std::filesystem::exists(dir / f));
   // Rerun: every point is reused.
   REQUIRE(run_paper(o) == 0);
-  CHECK_THAT(slurp((dir / "REPORT.md").string()), Catch::Contains("30 points (30 reused"));
+  CHECK_THAT(slurp((dir / "REPORT.md").string()), Catch::Contains("25 points (25 reused"));
 }
