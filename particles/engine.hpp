@@ -229,6 +229,10 @@ void Engine<E>::search_pair(int i, const Disk& a, double xa, double za, double v
   if (gap2 <= contact_tol2_) {
     t = now_;  // touching (or overlapping by round-off) and approaching: now
   } else {
+    // The contact comes no earlier than gap2 / (-2 rv) (the root's denominator is at most -2 rv):
+    // a pair that cannot beat the stored hit (with a margin far above round-off) is rejected
+    // before the sqrt and the division; the pairs that are kept get exactly the same time as before.
+    if (gap2 > (plan_[i].t_hit - now_) * (-2.0 * rv) * (1.0 + 1e-9)) return;
     const double vv = vx * vx + vz * vz;
     const double disc = rv * rv - vv * gap2;
     if (disc < 0) return;
