@@ -23,15 +23,19 @@ class EventTree {
   void set(int id, double time) {
     std::size_t k = static_cast<std::size_t>(leaves_ + id);
     node_[k].time = time;
+    // The winner climbing the path is kept in registers (no reload of the node just stored), and
+    // picked without a branch on the times; ties keep the node on the path, as always.
+    Node cur{time, node_[k].id};
     while (k > 1) {
-      const std::size_t parent = k >> 1;
-      // The winner's index without a branch on the times (the sibling is k ^ 1; ties keep k).
-      const std::size_t w = k ^ static_cast<std::size_t>(node_[k ^ 1u].time < node_[k].time);
-      const Node winner = node_[w];
+      const Node sib = node_[k ^ 1u];
+      const bool take = sib.time < cur.time;
+      const Node winner{take ? sib.time : cur.time, take ? sib.id : cur.id};
+      Node& parent = node_[k >> 1];
       // Nothing above changes once a parent keeps its winner (same disk, same time).
-      if (winner.id == node_[parent].id && winner.time == node_[parent].time) break;
-      node_[parent] = winner;
-      k = parent;
+      if (winner.id == parent.id && winner.time == parent.time) break;
+      parent = winner;
+      cur = winner;
+      k >>= 1;
     }
   }
   double time(int id) const { return node_[leaves_ + id].time; }
