@@ -131,10 +131,12 @@ Result Engine<E>::run() {
         if (measuring) {
           const int measured = cycle - transient;
           if (snapshot_count > 0) {
-            // Snapshots spread evenly over the measured cycles.
+            // Snapshots spread evenly over the measured cycles. A threshold, not an equality: when the
+            // phase sample and the cycle end fall on the same time, their order can flip from one cycle
+            // to the next (1 ulp), so `measured` may step by 2 between phase samples.
             const int spacing = std::max(1, scene_.run.cycles / snapshot_count);
-            if (measured % spacing == spacing / 2 && static_cast<int>(result_.snapshots.size()) < snapshot_count)
-              take_snapshot(now_);
+            const int taken = static_cast<int>(result_.snapshots.size());
+            if (taken < snapshot_count && measured >= spacing / 2 + taken * spacing) take_snapshot(now_);
           }
           if (scene_.measure.clustering) sample_clustering(now_);
         }
