@@ -5,6 +5,7 @@
 
 #include <gsl/gsl_fit.h>
 
+#include "core/kinetic.hpp"
 #include "particles_support.hpp"
 
 using namespace vgas;
@@ -16,7 +17,7 @@ const char* elastic_at_rest = R"(
 width = 2.0
 height = 0.08
 [grains]
-layers = 0.05
+layers = 0.2
 [piston]
 stroke = 0
 frequency = 1
@@ -30,7 +31,7 @@ region = "box"
 speed = 0.5
 [run]
 cycles = 100
-transient = 5
+transient = 50   # thermalise the uniform start, whose z distribution is not the equilibrium one
 batches = 20
 [measure]
 profiles = { bins = 40 }
@@ -62,7 +63,10 @@ TEST_CASE("particles: elastic disks at rest under gravity conserve energy, share
   CHECK(std::abs(dT.value) < 4 * dT.stderr_);
   CHECK(dT.stderr_ < 0.05 * T.value);  // the test has the power to see a 20% imbalance
 
-  // Barometric profile: weighted fit of ln n(z) = c - z / H, with H = T / (m g).
+  // Barometric profile: weighted fit of ln n(z) = c - z / H, with H = T / (m g). The disks' own
+  // area makes the gas slightly non-ideal: with p = n T (1 + 2 nu chi), dp/dz = -m g n gives
+  // d/dz [ln n + 4 nu] = -m g / T to first order in the area fraction nu (~0.01 here, a 4%
+  // effect on the slope that the fit of ln n alone would mistake for a wrong temperature).
   const ProfileSet& p = r.profiles.at(0);
   std::vector<double> z, y, w;
   const double d = r.scene.grains.diameter, half_bin = 0.5 * (p.z[1] - p.z[0]);
@@ -72,7 +76,7 @@ TEST_CASE("particles: elastic disks at rest under gravity conserve energy, share
     const double n = p.field.at("n")[b], e = p.field_stderr.at("n")[b];
     if (!(n > 0) || !(e > 0) || e > 0.2 * n) continue;
     z.push_back(p.z[b]);
-    y.push_back(std::log(n));
+    y.push_back(std::log(n) + 4.0 * area_fraction_of(n, d));
     w.push_back(n * n / (e * e));  // 1 / var(ln n)
   }
   REQUIRE(z.size() >= 10);
@@ -81,7 +85,7 @@ TEST_CASE("particles: elastic disks at rest under gravity conserve energy, share
   const double m = r.scene.grains.mass, g = 9.8;
   const double slope_theory = -m * g / T.value;
   const double slope_err = std::hypot(std::sqrt(cov11), std::abs(slope_theory) * T.stderr_ / T.value);
-  INFO("d ln n / dz = " << c1 << " +- " << std::sqrt(cov11) << ", -m g / T = " << slope_theory << ", chi2/dof "
+  INFO("d (ln n + 4 nu) / dz = " << c1 << " +- " << std::sqrt(cov11) << ", -m g / T = " << slope_theory << ", chi2/dof "
                         << chisq / (z.size() - 2));
   CHECK(std::abs(c1 - slope_theory) < 4 * slope_err);
   CHECK(chisq / (z.size() - 2) < 3.0);  // the profile is an exponential
