@@ -136,8 +136,14 @@ int main(int argc, char** argv) {
       RunControl control;
       Result r = solve(scene, control, progress);
       progress.finish();
-      if (!run_out.empty()) ensure_parent(run_out), write_result_file(run_out, r);
-      if (!run_json.empty()) ensure_parent(run_json), write_json_file(run_json, result_to_json(r));
+      if (!run_out.empty()) {
+        ensure_parent(run_out);
+        write_result_file(run_out, r);
+      }
+      if (!run_json.empty()) {
+        ensure_parent(run_json);
+        write_json_file(run_json, result_to_json(r));
+      }
       print_result(r);
       return r.complete ? 0 : 1;
     }
