@@ -3,8 +3,6 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
-#include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <thread>
 
