@@ -1,5 +1,7 @@
 #include "hydro/initial_guess.hpp"
 
+#include "hydro/adaptive_grid.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -57,16 +59,7 @@ std::optional<std::vector<double>> previous_temperatures(const HydroModel& model
         }
         below += mass;
       }
-      if (centre.size() >= 2) {
-        std::vector<double> out(s.size());
-        for (std::size_t i = 0; i < s.size(); ++i) {
-          const std::size_t j = std::clamp<std::size_t>(std::lower_bound(centre.begin(), centre.end(), s[i]) - centre.begin(),
-                                                        1, centre.size() - 1);
-          const double w = std::clamp((s[i] - centre[j - 1]) / (centre[j] - centre[j - 1]), 0.0, 1.0);
-          out[i] = temp[j - 1] + w * (temp[j] - temp[j - 1]);
-        }
-        return out;
-      }
+      if (centre.size() >= 2) return interpolate_on(centre, temp, s);
     }
   }
   const double Tbed = previous.get("T_bed").value;

@@ -48,10 +48,8 @@ TEST_CASE("particles: the same seed gives identical results, another seed differ
   CHECK(a.get(obs::pressure).value != c.get(obs::pressure).value);
 }
 
-TEST_CASE("particles: the Zeno guard stops a disk pinned to the floor and says so", "[particles][hard]") {
-  // One inelastic disk bouncing on a piston at rest under gravity: infinitely many bounces in a
-  // finite time (a Zeno cascade). The run must stop, flagged incomplete, naming the cause.
-  const Scene s = parse_scene(R"(
+// One inelastic disk on a piston at rest under gravity: a Zeno cascade without the TC model.
+const char* const bouncing_disk = R"(
 [box]
 width = 0.01
 height = 0.02
@@ -70,7 +68,12 @@ cycles = 100
 transient = 0
 batches = 2
 max_events_per_disk_cycle = 10000
-)", "zeno");
+)";
+
+TEST_CASE("particles: the Zeno guard stops a disk pinned to the floor and says so", "[particles][hard]") {
+  // One inelastic disk bouncing on a piston at rest under gravity: infinitely many bounces in a
+  // finite time (a Zeno cascade). The run must stop, flagged incomplete, naming the cause.
+  const Scene s = parse_scene(bouncing_disk, "zeno");
   REQUIRE(s.disk_count() == 1);
   const Result r = run(s);
   CHECK_FALSE(r.complete);
@@ -82,28 +85,7 @@ max_events_per_disk_cycle = 10000
 }
 
 TEST_CASE("particles: the TC model turns the same cascade into elastic bounces", "[particles][hard]") {
-  const Scene s = parse_scene(R"(
-[box]
-width = 0.01
-height = 0.02
-[grains]
-layers = 0.2
-[piston]
-stroke = 0
-frequency = 10
-[gravity]
-g = 9.8
-[restitution]
-law = "constant"
-r = 0.5
-[tc]
-time = 1e-3
-[run]
-cycles = 10
-transient = 0
-batches = 2
-max_events_per_disk_cycle = 10000
-)", "tc");
+  const Scene s = parse_scene(bouncing_disk, "tc", {"tc.time=1e-3", "run.cycles=10"});
   const Result r = run(s);
   CHECK(r.complete);
   CHECK(r.diagnostics.at("tc_activations") > 0);
