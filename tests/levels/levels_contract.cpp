@@ -6,18 +6,13 @@
 
 #include "compare/levels.hpp"
 #include "core/scene_io.hpp"
+#include "tests/support/vibrated_bed.hpp"
 
 using namespace vgas;
 
 namespace {
 
-const char* scene_text = R"(
-[grains]
-layers = 2
-[piston]
-frequency = 20
-[gravity]
-g = 9.8
+const std::string scene_text = vgas_test::vibrated_bed_toml() + R"(
 [restitution]
 law = "velocity-dependent"
 [run]

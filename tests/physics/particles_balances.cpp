@@ -4,20 +4,14 @@
 #include <catch2/catch.hpp>
 
 #include "particles_support.hpp"
+#include "tests/support/vibrated_bed.hpp"
 
 using namespace vgas;
 using namespace particles_test;
 
 namespace {
 std::string steady_scene(const std::string& law) {
-  return R"(
-[grains]
-layers = 2
-[piston]
-frequency = 20
-[gravity]
-g = 9.8
-)" + law + R"(
+  return vgas_test::vibrated_bed_toml() + law + R"(
 [run]
 cycles = 200
 transient = 30

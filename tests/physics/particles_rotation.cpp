@@ -4,18 +4,13 @@
 #include <catch2/catch.hpp>
 
 #include "particles_support.hpp"
+#include "tests/support/vibrated_bed.hpp"
 
 using namespace vgas;
 using namespace particles_test;
 
 namespace {
-const char* vibrated = R"(
-[grains]
-layers = 2
-[piston]
-frequency = 20
-[gravity]
-g = 9.8
+const std::string vibrated = vgas_test::vibrated_bed_toml() + R"(
 [restitution]
 law = "velocity-dependent"
 [run]

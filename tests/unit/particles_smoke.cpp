@@ -4,6 +4,7 @@
 
 #include "core/scene_io.hpp"
 #include "particles/solve.hpp"
+#include "tests/support/vibrated_bed.hpp"
 
 using namespace vgas;
 
@@ -13,13 +14,7 @@ Result run_text(const std::string& text, const std::vector<std::string>& overrid
   Progress quiet;
   return particles::solve(s, RunControl{}, quiet);
 }
-const char* base = R"(
-[grains]
-layers = 2
-[piston]
-frequency = 20
-[gravity]
-g = 9.8
+const std::string base = vgas_test::vibrated_bed_toml() + R"(
 [run]
 cycles = 20
 transient = 5
