@@ -1,6 +1,7 @@
 #include "dsmc/cell_grid.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace vgas::dsmc {
@@ -14,6 +15,10 @@ CellGrid::CellGrid(std::vector<double> z_edges, int columns, double width, doubl
   const double height = edges_.back() - edges_.front();
   double smallest = height;
   for (int k = 0; k < n; ++k) smallest = std::min(smallest, edges_[k + 1] - edges_[k]);
+  uniform_rows_ = true;
+  for (int k = 0; k <= n; ++k)
+    uniform_rows_ = uniform_rows_ && std::abs(edges_[k] - (edges_.front() + height * k / n)) <= 1e-12 * height;
+  inv_row_ = n / height;
   // Fine bins no larger than a quarter of the smallest row: the hint is then off by at most one.
   fine_bins_ = static_cast<int>(std::clamp(std::ceil(4.0 * height / smallest), 1.0, 4.0e6));
   inv_fine_ = fine_bins_ / height;

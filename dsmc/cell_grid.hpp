@@ -29,9 +29,15 @@ class CellGrid {
 
   // Row of a height inside [z_lo, z_hi) (clamped to the first/last row outside).
   int row_of_clamped(double z) const {
-    int f = static_cast<int>((z - edges_.front()) * inv_fine_);
-    f = f < 0 ? 0 : (f >= fine_bins_ ? fine_bins_ - 1 : f);
-    int k = fine_to_row_[f];
+    int k;
+    if (uniform_rows_) {  // equal rows (the periodic box): the hint without a table lookup
+      k = static_cast<int>((z - edges_.front()) * inv_row_);
+      k = k < 0 ? 0 : (k >= rows() ? rows() - 1 : k);
+    } else {
+      int f = static_cast<int>((z - edges_.front()) * inv_fine_);
+      f = f < 0 ? 0 : (f >= fine_bins_ ? fine_bins_ - 1 : f);
+      k = fine_to_row_[f];
+    }
     while (k > 0 && z < edges_[k]) --k;  // the fine lookup is a hint; the edges are exact
     while (k + 1 < rows() && z >= edges_[k + 1]) ++k;
     return k;
@@ -64,6 +70,8 @@ class CellGrid {
   int columns_;
   double width_, column_width_, inv_column_width_;
   bool periodic_z_;
+  bool uniform_rows_ = false;
+  double inv_row_ = 0;
   int fine_bins_ = 1;
   double inv_fine_ = 0;
   std::vector<int> fine_to_row_;

@@ -121,8 +121,8 @@ void EnskogCollider<Law, Spin>::collide(ParticleArrays& p, const CellGrid& grid,
     for (int k : grid.rows_in_reach(row))
       for (int q : grid.columns_in_reach(col)) {
         const int cc = k * cols + q;
+        chi_max = std::max(chi_max, chi_[cc]);  // empty cells too: the midpoint may lie in one
         if (occ.count[cc] == 0) continue;
-        chi_max = std::max(chi_max, chi_[cc]);
         n_max = std::max(n_max, density[cc]);
         const double du = norm(ux_[c] - ux_[cc], uz_[c] - uz_[cc]);
         far = std::max(far, du + dev_[cc]);
@@ -133,33 +133,40 @@ void EnskogCollider<Law, Spin>::collide(ParticleArrays& p, const CellGrid& grid,
     const double expected = rate_factor * nc * majorant;
     const long long m = static_cast<long long>(expected + rng.uniform());
     tally.candidates += m;
-    const double inv_chi_n = 1.0 / (chi_max * n_max);
+    const double inv_chi_n = 1.0 / (chi_max * n_max), inv_n = 1.0 / n_max;
+    const double u_scale = w_max * 0x1.0p-32;
     const double ux = ux_[c], uz = uz_[c];
     const int a = occ.start[c];
     for (long long k = 0; k < m; ++k) {
-      const std::uint64_t bits = rng.word();  // low half picks i, high half picks j
+      // One word: the low half picks i, the high half is u, uniform on [0, w_max), which serves both
+      // the thinning and the final test (accept iff u < chi n G / (chi n)_max: probability
+      // chi n G / ((chi n)_max w_max) as required).
+      const std::uint64_t bits = rng.word();
       const int i = a + static_cast<int>(RandomStream::index_from(static_cast<std::uint32_t>(bits), nc));
-      // Thinning: G <= w_i = |v_i - u_c| + far <= w_max, so accept w_i / w_max first (cheap, before
-      // the partner is looked up) and w_max by w_i in the final test: the product is unchanged.
-      const double w_i = norm(p.vx[i] - ux, p.vz[i] - uz) + far;
-      const double u_thin = rng.uniform() * w_max;
-      if (u_thin >= w_i) continue;
+      const double u = static_cast<double>(bits >> 32) * u_scale;
+      // Thinning: G <= w_i = |v_i - u_c| + far <= w_max, so u >= w_i rejects before the partner is
+      // looked up. Tested as t = u - far >= |v_i - u_c| without a square root.
+      const double cx = p.vx[i] - ux, cz = p.vz[i] - uz;
+      const double c2 = cx * cx + cz * cz;
+      const double t = u - far;
+      if ((t >= 0) & (t * t >= c2)) continue;
       double sx, sz;
-      rng.unit_vector(sx, sz);
+      rng.unit_vector_batched(sx, sz);
       const int cp = grid.cell_of_point(p.x[i] + d_ * sx, p.z[i] + d_ * sz);
       if (cp < 0) continue;
       const int np = occ.count[cp];
       if (np == 0) continue;
-      const int j = occ.start[cp] + static_cast<int>(RandomStream::index_from(static_cast<std::uint32_t>(bits >> 32), np));
-      if (j == i) continue;
+      const int j = occ.start[cp] + static_cast<int>(RandomStream::index_from(rng.bits32(), np));
       const double G = (p.vx[i] - p.vx[j]) * sx + (p.vz[i] - p.vz[j]) * sz;
-      if (G <= 0) continue;
+      // chi at the midpoint is at most chi_max: most candidates (all with G <= 0) fail this bound
+      // before the midpoint's cell is looked up.
+      const double nG = density[cp] * G;
+      if (!(u < nG * inv_n) || j == i) continue;
       int cm = grid.cell_of_point(p.x[i] + 0.5 * d_ * sx, p.z[i] + 0.5 * d_ * sz);
       if (cm < 0) cm = c;
-      const double accept = chi_[cm] * density[cp] * G * inv_chi_n / w_i;
-      if (accept > 1.0) ++tally.violations;
-      // u_thin / w_i is uniform on [0, 1) given that i passed the thinning: reuse it.
-      if (u_thin / w_i >= accept) continue;
+      const double accept = chi_[cm] * nG * inv_chi_n;  // times w_max: u's scale
+      if (accept > std::sqrt(c2) + far) ++tally.violations;  // acceptance probability above 1
+      if (u >= accept) continue;
       ++tally.collisions;
       if constexpr (Spin) {
         tally.dissipated += collide_rough(law_, rough_, m_, sx, sz, G, p.vx[i], p.vz[i], p.spin[i], p.vx[j], p.vz[j],

@@ -110,6 +110,16 @@ TEST_CASE("cell grid: lookup matches the edges and the reach covers one diameter
   const CellGrid periodic({0.0, 0.01, 0.02, 0.03, 0.04}, 1, 0.1, 0.002, true);
   CHECK(periodic.rows_in_reach(0) == std::vector<int>{0, 1, 3});
   CHECK(periodic.cell_of_point(0.0, 0.041) == 0);
+  // Equal rows take the arithmetic lookup: still exact against the edges, also at the edges.
+  std::vector<double> equal(38);
+  for (int k = 0; k < 38; ++k) equal[k] = 0.0 + 0.027 * k / 37;
+  const CellGrid u(equal, 1, 0.1, 0.002, true);
+  for (int k = 0; k < 20000; ++k) {
+    const double z = k < 37 ? equal[k] : rng.uniform() * 0.027;
+    const int row = u.cell_of_disk(0.05, z);
+    CHECK(z >= u.row_lo(row));
+    CHECK(z < u.row_hi(row));
+  }
 }
 
 TEST_CASE("counting sort: a permutation grouped by cell", "[dsmc][unit]") {
@@ -177,4 +187,28 @@ TEST_CASE("random stream: same seed gives same numbers and unit vectors are unit
   CHECK(std::abs(mx / n) < 4 / std::sqrt(2.0 * n));
   CHECK(std::abs(mz / n) < 4 / std::sqrt(2.0 * n));
   CHECK(std::abs(mxx / n - 0.5) < 4 / std::sqrt(8.0 * n));
+}
+
+TEST_CASE("random stream: batched unit vectors are unit and uniform, and reproducible", "[dsmc][unit]") {
+  RandomStream a(43), b(43);
+  double mx = 0, mz = 0, mxx = 0, mxz = 0;
+  const int n = 200000;
+  for (int k = 0; k < n; ++k) {
+    double x, z, x2, z2;
+    a.unit_vector_batched(x, z);
+    b.unit_vector_batched(x2, z2);
+    REQUIRE(x == x2);
+    REQUIRE(z == z2);
+    CHECK(std::abs(x * x + z * z - 1) < 1e-12);
+    mx += x, mz += z, mxx += x * x, mxz += x * z;
+  }
+  CHECK(std::abs(mx / n) < 4 / std::sqrt(2.0 * n));
+  CHECK(std::abs(mz / n) < 4 / std::sqrt(2.0 * n));
+  CHECK(std::abs(mxx / n - 0.5) < 4 / std::sqrt(8.0 * n));
+  CHECK(std::abs(mxz / n) < 4 / std::sqrt(8.0 * n));
+  // bits32: the two halves of successive words.
+  RandomStream c(5), d(5);
+  const std::uint64_t w = d.word();
+  CHECK(c.bits32() == static_cast<std::uint32_t>(w));
+  CHECK(c.bits32() == static_cast<std::uint32_t>(w >> 32));
 }
