@@ -141,6 +141,7 @@ class Engine {
   double tc_time_ = 0;
   double wall_floor_speed_;  // smallest rebound speed off the piston (m/s)
   double piston_speed_;      // V, the largest piston speed
+  double half_stroke_;       // A/2, the piston's highest surface
   double contact_tol2_;  // squared-distance tolerance for "touching"
 
   // ---- engine state ----
@@ -204,6 +205,7 @@ Engine<E>::Engine(const Scene& scene, const RunControl& control, Progress& progr
       guard_(scene.run.max_events_per_disk_cycle, scene.disk_count()) {
   // 1e-4 of the velocity scale of the run (V, or the initial speed for a piston at rest).
   piston_speed_ = scene.piston_speed();
+  half_stroke_ = 0.5 * scene.piston.stroke;
   wall_floor_speed_ = 1e-4 * (piston_moves_ ? scene.piston_speed() : initial_speed(scene));
   if constexpr (kRough) rough_ = RoughParams{scene.rotation->tangential, scene.rotation->inertia, radius_};
   if constexpr (kTc) tc_time_ = scene.tc->time;
@@ -327,13 +329,18 @@ void Engine<E>::predict_walls(int i) {
   const Disk& a = disk_[i];
   Plan& p = plan_[i];
   const double horizon = std::isfinite(p.t_cross) ? p.t_cross : now_ + period_;
-  // Only rows the piston can reach, and only if the piston can come up to the disk's row before
-  // the disk leaves it (the piston moves at most V (t - now) in that time).
-  if (a.row < piston_rows_ &&
-      grid_.row_bottom(a.row) <= piston_z(now_) + radius_ + piston_speed_ * (horizon - now_) + 1e-9 * d_) {
-    const ::vgas::Flight f{now_, z_at(a, now_), vz_at(a, now_), flight_.g};
-    const double t = next_piston_contact(f, radius_, motion_, horizon);
-    if (t < p.t_hit) p.t_hit = t, p.hit = hit_piston;
+  if (a.row < piston_rows_) {
+    // Only if the piston can come up to the disk before the disk leaves its cell: the piston rises
+    // at most V (horizon - now) and never above A/2; the disk's lowest point in the window is at
+    // one of its ends (a parabola opening downwards, or a line).
+    const double ta = now_ - a.t, tb = horizon - a.t;
+    const double z_low = std::min(flight_.height(a.z, a.vz, ta), flight_.height(a.z, a.vz, tb));
+    const double piston_high = std::min(half_stroke_, piston_z(now_) + piston_speed_ * (horizon - now_));
+    if (z_low - radius_ <= piston_high + 1e-9 * d_) {
+      const ::vgas::Flight f{now_, z_at(a, now_), vz_at(a, now_), flight_.g};
+      const double t = next_piston_contact(f, radius_, motion_, horizon);
+      if (t < p.t_hit) p.t_hit = t, p.hit = hit_piston;
+    }
   }
   if (a.row == grid_.rows() - 1) {
     const double t = next_lid_contact(::vgas::Flight{now_, z_at(a, now_), vz_at(a, now_), flight_.g}, radius_, z_lid_, inf);

@@ -170,6 +170,31 @@ TEST_CASE("parabolic piston: next_switch", "[piston]") {
   }
 }
 
+TEST_CASE("parabolic piston: the phase reduction is the exact remainder (bit for bit fmod)", "[piston]") {
+  // reduced() uses one fused multiply-add instead of fmod; both must give the same double, also
+  // at and next to multiples of the period, where a rounded quotient needs the corrections.
+  std::mt19937_64 rng(7);
+  for (const double f : {5.0, 20.0, 30.0, 47.3}) {
+    const ParabolicPiston p{0.025, f};
+    const double tau = p.period(), s = p.t0();
+    auto by_fmod = [&](double t) {
+      double u = std::fmod(t + s, tau);
+      if (u < 0) u += tau;
+      return u - s;
+    };
+    std::uniform_real_distribution<double> span(0.0, 1e5 * tau);
+    std::vector<double> times{0.0, s, 2 * s, 3 * s, tau};
+    for (int k = 1; k < 200000; k *= 3) {
+      const double t = k * tau - s;
+      times.insert(times.end(), {t, std::nextafter(t, 0.0), std::nextafter(t, 1e300)});
+    }
+    for (int i = 0; i < 100000; ++i) times.push_back(span(rng));
+    int differ = 0;
+    for (const double t : times) differ += p.reduced(t) != by_fmod(t);
+    CHECK(differ == 0);
+  }
+}
+
 TEST_CASE("sine piston: stroke A, mean 0, V = pi A f, a_max = (A/2) w^2, v = dz/dt", "[piston]") {
   for (auto [A, f] : strokes_and_frequencies) {
     const SinePiston p{A, f};
