@@ -76,7 +76,7 @@ double EnskogCollider<Law, Spin>::cell_moments(const ParticleArrays& p, const Ce
                                                const std::vector<double>& area, double weight) {
   const int cells = static_cast<int>(occ.count.size());
   const int cols = grid.columns();
-  double peak = 0;
+  double peak2 = 0;
   ux_.resize(cells), uz_.resize(cells), dev_.resize(cells), chi_.resize(cells);
   for (int c = 0; c < cells; ++c) {
     const int a = occ.start[c], n = occ.count[c];
@@ -98,12 +98,13 @@ double EnskogCollider<Law, Spin>::cell_moments(const ParticleArrays& p, const Ce
     const double smooth = open > 0 ? weight * count / open : 0.0;
     const double nu = std::min(area_fraction_of(smooth, d_), chi_area_fraction_cap);
     chi_[c] = pair_correlation(nu);
-    if (n >= rate_min_count_) {
+    if (n >= rate_min_count_) {  // the square of the rate: one square root at the end, not per cell
       const double T_over_m = 0.5 * sum2 / (n - 1);  // per degree of freedom
-      peak = std::max(peak, 2.0 * smooth * d_ * chi_[c] * std::sqrt(std::numbers::pi * T_over_m));
+      const double r = 2.0 * smooth * d_ * chi_[c];
+      peak2 = std::max(peak2, r * r * std::numbers::pi * T_over_m);
     }
   }
-  return peak;
+  return std::sqrt(peak2);
 }
 
 template <class Law, bool Spin>
@@ -117,12 +118,15 @@ void EnskogCollider<Law, Spin>::collide(ParticleArrays& p, const CellGrid& grid,
     const int nc = occ.count[c];
     if (nc == 0) continue;
     const int row = c / cols, col = c % cols;
-    double chi_max = 0, n_max = 0, far = 0;
+    // chi_all also covers the empty cells: the midpoint may lie in one (it bounds chi there for the
+    // early rejection below; the majorant uses the occupied cells only, as before).
+    double chi_max = 0, chi_all = 0, n_max = 0, far = 0;
     for (int k : grid.rows_in_reach(row))
       for (int q : grid.columns_in_reach(col)) {
         const int cc = k * cols + q;
-        chi_max = std::max(chi_max, chi_[cc]);  // empty cells too: the midpoint may lie in one
+        chi_all = std::max(chi_all, chi_[cc]);
         if (occ.count[cc] == 0) continue;
+        chi_max = std::max(chi_max, chi_[cc]);
         n_max = std::max(n_max, density[cc]);
         const double du = norm(ux_[c] - ux_[cc], uz_[c] - uz_[cc]);
         far = std::max(far, du + dev_[cc]);
@@ -133,7 +137,7 @@ void EnskogCollider<Law, Spin>::collide(ParticleArrays& p, const CellGrid& grid,
     const double expected = rate_factor * nc * majorant;
     const long long m = static_cast<long long>(expected + rng.uniform());
     tally.candidates += m;
-    const double inv_chi_n = 1.0 / (chi_max * n_max), inv_n = 1.0 / n_max;
+    const double inv_chi_n = 1.0 / (chi_max * n_max), pre = chi_all * inv_chi_n;
     const double u_scale = w_max * 0x1.0p-32;
     const double ux = ux_[c], uz = uz_[c];
     const int a = occ.start[c];
@@ -158,10 +162,10 @@ void EnskogCollider<Law, Spin>::collide(ParticleArrays& p, const CellGrid& grid,
       if (np == 0) continue;
       const int j = occ.start[cp] + static_cast<int>(RandomStream::index_from(rng.bits32(), np));
       const double G = (p.vx[i] - p.vx[j]) * sx + (p.vz[i] - p.vz[j]) * sz;
-      // chi at the midpoint is at most chi_max: most candidates (all with G <= 0) fail this bound
+      // chi at the midpoint is at most chi_all: most candidates (all with G <= 0) fail this bound
       // before the midpoint's cell is looked up.
       const double nG = density[cp] * G;
-      if (!(u < nG * inv_n) || j == i) continue;
+      if (!(u < nG * pre) || j == i) continue;
       int cm = grid.cell_of_point(p.x[i] + 0.5 * d_ * sx, p.z[i] + 0.5 * d_ * sz);
       if (cm < 0) cm = c;
       const double accept = chi_[cm] * nG * inv_chi_n;  // times w_max: u's scale
