@@ -154,13 +154,14 @@ void EnskogCollider<Law, Spin>::collide(ParticleArrays& p, const CellGrid& grid,
       const double c2 = cx * cx + cz * cz;
       const double t = u - far;
       if ((t >= 0) & (t * t >= c2)) continue;
+      const std::uint64_t bits2 = rng.word();  // low half: the direction s, high half: j in its cell
       double sx, sz;
-      rng.unit_vector_batched(sx, sz);
+      rng.unit_vector_from(static_cast<std::uint32_t>(bits2), sx, sz);
       const int cp = grid.cell_of_point(p.x[i] + d_ * sx, p.z[i] + d_ * sz);
       if (cp < 0) continue;
       const int np = occ.count[cp];
       if (np == 0) continue;
-      const int j = occ.start[cp] + static_cast<int>(RandomStream::index_from(rng.bits32(), np));
+      const int j = occ.start[cp] + static_cast<int>(RandomStream::index_from(static_cast<std::uint32_t>(bits2 >> 32), np));
       const double G = (p.vx[i] - p.vx[j]) * sx + (p.vz[i] - p.vz[j]) * sz;
       // chi at the midpoint is at most chi_all: most candidates (all with G <= 0) fail this bound
       // before the midpoint's cell is looked up.

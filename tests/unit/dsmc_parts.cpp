@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <set>
 
@@ -189,26 +190,27 @@ TEST_CASE("random stream: same seed gives same numbers and unit vectors are unit
   CHECK(std::abs(mxx / n - 0.5) < 4 / std::sqrt(8.0 * n));
 }
 
-TEST_CASE("random stream: batched unit vectors are unit and uniform, and reproducible", "[dsmc][unit]") {
-  RandomStream a(43), b(43);
+TEST_CASE("random stream: unit vectors from 32 bits are unit, uniform and at the right angle", "[dsmc][unit]") {
+  const RandomStream r(1);
+  RandomStream a(43);
   double mx = 0, mz = 0, mxx = 0, mxz = 0;
   const int n = 200000;
   for (int k = 0; k < n; ++k) {
-    double x, z, x2, z2;
-    a.unit_vector_batched(x, z);
-    b.unit_vector_batched(x2, z2);
-    REQUIRE(x == x2);
-    REQUIRE(z == z2);
-    CHECK(std::abs(x * x + z * z - 1) < 1e-12);
+    double x, z;
+    r.unit_vector_from(static_cast<std::uint32_t>(a.word()), x, z);
+    CHECK(std::abs(x * x + z * z - 1) < 1e-14);
     mx += x, mz += z, mxx += x * x, mxz += x * z;
   }
   CHECK(std::abs(mx / n) < 4 / std::sqrt(2.0 * n));
   CHECK(std::abs(mz / n) < 4 / std::sqrt(2.0 * n));
   CHECK(std::abs(mxx / n - 0.5) < 4 / std::sqrt(8.0 * n));
   CHECK(std::abs(mxz / n) < 4 / std::sqrt(8.0 * n));
-  // bits32: the two halves of successive words.
-  RandomStream c(5), d(5);
-  const std::uint64_t w = d.word();
-  CHECK(c.bits32() == static_cast<std::uint32_t>(w));
-  CHECK(c.bits32() == static_cast<std::uint32_t>(w >> 32));
+  // The angle is 2 pi (b + 1/2) / 2^32, also at the ends and the table's arc boundaries.
+  for (std::uint32_t b : {0u, 1u, 0xffffffu, 0x1000000u, 0x7fffffffu, 0x80000000u, 0xfeffffffu, 0xffffffffu}) {
+    double x, z;
+    r.unit_vector_from(b, x, z);
+    const double angle = 2.0 * std::numbers::pi * (static_cast<double>(b) + 0.5) * 0x1.0p-32;
+    CHECK(std::abs(x - std::cos(angle)) < 1e-15);
+    CHECK(std::abs(z - std::sin(angle)) < 1e-15);
+  }
 }
