@@ -19,25 +19,33 @@ struct VelocitySums {
   double vx2 = 0, vz2 = 0, vz = 0, vx = 0, spin2 = 0;
 };
 
+// Does nothing to a disk before it is sorted (the default of CellSorter::sort).
+struct KeepInPlace {
+  void operator()(int) const {}
+};
+
 class CellSorter {
  public:
-  // Sorts `p` by cell of `grid`; fills `occ`; returns the velocity sums of all disks.
-  template <bool Spin>
-  VelocitySums sort(ParticleArrays& p, const CellGrid& grid, CellOccupancy& occ);
+  // Sorts `p` by cell of `grid`; fills `occ`; returns the velocity sums of all disks (zero unless
+  // `Sums`). `move(i)` is applied to disk i just before its cell is found: streaming fused into
+  // the sort's first pass saves a pass over the positions.
+  template <bool Spin, bool Sums = true, class Move = KeepInPlace>
+  VelocitySums sort(ParticleArrays& p, const CellGrid& grid, CellOccupancy& occ, Move move = {});
 
  private:
   std::vector<int> cell_;
   ParticleArrays scratch_;
 };
 
-template <bool Spin>
-VelocitySums CellSorter::sort(ParticleArrays& p, const CellGrid& grid, CellOccupancy& occ) {
+template <bool Spin, bool Sums, class Move>
+VelocitySums CellSorter::sort(ParticleArrays& p, const CellGrid& grid, CellOccupancy& occ, Move move) {
   const int n = static_cast<int>(p.size());
   const int cells = grid.cells();
   cell_.resize(n);
   occ.count.assign(cells, 0);
   occ.start.resize(cells + 1);
   for (int i = 0; i < n; ++i) {
+    move(i);
     const int c = grid.cell_of_disk(p.x[i], p.z[i]);
     cell_[i] = c;
     ++occ.count[c];
@@ -55,10 +63,10 @@ VelocitySums CellSorter::sort(ParticleArrays& p, const CellGrid& grid, CellOccup
     scratch_.z[dst] = p.z[i];
     scratch_.vx[dst] = vx;
     scratch_.vz[dst] = vz;
-    s.vx2 += vx * vx, s.vz2 += vz * vz, s.vz += vz, s.vx += vx;
+    if constexpr (Sums) s.vx2 += vx * vx, s.vz2 += vz * vz, s.vz += vz, s.vx += vx;
     if constexpr (Spin) {
       scratch_.spin[dst] = p.spin[i];
-      s.spin2 += p.spin[i] * p.spin[i];
+      if constexpr (Sums) s.spin2 += p.spin[i] * p.spin[i];
     }
   }
   for (int c = 0; c < cells; ++c) occ.start[c] -= occ.count[c];

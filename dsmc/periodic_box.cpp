@@ -108,21 +108,22 @@ void PeriodicBox::run(Collider& collider, double dt, int steps) {
   constexpr bool spin = std::is_same_v<Collider, EnskogCollider<ConstantRestitution, true>> ||
                         std::is_same_v<Collider, EnskogCollider<VelocityDependentRestitution, true>>;
   const double L = spec_.width, H = spec_.height;
-  const int n = static_cast<int>(p_.size());
-  const double weight = density_ * L * H / n;  // real disks per simulated disk
+  const double weight = density_ * L * H / static_cast<double>(p_.size());  // real disks per simulated disk
   const double cell_area = grid_.column_width() * (H / grid_.rows());
   for (int s = 0; s < steps; ++s) {
-    if (spec_.stream) {
-      for (int i = 0; i < n; ++i) {
-        double x = p_.x[i] + p_.vx[i] * dt, z = p_.z[i] + p_.vz[i] * dt;
-        if (x < 0 || x >= L) x -= L * std::floor(x / L);
-        if (x >= L) x = 0;
-        if (z < 0 || z >= H) z -= H * std::floor(z / H);
-        if (z >= H) z = 0;
-        p_.x[i] = x, p_.z[i] = z;
-      }
-    }
-    sorter_.sort<spin>(p_, grid_, occ_);
+    // Streaming with periodic wrap, fused into the sort's first pass.
+    auto stream = [&](int i) {
+      double x = p_.x[i] + p_.vx[i] * dt, z = p_.z[i] + p_.vz[i] * dt;
+      if (x < 0 || x >= L) x -= L * std::floor(x / L);
+      if (x >= L) x = 0;
+      if (z < 0 || z >= H) z -= H * std::floor(z / H);
+      if (z >= H) z = 0;
+      p_.x[i] = x, p_.z[i] = z;
+    };
+    if (spec_.stream)
+      sorter_.sort<spin, false>(p_, grid_, occ_, stream);
+    else
+      sorter_.sort<spin, false>(p_, grid_, occ_);
     cell_density_.resize(grid_.cells());
     cell_area_.assign(grid_.cells(), cell_area);
     for (int c = 0; c < grid_.cells(); ++c) cell_density_[c] = weight * occ_.count[c] / cell_area;
