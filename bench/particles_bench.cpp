@@ -1,6 +1,6 @@
 // `vgas bench particles`: events and collisions per second of the event-driven engine on one core
 // (issue 3, "Speed"): n = 1, 3, 6 at f = 20 Hz with r(v) and gravity; the N-scaling at n = 3 for
-// L = 0.1 ... 3.2 m; memory per disk; and the cost of each effect alone against the plainest scene.
+// L = 0.1 ... 12.8 m (N = 150 ... 19200); memory per disk; and the cost of each effect alone against the plainest scene.
 // Collisions are disk-disk and disk-wall collisions; cell crossings and other bookkeeping events
 // are counted separately. Prints figures, never fails a build.
 #include <fmt/core.h>
@@ -86,12 +86,15 @@ int run_particles(const BenchOptions& options) {
   fmt::print("layers, r(v) and gravity, L = 0.2 m:\n");
   for (double n : {1.0, 3.0, 6.0}) add(measure("layers", "r(v), gravity", n, 0.2, true, true, false, false, cyc, tr));
   fmt::print("N-scaling at n = 3 (r(v), gravity):\n");
-  std::vector<double> widths{0.1, 0.2, 0.4, 0.8, 1.6, 3.2};
+  std::vector<double> widths{0.1, 0.2, 0.4, 0.8, 1.6, 3.2, 6.4, 12.8};
   if (quick) widths = {0.1, 0.4, 1.6};
   for (double L : widths) {
+    // About the same number of collisions per row; at least a few cycles of thermalisation, so the
+    // widest boxes are measured in the steady state too.
     const int scale = std::max(1, static_cast<int>(L / 0.2));
-    add(measure("scaling", fmt::format("L = {:g} m", L), 3.0, L, true, true, false, false, std::max(2, cyc / scale),
-                std::max(1, tr / scale)));
+    const int floor_cycles = quick ? 2 : 5;
+    add(measure("scaling", fmt::format("L = {:g} m", L), 3.0, L, true, true, false, false,
+                std::max(floor_cycles, cyc / scale), std::max(quick ? 1 : 5, tr / scale)));
   }
   fmt::print("effects one at a time at n = 3, L = 0.2 m, against the plainest scene (no gravity, r = 0.95, smooth, no profiles):\n");
   add(measure("effects", "plainest", 3.0, 0.2, false, false, false, false, cyc, tr));
