@@ -30,9 +30,12 @@ class CellGrid {
   // Row of a height inside [z_lo, z_hi) (clamped to the first/last row outside).
   int row_of_clamped(double z) const {
     int k;
-    if (uniform_rows_) {  // equal rows (the periodic box): the hint without a table lookup
-      k = static_cast<int>((z - edges_.front()) * inv_row_);
+    if (uniform_rows_) {  // equal rows: arithmetic, checked against the edges only near one
+      const double r = (z - edges_.front()) * inv_row_;
+      k = static_cast<int>(r);
       k = k < 0 ? 0 : (k >= rows() ? rows() - 1 : k);
+      const double frac = r - k;
+      if (frac > 1e-9 && frac < 1.0 - 1e-9) return k;
     } else {
       int f = static_cast<int>((z - edges_.front()) * inv_fine_);
       f = f < 0 ? 0 : (f >= fine_bins_ ? fine_bins_ - 1 : f);

@@ -66,6 +66,7 @@ class EnskogCollider {
   RoughContact rough_;
   int rate_min_count_ = 10;
   std::vector<double> ux_, uz_, dev_, chi_;
+  std::vector<double> reach_count_, reach_area_;  // sums over the columns in reach, per cell
 };
 
 // chi is evaluated at the density averaged over the cell's reach (the cells within one diameter,
@@ -78,6 +79,14 @@ double EnskogCollider<Law, Spin>::cell_moments(const ParticleArrays& p, const Ce
   const int cols = grid.columns();
   double peak2 = 0;
   ux_.resize(cells), uz_.resize(cells), dev_.resize(cells), chi_.resize(cells);
+  // Sums over the reach are separable: first over the columns in reach, per row.
+  reach_count_.resize(cells), reach_area_.resize(cells);
+  for (int c = 0; c < cells; ++c) {
+    const int base = c - c % cols;
+    double count = 0, open = 0;
+    for (int q : grid.columns_in_reach(c % cols)) count += occ.count[base + q], open += area[base + q];
+    reach_count_[c] = count, reach_area_[c] = open;
+  }
   for (int c = 0; c < cells; ++c) {
     const int a = occ.start[c], n = occ.count[c];
     double sx = 0, sz = 0;
@@ -93,8 +102,7 @@ double EnskogCollider<Law, Spin>::cell_moments(const ParticleArrays& p, const Ce
     ux_[c] = ux, uz_[c] = uz, dev_[c] = std::sqrt(dev2);
     const int row = c / cols, col = c % cols;
     double count = 0, open = 0;
-    for (int k : grid.rows_in_reach(row))
-      for (int q : grid.columns_in_reach(col)) count += occ.count[k * cols + q], open += area[k * cols + q];
+    for (int k : grid.rows_in_reach(row)) count += reach_count_[k * cols + col], open += reach_area_[k * cols + col];
     const double smooth = open > 0 ? weight * count / open : 0.0;
     const double nu = std::min(area_fraction_of(smooth, d_), chi_area_fraction_cap);
     chi_[c] = pair_correlation(nu);
