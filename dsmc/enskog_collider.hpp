@@ -10,6 +10,7 @@
 // dev = the largest |v - u| in a cell, so |v_i - v_j| <= w_max; post-collision velocities inside
 // the step can exceed it (rarely): such candidates are counted as violations (acceptance capped at 1).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -67,6 +68,9 @@ class EnskogCollider {
   int rate_min_count_ = 10;
   std::vector<double> ux_, uz_, dev_, chi_;
   std::vector<double> reach_count_, reach_area_;  // sums over the columns in reach, per cell
+  static constexpr int chunk = 16;  // candidates prepared at once
+  std::array<int, chunk> st_i_{}, st_j_{}, st_cp_{};
+  std::array<double, chunk> st_u_{}, st_sx_{}, st_sz_{};
 };
 
 // chi is evaluated at the density averaged over the cell's reach (the cells within one diameter,
@@ -149,37 +153,48 @@ void EnskogCollider<Law, Spin>::collide(ParticleArrays& p, const CellGrid& grid,
     const double u_scale = w_max * 0x1.0p-32;
     const double ux = ux_[c], uz = uz_[c];
     const int a = occ.start[c];
-    for (long long k = 0; k < m; ++k) {
-      // One word: the low half picks i, the high half is u, uniform on [0, w_max), which serves both
-      // the thinning and the final test (accept iff u < chi n G / (chi n)_max: probability
-      // chi n G / ((chi n)_max w_max) as required).
-      const std::uint64_t bits = rng.word();
-      const int i = a + static_cast<int>(RandomStream::index_from(static_cast<std::uint32_t>(bits), nc));
-      const double u = static_cast<double>(bits >> 32) * u_scale;
-      // Thinning: G <= w_i = |v_i - u_c| + far <= w_max, so u >= w_i rejects before the partner is
-      // looked up. Tested as t = u - far >= |v_i - u_c| without a square root.
-      const double cx = p.vx[i] - ux, cz = p.vz[i] - uz;
-      const double c2 = cx * cx + cz * cz;
-      const double t = u - far;
-      if ((t >= 0) & (t * t >= c2)) continue;
-      const std::uint64_t bits2 = rng.word();  // low half: the direction s, high half: j in its cell
-      double sx, sz;
-      rng.unit_vector_from(static_cast<std::uint32_t>(bits2), sx, sz);
-      const int cp = grid.cell_of_point(p.x[i] + d_ * sx, p.z[i] + d_ * sz);
-      if (cp < 0) continue;
-      const int np = occ.count[cp];
-      if (np == 0) continue;
-      const int j = occ.start[cp] + static_cast<int>(RandomStream::index_from(static_cast<std::uint32_t>(bits2 >> 32), np));
-      const double G = (p.vx[i] - p.vx[j]) * sx + (p.vz[i] - p.vz[j]) * sz;
-      // chi at the midpoint is at most chi_all: most candidates (all with G <= 0) fail this bound
-      // before the midpoint's cell is looked up.
-      const double nG = density[cp] * G;
-      if (!(u < nG * pre) || j == i) continue;
-      int cm = grid.cell_of_point(p.x[i] + 0.5 * d_ * sx, p.z[i] + 0.5 * d_ * sz);
-      if (cm < 0) cm = c;
-      const double accept = chi_[cm] * nG * inv_chi_n;  // times w_max: u's scale
-      if (accept > std::sqrt(c2) + far) ++tally.violations;  // acceptance probability above 1
-      if (u >= accept) continue;
+    // Two stages per chunk of candidates: first everything that needs no velocity (the random
+    // words, i, u, s, the partner's cell and j: independent candidates, no branches to mispredict),
+    // then, in order, the tests on the current velocities (collisions change them on the way).
+    for (long long done = 0; done < m; done += chunk) {
+      const int batch = static_cast<int>(std::min<long long>(chunk, m - done));
+      for (int k = 0; k < batch; ++k) {
+        // Word 1: the low half picks i, the high half is u, uniform on [0, w_max), which serves
+        // both the thinning and the final test (accept iff u < chi n G / (chi n)_max: probability
+        // chi n G / ((chi n)_max w_max) as required). Word 2: the direction s and j in its cell.
+        const std::uint64_t w1 = rng.word(), w2 = rng.word();
+        const int i = a + static_cast<int>(RandomStream::index_from(static_cast<std::uint32_t>(w1), nc));
+        double sx, sz;
+        rng.unit_vector_from(static_cast<std::uint32_t>(w2), sx, sz);
+        const int cp = grid.cell_of_point(p.x[i] + d_ * sx, p.z[i] + d_ * sz);
+        const int np = cp < 0 ? 0 : occ.count[cp];
+        // No partner (beyond a wall, empty cell): j = i, which the second stage rejects.
+        const int pick = static_cast<int>(RandomStream::index_from(static_cast<std::uint32_t>(w2 >> 32), np));
+        const int j = np == 0 ? i : occ.start[cp] + pick;
+        st_i_[k] = i, st_j_[k] = j, st_cp_[k] = cp;
+        st_u_[k] = static_cast<double>(w1 >> 32) * u_scale;
+        st_sx_[k] = sx, st_sz_[k] = sz;
+      }
+      for (int k = 0; k < batch; ++k) {
+        const int i = st_i_[k], j = st_j_[k];
+        const double u = st_u_[k], sx = st_sx_[k], sz = st_sz_[k];
+        // Thinning: G <= w_i = |v_i - u_c| + far <= w_max, so u >= w_i rejects (tested as
+        // t = u - far >= |v_i - u_c|, without a square root).
+        const double cx = p.vx[i] - ux, cz = p.vz[i] - uz;
+        const double c2 = cx * cx + cz * cz;
+        const double t = u - far;
+        const bool thinned = (t >= 0) & (t * t >= c2);
+        const double G = (p.vx[i] - p.vx[j]) * sx + (p.vz[i] - p.vz[j]) * sz;
+        // chi at the midpoint is at most chi_all: most candidates (all with G <= 0) fail this bound
+        // before the midpoint's cell is looked up.
+        const int cp = st_cp_[k] < 0 ? c : st_cp_[k];
+        const double nG = density[cp] * G;
+        if (thinned | !(u < nG * pre) | (j == i)) continue;
+        int cm = grid.cell_of_point(p.x[i] + 0.5 * d_ * sx, p.z[i] + 0.5 * d_ * sz);
+        if (cm < 0) cm = c;
+        const double accept = chi_[cm] * nG * inv_chi_n;  // times w_max: u's scale
+        if (accept > std::sqrt(c2) + far) ++tally.violations;  // acceptance probability above 1
+        if (u >= accept) continue;
       ++tally.collisions;
       if constexpr (Spin) {
         tally.dissipated += collide_rough(law_, rough_, m_, sx, sz, G, p.vx[i], p.vz[i], p.spin[i], p.vx[j], p.vz[j],
@@ -190,6 +205,7 @@ void EnskogCollider<Law, Spin>::collide(ParticleArrays& p, const CellGrid& grid,
       // Keep the bounds of the two cells valid for the cells still to come.
       dev_[c] = std::max(dev_[c], norm(p.vx[i] - ux_[c], p.vz[i] - uz_[c]));
       dev_[cp] = std::max(dev_[cp], norm(p.vx[j] - ux_[cp], p.vz[j] - uz_[cp]));
+      }
     }
   }
 }
