@@ -154,8 +154,9 @@ void EnskogCollider<Law, Spin>::collide(ParticleArrays& p, const CellGrid& grid,
     const double ux = ux_[c], uz = uz_[c];
     const int a = occ.start[c];
     // Two stages per chunk of candidates: first everything that needs no velocity (the random
-    // words, i, u, s, the partner's cell and j: independent candidates, no branches to mispredict),
-    // then, in order, the tests on the current velocities (collisions change them on the way).
+    // words, i, u, s, the partner's cell and j: independent candidates with hardly a branch, which
+    // the CPU overlaps), then, in order, the tests on the current velocities (collisions change
+    // them on the way) with one combined branch. Same acceptance rule as one candidate at a time.
     for (long long done = 0; done < m; done += chunk) {
       const int batch = static_cast<int>(std::min<long long>(chunk, m - done));
       for (int k = 0; k < batch; ++k) {
@@ -179,14 +180,14 @@ void EnskogCollider<Law, Spin>::collide(ParticleArrays& p, const CellGrid& grid,
         const int i = st_i_[k], j = st_j_[k];
         const double u = st_u_[k], sx = st_sx_[k], sz = st_sz_[k];
         // Thinning: G <= w_i = |v_i - u_c| + far <= w_max, so u >= w_i rejects (tested as
-        // t = u - far >= |v_i - u_c|, without a square root).
+        // t = u - far >= |v_i - u_c|, without a square root; the uniform is reused below).
         const double cx = p.vx[i] - ux, cz = p.vz[i] - uz;
         const double c2 = cx * cx + cz * cz;
         const double t = u - far;
         const bool thinned = (t >= 0) & (t * t >= c2);
         const double G = (p.vx[i] - p.vx[j]) * sx + (p.vz[i] - p.vz[j]) * sz;
-        // chi at the midpoint is at most chi_all: most candidates (all with G <= 0) fail this bound
-        // before the midpoint's cell is looked up.
+        // chi at the midpoint is at most chi_all: most candidates (all with G <= 0, and j = i) fail
+        // this bound before the midpoint's cell is looked up.
         const int cp = st_cp_[k] < 0 ? c : st_cp_[k];
         const double nG = density[cp] * G;
         if (thinned | !(u < nG * pre) | (j == i)) continue;
@@ -195,16 +196,16 @@ void EnskogCollider<Law, Spin>::collide(ParticleArrays& p, const CellGrid& grid,
         const double accept = chi_[cm] * nG * inv_chi_n;  // times w_max: u's scale
         if (accept > std::sqrt(c2) + far) ++tally.violations;  // acceptance probability above 1
         if (u >= accept) continue;
-      ++tally.collisions;
-      if constexpr (Spin) {
-        tally.dissipated += collide_rough(law_, rough_, m_, sx, sz, G, p.vx[i], p.vz[i], p.spin[i], p.vx[j], p.vz[j],
-                                          p.spin[j]);
-      } else {
-        tally.dissipated += collide_smooth(law_, m_, sx, sz, G, p.vx[i], p.vz[i], p.vx[j], p.vz[j]);
-      }
-      // Keep the bounds of the two cells valid for the cells still to come.
-      dev_[c] = std::max(dev_[c], norm(p.vx[i] - ux_[c], p.vz[i] - uz_[c]));
-      dev_[cp] = std::max(dev_[cp], norm(p.vx[j] - ux_[cp], p.vz[j] - uz_[cp]));
+        ++tally.collisions;
+        if constexpr (Spin) {
+          tally.dissipated += collide_rough(law_, rough_, m_, sx, sz, G, p.vx[i], p.vz[i], p.spin[i], p.vx[j],
+                                            p.vz[j], p.spin[j]);
+        } else {
+          tally.dissipated += collide_smooth(law_, m_, sx, sz, G, p.vx[i], p.vz[i], p.vx[j], p.vz[j]);
+        }
+        // Keep the bounds of the two cells valid for the cells still to come.
+        dev_[c] = std::max(dev_[c], norm(p.vx[i] - ux_[c], p.vz[i] - uz_[c]));
+        dev_[cp] = std::max(dev_[cp], norm(p.vx[j] - ux_[cp], p.vz[j] - uz_[cp]));
       }
     }
   }
