@@ -56,6 +56,22 @@ double argmax_n(const std::vector<std::pair<double, Estimate>>& c) {
   return std::max_element(c.begin(), c.end(), [](auto& a, auto& b) { return a.second.value < b.second.value; })->first;
 }
 
+// The paper's resonance in Fig. 2b sets in at n >= 4 (Sec. 3.1).
+constexpr double resonance_layers = 4;
+
+// Whether P(n) rises again among the beds with n >= from: some thicker bed above a thinner one by
+// more than 3 combined standard errors.
+bool rises_again(const std::vector<std::pair<double, Estimate>>& c, double from) {
+  for (std::size_t a = 0; a < c.size(); ++a)
+    for (std::size_t b = a + 1; b < c.size(); ++b) {
+      if (c[a].first < from) continue;
+      const Estimate &lo = c[a].second, &hi = c[b].second;
+      const double sa = std::isfinite(lo.stderr_) ? lo.stderr_ : 0, sb = std::isfinite(hi.stderr_) ? hi.stderr_ : 0;
+      if (hi.value > lo.value + 3 * std::hypot(sa, sb)) return true;
+    }
+  return false;
+}
+
 }  // namespace
 
 std::string verdict_text(Verdict v) {
@@ -80,16 +96,40 @@ std::vector<Claim> evaluate_claims(const std::map<std::string, ScanData>& scans,
     return it == scans.end() ? nullptr : &it->second;
   };
   for (const std::string& level : levels) {
-    // Fig. 2b: a maximum of P(n) near n ~ 1 at fixed f.
+    // Fig. 2b: a maximum of P(n) near n ~ 1 at fixed f, among the beds below the resonance the
+    // paper reports "for n >= 4 and certain frequencies" (Sec. 3.1); and that resonance.
     if (auto s = scan("gravity_rv")) {
+      std::vector<double> rising;
+      int thick_curves = 0;
       for (double f : frequencies(*s, level)) {
-        auto c = pressure_curve(*s, level, f);
-        if (c.size() < 3) continue;
-        const double nmax = argmax_n(c);
-        const bool interior = nmax > c.front().first && nmax < c.back().first;
-        claims.push_back({"2b", level, fmt::format("r(v), gravity, f = {:g} Hz: P(n) passes through a maximum near n ≈ 1", f),
-                          fmt::format("P (N/m): {}; maximum at n = {:g}", curve_text(c), nmax),
-                          interior && nmax <= 2 ? Verdict::agrees : Verdict::disagrees});
+        const auto all = pressure_curve(*s, level, f);
+        std::vector<std::pair<double, Estimate>> c;
+        for (const auto& point : all)
+          if (point.first < resonance_layers) c.push_back(point);
+        if (c.size() >= 3) {
+          const double nmax = argmax_n(c);
+          const bool interior = nmax > c.front().first && nmax < c.back().first;
+          claims.push_back({"2b", level,
+                            fmt::format("r(v), gravity, f = {:g} Hz: P(n) passes through a maximum near n ≈ 1 (n < {:g})", f,
+                                        resonance_layers),
+                            fmt::format("P (N/m): {}; maximum at n = {:g}", curve_text(all), nmax),
+                            interior && nmax <= 2 ? Verdict::agrees : Verdict::disagrees});
+        }
+        if (rises_again(all, resonance_layers)) rising.push_back(f);
+        if (std::count_if(all.begin(), all.end(), [](auto& p) { return p.first >= resonance_layers; }) >= 2) ++thick_curves;
+      }
+      if (thick_curves > 0) {
+        std::string list;
+        for (double f : rising) list += fmt::format("{}{:g}", list.empty() ? "" : ", ", f);
+        const int count = static_cast<int>(rising.size());
+        claims.push_back({"2b", level,
+                          fmt::format("r(v), gravity: for n ≥ {:g} and certain frequencies (not all) a resonance appears: "
+                                      "P(n) rises again with n",
+                                      resonance_layers),
+                          fmt::format("P rises by more than 3 standard errors between two beds with n ≥ {:g} at {} of {} "
+                                      "frequencies{}{}",
+                                      resonance_layers, count, thick_curves, count > 0 ? ": f (Hz) = " : "", list),
+                          count > 0 && count < thick_curves ? Verdict::agrees : Verdict::disagrees});
       }
     }
     // Fig. 2c: r = 0.95 qualitatively different (no maximum near n = 1).
