@@ -2,6 +2,7 @@
 // against the formula's own double integral, the lid's loss and impulse.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 
 #include "hydro/quadrature.hpp"
@@ -25,6 +26,20 @@ double power_at(const RestitutionLaw& law, double u, double T) {
   std::vector<double> breaks{0.3, std::max(u, 0.0)};
   const double top = std::max(u, 0.0) + 40 * sigma;
   return 0.5 * m * q.finite(integrand, 0.0, top, breaks);
+}
+
+// The piston wall's tabulated work and loss per unit density against the direct evaluation.
+void check_table_against_direct(const RestitutionLaw& law, Waveform waveform, double V,
+                                std::initializer_list<double> temperatures_over_m, double tolerance) {
+  PistonWall wall(law, waveform, V, m);
+  for (double T_over_m : temperatures_over_m) {
+    const double T = m * T_over_m;
+    const auto direct = piston_power_per_density(law, waveform, V, m, T);
+    const auto table = wall.per_density(T);
+    INFO("T/m = " << T_over_m);
+    CHECK(table.work == Approx(direct.work).epsilon(tolerance));
+    CHECK(table.loss == Approx(direct.loss).epsilon(tolerance));
+  }
 }
 }  // namespace
 
@@ -82,16 +97,8 @@ TEST_CASE("The sine waveform averages Pi(u) over the arcsine distribution", "[hy
 
 TEST_CASE("The sine piston table agrees with the adaptive (qaws) reference", "[hydro][walls]") {
   const RestitutionLaw law = VelocityDependentRestitution{0.95, 0.3};
-  const double V = 2.5;
-  PistonWall wall(law, Waveform::sine, V, m);
-  for (double T_over_m : {1e-6, 2e-3, 0.05, 0.8, 6.0}) {  // cold (qaws) and warm (midpoint rule) kernels
-    const double T = m * T_over_m;
-    const auto direct = piston_power_per_density(law, Waveform::sine, V, m, T);
-    const auto table = wall.per_density(T);
-    INFO("T/m = " << T_over_m);
-    CHECK(table.work == Approx(direct.work).epsilon(1e-4));
-    CHECK(table.loss == Approx(direct.loss).epsilon(1e-4));
-  }
+  // Cold (qaws) and warm (midpoint rule) kernels.
+  check_table_against_direct(law, Waveform::sine, 2.5, {1e-6, 2e-3, 0.05, 0.8, 6.0}, 1e-4);
 }
 
 TEST_CASE("A piston at rest is a lid: its loss is D and it does no work", "[hydro][walls]") {
@@ -123,14 +130,5 @@ TEST_CASE("Lid: elastic impulse times collision rate is the ideal-gas pressure n
 
 TEST_CASE("The piston table agrees with direct quadrature", "[hydro][walls]") {
   const RestitutionLaw law = VelocityDependentRestitution{0.95, 0.3};
-  const double V = 2.0;
-  PistonWall wall(law, Waveform::parabolic, V, m);
-  for (double T_over_m : {1e-7, 1e-3, 0.07, 0.6, 5.0}) {
-    const double T = m * T_over_m;
-    const auto direct = piston_power_per_density(law, Waveform::parabolic, V, m, T);
-    const auto table = wall.per_density(T);
-    INFO("T/m = " << T_over_m);
-    CHECK(table.work == Approx(direct.work).epsilon(1e-5));
-    CHECK(table.loss == Approx(direct.loss).epsilon(1e-5));
-  }
+  check_table_against_direct(law, Waveform::parabolic, 2.0, {1e-7, 1e-3, 0.07, 0.6, 5.0}, 1e-5);
 }
