@@ -19,6 +19,11 @@ PistonMotion Scene::piston_motion() const {
   if (piston.waveform == Waveform::sine) return SinePiston{piston.stroke, piston.frequency};
   return ParabolicPiston{piston.stroke, piston.frequency};
 }
+bool Scene::hydro_resolves_cycle() const {
+  if (hydro.model != HydroSpec::Model::automatic) return hydro.model == HydroSpec::Model::cycle;
+  return piston.stroke > 0.2 * (lid_gap() - bed_height());
+}
+
 double Scene::piston_speed() const { return piston_max_speed(piston_motion()); }
 
 double Scene::reduced_acceleration() const {

@@ -89,13 +89,18 @@ struct DsmcSpec {
   int cells_x = 0;                  // 0: 1D cells spanning the width; k > 0: k cells along x
 };
 
-// Knobs of the continuum level (PHYSICS.md §5).
+// Knobs of the continuum level (PHYSICS.md §5, §5b).
 struct HydroSpec {
+  // steady: time-averaged (§5); cycle: the moving piston resolved, the periodic state (§5b);
+  // automatic: cycle unless the drive can be averaged (HydroSpec::resolves_cycle).
+  enum class Model { steady, cycle, automatic } model = Model::automatic;
   int cells = 200;
   double grading = 1.0;       // ratio of the largest to the smallest mass cell
   double tolerance = 1e-10;   // scaled residual tolerance of Newton
   bool sonine = false;        // keep the a2 correction in the cooling rate
   enum class Bottom { mean, lowest } bottom = Bottom::mean;  // time-averaged piston position
+  double time_tolerance = 1e-6;      // cycle model: relative tolerance of the time integration
+  double periodic_tolerance = 1e-4;  // cycle model: relative change of the cycle observables per cycle
 };
 
 struct Scene {
@@ -129,6 +134,9 @@ struct Scene {
   double knudsen_estimate() const;   // mean free path at mean density over the mean box height
   double period() const { return 1.0 / piston.frequency; }
   PistonMotion piston_motion() const;
+  // Whether the continuum level resolves the cycle ([hydro] model, "auto": when the stroke is not
+  // small against the free space above the bed, A > 0.2 (h - h0) [choice], docs/hydro.md).
+  bool hydro_resolves_cycle() const;
   const RestitutionLaw& wall_law() const { return wall_restitution ? *wall_restitution : restitution; }
   // Piston phase in [0, 1), 0 = piston at its lowest position, for either waveform.
   double piston_phase(double t) const;

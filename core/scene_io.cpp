@@ -288,7 +288,15 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
     h.sonine = t->boolean("sonine", h.sonine);
     h.bottom = t->word("bottom", "mean", {"mean", "lowest"}) == "lowest" ? HydroSpec::Bottom::lowest
                                                                            : HydroSpec::Bottom::mean;
-    t->reject_unknown({"cells", "grading", "tolerance", "sonine", "bottom"});
+    const std::string model = t->word("model", "auto", {"auto", "steady", "cycle"});
+    h.model = model == "steady" ? HydroSpec::Model::steady
+              : model == "cycle" ? HydroSpec::Model::cycle
+                                 : HydroSpec::Model::automatic;
+    h.time_tolerance = t->number("time_tolerance", h.time_tolerance, 0, 1e-2, true, false, "0 < time_tolerance <= 1e-2");
+    h.periodic_tolerance =
+        t->number("periodic_tolerance", h.periodic_tolerance, 0, 1e-1, true, false, "0 < periodic_tolerance <= 0.1");
+    t->reject_unknown({"cells", "grading", "tolerance", "sonine", "bottom", "model", "time_tolerance",
+                       "periodic_tolerance"});
   }
   top.reject_unknown({"box", "grains", "piston", "gravity", "restitution", "wall_restitution", "rotation", "tc",
                       "initial", "run", "measure", "dsmc", "hydro"});
@@ -396,6 +404,7 @@ std::string describe_scene(const Scene& s) {
                                                       s.measure.snapshots->phase) : "off");
   line("time series", s.measure.time_series ? fmt::format("every {:g} s", s.measure.time_series->interval) : "off");
   line("clustering", s.measure.clustering ? "on" : "off");
+  line("continuum model", s.hydro_resolves_cycle() ? "cycle-resolved (moving piston)" : "steady (time-averaged)");
   line("run", s.run.rel_error ? fmt::format("until stderr(P)/P < {:g} (max {} cycles), {} transient", *s.run.rel_error,
                                             s.run.max_cycles, s.run.transient)
                               : fmt::format("{} cycles after {} transient, seed {}", s.run.cycles, s.run.transient, s.run.seed));

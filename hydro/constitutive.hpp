@@ -41,6 +41,9 @@ class GranularGas {
   // The inverse of the equation of state: the unique n with pressure(n, T) = p; nu < nu_c always.
   double number_density(double p, double T) const;
   LocalTransport transport(double n, double T) const;
+  // eta + gamma (shear plus bulk viscosity, kg/s), the coefficient of the 1D normal viscous stress
+  // in 2D (PHYSICS.md §4, "viscosity"; cycle-resolved model only), from a transport() at (n, T).
+  double normal_viscosity(const LocalTransport& at, double T) const;
   // Local mean free path l = 1 / (sqrt(8) n d chi).
   double mean_free_path(double n) const;
 

@@ -10,6 +10,7 @@
 #include "core/errors.hpp"
 #include "core/kinetic.hpp"
 #include "hydro/constitutive.hpp"
+#include "hydro/cycle_solve.hpp"
 #include "hydro/hydro_model.hpp"
 #include "hydro/initial_guess.hpp"
 #include "hydro/mass_continuation.hpp"
@@ -136,8 +137,31 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
     stats.residual_norm = check.residual_norm(y);
   }
 
-  Result result = build_result(scene, model, y, stats);
-  result.messages["initial_state"] = start_from;
+  Result result;
+  if (scene.hydro_resolves_cycle()) {
+    // The cycle-resolved model starts from the steady solution (or the best state Newton found).
+    const HydroFields f = model.fields(y.data());
+    const std::string from = fmt::format("the steady solution ({}; from a {})",
+                                         stats.converged ? "converged" : "not converged", start_from);
+    std::vector<double> s(f.M.size());
+    for (std::size_t i = 0; i < s.size(); ++i) s[i] = f.M[i] / f.M.back();
+    try {
+      result = solve_cycle_resolved(scene, control, CycleStart{s, f.z, f.T, from});
+      result.diagnostics["steady_newton_iterations"] = double(stats.newton_iterations);
+      result.diagnostics["steady_P"] = f.p_lid;
+    } catch (const RuntimeFailure& e) {
+      // Nothing is lost: the steady solution stands, flagged, with the reason the cycle failed.
+      result = build_result(scene, model, y, stats);
+      result.complete = false;
+      result.messages["model"] = "steady (time-averaged), in place of the cycle-resolved model, which failed";
+      result.messages["stopped"] = std::string("the cycle-resolved model failed (") + e.what() +
+                                   "); the fields are the steady model's, which does not hold for this drive";
+    }
+  } else {
+    result = build_result(scene, model, y, stats);
+    result.messages["initial_state"] = start_from;
+    result.messages["model"] = "steady (time-averaged)";
+  }
   if (scene.tc) result.messages["ignored"] = "[tc] (inelastic-collapse regulariser of the particle engine) has no role "
                                              "at the continuum level";
   result.cost.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

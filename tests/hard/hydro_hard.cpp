@@ -17,6 +17,7 @@ Result run(const std::vector<std::string>& overrides) {
   Progress progress;
   auto o = overrides;
   o.push_back("measure.profiles.bins=80");
+  o.push_back("hydro.model=steady");  // the steady model's hard cases (the cycle model's: hydro_cycle_hard.cpp)
   return hydro::solve(default_scene(o), RunControl{}, progress);
 }
 
@@ -80,7 +81,7 @@ TEST_CASE("Hard: the dense-cluster and extreme-driving scenes of data/scenes/har
                            "data/scenes/hard/inelastic_collapse.toml"}) {
     INFO(file);
     Progress progress;
-    const Result r = hydro::solve(load_scene(file, {"measure.profiles.bins=50"}), RunControl{}, progress);
+    const Result r = hydro::solve(load_scene(file, {"measure.profiles.bins=50", "hydro.model=steady"}), RunControl{}, progress);
     check_converged(r);
   }
 }
@@ -111,7 +112,7 @@ TEST_CASE("Hard: a cancelled solve stops between rungs and says so", "[hydro][ha
   RunControl control;
   control.cancelled = [] { return true; };
   const Result r = hydro::solve(default_scene({"grains.layers=10", "restitution.law=constant", "restitution.r=0.7",
-                                               "measure.profiles.bins=40"}),
+                                               "measure.profiles.bins=40", "hydro.model=steady"}),
                                 control, progress);
   if (!r.complete) {
     CHECK(r.messages.at("stopped").find("cancelled") != std::string::npos);

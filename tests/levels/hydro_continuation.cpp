@@ -11,7 +11,7 @@ using namespace vgas;
 TEST_CASE("Continuation from a neighbouring scene reaches the cold-start solution", "[hydro][levels]") {
   Progress progress;
   for (bool profiles : {true, false}) {
-    std::vector<std::string> base{"grains.layers=3"};
+    std::vector<std::string> base{"grains.layers=3", "hydro.model=steady"};
     if (profiles) base.push_back("measure.profiles.bins=60");
     auto scene_at = [&](double f) {
       auto o = base;
@@ -44,7 +44,7 @@ TEST_CASE("A previous Result of another level is not used as a guess", "[hydro][
   other.observables["T_bed"] = Estimate{1.0, 0.1};  // absurd for this scene: must be ignored
   RunControl control;
   control.previous = &other;
-  const Result r = hydro::solve(default_scene(), control, progress);
+  const Result r = hydro::solve(default_scene({"hydro.model=steady"}), control, progress);
   REQUIRE(r.complete);
   CHECK(r.messages.at("initial_state") == "dilute isothermal guess");
 }

@@ -13,7 +13,9 @@ using namespace vgas;
 namespace {
 Result run(const std::vector<std::string>& overrides) {
   Progress progress;
-  return hydro::solve(default_scene(overrides), RunControl{}, progress);
+  auto o = overrides;
+  o.push_back("hydro.model=steady");  // the steady model's own balances
+  return hydro::solve(default_scene(o), RunControl{}, progress);
 }
 }  // namespace
 

@@ -21,7 +21,7 @@ const double r = 0.999, layers = 0.1;
 Result run(double frequency, bool gravity) {
   std::vector<std::string> o{"restitution.law=constant", "restitution.r=" + std::to_string(r),
                              "grains.layers=" + std::to_string(layers), "piston.frequency=" + std::to_string(frequency),
-                             "measure.profiles.bins=60"};
+                             "measure.profiles.bins=60", "hydro.model=steady"};
   if (!gravity) o.push_back("gravity.g=0");
   Progress progress;
   return hydro::solve(default_scene(o), RunControl{}, progress);

@@ -1,0 +1,281 @@
+#include "hydro/cycle_integrator.hpp"
+
+#include <cvodes/cvodes.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_band.h>
+#include <sunmatrix/sunmatrix_band.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fmt/format.h>
+
+#include "core/errors.hpp"
+#include "hydro/sundials_check.hpp"
+
+namespace vgas::hydro {
+
+void CycleTotals::add(const CycleTotals& o) {
+  for (int k = 0; k < rate::count; ++k) integral[k] += o.integral[k];
+  piston_impulse += o.piston_impulse;
+  lid_impulse += o.lid_impulse;
+  piston_impulse_work += o.piston_impulse_work;
+  piston_impacts += o.piston_impacts;
+  lid_impacts += o.lid_impacts;
+  piston_releases += o.piston_releases;
+  lid_releases += o.lid_releases;
+  missed_impacts += o.missed_impacts;
+  steps += o.steps;
+  rhs_evaluations += o.rhs_evaluations;
+  jacobians += o.jacobians;
+  restarts += o.restarts;
+}
+
+namespace {
+
+struct UserData {
+  const CycleModel* model;
+  WallContact contact;
+};
+
+int rhs_fn(realtype t, N_Vector y, N_Vector ydot, void* data) {
+  const auto* d = static_cast<const UserData*>(data);
+  return d->model->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), d->contact) ? 0 : 1;
+}
+
+int quadrature_fn(realtype t, N_Vector y, N_Vector q, void* data) {
+  const auto* d = static_cast<const UserData*>(data);
+  Rates r;
+  if (!d->model->rates(t, N_VGetArrayPointer(y), d->contact, r)) return 1;
+  std::copy(r.begin(), r.end(), N_VGetArrayPointer(q));
+  return 0;
+}
+
+// Contact: the reaction, which changes sign where the wall would start to pull. Free: the gap.
+int root_fn(realtype t, N_Vector yv, realtype* g, void* data) {
+  const auto* d = static_cast<const UserData*>(data);
+  const CycleModel& m = *d->model;
+  const double* y = N_VGetArrayPointer(yv);
+  g[0] = d->contact.piston ? m.piston_reaction(t, y) : y[0] - piston_position(m.piston(), t);
+  g[1] = d->contact.lid ? m.lid_reaction(y) : m.z_lid() - m.top_height(y);
+  return 0;
+}
+
+void quiet_errors(int e, const char* m, const char* f, char* msg, void*) { if (getenv("VGAS_DBG")) fprintf(stderr, "CVODE %d %s %s %s\n", e, m, f, msg); }
+
+}  // namespace
+
+struct CycleIntegrator::Sundials {
+  SUNContext ctx = nullptr;
+  N_Vector y = nullptr, abstol = nullptr, q = nullptr;
+  SUNMatrix matrix = nullptr;
+  SUNLinearSolver linear = nullptr;
+  void* cvode = nullptr;
+  UserData data{};
+  ~Sundials() {
+    if (cvode) CVodeFree(&cvode);
+    if (linear) SUNLinSolFree(linear);
+    if (matrix) SUNMatDestroy(matrix);
+    for (N_Vector v : {y, abstol, q})
+      if (v) N_VDestroy(v);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+};
+
+CycleIntegrator::CycleIntegrator(const CycleModel& model, IntegratorOptions options)
+    : model_(model), options_(options), s_(new Sundials) {
+  const int n = model.size();
+  sundials_check(SUNContext_Create(nullptr, &s_->ctx), "SUNContext_Create");
+  s_->y = sundials_handle(N_VNew_Serial(n, s_->ctx), "N_VNew_Serial");
+  s_->abstol = sundials_handle(N_VNew_Serial(n, s_->ctx), "N_VNew_Serial");
+  s_->q = sundials_handle(N_VNew_Serial(rate::count, s_->ctx), "N_VNew_Serial");
+  double* tol = N_VGetArrayPointer(s_->abstol);
+  tol[0] = options.tolerance * options.height_scale;
+  for (int i = 0; i <= model.cells(); ++i) tol[CycleModel::u_index(i)] = options.tolerance * options.speed_scale;
+  for (int j = 0; j < model.cells(); ++j) {
+    tol[CycleModel::theta_index(j)] = options.tolerance;
+    tol[CycleModel::tau_index(j)] = options.tolerance;
+  }
+  N_VConst(0.0, s_->y);
+  N_VConst(0.0, s_->q);
+  s_->data.model = &model;
+  void* cv = sundials_handle(CVodeCreate(CV_BDF, s_->ctx), "CVodeCreate");
+  s_->cvode = cv;
+  sundials_check(CVodeSetErrHandlerFn(cv, quiet_errors, nullptr), "CVodeSetErrHandlerFn");
+  sundials_check(CVodeInit(cv, rhs_fn, 0.0, s_->y), "CVodeInit");
+  sundials_check(CVodeSVtolerances(cv, 0.0, s_->abstol), "CVodeSVtolerances");
+  sundials_check(CVodeSetUserData(cv, &s_->data), "CVodeSetUserData");
+  sundials_check(CVodeSetMaxNumSteps(cv, options.max_steps), "CVodeSetMaxNumSteps");
+  // Dense cells near close packing make Newton fail now and then; the step is cut and retried.
+  sundials_check(CVodeSetMaxConvFails(cv, 100), "CVodeSetMaxConvFails");
+  const int bw = CycleModel::bandwidth;
+  s_->matrix = sundials_handle(SUNBandMatrix(n, bw, bw, s_->ctx), "SUNBandMatrix");
+  s_->linear = sundials_handle(SUNLinSol_Band(s_->y, s_->matrix, s_->ctx), "SUNLinSol_Band");
+  sundials_check(CVodeSetLinearSolver(cv, s_->linear, s_->matrix), "CVodeSetLinearSolver");
+  sundials_check(CVodeRootInit(cv, 2, root_fn), "CVodeRootInit");
+  int directions[2] = {-1, -1};
+  sundials_check(CVodeSetRootDirection(cv, directions), "CVodeSetRootDirection");
+  sundials_check(CVodeSetNoInactiveRootWarn(cv), "CVodeSetNoInactiveRootWarn");
+  sundials_check(CVodeQuadInit(cv, quadrature_fn, s_->q), "CVodeQuadInit");
+  sundials_check(CVodeSetQuadErrCon(cv, SUNTRUE), "CVodeSetQuadErrCon");
+  sundials_check(CVodeQuadSStolerances(cv, options.tolerance, 1e-14), "CVodeQuadSStolerances");
+}
+
+CycleIntegrator::~CycleIntegrator() { delete s_; }
+
+void CycleIntegrator::restart(double t, std::vector<double>& y, WallContact contact) {
+  // Contact holds only to the integrator's tolerance: put the edges back on their walls.
+  model_.snap_to_walls(t, y.data(), contact);
+  s_->data.contact = contact;
+  std::copy(y.begin(), y.end(), N_VGetArrayPointer(s_->y));
+  N_VConst(0.0, s_->q);
+  sundials_check(CVodeReInit(s_->cvode, t, s_->y), "CVodeReInit");
+  sundials_check(CVodeQuadReInit(s_->cvode, s_->q), "CVodeQuadReInit");
+}
+
+void CycleIntegrator::harvest(CycleTotals& totals) {
+  double tq = 0;
+  sundials_check(CVodeGetQuad(s_->cvode, &tq, s_->q), "CVodeGetQuad");
+  const double* q = N_VGetArrayPointer(s_->q);
+  for (int k = 0; k < rate::count; ++k) totals.integral[k] += q[k];
+  long steps = 0, rhs = 0, jac = 0, rhs_jac = 0;
+  CVodeGetNumSteps(s_->cvode, &steps);
+  CVodeGetNumRhsEvals(s_->cvode, &rhs);
+  CVodeGetNumJacEvals(s_->cvode, &jac);
+  CVodeGetNumLinRhsEvals(s_->cvode, &rhs_jac);
+  totals.steps += steps;
+  totals.rhs_evaluations += rhs + rhs_jac;
+  totals.jacobians += jac;
+}
+
+WallContact CycleIntegrator::settle_contacts(double t, std::vector<double>& y, WallContact hint) const {
+  WallContact c = hint;
+  const double slack = 1e-12 + 1e-9 * (model_.z_lid() - piston_position(model_.piston(), t));
+  c.piston = hint.piston || y[0] - piston_position(model_.piston(), t) <= slack;
+  c.lid = hint.lid || model_.z_lid() - model_.top_height(y.data()) <= slack;
+  model_.snap_to_walls(t, y.data(), c);
+  if (c.piston && model_.piston_reaction(t, y.data()) < 0) c.piston = false;
+  if (c.lid && model_.lid_reaction(y.data()) < 0) c.lid = false;
+  return c;
+}
+
+bool CycleIntegrator::catch_missed_impacts(double t, std::vector<double>& y, WallContact& contact,
+                                          CycleTotals& totals) const {
+  // A free edge that left its wall with a gap of exactly zero can cross it unseen by the root
+  // finder (a root function zero at the start of a stretch is inactive until it leaves zero).
+  const double slack = 1e-9 * options_.height_scale;
+  bool any = false;
+  if (!contact.piston && y[0] < piston_position(model_.piston(), t) - slack) {
+    const double J = model_.impact_piston(t, y.data());
+    totals.piston_impulse += J;
+    totals.piston_impulse_work += J * piston_velocity(model_.piston(), t);
+    contact.piston = true;
+    ++totals.piston_impacts;
+    ++totals.missed_impacts;
+    any = true;
+  }
+  if (!contact.lid && model_.top_height(y.data()) > model_.z_lid() + slack) {
+    totals.lid_impulse -= model_.impact_lid(y.data());
+    contact.lid = true;
+    ++totals.lid_impacts;
+    ++totals.missed_impacts;
+    any = true;
+  }
+  return any;
+}
+
+CycleTotals CycleIntegrator::advance(double t0, double t1, std::vector<double>& y, WallContact& contact,
+                                     const std::vector<double>& sample_times, const Sampler& sample) {
+  CycleTotals totals;
+  void* cv = s_->cvode;
+  const auto* parabolic = std::get_if<ParabolicPiston>(&model_.piston());
+  const double eps = 1e-12 * (t1 - t0);
+  std::size_t next = std::upper_bound(sample_times.begin(), sample_times.end(), t0) - sample_times.begin();
+  contact = settle_contacts(t0, y, contact);
+  restart(t0, y, contact);
+  double t = t0;
+  int switches = 0;
+  double* yv = N_VGetArrayPointer(s_->y);
+  while (t < t1 - eps) {
+    double stop = t1;
+    // The parabolic piston's acceleration jumps: only a gas in contact feels it.
+    if (parabolic && contact.piston && parabolic->stroke > 0) stop = std::min(stop, parabolic->next_switch(t + eps));
+    sundials_check(CVodeSetStopTime(cv, stop), "CVodeSetStopTime");
+    const bool to_sample = next < sample_times.size() && sample_times[next] <= stop;
+    const double target = to_sample ? sample_times[next] : stop;
+    double reached = t;
+    const int flag = CVode(cv, target, s_->y, &reached, CV_NORMAL);
+    if (flag < 0)
+      throw RuntimeFailure(fmt::format("hydro (cycle-resolved): CVODE failed at t = {:.9g} s (flag {}, {})", t, flag,
+                                       CVodeGetReturnFlagName(flag)));
+    std::copy(yv, yv + y.size(), y.begin());
+    t = reached;
+    if (flag == CV_ROOT_RETURN) {
+      harvest(totals);
+      int found[2] = {0, 0};
+      sundials_check(CVodeGetRootInfo(cv, found), "CVodeGetRootInfo");
+      if (found[0]) {
+        if (contact.piston) {
+          contact.piston = false;
+          ++totals.piston_releases;
+        } else {
+          const double J = model_.impact_piston(t, y.data());
+          totals.piston_impulse += J;
+          totals.piston_impulse_work += J * piston_velocity(model_.piston(), t);
+          contact.piston = true;
+          ++totals.piston_impacts;
+        }
+      }
+      if (found[1]) {
+        if (contact.lid) {
+          contact.lid = false;
+          ++totals.lid_releases;
+        } else {
+          totals.lid_impulse -= model_.impact_lid(y.data());
+          contact.lid = true;
+          ++totals.lid_impacts;
+        }
+      }
+      // An edge that hits a wall which at once would pull it leaves again with the wall's velocity.
+      if (contact.piston && model_.piston_reaction(t, y.data()) < 0) {
+        contact.piston = false;
+        ++totals.piston_releases;
+      }
+      if (contact.lid && model_.lid_reaction(y.data()) < 0) {
+        contact.lid = false;
+        ++totals.lid_releases;
+      }
+      if (++switches > options_.max_switches)
+        throw RuntimeFailure(fmt::format("hydro (cycle-resolved): more than {} wall switches in one cycle at t = "
+                                         "{:.9g} s (a chattering edge)",
+                                         options_.max_switches, t));
+      restart(t, y, contact);
+      ++totals.restarts;
+      continue;
+    }
+    if (catch_missed_impacts(t, y, contact, totals)) {
+      harvest(totals);
+      restart(t, y, contact);
+      ++totals.restarts;
+    }
+    if (to_sample && t >= target - eps) {
+      if (sample) sample(t, y.data(), contact);
+      ++next;
+    }
+    if (t >= stop - eps) {
+      harvest(totals);
+      if (t < t1 - eps) {
+        // The piston's acceleration jumps here: the reaction may change sign with it.
+        if (contact.piston && model_.piston_reaction(t, y.data()) < 0) {
+          contact.piston = false;
+          ++totals.piston_releases;
+        }
+        restart(t, y, contact);
+        ++totals.restarts;
+      }
+    }
+  }
+  return totals;
+}
+
+}  // namespace vgas::hydro

@@ -1,0 +1,234 @@
+#include "hydro/cycle_model.hpp"
+
+#include <numbers>
+#include <utility>
+
+#include "core/kinetic.hpp"
+
+namespace vgas::hydro {
+
+CycleModel::CycleModel(const GranularGas& gas, PistonMotion piston, LidWall piston_wall, LidWall lid_wall,
+                       MassGrid grid, double mass_per_width, double z_lid, double g, ArtificialViscosity viscosity)
+    : gas_(gas),
+      piston_(piston),
+      piston_wall_(std::move(piston_wall)),
+      lid_wall_(std::move(lid_wall)),
+      K_(grid.cells()),
+      M_total_(mass_per_width),
+      z_lid_(z_lid),
+      g_(g),
+      av_(viscosity) {
+  dM_.resize(K_);
+  Mn_.assign(K_ + 1, 0.0);
+  for (int j = 0; j < K_; ++j) {
+    dM_[j] = M_total_ * (grid.s[j + 1] - grid.s[j]);
+    Mn_[j] += 0.5 * dM_[j];
+    Mn_[j + 1] += 0.5 * dM_[j];
+  }
+  cell_.resize(K_);
+  q_.resize(K_ + 1);
+  const double d = gas.diameter();
+  n_cap_ = (random_close_packing - 1e-4) * 4.0 / (std::numbers::pi * d * d);
+}
+
+double CycleModel::temperature(const double* y, int cell) const {
+  return gas_.mass() * std::exp(y[theta_index(cell)]);
+}
+
+std::vector<double> CycleModel::heights(const double* y) const {
+  std::vector<double> z(K_ + 1);
+  z[0] = y[0];
+  for (int j = 0; j < K_; ++j) z[j + 1] = z[j] + dM_[j] * std::exp(y[tau_index(j)]);
+  return z;
+}
+
+double CycleModel::top_height(const double* y) const {
+  double z = y[0];
+  for (int j = 0; j < K_; ++j) z += dM_[j] * std::exp(y[tau_index(j)]);
+  return z;
+}
+
+std::vector<double> CycleModel::state_from(const std::vector<double>& z, const std::vector<double>& u,
+                                           const std::vector<double>& T) const {
+  std::vector<double> y(size());
+  y[0] = z[0];
+  for (int i = 0; i <= K_; ++i) y[u_index(i)] = u[i];
+  for (int j = 0; j < K_; ++j) {
+    y[theta_index(j)] = std::log(T[j] / gas_.mass());
+    y[tau_index(j)] = std::log((z[j + 1] - z[j]) / dM_[j]);
+  }
+  return y;
+}
+
+bool CycleModel::evaluate_cell(const double* y, int j, CellState& c) const {
+  const double m = gas_.mass(), theta = y[theta_index(j)], lntau = y[tau_index(j)];
+  if (!std::isfinite(theta) || !std::isfinite(lntau) || std::abs(theta) > 600 || std::abs(lntau) > 600) return false;
+  c.n = std::exp(-lntau);
+  c.T = m * std::exp(theta);
+  // A Newton iterate may try a density at or past close packing, where chi is infinite. Above
+  // n_cap the pressure continues as its tangent there (steep, finite, monotone), so the iteration
+  // can come back; a solution never stays there (the pressure would be ~1e4 times the cap's).
+  LocalTransport tr;
+  if (c.n > n_cap_) {
+    const double p_cap = gas_.pressure(n_cap_, c.T), slope = (p_cap - gas_.pressure(n_cap_ * (1 - 1e-7), c.T)) / (n_cap_ * 1e-7);
+    c.p = p_cap + slope * (c.n - n_cap_);
+    tr = gas_.transport(n_cap_, c.T);
+    ++capped_;
+  } else {
+    c.p = gas_.pressure(c.n, c.T);
+    tr = gas_.transport(c.n, c.T);
+  }
+  const double du = y[u_index(j + 1)] - y[u_index(j)];
+  // Pi = p - (eta + gamma) n du/dM, with n / dM = 1 / dz.
+  const double dz = dM_[j] / c.n;
+  c.stress = c.p - gas_.normal_viscosity(tr, c.T) * du / dz;
+  if (du < 0) {
+    const double sound = std::sqrt(2.0 * c.p / (m * c.n));
+    c.stress += m * c.n * (av_.quadratic * du * du - av_.linear * sound * du);
+  }
+  c.zeta = tr.zeta;
+  c.conductance = tr.kappa * c.n;
+  c.mu_n = tr.mu * c.n;
+  return std::isfinite(c.stress);
+}
+
+bool CycleModel::evaluate_cells(const double* y) const {
+  for (int j = 0; j < K_; ++j)
+    if (!evaluate_cell(y, j, cell_[j])) return false;
+  // Heat flux at the interior nodes: conduction through the two half cells in series (a cold dense
+  // cluster beside a hot dilute gas), plus the density-gradient term with the mean of mu n.
+  for (int i = 1; i < K_; ++i) {
+    const CellState &a = cell_[i - 1], &b = cell_[i];
+    const double resistance = 0.5 * dM_[i - 1] / a.conductance + 0.5 * dM_[i] / b.conductance;
+    q_[i] = -(b.T - a.T) / resistance - 0.5 * (a.mu_n + b.mu_n) * (b.n - a.n) / Mn_[i];
+  }
+  return true;
+}
+
+bool CycleModel::rhs(double t, const double* y, double* ydot, WallContact contact) const {
+  if (!evaluate_cells(y)) return false;
+  const double m = gas_.mass();
+  // The walls' heat fluxes: the inelastic loss of the gas at the wall, in the wall's frame.
+  q_[0] = contact.piston ? -piston_wall_.loss(cell_[0].n, cell_[0].T) : 0.0;
+  q_[K_] = contact.lid ? lid_wall_.loss(cell_[K_ - 1].n, cell_[K_ - 1].T) : 0.0;
+  ydot[0] = y[u_index(0)];
+  for (int i = 0; i <= K_; ++i) {
+    const double below = i == 0 ? 0.0 : cell_[i - 1].stress;
+    const double above = i == K_ ? 0.0 : cell_[i].stress;
+    ydot[u_index(i)] = (below - above) / (m * Mn_[i]) - g_;
+  }
+  if (contact.piston) {
+    ydot[0] = piston_velocity(piston_, t);
+    ydot[u_index(0)] = piston_acceleration(piston_, t);
+  }
+  if (contact.lid) ydot[u_index(K_)] = 0.0;
+  for (int j = 0; j < K_; ++j) {
+    const CellState& c = cell_[j];
+    const double du = y[u_index(j + 1)] - y[u_index(j)];
+    const double dTdt = (-c.stress * du - (q_[j + 1] - q_[j])) / dM_[j] - c.zeta * c.T;
+    ydot[theta_index(j)] = dTdt / c.T;
+    ydot[tau_index(j)] = du * c.n / dM_[j];  // d ln tau / dt = (du/dM) / tau
+  }
+  return true;
+}
+
+double CycleModel::piston_reaction(double t, const double* y) const {
+  // The edge node moving with the piston: m Mn_0 a_p = R - Pi_0 - m g Mn_0.
+  CellState c;
+  if (!evaluate_cell(y, 0, c)) return 0.0;
+  return c.stress + gas_.mass() * Mn_[0] * (piston_acceleration(piston_, t) + g_);
+}
+
+double CycleModel::lid_reaction(const double* y) const {
+  // The edge node at rest under the lid: 0 = Pi_{K-1} - R - m g Mn_K.
+  CellState c;
+  if (!evaluate_cell(y, K_ - 1, c)) return 0.0;
+  return c.stress - gas_.mass() * g_ * Mn_[K_];
+}
+
+bool CycleModel::rates(double t, const double* y, WallContact contact, Rates& out) const {
+  if (!evaluate_cells(y)) return false;
+  out.fill(0.0);
+  const double m = gas_.mass();
+  if (contact.piston) {
+    const double R = cell_[0].stress + m * Mn_[0] * (piston_acceleration(piston_, t) + g_);
+    out[rate::piston_force] = R;
+    out[rate::piston_work] = R * piston_velocity(piston_, t);
+    out[rate::piston_loss] = piston_wall_.loss(cell_[0].n, cell_[0].T);
+    out[rate::piston_contact] = 1.0;
+  }
+  if (contact.lid) {
+    const CellState& c = cell_[K_ - 1];
+    out[rate::lid_force] = c.stress - m * g_ * Mn_[K_];
+    out[rate::lid_loss] = lid_wall_.loss(c.n, c.T);
+    out[rate::lid_collisions] = lid_wall_.collision_rate(c.n, c.T);
+    out[rate::lid_contact] = 1.0;
+  }
+  double z = y[0];
+  for (int i = 0; i <= K_; ++i) {
+    const double u = y[u_index(i)];
+    out[rate::flow_energy] += 0.5 * m * Mn_[i] * u * u;
+    out[rate::mass_height] += Mn_[i] * z;
+    if (i < K_) {
+      const CellState& c = cell_[i];
+      out[rate::bulk_loss] += dM_[i] * c.zeta * c.T;
+      out[rate::thermal_energy] += dM_[i] * c.T;
+      z += dM_[i] / c.n;
+    }
+  }
+  return true;
+}
+
+double CycleModel::impact_piston(double t, double* y) const {
+  // The edge node takes the piston's velocity (perfectly inelastic node impact); the kinetic energy
+  // it loses in the piston's frame heats the edge cell, so total energy changes by J v_p.
+  const double m = gas_.mass(), v = piston_velocity(piston_, t), du = y[u_index(0)] - v;
+  y[theta_index(0)] = std::log(std::exp(y[theta_index(0)]) + 0.5 * Mn_[0] * du * du / dM_[0]);
+  y[0] = piston_position(piston_, t);
+  y[u_index(0)] = v;
+  return -m * Mn_[0] * du;
+}
+
+double CycleModel::impact_lid(double* y) const {
+  const double m = gas_.mass(), du = y[u_index(K_)];
+  const int t = theta_index(K_ - 1);
+  y[t] = std::log(std::exp(y[t]) + 0.5 * Mn_[K_] * du * du / dM_[K_ - 1]);
+  y[u_index(K_)] = 0.0;
+  // The top edge sits on the lid exactly: the slack goes to z_0 (the heights are z_0 + sum dz).
+  y[0] += z_lid_ - top_height(y);
+  return -m * Mn_[K_] * du;
+}
+
+void CycleModel::snap_to_walls(double t, double* y, WallContact contact) const {
+  if (contact.piston) {
+    y[0] = piston_position(piston_, t);
+    y[u_index(0)] = piston_velocity(piston_, t);
+  }
+  if (contact.lid) {
+    y[u_index(K_)] = 0.0;
+    const double top = top_height(y);
+    if (!contact.piston) {
+      y[0] += z_lid_ - top;
+    } else {
+      // Squeezed between both walls: every cell takes its share of the mismatch.
+      const double stretch = std::log((z_lid_ - y[0]) / (top - y[0]));
+      for (int j = 0; j < K_; ++j) y[tau_index(j)] += stretch;
+    }
+  }
+}
+
+double CycleModel::energy(const double* y) const {
+  const double m = gas_.mass();
+  double e = 0, z = y[0];
+  for (int i = 0; i <= K_; ++i) {
+    const double u = y[u_index(i)];
+    e += Mn_[i] * m * (0.5 * u * u + g_ * z);
+    if (i < K_) {
+      e += dM_[i] * m * std::exp(y[theta_index(i)]);
+      z += dM_[i] * std::exp(y[tau_index(i)]);
+    }
+  }
+  return e;
+}
+
+}  // namespace vgas::hydro

@@ -1,0 +1,131 @@
+#pragma once
+// The cycle-resolved continuum problem (PHYSICS.md §5b) as a semi-discrete ODE system, apart from
+// any integrator (the steady model's habit: physics in a residual, the solver elsewhere).
+//
+// Lagrangian mass coordinate, compatible staggered scheme: nodes i = 0..K carry z_i and u_i (mass
+// m Mn_i per width: half of each neighbouring cell); cells j = 0..K-1 carry T_j, and their density
+// n_j = dM_j / (z_{j+1} - z_j) follows from the node heights, so mass is conserved exactly. Kinetic
+// plus internal energy changes only through cooling and the walls: the work -Pi du of a cell is
+// exactly the kinetic energy its stress removes from its two nodes.
+// State, interleaved so that the Jacobian is banded, with log variables so that T > 0 and n > 0
+// by construction:
+//   y[0] = z_0 (m, the bottom edge of the gas),  y[1+3i] = u_i (m/s) for nodes i = 0..K,
+//   y[2+3j] = ln(T_j / m),  y[3+3j] = ln(tau_j / 1 m^2), tau_j = 1/n_j = (z_{j+1} - z_j) / dM_j.
+// Heights follow from z_0 and the tau_j; a cell's density is its own variable, so the integrator's
+// tolerance means the same thing in a dilute gas and in a cluster at close packing.
+// Walls push but never pull (Shattuck): each wall is in contact (the edge node moves with it, the
+// wall's reaction is an output) or free (zero normal stress on the edge; it flies under gravity).
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "core/piston.hpp"
+#include "hydro/constitutive.hpp"
+#include "hydro/mass_grid.hpp"
+#include "hydro/wall_flux.hpp"
+
+namespace vgas::hydro {
+
+struct WallContact {
+  bool piston = false, lid = false;
+};
+
+// von Neumann–Richtmyer artificial viscosity, in compressions only: Q = m n (c2 du^2 + c1 c |du|)
+// with du < 0 the velocity jump across a cell and c = sqrt(2 p / (m n)) (PHYSICS.md §5b).
+struct ArtificialViscosity {
+  double quadratic = 1.0;
+  double linear = 0.2;
+};
+
+// What the time averages are made of, per unit width; integrated alongside the state.
+namespace rate {
+enum : int {
+  lid_force,        // the lid's reaction (N/m), in contact only
+  piston_force,     // the piston's reaction (N/m)
+  piston_work,      // reaction x piston velocity (W/m)
+  bulk_loss,        // sum dM zeta T (W/m)
+  lid_loss,         // inelastic loss at the lid (W/m)
+  piston_loss,      // inelastic loss at the piston, in its frame (W/m)
+  lid_collisions,   // lid collisions per width per second (kinetic rate at the wall)
+  thermal_energy,   // sum dM T (J/m)
+  flow_energy,      // sum Mn m u^2 / 2 (J/m)
+  mass_height,      // sum Mn z (m/m): the centre of mass times M_total
+  piston_contact,   // 1 while in contact (s/s)
+  lid_contact,
+  count
+};
+}
+using Rates = std::array<double, rate::count>;
+
+class CycleModel {
+ public:
+  CycleModel(const GranularGas& gas, PistonMotion piston, LidWall piston_wall, LidWall lid_wall, MassGrid grid,
+             double mass_per_width, double z_lid, double g, ArtificialViscosity viscosity = {});
+
+  int cells() const { return K_; }
+  int size() const { return 3 * K_ + 2; }
+  // Widest coupling of the interleaved layout (a cell's energy row reaches its neighbours' tau).
+  static constexpr int bandwidth = 5;
+  static constexpr int u_index(int node) { return 1 + 3 * node; }
+  static constexpr int theta_index(int cell) { return 2 + 3 * cell; }
+  static constexpr int tau_index(int cell) { return 3 + 3 * cell; }
+
+  // dy/dt; false when a value is not finite or a cell has collapsed (the integrator retries).
+  bool rhs(double t, const double* y, double* ydot, WallContact contact) const;
+  // The integrands of the time averages at (t, y).
+  bool rates(double t, const double* y, WallContact contact, Rates& out) const;
+  // The walls' reactions per width (positive: the wall pushes the gas), as if in contact.
+  double piston_reaction(double t, const double* y) const;
+  double lid_reaction(const double* y) const;
+
+  // Impact of the gas edge on a wall: the edge node takes the wall's velocity (perfectly inelastic
+  // node impact), its lost kinetic energy becomes heat of the edge cell, so total energy changes by
+  // the wall's impulse times its velocity. Returns the impulse per width given to the gas.
+  double impact_piston(double t, double* y) const;
+  double impact_lid(double* y) const;
+  // Puts an edge exactly on its wall (z and u) when in contact: keeps states fed back by the
+  // periodic solver consistent with their contact flags.
+  void snap_to_walls(double t, double* y, WallContact contact) const;
+
+  // Field values of a state.
+  double number_density(const double* y, int cell) const { return std::exp(-y[tau_index(cell)]); }
+  double temperature(const double* y, int cell) const;
+  std::vector<double> heights(const double* y) const;  // z_0 .. z_K
+  double top_height(const double* y) const;             // z_K
+  // A state from node heights, node velocities and cell temperatures.
+  std::vector<double> state_from(const std::vector<double>& z, const std::vector<double>& u,
+                                 const std::vector<double>& T) const;
+  double energy(const double* y) const;  // kinetic + thermal + potential, per width (J/m)
+
+  const GranularGas& gas() const { return gas_; }
+  const PistonMotion& piston() const { return piston_; }
+  const LidWall& lid_wall() const { return lid_wall_; }
+  double mass_per_width() const { return M_total_; }
+  double z_lid() const { return z_lid_; }
+  double g() const { return g_; }
+  const std::vector<double>& cell_mass() const { return dM_; }
+  const std::vector<double>& node_mass() const { return Mn_; }
+  // Evaluations at densities past the cap (nu_c - 1e-4), where the pressure is continued.
+  long capped_evaluations() const { return capped_; }
+
+ private:
+  struct CellState {
+    double n, T, p, stress, zeta, conductance, mu_n;
+  };
+  bool evaluate_cell(const double* y, int j, CellState& c) const;
+  bool evaluate_cells(const double* y) const;
+
+  const GranularGas& gas_;
+  PistonMotion piston_;
+  LidWall piston_wall_, lid_wall_;
+  int K_;
+  double M_total_, z_lid_, g_;
+  ArtificialViscosity av_;
+  std::vector<double> dM_, Mn_;
+  mutable std::vector<CellState> cell_;  // scratch of the last evaluation; one model per thread
+  mutable std::vector<double> q_;        // heat flux at the K + 1 nodes (positive upwards)
+  double n_cap_;
+  mutable long capped_ = 0;
+};
+
+}  // namespace vgas::hydro

@@ -1,0 +1,203 @@
+#include "hydro/cycle_solve.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "core/errors.hpp"
+#include "hydro/cycle_integrator.hpp"
+#include "hydro/cycle_profiles.hpp"
+#include "hydro/knudsen.hpp"
+#include "hydro/periodic_state.hpp"
+
+namespace vgas::hydro {
+
+double phase_zero_time(const Scene& scene) {
+  // Scene::piston_phase: the parabolic piston is lowest at t = 0, the sine piston at 3/4 period.
+  return scene.piston.waveform == Waveform::sine ? 0.75 * scene.period() : 0.0;
+}
+
+namespace {
+
+// The averages of one cycle (per box: power in W; forces per width).
+struct CycleAverages {
+  double P, piston_force, lid_rate, lid_impulse, T_bed, T_total;
+  double injected, lost_piston, lost_lid, lost_bulk;
+  double losses() const { return lost_piston + lost_lid + lost_bulk; }
+};
+
+CycleAverages cycle_averages(const CycleTotals& c, double L, double tau, double M_total) {
+  const auto& I = c.integral;
+  CycleAverages a;
+  a.P = (I[rate::lid_force] + c.lid_impulse) / tau;
+  a.piston_force = (I[rate::piston_force] + c.piston_impulse) / tau;
+  a.lid_rate = L * I[rate::lid_collisions] / tau;
+  // N_c from the kinetic rate at the wall, Delta I from P = N_c Delta I / L.
+  a.lid_impulse = a.lid_rate > 0 ? a.P * L / a.lid_rate : 0.0;
+  a.T_bed = I[rate::thermal_energy] / tau / M_total;
+  a.T_total = a.T_bed + I[rate::flow_energy] / tau / M_total;
+  a.injected = L * (I[rate::piston_work] + c.piston_impulse_work) / tau;
+  a.lost_piston = L * I[rate::piston_loss] / tau;
+  a.lost_lid = L * I[rate::lid_loss] / tau;
+  a.lost_bulk = L * I[rate::bulk_loss] / tau;
+  return a;
+}
+
+double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
+  if (at <= x.front()) return y.front();
+  if (at >= x.back()) return y.back();
+  const std::size_t j = std::upper_bound(x.begin(), x.end(), at) - x.begin();
+  return y[j - 1] + (at - x[j - 1]) / (x[j] - x[j - 1]) * (y[j] - y[j - 1]);
+}
+
+// The starting state on the model's grid (the steady solver may have regridded), at rest.
+std::vector<double> initial_state(const CycleModel& model, const MassGrid& grid, const CycleStart& start) {
+  const int K = model.cells();
+  if (start.s.size() < 2 || start.z.size() != start.s.size() || start.T.size() != start.s.size())
+    throw RuntimeFailure("hydro (cycle-resolved): the starting state is incomplete");
+  std::vector<double> z(K + 1), T(K);
+  for (int i = 0; i <= K; ++i) z[i] = interpolate(start.s, start.z, grid.s[i]);
+  for (int j = 0; j < K; ++j) T[j] = interpolate(start.s, start.T, 0.5 * (grid.s[j] + grid.s[j + 1]));
+  return model.state_from(z, std::vector<double>(K + 1, 0.0), T);
+}
+
+}  // namespace
+
+Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const CycleStart& start) {
+  const auto clock_start = std::chrono::steady_clock::now();
+  const double m = scene.grains.mass, L = scene.box.width, tau = scene.period();
+  const GranularGas gas(m, scene.grains.diameter, scene.restitution, scene.hydro.sonine);
+  auto wall = [&]() {
+    return scene.wall_restitution ? LidWall(*scene.wall_restitution, m) : LidWall(gas.restitution(), m);
+  };
+  const double M_total = double(scene.disk_count()) / L;
+  const MassGrid grid = MassGrid::graded(scene.hydro.cells, scene.hydro.grading);
+  const CycleModel model(gas, scene.piston_motion(), wall(), wall(), grid, M_total, scene.lid_height(),
+                         scene.gravity_g());
+  IntegratorOptions io;
+  io.tolerance = scene.hydro.time_tolerance;
+  io.speed_scale = scene.piston_speed();
+  io.height_scale = scene.lid_height() + 0.5 * scene.piston.stroke;
+  CycleIntegrator integrator(model, io);
+
+  const std::optional<double> wall_time = control.wall_time ? control.wall_time : scene.run.wall_time;
+  PeriodicOptions po;
+  po.tolerance = scene.hydro.periodic_tolerance;
+  po.should_stop = [&control, wall_time, clock_start]() -> std::optional<std::string> {
+    if (control.cancelled && control.cancelled()) return std::string("cancelled");
+    if (wall_time &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count() > *wall_time)
+      return fmt::format("out of wall time ({:g} s)", *wall_time);
+    return std::nullopt;
+  };
+  const double t0 = phase_zero_time(scene);
+  std::vector<double> S = initial_state(model, grid, start);
+  WallContact contact{};
+  PeriodicSolver periodic(model, integrator, t0, tau, po);
+  const PeriodicStats stats = periodic.solve(S, contact);
+
+  // The measured cycle: sampled at regular phases for the profiles and z_cm(phase).
+  const int bins = scene.measure.profiles ? scene.measure.profiles->bins : 60;
+  const int phase_bins = scene.measure.profiles ? scene.measure.profiles->phase_bins : 0;
+  const int samples = std::max(64, 8 * phase_bins);
+  CycleProfiles profiles(model, -0.5 * scene.piston.stroke, scene.lid_height(), bins, phase_bins);
+  std::vector<double> times(samples);
+  for (int k = 0; k < samples; ++k) times[k] = t0 + (k + 0.5) * tau / samples;
+  const double energy_start = model.energy(S.data());
+  auto momentum = [&](const std::vector<double>& y) {
+    double p = 0;
+    for (int i = 0; i <= model.cells(); ++i) p += m * model.node_mass()[i] * y[CycleModel::u_index(i)];
+    return p;
+  };
+  const double p_start = momentum(S);
+  const CycleTotals c = integrator.advance(t0, t0 + tau, S, contact, times, [&](double t, const double* y, WallContact) {
+    profiles.add(y, scene.piston_phase(t));
+  });
+  const double energy_change = model.energy(S.data()) - energy_start, momentum_change = momentum(S) - p_start;
+
+  Result r;
+  r.level = "hydro";
+  r.scene = scene;
+  // The stated error of each average: its change from the cycle before (how periodic the state is;
+  // the discretisation error is measured apart, by refining, in docs/hydro.md).
+  const CycleAverages now = cycle_averages(c, L, tau, M_total), before = cycle_averages(stats.last_cycle, L, tau, M_total);
+  auto est = [](double a, double b) { return Estimate{a, std::abs(a - b)}; };
+  r.observables[obs::pressure] = est(now.P, before.P);
+  r.observables[obs::piston_force] = est(now.piston_force, before.piston_force);
+  r.observables[obs::lid_rate] = est(now.lid_rate, before.lid_rate);
+  r.observables[obs::lid_impulse] = est(now.lid_impulse, before.lid_impulse);
+  r.observables[obs::T_bed] = est(now.T_bed, before.T_bed);
+  r.observables[obs::T_total] = est(now.T_total, before.T_total);
+  r.power[power::injected] = est(now.injected, before.injected);
+  r.power[power::piston] = est(now.lost_piston, before.lost_piston);
+  r.power[power::lid] = est(now.lost_lid, before.lost_lid);
+  r.power[power::disks] = est(now.lost_bulk, before.lost_bulk);
+  r.power[power::dissipated] = est(now.losses(), before.losses());
+  const auto& I = c.integral;
+  const double P = now.P, piston_force = now.piston_force, injected = now.injected, losses = now.losses();
+
+  auto& d = r.diagnostics;
+  const double energy_scale = std::max(std::abs(injected), losses);
+  // Over the periodic cycle: in = out (the state repeats), and in - out = dE/tau (the scheme).
+  d["energy_balance_rel"] = energy_scale > 0 ? std::abs(injected - losses) / energy_scale : 0.0;
+  d["energy_closure_rel"] =
+      energy_scale > 0 ? std::abs(injected - losses - L * energy_change / tau) / energy_scale : 0.0;
+  const double weight = M_total * m * scene.gravity_g();
+  const double momentum_scale = std::max({weight, std::abs(P), std::abs(piston_force)});
+  d["momentum_balance_rel"] = momentum_scale > 0 ? std::abs(piston_force - P - weight) / momentum_scale : 0.0;
+  d["momentum_closure_rel"] =
+      momentum_scale > 0 ? std::abs(piston_force - P - weight - momentum_change / tau) / momentum_scale : 0.0;
+  d["lid_weight_share"] = weight > 0 ? P / weight : 0.0;
+  d["periodic_residual"] = stats.residual;
+  d["periodic_observable_change"] = stats.observable_change;
+  d["period_doubling"] = stats.period_doubling ? 1.0 : 0.0;
+  if (stats.two_cycle_change >= 0) d["two_cycle_observable_change"] = stats.two_cycle_change;
+  d["cycles"] = stats.cycles + 1;
+  d["steps_per_cycle"] = double(c.steps);
+  d["rhs_per_cycle"] = double(c.rhs_evaluations);
+  d["restarts_per_cycle"] = double(c.restarts);
+  d["piston_impacts"] = c.piston_impacts;
+  d["lid_impacts"] = c.lid_impacts;
+  d["missed_impacts"] = c.missed_impacts;
+  d["piston_contact_fraction"] = I[rate::piston_contact] / tau;
+  d["lid_contact_fraction"] = I[rate::lid_contact] / tau;
+  d["z_cm"] = I[rate::mass_height] / tau / M_total;
+  d["cells"] = model.cells();
+  d["table_clamped"] = double(gas.restitution().clamped());
+
+  auto sets = profiles.result();
+  const ProfileSet& mean = sets.front();
+  const auto& Kn = mean.field.at("Kn");
+  double max_kn = 0;
+  for (double k : Kn)
+    if (k > max_kn) max_kn = k;  // bins without gas are NaN
+  d["max_knudsen"] = max_kn;
+  d["capped_density_evaluations"] = double(model.capped_evaluations());
+  r.messages["validity"] = knudsen_validity(mean.z, Kn) + " (time-averaged, n-weighted)";
+  r.messages["model"] = "cycle-resolved (moving piston, walls that push but never pull)";
+  r.messages["solver_path"] = stats.path;
+  r.messages["initial_state"] = start.from;
+  if (stats.period_doubling)
+    r.messages["period_doubling"] = fmt::format(
+        "the state repeats every second cycle (observables change by {:.3g} over two cycles, {:.3g} over one); "
+        "averages are over the last cycle",
+        stats.two_cycle_change, stats.observable_change);
+  if (!stats.converged) {
+    r.complete = false;
+    r.messages["stopped"] = "the cycle-resolved problem reached no periodic state: " + stats.failure +
+                            " (the averages are over the last cycle computed)";
+  }
+  if (scene.measure.profiles) {
+    r.profiles = std::move(sets);
+    TimeSeries& ts = r.time_series;
+    for (std::size_t k = 0; k < times.size(); ++k) ts.t.push_back(times[k] - t0);
+    ts.value["phase"] = profiles.sample_phases();
+    ts.value["z_cm"] = profiles.centre_of_mass();
+  }
+  r.cost.steps = stats.work.steps + c.steps;
+  r.cost.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+  return r;
+}
+
+}  // namespace vgas::hydro

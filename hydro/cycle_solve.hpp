@@ -1,0 +1,24 @@
+#pragma once
+// The cycle-resolved continuum model's driver (PHYSICS.md §5b): from a starting state (the steady
+// solution's heights and temperatures, interpolated onto the model's mass grid), the periodic state of the one-cycle
+// map, then one more cycle sampled for the time averages, the phase-resolved profiles and z_cm.
+#include <string>
+#include <vector>
+
+#include "core/solver.hpp"
+
+namespace vgas::hydro {
+
+struct CycleStart {
+  std::vector<double> s;  // normalised mass coordinate M / M_total of the nodes, 0 .. 1
+  std::vector<double> z;  // node heights, at piston phase 0
+  std::vector<double> T;  // node temperatures
+  std::string from;       // what it is, for the Result's messages
+};
+
+Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const CycleStart& start);
+
+// The time at which the piston's phase is 0 (lowest position) for the scene's waveform.
+double phase_zero_time(const Scene& scene);
+
+}  // namespace vgas::hydro

@@ -1,0 +1,128 @@
+// Exact checks of the cycle-resolved continuum model (PHYSICS.md §5b), on the model and its
+// integrator directly: an elastic gas with the piston at rest relaxes to the Enskog barometric
+// profile (energy conserved); a homogeneous bed cools by Haff's law (constant r) and as t^(-5/3)
+// (the viscoelastic branch of r(v)).
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "hydro/cycle_integrator.hpp"
+#include "hydro/quadrature.hpp"
+
+using namespace vgas;
+using namespace vgas::hydro;
+
+namespace {
+
+constexpr double m = 3e-5, d = 0.002;
+
+struct Bed {
+  GranularGas gas;
+  CycleModel model;
+  Bed(const RestitutionLaw& law, int cells, double mass_per_width, double z_lid, double g)
+      : gas(m, d, law, false),
+        model(gas, ParabolicPiston{0.0, 20.0}, LidWall(ConstantRestitution{1.0}, m), LidWall(ConstantRestitution{1.0}, m),
+              MassGrid::graded(cells, 1.0), mass_per_width, z_lid, g) {}
+  // Cells of equal height over [0, height] at temperature T(s) (s the normalised mass), at rest.
+  std::vector<double> uniform(double height, const std::function<double(double)>& T) const {
+    const int K = model.cells();
+    std::vector<double> z(K + 1), u(K + 1, 0.0), t(K);
+    for (int i = 0; i <= K; ++i) z[i] = height * i / K;
+    for (int j = 0; j < K; ++j) t[j] = T((j + 0.5) / K);
+    return model.state_from(z, u, t);
+  }
+};
+
+IntegratorOptions tight(double speed) {
+  IntegratorOptions o;
+  o.tolerance = 1e-8;
+  o.speed_scale = speed;
+  o.height_scale = 0.1;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("Cycle model: an elastic gas with the piston at rest relaxes to the Enskog barometric profile",
+          "[hydro][physics]") {
+  // 5 layers, barometric height T/(m g) = 10 mm; the lid far above (never reached). Start with a
+  // uniform column 3x too high and a temperature bump: it falls, sloshes, and viscosity and
+  // conduction bring it to rest at one temperature, with total energy conserved.
+  const double g = 9.8, M_total = 5.0 / d, T_guess = m * g * 0.01;
+  Bed bed(ConstantRestitution{1.0}, 200, M_total, 1.0, g);
+  std::vector<double> y = bed.uniform(0.15, [&](double s) { return T_guess * (1.0 + 0.5 * std::sin(M_PI * s)); });
+  const double E0 = bed.model.energy(y.data());
+  CycleIntegrator integrator(bed.model, tight(1.0));
+  WallContact contact{true, false};
+  integrator.advance(0.0, 40.0, y, contact);
+  CHECK(bed.model.energy(y.data()) == Approx(E0).epsilon(1e-5));
+  CHECK(contact.piston);
+  CHECK_FALSE(contact.lid);
+
+  // At rest, at one temperature.
+  const int K = bed.model.cells();
+  double T_mean = 0, u_max = 0, T_spread = 0;
+  for (int j = 0; j < K; ++j) T_mean += bed.model.temperature(y.data(), j) / K;
+  for (int j = 0; j < K; ++j) T_spread = std::max(T_spread, std::abs(bed.model.temperature(y.data(), j) / T_mean - 1));
+  for (int i = 0; i <= K; ++i) u_max = std::max(u_max, std::abs(y[CycleModel::u_index(i)]));
+  INFO("T_mean/(m g) = " << T_mean / (m * g) << " m, spread " << T_spread << ", u_max " << u_max);
+  CHECK(T_spread < 1e-4);
+  CHECK(u_max < 1e-4 * std::sqrt(T_mean / m));
+
+  // Heights against z(M) = int_0^M dM' / n(m g (M_total - M'), T): the cell midpoint rule is
+  // second order; the isothermal top is at infinity, so compare below 90% of the mass.
+  Quadrature q(1e-12);
+  const auto z = bed.model.heights(y.data());
+  double worst = 0;
+  const double z90 = q.finite([&](double M) { return 1.0 / bed.gas.number_density(m * g * (M_total - M), T_mean); }, 0.0,
+                              0.9 * M_total);
+  for (int i = 0; i <= K * 9 / 10; ++i) {
+    const double M = M_total * i / K;
+    const double exact =
+        i == 0 ? 0.0 : q.finite([&](double Mp) { return 1.0 / bed.gas.number_density(m * g * (M_total - Mp), T_mean); },
+                                0.0, M);
+    worst = std::max(worst, std::abs(z[i] - exact) / z90);
+  }
+  INFO("largest height error below 90% of the mass: " << worst << " of z(0.9 M)");
+  CHECK(worst < 2e-4);
+}
+
+TEST_CASE("Cycle model: a homogeneous bed cools by Haff's law", "[hydro][physics]") {
+  // No gravity, both walls at rest and in contact, elastic walls: the bed stays uniform and
+  // dT/dt = -zeta T with zeta = zeta0 sqrt(T/T0): T = T0 / (1 + zeta0 t / 2)^2.
+  const double r = 0.8, H = 0.05, M_total = 4.0 / d, T0 = m * 0.25;
+  Bed bed(ConstantRestitution{r}, 40, M_total, H, 0.0);
+  std::vector<double> y = bed.uniform(H, [&](double) { return T0; });
+  const double n0 = M_total / H, zeta0 = bed.gas.transport(n0, T0).zeta;
+  CycleIntegrator integrator(bed.model, tight(std::sqrt(T0 / m)));
+  WallContact contact{true, true};
+  double t = 0;
+  for (double t_next : {1.0 / zeta0, 10.0 / zeta0, 100.0 / zeta0}) {
+    integrator.advance(t, t_next, y, contact);
+    t = t_next;
+    const double haff = T0 / std::pow(1.0 + 0.5 * zeta0 * t, 2);
+    for (int j : {0, 20, 39}) {
+      INFO("zeta0 t = " << zeta0 * t << ", cell " << j);
+      CHECK(bed.model.temperature(y.data(), j) == Approx(haff).epsilon(1e-5));
+    }
+  }
+  CHECK(contact.piston);
+  CHECK(contact.lid);
+}
+
+TEST_CASE("Cycle model: a homogeneous bed with r(v) cools as t^(-5/3) at late times", "[hydro][physics]") {
+  // Viscoelastic branch: eps_eff ~ T^(1/10), so zeta ~ T^(3/5) and T ~ t^(-5/3) once T/m << v0^2.
+  const double H = 0.05, M_total = 4.0 / d, T0 = m * 1e-4;
+  Bed bed(VelocityDependentRestitution{0.95, 0.3}, 20, M_total, H, 0.0);
+  std::vector<double> y = bed.uniform(H, [&](double) { return T0; });
+  const double zeta0 = bed.gas.transport(M_total / H, T0).zeta;
+  CycleIntegrator integrator(bed.model, tight(std::sqrt(T0 / m)));
+  WallContact contact{true, true};
+  const double t1 = 1e4 / zeta0, t2 = 1e5 / zeta0;
+  integrator.advance(0.0, t1, y, contact);
+  const double T1 = bed.model.temperature(y.data(), 10);
+  integrator.advance(t1, t2, y, contact);
+  const double T2 = bed.model.temperature(y.data(), 10);
+  const double exponent = std::log(T2 / T1) / std::log(t2 / t1);
+  INFO("T/m at t1: " << T1 / m << " m^2/s^2; local exponent " << exponent);
+  CHECK(exponent == Approx(-5.0 / 3.0).epsilon(0.01));
+}

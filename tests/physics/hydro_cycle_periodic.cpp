@@ -1,0 +1,85 @@
+// The cycle-resolved continuum model's periodic state (PHYSICS.md §5b) through hydro::solve: the
+// balance laws over the periodic cycle, the exact V^2 scaling without gravity, grid convergence of
+// P, and the phase-resolved profiles (mass in every phase bin, z_cm(phase)).
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "core/scene_io.hpp"
+#include "hydro/solve.hpp"
+
+using namespace vgas;
+
+namespace {
+Result run(std::vector<std::string> overrides) {
+  overrides.push_back("hydro.model=cycle");
+  Progress progress;
+  return hydro::solve(default_scene(overrides), RunControl{}, progress);
+}
+}  // namespace
+
+TEST_CASE("Cycle model: momentum and energy balance over the periodic cycle", "[hydro][physics]") {
+  for (const auto& overrides : std::vector<std::vector<std::string>>{
+           {"hydro.cells=100"},
+           {"hydro.cells=100", "piston.waveform=sine", "grains.layers=3"},
+           {"hydro.cells=100", "restitution.law=constant", "restitution.r=0.9", "piston.frequency=26"}}) {
+    const Result r = run(overrides);
+    INFO(overrides.back() << ": path " << r.messages.at("solver_path"));
+    REQUIRE(r.complete);
+    CHECK(r.messages.at("model").find("cycle-resolved") != std::string::npos);
+    // Piston force = P + N m g / L and power in = power out, both to 1e-4 of their size.
+    CHECK(r.diagnostics.at("momentum_balance_rel") < 1e-4);
+    CHECK(r.diagnostics.at("energy_balance_rel") < 1e-4);
+    const double weight = r.scene.disk_count() * r.scene.grains.mass * r.scene.gravity_g() / r.scene.box.width;
+    CHECK(r.get("piston_force").value == Approx(r.get("P").value + weight).epsilon(1e-4));
+    CHECK(r.power.at("injected").value == Approx(r.power.at("dissipated").value).epsilon(1e-4));
+    // The lid pressure is rate times mean impulse; the bed touches the lid.
+    CHECK(r.get("P").value == Approx(r.get("N_c").value * r.get("dI").value / r.scene.box.width).epsilon(1e-12));
+    CHECK(r.get("P").value > 0);
+    // The coherent motion carries kinetic energy: T_total > T_bed.
+    CHECK(r.get("T_total").value > r.get("T_bed").value);
+    CHECK(r.diagnostics.at("missed_impacts") == 0);
+  }
+}
+
+TEST_CASE("Cycle model: without gravity and with constant r, P scales exactly as V^2", "[hydro][physics]") {
+  // g = 0, constant r: time scales with 1/V and every force with V^2 (PHYSICS.md §3); theta_P = 2
+  // up to the periodic state's tolerance.
+  auto P_at = [](double f) {
+    const Result r = run({"gravity.g=0", "restitution.law=constant", "restitution.r=0.9", "hydro.cells=60",
+                          "piston.frequency=" + std::to_string(f), "hydro.periodic_tolerance=1e-6",
+                          "hydro.time_tolerance=1e-7"});
+    REQUIRE(r.complete);
+    return r.get("P").value;
+  };
+  const double theta = std::log(P_at(40.0) / P_at(20.0)) / std::log(2.0);
+  CHECK(theta == Approx(2.0).margin(1e-3));
+}
+
+TEST_CASE("Cycle model: doubling the cells changes P by less than 1%", "[hydro][physics]") {
+  const Result coarse = run({"hydro.cells=50"}), fine = run({"hydro.cells=100"});
+  REQUIRE(coarse.complete);
+  REQUIRE(fine.complete);
+  INFO("P(50 cells) = " << coarse.get("P").value << ", P(100 cells) = " << fine.get("P").value);
+  CHECK(std::abs(coarse.get("P").value / fine.get("P").value - 1) < 0.01);
+}
+
+TEST_CASE("Cycle model: phase-resolved profiles hold all the disks in every phase bin", "[hydro][physics]") {
+  const Result r = run({"hydro.cells=100", "measure.profiles.bins=80", "measure.profiles.phase_bins=8"});
+  REQUIRE(r.complete);
+  REQUIRE(r.profiles.size() == 9);
+  const double per_width = r.scene.disk_count() / r.scene.box.width;
+  for (const ProfileSet& p : r.profiles) {
+    const double dz = p.z[1] - p.z[0];
+    double mass = 0;
+    for (double n : p.field.at("n")) mass += n * dz;
+    INFO("phase [" << p.phase_lo << ", " << p.phase_hi << ")");
+    CHECK(mass == Approx(per_width).epsilon(1e-9));
+  }
+  // The bed moves over the cycle: z_cm(phase) sampled, its mean the time-averaged centre of mass.
+  const auto& zcm = r.time_series.value.at("z_cm");
+  REQUIRE(zcm.size() >= 64);
+  double mean = 0, lo = 1e9, hi = -1e9;
+  for (double z : zcm) mean += z / zcm.size(), lo = std::min(lo, z), hi = std::max(hi, z);
+  CHECK(mean == Approx(r.diagnostics.at("z_cm")).epsilon(0.02));
+  CHECK(hi - lo > 1e-3);
+}
