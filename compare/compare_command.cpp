@@ -10,6 +10,7 @@
 #include "compare/knudsen_map.hpp"
 #include "compare/level_comparison.hpp"
 #include "compare/levels.hpp"
+#include "compare/phase_comparison.hpp"
 #include "core/hdf5_util.hpp"
 #include "core/result_io.hpp"
 #include "core/scene_io.hpp"
@@ -33,11 +34,14 @@ int run_compare(const CompareOptions& o) {
     std::filesystem::rename(tmp, stem + ".h5");
   }
   write_comparison_table(c, stem + ".csv");
-  const std::string md = comparison_markdown(c);
+  const PhaseComparison phases = compare_phases(c);
+  const std::string md = comparison_markdown(c) + phase_markdown(phases, c);
   write_text_file_atomic(stem + ".md", md);
   draw_comparison_profiles(c, stem + "_profiles");
+  draw_phase_profiles(phases, c, stem + "_phases");
   fmt::print("{}", md);
-  fmt::print("files: {0}.h5 {0}.csv {0}.md {0}_profiles.png\n", stem);
+  fmt::print("files: {0}.h5 {0}.csv {0}.md {0}_profiles.png{1}\n", stem,
+             phases.phase.empty() ? "" : fmt::format(" {}_phases.png", stem));
   return c.failures.empty() ? 0 : 1;
 }
 

@@ -19,10 +19,12 @@ namespace {
 
 const std::vector<std::string> compared{"P", "N_c", "dI", "T_total", "T_bed", "piston_force"};
 
+// Profiles, and 8 phase bins for the comparison through the cycle, unless the scene sets them.
 Scene with_profiles(const Scene& s) {
-  if (s.measure.profiles) return s;
+  if (s.measure.profiles && s.measure.profiles->phase_bins > 0) return s;
   std::vector<std::string> overrides = s.overrides;
-  overrides.push_back("measure.profiles.bins=60");
+  if (!s.measure.profiles) overrides.push_back("measure.profiles.bins=60");
+  overrides.push_back("measure.profiles.phase_bins=8");
   return parse_scene(s.source_text, s.source_file, overrides);
 }
 

@@ -6,8 +6,6 @@
 #include <sunmatrix/sunmatrix_band.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <fmt/format.h>
 
 #include "core/errors.hpp"
@@ -61,7 +59,7 @@ int root_fn(realtype t, N_Vector yv, realtype* g, void* data) {
   return 0;
 }
 
-void quiet_errors(int e, const char* m, const char* f, char* msg, void*) { if (getenv("VGAS_DBG")) fprintf(stderr, "CVODE %d %s %s %s\n", e, m, f, msg); }
+void quiet_errors(int, const char*, const char*, char*, void*) {}  // failures are reported by flags
 
 }  // namespace
 

@@ -1,0 +1,88 @@
+// Hard cases of the cycle-resolved continuum model: each reaches its periodic state with the
+// balance laws holding and finite, positive fields, or stops saying why (never a crash, a hang or
+// a silent NaN). Dense slabs at n >= 8 are the known failure: the result is then the steady
+// model's, flagged incomplete, with the integrator's reason.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "core/scene_io.hpp"
+#include "hydro/solve.hpp"
+
+using namespace vgas;
+
+namespace {
+
+Result run(std::vector<std::string> overrides) {
+  overrides.push_back("hydro.model=cycle");
+  overrides.push_back("hydro.cells=100");
+  overrides.push_back("measure.profiles.bins=60");
+  overrides.push_back("measure.profiles.phase_bins=4");
+  Progress progress;
+  return hydro::solve(default_scene(overrides), RunControl{}, progress);
+}
+
+void check_sane(const Result& r) {
+  for (const auto& [name, e] : r.observables) {
+    INFO(name);
+    CHECK(std::isfinite(e.value));
+    CHECK(e.value >= 0);
+  }
+  for (const auto& [name, v] : r.diagnostics) {
+    INFO(name);
+    CHECK(std::isfinite(v));
+  }
+  REQUIRE(!r.profiles.empty());
+  for (const ProfileSet& p : r.profiles) {
+    const auto &n = p.field.at("n"), &T = p.field.at("T");
+    for (std::size_t b = 0; b < n.size(); ++b) {
+      CHECK((std::isfinite(n[b]) && n[b] >= 0));
+      if (n[b] > 0) CHECK(T[b] > 0);
+    }
+  }
+}
+
+void check_periodic(const Result& r) {
+  INFO("path " << r.messages.at("solver_path") << (r.complete ? "" : " stopped: " + r.messages.at("stopped")));
+  REQUIRE(r.complete);
+  CHECK(r.messages.at("model").find("cycle-resolved") != std::string::npos);
+  check_sane(r);
+  CHECK(r.diagnostics.at("momentum_balance_rel") < 1e-4);
+  CHECK(r.diagnostics.at("energy_balance_rel") < 1e-4);
+}
+
+}  // namespace
+
+TEST_CASE("Cycle hard: n = 0.1 (Knudsen regime, flagged)", "[hydro][hard]") {
+  const Result r = run({"grains.layers=0.1"});
+  check_periodic(r);
+  CHECK(r.diagnostics.at("max_knudsen") > 0.1);
+  CHECK(r.messages.at("validity").find("not valid") != std::string::npos);
+}
+
+TEST_CASE("Cycle hard: constant r = 0.7 (n = 3, gravity)", "[hydro][hard]") {
+  check_periodic(run({"restitution.law=constant", "restitution.r=0.7", "grains.layers=3"}));
+}
+
+TEST_CASE("Cycle hard: r(v) at f = 50 Hz and at f = 5 Hz (a bed that barely lifts, Gamma = 1.02)", "[hydro][hard]") {
+  check_periodic(run({"piston.frequency=50"}));
+  const Result slow = run({"piston.frequency=5"});
+  check_periodic(slow);
+  // The bed hardly leaves the piston, and never reaches the lid 15 mm above it.
+  CHECK(slow.diagnostics.at("piston_contact_fraction") > 0.5);
+  CHECK(slow.get("P").value == 0.0);
+}
+
+TEST_CASE("Cycle hard: sine waveform without gravity (n = 4)", "[hydro][hard]") {
+  check_periodic(run({"piston.waveform=sine", "gravity.g=0", "grains.layers=4"}));
+}
+
+TEST_CASE("Cycle hard: a dense slab (n = 10) completes or says why, keeping the steady fields", "[hydro][hard]") {
+  const Result r = run({"grains.layers=10"});
+  if (r.complete) {
+    check_periodic(r);
+  } else {
+    CHECK(r.messages.at("stopped").find("cycle-resolved model failed") != std::string::npos);
+    CHECK(r.messages.at("model").find("steady") != std::string::npos);
+    CHECK(std::isfinite(r.get("P").value));
+  }
+}
