@@ -1,7 +1,9 @@
-// `vgas bench hydro` (issue 5, "Speed"): the time of one steady solve at 200 cells, and of a whole
-// theta(n) scan (n = 0.5 ... 6 in steps of 0.5, f = 10 ... 30 Hz in steps of 2) with continuation
-// (each point starts from its neighbour's solution through RunControl::previous). Prints figures,
-// never fails; --json writes solve_ms and scan_s (and the details).
+// `vgas bench hydro`: the time of one steady solve at 200 cells and of one cycle-resolved
+// periodic-state solve (n = 2, f = 20 Hz, 200 cells, from scratch), and of a whole theta(n) scan
+// (n = 0.5 ... 6 in steps of 0.5, f = 10 ... 30 Hz in steps of 2) with each model, with
+// continuation (each point starts from its neighbour's solution through RunControl::previous).
+// Prints figures, never fails; --json writes solve_ms, cycle_solve_s, scan_s, cycle_scan_s (and
+// the details).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -26,10 +28,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-Scene scan_scene(double layers, double frequency) {
+Scene scan_scene(double layers, double frequency, const std::string& model) {
   // The paper's Fig. 2b/4d setup; profiles on so that continuation can hand the profile on.
   return default_scene({fmt::format("grains.layers={}", layers), fmt::format("piston.frequency={}", frequency),
-                        "measure.profiles.bins=60", "hydro.cells=200"});
+                        "measure.profiles.bins=60", "hydro.cells=200", "hydro.model=" + model});
 }
 
 }  // namespace
@@ -40,7 +42,7 @@ int run_hydro(const BenchOptions& options) {
 
   // --- one steady solve from scratch (tables, dilute isothermal guess, Newton) ---
   const int repeats = options.quick ? 3 : 15;
-  const Scene one = default_scene({"hydro.cells=200"});
+  const Scene one = default_scene({"hydro.cells=200", "hydro.model=steady"});
   std::vector<double> ms;
   Result last;
   const double cpu0 = cpu_seconds();
@@ -72,65 +74,89 @@ int run_hydro(const BenchOptions& options) {
   out["solve_warm_ms"] = warm[warm.size() / 2];
   out["solve_newton_iterations"] = last.diagnostics.at("newton_iterations");
 
-  // --- the theta(n) scan with continuation ---
-  std::vector<double> layers, freqs;
-  if (options.quick) layers = {1.0, 3.0}, freqs = {10, 20, 30};
-  else {
-    for (double n = 0.5; n <= 6.0001; n += 0.5) layers.push_back(n);
-    for (double f = 10; f <= 30.0001; f += 2) freqs.push_back(f);
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  const double scan_cpu0 = cpu_seconds();
-  int failures = 0;
-  long newton = 0;
-  nlohmann::json rows = nlohmann::json::array();
-  Result first_of_previous_n;
-  bool have_first = false;
-  fmt::print("  theta(n) scan, {} n x {} f = {} solves with continuation:\n", layers.size(), freqs.size(),
-             layers.size() * freqs.size());
-  fmt::print("    {:>5} {:>9} {:>9} {:>9} {:>9} {:>8}\n", "n", "theta_T", "theta_P", "theta_Nc", "theta_dI", "failed");
-  for (double n : layers) {
-    std::vector<double> V, T, P, Nc, dI;
-    Result previous;
-    bool have_previous = false;
-    int failed_here = 0;
-    for (double f : freqs) {
-      RunControl control;
-      if (have_previous) control.previous = &previous;
-      else if (have_first) control.previous = &first_of_previous_n;
-      Result r = hydro::solve(scan_scene(n, f), control, quiet);
-      newton += static_cast<long>(r.diagnostics.at("newton_iterations"));
-      if (!r.complete) ++failures, ++failed_here;
-      V.push_back(r.scene.piston_speed());
-      T.push_back(r.get("T_bed").value);
-      P.push_back(r.get("P").value);
-      Nc.push_back(r.get("N_c").value);
-      dI.push_back(r.get("dI").value);
-      if (!have_previous) first_of_previous_n = r, have_first = true;
-      previous = std::move(r);
-      have_previous = true;
+  // --- one cycle-resolved periodic state from scratch (steady start, then the cycles) ---
+  {
+    const Scene cycle = default_scene({"hydro.cells=200", "hydro.model=cycle"});
+    std::vector<double> s;
+    Result r;
+    for (int k = 0; k < (options.quick ? 1 : 3); ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      r = hydro::solve(cycle, RunControl{}, quiet);
+      s.push_back(seconds_since(t0));
     }
-    auto theta = [&](const std::vector<double>& X) {
-      try {
-        const auto fit = fit_power_law(V, X, 0.25);
-        return fit.is_power_law ? fmt::format("{:9.3f}", fit.theta) : fmt::format("{:>9}", "(none)");
-      } catch (const std::exception&) {
-        return fmt::format("{:>9}", "-");
-      }
-    };
-    fmt::print("    {:5.1f} {} {} {} {} {:8d}\n", n, theta(T), theta(P), theta(Nc), theta(dI), failed_here);
-    rows.push_back({{"n", n}, {"V", V}, {"T_bed", T}, {"P", P}, {"N_c", Nc}, {"dI", dI}, {"failed", failed_here}});
+    std::sort(s.begin(), s.end());
+    fmt::print("  one cycle-resolved periodic state, 200 cells, same scene, from scratch:\n");
+    fmt::print("    {:8.3f} s wall (median of {}); {} cycles, {} steps per cycle, path {}; P = {:.5g} N/m\n", s[s.size() / 2],
+               s.size(), r.diagnostics.at("cycles"), r.diagnostics.at("steps_per_cycle"), r.messages.at("solver_path"),
+               r.get("P").value);
+    out["cycle_solve_s"] = s[s.size() / 2];
+    out["cycle_cycles"] = r.diagnostics.at("cycles");
+    out["cycle_steps_per_cycle"] = r.diagnostics.at("steps_per_cycle");
   }
-  const double scan_s = seconds_since(t0), scan_cpu_s = cpu_seconds() - scan_cpu0;
-  fmt::print("    whole scan    {:8.3f} s wall, {:.3f} s CPU ({:.2f} ms per solve, {} Newton iterations in all, {} not "
-             "converged)\n",
-             scan_s, scan_cpu_s, 1e3 * scan_s / double(layers.size() * freqs.size()), newton, failures);
-  out["scan_s"] = scan_s;
-  out["scan_cpu_s"] = scan_cpu_s;
-  out["scan_points"] = layers.size() * freqs.size();
-  out["scan_failures"] = failures;
-  out["scan_newton_iterations"] = newton;
-  out["scan"] = rows;
+
+  // --- the theta(n) scan with continuation, with each model ---
+  auto scan = [&](const std::string& model, const std::string& prefix) {
+    std::vector<double> layers, freqs;
+    if (options.quick) layers = {1.0, 3.0}, freqs = {10, 20, 30};
+    else {
+      for (double n = 0.5; n <= 6.0001; n += 0.5) layers.push_back(n);
+      for (double f = 10; f <= 30.0001; f += 2) freqs.push_back(f);
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const double scan_cpu0 = cpu_seconds();
+    int failures = 0;
+    long newton = 0;
+    nlohmann::json rows = nlohmann::json::array();
+    Result first_of_previous_n;
+    bool have_first = false;
+    fmt::print("  theta(n) scan, {} model, {} n x {} f = {} solves with continuation:\n", model, layers.size(),
+               freqs.size(), layers.size() * freqs.size());
+    fmt::print("    {:>5} {:>9} {:>9} {:>9} {:>9} {:>8}\n", "n", "theta_T", "theta_P", "theta_Nc", "theta_dI", "failed");
+    for (double n : layers) {
+      std::vector<double> V, T, P, Nc, dI;
+      Result previous;
+      bool have_previous = false;
+      int failed_here = 0;
+      for (double f : freqs) {
+        RunControl control;
+        if (have_previous) control.previous = &previous;
+        else if (have_first) control.previous = &first_of_previous_n;
+        Result r = hydro::solve(scan_scene(n, f, model), control, quiet);
+        newton += static_cast<long>(r.diagnostics.at("newton_iterations"));
+        if (!r.complete) ++failures, ++failed_here;
+        V.push_back(r.scene.piston_speed());
+        T.push_back(r.get("T_bed").value);
+        P.push_back(r.get("P").value);
+        Nc.push_back(r.get("N_c").value);
+        dI.push_back(r.get("dI").value);
+        if (!have_previous) first_of_previous_n = r, have_first = true;
+        previous = std::move(r);
+        have_previous = true;
+      }
+      auto theta = [&](const std::vector<double>& X) {
+        try {
+          const auto fit = fit_power_law(V, X, 0.25);
+          return fit.is_power_law ? fmt::format("{:9.3f}", fit.theta) : fmt::format("{:>9}", "(none)");
+        } catch (const std::exception&) {
+          return fmt::format("{:>9}", "-");
+        }
+      };
+      fmt::print("    {:5.1f} {} {} {} {} {:8d}\n", n, theta(T), theta(P), theta(Nc), theta(dI), failed_here);
+      rows.push_back({{"n", n}, {"V", V}, {"T_bed", T}, {"P", P}, {"N_c", Nc}, {"dI", dI}, {"failed", failed_here}});
+    }
+    const double scan_s = seconds_since(t0), scan_cpu_s = cpu_seconds() - scan_cpu0;
+    fmt::print("    whole scan    {:8.3f} s wall, {:.3f} s CPU ({:.2f} ms per solve, {} Newton iterations in all, {} not "
+               "converged)\n",
+               scan_s, scan_cpu_s, 1e3 * scan_s / double(layers.size() * freqs.size()), newton, failures);
+    out[prefix + "scan_s"] = scan_s;
+    out[prefix + "scan_cpu_s"] = scan_cpu_s;
+    out[prefix + "scan_points"] = layers.size() * freqs.size();
+    out[prefix + "scan_failures"] = failures;
+    out[prefix + "scan_newton_iterations"] = newton;
+    out[prefix + "scan"] = rows;
+  };
+  scan("steady", "");
+  scan("cycle", "cycle_");
   out["quick"] = options.quick;
   if (options.json) write_json_file(*options.json, out);
   return 0;
