@@ -126,3 +126,87 @@ TEST_CASE("Cycle model: a homogeneous bed with r(v) cools as t^(-5/3) at late ti
   INFO("T/m at t1: " << T1 / m << " m^2/s^2; local exponent " << exponent);
   CHECK(exponent == Approx(-5.0 / 3.0).epsilon(0.01));
 }
+
+namespace {
+
+// The reflected shock of an elastic Enskog gas (n1, T1) moving at -U onto a wall at rest: in the
+// wall frame the gas behind it is at rest and the shock moves up at D. Jump conditions (mass,
+// momentum, enthalpy per disk h = T + p/n, internal energy T per disk in 2D):
+//   n1 (U + D) = n2 D,   p2 - p1 = m n1 (U + D) U,   h1 + m (U + D)^2 / 2 = h2 + m D^2 / 2.
+// For a trial n2 the first two give D and p2, the equation of state T2; the third is solved for n2
+// by bisection.
+struct ShockState {
+  double n2, T2, D;
+};
+ShockState rankine_hugoniot(const GranularGas& gas, double n1, double T1, double U) {
+  const double p1 = gas.pressure(n1, T1);
+  auto at = [&](double n2, double& T2, double& D) {
+    D = n1 * U / (n2 - n1);
+    const double p2 = p1 + m * n1 * (U + D) * U;
+    T2 = p2 / gas.pressure(n2, 1.0);  // elastic: p is linear in T
+    return (T1 + p1 / n1 + 0.5 * m * (U + D) * (U + D)) - (T2 + p2 / n2 + 0.5 * m * D * D);
+  };
+  double lo = n1 * (1 + 1e-9), hi = 0.8 * 4 / (M_PI * d * d), T2 = 0, D = 0;
+  const double f_lo = at(lo, T2, D);
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    if ((at(mid, T2, D) > 0) == (f_lo > 0)) lo = mid; else hi = mid;
+  }
+  const double n2 = 0.5 * (lo + hi);
+  at(n2, T2, D);
+  return {n2, T2, D};
+}
+
+// Height where n crosses the mean of its two plateaus, searching down from the top of the
+// compressed region (linear interpolation between the cells).
+double shock_height(const CycleModel& model, const std::vector<double>& y, double n_half) {
+  const auto z = model.heights(y.data());
+  for (int j = model.cells() - 1; j > 0; --j) {
+    const double a = model.number_density(y.data(), j - 1), b = model.number_density(y.data(), j);
+    if (a >= n_half && b < n_half) {
+      const double za = 0.5 * (z[j - 1] + z[j]), zb = 0.5 * (z[j] + z[j + 1]);
+      return za + (a - n_half) / (a - b) * (zb - za);
+    }
+  }
+  return std::nan("");
+}
+
+}  // namespace
+
+TEST_CASE("Cycle model: a shock in an elastic Enskog gas moves at the Rankine-Hugoniot speed", "[hydro][physics]") {
+  // Area fraction 0.2 (chi = 1.43), T1/m = 0.04 m^2/s^2, falling at U = 1 m/s (Mach ~ 3.5) onto the
+  // piston at rest; no gravity, the lid far away. The shock (a few mean free paths thick, ~2 mm,
+  // resolved by 0.5 mm cells) is measured between 0.05 s and 0.15 s, before the rarefaction from
+  // the free top (its head at ~1.4 m/s downwards) reaches it.
+  const double nu1 = 0.2, n1 = nu1 * 4 / (M_PI * d * d), T1 = m * 0.04, U = 1.0, height = 0.6;
+  const int K = 1200;
+  Bed bed(ConstantRestitution{1.0}, K, n1 * height, 10.0, 0.0);
+  std::vector<double> z(K + 1), u(K + 1, -U), T(K, T1);
+  for (int i = 0; i <= K; ++i) z[i] = height * i / K;
+  u[0] = 0.0;  // the bottom edge is on the piston
+  std::vector<double> y = bed.model.state_from(z, u, T);
+  IntegratorOptions o;
+  o.tolerance = 1e-7;
+  o.speed_scale = U;
+  o.height_scale = height;
+  CycleIntegrator integrator(bed.model, o);
+  WallContact contact{true, false};
+  const ShockState rh = rankine_hugoniot(bed.gas, n1, T1, U);
+  const double n_half = 0.5 * (n1 + rh.n2);
+  integrator.advance(0.0, 0.05, y, contact);
+  const double z1 = shock_height(bed.model, y, n_half);
+  integrator.advance(0.05, 0.15, y, contact);
+  const double z2 = shock_height(bed.model, y, n_half);
+  const double D = (z2 - z1) / 0.10;
+  // The plateau behind the shock, half way down to the piston.
+  const auto heights = bed.model.heights(y.data());
+  int behind = 0;
+  while (heights[behind + 1] < 0.5 * z2) ++behind;
+  const double n2 = bed.model.number_density(y.data(), behind), T2 = bed.model.temperature(y.data(), behind);
+  INFO("RH: D = " << rh.D << " m/s, n2/n1 = " << rh.n2 / n1 << ", T2/T1 = " << rh.T2 / T1 << "; measured D = " << D
+                  << ", n2/n1 = " << n2 / n1 << ", T2/T1 = " << T2 / T1);
+  CHECK(D == Approx(rh.D).epsilon(0.01));
+  CHECK(n2 == Approx(rh.n2).epsilon(0.01));
+  CHECK(T2 == Approx(rh.T2).epsilon(0.01));
+  CHECK(contact.piston);
+}
