@@ -20,7 +20,7 @@ namespace vgas::hydro {
 
 struct PeriodicOptions {
   double tolerance = 1e-4;   // relative change of the cycle observables from one cycle to the next
-  int max_cycles = 200;      // cycle-map evaluations in all
+  int max_cycles = 100;      // cycle-map evaluations in all (converging states take 6-30)
   int anderson_depth = 5;
   int anderson_cycles = 30;  // at most, per attempt
   std::function<std::optional<std::string>()> should_stop;
