@@ -49,13 +49,13 @@ int quadrature_fn(realtype t, N_Vector y, N_Vector q, void* data) {
   return 0;
 }
 
-// Contact: the reaction, which changes sign where the wall would start to pull. Free: the gap.
+// Contact: the reaction (plus the hold band), which changes sign where the wall would pull. Free: the gap.
 int root_fn(realtype t, N_Vector yv, realtype* g, void* data) {
   const auto* d = static_cast<const UserData*>(data);
   const CycleModel& m = *d->model;
   const double* y = N_VGetArrayPointer(yv);
-  g[0] = d->contact.piston ? m.piston_reaction(t, y) : y[0] - piston_position(m.piston(), t);
-  g[1] = d->contact.lid ? m.lid_reaction(y) : m.z_lid() - m.top_height(y);
+  g[0] = d->contact.piston ? m.piston_release_margin(t, y) : y[0] - piston_position(m.piston(), t);
+  g[1] = d->contact.lid ? m.lid_release_margin(y) : m.z_lid() - m.top_height(y);
   return 0;
 }
 
@@ -152,8 +152,8 @@ WallContact CycleIntegrator::settle_contacts(double t, std::vector<double>& y, W
   c.piston = hint.piston || y[0] - piston_position(model_.piston(), t) <= slack;
   c.lid = hint.lid || model_.z_lid() - model_.top_height(y.data()) <= slack;
   model_.snap_to_walls(t, y.data(), c);
-  if (c.piston && model_.piston_reaction(t, y.data()) < 0) c.piston = false;
-  if (c.lid && model_.lid_reaction(y.data()) < 0) c.lid = false;
+  if (c.piston && model_.piston_release_margin(t, y.data()) < 0) c.piston = false;
+  if (c.lid && model_.lid_release_margin(y.data()) < 0) c.lid = false;
   return c;
 }
 
@@ -235,18 +235,20 @@ CycleTotals CycleIntegrator::advance(double t0, double t1, std::vector<double>& 
         }
       }
       // An edge that hits a wall which at once would pull it leaves again with the wall's velocity.
-      if (contact.piston && model_.piston_reaction(t, y.data()) < 0) {
+      if (contact.piston && model_.piston_release_margin(t, y.data()) < 0) {
         contact.piston = false;
         ++totals.piston_releases;
       }
-      if (contact.lid && model_.lid_reaction(y.data()) < 0) {
+      if (contact.lid && model_.lid_release_margin(y.data()) < 0) {
         contact.lid = false;
         ++totals.lid_releases;
       }
       if (++switches > options_.max_switches)
         throw RuntimeFailure(fmt::format("hydro (cycle-resolved): more than {} wall switches in one cycle at t = "
-                                         "{:.9g} s (a chattering edge)",
-                                         options_.max_switches, t));
+                                         "{:.9g} s (a chattering edge: piston {} impacts, {} releases; lid {} "
+                                         "impacts, {} releases; {} caught past a wall)",
+                                         options_.max_switches, t, totals.piston_impacts, totals.piston_releases,
+                                         totals.lid_impacts, totals.lid_releases, totals.missed_impacts));
       restart(t, y, contact);
       ++totals.restarts;
       continue;
@@ -264,7 +266,7 @@ CycleTotals CycleIntegrator::advance(double t0, double t1, std::vector<double>& 
       harvest(totals);
       if (t < t1 - eps) {
         // The piston's acceleration jumps here: the reaction may change sign with it.
-        if (contact.piston && model_.piston_reaction(t, y.data()) < 0) {
+        if (contact.piston && model_.piston_release_margin(t, y.data()) < 0) {
           contact.piston = false;
           ++totals.piston_releases;
         }

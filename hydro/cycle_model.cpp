@@ -29,6 +29,9 @@ CycleModel::CycleModel(const GranularGas& gas, PistonMotion piston, LidWall pist
   q_.resize(K_ + 1);
   const double d = gas.diameter();
   n_cap_ = (random_close_packing - 1e-4) * 4.0 / (std::numbers::pi * d * d);
+  const double a_max = std::visit([](const auto& p) { return p.max_acceleration(); }, piston_);
+  hold_piston_ = 1e-3 * gas.mass() * Mn_[0] * (g_ + a_max);
+  hold_lid_ = 1e-3 * gas.mass() * Mn_[K_] * (g_ + a_max);
 }
 
 double CycleModel::temperature(const double* y, int cell) const {

@@ -77,6 +77,12 @@ class CycleModel {
   // The walls' reactions per width (positive: the wall pushes the gas), as if in contact.
   double piston_reaction(double t, const double* y) const;
   double lid_reaction(const double* y) const;
+  // Contact ends where the reaction falls below -hold, hold = m Mn_edge 1e-3 (g + max|a_p|) [choice]:
+  // an edge node released at exactly zero reaction can bounce back on its wall ever faster (a Zeno
+  // chatter, measured: 2000 impacts in a few ms at n = 6, 15 Hz); the band stops that at the cost of
+  // a pull of at most 1e-3 of the edge node's weight-plus-inertia scale.
+  double piston_release_margin(double t, const double* y) const { return piston_reaction(t, y) + hold_piston_; }
+  double lid_release_margin(const double* y) const { return lid_reaction(y) + hold_lid_; }
 
   // Impact of the gas edge on a wall: the edge node takes the wall's velocity (perfectly inelastic
   // node impact), its lost kinetic energy becomes heat of the edge cell, so total energy changes by
@@ -124,7 +130,7 @@ class CycleModel {
   std::vector<double> dM_, Mn_;
   mutable std::vector<CellState> cell_;  // scratch of the last evaluation; one model per thread
   mutable std::vector<double> q_;        // heat flux at the K + 1 nodes (positive upwards)
-  double n_cap_;
+  double n_cap_, hold_piston_, hold_lid_;
   mutable long capped_ = 0;
 };
 

@@ -97,13 +97,14 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   PeriodicSolver periodic(model, integrator, t0, tau, po);
   const PeriodicStats stats = periodic.solve(S, contact);
 
-  // The measured cycle: sampled at regular phases for the profiles and z_cm(phase).
+  // The measured period (one cycle, two after a period doubling), sampled at regular phases for the
+  // profiles and z_cm(phase).
+  const int measured = stats.period_doubling ? 2 : 1;
+  const double span = measured * tau;
   const int bins = scene.measure.profiles ? scene.measure.profiles->bins : 60;
   const int phase_bins = scene.measure.profiles ? scene.measure.profiles->phase_bins : 0;
   const int samples = std::max(64, 8 * phase_bins);
   CycleProfiles profiles(model, -0.5 * scene.piston.stroke, scene.lid_height(), bins, phase_bins);
-  std::vector<double> times(samples);
-  for (int k = 0; k < samples; ++k) times[k] = t0 + (k + 0.5) * tau / samples;
   const double energy_start = model.energy(S.data());
   auto momentum = [&](const std::vector<double>& y) {
     double p = 0;
@@ -111,17 +112,26 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
     return p;
   };
   const double p_start = momentum(S);
-  const CycleTotals c = integrator.advance(t0, t0 + tau, S, contact, times, [&](double t, const double* y, WallContact) {
-    profiles.add(y, scene.piston_phase(t));
-  });
+  std::vector<double> times;
+  CycleTotals c;
+  for (int k = 0; k < measured; ++k) {
+    const double from = t0 + k * tau;
+    std::vector<double> at(samples);
+    for (int i = 0; i < samples; ++i) at[i] = from + (i + 0.5) * tau / samples;
+    times.insert(times.end(), at.begin(), at.end());
+    c.add(integrator.advance(from, from + tau, S, contact, at,
+                             [&](double t, const double* y, WallContact) { profiles.add(y, scene.piston_phase(t)); }));
+  }
   const double energy_change = model.energy(S.data()) - energy_start, momentum_change = momentum(S) - p_start;
+  CycleTotals previous = stats.last_cycle;
+  if (measured == 2) previous.add(stats.cycle_before_last);
 
   Result r;
   r.level = "hydro";
   r.scene = scene;
   // The stated error of each average: its change from the cycle before (how periodic the state is;
   // the discretisation error is measured apart, by refining, in docs/hydro.md).
-  const CycleAverages now = cycle_averages(c, L, tau, M_total), before = cycle_averages(stats.last_cycle, L, tau, M_total);
+  const CycleAverages now = cycle_averages(c, L, span, M_total), before = cycle_averages(previous, L, span, M_total);
   auto est = [](double a, double b) { return Estimate{a, std::abs(a - b)}; };
   r.observables[obs::pressure] = est(now.P, before.P);
   r.observables[obs::piston_force] = est(now.piston_force, before.piston_force);
@@ -142,27 +152,27 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   // Over the periodic cycle: in = out (the state repeats), and in - out = dE/tau (the scheme).
   d["energy_balance_rel"] = energy_scale > 0 ? std::abs(injected - losses) / energy_scale : 0.0;
   d["energy_closure_rel"] =
-      energy_scale > 0 ? std::abs(injected - losses - L * energy_change / tau) / energy_scale : 0.0;
+      energy_scale > 0 ? std::abs(injected - losses - L * energy_change / span) / energy_scale : 0.0;
   const double weight = M_total * m * scene.gravity_g();
   const double momentum_scale = std::max({weight, std::abs(P), std::abs(piston_force)});
   d["momentum_balance_rel"] = momentum_scale > 0 ? std::abs(piston_force - P - weight) / momentum_scale : 0.0;
   d["momentum_closure_rel"] =
-      momentum_scale > 0 ? std::abs(piston_force - P - weight - momentum_change / tau) / momentum_scale : 0.0;
+      momentum_scale > 0 ? std::abs(piston_force - P - weight - momentum_change / span) / momentum_scale : 0.0;
   d["lid_weight_share"] = weight > 0 ? P / weight : 0.0;
   d["periodic_residual"] = stats.residual;
   d["periodic_observable_change"] = stats.observable_change;
   d["period_doubling"] = stats.period_doubling ? 1.0 : 0.0;
   if (stats.two_cycle_change >= 0) d["two_cycle_observable_change"] = stats.two_cycle_change;
-  d["cycles"] = stats.cycles + 1;
-  d["steps_per_cycle"] = double(c.steps);
-  d["rhs_per_cycle"] = double(c.rhs_evaluations);
-  d["restarts_per_cycle"] = double(c.restarts);
+  d["cycles"] = stats.cycles + measured;
+  d["steps_per_cycle"] = double(c.steps) / measured;
+  d["rhs_per_cycle"] = double(c.rhs_evaluations) / measured;
+  d["restarts_per_cycle"] = double(c.restarts) / measured;
   d["piston_impacts"] = c.piston_impacts;
   d["lid_impacts"] = c.lid_impacts;
   d["missed_impacts"] = c.missed_impacts;
-  d["piston_contact_fraction"] = I[rate::piston_contact] / tau;
-  d["lid_contact_fraction"] = I[rate::lid_contact] / tau;
-  d["z_cm"] = I[rate::mass_height] / tau / M_total;
+  d["piston_contact_fraction"] = I[rate::piston_contact] / span;
+  d["lid_contact_fraction"] = I[rate::lid_contact] / span;
+  d["z_cm"] = I[rate::mass_height] / span / M_total;
   d["cells"] = model.cells();
   d["table_clamped"] = double(gas.restitution().clamped());
 
@@ -181,7 +191,7 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   if (stats.period_doubling)
     r.messages["period_doubling"] = fmt::format(
         "the state repeats every second cycle (observables change by {:.3g} over two cycles, {:.3g} over one); "
-        "averages are over the last cycle",
+        "averages are over two cycles",
         stats.two_cycle_change, stats.observable_change);
   if (!stats.converged) {
     r.complete = false;

@@ -119,7 +119,7 @@ PeriodicStats PeriodicSolver::solve(std::vector<double>& S, WallContact& contact
   PeriodicStats stats;
   const double height = scale_[0];
   std::vector<Observables> history;
-  int plain = 0, quiet_cycles = 0;
+  int plain = 0, quiet_cycles = 0, quiet_pairs = 0;
   bool tried_anderson = false;
   auto close_plain = [&] {
     if (plain > 0) stats.path += fmt::format("{}plain({})", stats.path.empty() ? "" : ">", plain);
@@ -136,6 +136,7 @@ PeriodicStats PeriodicSolver::solve(std::vector<double>& S, WallContact& contact
     const WallContact before_contact = contact;
     const CycleTotals cycle = map(S, contact);
     stats.work.add(cycle);
+    stats.cycle_before_last = stats.last_cycle;
     stats.last_cycle = cycle;
     ++stats.cycles;
     ++plain;
@@ -149,6 +150,16 @@ PeriodicStats PeriodicSolver::solve(std::vector<double>& S, WallContact& contact
         break;
       }
     }
+    if (history.size() >= 3) {
+      // A period doubling: the observables repeat over two cycles, twice in a row, but not over one.
+      const std::size_t k = history.size() - 1;
+      stats.two_cycle_change = relative_change(history[k], history[k - 2], height);
+      quiet_pairs = stats.two_cycle_change <= options_.tolerance ? quiet_pairs + 1 : 0;
+      if (quiet_pairs >= 2 && stats.observable_change > 10 * options_.tolerance) {
+        stats.converged = stats.period_doubling = true;
+        break;
+      }
+    }
     // Slow contraction: hand over to Anderson once, from the state before this cycle.
     if (!tried_anderson && history.size() >= 4 && stats.residual > 0.5 * previous_residual) {
       tried_anderson = true;
@@ -159,18 +170,12 @@ PeriodicStats PeriodicSolver::solve(std::vector<double>& S, WallContact& contact
         S = start;
         contact = c;
         history.clear();
-        quiet_cycles = 0;
+        quiet_cycles = quiet_pairs = 0;
       }
     }
     previous_residual = stats.residual;
   }
   close_plain();
-  if (!stats.converged && history.size() >= 3 && stats.failure.empty()) {
-    // A period doubling: the observables repeat over two cycles but not over one.
-    const std::size_t k = history.size() - 1;
-    stats.two_cycle_change = relative_change(history[k], history[k - 2], height);
-    stats.period_doubling = stats.two_cycle_change <= options_.tolerance && stats.observable_change > 10 * options_.tolerance;
-  }
   if (!stats.converged && stats.failure.empty())
     stats.failure = fmt::format("no periodic state after {} cycles (cycle observables still change by {:.3g} per cycle, "
                                 "tolerance {:.3g})",

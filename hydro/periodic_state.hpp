@@ -7,7 +7,8 @@
 // the integrator's noise (~10x its tolerance: each cycle restarts at every wall switch), so the
 // periodic state is declared by its cycle observables (lid pressure, piston force, thermal energy,
 // piston work, centre of mass): their relative change over a cycle below the tolerance twice in a
-// row. A state whose observables repeat every second cycle but not every cycle is a period doubling.
+// row. A state whose observables repeat over two cycles (twice in a row) but change by more than
+// 10x the tolerance over one is a period doubling: periodic with period 2 (then averaged over two).
 #include <array>
 #include <functional>
 #include <optional>
@@ -32,11 +33,12 @@ struct PeriodicStats {
   int cycles = 0;                 // cycle-map evaluations
   double residual = 0;            // scaled max-norm of Phi(S) - S at the last cycle
   double observable_change = 0;   // largest relative change of the cycle observables, last cycle
-  double two_cycle_change = -1;   // the same over two cycles, when a period doubling was looked for
+  double two_cycle_change = -1;   // the same over two cycles (from the third cycle on)
   std::string path;               // e.g. "plain(6)" or "plain(8)>anderson(12)>plain(3)"
   std::string failure;
   CycleTotals work;               // integrator work over all cycles
   CycleTotals last_cycle;         // what the last cycle added up
+  CycleTotals cycle_before_last;  // and the one before (a period-2 state's other half)
 };
 
 class PeriodicSolver {
