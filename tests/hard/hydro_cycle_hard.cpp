@@ -87,3 +87,15 @@ TEST_CASE("Cycle hard: a dense slab (n = 10) completes or says why, keeping the 
     CHECK(std::isfinite(r.get("P").value));
   }
 }
+
+TEST_CASE("Cycle hard: a cancelled solve stops between cycles and says so", "[hydro][hard]") {
+  Progress progress;
+  RunControl control;
+  control.cancelled = [] { return true; };
+  const Result r = hydro::solve(default_scene({"hydro.model=cycle", "hydro.cells=50", "measure.profiles.bins=40"}),
+                                control, progress);
+  REQUIRE_FALSE(r.complete);
+  CHECK(r.messages.at("stopped").find("cancelled") != std::string::npos);
+  CHECK(r.diagnostics.at("cycles") == 1);  // only the measured cycle, from the steady start
+  for (const auto& [name, e] : r.observables) CHECK(std::isfinite(e.value));
+}
