@@ -204,8 +204,9 @@ CycleTotals CycleIntegrator::advance(double t0, double t1, std::vector<double>& 
     double reached = t;
     const int flag = CVode(cv, target, s_->y, &reached, CV_NORMAL);
     if (flag < 0)
-      throw RuntimeFailure(fmt::format("hydro (cycle-resolved): CVODE failed at t = {:.9g} s (flag {}, {})", t, flag,
-                                       CVodeGetReturnFlagName(flag)));
+      throw RuntimeFailure(fmt::format("hydro (cycle-resolved): CVODE failed at t = {:.9g} s, phase {:.3f} of the "
+                                       "cycle (flag {}, {})",
+                                       reached, (reached - t0) / (t1 - t0), flag, CVodeGetReturnFlagName(flag)));
     std::copy(yv, yv + y.size(), y.begin());
     t = reached;
     if (flag == CV_ROOT_RETURN) {
