@@ -105,7 +105,7 @@ int run_hydro(const BenchOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
     const double scan_cpu0 = cpu_seconds();
     int failures = 0;
-    long newton = 0;
+    long newton = 0, cycles = 0;
     nlohmann::json rows = nlohmann::json::array();
     Result first_of_previous_n;
     bool have_first = false;
@@ -122,7 +122,13 @@ int run_hydro(const BenchOptions& options) {
         if (have_previous) control.previous = &previous;
         else if (have_first) control.previous = &first_of_previous_n;
         Result r = hydro::solve(scan_scene(n, f, model), control, quiet);
-        newton += static_cast<long>(r.diagnostics.at("newton_iterations"));
+        // Newton iterations of the steady solves (the cycle model's steady start included).
+        const auto& d = r.diagnostics;
+        newton += static_cast<long>(d.count("newton_iterations") ? d.at("newton_iterations")
+                                                                  : d.count("steady_newton_iterations")
+                                                                        ? d.at("steady_newton_iterations")
+                                                                        : 0.0);
+        if (d.count("cycles")) cycles += static_cast<long>(d.at("cycles"));
         if (!r.complete) ++failures, ++failed_here;
         V.push_back(r.scene.piston_speed());
         T.push_back(r.get("T_bed").value);
@@ -145,14 +151,15 @@ int run_hydro(const BenchOptions& options) {
       rows.push_back({{"n", n}, {"V", V}, {"T_bed", T}, {"P", P}, {"N_c", Nc}, {"dI", dI}, {"failed", failed_here}});
     }
     const double scan_s = seconds_since(t0), scan_cpu_s = cpu_seconds() - scan_cpu0;
-    fmt::print("    whole scan    {:8.3f} s wall, {:.3f} s CPU ({:.2f} ms per solve, {} Newton iterations in all, {} not "
-               "converged)\n",
-               scan_s, scan_cpu_s, 1e3 * scan_s / double(layers.size() * freqs.size()), newton, failures);
+    fmt::print("    whole scan    {:8.3f} s wall, {:.3f} s CPU ({:.2f} ms per solve, {} Newton iterations, {} cycles in "
+               "all, {} not converged)\n",
+               scan_s, scan_cpu_s, 1e3 * scan_s / double(layers.size() * freqs.size()), newton, cycles, failures);
     out[prefix + "scan_s"] = scan_s;
     out[prefix + "scan_cpu_s"] = scan_cpu_s;
     out[prefix + "scan_points"] = layers.size() * freqs.size();
     out[prefix + "scan_failures"] = failures;
     out[prefix + "scan_newton_iterations"] = newton;
+    out[prefix + "scan_cycles"] = cycles;
     out[prefix + "scan"] = rows;
   };
   scan("steady", "");
