@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
+#include <memory>
 
 #include "core/errors.hpp"
 #include "hydro/cycle_integrator.hpp"
@@ -62,6 +63,47 @@ std::vector<double> initial_state(const CycleModel& model, const MassGrid& grid,
   return model.state_from(z, std::vector<double>(K + 1, 0.0), T);
 }
 
+// The measured period after the periodic state: one cycle (two after a period doubling), sampled at
+// regular phases for the profiles and z_cm(phase); with the previous period's totals for the error.
+struct MeasuredPeriod {
+  int cycles = 1;
+  CycleTotals totals, previous;
+  double energy_change = 0, momentum_change = 0;  // over the period, per width
+  std::vector<double> times;                      // the sample times
+  std::unique_ptr<CycleProfiles> profiles;
+};
+
+MeasuredPeriod measure_period(const Scene& scene, const CycleModel& model, CycleIntegrator& integrator,
+                              const PeriodicStats& stats, double t0, std::vector<double>& S, WallContact& contact) {
+  MeasuredPeriod out;
+  const double tau = scene.period(), m = scene.grains.mass;
+  out.cycles = stats.period_doubling ? 2 : 1;
+  const int bins = scene.measure.profiles ? scene.measure.profiles->bins : 60;
+  const int phase_bins = scene.measure.profiles ? scene.measure.profiles->phase_bins : 0;
+  const int samples = std::max(64, 8 * phase_bins);
+  out.profiles = std::make_unique<CycleProfiles>(model, -0.5 * scene.piston.stroke, scene.lid_height(), bins, phase_bins);
+  auto momentum = [&](const std::vector<double>& y) {
+    double p = 0;
+    for (int i = 0; i <= model.cells(); ++i) p += m * model.node_mass()[i] * y[CycleModel::u_index(i)];
+    return p;
+  };
+  const double energy_start = model.energy(S.data()), momentum_start = momentum(S);
+  for (int k = 0; k < out.cycles; ++k) {
+    const double from = t0 + k * tau;
+    std::vector<double> at(samples);
+    for (int i = 0; i < samples; ++i) at[i] = from + (i + 0.5) * tau / samples;
+    out.times.insert(out.times.end(), at.begin(), at.end());
+    out.totals.add(integrator.advance(from, from + tau, S, contact, at, [&](double t, const double* y, WallContact) {
+      out.profiles->add(y, scene.piston_phase(t));
+    }));
+  }
+  out.energy_change = model.energy(S.data()) - energy_start;
+  out.momentum_change = momentum(S) - momentum_start;
+  out.previous = stats.last_cycle;
+  if (out.cycles == 2) out.previous.add(stats.cycle_before_last);
+  return out;
+}
+
 }  // namespace
 
 Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const CycleStart& start) {
@@ -97,34 +139,10 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   PeriodicSolver periodic(model, integrator, t0, tau, po);
   const PeriodicStats stats = periodic.solve(S, contact);
 
-  // The measured period (one cycle, two after a period doubling), sampled at regular phases for the
-  // profiles and z_cm(phase).
-  const int measured = stats.period_doubling ? 2 : 1;
-  const double span = measured * tau;
-  const int bins = scene.measure.profiles ? scene.measure.profiles->bins : 60;
-  const int phase_bins = scene.measure.profiles ? scene.measure.profiles->phase_bins : 0;
-  const int samples = std::max(64, 8 * phase_bins);
-  CycleProfiles profiles(model, -0.5 * scene.piston.stroke, scene.lid_height(), bins, phase_bins);
-  const double energy_start = model.energy(S.data());
-  auto momentum = [&](const std::vector<double>& y) {
-    double p = 0;
-    for (int i = 0; i <= model.cells(); ++i) p += m * model.node_mass()[i] * y[CycleModel::u_index(i)];
-    return p;
-  };
-  const double p_start = momentum(S);
-  std::vector<double> times;
-  CycleTotals c;
-  for (int k = 0; k < measured; ++k) {
-    const double from = t0 + k * tau;
-    std::vector<double> at(samples);
-    for (int i = 0; i < samples; ++i) at[i] = from + (i + 0.5) * tau / samples;
-    times.insert(times.end(), at.begin(), at.end());
-    c.add(integrator.advance(from, from + tau, S, contact, at,
-                             [&](double t, const double* y, WallContact) { profiles.add(y, scene.piston_phase(t)); }));
-  }
-  const double energy_change = model.energy(S.data()) - energy_start, momentum_change = momentum(S) - p_start;
-  CycleTotals previous = stats.last_cycle;
-  if (measured == 2) previous.add(stats.cycle_before_last);
+  const MeasuredPeriod period = measure_period(scene, model, integrator, stats, t0, S, contact);
+  const CycleTotals& c = period.totals;
+  const double span = period.cycles * tau;
+  const CycleTotals& previous = period.previous;
 
   Result r;
   r.level = "hydro";
@@ -152,21 +170,21 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   // Over the periodic cycle: in = out (the state repeats), and in - out = dE/tau (the scheme).
   d["energy_balance_rel"] = energy_scale > 0 ? std::abs(injected - losses) / energy_scale : 0.0;
   d["energy_closure_rel"] =
-      energy_scale > 0 ? std::abs(injected - losses - L * energy_change / span) / energy_scale : 0.0;
+      energy_scale > 0 ? std::abs(injected - losses - L * period.energy_change / span) / energy_scale : 0.0;
   const double weight = M_total * m * scene.gravity_g();
   const double momentum_scale = std::max({weight, std::abs(P), std::abs(piston_force)});
   d["momentum_balance_rel"] = momentum_scale > 0 ? std::abs(piston_force - P - weight) / momentum_scale : 0.0;
   d["momentum_closure_rel"] =
-      momentum_scale > 0 ? std::abs(piston_force - P - weight - momentum_change / span) / momentum_scale : 0.0;
+      momentum_scale > 0 ? std::abs(piston_force - P - weight - period.momentum_change / span) / momentum_scale : 0.0;
   d["lid_weight_share"] = weight > 0 ? P / weight : 0.0;
   d["periodic_residual"] = stats.residual;
   d["periodic_observable_change"] = stats.observable_change;
   d["period_doubling"] = stats.period_doubling ? 1.0 : 0.0;
   if (stats.two_cycle_change >= 0) d["two_cycle_observable_change"] = stats.two_cycle_change;
-  d["cycles"] = stats.cycles + measured;
-  d["steps_per_cycle"] = double(c.steps) / measured;
-  d["rhs_per_cycle"] = double(c.rhs_evaluations) / measured;
-  d["restarts_per_cycle"] = double(c.restarts) / measured;
+  d["cycles"] = stats.cycles + period.cycles;
+  d["steps_per_cycle"] = double(c.steps) / period.cycles;
+  d["rhs_per_cycle"] = double(c.rhs_evaluations) / period.cycles;
+  d["restarts_per_cycle"] = double(c.restarts) / period.cycles;
   d["piston_impacts"] = c.piston_impacts;
   d["lid_impacts"] = c.lid_impacts;
   d["missed_impacts"] = c.missed_impacts;
@@ -176,7 +194,7 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   d["cells"] = model.cells();
   d["table_clamped"] = double(gas.restitution().clamped());
 
-  auto sets = profiles.result();
+  auto sets = period.profiles->result();
   const ProfileSet& mean = sets.front();
   const auto& Kn = mean.field.at("Kn");
   double max_kn = 0;
@@ -201,9 +219,9 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   if (scene.measure.profiles) {
     r.profiles = std::move(sets);
     TimeSeries& ts = r.time_series;
-    for (std::size_t k = 0; k < times.size(); ++k) ts.t.push_back(times[k] - t0);
-    ts.value["phase"] = profiles.sample_phases();
-    ts.value["z_cm"] = profiles.centre_of_mass();
+    for (double t : period.times) ts.t.push_back(t - t0);
+    ts.value["phase"] = period.profiles->sample_phases();
+    ts.value["z_cm"] = period.profiles->centre_of_mass();
   }
   r.cost.steps = stats.work.steps + c.steps;
   r.cost.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
