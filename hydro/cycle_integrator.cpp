@@ -205,8 +205,9 @@ CycleTotals CycleIntegrator::advance(double t0, double t1, std::vector<double>& 
     const int flag = CVode(cv, target, s_->y, &reached, CV_NORMAL);
     if (flag < 0)
       throw RuntimeFailure(fmt::format("hydro (cycle-resolved): CVODE failed at t = {:.9g} s, phase {:.3f} of the "
-                                       "cycle (flag {}, {})",
-                                       reached, (reached - t0) / (t1 - t0), flag, CVodeGetReturnFlagName(flag)));
+                                       "cycle (flag {}, {}); {}; walls in contact: piston {}, lid {}",
+                                       reached, (reached - t0) / (t1 - t0), flag, CVodeGetReturnFlagName(flag),
+                                       model_.describe(yv), contact.piston ? "yes" : "no", contact.lid ? "yes" : "no"));
     std::copy(yv, yv + y.size(), y.begin());
     t = reached;
     if (flag == CV_ROOT_RETURN) {

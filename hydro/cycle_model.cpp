@@ -1,5 +1,6 @@
 #include "hydro/cycle_model.hpp"
 
+#include <fmt/format.h>
 #include <numbers>
 #include <utility>
 
@@ -218,6 +219,20 @@ void CycleModel::snap_to_walls(double t, double* y, WallContact contact) const {
       for (int j = 0; j < K_; ++j) y[tau_index(j)] += stretch;
     }
   }
+}
+
+std::string CycleModel::describe(const double* y) const {
+  const auto z = heights(y);
+  int dense = 0, cold = 0;
+  for (int j = 1; j < K_; ++j) {
+    if (y[tau_index(j)] < y[tau_index(dense)]) dense = j;
+    if (y[theta_index(j)] < y[theta_index(cold)]) cold = j;
+  }
+  return fmt::format("densest cell {} of {} at z = {:.4g} m, area fraction {:.4f}; coldest cell {} at z = {:.4g} m, "
+                     "T/m = {:.3g} m^2/s^2; edges at z = {:.4g} and {:.4g} m, u = {:.3g} and {:.3g} m/s",
+                     dense, K_, 0.5 * (z[dense] + z[dense + 1]), gas_.area_fraction(number_density(y, dense)), cold,
+                     0.5 * (z[cold] + z[cold + 1]), temperature(y, cold) / gas_.mass(), z[0], z[K_],
+                     y[u_index(0)], y[u_index(K_)]);
 }
 
 double CycleModel::energy(const double* y) const {

@@ -17,6 +17,7 @@
 // wall's reaction is an output) or free (zero normal stress on the edge; it flies under gravity).
 #include <array>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "core/piston.hpp"
@@ -102,6 +103,8 @@ class CycleModel {
   std::vector<double> state_from(const std::vector<double>& z, const std::vector<double>& u,
                                  const std::vector<double>& T) const;
   double energy(const double* y) const;  // kinetic + thermal + potential, per width (J/m)
+  // One line about a state, for failure messages: the densest and the coldest cell, the edges.
+  std::string describe(const double* y) const;
 
   const GranularGas& gas() const { return gas_; }
   const PistonMotion& piston() const { return piston_; }
