@@ -8,8 +8,10 @@
 
 #include "bench/bench.hpp"
 #include "compare/commands.hpp"
+#include "compare/interrupt.hpp"
 #include "compare/levels.hpp"
 #include "core/errors.hpp"
+#include "core/output_file.hpp"
 #include "core/result_io.hpp"
 #include "core/scene_io.hpp"
 #include "core/value_range.hpp"
@@ -29,9 +31,41 @@ struct SceneArgs {
   Scene load() const { return path.empty() ? default_scene(overrides) : load_scene(path, overrides); }
 };
 
-void ensure_parent(const std::string& path) {
-  const auto parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
+// The outputs of a command, refused before any work (issue 14: an unwritable --out used to be found
+// only after the whole run, and a --json on the same path overwrote the HDF5 file).
+void check_outputs(const std::string& out, const std::string& json) {
+  if (!out.empty()) check_output_path(out, "--out");
+  if (!json.empty()) check_output_path(json, "--json");
+  if (!out.empty() && !json.empty() && same_output_path(out, json))
+    throw InputError(json, "--json", "is the same file as --out; allowed: two different paths");
+}
+
+// `vgas run --out` replaces an earlier run result, never a file of another kind (a scan holds
+// hours of points) unless --force says so.
+void check_run_out_kind(const std::string& out, bool force) {
+  if (out.empty() || force) return;
+  const std::string kind = output_file_kind(out);
+  if (kind.empty() || kind == "run") return;
+  const std::string what = kind == "other" ? "a file that is not HDF5" : kind == "hdf5" ? "an HDF5 file not written by vgas"
+                                                                                       : "a vgas " + kind + " file";
+  throw InputError(out, "--out", "exists and is " + what + "; allowed: a new path, an earlier run result, or --force to replace it");
+}
+
+// Writes what a run produced. Each output is tried even if the other failed, so one bad disk does
+// not cost both; the failures are reported together.
+void write_run_outputs(const Result& r, const std::string& out, const std::string& json) {
+  std::string failures;
+  if (!out.empty()) try {
+      write_result_file(out, r);
+    } catch (const std::exception& e) {
+      failures += std::string(failures.empty() ? "" : "; ") + e.what();
+    }
+  if (!json.empty()) try {
+      write_json_file(json, result_to_json(r));
+    } catch (const std::exception& e) {
+      failures += std::string(failures.empty() ? "" : "; ") + e.what();
+    }
+  if (!failures.empty()) throw RuntimeFailure(failures);
 }
 
 int print_result(const Result& r) {
@@ -53,7 +87,7 @@ int main(int argc, char** argv) {
   bool quiet = false;
   int threads = 0;
   app.add_flag("--quiet,-q", quiet, "no progress output");
-  app.add_option("--threads,-j", threads, "threads for scans (default: all cores)");
+  app.add_option("--threads,-j", threads, "threads for scans (default: all cores)")->check(CLI::Range(1, 4096));
 
   SceneArgs check_args;
   auto* check = app.add_subcommand("check", "print a scene's derived quantities and effects, or its error");
@@ -61,11 +95,13 @@ int main(int argc, char** argv) {
 
   SceneArgs run_args;
   std::string run_level = "particles", run_out, run_json;
+  bool run_force = false;
   auto* run = app.add_subcommand("run", "run one level on a scene");
   run_args.add_to(run, false);
   run->add_option("--level,-l", run_level, "particles, dsmc or hydro")->capture_default_str();
   run->add_option("--out,-o", run_out, "HDF5 result file");
   run->add_option("--json", run_json, "JSON summary file");
+  run->add_flag("--force", run_force, "replace --out even if it holds a file of another kind (e.g. a scan)");
 
   SceneArgs scan_args;
   std::string scan_layers = "0.5:3:0.5", scan_freq = "10:30:2", scan_levels = "particles", scan_out = "scan.h5", scan_json;
@@ -130,19 +166,28 @@ int main(int argc, char** argv) {
     if (*run) {
       const Scene scene = run_args.load();
       auto solve = compare::solver_for(run_level);
+      check_outputs(run_out, run_json);
+      check_run_out_kind(run_out, run_force);
       Progress progress = Progress::for_stderr(quiet, run_level);
+      // Ctrl-C or SIGTERM stops the run at the level's next check (a cycle end) and keeps what was
+      // measured; a second signal kills as usual.
+      compare::InterruptGuard interrupt;
       RunControl control;
+      control.cancelled = interrupt.flag();
       Result r = solve(scene, control, progress);
       progress.finish();
-      if (!run_out.empty()) {
-        ensure_parent(run_out);
-        write_result_file(run_out, r);
+      if (interrupt.fired()) {
+        r.complete = false;
+        r.messages["interrupted"] = "stopped by SIGINT or SIGTERM; what was measured until then is kept";
       }
-      if (!run_json.empty()) {
-        ensure_parent(run_json);
-        write_json_file(run_json, result_to_json(r));
-      }
+      write_run_outputs(r, run_out, run_json);
       print_result(r);
+      if (interrupt.fired()) {
+        const std::string where = !run_out.empty() ? run_out + (run_json.empty() ? "" : " and " + run_json)
+                                  : !run_json.empty() ? run_json : std::string("only the summary above (no --out given)");
+        fmt::print(stderr, "vgas: interrupted: the partial result (flagged incomplete) is in {}\n", where);
+        return 1;
+      }
       return r.complete ? 0 : 1;
     }
     if (*scan) {
@@ -152,6 +197,7 @@ int main(int argc, char** argv) {
       o.layers = parse_value_range(scan_layers, "--layers");
       o.frequencies = parse_value_range(scan_freq, "--freq");
       o.levels = compare::parse_level_list(scan_levels);
+      check_outputs(scan_out, scan_json);  // after every input is parsed: the check may create the folder
       o.out = scan_out;
       if (!scan_json.empty()) o.json = scan_json;
       return compare::run_scan(o);

@@ -20,18 +20,13 @@ int run_compare(const CompareOptions& o) {
   std::filesystem::create_directories(o.out_dir);
   const LevelComparison c = compare_levels(o.scene, o.levels, o.common.threads, o.common.quiet);
   const std::string stem = (std::filesystem::path(o.out_dir) / "compare").string();
-  {
-    const std::string tmp = stem + ".h5.tmp";
-    {
-      auto file = h5::create_file(tmp);
-      h5::write_attr(file.id(), "kind", std::string("compare"));
-      for (auto& [level, r] : c.results) {
-        auto g = h5::create_group(file.id(), level);
-        write_result(g.id(), r);
-      }
+  h5::write_file_atomic(stem + ".h5", [&](hid_t file) {
+    h5::write_attr(file, "kind", std::string("compare"));
+    for (auto& [level, r] : c.results) {
+      auto g = h5::create_group(file, level);
+      write_result(g.id(), r);
     }
-    std::filesystem::rename(tmp, stem + ".h5");
-  }
+  });
   write_comparison_table(c, stem + ".csv");
   const std::string md = comparison_markdown(c);
   write_text_file_atomic(stem + ".md", md);

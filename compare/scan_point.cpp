@@ -9,7 +9,10 @@
 
 namespace vgas::compare {
 
-std::string ScanPoint::key() const { return fmt::format("{}/n={:g},f={:g}", level, layers, frequency); }
+// "{}" is the shortest text that reads back as the same double: exact, so grid values closer than
+// 6 significant digits (what "{:g}" kept) no longer collide into one stored point, and the keys of
+// ordinary values ("n=1.5,f=20") are unchanged, so older scan files still resume.
+std::string ScanPoint::key() const { return fmt::format("{}/n={},f={}", level, layers, frequency); }
 
 std::uint64_t point_seed(std::uint64_t base_seed, double layers, double frequency) {
   // SplitMix64 finaliser over the base seed and the bit patterns of (n, f).

@@ -32,14 +32,34 @@ std::map<std::string, Result> read_points(hid_t file) {
 
 }  // namespace
 
-ScanStore::ScanStore(std::string path, const Scene& base) : path_(std::move(path)), base_(base) {
+std::string canonical_overrides(const std::vector<std::string>& overrides) {
+  auto trim = [](const std::string& s) {
+    const auto a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
+    return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+  };
+  std::map<std::string, std::string> last;
+  for (auto& o : overrides) {
+    const auto eq = o.find('=');
+    if (eq == std::string::npos) last[trim(o)] = "";
+    else last[trim(o.substr(0, eq))] = trim(o.substr(eq + 1));
+  }
+  std::string s;
+  for (auto& [k, v] : last) s += k + "=" + v + "\n";
+  return s;
+}
+
+ScanStore::ScanStore(std::string path, const Scene& base) : path_(std::move(path)), lock_(path_), base_(base) {
   if (!std::filesystem::exists(path_)) return;
   auto file = h5::open_file_readonly(path_);
   if (!h5::has_attr(file.id(), "kind") || h5::read_attr_string(file.id(), "kind") != "scan")
     throw InputError(path_, "--out", "exists and is not a vgas scan file; allowed: a new path or an earlier scan");
   const std::string toml = h5::read_attr_string(file.id(), "base_toml");
   const std::string overrides = h5::read_attr_string(file.id(), "base_overrides");
-  if (toml != base.source_text || overrides != joined(base.overrides))
+  std::vector<std::string> stored;
+  std::stringstream lines(overrides);
+  for (std::string line; std::getline(lines, line);)
+    if (!line.empty()) stored.push_back(line);
+  if (toml != base.source_text || canonical_overrides(stored) != canonical_overrides(base.overrides))
     throw InputError(path_, "--out",
                      "holds a scan of a different scene (or different --set values); allowed: the same scene "
                      "and overrides to resume, or another --out path");
@@ -72,15 +92,13 @@ std::map<std::string, Result> ScanStore::results() const {
 void ScanStore::write_locked() const {
   const std::filesystem::path parent = std::filesystem::path(path_).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
-  const std::string tmp = path_ + ".tmp";
-  {
-    auto file = h5::create_file(tmp);
-    h5::write_attr(file.id(), "kind", std::string("scan"));
-    h5::write_attr(file.id(), "version", std::string(VGAS_VERSION));
-    h5::write_attr(file.id(), "base_toml", base_.source_text);
-    h5::write_attr(file.id(), "base_source", base_.source_file);
-    h5::write_attr(file.id(), "base_overrides", joined(base_.overrides));
-    auto points = h5::create_group(file.id(), "points");
+  h5::write_file_atomic(path_, [&](hid_t file) {
+    h5::write_attr(file, "kind", std::string("scan"));
+    h5::write_attr(file, "version", std::string(VGAS_VERSION));
+    h5::write_attr(file, "base_toml", base_.source_text);
+    h5::write_attr(file, "base_source", base_.source_file);
+    h5::write_attr(file, "base_overrides", joined(base_.overrides));
+    auto points = h5::create_group(file, "points");
     for (auto& [key, r] : results_) {
       auto g = h5::create_group(points.id(), key);  // "<level>/n=..,f=.."
       h5::write_attr(g.id(), "layers", r.scene.grains.layers);
@@ -92,7 +110,7 @@ void ScanStore::write_locked() const {
       // /fits/<level>/<observable>: one row per n.
       std::map<std::pair<std::string, std::string>, std::vector<const ExponentFit*>> rows;
       for (auto& f : fits_) rows[{f.level, f.observable}].push_back(&f);
-      auto fg = h5::create_group(file.id(), "fits");
+      auto fg = h5::create_group(file, "fits");
       for (auto& [k, list] : rows) {
         auto g = h5::create_group(fg.id(), k.first + "/" + k.second);
         std::vector<double> n, theta, err, resid, ok;
@@ -107,8 +125,7 @@ void ScanStore::write_locked() const {
         h5::write_vector(g.id(), "is_power_law", ok);
       }
     }
-  }
-  std::filesystem::rename(tmp, path_);
+  });
 }
 
 std::map<std::string, Result> read_scan_points(const std::string& path) {

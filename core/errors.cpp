@@ -11,6 +11,10 @@ static std::string compose(const std::string& file, const std::string& key, cons
 }
 
 InputError::InputError(std::string file, std::string key, std::string problem, int line)
-    : std::runtime_error(compose(file, key, problem, line)), file_(std::move(file)), key_(std::move(key)), line_(line) {}
+    : std::runtime_error(compose(file, key, problem, line)),
+      file_(std::move(file)),
+      key_(std::move(key)),
+      problem_(std::move(problem)),
+      line_(line) {}
 
 }  // namespace vgas

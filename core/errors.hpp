@@ -13,9 +13,10 @@ class InputError : public std::runtime_error {
   const std::string& file() const { return file_; }
   const std::string& key() const { return key_; }
   int line() const { return line_; }
+  const std::string& problem() const { return problem_; }  // the message without file and key
 
  private:
-  std::string file_, key_;
+  std::string file_, key_, problem_;
   int line_;
 };
 

@@ -1,15 +1,52 @@
 #include "core/hdf5_util.hpp"
 
+#include <sys/stat.h>
+
 #include "core/errors.hpp"
+#include "core/output_file.hpp"
 
 namespace vgas::h5 {
 namespace {
+
+// HDF5 prints its whole error stack (tens of lines) on every failure unless told not to; the
+// setting is per thread in a thread-safe HDF5, hence once per thread.
+void silence_error_printing() {
+  thread_local bool silenced = false;
+  if (!silenced) H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  silenced = true;
+}
+
+// The most specific entry of HDF5's error stack, e.g. "File too large" from the file driver, so
+// the one-line message says why and not only which call.
+std::string innermost_error() {
+  std::string desc;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD,
+           [](unsigned n, const H5E_error2_t* e, void* out) -> herr_t {
+             if (n == 0 && e->desc) *static_cast<std::string*>(out) = e->desc;
+             return 0;
+           },
+           &desc);
+  H5Eclear2(H5E_DEFAULT);
+  // The POSIX driver reports "... errno = 27, error message = 'File too large', ...": keep the message.
+  const std::string tag = "error message = '";
+  if (const auto at = desc.find(tag); at != std::string::npos) {
+    const auto end = desc.find('\'', at + tag.size());
+    desc = desc.substr(at + tag.size(), end == std::string::npos ? std::string::npos : end - at - tag.size());
+  }
+  if (const auto nl = desc.find('\n'); nl != std::string::npos) desc.resize(nl);
+  return desc;
+}
+
+[[noreturn]] void fail(const std::string& what) {
+  const std::string why = innermost_error();
+  throw RuntimeFailure("HDF5: " + what + " failed" + (why.empty() ? "" : " (" + why + ")"));
+}
 hid_t checked(hid_t id, const std::string& what) {
-  if (id < 0) throw RuntimeFailure("HDF5: " + what + " failed");
+  if (id < 0) fail(what);
   return id;
 }
 void checked_status(herr_t status, const std::string& what) {
-  if (status < 0) throw RuntimeFailure("HDF5: " + what + " failed");
+  if (status < 0) fail(what);
 }
 }  // namespace
 
@@ -17,12 +54,47 @@ Object::Object(hid_t id, herr_t (*closer)(hid_t), const std::string& what) : id_
 Object::~Object() {
   if (id_ >= 0) closer_(id_);
 }
+void Object::close(const std::string& what) {
+  const hid_t id = id_;
+  id_ = -1;  // a failed close is not retried by the destructor
+  checked_status(closer_(id), what);
+}
 
 Object create_file(const std::string& path) {
+  silence_error_printing();
   return Object(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "creating " + path);
 }
 Object open_file_readonly(const std::string& path) {
+  silence_error_printing();
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) throw InputError(path, "", "no such file");
+  if (!S_ISREG(st.st_mode)) throw InputError(path, "", "is not a regular file; allowed: an HDF5 file written by vgas");
+  if (H5Fis_hdf5(path.c_str()) <= 0) {  // H5Fis_accessible is HDF5 >= 1.12; Debian 12 has 1.10
+    H5Eclear2(H5E_DEFAULT);
+    throw InputError(path, "", "is not an HDF5 file; allowed: an HDF5 file written by vgas");
+  }
   return Object(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "opening " + path);
+}
+
+void write_file_atomic(const std::string& path, const std::function<void(hid_t)>& fill) {
+  try {
+    AtomicOutput out(path);
+    {
+      Object file = create_file(out.temp_path());
+      fill(file.id());
+      // Data may sit in HDF5's caches until here: a full disk shows up in the flush or the close,
+      // so both are checked before the rename (unchecked, a full disk left a corrupt file).
+      checked_status(H5Fflush(file.id(), H5F_SCOPE_LOCAL), "flushing");
+      file.close("closing");
+    }
+    out.commit();
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    if (what.rfind("cannot write ", 0) == 0) throw;  // AtomicOutput's own message names the path
+    throw RuntimeFailure("cannot write " + path + ": " + what + "; the previous file (if any) is untouched");
+  }
 }
 Object create_group(hid_t parent, const std::string& name) {
   Object plist(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "H5Pcreate");

@@ -1,8 +1,11 @@
 #pragma once
 // Thin RAII helpers over the HDF5 C API, shared by result files and scan files. Every call is
-// checked once here (a failure throws RuntimeFailure naming the call).
+// checked once here (a failure throws RuntimeFailure naming the call and HDF5's innermost reason,
+// on one line: HDF5's own printing of its error stack is switched off in every thread that opens
+// or creates a file through these helpers).
 #include <hdf5.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -14,8 +17,9 @@ class Object {  // owns an HDF5 id and closes it
   Object(Object&& o) noexcept : id_(o.id_), closer_(o.closer_) { o.id_ = -1; }
   Object(const Object&) = delete;
   Object& operator=(const Object&) = delete;
-  ~Object();
+  ~Object();  // unchecked: only reached on a path that already failed, or after close()
   hid_t id() const { return id_; }
+  void close(const std::string& what);  // checked close
 
  private:
   hid_t id_;
@@ -23,7 +27,14 @@ class Object {  // owns an HDF5 id and closes it
 };
 
 Object create_file(const std::string& path);  // truncates
+// InputError when `path` is missing, not a regular file or not an HDF5 file.
 Object open_file_readonly(const std::string& path);
+
+// Writes an HDF5 file that cannot be lost or half-written (core/output_file.hpp): `fill` writes
+// into a temporary file beside `path`, which is flushed and closed (both checked), synced and
+// renamed over `path`. On any failure the old file is untouched, the temporary removed, and a
+// RuntimeFailure names `path` and the reason.
+void write_file_atomic(const std::string& path, const std::function<void(hid_t file)>& fill);
 Object create_group(hid_t parent, const std::string& name);  // intermediate groups created too
 Object open_group(hid_t parent, const std::string& name);
 bool exists(hid_t parent, const std::string& name);

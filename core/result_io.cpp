@@ -10,6 +10,7 @@
 
 #include "core/errors.hpp"
 #include "core/hdf5_util.hpp"
+#include "core/output_file.hpp"
 #include "core/scene_io.hpp"
 
 namespace vgas {
@@ -192,22 +193,33 @@ Result read_result(hid_t group) {
 }
 
 void write_result_file(const std::string& path, const Result& result) {
-  const std::string tmp = path + ".tmp";
-  try {
-    auto f = h5::create_file(tmp);
-    write_result(f.id(), result);
-  } catch (...) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);  // a failed write leaves no partial file behind
-    throw;
-  }
-  std::filesystem::rename(tmp, path);
+  h5::write_file_atomic(path, [&](hid_t file) { write_result(file, result); });
 }
 
 Result read_result_file(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError(path, "", "no such result file");
   auto f = h5::open_file_readonly(path);
+  // A scan, a comparison or another program's HDF5 file is bad input, not a runtime failure.
+  if (!h5::has_attr(f.id(), "level") || !h5::exists(f.id(), "scene"))
+    throw InputError(path, "", std::string("is not a vgas run result") +
+                                   (h5::has_attr(f.id(), "kind") ? " (it is a vgas " + h5::read_attr_string(f.id(), "kind") + " file)" : "") +
+                                   "; allowed: a file written by vgas run --out");
   return read_result(f.id());
+}
+
+std::string output_file_kind(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return "";
+  if (!std::filesystem::is_regular_file(path, ec)) return "other";
+  if (std::filesystem::file_size(path, ec) == 0) return "";  // an empty file holds nothing to lose
+  try {
+    auto f = h5::open_file_readonly(path);
+    if (h5::has_attr(f.id(), "kind")) return h5::read_attr_string(f.id(), "kind");
+    if (h5::has_attr(f.id(), "level")) return "run";
+    return "hdf5";
+  } catch (const std::exception&) {
+    return "other";
+  }
 }
 
 nlohmann::json result_to_json(const Result& r) {
@@ -247,19 +259,15 @@ nlohmann::json result_to_json(const Result& r) {
 }
 
 void write_text_file_atomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
+  AtomicOutput out(path);
   {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw RuntimeFailure("cannot write " + tmp);
-    out << text;
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw RuntimeFailure("cannot write " + tmp);
-    }
+    std::ofstream file(out.temp_path(), std::ios::binary);
+    file << text;
+    file.close();  // a full disk shows up here at the latest: checked before the rename
+    if (!file) throw RuntimeFailure("cannot write " + path + ": writing the temporary " + out.temp_path() +
+                                    " failed; the previous file (if any) is untouched");
   }
-  std::filesystem::rename(tmp, path);
+  out.commit();
 }
 
 void write_json_file(const std::string& path, const nlohmann::json& j) { write_text_file_atomic(path, j.dump(2) + "\n"); }

@@ -3,8 +3,13 @@
 #include <fmt/core.h>
 #include <fmt/format.h>
 
+#include <sys/stat.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
@@ -171,7 +176,7 @@ void apply_override(toml::table& root, const std::string& assignment) {
 
 }  // namespace
 
-Scene parse_scene(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
+static Scene read_scene(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
   toml::table root;
   try {
     root = toml::parse(text, source);
@@ -293,8 +298,15 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
   top.reject_unknown({"box", "grains", "piston", "gravity", "restitution", "wall_restitution", "rotation", "tc",
                       "initial", "run", "measure", "dsmc", "hydro"});
 
-  // Cross-checks: the bed must fit.
+  // Cross-checks: the disks must be countable, and the bed must fit.
   const double d = s.grains.diameter;
+  // N is an int everywhere; a larger value wrapped (a valid-looking scene ran with N = 4). The key
+  // blamed is the larger factor of N = n (L / d).
+  const double disks = std::round(s.grains.layers * s.box.width / d);
+  if (!(disks <= static_cast<double>(std::numeric_limits<int>::max())))
+    throw InputError(source, s.grains.layers * d > s.box.width ? "grains.layers" : "box.width",
+                     fmt::format("gives N = round(n L / d) = {:.4g} disks (n = {:g}, L = {:g} m, d = {:g} m); allowed: "
+                                 "N <= 2^31 - 1 = {}", disks, s.grains.layers, s.box.width, d, std::numeric_limits<int>::max()));
   if (s.disk_count() < 1)
     throw InputError(source, "grains.layers",
                      fmt::format("gives N = round(n L / d) = 0 disks; allowed: layers >= {:.3g}", 0.5 * d / s.box.width));
@@ -312,12 +324,45 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
   return s;
 }
 
+// Whether `key` ("section.key") was given a value by one of the --set overrides.
+static bool overridden(const std::vector<std::string>& overrides, const std::string& key) {
+  for (auto& o : overrides) {
+    const std::string k = o.substr(0, o.find('='));
+    const auto a = k.find_first_not_of(" \t"), b = k.find_last_not_of(" \t");
+    if (a != std::string::npos && k.substr(a, b - a + 1) == key) return true;
+  }
+  return false;
+}
+
+Scene parse_scene(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
+  try {
+    return read_scene(text, source, overrides);
+  } catch (const InputError& e) {
+    // A value that came from --set is blamed on --set: the file may not even mention the key.
+    if (e.file() == source && !e.key().empty() && overridden(overrides, e.key())) throw InputError("--set", e.key(), e.problem());
+    throw;
+  }
+}
+
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path);
+  // A directory opens fine as a stream and reads as empty: it ran the built-in defaults. Regular
+  // files, pipes and terminals (e.g. <(generate_scene) or /dev/stdin) are read.
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) throw InputError(path, "", std::string("cannot open the scene file (") + std::strerror(errno) + ")");
+  if (S_ISDIR(st.st_mode)) throw InputError(path, "", "is a directory; allowed: a scene TOML file");
+  if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode) && !S_ISCHR(st.st_mode))
+    throw InputError(path, "", "is not a regular file, a pipe or a terminal; allowed: a scene TOML file");
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open the scene file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_scene(ss.str(), path, overrides);
+  // A scene is a few kB; a never-ending stream (/dev/zero, `yes |`) would be read until memory
+  // runs out, so reading stops one byte past the limit.
+  constexpr std::size_t limit = 1 << 20;
+  std::string text(limit + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (in.bad()) throw InputError(path, "", "cannot read the scene file");
+  if (text.size() > limit) throw InputError(path, "", "is longer than 1 MiB (a scene is a small TOML file); allowed: at most 1048576 bytes");
+  return parse_scene(text, path, overrides);
 }
 
 const std::string& default_scene_text() {

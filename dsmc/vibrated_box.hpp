@@ -53,7 +53,9 @@ class VibratedBox {
   void finish(Result& out);
 
   Scene scene_;
-  const RunControl& control_;
+  // A copy, not a reference: callers pass temporaries (VibratedBox box(s, RunControl{}, quiet)) and
+  // run() is called later; a reference dangled (ASan: stack-use-after-scope).
+  const RunControl control_;
   Progress& progress_;
   int real_disks_;
   double weight_, diameter_, radius_, mass_, width_, z_lid_, period_, g_;

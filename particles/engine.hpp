@@ -135,8 +135,11 @@ class Engine {
   Result finish();
 
   // ---- scene ----
-  const Scene& scene_;
-  const RunControl& control_;
+  // The scene and the run control are copies: an engine must not depend on its caller keeping them
+  // alive (a temporary RunControl{} passed to the constructor is a common call; a reference to it
+  // dangled). Progress is the caller's sink and stays a reference.
+  const Scene scene_;
+  const RunControl control_;
   Progress& progress_;
   int N_;
   double L_, d_, radius_, d2_, mass_, z_lid_, period_;

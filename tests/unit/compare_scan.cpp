@@ -103,6 +103,51 @@ TEST_CASE("a scan file of another scene is refused", "[compare][scan]") {
   CHECK_THROWS_WITH(ScanStore(path, other), Catch::Contains("different scene"));
 }
 
+TEST_CASE("a second store on the same scan file is refused while the first holds it", "[compare][scan]") {
+  const Scene base = parse_scene("[run]\ncycles = 40\n", "scan-test");
+  const std::string path = temp_path("locked.h5");
+  std::atomic<int> calls{0};
+  {
+    ScanStore first(path, base);
+    CHECK(std::filesystem::exists(path + ".lock"));
+    CHECK_THROWS_WITH(ScanStore(path, base), Catch::Contains("another vgas scan") && Catch::Contains("process"));
+    first.add("fake/n=1,f=10", fake_solve(ScanPoint{"fake", 1, 10}.scene(base), calls));
+  }
+  CHECK_FALSE(std::filesystem::exists(path + ".lock"));  // released and removed with the store
+  ScanStore again(path, base);                           // free again: resumes
+  CHECK(again.loaded_points() == 1);
+}
+
+TEST_CASE("grid values closer than 6 significant digits are distinct points", "[compare][scan]") {
+  const ScanPoint a{"particles", 1.0000001, 20}, b{"particles", 1.0000002, 20};
+  CHECK(a.key() != b.key());
+  CHECK(ScanPoint{"particles", 1.5, 20}.key() == "particles/n=1.5,f=20");  // ordinary keys as before
+  const Scene base = parse_scene("[run]\ncycles = 40\n", "scan-test");
+  const std::string path = temp_path("close.h5");
+  std::atomic<int> calls{0};
+  SolverLookup lookup = [&](const std::string&) -> SolveFunction {
+    return [&](const Scene& s, const RunControl&, Progress&) { return fake_solve(s, calls); };
+  };
+  ScanStore store(path, base);
+  Progress quiet;
+  const ScanSummary s = execute_scan(base, scan_grid({"fake"}, {1.0000001, 1.0000002}, {20, 20.000001}), store, lookup, 1, quiet);
+  CHECK(s.ran == 4);
+  CHECK(store.results().size() == 4);
+}
+
+TEST_CASE("a scan resumes whatever the order of the --set flags", "[compare][scan]") {
+  const std::string text = "[run]\ncycles = 40\n";
+  const std::string path = temp_path("setorder.h5");
+  {
+    ScanStore store(path, parse_scene(text, "scan-test", {"grains.mass=4e-5", "piston.stroke=0.02"}));
+    store.set_fits({});  // writes the file
+  }
+  CHECK_NOTHROW(ScanStore(path, parse_scene(text, "scan-test", {"piston.stroke = 0.02", "grains.mass=4e-5"})));
+  CHECK_THROWS_WITH(ScanStore(path, parse_scene(text, "scan-test", {"piston.stroke=0.03", "grains.mass=4e-5"})),
+                    Catch::Contains("different scene"));
+  CHECK(canonical_overrides({"a.b=1", "c.d=2", "a.b=3"}) == canonical_overrides({"c.d = 2", "a.b=3"}));
+}
+
 TEST_CASE("point seeds depend only on the base seed and (n, f)", "[compare][scan]") {
   CHECK(point_seed(1, 2.0, 20.0) == point_seed(1, 2.0, 20.0));
   CHECK(point_seed(1, 2.0, 20.0) != point_seed(2, 2.0, 20.0));
