@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <thread>
 
@@ -15,6 +16,7 @@
 #include "core/result_io.hpp"
 #include "core/scene_io.hpp"
 #include "core/value_range.hpp"
+#include "particles/memory_estimate.hpp"
 
 using namespace vgas;
 
@@ -160,7 +162,13 @@ int main(int argc, char** argv) {
   try {
     compare::CommonOptions common{threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), quiet};
     if (*check) {
-      fmt::print("{}", describe_scene(check_args.load()));
+      const Scene scene = check_args.load();
+      fmt::print("{}", describe_scene(scene));
+      // The particle level's memory, refused by `run --level particles` the same way.
+      const auto memory = particles::estimate_memory(scene);
+      fmt::print("  {:<26} about {:.3g} MiB ({:.3g} grid cells, {} disks)\n", "memory, particle level", memory.bytes / 1048576.0,
+                 memory.cells, scene.disk_count());
+      particles::refuse_if_too_large(scene);
       return 0;
     }
     if (*run) {
@@ -185,6 +193,7 @@ int main(int argc, char** argv) {
       if (interrupt.fired()) {
         const std::string where = !run_out.empty() ? run_out + (run_json.empty() ? "" : " and " + run_json)
                                   : !run_json.empty() ? run_json : std::string("only the summary above (no --out given)");
+        std::fflush(stdout);  // the summary first, then the line that says where it is
         fmt::print(stderr, "vgas: interrupted: the partial result (flagged incomplete) is in {}\n", where);
         return 1;
       }

@@ -207,7 +207,8 @@ static Scene read_scene(const std::string& text, const std::string& source, cons
   }
   if (auto t = top.sub("piston")) {
     s.piston.stroke = t->number("stroke", s.piston.stroke, 0, inf, false, false, "stroke >= 0 (m; 0 = at rest)");
-    s.piston.frequency = t->number("frequency", s.piston.frequency, 0, inf, true, false, "frequency > 0 (Hz)");
+    // Up to ultrasound; beyond, a level's cycle counts and time steps lose their meaning [choice].
+    s.piston.frequency = t->number("frequency", s.piston.frequency, 0, 1e6, true, false, "frequency > 0 and <= 1e6 (Hz)");
     s.piston.waveform =
         t->word("waveform", "parabolic", {"parabolic", "sine"}) == "sine" ? Waveform::sine : Waveform::parabolic;
     t->reject_unknown({"stroke", "frequency", "waveform"});
@@ -319,6 +320,13 @@ static Scene read_scene(const std::string& text, const std::string& source, cons
     throw InputError(source, s.box.height ? "box.height" : "grains.layers",
                      fmt::format("the bed cannot fit under the lid: area fraction {:.3f} with the piston at its top; "
                                  "allowed: < 0.8", packed));
+  // [choice] Grains hit at more than ~1 km/s shatter or melt: the hard-disk model and every r(v)
+  // law mean nothing there, and the levels' step counts grow with V (an absurd frequency ended in a
+  // vector length error inside the hydro level).
+  if (s.piston_speed() > 1000.0)
+    throw InputError(source, "piston.frequency",
+                     fmt::format("gives a maximum piston speed V = {:.4g} m/s (A = {:g} m, f = {:g} Hz); allowed: V <= 1000 m/s",
+                                 s.piston_speed(), s.piston.stroke, s.piston.frequency));
   if (s.box.width < 3 * d)
     throw InputError(source, "box.width", fmt::format("{} m is narrower than 3 diameters; allowed: width >= 3 d", s.box.width));
   return s;
@@ -342,6 +350,10 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
     if (e.file() == source && !e.key().empty() && overridden(overrides, e.key())) throw InputError("--set", e.key(), e.problem());
     throw;
   }
+}
+
+void throw_scene_error(const Scene& scene, const std::string& key, const std::string& problem) {
+  throw InputError(overridden(scene.overrides, key) ? "--set" : scene.source_file, key, problem);
 }
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {

@@ -14,6 +14,10 @@ namespace vgas {
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
 Scene parse_scene(const std::string& toml_text, const std::string& source_name,
                   const std::vector<std::string>& overrides = {});
+// An InputError about a value of a loaded scene found after loading (e.g. a level's memory
+// estimate): blamed on --set when an override gave `key` its value, else on the scene's file.
+[[noreturn]] void throw_scene_error(const Scene& scene, const std::string& key, const std::string& problem);
+
 // The default demo scene (data/scenes/default.toml, embedded at build time).
 Scene default_scene(const std::vector<std::string>& overrides = {});
 const std::string& default_scene_text();

@@ -1,10 +1,12 @@
 #include "particles/solve.hpp"
 
 #include "particles/engine_entry.hpp"
+#include "particles/memory_estimate.hpp"
 
 namespace vgas::particles {
 
 Result solve(const Scene& scene, const RunControl& control, Progress& progress) {
+  refuse_if_too_large(scene);  // before anything is allocated
   return run_selected_engine(scene, control, progress);
 }
 

@@ -1,40 +1,21 @@
 // The `vgas` command line (DESIGN.md "Errors"): exit 0 on success, 2 on bad input with a message
 // naming the key. Runs the built executable (VGAS_EXE) from the repository root.
 #include <catch2/catch.hpp>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include "tests/support/cli_run.hpp"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 
 namespace {
 
-struct Outcome {
-  int status = -1;
-  std::string output;  // stdout and stderr together
-};
-
-// Runs `vgas ARGS` in the repository root, with a time limit so that a wrong code path that starts a
-// long run fails the test instead of hanging it (timeout exits 124).
-Outcome vgas(const std::string& args) {
-  const std::string command =
-      "cd '" + std::string(VGAS_SOURCE_DIR) + "' && timeout 120 '" + std::string(VGAS_EXE) + "' " + args + " 2>&1";
-  Outcome out;
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::array<char, 4096> buffer;
-  std::size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.output.append(buffer.data(), n);
-  const int raw = pclose(pipe);
-  out.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return out;
-}
+using cli_test::Outcome;
+Outcome vgas(const std::string& args) { return cli_test::run_vgas(args); }
 
 std::vector<fs::path> scenes_in(const fs::path& dir, bool broken) {
   std::vector<fs::path> out;

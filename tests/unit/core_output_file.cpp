@@ -194,7 +194,7 @@ TEST_CASE("a full disk during an HDF5 write: no crash, the old file untouched, n
   }
   SECTION("small data held in HDF5's caches: only the flush or the close fails") {
     Result many = small_result("new-level");
-    for (int i = 0; i < 200; ++i) many.diagnostics["d" + std::to_string(i)] = i;
+    for (int i = 0; i < 200; ++i) many.diagnostics[std::to_string(i)] = i;
     CHECK(write_in_child(many, 4096) == 0);
   }
   CHECK(read_text(path) == before);

@@ -74,3 +74,14 @@ TEST_CASE("a bad --set value is blamed on --set, not on the scene file", "[scene
   CHECK(in_file.file() == "scene.toml");
   CHECK(in_file.line() == 2);
 }
+
+TEST_CASE("an absurd frequency is refused by the scene, not inside a level", "[scene]") {
+  const InputError f = error_of([] { parse_scene("[piston]\nfrequency = 1e12\n", "fast.toml"); });
+  CHECK(f.key() == "piston.frequency");
+  CHECK_THAT(f.what(), Contains("<= 1e6"));
+  // 2e4 Hz with a 2.5 cm stroke: V = 2000 m/s
+  const InputError v = error_of([] { parse_scene("[piston]\nfrequency = 2e4\n", "fast.toml"); });
+  CHECK(v.key() == "piston.frequency");
+  CHECK_THAT(v.what(), Contains("V = 2000 m/s"));
+  CHECK_NOTHROW(parse_scene("[piston]\nfrequency = 400\nstroke = 0.00025\n", "ultrasound.toml"));
+}

@@ -1,0 +1,49 @@
+// The particle level's memory estimate (particles/memory_estimate.hpp): not below what a run
+// measures, and the refusals of grids and beds that cannot fit, before anything is allocated.
+#include <catch2/catch.hpp>
+
+#include "core/errors.hpp"
+#include "core/scene_io.hpp"
+#include "particles/memory_estimate.hpp"
+#include "particles/solve.hpp"
+
+using namespace vgas;
+using Catch::Matchers::Contains;
+
+TEST_CASE("the memory estimate is not below what a run uses", "[particles][unit]") {
+  for (const char* layers : {"grains.layers=0.5", "grains.layers=2", "grains.layers=8"}) {
+    INFO(layers);
+    const Scene s = default_scene({layers, "run.cycles=2", "run.transient=0", "run.batches=2"});
+    Progress quiet;
+    const Result r = particles::solve(s, RunControl{}, quiet);
+    const double used = r.diagnostics.at("bytes_per_disk") * s.disk_count();
+    const double estimated = particles::estimate_memory(s).bytes;
+    CHECK(estimated >= used);
+    CHECK(estimated <= 4 * used + 1e5);  // an estimate, not a bound too loose to mean anything
+  }
+}
+
+TEST_CASE("a grid or a bed too large for the machine is refused with the figure", "[particles][unit]") {
+  Progress quiet;
+  // 1e7 m wide: about 1e10 cells, more than an int can number (it ended in std::bad_alloc).
+  const Scene wide = default_scene({"box.width=1e7", "grains.layers=1e-6"});
+  try {
+    particles::solve(wide, RunControl{}, quiet);
+    FAIL("ran");
+  } catch (const InputError& e) {
+    CHECK(e.file() == "--set");
+    CHECK(e.key() == "box.width");
+    CHECK_THAT(e.what(), Contains("1e+10 cells"));
+  }
+  // 5e8 disks at 256 B each: more than any test machine's memory.
+  const Scene deep = default_scene({"box.width=100", "grains.layers=1e4"});
+  REQUIRE(particles::physical_memory_bytes() > 0);
+  REQUIRE(particles::physical_memory_bytes() < 100e9);
+  try {
+    particles::solve(deep, RunControl{}, quiet);
+    FAIL("ran");
+  } catch (const InputError& e) {
+    CHECK(e.key() == "grains.layers");
+    CHECK_THAT(e.what(), Contains("GiB") && Contains("this machine has"));
+  }
+}
