@@ -191,10 +191,10 @@ int main(int argc, char** argv) {
       write_run_outputs(r, run_out, run_json);
       print_result(r);
       if (interrupt.fired()) {
-        const std::string where = !run_out.empty() ? run_out + (run_json.empty() ? "" : " and " + run_json)
-                                  : !run_json.empty() ? run_json : std::string("only the summary above (no --out given)");
+        const std::string files = run_out + (!run_out.empty() && !run_json.empty() ? " and " : "") + run_json;
         std::fflush(stdout);  // the summary first, then the line that says where it is
-        fmt::print(stderr, "vgas: interrupted: the partial result (flagged incomplete) is in {}\n", where);
+        if (files.empty()) fmt::print(stderr, "vgas: interrupted: the partial result is only the summary above (no --out or --json given)\n");
+        else fmt::print(stderr, "vgas: interrupted: the partial result (flagged incomplete) is in {}\n", files);
         return 1;
       }
       return r.complete ? 0 : 1;
