@@ -216,6 +216,7 @@ int main(int argc, char** argv) {
       o.common = common;
       o.scene = compare_args.load();
       o.levels = compare::parse_level_list(compare_levels);
+      check_output_path(compare_out + "/compare.h5", "--out");  // the folder, before the runs
       o.out_dir = compare_out;
       return compare::run_compare(o);
     }
@@ -226,6 +227,7 @@ int main(int argc, char** argv) {
       o.resolution = paper_full ? compare::PaperOptions::Resolution::full : compare::PaperOptions::Resolution::quick;
       o.figures = paper_figures;
       o.levels = compare::parse_level_list(paper_levels);
+      check_output_path(paper_out + "/REPORT.md", "--out");
       o.out_dir = paper_out;
       return compare::run_paper(o);
     }
@@ -234,6 +236,7 @@ int main(int argc, char** argv) {
       o.common = common;
       o.scene = accuracy_args.load();
       o.levels = compare::parse_level_list(accuracy_levels);
+      check_output_path(accuracy_out + "/accuracy.md", "--out");
       o.out_dir = accuracy_out;
       return compare::run_accuracy(o);
     }

@@ -104,16 +104,21 @@ Object create_group(hid_t parent, const std::string& name) {
 Object open_group(hid_t parent, const std::string& name) {
   return Object(H5Gopen2(parent, name.c_str(), H5P_DEFAULT), H5Gclose, "opening group " + name);
 }
-bool exists(hid_t parent, const std::string& name) { return H5Lexists(parent, name.c_str(), H5P_DEFAULT) > 0; }
+bool exists(hid_t parent, const std::string& name) {
+  const htri_t found = H5Lexists(parent, name.c_str(), H5P_DEFAULT);
+  checked_status(found < 0 ? -1 : 0, "looking up " + name);  // an error is not "absent"
+  return found > 0;
+}
 
 std::vector<std::string> children(hid_t group) {
   std::vector<std::string> names;
-  H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, nullptr,
-             [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
-               static_cast<std::vector<std::string>*>(out)->push_back(name);
-               return 0;
-             },
-             &names);
+  checked_status(H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, nullptr,
+                            [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
+                              static_cast<std::vector<std::string>*>(out)->push_back(name);
+                              return 0;
+                            },
+                            &names),
+                 "listing a group");
   return names;
 }
 
@@ -132,7 +137,11 @@ void write_attr(hid_t obj, const std::string& name, const std::string& value) {
   const std::string padded = value.empty() ? std::string(1, '\0') : value;
   checked_status(H5Awrite(a.id(), type.id(), padded.data()), "writing attribute " + name);
 }
-bool has_attr(hid_t obj, const std::string& name) { return H5Aexists(obj, name.c_str()) > 0; }
+bool has_attr(hid_t obj, const std::string& name) {
+  const htri_t found = H5Aexists(obj, name.c_str());
+  checked_status(found < 0 ? -1 : 0, "looking up attribute " + name);
+  return found > 0;
+}
 double read_attr_double(hid_t obj, const std::string& name) {
   Object a(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose, "opening attribute " + name);
   double v = 0;
@@ -142,19 +151,22 @@ double read_attr_double(hid_t obj, const std::string& name) {
 std::string read_attr_string(hid_t obj, const std::string& name) {
   Object a(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose, "opening attribute " + name);
   Object type(H5Aget_type(a.id()), H5Tclose, "H5Aget_type");
-  std::string s(H5Tget_size(type.id()), '\0');
+  const std::size_t size = H5Tget_size(type.id());
+  if (size == 0) fail("sizing attribute " + name);
+  std::string s(size, '\0');
   checked_status(H5Aread(a.id(), type.id(), s.data()), "reading attribute " + name);
   if (const auto end = s.find('\0'); end != std::string::npos) s.resize(end);
   return s;
 }
 std::vector<std::string> attr_names(hid_t obj) {
   std::vector<std::string> names;
-  H5Aiterate2(obj, H5_INDEX_NAME, H5_ITER_INC, nullptr,
-              [](hid_t, const char* name, const H5A_info_t*, void* out) -> herr_t {
-                static_cast<std::vector<std::string>*>(out)->push_back(name);
-                return 0;
-              },
-              &names);
+  checked_status(H5Aiterate2(obj, H5_INDEX_NAME, H5_ITER_INC, nullptr,
+                             [](hid_t, const char* name, const H5A_info_t*, void* out) -> herr_t {
+                               static_cast<std::vector<std::string>*>(out)->push_back(name);
+                               return 0;
+                             },
+                             &names),
+                 "listing attributes");
   return names;
 }
 
@@ -168,7 +180,9 @@ void write_vector(hid_t group, const std::string& name, const std::vector<double
 std::vector<double> read_vector(hid_t group, const std::string& name) {
   Object d(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose, "opening dataset " + name);
   Object space(H5Dget_space(d.id()), H5Sclose, "H5Dget_space");
-  std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id())));
+  const hssize_t points = H5Sget_simple_extent_npoints(space.id());
+  if (points < 0) fail("sizing dataset " + name);
+  std::vector<double> v(static_cast<std::size_t>(points));
   if (!v.empty())
     checked_status(H5Dread(d.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "reading " + name);
   return v;

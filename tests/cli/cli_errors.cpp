@@ -64,6 +64,15 @@ TEST_CASE("run --out onto a directory, a symlink or an uncreatable folder is ref
   refused(run_vgas("run --json " + dir / "file/out.json" + endless), "--json");
 }
 
+TEST_CASE("compare and paper and accuracy refuse an output folder that cannot be made, before any run", "[cli][errors]") {
+  TempDir dir;
+  std::ofstream(dir.raw("file")) << "x";
+  for (const char* command : {"compare", "paper --figure 1", "accuracy"}) {
+    INFO(command);
+    refused(run_vgas(std::string(command) + " -q --out " + dir / "file/results"), "--out: its folder cannot be created");
+  }
+}
+
 TEST_CASE("run --out and --json on the same file are refused", "[cli][errors]") {
   TempDir dir;
   refused(run_vgas("run --out " + dir / "a.h5" + " --json " + dir / "./a.h5" + endless), "is the same file as --out");
