@@ -11,6 +11,14 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O3 -g -DNDEBUG")
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer for the whole build (issue 14), e.g.
+#   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVGAS_SANITIZE=ON
+option(VGAS_SANITIZE "build with -fsanitize=address,undefined" OFF)
+if(VGAS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(SUNDIALS REQUIRED COMPONENTS cvode ida kinsol)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)

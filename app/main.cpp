@@ -188,8 +188,8 @@ int main(int argc, char** argv) {
         r.complete = false;
         r.messages["interrupted"] = "stopped by SIGINT or SIGTERM; what was measured until then is kept";
       }
+      print_result(r);  // first: a failed write below must not cost the summary too
       write_run_outputs(r, run_out, run_json);
-      print_result(r);
       if (interrupt.fired()) {
         const std::string files = run_out + (!run_out.empty() && !run_json.empty() ? " and " : "") + run_json;
         std::fflush(stdout);  // the summary first, then the line that says where it is

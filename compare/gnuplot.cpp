@@ -28,8 +28,15 @@ bool render_figure(const std::string& stem, const std::string& commands, int wid
   write_text_file_atomic(stem + ".gp", script);
   const std::string cmd = fmt::format("gnuplot {} > {} 2>&1", gp_quote(stem + ".gp"), gp_quote(stem + ".gnuplot.log"));
   const int rc = std::system(cmd.c_str());
-  if (rc == 0) std::filesystem::remove(stem + ".gnuplot.log");
-  return rc == 0;
+  if (rc == 0) {
+    std::filesystem::remove(stem + ".gnuplot.log");
+    return true;
+  }
+  // gnuplot opens (truncates) each output before it draws: a failed plot left an empty PNG under
+  // the figure's name. Remove what it left; the script, the data and the log stay to redraw.
+  std::error_code ignored;
+  for (const char* ext : {".png", ".svg"}) std::filesystem::remove(stem + ext, ignored);
+  return false;
 }
 
 }  // namespace vgas::compare

@@ -6,7 +6,7 @@
 namespace vgas::compare {
 
 // Writes STEM.gp (the `commands` once for PNG, once for SVG) and runs gnuplot on it. Returns false
-// (and leaves the script) when gnuplot is missing or fails.
+// (and leaves the script, its log and no PNG or SVG) when gnuplot is missing or fails.
 bool render_figure(const std::string& stem, const std::string& commands, int width = 900, int height = 650);
 
 // Quotes a path for a gnuplot script.

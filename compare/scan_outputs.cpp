@@ -80,7 +80,7 @@ ScanFigures draw_scan_figures(const std::map<std::string, Result>& results, cons
     }
     // theta(n): one block per observable, only points with a power law.
     std::string tdata, tplots;
-    int tb = 0;
+    int tb = 0, theta_rows = 0;
     const std::vector<std::pair<std::string, std::string>> shown{{"T_total", "T"}, {"N_c", "N_c"}, {"dI", "ΔI"}, {"P", "P"}};
     for (auto& [name, label] : shown) {
       tdata += fmt::format("# {}: n theta theta_stderr\n", name);
@@ -89,6 +89,7 @@ ScanFigures draw_scan_figures(const std::map<std::string, Result>& results, cons
         if (f.level == level && f.observable == name && f.fit.is_power_law)
           tdata += fmt::format("{} {} {}\n", CsvTable::num(f.layers), CsvTable::num(f.fit.theta),
                                CsvTable::num(f.fit.theta_stderr)), ++rows;
+      theta_rows += rows;
       if (rows == 0) tdata += "NaN NaN NaN\n";
       tdata += "\n\n";
       tplots += fmt::format("{}{} index {} using 1:2:3 with yerrorlines title '{}'", tb ? ", " : "plot ",
@@ -96,6 +97,9 @@ ScanFigures draw_scan_figures(const std::map<std::string, Result>& results, cons
       ++tb;
     }
     write_text_file_atomic(stem + "_" + level + "_theta.dat", tdata);
+    // No theta at all (one frequency per n, or no power law anywhere): nothing to draw, and
+    // gnuplot would fail on the empty range (a one-n scan left an empty PNG).
+    if (theta_rows == 0) continue;
     const std::string tcmds = fmt::format(
         "set title 'θ(n): X ∝ V^θ, {} ({})'\nset xlabel 'layers n'\nset ylabel 'θ'\nset yrange [-0.5:3]\nset grid\n"
         "set key outside right\n{}\n", title, level, tplots);

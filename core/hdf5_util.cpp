@@ -79,14 +79,26 @@ Object open_file_readonly(const std::string& path) {
 void write_file_atomic(const std::string& path, const std::function<void(hid_t)>& fill) {
   try {
     AtomicOutput out(path);
+    // The file is built in memory (HDF5's core driver, no backing store) and its image written with
+    // plain, checked POSIX writes. Written by HDF5 straight to disk, a full disk failed inside
+    // H5Fflush/H5Fclose and left HDF5 holding a half-closed file, which it flushed again at exit
+    // and crashed (segfault, seen with a 4 KiB file-size limit). In memory, HDF5 never sees the disk.
+    std::string image;
     {
-      Object file = create_file(out.temp_path());
+      silence_error_printing();
+      Object fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "H5Pcreate");
+      checked_status(H5Pset_fapl_core(fapl.id(), 1 << 20, 0), "H5Pset_fapl_core");
+      Object file(H5Fcreate(out.temp_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id()), H5Fclose,
+                  "creating " + out.temp_path() + " in memory");
       fill(file.id());
-      // Data may sit in HDF5's caches until here: a full disk shows up in the flush or the close,
-      // so both are checked before the rename (unchecked, a full disk left a corrupt file).
-      checked_status(H5Fflush(file.id(), H5F_SCOPE_LOCAL), "flushing");
+      checked_status(H5Fflush(file.id(), H5F_SCOPE_GLOBAL), "flushing");
+      const ssize_t size = H5Fget_file_image(file.id(), nullptr, 0);
+      if (size <= 0) fail("H5Fget_file_image");
+      image.resize(static_cast<std::size_t>(size));
+      if (H5Fget_file_image(file.id(), image.data(), image.size()) != size) fail("H5Fget_file_image");
       file.close("closing");
     }
+    out.write(image);
     out.commit();
   } catch (const InputError&) {
     throw;
@@ -96,6 +108,7 @@ void write_file_atomic(const std::string& path, const std::function<void(hid_t)>
     throw RuntimeFailure("cannot write " + path + ": " + what + "; the previous file (if any) is untouched");
   }
 }
+
 Object create_group(hid_t parent, const std::string& name) {
   Object plist(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "H5Pcreate");
   checked_status(H5Pset_create_intermediate_group(plist.id(), 1), "H5Pset_create_intermediate_group");

@@ -31,9 +31,10 @@ Object create_file(const std::string& path);  // truncates
 Object open_file_readonly(const std::string& path);
 
 // Writes an HDF5 file that cannot be lost or half-written (core/output_file.hpp): `fill` writes
-// into a temporary file beside `path`, which is flushed and closed (both checked), synced and
-// renamed over `path`. On any failure the old file is untouched, the temporary removed, and a
-// RuntimeFailure names `path` and the reason.
+// into a file built in memory, whose image is written to a temporary beside `path` (every write
+// and the close checked), synced and renamed over `path`. On any failure the old file is
+// untouched, the temporary removed, and a RuntimeFailure names `path` and the reason. The whole
+// file is held in memory once while it is written.
 void write_file_atomic(const std::string& path, const std::function<void(hid_t file)>& fill);
 Object create_group(hid_t parent, const std::string& name);  // intermediate groups created too
 Object open_group(hid_t parent, const std::string& name);

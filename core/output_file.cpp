@@ -95,6 +95,25 @@ AtomicOutput::~AtomicOutput() {
   if (!committed_) ::unlink(temp_.c_str());
 }
 
+void AtomicOutput::write(const std::string& bytes) {
+  const std::string failed = "cannot write " + path_ + ": writing the temporary " + temp_ + " failed (";
+  const std::string kept = "); the previous file (if any) is untouched";
+  const int fd = ::open(temp_.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+  if (fd < 0) throw RuntimeFailure(failed + reason(errno) + kept);
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = n < 0 ? errno : EIO;
+      ::close(fd);
+      throw RuntimeFailure(failed + reason(err) + kept);
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0) throw RuntimeFailure(failed + reason(errno) + kept);
+}
+
 void AtomicOutput::commit() {
   const std::string failed = "cannot write " + path_ + ": ";
   const std::string kept = "; the previous file (if any) is untouched";

@@ -30,6 +30,9 @@ class AtomicOutput {
   AtomicOutput& operator=(const AtomicOutput&) = delete;
 
   const std::string& temp_path() const { return temp_; }
+  // Writes `bytes` as the whole content of the temporary, every write and the close checked
+  // (RuntimeFailure with the reason, e.g. "File too large" or "No space left on device").
+  void write(const std::string& bytes);
   // fsync the temporary, rename it over the target, fsync the folder (so the rename survives a
   // power cut). Throws RuntimeFailure naming the target and the reason.
   void commit();

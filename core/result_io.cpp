@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -260,13 +259,7 @@ nlohmann::json result_to_json(const Result& r) {
 
 void write_text_file_atomic(const std::string& path, const std::string& text) {
   AtomicOutput out(path);
-  {
-    std::ofstream file(out.temp_path(), std::ios::binary);
-    file << text;
-    file.close();  // a full disk shows up here at the latest: checked before the rename
-    if (!file) throw RuntimeFailure("cannot write " + path + ": writing the temporary " + out.temp_path() +
-                                    " failed; the previous file (if any) is untouched");
-  }
+  out.write(text);
   out.commit();
 }
 

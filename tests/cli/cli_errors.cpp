@@ -110,6 +110,24 @@ TEST_CASE("thread counts of 0 or below are refused (--threads)", "[cli][errors]"
   CHECK(run_vgas("--threads 1 check").status == 0);
 }
 
+TEST_CASE("a full disk at the end of a run: exit 1 naming the file, the summary printed, the old file kept", "[cli][errors]") {
+  TempDir dir;
+  REQUIRE(run_vgas("run" + quick + "--out " + dir / "r.h5").status == 0);
+  const auto before = fs::file_size(dir.raw("r.h5"));
+  // A file-size limit of 4 KiB (bash: 4 blocks of 1 KiB) with SIGXFSZ ignored fails every write
+  // past it with EFBIG, as a full disk does; the ignored signal is inherited through exec.
+  const Outcome o = shell("ulimit -f 4; trap '' XFSZ; \"$VGAS\" run" + quick + "--out " + dir / "r.h5" + " --json " +
+                          dir / "r.json" + "; echo \"exit=$?\"");
+  INFO(o.output);
+  CHECK_THAT(o.output, Contains("exit=1"));
+  CHECK_THAT(o.output, Contains("vgas: failed: cannot write " + dir.raw("r.h5")));
+  CHECK_THAT(o.output, Contains("the previous file (if any) is untouched"));
+  CHECK_THAT(o.output, Contains("level particles"));  // the summary was printed before the writes
+  CHECK(fs::file_size(dir.raw("r.h5")) == before);
+  CHECK(vgas::read_result_file(dir.raw("r.h5")).complete);
+  for (auto& e : fs::directory_iterator(dir.path)) CHECK(e.path().string().find(".tmp") == std::string::npos);
+}
+
 TEST_CASE("a bad --set value names --set, not the scene file", "[cli][errors]") {
   refused(run_vgas("check data/scenes/default.toml --set piston.frequency=-14"), "--set: piston.frequency: -14 is out of range");
   const Outcome o = run_vgas("check data/scenes/default.toml --set piston.frequency=-14");

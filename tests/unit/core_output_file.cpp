@@ -58,7 +58,8 @@ Result small_result(const std::string& level) {
   return r;
 }
 
-// Runs `body` in a forked child limited to files of `max_bytes` bytes, with SIGXFSZ ignored so
+// Runs `body` in a forked child (which ends with _exit, so HDF5's exit handlers do not run: a crash
+// there is caught by the CLI test "a full disk at the end of a run") limited to files of `max_bytes` bytes, with SIGXFSZ ignored so
 // that a write past the limit fails with EFBIG as on a full disk (no root, no mount needed).
 // Returns the child's exit code, or -signal if it died of a signal (e.g. -11 for a segfault).
 int in_child_with_file_limit(rlim_t max_bytes, const std::function<int()>& body) {
@@ -187,12 +188,14 @@ TEST_CASE("a full disk during an HDF5 write: no crash, the old file untouched, n
       return 4;  // the write "succeeded" past the limit
     });
   };
-  SECTION("a large dataset: the write itself fails") {
+  // The file is built in memory and its image written with checked POSIX writes
+  // (h5::write_file_atomic): the limit is hit by the first write or part-way through.
+  SECTION("a large file: the write fails part-way") {
     Result big = small_result("new-level");
     big.time_series.t.assign(1000000, 0.5);  // 8 MB, written straight to the file
     CHECK(write_in_child(big, 200000) == 0);
   }
-  SECTION("small data held in HDF5's caches: only the flush or the close fails") {
+  SECTION("a small file: the first write fails") {
     Result many = small_result("new-level");
     for (int i = 0; i < 200; ++i) many.diagnostics[std::to_string(i)] = i;
     CHECK(write_in_child(many, 4096) == 0);
