@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "core/result_io.hpp"
@@ -110,14 +111,16 @@ TEST_CASE("thread counts of 0 or below are refused (--threads)", "[cli][errors]"
   CHECK(run_vgas("--threads 1 check").status == 0);
 }
 
-TEST_CASE("a full disk at the end of a run: exit 1 naming the file, the summary printed, the old file kept", "[cli][errors]") {
+TEST_CASE("a full disk at the end of a run: exit 1 naming the file, the summary printed, the old file kept, the JSON still written", "[cli][errors]") {
   TempDir dir;
   REQUIRE(run_vgas("run" + quick + "--out " + dir / "r.h5").status == 0);
   const auto before = fs::file_size(dir.raw("r.h5"));
-  // A file-size limit of 4 KiB (bash: 4 blocks of 1 KiB) with SIGXFSZ ignored fails every write
-  // past it with EFBIG, as a full disk does; the ignored signal is inherited through exec.
-  const Outcome o = shell("ulimit -f 4; trap '' XFSZ; \"$VGAS\" run" + quick + "--out " + dir / "r.h5" + " --json " +
-                          dir / "r.json" + "; echo \"exit=$?\"");
+  // A file-size limit of 20 kB (prlimit, in bytes: the units of `ulimit -f` differ between shells)
+  // with SIGXFSZ ignored fails every write past it with EFBIG, as a full disk does; the ignored
+  // signal is inherited through exec. The HDF5 file (about 40 kB) does not fit, the JSON summary
+  // (about 15 kB) does.
+  const Outcome o = shell("trap '' XFSZ; prlimit --fsize=20000 \"$VGAS\" run" + quick + "--out " + dir / "r.h5" +
+                          " --json " + dir / "r.json" + "; echo \"exit=$?\"");
   INFO(o.output);
   CHECK_THAT(o.output, Contains("exit=1"));
   CHECK_THAT(o.output, Contains("vgas: failed: cannot write " + dir.raw("r.h5")));
@@ -125,6 +128,11 @@ TEST_CASE("a full disk at the end of a run: exit 1 naming the file, the summary 
   CHECK_THAT(o.output, Contains("level particles"));  // the summary was printed before the writes
   CHECK(fs::file_size(dir.raw("r.h5")) == before);
   CHECK(vgas::read_result_file(dir.raw("r.h5")).complete);
+  // The failed --out did not cost the --json summary.
+  CHECK_THAT(o.output, !Contains("cannot write " + dir.raw("r.json")));
+  std::ifstream json(dir.raw("r.json"));
+  std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
+  CHECK_THAT(text, Contains("\"level\": \"particles\""));
   for (auto& e : fs::directory_iterator(dir.path)) CHECK(e.path().string().find(".tmp") == std::string::npos);
 }
 
