@@ -3,16 +3,20 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <thread>
 
 #include "bench/bench.hpp"
 #include "compare/commands.hpp"
+#include "compare/interrupt.hpp"
 #include "compare/levels.hpp"
 #include "core/errors.hpp"
+#include "core/output_file.hpp"
 #include "core/result_io.hpp"
 #include "core/scene_io.hpp"
 #include "core/value_range.hpp"
+#include "particles/memory_estimate.hpp"
 
 using namespace vgas;
 
@@ -29,9 +33,41 @@ struct SceneArgs {
   Scene load() const { return path.empty() ? default_scene(overrides) : load_scene(path, overrides); }
 };
 
-void ensure_parent(const std::string& path) {
-  const auto parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
+// The outputs of a command, refused before any work (issue 14: an unwritable --out used to be found
+// only after the whole run, and a --json on the same path overwrote the HDF5 file).
+void check_outputs(const std::string& out, const std::string& json) {
+  if (!out.empty()) check_output_path(out, "--out");
+  if (!json.empty()) check_output_path(json, "--json");
+  if (!out.empty() && !json.empty() && same_output_path(out, json))
+    throw InputError(json, "--json", "is the same file as --out; allowed: two different paths");
+}
+
+// `vgas run --out` replaces an earlier run result, never a file of another kind (a scan holds
+// hours of points) unless --force says so.
+void check_run_out_kind(const std::string& out, bool force) {
+  if (out.empty() || force) return;
+  const std::string kind = output_file_kind(out);
+  if (kind.empty() || kind == "run") return;
+  const std::string what = kind == "other" ? "a file that is not HDF5" : kind == "hdf5" ? "an HDF5 file not written by vgas"
+                                                                                       : "a vgas " + kind + " file";
+  throw InputError(out, "--out", "exists and is " + what + "; allowed: a new path, an earlier run result, or --force to replace it");
+}
+
+// Writes what a run produced. Each output is tried even if the other failed, so one bad disk does
+// not cost both; the failures are reported together.
+void write_run_outputs(const Result& r, const std::string& out, const std::string& json) {
+  std::string failures;
+  if (!out.empty()) try {
+      write_result_file(out, r);
+    } catch (const std::exception& e) {
+      failures += std::string(failures.empty() ? "" : "; ") + e.what();
+    }
+  if (!json.empty()) try {
+      write_json_file(json, result_to_json(r));
+    } catch (const std::exception& e) {
+      failures += std::string(failures.empty() ? "" : "; ") + e.what();
+    }
+  if (!failures.empty()) throw RuntimeFailure(failures);
 }
 
 int print_result(const Result& r) {
@@ -53,7 +89,7 @@ int main(int argc, char** argv) {
   bool quiet = false;
   int threads = 0;
   app.add_flag("--quiet,-q", quiet, "no progress output");
-  app.add_option("--threads,-j", threads, "threads for scans (default: all cores)");
+  app.add_option("--threads,-j", threads, "threads for scans (default: all cores)")->check(CLI::Range(1, 4096));
 
   SceneArgs check_args;
   auto* check = app.add_subcommand("check", "print a scene's derived quantities and effects, or its error");
@@ -61,11 +97,13 @@ int main(int argc, char** argv) {
 
   SceneArgs run_args;
   std::string run_level = "particles", run_out, run_json;
+  bool run_force = false;
   auto* run = app.add_subcommand("run", "run one level on a scene");
   run_args.add_to(run, false);
   run->add_option("--level,-l", run_level, "particles, dsmc or hydro")->capture_default_str();
   run->add_option("--out,-o", run_out, "HDF5 result file");
   run->add_option("--json", run_json, "JSON summary file");
+  run->add_flag("--force", run_force, "replace --out even if it holds a file of another kind (e.g. a scan)");
 
   SceneArgs scan_args;
   std::string scan_layers = "0.5:3:0.5", scan_freq = "10:30:2", scan_levels = "particles", scan_out = "scan.h5", scan_json;
@@ -124,25 +162,41 @@ int main(int argc, char** argv) {
   try {
     compare::CommonOptions common{threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), quiet};
     if (*check) {
-      fmt::print("{}", describe_scene(check_args.load()));
+      const Scene scene = check_args.load();
+      fmt::print("{}", describe_scene(scene));
+      // The particle level's memory, refused by `run --level particles` the same way.
+      const auto memory = particles::estimate_memory(scene);
+      fmt::print("  {:<26} about {:.3g} MiB ({:.3g} grid cells, {} disks)\n", "memory, particle level", memory.bytes / 1048576.0,
+                 memory.cells, scene.disk_count());
+      particles::refuse_if_too_large(scene);
       return 0;
     }
     if (*run) {
       const Scene scene = run_args.load();
       auto solve = compare::solver_for(run_level);
+      check_outputs(run_out, run_json);
+      check_run_out_kind(run_out, run_force);
       Progress progress = Progress::for_stderr(quiet, run_level);
+      // Ctrl-C or SIGTERM stops the run at the level's next check (a cycle end) and keeps what was
+      // measured; a second signal kills as usual.
+      compare::InterruptGuard interrupt;
       RunControl control;
+      control.cancelled = interrupt.flag();
       Result r = solve(scene, control, progress);
       progress.finish();
-      if (!run_out.empty()) {
-        ensure_parent(run_out);
-        write_result_file(run_out, r);
+      if (interrupt.fired()) {
+        r.complete = false;
+        r.messages["interrupted"] = "stopped by SIGINT or SIGTERM; what was measured until then is kept";
       }
-      if (!run_json.empty()) {
-        ensure_parent(run_json);
-        write_json_file(run_json, result_to_json(r));
+      print_result(r);  // first: a failed write below must not cost the summary too
+      write_run_outputs(r, run_out, run_json);
+      if (interrupt.fired()) {
+        const std::string files = run_out + (!run_out.empty() && !run_json.empty() ? " and " : "") + run_json;
+        std::fflush(stdout);  // the summary first, then the line that says where it is
+        if (files.empty()) fmt::print(stderr, "vgas: interrupted: the partial result is only the summary above (no --out or --json given)\n");
+        else fmt::print(stderr, "vgas: interrupted: the partial result (flagged incomplete) is in {}\n", files);
+        return 1;
       }
-      print_result(r);
       return r.complete ? 0 : 1;
     }
     if (*scan) {
@@ -152,6 +206,7 @@ int main(int argc, char** argv) {
       o.layers = parse_value_range(scan_layers, "--layers");
       o.frequencies = parse_value_range(scan_freq, "--freq");
       o.levels = compare::parse_level_list(scan_levels);
+      check_outputs(scan_out, scan_json);  // after every input is parsed: the check may create the folder
       o.out = scan_out;
       if (!scan_json.empty()) o.json = scan_json;
       return compare::run_scan(o);
@@ -161,6 +216,7 @@ int main(int argc, char** argv) {
       o.common = common;
       o.scene = compare_args.load();
       o.levels = compare::parse_level_list(compare_levels);
+      check_output_path(compare_out + "/compare.h5", "--out");  // the folder, before the runs
       o.out_dir = compare_out;
       return compare::run_compare(o);
     }
@@ -171,6 +227,7 @@ int main(int argc, char** argv) {
       o.resolution = paper_full ? compare::PaperOptions::Resolution::full : compare::PaperOptions::Resolution::quick;
       o.figures = paper_figures;
       o.levels = compare::parse_level_list(paper_levels);
+      check_output_path(paper_out + "/REPORT.md", "--out");
       o.out_dir = paper_out;
       return compare::run_paper(o);
     }
@@ -179,6 +236,7 @@ int main(int argc, char** argv) {
       o.common = common;
       o.scene = accuracy_args.load();
       o.levels = compare::parse_level_list(accuracy_levels);
+      check_output_path(accuracy_out + "/accuracy.md", "--out");
       o.out_dir = accuracy_out;
       return compare::run_accuracy(o);
     }

@@ -1,15 +1,52 @@
 #include "core/hdf5_util.hpp"
 
+#include <sys/stat.h>
+
 #include "core/errors.hpp"
+#include "core/output_file.hpp"
 
 namespace vgas::h5 {
 namespace {
+
+// HDF5 prints its whole error stack (tens of lines) on every failure unless told not to; the
+// setting is per thread in a thread-safe HDF5, hence once per thread.
+void silence_error_printing() {
+  thread_local bool silenced = false;
+  if (!silenced) H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  silenced = true;
+}
+
+// The most specific entry of HDF5's error stack, e.g. "File too large" from the file driver, so
+// the one-line message says why and not only which call.
+std::string innermost_error() {
+  std::string desc;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD,
+           [](unsigned n, const H5E_error2_t* e, void* out) -> herr_t {
+             if (n == 0 && e->desc) *static_cast<std::string*>(out) = e->desc;
+             return 0;
+           },
+           &desc);
+  H5Eclear2(H5E_DEFAULT);
+  // The POSIX driver reports "... errno = 27, error message = 'File too large', ...": keep the message.
+  const std::string tag = "error message = '";
+  if (const auto at = desc.find(tag); at != std::string::npos) {
+    const auto end = desc.find('\'', at + tag.size());
+    desc = desc.substr(at + tag.size(), end == std::string::npos ? std::string::npos : end - at - tag.size());
+  }
+  if (const auto nl = desc.find('\n'); nl != std::string::npos) desc.resize(nl);
+  return desc;
+}
+
+[[noreturn]] void fail(const std::string& what) {
+  const std::string why = innermost_error();
+  throw RuntimeFailure("HDF5: " + what + " failed" + (why.empty() ? "" : " (" + why + ")"));
+}
 hid_t checked(hid_t id, const std::string& what) {
-  if (id < 0) throw RuntimeFailure("HDF5: " + what + " failed");
+  if (id < 0) fail(what);
   return id;
 }
 void checked_status(herr_t status, const std::string& what) {
-  if (status < 0) throw RuntimeFailure("HDF5: " + what + " failed");
+  if (status < 0) fail(what);
 }
 }  // namespace
 
@@ -17,13 +54,61 @@ Object::Object(hid_t id, herr_t (*closer)(hid_t), const std::string& what) : id_
 Object::~Object() {
   if (id_ >= 0) closer_(id_);
 }
+void Object::close(const std::string& what) {
+  const hid_t id = id_;
+  id_ = -1;  // a failed close is not retried by the destructor
+  checked_status(closer_(id), what);
+}
 
 Object create_file(const std::string& path) {
+  silence_error_printing();
   return Object(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "creating " + path);
 }
 Object open_file_readonly(const std::string& path) {
+  silence_error_printing();
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) throw InputError(path, "", "no such file");
+  if (!S_ISREG(st.st_mode)) throw InputError(path, "", "is not a regular file; allowed: an HDF5 file written by vgas");
+  if (H5Fis_hdf5(path.c_str()) <= 0) {  // H5Fis_accessible is HDF5 >= 1.12; Debian 12 has 1.10
+    H5Eclear2(H5E_DEFAULT);
+    throw InputError(path, "", "is not an HDF5 file; allowed: an HDF5 file written by vgas");
+  }
   return Object(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "opening " + path);
 }
+
+void write_file_atomic(const std::string& path, const std::function<void(hid_t)>& fill) {
+  try {
+    AtomicOutput out(path);
+    // The file is built in memory (HDF5's core driver, no backing store) and its image written with
+    // plain, checked POSIX writes. Written by HDF5 straight to disk, a full disk failed inside
+    // H5Fflush/H5Fclose and left HDF5 holding a half-closed file, which it flushed again at exit
+    // and crashed (segfault, seen with a 4 KiB file-size limit). In memory, HDF5 never sees the disk.
+    std::string image;
+    {
+      silence_error_printing();
+      Object fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "H5Pcreate");
+      checked_status(H5Pset_fapl_core(fapl.id(), 1 << 20, 0), "H5Pset_fapl_core");
+      Object file(H5Fcreate(out.temp_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id()), H5Fclose,
+                  "creating " + out.temp_path() + " in memory");
+      fill(file.id());
+      checked_status(H5Fflush(file.id(), H5F_SCOPE_GLOBAL), "flushing");
+      const ssize_t size = H5Fget_file_image(file.id(), nullptr, 0);
+      if (size <= 0) fail("H5Fget_file_image");
+      image.resize(static_cast<std::size_t>(size));
+      if (H5Fget_file_image(file.id(), image.data(), image.size()) != size) fail("H5Fget_file_image");
+      file.close("closing");
+    }
+    out.write(image);
+    out.commit();
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    if (what.rfind("cannot write ", 0) == 0) throw;  // AtomicOutput's own message names the path
+    throw RuntimeFailure("cannot write " + path + ": " + what + "; the previous file (if any) is untouched");
+  }
+}
+
 Object create_group(hid_t parent, const std::string& name) {
   Object plist(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "H5Pcreate");
   checked_status(H5Pset_create_intermediate_group(plist.id(), 1), "H5Pset_create_intermediate_group");
@@ -32,16 +117,21 @@ Object create_group(hid_t parent, const std::string& name) {
 Object open_group(hid_t parent, const std::string& name) {
   return Object(H5Gopen2(parent, name.c_str(), H5P_DEFAULT), H5Gclose, "opening group " + name);
 }
-bool exists(hid_t parent, const std::string& name) { return H5Lexists(parent, name.c_str(), H5P_DEFAULT) > 0; }
+bool exists(hid_t parent, const std::string& name) {
+  const htri_t found = H5Lexists(parent, name.c_str(), H5P_DEFAULT);
+  checked_status(found < 0 ? -1 : 0, "looking up " + name);  // an error is not "absent"
+  return found > 0;
+}
 
 std::vector<std::string> children(hid_t group) {
   std::vector<std::string> names;
-  H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, nullptr,
-             [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
-               static_cast<std::vector<std::string>*>(out)->push_back(name);
-               return 0;
-             },
-             &names);
+  checked_status(H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, nullptr,
+                            [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
+                              static_cast<std::vector<std::string>*>(out)->push_back(name);
+                              return 0;
+                            },
+                            &names),
+                 "listing a group");
   return names;
 }
 
@@ -60,7 +150,11 @@ void write_attr(hid_t obj, const std::string& name, const std::string& value) {
   const std::string padded = value.empty() ? std::string(1, '\0') : value;
   checked_status(H5Awrite(a.id(), type.id(), padded.data()), "writing attribute " + name);
 }
-bool has_attr(hid_t obj, const std::string& name) { return H5Aexists(obj, name.c_str()) > 0; }
+bool has_attr(hid_t obj, const std::string& name) {
+  const htri_t found = H5Aexists(obj, name.c_str());
+  checked_status(found < 0 ? -1 : 0, "looking up attribute " + name);
+  return found > 0;
+}
 double read_attr_double(hid_t obj, const std::string& name) {
   Object a(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose, "opening attribute " + name);
   double v = 0;
@@ -70,19 +164,22 @@ double read_attr_double(hid_t obj, const std::string& name) {
 std::string read_attr_string(hid_t obj, const std::string& name) {
   Object a(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose, "opening attribute " + name);
   Object type(H5Aget_type(a.id()), H5Tclose, "H5Aget_type");
-  std::string s(H5Tget_size(type.id()), '\0');
+  const std::size_t size = H5Tget_size(type.id());
+  if (size == 0) fail("sizing attribute " + name);
+  std::string s(size, '\0');
   checked_status(H5Aread(a.id(), type.id(), s.data()), "reading attribute " + name);
   if (const auto end = s.find('\0'); end != std::string::npos) s.resize(end);
   return s;
 }
 std::vector<std::string> attr_names(hid_t obj) {
   std::vector<std::string> names;
-  H5Aiterate2(obj, H5_INDEX_NAME, H5_ITER_INC, nullptr,
-              [](hid_t, const char* name, const H5A_info_t*, void* out) -> herr_t {
-                static_cast<std::vector<std::string>*>(out)->push_back(name);
-                return 0;
-              },
-              &names);
+  checked_status(H5Aiterate2(obj, H5_INDEX_NAME, H5_ITER_INC, nullptr,
+                             [](hid_t, const char* name, const H5A_info_t*, void* out) -> herr_t {
+                               static_cast<std::vector<std::string>*>(out)->push_back(name);
+                               return 0;
+                             },
+                             &names),
+                 "listing attributes");
   return names;
 }
 
@@ -96,7 +193,9 @@ void write_vector(hid_t group, const std::string& name, const std::vector<double
 std::vector<double> read_vector(hid_t group, const std::string& name) {
   Object d(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose, "opening dataset " + name);
   Object space(H5Dget_space(d.id()), H5Sclose, "H5Dget_space");
-  std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id())));
+  const hssize_t points = H5Sget_simple_extent_npoints(space.id());
+  if (points < 0) fail("sizing dataset " + name);
+  std::vector<double> v(static_cast<std::size_t>(points));
   if (!v.empty())
     checked_status(H5Dread(d.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "reading " + name);
   return v;
