@@ -100,11 +100,15 @@ bool CycleModel::evaluate_cells(const double* y) const {
   for (int j = 0; j < K_; ++j)
     if (!evaluate_cell(y, j, cell_[j])) return false;
   // Heat flux at the interior nodes: conduction through the two half cells in series (a cold dense
-  // cluster beside a hot dilute gas), plus the density-gradient term with the mean of mu n.
+  // cluster beside a hot dilute gas), plus the density-gradient term with mu n of the cell the heat
+  // leaves (donor cell): that term does not vanish with the temperature difference, so with a mean
+  // of mu n a hot neighbour's mu drained a cell already at T -> 0 (measured: ln T to -600 in the
+  // cell under the free top of an n = 10 bed, and CVODE stopped).
   for (int i = 1; i < K_; ++i) {
     const CellState &a = cell_[i - 1], &b = cell_[i];
     const double resistance = 0.5 * dM_[i - 1] / a.conductance + 0.5 * dM_[i] / b.conductance;
-    q_[i] = -(b.T - a.T) / resistance - 0.5 * (a.mu_n + b.mu_n) * (b.n - a.n) / Mn_[i];
+    const double donor_mu_n = b.n < a.n ? a.mu_n : b.mu_n;  // -mu dn/dz > 0: heat goes up, out of a
+    q_[i] = -(b.T - a.T) / resistance - donor_mu_n * (b.n - a.n) / Mn_[i];
   }
   return true;
 }

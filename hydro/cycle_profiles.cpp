@@ -38,13 +38,19 @@ void CycleProfiles::add(const double* y, double phase) {
     ++s->samples;
     for (int j = 0; j < K; ++j) {
       const double u = 0.5 * (y[CycleModel::u_index(j)] + y[CycleModel::u_index(j + 1)]);
-      // The bins the cell overlaps, each getting its share of the cell's disks.
-      const int b0 = std::max(0, int(std::floor((z[j] - z_lo_) / dz_)));
-      const int b1 = std::min(bins_ - 1, int(std::floor((z[j + 1] - z_lo_) / dz_)));
+      // The bins the cell overlaps, each getting its share of the cell's disks. An edge past the
+      // piston's lowest position or the lid (by the integrator's tolerance) is clamped to the range,
+      // so every set holds all the disks.
+      const double z_hi = z_lo_ + bins_ * dz_;
+      const double a = std::clamp(z[j], z_lo_, z_hi), c = std::clamp(z[j + 1], z_lo_, z_hi);
+      const double per_length = model_.cell_mass()[j] / std::max(c - a, 1e-12 * dz_);
+      const int b0 = std::min(bins_ - 1, int(std::floor((a - z_lo_) / dz_)));
+      const int b1 = std::min(bins_ - 1, int(std::floor((c - z_lo_) / dz_)));
       for (int b = b0; b <= b1; ++b) {
-        const double lo = z_lo_ + b * dz_, overlap = std::min(z[j + 1], lo + dz_) - std::max(z[j], lo);
+        const double lo = z_lo_ + b * dz_;
+        const double overlap = c > a ? std::min(c, lo + dz_) - std::max(a, lo) : 1e-12 * dz_;
         if (overlap <= 0) continue;
-        const double w = n[j] * overlap / dz_;
+        const double w = per_length * overlap / dz_;
         s->n[b] += w;
         s->nT[b] += w * T[j];
         s->nu[b] += w * u;
