@@ -1,7 +1,7 @@
 // Hard cases of the cycle-resolved continuum model: each reaches its periodic state with the
 // balance laws holding and finite, positive fields, or stops saying why (never a crash, a hang or
-// a silent NaN). Dense slabs at n >= 8 are the known failure: the result is then the steady
-// model's, flagged incomplete, with the integrator's reason.
+// a silent NaN). Where the integration fails the result is the steady model's, flagged
+// incomplete, with the integrator's reason.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -77,15 +77,14 @@ TEST_CASE("Cycle hard: sine waveform without gravity (n = 4)", "[hydro][hard]") 
   check_periodic(run({"piston.waveform=sine", "gravity.g=0", "grains.layers=4"}));
 }
 
-TEST_CASE("Cycle hard: a dense slab (n = 10) completes or says why, keeping the steady fields", "[hydro][hard]") {
-  const Result r = run({"grains.layers=10"});
-  if (r.complete) {
-    check_periodic(r);
-  } else {
-    CHECK(r.messages.at("stopped").find("cycle-resolved model failed") != std::string::npos);
-    CHECK(r.messages.at("model").find("steady") != std::string::npos);
-    CHECK(std::isfinite(r.get("P").value));
-  }
+TEST_CASE("Cycle hard: a dense bed (n = 10) reaches its periodic state", "[hydro][hard]") {
+  // Failed in CVODE until the density-gradient heat flux took the donor cell's mu (cycle_model.cpp).
+  check_periodic(run({"grains.layers=10"}));
+}
+
+TEST_CASE("Cycle hard: a nearly perfectly inelastic slab (r = 0.1, n = 3, sine, 5 mm stroke)", "[hydro][hard]") {
+  check_periodic(run({"restitution.law=constant", "restitution.r=0.1", "grains.layers=3", "piston.waveform=sine",
+                      "piston.stroke=0.005", "box.gap=0.2"}));
 }
 
 TEST_CASE("Cycle hard: a cancelled solve stops between cycles and says so", "[hydro][hard]") {
