@@ -160,8 +160,11 @@ WallContact CycleIntegrator::settle_contacts(double t, std::vector<double>& y, W
 bool CycleIntegrator::catch_missed_impacts(double t, std::vector<double>& y, WallContact& contact,
                                           CycleTotals& totals) const {
   // A free edge that left its wall with a gap of exactly zero can cross it unseen by the root
-  // finder (a root function zero at the start of a stretch is inactive until it leaves zero).
-  const double slack = 1e-9 * options_.height_scale;
+  // finder (a root function zero at the start of a stretch is inactive until it leaves zero). The
+  // slack is far above the integrator's error: at a sample time the state is interpolated, and a
+  // slack of 1e-9 of the box booked spurious impacts there (measured: the measured cycle then
+  // differed from the periodic one, momentum balance off by 1.6% at n = 2, 15 Hz, r = 0.7).
+  const double slack = 100 * options_.tolerance * options_.height_scale;
   bool any = false;
   if (!contact.piston && y[0] < piston_position(model_.piston(), t) - slack) {
     const double J = model_.impact_piston(t, y.data());
