@@ -147,10 +147,24 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   Result r;
   r.level = "hydro";
   r.scene = scene;
-  // The stated error of each average: its change from the cycle before (how periodic the state is;
-  // the discretisation error is measured apart, by refining, in docs/hydro.md).
   const CycleAverages now = cycle_averages(c, L, span, M_total), before = cycle_averages(previous, L, span, M_total);
-  auto est = [](double a, double b) { return Estimate{a, std::abs(a - b)}; };
+  // The integration error, measured by how well the discrete balances close once the change of
+  // energy and momentum over the period is accounted for (identities of the scheme).
+  const double weight = M_total * m * scene.gravity_g();
+  const double energy_scale = std::max(std::abs(now.injected), now.losses());
+  const double energy_closure =
+      energy_scale > 0 ? std::abs(now.injected - now.losses() - L * period.energy_change / span) / energy_scale : 0.0;
+  const double momentum_scale = std::max({weight, std::abs(now.P), std::abs(now.piston_force)});
+  const double momentum_closure =
+      momentum_scale > 0 ? std::abs(now.piston_force - now.P - weight - period.momentum_change / span) / momentum_scale
+                         : 0.0;
+  // The stated error of each average: its change from the previous period (how periodic the state
+  // is), or the integration error, whichever is larger; the discretisation error is measured apart,
+  // by refining (docs/hydro.md).
+  const double integration_rel = std::max(energy_closure, momentum_closure);
+  auto est = [integration_rel](double a, double b) {
+    return Estimate{a, std::max(std::abs(a - b), integration_rel * std::abs(a))};
+  };
   r.observables[obs::pressure] = est(now.P, before.P);
   r.observables[obs::piston_force] = est(now.piston_force, before.piston_force);
   r.observables[obs::lid_rate] = est(now.lid_rate, before.lid_rate);
@@ -166,16 +180,11 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   const double P = now.P, piston_force = now.piston_force, injected = now.injected, losses = now.losses();
 
   auto& d = r.diagnostics;
-  const double energy_scale = std::max(std::abs(injected), losses);
-  // Over the periodic cycle: in = out (the state repeats), and in - out = dE/tau (the scheme).
+  // Over the periodic cycle: in = out and F_p = P + N m g / L (the state repeats).
   d["energy_balance_rel"] = energy_scale > 0 ? std::abs(injected - losses) / energy_scale : 0.0;
-  d["energy_closure_rel"] =
-      energy_scale > 0 ? std::abs(injected - losses - L * period.energy_change / span) / energy_scale : 0.0;
-  const double weight = M_total * m * scene.gravity_g();
-  const double momentum_scale = std::max({weight, std::abs(P), std::abs(piston_force)});
+  d["energy_closure_rel"] = energy_closure;
   d["momentum_balance_rel"] = momentum_scale > 0 ? std::abs(piston_force - P - weight) / momentum_scale : 0.0;
-  d["momentum_closure_rel"] =
-      momentum_scale > 0 ? std::abs(piston_force - P - weight - period.momentum_change / span) / momentum_scale : 0.0;
+  d["momentum_closure_rel"] = momentum_closure;
   d["lid_weight_share"] = weight > 0 ? P / weight : 0.0;
   d["periodic_residual"] = stats.residual;
   d["periodic_observable_change"] = stats.observable_change;
