@@ -1,5 +1,6 @@
 // Outputs that cannot lose data (core/output_file.hpp, core/result_io.hpp; issue 14): refused
 // targets, atomic replacement, a full disk simulated by a file-size limit in a forked child.
+#include "tests/support/temp_dir.hpp"
 #include <catch2/catch.hpp>
 #include <fcntl.h>
 #include <sys/resource.h>
@@ -26,22 +27,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& tag)
-      : path(fs::temp_directory_path() / ("vgas_output_test_" + tag + "_" + std::to_string(::getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::vector<std::string> files() const {
-    std::vector<std::string> out;
-    for (auto& e : fs::directory_iterator(path)) out.push_back(e.path().filename().string());
-    std::sort(out.begin(), out.end());
-    return out;
-  }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-};
+using vgas_test::TempDir;
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

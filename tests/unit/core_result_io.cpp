@@ -1,4 +1,5 @@
 // HDF5 and JSON round trips of a Result (DESIGN.md "Results and files"; core/result_io.hpp).
+#include "tests/support/temp_dir.hpp"
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -20,21 +21,7 @@ namespace {
 
 const double nan = std::numeric_limits<double>::quiet_NaN();
 
-// A fresh directory per test, removed at the end.
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& tag)
-      : path(fs::temp_directory_path() / ("vgas_core_test_" + tag + "_" + std::to_string(::getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::vector<std::string> files() const {
-    std::vector<std::string> out;
-    for (auto& e : fs::directory_iterator(path)) out.push_back(e.path().filename().string());
-    return out;
-  }
-};
+using vgas_test::TempDir;
 
 bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 bool same(const std::vector<double>& a, const std::vector<double>& b) {
