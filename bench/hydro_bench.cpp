@@ -89,7 +89,24 @@ int run_hydro(const BenchOptions& options) {
     fmt::print("    {:8.3f} s wall (median of {}); {} cycles, {} steps per cycle, path {}; P = {:.5g} N/m\n", s[s.size() / 2],
                s.size(), r.diagnostics.at("cycles"), r.diagnostics.at("steps_per_cycle"), r.messages.at("solver_path"),
                r.get("P").value);
+    // Warm-started from the periodic state at 19 Hz, as along a scan's frequency sweep.
+    std::vector<double> ws;
+    Result w;
+    const Result from19 = hydro::solve(default_scene({"hydro.cells=200", "hydro.model=cycle", "piston.frequency=19"}),
+                                       RunControl{}, quiet);
+    RunControl warm;
+    warm.previous = &from19;
+    for (int k = 0; k < (options.quick ? 1 : 3); ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      w = hydro::solve(default_scene({"hydro.cells=200", "hydro.model=cycle"}), warm, quiet);
+      ws.push_back(seconds_since(t0));
+    }
+    std::sort(ws.begin(), ws.end());
+    fmt::print("    {:8.3f} s wall warm-started from the 19 Hz periodic state (median of {}); {} cycles\n",
+               ws[ws.size() / 2], ws.size(), w.diagnostics.at("cycles"));
     out["cycle_solve_s"] = s[s.size() / 2];
+    out["cycle_warm_solve_s"] = ws[ws.size() / 2];
+    out["cycle_warm_cycles"] = w.diagnostics.at("cycles");
     out["cycle_cycles"] = r.diagnostics.at("cycles");
     out["cycle_steps_per_cycle"] = r.diagnostics.at("steps_per_cycle");
   }

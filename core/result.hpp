@@ -73,6 +73,9 @@ struct Result {
   std::map<std::string, std::string> messages;  // e.g. "stopped": why a run ended early
   Cost cost;
   bool complete = true;
+  // A level's own solver state, for warm-starting a neighbouring scene of a scan (in memory only,
+  // never written). Hydro, cycle-resolved: the periodic state at piston phase 0 and its drive speed.
+  std::vector<double> warm_state;
 
   Estimate get(const std::string& name) const {
     auto it = observables.find(name);

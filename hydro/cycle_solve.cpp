@@ -52,9 +52,19 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
   return y[j - 1] + (at - x[j - 1]) / (x[j] - x[j - 1]) * (y[j] - y[j - 1]);
 }
 
-// The starting state on the model's grid (the steady solver may have regridded), at rest.
-std::vector<double> initial_state(const CycleModel& model, const MassGrid& grid, const CycleStart& start) {
+// The starting state on the model's grid (the steady solver may have regridded), at rest; or the
+// periodic state of the neighbouring scene, its velocities scaled to this piston speed V and its
+// temperatures by (V / V_previous)^2 (the exact scaling at g = 0, constant r; a guess otherwise).
+std::vector<double> initial_state(const CycleModel& model, const MassGrid& grid, const CycleStart& start, double V) {
   const int K = model.cells();
+  const auto& prev = start.previous_periodic;
+  if (prev.size() == std::size_t(model.size()) + 1 && prev.back() > 0 && V > 0) {
+    const double ratio = V / prev.back(), log_T_shift = 2.0 * std::log(ratio);
+    std::vector<double> y(prev.begin(), prev.end() - 1);
+    for (int i = 0; i <= K; ++i) y[CycleModel::u_index(i)] *= ratio;
+    for (int j = 0; j < K; ++j) y[CycleModel::theta_index(j)] += log_T_shift;
+    return y;
+  }
   if (start.s.size() < 2 || start.z.size() != start.s.size() || start.T.size() != start.s.size())
     throw RuntimeFailure("hydro (cycle-resolved): the starting state is incomplete");
   std::vector<double> z(K + 1), T(K);
@@ -134,7 +144,8 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
     return std::nullopt;
   };
   const double t0 = phase_zero_time(scene);
-  std::vector<double> S = initial_state(model, grid, start);
+  const bool warm = start.previous_periodic.size() == std::size_t(model.size()) + 1;
+  std::vector<double> S = initial_state(model, grid, start, scene.piston_speed());
   WallContact contact{};
   PeriodicSolver periodic(model, integrator, t0, tau, po);
   const PeriodicStats stats = periodic.solve(S, contact);
@@ -159,12 +170,13 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
       momentum_scale > 0 ? std::abs(now.piston_force - now.P - weight - period.momentum_change / span) / momentum_scale
                          : 0.0;
   // The stated error of each average: its change from the previous period (how periodic the state
-  // is), or the integration error, whichever is larger; the discretisation error is measured apart,
-  // by refining (docs/hydro.md).
-  const double integration_rel = std::max(energy_closure, momentum_closure);
-  auto est = [integration_rel](double a, double b) {
-    return Estimate{a, std::max(std::abs(a - b), integration_rel * std::abs(a))};
-  };
+  // is), the integration error, or the tolerance the periodic state was asked for, whichever is
+  // largest. The last is not idle: the one-cycle map carries the integrator's noise, so two starts
+  // (cold, or warm along a scan's f) end on periodic states whose averages differ by up to 5e-5
+  // relative; without this floor 3 of 176 such pairs differed by more than 3 combined errors (up
+  // to 7). The discretisation error is measured apart, by refining (docs/hydro.md).
+  const double floor_rel = std::max({energy_closure, momentum_closure, po.tolerance});
+  auto est = [floor_rel](double a, double b) { return Estimate{a, std::max(std::abs(a - b), floor_rel * std::abs(a))}; };
   r.observables[obs::pressure] = est(now.P, before.P);
   r.observables[obs::piston_force] = est(now.piston_force, before.piston_force);
   r.observables[obs::lid_rate] = est(now.lid_rate, before.lid_rate);
@@ -214,7 +226,7 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   r.messages["validity"] = knudsen_validity(mean.z, Kn) + " (time-averaged, n-weighted)";
   r.messages["model"] = "cycle-resolved (moving piston, walls that push but never pull)";
   r.messages["solver_path"] = stats.path;
-  r.messages["initial_state"] = start.from;
+  r.messages["initial_state"] = warm ? "the periodic state of the previous scene (scaled to this piston speed)" : start.from;
   if (stats.period_doubling)
     r.messages["period_doubling"] = fmt::format(
         "the state repeats every second cycle (observables change by {:.3g} over two cycles, {:.3g} over one); "
@@ -231,6 +243,10 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
     for (double t : period.times) ts.t.push_back(t - t0);
     ts.value["phase"] = period.profiles->sample_phases();
     ts.value["z_cm"] = period.profiles->centre_of_mass();
+  }
+  if (stats.converged) {
+    r.warm_state = S;
+    r.warm_state.push_back(scene.piston_speed());
   }
   r.cost.steps = stats.work.steps + c.steps;
   r.cost.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();

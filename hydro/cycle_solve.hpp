@@ -14,6 +14,9 @@ struct CycleStart {
   std::vector<double> z;  // node heights, at piston phase 0
   std::vector<double> T;  // node temperatures
   std::string from;       // what it is, for the Result's messages
+  // The periodic state of a neighbouring scene (same bed and grid), at phase 0, with its piston
+  // speed (the last element): when given, the start; z, T above are the fallback.
+  std::vector<double> previous_periodic;
 };
 
 Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const CycleStart& start);

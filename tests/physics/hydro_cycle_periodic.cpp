@@ -55,6 +55,32 @@ TEST_CASE("Cycle model: without gravity and with constant r, P scales exactly as
   CHECK(theta == Approx(2.0).margin(1e-3));
 }
 
+TEST_CASE("Cycle model: a warm start from the neighbouring frequency reaches the same periodic state", "[hydro][physics]") {
+  // Along a scan the periodic state of f = 28 Hz starts the solve at 30 Hz (n = 1, 200 cells): cold
+  // and warm solves must agree within their stated errors (3 combined standard errors), the warm one
+  // in no more cycles.
+  Progress progress;
+  auto scene = [](double f) {
+    return default_scene({"hydro.model=cycle", "grains.layers=1", "piston.frequency=" + std::to_string(f)});
+  };
+  const Result neighbour = hydro::solve(scene(28), RunControl{}, progress);
+  REQUIRE(neighbour.complete);
+  REQUIRE(!neighbour.warm_state.empty());
+  RunControl warm_control;
+  warm_control.previous = &neighbour;
+  const Result cold = hydro::solve(scene(30), RunControl{}, progress);
+  const Result warm = hydro::solve(scene(30), warm_control, progress);
+  REQUIRE(cold.complete);
+  REQUIRE(warm.complete);
+  CHECK(warm.messages.at("initial_state").find("previous scene") != std::string::npos);
+  CHECK(warm.diagnostics.at("cycles") <= cold.diagnostics.at("cycles"));
+  for (const char* name : {"P", "piston_force", "T_bed", "N_c"}) {
+    const Estimate a = cold.get(name), b = warm.get(name);
+    INFO(name << ": cold " << a.value << " +- " << a.stderr_ << ", warm " << b.value << " +- " << b.stderr_);
+    CHECK(std::abs(a.value - b.value) <= 3.0 * std::hypot(a.stderr_, b.stderr_));
+  }
+}
+
 TEST_CASE("Cycle model: doubling the cells changes P by less than 1%", "[hydro][physics]") {
   const Result coarse = run({"hydro.cells=50"}), fine = run({"hydro.cells=100"});
   REQUIRE(coarse.complete);
