@@ -9,6 +9,7 @@
 
 #include "core/errors.hpp"
 #include "core/kinetic.hpp"
+#include "core/steady_state.hpp"
 #include "hydro/constitutive.hpp"
 #include "hydro/cycle_solve.hpp"
 #include "hydro/hydro_model.hpp"
@@ -75,6 +76,7 @@ Result rest_state(const Scene& scene) {
 Result solve(const Scene& scene, const RunControl& control, Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
   reject_unsupported(scene);
+  require_steady_state_possible(scene, "continuum");
   progress.set_total(1, "solve");
   if (scene.piston.stroke == 0.0) {
     Result r = rest_state(scene);

@@ -51,3 +51,35 @@ TEST_CASE("hard cases end cleanly at every level", "[hard][levels][slow]") {
       }
     }
 }
+
+TEST_CASE("an elastic bed under a moving piston is refused by every level, naming the key", "[hard][levels]") {
+  // Nothing dissipates: the bed heats without bound, so no level has a steady state to report
+  // (before: particles and DSMC said complete, with a P growing tenfold as the run lengthened).
+  const std::vector<std::string> elastic{"restitution.law=constant", "restitution.r=1", "gravity.g=0",
+                                         "run.cycles=10", "run.batches=5", "run.transient=0"};
+  for (const std::string level : {"particles", "dsmc", "hydro"}) {
+    INFO(level);
+    Progress quiet;
+    try {
+      compare::solver_for(level)(default_scene(elastic), RunControl{}, quiet);
+      FAIL("an elastic bed under a moving piston was run");
+    } catch (const InputError& e) {
+      CHECK(std::string(e.what()).find("restitution") != std::string::npos);
+      CHECK(std::string(e.what()).find("nothing dissipates") != std::string::npos);
+    }
+  }
+  // Any loss makes a steady state possible again: an inelastic lid, or rough disks with |r_t| < 1.
+  for (const auto& extra : std::vector<std::vector<std::string>>{{"wall_restitution.law=constant", "wall_restitution.r=0.9"},
+                                                                  {"rotation.tangential=0.5"}}) {
+    std::vector<std::string> o = elastic;
+    o.insert(o.end(), extra.begin(), extra.end());
+    Progress quiet;
+    const Result r = compare::solver_for("particles")(default_scene(o), RunControl{}, quiet);
+    CHECK(r.get("P").known());
+  }
+  // And a piston at rest has its equilibrium.
+  std::vector<std::string> at_rest = elastic;
+  at_rest.push_back("piston.stroke=0");
+  Progress quiet;
+  CHECK_NOTHROW(compare::solver_for("particles")(default_scene(at_rest), RunControl{}, quiet));
+}
