@@ -41,7 +41,7 @@ double Scene::knudsen_estimate() const {
   const double d = grains.diameter;
   const double number_density = disk_count() / (box.width * lid_height());
   const double nu = area_fraction();
-  const double mean_free_path = 1.0 / (std::sqrt(8.0) * number_density * d * pair_correlation(nu));
+  const double mean_free_path = enskog_mean_free_path(number_density, d, pair_correlation(nu));
   return mean_free_path / lid_height();
 }
 

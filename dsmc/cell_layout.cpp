@@ -46,8 +46,7 @@ BinState bin_state(const DensityHistogram& h, int b, const LayoutKnobs& k) {
   const double sims = h.mean_count(b);
   if (sims <= 0) return {0.0, inf, inf};
   const double n = sims * k.weight / (k.width * h.bin_width());
-  const double nu = std::min(area_fraction_of(n, k.diameter), chi_area_fraction_cap);
-  const double mfp = 1.0 / (std::sqrt(8.0) * n * k.diameter * pair_correlation(nu));  // PHYSICS.md §4
+  const double mfp = enskog_mean_free_path(n, k.diameter, capped_pair_correlation(area_fraction_of(n, k.diameter)));
   const double T = 0.5 * k.mass * h.mean_v2(b);
   const double scale = k.gravity > 0 ? T / (k.mass * k.gravity) : inf;
   return {sims, mfp, scale};
@@ -92,9 +91,9 @@ double shortest_collision_time(const DensityHistogram& h, const std::vector<doub
     for (int i = a; i < b; ++i) sims += h.mean_count(i), v2 += h.mean_count(i) * h.mean_v2(i);
     if (sims <= 0 || b <= a) continue;
     const double n = sims * k.weight / (k.width * (b - a) * dz);
-    const double nu = std::min(area_fraction_of(n, k.diameter), chi_area_fraction_cap);
     const double T = 0.5 * k.mass * v2 / sims;
-    const double rate = 2.0 * n * k.diameter * pair_correlation(nu) * std::sqrt(std::numbers::pi * T / k.mass);
+    const double chi = capped_pair_correlation(area_fraction_of(n, k.diameter));
+    const double rate = 2.0 * n * k.diameter * chi * std::sqrt(std::numbers::pi * T / k.mass);
     if (rate > 0) best = std::min(best, 1.0 / rate);
   }
   return best;

@@ -24,9 +24,6 @@
 
 namespace vgas::dsmc {
 
-// Cap of the area fraction used in chi, below random close packing where chi diverges (PHYSICS.md §4).
-inline constexpr double chi_area_fraction_cap = 0.81;
-
 inline double norm(double a, double b) { return std::sqrt(a * a + b * b); }
 
 struct CollisionTally {
@@ -108,8 +105,7 @@ double EnskogCollider<Law, Spin>::cell_moments(const ParticleArrays& p, const Ce
     double count = 0, open = 0;
     for (int k : grid.rows_in_reach(row)) count += reach_count_[k * cols + col], open += reach_area_[k * cols + col];
     const double smooth = open > 0 ? weight * count / open : 0.0;
-    const double nu = std::min(area_fraction_of(smooth, d_), chi_area_fraction_cap);
-    chi_[c] = pair_correlation(nu);
+    chi_[c] = capped_pair_correlation(area_fraction_of(smooth, d_));
     if (n >= rate_min_count_) {  // the square of the rate: one square root at the end, not per cell
       const double T_over_m = 0.5 * sum2 / (n - 1);  // per degree of freedom
       const double r = 2.0 * smooth * d_ * chi_[c];

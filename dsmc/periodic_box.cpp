@@ -58,7 +58,7 @@ PeriodicBox::PeriodicBox(const PeriodicBoxSpec& spec)
 }
 
 double PeriodicBox::chi() const {
-  return pair_correlation(std::min(area_fraction_of(density_, spec_.diameter), chi_area_fraction_cap));
+  return capped_pair_correlation(area_fraction_of(density_, spec_.diameter));
 }
 
 double PeriodicBox::momentum_x() const {

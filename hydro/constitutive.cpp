@@ -40,7 +40,7 @@ double GranularGas::area_fraction(double n) const { return area_fraction_of(n, d
 
 double GranularGas::pressure(double n, double T) const {
   const double nu = area_fraction(n);
-  return n * T * (1.0 + restitution_.pressure_factor(T) * nu * pair_correlation(nu));
+  return enskog_pressure(n, T, nu, restitution_.pressure_factor(T));
 }
 
 double GranularGas::number_density(double p, double T) const {
@@ -51,11 +51,11 @@ double GranularGas::number_density(double p, double T) const {
   const double to_n = 4.0 / (std::numbers::pi * diameter_ * diameter_);
   if (!(a > 0)) return 0.0;
   const double nuf = freezing_fraction, nuc = random_close_packing;
-  auto lhs = [c](double nu) { return nu * (1.0 + c * nu * pair_correlation(nu)); };
+  auto lhs = [c](double nu) { return nu * enskog_compressibility(nu, c); };
   if (a >= lhs(nuf)) {
     // Above freezing chi = C / (nu_c - nu): with delta = nu_c - nu the equation is the quadratic
     // (1 - cC) delta^2 + (a - nu_c + 2 c C nu_c) delta - c C nu_c^2 = 0, solved without cancellation.
-    const double C = pair_correlation(nuf) * (nuc - nuf);
+    const double C = dense_chi_coefficient();
     const double A = 1.0 - c * C, B = a - nuc + 2.0 * c * C * nuc, Cq = -c * C * nuc * nuc;
     const double disc = std::sqrt(B * B - 4.0 * A * Cq);
     // The positive root; B > 0 here (a >= lhs(nu_f) > nu_c), so use the form without cancellation.
@@ -65,12 +65,10 @@ double GranularGas::number_density(double p, double T) const {
     return to_n * (nuc - delta);
   }
   // Below freezing: safeguarded Newton on [0, nu_f] with the analytic derivative of
-  // nu + c nu^2 chi_H(nu), chi_H = (1 - 7 nu/16)/(1 - nu)^2, from the second-virial guess.
+  // nu + c nu^2 chi_H(nu) (chi_H: Henderson's chi, core/kinetic.hpp), from the second-virial guess.
   double lo = 0, hi = nuf, nu = std::min(2.0 * a / (1.0 + std::sqrt(1.0 + 4.0 * c * a)), 0.9 * nuf);
   for (int it = 0; it < 60; ++it) {
-    const double om = 1.0 - nu;
-    const double chi = (1.0 - 7.0 * nu / 16.0) / (om * om);
-    const double dchi = (-7.0 / 16.0 * om + 2.0 * (1.0 - 7.0 * nu / 16.0)) / (om * om * om);
+    const double chi = henderson_chi(nu), dchi = henderson_chi_slope(nu);
     const double f = nu * (1.0 + c * nu * chi) - a;
     if (f > 0) hi = nu; else lo = nu;
     const double df = 1.0 + c * (2.0 * nu * chi + nu * nu * dchi);
@@ -85,7 +83,7 @@ double GranularGas::number_density(double p, double T) const {
 }
 
 double GranularGas::mean_free_path(double n) const {
-  return 1.0 / (std::sqrt(8.0) * n * diameter_ * pair_correlation(area_fraction(n)));
+  return enskog_mean_free_path(n, diameter_, pair_correlation(area_fraction(n)));
 }
 
 LocalTransport GranularGas::transport(double n, double T) const {
