@@ -299,26 +299,7 @@ template <class E>
   const double lo = a.row > 0 ? grid_.row_bottom(a.row) : -inf;
   const double hi = a.row + 1 < grid_.rows() ? grid_.row_bottom(a.row + 1) : inf;
   int dir = 0;
-  double tz = inf;
-  if constexpr (Flight::has_gravity) {
-    // z(tau) = za + vza tau - g tau^2 / 2. Up through hi if the apex gets there, else down through
-    // lo (roots in the cancellation-free forms; a disk on an edge it has just crossed is handled
-    // by the signs, so there is no zero-time loop).
-    const double g = flight_.g;
-    const double rise = hi - za;  // +inf in the top row
-    const double disc_up = vza * vza - 2.0 * g * rise;
-    if (vza > 0 && std::isfinite(hi) && disc_up >= 0) {
-      tz = std::max(rise, 0.0) * 2.0 / (vza + std::sqrt(disc_up));
-      dir = 1;
-    } else if (std::isfinite(lo)) {
-      const double disc_down = vza * vza + 2.0 * g * (za - lo);
-      tz = (vza + std::sqrt(std::max(disc_down, 0.0))) / g;
-      dir = -1;
-    }
-  } else {
-    if (vza > 0 && std::isfinite(hi)) tz = std::max((hi - za) / vza, 0.0), dir = 1;
-    else if (vza < 0 && std::isfinite(lo)) tz = std::max((lo - za) / vza, 0.0), dir = -1;
-  }
+  const double tz = flight_.row_exit(za, vza, lo, hi, dir);
   if (tx <= tz) {
     p.t_cross = now_ + tx;
     p.cross = kx;
