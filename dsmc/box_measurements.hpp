@@ -1,13 +1,14 @@
 #pragma once
 // What a DSMC run of the vibrated box measures (PHYSICS.md §3), in REAL-disk units: every simulated
-// total is multiplied by the weight W = N / N_sim. Per-cycle totals give batch means over whole
-// cycles (lid rate, impulse, pressure, piston force, powers, T_total, the balances); profiles,
+// total is multiplied by the weight W = N / N_sim. Per-cycle totals go to core's CycleLedger (lid
+// rate, impulse, pressure, piston force, powers, T_total, the balances, as at the particle level); profiles,
 // snapshots, time series and clustering are kept only when the scene's [measure] lists them
 // (profiles are always accumulated on a coarse internal grid for T_bed).
 #include <optional>
 #include <vector>
 
 #include "core/batch_means.hpp"
+#include "core/cycle_ledger.hpp"
 #include "core/profile_grid.hpp"
 #include "core/result.hpp"
 #include "dsmc/particle_arrays.hpp"
@@ -15,8 +16,8 @@
 
 namespace vgas::dsmc {
 
-// One cycle's totals in simulated-disk units.
-struct CycleTotals {
+// One cycle's totals in simulated-disk units (the ledger gets them times the weight W).
+struct SimulatedCycleTotals {
   WallTally walls;
   double disk_loss = 0;         // J
   double kinetic_integral = 0;  // time integral of the translational kinetic energy (J s)
@@ -27,10 +28,10 @@ struct CycleTotals {
 
 class BoxMeasurements {
  public:
-  BoxMeasurements(const Scene& scene, double weight, int sim_disks);
+  BoxMeasurements(const Scene& scene, double weight);
 
-  void add_cycle(const CycleTotals& c);
-  std::size_t cycles() const { return lid_impulse_.size(); }
+  void add_cycle(const SimulatedCycleTotals& c);
+  std::size_t cycles() const { return ledger_.cycles(); }
   Estimate pressure() const;  // so far, for the rel_error stopping rule
 
   // A sampling instant for profiles / T_bed standing for `weight_time` seconds.
@@ -44,11 +45,9 @@ class BoxMeasurements {
  private:
   const Scene& scene_;
   double weight_;
-  int sim_disks_;
   bool user_profiles_;
   ProfileAccumulator profiles_;
-  CycleSeries lid_impulse_, lid_hits_, piston_impulse_, piston_work_, loss_disks_, loss_lid_, loss_piston_,
-      kinetic_integral_, momentum_change_, energy_change_, duration_;
+  CycleLedger ledger_;
   CycleSeries cluster_contrast_, cluster_quarter_;
 };
 

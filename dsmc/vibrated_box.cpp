@@ -4,17 +4,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 
 #include "core/errors.hpp"
 #include "core/kinetic.hpp"
+#include "core/stopping_rule.hpp"
 
 namespace vgas::dsmc {
 
 namespace {
 
-constexpr double inf = std::numeric_limits<double>::infinity();
 // At most this many times steps_per_period steps per cycle: a gas collapsing to T -> 0 onto a wall
 // (point disks have no hard core, PHYSICS.md §6) drives the Enskog collision frequency up without
 // bound; beyond the cap the run goes on with a message instead of stalling [choice].
@@ -64,7 +63,7 @@ VibratedBox::VibratedBox(const Scene& scene, const RunControl& control, Progress
       rng_(scene.run.seed),
       histogram_(-0.5 * scene.piston.stroke + 0.5 * scene.grains.diameter, scene.lid_height() - 0.5 * scene.grains.diameter,
                  fine_bins(scene.lid_height() + 0.5 * scene.piston.stroke - scene.grains.diameter, scene.grains.diameter)),
-      measurements_(scene_, weight_, simulated_count(scene)) {
+      measurements_(scene_, weight_) {
   knobs_.cell_per_mfp = scene.dsmc.cell_per_mfp;
   knobs_.min_per_cell = scene.dsmc.min_per_cell;
   knobs_.columns = columns_;
@@ -194,7 +193,7 @@ void VibratedBox::take_snapshot() {
 }
 
 template <bool Gravity, class Law, bool Spin>
-double VibratedBox::step(EnskogCollider<Law, Spin>& collider, CycleTotals& cycle) {
+double VibratedBox::step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals& cycle) {
   streamer_.stream<Gravity, Spin>(p_, t_, dt_, cycle.walls);
   t_ += dt_;
   const VelocitySums v = sorter_.sort<Spin>(p_, *grid_, occ_);
@@ -228,11 +227,10 @@ Result VibratedBox::run_with(const Law& law) {
   collider.set_rate_min_count(scene_.dsmc.min_per_cell);
 
   const int transient = scene_.run.transient;
-  const bool until_precise = scene_.run.rel_error.has_value();
-  const int target = until_precise ? scene_.run.max_cycles : scene_.run.cycles;
+  const StoppingRule rule(scene_, control_, wall_start_);
+  const bool until_precise = rule.until_precise();
   const int batches = scene_.run.batches;
-  progress_.set_total(transient + target, "cycles");
-  const double wall_limit = control_.wall_time ? *control_.wall_time : scene_.run.wall_time ? *scene_.run.wall_time : inf;
+  progress_.set_total(transient + rule.target_cycles(), "cycles");
   const int snapshot_count = scene_.measure.snapshots ? scene_.measure.snapshots->count : 0;
   const int snapshot_spacing = std::max(1, scene_.run.cycles / std::max(snapshot_count, 1));
   next_series_ = 0;
@@ -245,7 +243,7 @@ Result VibratedBox::run_with(const Law& law) {
     const bool snapshot_cycle = measuring_ && snapshot_count > 0 && measured % snapshot_spacing == snapshot_spacing / 2 &&
                                 static_cast<int>(result_.snapshots.size()) < snapshot_count;
     bool snapshot_taken = false;
-    CycleTotals totals;
+    SimulatedCycleTotals totals;
     const double e0 = stored_energy(), p0 = momentum_z();
     const double cycle_end = (cycle + 1) * period_;
     const int samples = scene_.measure.profiles ? 100 : 30;
@@ -279,15 +277,11 @@ Result VibratedBox::run_with(const Law& law) {
         if (gap <= 0.5 * dt_ / period_ + 1e-12) take_snapshot(), snapshot_taken = true;
       }
       if ((steps_ & 255) == 0) {
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
-        if (wall > wall_limit) {
-          result_.messages["stopped"] = fmt::format("wall time limit of {:g} s reached at t = {:.6g} s (cycle {})", wall_limit, t_, cycle);
+        if (const auto why = rule.interruption()) {
+          result_.messages["stopped"] = fmt::format("{} at t = {:.6g} s (cycle {})", *why, t_, cycle);
           stopped = true;
-        } else if (control_.cancelled && control_.cancelled()) {
-          result_.messages["stopped"] = fmt::format("cancelled at t = {:.6g} s (cycle {})", t_, cycle);
-          stopped = true;
+          break;
         }
-        if (stopped) break;
       }
     }
     if (stopped) {
@@ -314,18 +308,7 @@ Result VibratedBox::run_with(const Law& law) {
     if (cycle <= rebuild_every_cycle_until || cycle % rebuild_interval == 0) plan_grid();
     steps_per_cycle_ = steps_for(period_, std::max(cycle_peak, histogram_rate_));
     peak_rate_ = cycle_peak;
-    const int done = cycle - transient;
-    if (done >= target) {
-      if (until_precise) {
-        result_.messages["cap"] = fmt::format("run.max_cycles = {} reached before stderr(P)/P < {:g}",
-                                              scene_.run.max_cycles, *scene_.run.rel_error);
-        result_.diagnostics["rel_error_cap_hit"] = 1;
-      }
-      stopped = true;
-    } else if (until_precise && done >= 2 * batches) {
-      const Estimate P = measurements_.pressure();
-      if (P.known() && std::isfinite(P.stderr_) && P.stderr_ <= *scene_.run.rel_error * std::abs(P.value)) stopped = true;
-    }
+    if (rule.cycles_done(cycle - transient, [&] { return measurements_.pressure(); }, result_)) stopped = true;
   }
   result_.diagnostics["cycles_completed"] = cycle;
   result_.diagnostics["measured_cycles"] = std::max(0, cycle - transient);

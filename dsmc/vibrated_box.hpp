@@ -38,7 +38,7 @@ class VibratedBox {
   Result run_with(const Law& law);
   // One time step of length dt_; returns the peak local collision frequency seen.
   template <bool Gravity, class Law, bool Spin>
-  double step(EnskogCollider<Law, Spin>& collider, CycleTotals& cycle);
+  double step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals& cycle);
   // Steps for `time` seconds of a gas whose peak local collision frequency is `rate`.
   int steps_for(double time, double rate);
 

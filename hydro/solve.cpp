@@ -9,6 +9,7 @@
 
 #include "core/errors.hpp"
 #include "core/kinetic.hpp"
+#include "core/stopping_rule.hpp"
 #include "hydro/constitutive.hpp"
 #include "hydro/cycle_solve.hpp"
 #include "hydro/hydro_model.hpp"
@@ -114,13 +115,8 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
   SolverOptions options;
   options.tolerance = scene.hydro.tolerance;
   // Between rungs of the ladder the solver asks whether to stop: cancelled, or out of wall time.
-  const std::optional<double> wall_time = control.wall_time ? control.wall_time : scene.run.wall_time;
-  options.should_stop = [&control, wall_time, start]() -> std::optional<std::string> {
-    if (control.cancelled && control.cancelled()) return std::string("cancelled");
-    if (wall_time && std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > *wall_time)
-      return fmt::format("out of wall time ({:g} s)", *wall_time);
-    return std::nullopt;
-  };
+  const StoppingRule rule(scene, control, start);
+  options.should_stop = [&rule]() { return rule.interruption(); };
   SolverStats stats;
   {
     SteadySolver solver(model, options);

@@ -28,7 +28,7 @@
 #include "core/solver.hpp"
 #include "particles/cell_grid.hpp"
 #include "particles/collision_rules.hpp"
-#include "particles/cycle_record.hpp"
+#include "core/cycle_ledger.hpp"
 #include "particles/event_tree.hpp"
 #include "particles/flight_policy.hpp"
 #include "particles/initial_state.hpp"
@@ -176,7 +176,7 @@ class Engine {
   RunSchedule schedule_;
   ZenoGuard guard_;
   CycleTotals cycle_;
-  CycleRecord record_;
+  CycleLedger ledger_;
   double sums_t_ = 0, kinetic_ = 0, vz_sum_ = 0;  // running translational E_kin and sum of v_z
   double cycle_start_energy_ = 0, cycle_start_momentum_ = 0;
   std::optional<ProfileAccumulator> profiles_;  // asked-for profiles, or the internal T_bed grid

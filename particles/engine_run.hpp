@@ -6,6 +6,8 @@
 
 #include <ctime>
 
+#include "core/stopping_rule.hpp"
+
 namespace vgas::particles {
 
 // CPU time of the calling thread (s).
@@ -53,11 +55,8 @@ Result Engine<E>::run() {
   }
 
   const int transient = scene_.run.transient;
-  const bool until_precise = scene_.run.rel_error.has_value();
-  const int target = until_precise ? scene_.run.max_cycles : scene_.run.cycles;
-  progress_.set_total(transient + target, "cycles");
-  const double wall_limit = control_.wall_time ? *control_.wall_time
-                            : scene_.run.wall_time ? *scene_.run.wall_time : inf;
+  const StoppingRule rule(scene_, control_, wall_start_);
+  progress_.set_total(transient + rule.target_cycles(), "cycles");
   const int batches = scene_.run.batches;
   const int cycles_per_batch = std::max(1, scene_.run.cycles / batches);
   const int snapshot_count = scene_.measure.snapshots ? scene_.measure.snapshots->count : 0;
@@ -69,9 +68,7 @@ Result Engine<E>::run() {
     while (tree_.top_time() < t_op && !stopped_) {
       process_next();
       if ((events_ & 0xFFFF) == 0) [[unlikely]] {
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
-        if (wall > wall_limit) stop(fmt::format("wall time limit of {:g} s reached at t = {:.6g} s (cycle {})", wall_limit, now_, cycle));
-        if (control_.cancelled && control_.cancelled()) stop(fmt::format("cancelled at t = {:.6g} s (cycle {})", now_, cycle));
+        if (const auto why = rule.interruption()) stop(fmt::format("{} at t = {:.6g} s (cycle {})", *why, now_, cycle));
         // All events (bookkeeping included) are bounded too, so no loop of any kind can hang a run.
         if (static_cast<double>(events_ - cycle_start_events_) > 20.0 * scene_.run.max_events_per_disk_cycle * N_ + 1e7)
           stop(fmt::format("Zeno guard: {} events (collisions and bookkeeping) in cycle {} at t = {:.6g} s, over 20 x "
@@ -94,7 +91,7 @@ Result Engine<E>::run() {
         cycle_start_energy_ = e, cycle_start_momentum_ = p;
         resync_sums();  // remove the round-off drift of the running sums once per cycle
         if (measuring) {
-          record_.add(cycle_);
+          ledger_.add(cycle_);
           for (std::size_t k = 0; k < cluster_contrast_cycle_.size(); ++k) {
             cluster_contrast_.add(cluster_contrast_cycle_[k]);
             cluster_quarter_.add(cluster_quarter_cycle_[k]);
@@ -108,19 +105,8 @@ Result Engine<E>::run() {
         cycle_start_events_ = events_;
         ++cycle;
         progress_.advance_to(cycle);
-        const int measured = cycle - transient;
-        if (measured >= target) {
-          if (until_precise) {
-            result_.messages["cap"] = fmt::format(
-                "run.max_cycles = {} reached before stderr(P)/P < {:g}", scene_.run.max_cycles, *scene_.run.rel_error);
-            result_.diagnostics["rel_error_cap_hit"] = 1;
-          }
-          stopped_ = true;  // normal end (complete stays true)
-        } else if (until_precise && measured >= 2 * batches) {
-          const Estimate P = record_.pressure(L_, batches);
-          if (P.known() && std::isfinite(P.stderr_) && P.stderr_ <= *scene_.run.rel_error * std::abs(P.value))
-            stopped_ = true;
-        }
+        // A normal end: complete stays true.
+        if (rule.cycles_done(cycle - transient, [&] { return ledger_.pressure(L_, batches); }, result_)) stopped_ = true;
         break;
       }
       case Trigger::profile_sample:
@@ -253,8 +239,8 @@ Result Engine<E>::finish() {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
   const double cpu = thread_cpu_seconds() - cpu_start_;
   check_invariants(out);
-  record_.fill(out, L_, N_, mass_, flight_.g, scene_.run.batches);
-  if (record_.cycles() > 0) {
+  ledger_.fill(out, LedgerBox{L_, N_, mass_, flight_.g}, scene_.run.batches);
+  if (ledger_.cycles() > 0) {
     profiles_->next_batch();  // a run that stopped between batch boundaries keeps its last samples
     out.observables[obs::T_bed] = profiles_->bed_temperature();
     if (user_profiles_) out.profiles = profiles_->result();

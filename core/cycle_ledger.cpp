@@ -1,0 +1,103 @@
+#include "core/cycle_ledger.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vgas {
+
+void CycleLedger::add(const CycleTotals& c) {
+  lid_impulse_.add(c.lid_impulse);
+  lid_hits_.add(c.lid_hits);
+  piston_impulse_.add(c.piston_impulse);
+  piston_work_.add(c.piston_work);
+  loss_disks_.add(c.loss_disks);
+  loss_lid_.add(c.loss_lid);
+  loss_piston_.add(c.loss_piston);
+  kinetic_integral_.add(c.kinetic_integral);
+  momentum_change_.add(c.momentum_change);
+  energy_change_.add(c.energy_change);
+  duration_.add(c.duration);
+}
+
+// Batch means of a per-cycle total divided by the batch means of the cycle durations: a rate.
+Estimate CycleLedger::rate(const CycleSeries& total, int batches) const {
+  return ratio_of_means(total.batch_means(batches), duration_.batch_means(batches));
+}
+
+Estimate CycleLedger::pressure(double width, int batches) const {
+  return scaled(rate(lid_impulse_, batches), 1.0 / width);
+}
+
+void CycleLedger::fill(Result& out, const LedgerBox& box, int batches) const {
+  if (cycles() == 0) return;
+  const int b = batches;
+  const double L = box.width, M = box.disks * box.mass;
+  const std::size_t n = cycles();
+  const auto& lid = lid_impulse_.values();
+  const auto& piston = piston_impulse_.values();
+  const auto& work = piston_work_.values();
+  const auto& dt = duration_.values();
+
+  // P = sum of lid impulses / (time L); N_c = lid hits / time; dI = impulse / hits (PHYSICS.md §3).
+  out.observables[obs::pressure] = pressure(L, b);
+  out.observables[obs::lid_rate] = rate(lid_hits_, b);
+  double hits = 0;
+  for (double h : lid_hits_.values()) hits += h;
+  if (hits > 0) out.observables[obs::lid_impulse] = ratio_of_means(lid_impulse_.batch_means(b), lid_hits_.batch_means(b));
+  out.observables[obs::T_total] = scaled(rate(kinetic_integral_, b), 1.0 / box.disks);
+  out.observables[obs::piston_force] = scaled(rate(piston_impulse_, b), 1.0 / L);
+
+  CycleSeries loss;
+  for (std::size_t i = 0; i < n; ++i)
+    loss.add(loss_disks_.values()[i] + loss_lid_.values()[i] + loss_piston_.values()[i]);
+  const Estimate injected = rate(piston_work_, b), dissipated = rate(loss, b);
+  out.power[power::injected] = injected;
+  out.power[power::disks] = rate(loss_disks_, b);
+  out.power[power::lid] = rate(loss_lid_, b);
+  out.power[power::piston] = rate(loss_piston_, b);
+  out.power[power::dissipated] = dissipated;
+
+  // Balances (PHYSICS.md §3): F_piston = P + N m g / L and injected = dissipated, within errors
+  // (statistical: the stored energy and momentum change little over the measured cycles).
+  CycleSeries momentum_per_length, energy;
+  for (std::size_t i = 0; i < n; ++i) {
+    momentum_per_length.add((piston[i] - lid[i] - M * box.g * dt[i]) / L);
+    energy.add(work[i] - loss.values()[i]);
+  }
+  auto& dg = out.diagnostics;
+  const Estimate mom_imb = rate(momentum_per_length, b);
+  const double F = std::abs(out.observables[obs::piston_force].value);
+  const double F_scale = F > 0 ? F : 1.0;
+  dg["momentum_imbalance"] = mom_imb.value;  // N/m
+  dg["momentum_imbalance_stderr"] = mom_imb.stderr_;
+  dg["momentum_imbalance_relative"] = mom_imb.value / F_scale;
+  dg["momentum_imbalance_relative_stderr"] = mom_imb.stderr_ / F_scale;
+  dg["weight_per_length"] = M * box.g / L;
+
+  const Estimate en_imb = rate(energy, b);
+  const double scale = std::max(std::abs(injected.value), std::abs(dissipated.value));
+  dg["energy_imbalance"] = en_imb.value;  // W
+  dg["energy_imbalance_stderr"] = en_imb.stderr_;
+  dg["energy_imbalance_relative"] = scale > 0 ? en_imb.value / scale : 0.0;
+  dg["energy_imbalance_relative_stderr"] = scale > 0 ? en_imb.stderr_ / scale : 0.0;
+
+  // The exact bookkeeping identities (round-off only, and a level's rare approximations such as
+  // DSMC wall rides): impulses and weight against the momentum change, work against losses plus
+  // the change of stored energy, summed over all measured cycles.
+  double sum_mom = 0, sum_mom_scale = 0, sum_en = 0, sum_en_scale = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double weight_impulse = M * box.g * dt[i];
+    sum_mom += piston[i] - lid[i] - weight_impulse - momentum_change_.values()[i];
+    sum_mom_scale += std::abs(piston[i]) + std::abs(lid[i]) + weight_impulse;
+    sum_en += energy.values()[i] - energy_change_.values()[i];
+    sum_en_scale += std::abs(work[i]) + std::abs(loss.values()[i]);
+  }
+  dg["momentum_identity_residual"] = sum_mom_scale > 0 ? sum_mom / sum_mom_scale : 0.0;
+  dg["energy_identity_residual"] = sum_en_scale > 0 ? sum_en / sum_en_scale : 0.0;
+  double total_time = 0, stored = 0;
+  for (std::size_t i = 0; i < n; ++i) total_time += dt[i], stored += energy_change_.values()[i];
+  dg["stored_energy_rate"] = total_time > 0 ? stored / total_time : 0.0;  // W
+  dg["measured_time"] = total_time;
+}
+
+}  // namespace vgas

@@ -1,0 +1,60 @@
+#pragma once
+// The cycle ledger (PHYSICS.md §3), one for every level that counts wall collisions cycle by cycle
+// (particles, dsmc): per-cycle totals -> observables (P, N_c, dI, T_total, F_piston), power per
+// channel, the momentum and energy balances and the exact bookkeeping identities, with their
+// scales. Every total is over one whole cycle, in real-disk units (a level with weighted disks
+// multiplies before adding); errors are batch means over whole cycles.
+//
+// Conventions, chosen once (they had drifted between two copies; docs/architecture.md):
+// - dI = lid impulse / lid hits is left out (unknown) when no disk reached the lid, not 0/0.
+// - The energy imbalance is relative to max(|injected|, |dissipated|): the two sides of one
+//   balance, so neither side's vanishing blows the ratio up.
+// - The momentum identity's round-off scale is the sum of the magnitudes of all three terms,
+//   piston impulse, lid impulse and the weight's impulse M g dt.
+#include <cstddef>
+
+#include "core/batch_means.hpp"
+#include "core/result.hpp"
+
+namespace vgas {
+
+// One cycle's totals, real-disk units.
+struct CycleTotals {
+  double lid_impulse = 0;      // sum of m |dv_z| at the lid (N s)
+  double lid_hits = 0;         // lid collisions
+  double piston_impulse = 0;   // sum of m dv_z at the piston (N s)
+  double piston_work = 0;      // sum of u_piston * m dv_z (J): energy injected
+  double loss_disks = 0;       // kinetic energy lost in disk-disk collisions (J)
+  double loss_lid = 0;         // J
+  double loss_piston = 0;      // work by the piston minus the disk's energy gain (J)
+  double kinetic_integral = 0; // time integral of the translational kinetic energy (J s)
+  double momentum_change = 0;  // total z-momentum at the end minus at the start (N s)
+  double energy_change = 0;    // stored energy (kinetic + rotational + potential) end minus start (J)
+  double duration = 0;         // s
+};
+
+// What the ledger needs of the box to turn totals into observables.
+struct LedgerBox {
+  double width = 0;  // L (m)
+  int disks = 0;     // N, real disks
+  double mass = 0;   // m (kg)
+  double g = 0;      // m/s^2; 0 without gravity
+};
+
+class CycleLedger {
+ public:
+  void add(const CycleTotals& c);
+  std::size_t cycles() const { return lid_impulse_.size(); }
+  // P and its standard error so far (for the rel_error stopping rule).
+  Estimate pressure(double width, int batches) const;
+  // Observables, power and balance diagnostics into `out`; nothing before the first cycle.
+  void fill(Result& out, const LedgerBox& box, int batches) const;
+
+ private:
+  Estimate rate(const CycleSeries& total, int batches) const;
+
+  CycleSeries lid_impulse_, lid_hits_, piston_impulse_, piston_work_, loss_disks_, loss_lid_, loss_piston_,
+      kinetic_integral_, momentum_change_, energy_change_, duration_;
+};
+
+}  // namespace vgas

@@ -1,0 +1,40 @@
+#include "core/stopping_rule.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+namespace vgas {
+
+StoppingRule::StoppingRule(const Scene& scene, const RunControl& control, Clock::time_point start)
+    : cancelled_(control.cancelled),
+      start_(start),
+      wall_limit_(control.wall_time ? control.wall_time : scene.run.wall_time),
+      rel_error_(scene.run.rel_error),
+      target_(scene.run.rel_error ? scene.run.max_cycles : scene.run.cycles),
+      max_cycles_(scene.run.max_cycles),
+      min_cycles_for_error_(2 * scene.run.batches) {}
+
+std::optional<std::string> StoppingRule::interruption() const {
+  if (wall_limit_ && std::chrono::duration<double>(Clock::now() - start_).count() > *wall_limit_)
+    return fmt::format("wall time limit of {:g} s reached", *wall_limit_);
+  if (cancelled_ && cancelled_()) return std::string("cancelled");
+  return std::nullopt;
+}
+
+bool StoppingRule::precise_enough(const Estimate& P, double rel_error) {
+  return P.known() && std::isfinite(P.stderr_) && P.stderr_ <= rel_error * std::abs(P.value);
+}
+
+bool StoppingRule::cycles_done(int measured, const std::function<Estimate()>& pressure, Result& out) const {
+  if (measured >= target_) {
+    if (rel_error_) {
+      out.messages["cap"] =
+          fmt::format("run.max_cycles = {} reached before stderr(P)/P < {:g}", max_cycles_, *rel_error_);
+      out.diagnostics["rel_error_cap_hit"] = 1;
+    }
+    return true;
+  }
+  return rel_error_ && measured >= min_cycles_for_error_ && precise_enough(pressure(), *rel_error_);
+}
+
+}  // namespace vgas

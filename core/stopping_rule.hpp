@@ -1,0 +1,49 @@
+#pragma once
+// The stopping rule every level applies, written once (DESIGN.md "Written once"):
+// - interrupted (the run ends flagged incomplete): the wall-time limit, RunControl::wall_time
+//   overriding the scene's run.wall_time, or a cancel through RunControl::cancelled;
+// - complete: after run.cycles measured cycles, or with run.rel_error once stderr(P) <= rel_error |P|
+//   (tested from 2 x run.batches measured cycles on, so the batch error means something), at most
+//   run.max_cycles measured cycles, when a "cap" message and the rel_error_cap_hit diagnostic say
+//   the target was not reached.
+// A level polls interruption() now and then (it costs a clock read) and asks cycles_done() at each
+// cycle end; a level without cycles (the steady continuum) uses interruption() alone.
+#include <chrono>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "core/result.hpp"
+#include "core/scene.hpp"
+#include "core/solver.hpp"
+
+namespace vgas {
+
+class StoppingRule {
+ public:
+  using Clock = std::chrono::steady_clock;
+  // `start` is when the run's wall clock started.
+  StoppingRule(const Scene& scene, const RunControl& control, Clock::time_point start = Clock::now());
+
+  // Why to stop now ("wall time limit of 60 s reached", "cancelled"), or nothing. The level adds
+  // where it was (e.g. " at t = 1.2 s (cycle 40)").
+  std::optional<std::string> interruption() const;
+
+  bool until_precise() const { return rel_error_.has_value(); }
+  // The most measured cycles the run may take: run.cycles, or run.max_cycles with a precision target.
+  int target_cycles() const { return target_; }
+  // At a cycle end with `measured` cycles measured: is the run complete? `pressure` (P so far) is
+  // called only when the precision target is tested. Writes the cap message into `out`.
+  bool cycles_done(int measured, const std::function<Estimate()>& pressure, Result& out) const;
+  // stderr(P) <= rel_error |P| for a known P with a finite error.
+  static bool precise_enough(const Estimate& P, double rel_error);
+
+ private:
+  std::function<bool()> cancelled_;  // a copy: callers pass temporary RunControls (issue 14)
+  Clock::time_point start_;
+  std::optional<double> wall_limit_;
+  std::optional<double> rel_error_;
+  int target_, max_cycles_, min_cycles_for_error_;
+};
+
+}  // namespace vgas

@@ -1,0 +1,60 @@
+// The one stopping rule (core/stopping_rule.hpp): fixed length, precision target with its cap,
+// wall time and cancel.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+
+#include "core/scene_io.hpp"
+#include "core/stopping_rule.hpp"
+
+using namespace vgas;
+
+namespace {
+Scene scene_with(const std::string& run) { return parse_scene("[run]\n" + run, "stopping-rule"); }
+const Estimate precise{1.0, 0.001}, rough{1.0, 0.5};
+}  // namespace
+
+TEST_CASE("stopping rule: a fixed-length run ends after run.cycles measured cycles", "[core][unit]") {
+  const Scene s = scene_with("cycles = 50\nbatches = 5\n");
+  const RunControl control;
+  const StoppingRule rule(s, control);
+  Result r;
+  int asked = 0;
+  auto P = [&] { ++asked; return precise; };
+  CHECK_FALSE(rule.until_precise());
+  CHECK(rule.target_cycles() == 50);
+  CHECK_FALSE(rule.cycles_done(49, P, r));
+  CHECK(rule.cycles_done(50, P, r));
+  CHECK(asked == 0);  // P is not needed without a precision target
+  CHECK(r.messages.empty());
+}
+
+TEST_CASE("stopping rule: a precision target stops once stderr(P) <= rel_error |P|, capped", "[core][unit]") {
+  const Scene s = scene_with("cycles = 50\nbatches = 5\nrel_error = 0.01\nmax_cycles = 300\n");
+  const RunControl control;
+  const StoppingRule rule(s, control);
+  Result r;
+  CHECK(rule.until_precise());
+  CHECK(rule.target_cycles() == 300);
+  CHECK_FALSE(rule.cycles_done(9, [] { return precise; }, r));  // fewer than 2 x batches cycles
+  CHECK(rule.cycles_done(10, [] { return precise; }, r));
+  CHECK_FALSE(rule.cycles_done(100, [] { return rough; }, r));
+  CHECK_FALSE(rule.cycles_done(100, [] { return Estimate{}; }, r));  // unknown P never satisfies it
+  CHECK(r.messages.empty());
+  CHECK(rule.cycles_done(300, [] { return rough; }, r));
+  CHECK(r.messages.at("cap") == "run.max_cycles = 300 reached before stderr(P)/P < 0.01");
+  CHECK(r.diagnostics.at("rel_error_cap_hit") == 1);
+}
+
+TEST_CASE("stopping rule: wall time (control over scene) and cancel interrupt a run", "[core][unit]") {
+  const auto long_ago = StoppingRule::Clock::now() - std::chrono::seconds(10);
+  const Scene s = scene_with("wall_time = 5\n");
+  RunControl control;
+  CHECK(StoppingRule(s, control, long_ago).interruption() == "wall time limit of 5 s reached");
+  control.wall_time = 60;  // RunControl overrides the scene
+  CHECK_FALSE(StoppingRule(s, control, long_ago).interruption());
+  control.cancelled = [] { return true; };
+  CHECK(StoppingRule(s, control, long_ago).interruption() == "cancelled");
+  const Scene open = scene_with("cycles = 10\nbatches = 5\n");
+  CHECK_FALSE(StoppingRule(open, RunControl{}).interruption());
+}
