@@ -40,9 +40,9 @@ struct CollisionTally {
 template <class Law, bool Spin>
 class EnskogCollider {
  public:
-  EnskogCollider(double diameter, double mass, Law law, RoughContact rough = {-1.0, 0.5, 0.0})
+  EnskogCollider(double diameter, double mass, Law law, RoughParams rough = {-1.0, 0.5, 0.0})
       : d_(diameter), m_(mass), law_(law), rough_(rough) {
-    rough_.diameter = diameter;
+    rough_.radius = 0.5 * diameter;
   }
 
   // `density` holds the real number density of every cell (1/m^2), `area` its open area (m^2),
@@ -61,7 +61,7 @@ class EnskogCollider {
 
   double d_, m_;
   Law law_;
-  RoughContact rough_;
+  RoughParams rough_;  // r_t, q and the radius (core/collision_maps.hpp)
   int rate_min_count_ = 10;
   std::vector<double> ux_, uz_, dev_, chi_;
   std::vector<double> reach_count_, reach_area_;  // sums over the columns in reach, per cell

@@ -1,8 +1,9 @@
 #pragma once
-// The binary collision maps of PHYSICS.md §2 as used by the DSMC collision step, written for the
-// DSMC convention: the partner j sits at x_i + d s (s a unit vector), and G = (v_i - v_j).s > 0 is
-// the approaching normal speed. (In §2's notation n = (x_i - x_j)/d = -s and g_n = -G.)
+// The binary collision maps of PHYSICS.md §2 (core/collision_maps.hpp) at the DSMC collision step's
+// call site, which draws the partner j at x_i + d s (s a unit vector) with G = (v_i - v_j).s > 0 the
+// approaching normal speed: in core's convention n = (x_i - x_j)/d = -s and g_n = -G.
 // Each map returns the kinetic energy lost (J, per simulated pair).
+#include "core/collision_maps.hpp"
 #include "core/scene.hpp"
 
 namespace vgas::dsmc {
@@ -12,39 +13,23 @@ template <class Law>
 inline double collide_smooth(const Law& law, double mass, double sx, double sz, double G, double& vxi, double& vzi,
                              double& vxj, double& vzj) {
   const double r = law(G);
-  const double f = 0.5 * (1.0 + r) * G;
-  vxi -= f * sx, vzi -= f * sz;
-  vxj += f * sx, vzj += f * sz;
+  Motion a{vxi, vzi, 0.0}, b{vxj, vzj, 0.0};
+  collide_disks<false>(a, b, -sx, -sz, -G, r, RoughParams{}, false);
+  vxi = a.vx, vzi = a.vz, vxj = b.vx, vzj = b.vz;
   return 0.25 * mass * (1.0 - r * r) * G * G;
 }
 
-// Rough disks (PHYSICS.md §2, "Rough disks"), spins w_i, w_j; tangent t = (-n_z, n_x) with n = -s.
-struct RoughContact {
-  double tangential;  // r_t
-  double inertia;     // q, I = q m (d/2)^2
-  double diameter;
-};
+// Rough disks (PHYSICS.md §2, "Rough disks"), spins w_i, w_j; `rough` holds r_t, q and the radius.
 template <class Law>
-inline double collide_rough(const Law& law, const RoughContact& c, double mass, double sx, double sz, double G,
+inline double collide_rough(const Law& law, const RoughParams& rough, double mass, double sx, double sz, double G,
                             double& vxi, double& vzi, double& wi, double& vxj, double& vzj, double& wj) {
-  const double nx = -sx, nz = -sz;
-  const double tx = -nz, tz = nx;
-  const double half_d = 0.5 * c.diameter;
-  const double gx = vxi - vxj, gz = vzi - vzj;
-  const double gn = -G;
-  const double gt = (gx - half_d * (wi + wj) * tx) * tx + (gz - half_d * (wi + wj) * tz) * tz;
   const double r = law(G);
-  const double kt = c.inertia / (1.0 + c.inertia);
-  // J / m, the impulse on disk i per unit mass.
-  const double jn = -0.5 * (1.0 + r) * gn;
-  const double jt = -0.5 * (1.0 + c.tangential) * kt * gt;
-  const double jx = jn * nx + jt * tx, jz = jn * nz + jt * tz;
-  vxi += jx, vzi += jz;
-  vxj -= jx, vzj -= jz;
-  // dw = -(d/2) (J.t) / I = -(d/2) m jt / (q m d^2/4) = -2 jt / (q d)
-  const double dw = -2.0 * jt / (c.inertia * c.diameter);
-  wi += dw, wj += dw;
-  return 0.25 * mass * ((1.0 - r * r) * gn * gn + kt * (1.0 - c.tangential * c.tangential) * gt * gt);
+  Motion a{vxi, vzi, wi}, b{vxj, vzj, wj};
+  const double gt = tangential_contact_speed(a, b, sz, -sx, rough.radius);  // t = (-n_z, n_x), n = -s
+  collide_disks<true>(a, b, -sx, -sz, -G, r, rough, true);
+  vxi = a.vx, vzi = a.vz, wi = a.spin, vxj = b.vx, vzj = b.vz, wj = b.spin;
+  const double kt = rough.q / (1.0 + rough.q);
+  return 0.25 * mass * ((1.0 - r * r) * G * G + kt * (1.0 - rough.rt * rough.rt) * gt * gt);
 }
 
 }  // namespace vgas::dsmc

@@ -20,8 +20,8 @@ using AnyCollider =
                  EnskogCollider<ConstantRestitution, true>, EnskogCollider<VelocityDependentRestitution, true>>;
 
 AnyCollider make_collider(const PeriodicBoxSpec& s) {
-  const RoughContact rough{s.rotation ? s.rotation->tangential : -1.0, s.rotation ? s.rotation->inertia : 0.5,
-                           s.diameter};
+  const RoughParams rough{s.rotation ? s.rotation->tangential : -1.0, s.rotation ? s.rotation->inertia : 0.5,
+                          0.5 * s.diameter};
   if (auto c = std::get_if<ConstantRestitution>(&s.law)) {
     if (s.rotation) return EnskogCollider<ConstantRestitution, true>(s.diameter, s.mass, *c, rough);
     return EnskogCollider<ConstantRestitution, false>(s.diameter, s.mass, *c, rough);

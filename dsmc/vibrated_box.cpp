@@ -221,8 +221,8 @@ double VibratedBox::step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTota
 
 template <bool Gravity, class Law, bool Spin>
 Result VibratedBox::run_with(const Law& law) {
-  const RoughContact rough{scene_.rotation ? scene_.rotation->tangential : -1.0,
-                           scene_.rotation ? scene_.rotation->inertia : 0.5, diameter_};
+  const RoughParams rough{scene_.rotation ? scene_.rotation->tangential : -1.0,
+                          scene_.rotation ? scene_.rotation->inertia : 0.5, radius_};
   EnskogCollider<Law, Spin> collider(diameter_, mass_, law, rough);
   collider.set_rate_min_count(scene_.dsmc.min_per_cell);
 

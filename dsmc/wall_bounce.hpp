@@ -1,9 +1,11 @@
 #pragma once
-// A disk bouncing off the piston or the lid (PHYSICS.md §2, "Wall"): v_n' = u - r(|v_n - u|)(v_n - u)
-// for smooth disks; for rough disks the wall version of the rough map (m/2 -> m, w1 + w2 -> w).
-// The wall normal n points from the wall into the gas: +z for the piston, -z for the lid.
+// A disk bouncing off the piston or the lid (PHYSICS.md §2, "Wall"): core's collide_wall
+// (v_n' = u - r(|v_n - u|)(v_n - u); for rough disks the wall version of the rough map) with the
+// impulse, work and loss DSMC's tallies need. The wall normal n points from the wall into the gas:
+// +z for the piston, -z for the lid.
 #include <optional>
 
+#include "core/collision_maps.hpp"
 #include "core/restitution.hpp"
 #include "core/scene.hpp"
 
@@ -21,29 +23,20 @@ inline WallBounceResult bounce_off_wall(const RestitutionLaw& law, const std::op
                                         double& vz, double* spin) {
   const double gn = (vz - u) * normal_z;  // < 0 when approaching
   const double r = restitution(law, -gn);
-  const double e_before = 0.5 * mass * (vx * vx + vz * vz);
-  if (!rotation || !spin) {
-    const double vz_new = u - r * (vz - u);
-    const double J = mass * (vz_new - vz);
-    vz = vz_new;
-    const double e_after = 0.5 * mass * (vx * vx + vz * vz);
-    return {J, J * u, J * u - (e_after - e_before)};
-  }
-  // Rough: t = (-n_z, n_x) = (-normal_z, 0); contact velocity g - (d/2) w t.
-  const double q = rotation->inertia, rt = rotation->tangential;
-  const double inertia = q * mass * 0.25 * diameter * diameter;
-  const double tx = -normal_z;
-  const double half_d = 0.5 * diameter;
-  const double rot_before = 0.5 * inertia * (*spin) * (*spin);
-  const double gt = (vx - half_d * (*spin) * tx) * tx;
-  const double jn = -(1.0 + r) * gn;                       // J_n / m
-  const double jt = -(1.0 + rt) * (q / (1.0 + q)) * gt;    // J_t / m
-  vx += jt * tx;
-  vz += jn * normal_z;
-  *spin += -half_d * mass * jt / inertia;
-  const double Jz = mass * jn * normal_z;
-  const double e_after = 0.5 * mass * (vx * vx + vz * vz) + 0.5 * inertia * (*spin) * (*spin);
-  return {Jz, Jz * u, Jz * u - (e_after - e_before - rot_before)};
+  const bool rough = rotation && spin;
+  // I / m for the rotational energy; the map itself takes the radius (core/collision_maps.hpp).
+  const double radius = 0.5 * diameter, inertia = rough ? rotation->inertia * radius * radius : 0.0;
+  const double e_before = 0.5 * mass * (vx * vx + vz * vz) + (rough ? 0.5 * mass * inertia * (*spin) * (*spin) : 0.0);
+  Motion a{vx, vz, rough ? *spin : 0.0};
+  if (rough)
+    collide_wall<true>(a, normal_z, u, r, RoughParams{rotation->tangential, rotation->inertia, radius}, true);
+  else
+    collide_wall<false>(a, normal_z, u, r, RoughParams{}, false);
+  const double J = mass * (a.vz - vz);
+  vx = a.vx, vz = a.vz;
+  if (rough) *spin = a.spin;
+  const double e_after = 0.5 * mass * (vx * vx + vz * vz) + (rough ? 0.5 * mass * inertia * (*spin) * (*spin) : 0.0);
+  return {J, J * u, J * u - (e_after - e_before)};
 }
 
 }  // namespace vgas::dsmc

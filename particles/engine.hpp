@@ -22,13 +22,13 @@
 
 #include <fmt/core.h>
 
+#include "core/collision_maps.hpp"
+#include "core/cycle_ledger.hpp"
 #include "core/errors.hpp"
 #include "core/flight.hpp"
 #include "core/profile_grid.hpp"
 #include "core/solver.hpp"
 #include "particles/cell_grid.hpp"
-#include "particles/collision_rules.hpp"
-#include "core/cycle_ledger.hpp"
 #include "particles/event_tree.hpp"
 #include "particles/flight_policy.hpp"
 #include "particles/initial_state.hpp"

@@ -43,7 +43,7 @@ TEST_CASE("smooth collision: momentum kept, normal speed reversed times r, energ
 
 TEST_CASE("rough collision: tangential contact speed times -r_t, momentum and energy bookkeeping", "[dsmc][unit]") {
   const double m = 3e-5, d = 0.002, q = 0.5;
-  const RoughContact c{0.4, q, d};
+  const RoughParams c{0.4, q, 0.5 * d};
   const double I = q * m * d * d / 4;
   RandomStream rng(11);
   for (int k = 0; k < 100; ++k) {

@@ -13,7 +13,7 @@
 #include "core/flight.hpp"
 #include "core/scene_io.hpp"
 #include "particles/cell_grid.hpp"
-#include "particles/collision_rules.hpp"
+#include "core/collision_maps.hpp"
 #include "particles/event_tree.hpp"
 #include "particles/initial_state.hpp"
 #include "particles/solve.hpp"

@@ -1,8 +1,13 @@
 #pragma once
-// Collision rules of PHYSICS.md §2: smooth or rough disks, disk-disk and disk-wall (infinite
-// mass), with any normal restitution law. Velocities are per-unit-mass changes (all disks have the
-// same mass). `Rough` is a template parameter so that smooth runs carry no spin arithmetic.
-namespace vgas::particles {
+// The collision maps of PHYSICS.md §2, written once for every level: smooth or rough disks,
+// disk-disk and disk-wall (infinite mass), with any normal restitution law. Velocities are
+// per-unit-mass changes (all disks have the same mass). `Rough` is a template parameter so that
+// smooth runs carry no spin arithmetic.
+// One convention: the unit normal n = (x1 - x2)/|x1 - x2| points from disk 2 to disk 1, the normal
+// speed g_n = (v1 - v2).n < 0 when approaching, tangent t = (-n_z, n_x), and the rough parameters
+// carry the RADIUS a (I = q m a^2). A level with another convention (DSMC draws s = -n and
+// G = -g_n) converts at its call site.
+namespace vgas {
 
 struct Motion {
   double vx, vz;
@@ -13,6 +18,11 @@ struct Motion {
 struct RoughParams {
   double rt = -1.0, q = 0.5, radius = 0.001;
 };
+
+// The contact point's relative tangential speed g.t - a (w1 + w2) (rough disks).
+inline double tangential_contact_speed(const Motion& a, const Motion& b, double tx, double tz, double radius) {
+  return (a.vx - b.vx) * tx + (a.vz - b.vz) * tz - radius * (a.spin + b.spin);
+}
 
 // Disk 1 (a) against disk 2 (b), unit normal n = (x1 - x2)/|x1 - x2|, g_n = (v1 - v2).n < 0.
 // `r` is the normal restitution to use; `tangential` false forces r_t = -1 (no tangential impulse,
@@ -27,7 +37,7 @@ inline void collide_disks(Motion& a, Motion& b, double nx, double nz, double gn,
     if (tangential) {
       // Tangent t = (-n_z, n_x); contact velocity g_t = g.t - a (w1 + w2).
       const double tx = -nz, tz = nx;
-      const double gt = (a.vx - b.vx) * tx + (a.vz - b.vz) * tz - rp.radius * (a.spin + b.spin);
+      const double gt = tangential_contact_speed(a, b, tx, tz, rp.radius);
       const double jt = -0.5 * (1.0 + rp.rt) * (rp.q / (1.0 + rp.q)) * gt;
       dvx += jt * tx;
       dvz += jt * tz;
@@ -61,4 +71,4 @@ inline void collide_wall(Motion& a, double nz, double u, double r, const RoughPa
   }
 }
 
-}  // namespace vgas::particles
+}  // namespace vgas
