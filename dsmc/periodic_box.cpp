@@ -20,8 +20,8 @@ using AnyCollider =
                  EnskogCollider<ConstantRestitution, true>, EnskogCollider<VelocityDependentRestitution, true>>;
 
 AnyCollider make_collider(const PeriodicBoxSpec& s) {
-  const RoughContact rough{s.rotation ? s.rotation->tangential : -1.0, s.rotation ? s.rotation->inertia : 0.5,
-                           s.diameter};
+  const RoughParams rough{s.rotation ? s.rotation->tangential : -1.0, s.rotation ? s.rotation->inertia : 0.5,
+                          0.5 * s.diameter};
   if (auto c = std::get_if<ConstantRestitution>(&s.law)) {
     if (s.rotation) return EnskogCollider<ConstantRestitution, true>(s.diameter, s.mass, *c, rough);
     return EnskogCollider<ConstantRestitution, false>(s.diameter, s.mass, *c, rough);
@@ -58,7 +58,7 @@ PeriodicBox::PeriodicBox(const PeriodicBoxSpec& spec)
 }
 
 double PeriodicBox::chi() const {
-  return pair_correlation(std::min(area_fraction_of(density_, spec_.diameter), chi_area_fraction_cap));
+  return capped_pair_correlation(area_fraction_of(density_, spec_.diameter));
 }
 
 double PeriodicBox::momentum_x() const {

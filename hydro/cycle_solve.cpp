@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "core/errors.hpp"
+#include "core/stopping_rule.hpp"
 #include "hydro/cycle_integrator.hpp"
 #include "hydro/cycle_profiles.hpp"
 #include "hydro/knudsen.hpp"
@@ -133,16 +134,10 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   io.height_scale = scene.lid_height() + 0.5 * scene.piston.stroke;
   CycleIntegrator integrator(model, io);
 
-  const std::optional<double> wall_time = control.wall_time ? control.wall_time : scene.run.wall_time;
   PeriodicOptions po;
   po.tolerance = scene.hydro.periodic_tolerance;
-  po.should_stop = [&control, wall_time, clock_start]() -> std::optional<std::string> {
-    if (control.cancelled && control.cancelled()) return std::string("cancelled");
-    if (wall_time &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count() > *wall_time)
-      return fmt::format("out of wall time ({:g} s)", *wall_time);
-    return std::nullopt;
-  };
+  const StoppingRule rule(scene, control, clock_start);
+  po.should_stop = [&rule]() { return rule.interruption(); };
   const double t0 = phase_zero_time(scene);
   const bool warm = start.previous_periodic.size() == std::size_t(model.size()) + 1;
   std::vector<double> S = initial_state(model, grid, start, scene.piston_speed());
