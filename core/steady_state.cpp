@@ -1,9 +1,6 @@
 #include "core/steady_state.hpp"
 
 #include <cmath>
-#include <fmt/format.h>
-
-#include "core/errors.hpp"
 
 namespace vgas {
 namespace {
@@ -21,13 +18,21 @@ bool scene_dissipates(const Scene& scene) {
   return scene.rotation && std::abs(scene.rotation->tangential) < 1.0;
 }
 
-void require_steady_state_possible(const Scene& scene, const char* level) {
-  if (scene.piston.stroke == 0.0 || scene_dissipates(scene)) return;
-  throw InputError(scene.source_file, "restitution",
-                   fmt::format("nothing dissipates energy (elastic disks and walls{}) while the piston moves: the bed "
-                               "heats without bound and the {} level has no steady state to measure; allowed: r < 1 "
-                               "for the disks or the walls, |rotation.tangential| < 1, or piston.stroke = 0",
-                               scene.rotation ? ", |r_t| = 1" : "", level));
+std::optional<std::string> no_steady_state(const Scene& scene) {
+  if (scene.piston.stroke == 0.0 || scene_dissipates(scene)) return std::nullopt;
+  return std::string("nothing dissipates energy (elastic disks and walls") + (scene.rotation ? ", |r_t| = 1" : "") +
+         ") while the piston moves: the bed heats without bound and has no steady state; allowed: r < 1 for the "
+         "disks or the walls, |rotation.tangential| < 1, or piston.stroke = 0";
+}
+
+void flag_if_no_steady_state(const Scene& scene, Result& result) {
+  const auto why = no_steady_state(scene);
+  if (!why) return;
+  result.complete = false;
+  const std::string text = "not a steady state: " + *why +
+                           " (the averages are of a heating transient and grow with the run's length)";
+  std::string& stopped = result.messages["stopped"];
+  stopped = stopped.empty() ? text : stopped + "; " + text;
 }
 
 }  // namespace vgas

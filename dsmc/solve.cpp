@@ -8,9 +8,10 @@ namespace vgas::dsmc {
 // Single-threaded per run (RunControl::threads is not used): the result depends only on the
 // scene's seed; scans parallelise over points.
 Result solve(const Scene& scene, const RunControl& control, Progress& progress) {
-  require_steady_state_possible(scene, "DSMC");
   VibratedBox box(scene, control, progress);
-  return box.run();
+  Result r = box.run();
+  flag_if_no_steady_state(scene, r);
+  return r;
 }
 
 }  // namespace vgas::dsmc

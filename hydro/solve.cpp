@@ -77,7 +77,7 @@ Result rest_state(const Scene& scene) {
 Result solve(const Scene& scene, const RunControl& control, Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
   reject_unsupported(scene);
-  require_steady_state_possible(scene, "continuum");
+  if (auto why = no_steady_state(scene)) throw InputError(scene.source_file, "restitution", *why);
   progress.set_total(1, "solve");
   if (scene.piston.stroke == 0.0) {
     Result r = rest_state(scene);

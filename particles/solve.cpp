@@ -7,9 +7,10 @@
 namespace vgas::particles {
 
 Result solve(const Scene& scene, const RunControl& control, Progress& progress) {
-  require_steady_state_possible(scene, "particle");
   refuse_if_too_large(scene);  // before anything is allocated
-  return run_selected_engine(scene, control, progress);
+  Result r = run_selected_engine(scene, control, progress);
+  flag_if_no_steady_state(scene, r);
+  return r;
 }
 
 }  // namespace vgas::particles

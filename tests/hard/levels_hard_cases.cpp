@@ -52,17 +52,26 @@ TEST_CASE("hard cases end cleanly at every level", "[hard][levels][slow]") {
     }
 }
 
-TEST_CASE("an elastic bed under a moving piston is refused by every level, naming the key", "[hard][levels]") {
+TEST_CASE("an elastic bed under a moving piston is flagged by every level, naming the key", "[hard][levels]") {
   // Nothing dissipates: the bed heats without bound, so no level has a steady state to report
   // (before: particles and DSMC said complete, with a P growing tenfold as the run lengthened).
+  // Particles and DSMC still run it (exact trajectories have their uses) but flag it incomplete;
+  // the continuum level, which solves for the steady state itself, refuses it.
   const std::vector<std::string> elastic{"restitution.law=constant", "restitution.r=1", "gravity.g=0",
                                          "run.cycles=10", "run.batches=5", "run.transient=0"};
-  for (const std::string level : {"particles", "dsmc", "hydro"}) {
+  for (const std::string level : {"particles", "dsmc"}) {
     INFO(level);
     Progress quiet;
+    const Result r = compare::solver_for(level)(default_scene(elastic), RunControl{}, quiet);
+    CHECK_FALSE(r.complete);
+    REQUIRE(r.messages.count("stopped"));
+    CHECK(r.messages.at("stopped").find("nothing dissipates") != std::string::npos);
+  }
+  {
+    Progress quiet;
     try {
-      compare::solver_for(level)(default_scene(elastic), RunControl{}, quiet);
-      FAIL("an elastic bed under a moving piston was run");
+      compare::solver_for("hydro")(default_scene(elastic), RunControl{}, quiet);
+      FAIL("the continuum level solved an elastic bed under a moving piston");
     } catch (const InputError& e) {
       CHECK(std::string(e.what()).find("restitution") != std::string::npos);
       CHECK(std::string(e.what()).find("nothing dissipates") != std::string::npos);
@@ -75,11 +84,11 @@ TEST_CASE("an elastic bed under a moving piston is refused by every level, namin
     o.insert(o.end(), extra.begin(), extra.end());
     Progress quiet;
     const Result r = compare::solver_for("particles")(default_scene(o), RunControl{}, quiet);
-    CHECK(r.get("P").known());
+    CHECK(r.complete);
   }
   // And a piston at rest has its equilibrium.
   std::vector<std::string> at_rest = elastic;
   at_rest.push_back("piston.stroke=0");
   Progress quiet;
-  CHECK_NOTHROW(compare::solver_for("particles")(default_scene(at_rest), RunControl{}, quiet));
+  CHECK(compare::solver_for("particles")(default_scene(at_rest), RunControl{}, quiet).complete);
 }
