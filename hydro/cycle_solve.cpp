@@ -55,7 +55,8 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
 
 // The starting state on the model's grid (the steady solver may have regridded), at rest; or the
 // periodic state of the neighbouring scene, its velocities scaled to this piston speed V and its
-// temperatures by (V / V_previous)^2 (the exact scaling at g = 0, constant r; a guess otherwise).
+// temperatures by (V / V_previous)^2 (the exact scaling at g = 0, constant r; a guess otherwise:
+// scaling by the two steady solutions' mean temperatures was measured worse at n = 3.5 and 6).
 std::vector<double> initial_state(const CycleModel& model, const MassGrid& grid, const CycleStart& start, double V) {
   const int K = model.cells();
   const auto& prev = start.previous_periodic;
@@ -139,11 +140,31 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   const StoppingRule rule(scene, control, clock_start);
   po.should_stop = [&rule]() { return rule.interruption(); };
   const double t0 = phase_zero_time(scene);
-  const bool warm = start.previous_periodic.size() == std::size_t(model.size()) + 1;
+  bool warm = start.previous_periodic.size() == std::size_t(model.size()) + 1;
   std::vector<double> S = initial_state(model, grid, start, scene.piston_speed());
   WallContact contact{};
-  PeriodicSolver periodic(model, integrator, t0, tau, po);
-  const PeriodicStats stats = periodic.solve(S, contact);
+  // [choice] A warm start gets 30 cycles (where it helps it converges in 6-20); then the cold start.
+  PeriodicOptions warm_po = po;
+  warm_po.max_cycles = std::min(po.max_cycles, 30);
+  PeriodicSolver periodic(model, integrator, t0, tau, warm ? warm_po : po);
+  PeriodicStats stats = periodic.solve(S, contact);
+  std::string warm_failure;
+  int warm_cycles = 0;  // spent by a warm start that failed
+  if (warm && !stats.converged && !rule.interruption()) {
+    // A neighbour's state can lie in another basin (measured at n = 6, 14-16 Hz, where the cold
+    // start converges): try again from the steady start, so a warm start never loses a state.
+    warm_failure = fmt::format("warm start: {} cycles without a periodic state; then ", stats.cycles);
+    const CycleTotals spent = stats.work;
+    warm_cycles = stats.cycles;
+    CycleStart cold = start;
+    cold.previous_periodic.clear();
+    S = initial_state(model, grid, cold, scene.piston_speed());
+    contact = WallContact{};
+    PeriodicSolver cold_periodic(model, integrator, t0, tau, po);
+    stats = cold_periodic.solve(S, contact);
+    stats.work.add(spent);
+    warm = false;
+  }
 
   const MeasuredPeriod period = measure_period(scene, model, integrator, stats, t0, S, contact);
   const CycleTotals& c = period.totals;
@@ -197,7 +218,8 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   d["periodic_observable_change"] = stats.observable_change;
   d["period_doubling"] = stats.period_doubling ? 1.0 : 0.0;
   if (stats.two_cycle_change >= 0) d["two_cycle_observable_change"] = stats.two_cycle_change;
-  d["cycles"] = stats.cycles + period.cycles;
+  d["cycles"] = stats.cycles + period.cycles + warm_cycles;
+  if (warm_cycles) d["failed_warm_start_cycles"] = warm_cycles;
   d["steps_per_cycle"] = double(c.steps) / period.cycles;
   d["rhs_per_cycle"] = double(c.rhs_evaluations) / period.cycles;
   d["restarts_per_cycle"] = double(c.restarts) / period.cycles;
@@ -220,7 +242,7 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   d["capped_density_evaluations"] = double(model.capped_evaluations());
   r.messages["validity"] = knudsen_validity(mean.z, Kn) + " (time-averaged, n-weighted)";
   r.messages["model"] = "cycle-resolved (moving piston, walls that push but never pull)";
-  r.messages["solver_path"] = stats.path;
+  r.messages["solver_path"] = warm_failure + stats.path;
   r.messages["initial_state"] = warm ? "the periodic state of the previous scene (scaled to this piston speed)" : start.from;
   if (stats.period_doubling)
     r.messages["period_doubling"] = fmt::format(
