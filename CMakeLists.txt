@@ -29,6 +29,18 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
+# Scans over MPI ranks (issue 16, docs/cluster.md) when Open MPI is found; without it scans use
+# threads only. -DVGAS_MPI=OFF builds without MPI even where it is installed.
+option(VGAS_MPI "spread scans over MPI ranks when MPI is found" ON)
+if(VGAS_MPI)
+  find_package(MPI COMPONENTS C)
+endif()
+if(MPI_C_FOUND)
+  message(STATUS "vgas: MPI ${MPI_C_VERSION} found; mpirun: ${MPIEXEC_EXECUTABLE}")
+else()
+  message(STATUS "vgas: building without MPI (scans use threads only)")
+endif()
+
 # Our own warnings only; system headers are included with -isystem by the imported targets.
 add_library(vgas_warnings INTERFACE)
 target_compile_options(vgas_warnings INTERFACE -Wall -Wextra -Wpedantic)

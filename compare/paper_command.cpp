@@ -15,6 +15,7 @@
 #include "compare/paper_claims.hpp"
 #include "compare/paper_plan.hpp"
 #include "compare/scan.hpp"
+#include "compare/scan_mpi.hpp"
 #include "compare/scan_outputs.hpp"
 #include "compare/snapshot_figure.hpp"
 #include "core/result_io.hpp"
@@ -52,6 +53,8 @@ int run_paper(const PaperOptions& o) {
   fs::create_directories(fig_dir);
 
   // One pool over every point of every scan; each scan has its own resumable store.
+  // Under MPI only rank 0 opens the stores; the other ranks run the points it hands out.
+  const bool writer = mpi_world().writer();
   std::vector<Scene> bases;
   std::vector<std::unique_ptr<ScanStore>> stores;
   bases.reserve(plan.scans.size());
@@ -59,14 +62,15 @@ int run_paper(const PaperOptions& o) {
     std::vector<std::string> overrides = plan.run_overrides;
     overrides.insert(overrides.end(), s.overrides.begin(), s.overrides.end());
     bases.push_back(load_scene(scenes_directory() + "/" + s.scene_file, overrides));
-    stores.push_back(std::make_unique<ScanStore>(data_dir + "/" + s.id + ".h5", bases.back()));
+    stores.push_back(writer ? std::make_unique<ScanStore>(data_dir + "/" + s.id + ".h5", bases.back()) : nullptr);
   }
   std::vector<ScanTask> tasks;
   for (std::size_t i = 0; i < plan.scans.size(); ++i)
     for (const ScanPoint& p : scan_grid(plan.scans[i].levels, plan.scans[i].layers, plan.scans[i].frequencies))
       tasks.push_back({&bases[i], stores[i].get(), p});
-  Progress progress = Progress::for_stderr(o.common.quiet, "paper");
   InterruptGuard interrupt;
+  if (!writer) return serve_scan_tasks(tasks, solver_for, o.common.threads, interrupt.flag());
+  Progress progress = Progress::for_stderr(o.common.quiet, "paper");
   const ScanSummary summary = execute_tasks(tasks, solver_for, o.common.threads, progress, interrupt.flag());
   if (interrupt.fired()) {
     fmt::print("interrupted: finished points are in {}; rerun the same command to resume\n", data_dir);
@@ -114,10 +118,12 @@ int run_paper(const PaperOptions& o) {
 
   std::string md = "# vgas paper report: McNamara & Falcon, Phys. Rev. E 71, 031302 (2005)\n\n";
   md += fmt::format("Resolution: **{}** ({}); levels: {}; {} points ({} reused from earlier runs, {} failed); "
-                    "wall time {:.0f} s on {} threads.\n\n",
+                    "wall time {:.0f} s on {}.\n\n",
                     o.resolution == PaperOptions::Resolution::full ? "full" : "quick",
                     fmt::join(plan.run_overrides, ", "), fmt::join(o.levels, ", "), summary.requested, summary.skipped,
-                    summary.failed, wall, o.common.threads);
+                    summary.failed, wall,
+                    mpi_world().size > 1 ? fmt::format("{} MPI ranks x {} threads", mpi_world().size, o.common.threads)
+                                         : fmt::format("{} threads", o.common.threads));
   md += fmt::format("Claims: {} agree, {} disagree, {} not measured. Quick resolution runs few cycles and frequencies: "
                     "its error bars are wide and a verdict there is indicative; `vgas paper --full` uses the paper's grid.\n\n",
                     agree, disagree, unmeasured);

@@ -9,6 +9,7 @@
 #include <thread>
 #include <tuple>
 
+#include "compare/scan_mpi.hpp"
 #include "core/errors.hpp"
 
 namespace vgas::compare {
@@ -32,33 +33,65 @@ ScanSummary execute_scan(const Scene& base, const std::vector<ScanPoint>& points
   return execute_tasks(tasks, lookup, threads, progress, cancelled);
 }
 
-ScanSummary execute_tasks(const std::vector<ScanTask>& tasks, const SolverLookup& lookup, int threads,
-                          Progress& progress, const std::function<bool()>& cancelled) {
-  ScanSummary summary;
-  summary.requested = static_cast<int>(tasks.size());
-  // Chains of tasks run in order by one thread: a continuing level's frequency sweep at one n of
-  // one scan, or a single point otherwise.
-  std::vector<std::vector<ScanTask>> chains;
+std::vector<std::vector<std::size_t>> plan_chains(const std::vector<ScanTask>& tasks, int& skipped) {
+  std::vector<std::vector<std::size_t>> chains;
   std::map<std::tuple<const ScanStore*, std::string, double>, std::size_t> chain_of;
-  for (const ScanTask& t : tasks) {
+  skipped = 0;
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const ScanTask& t = tasks[i];
     if (t.store->has(t.point.key())) {
-      ++summary.skipped;
+      ++skipped;
       continue;
     }
     if (uses_continuation(t.point.level)) {
       auto [it, fresh] = chain_of.try_emplace({t.store, t.point.level, t.point.layers}, chains.size());
       if (fresh) chains.emplace_back();
-      chains[it->second].push_back(t);
+      chains[it->second].push_back(i);
     } else {
-      chains.push_back({t});
+      chains.push_back({i});
     }
   }
   for (auto& c : chains)
-    std::sort(c.begin(), c.end(), [](const ScanTask& a, const ScanTask& b) { return a.point.frequency < b.point.frequency; });
-  // Largest beds and longest chains first keeps the threads busy to the end.
-  std::stable_sort(chains.begin(), chains.end(), [](auto& a, auto& b) {
-    return a.size() * a.front().point.layers > b.size() * b.front().point.layers;
+    std::sort(c.begin(), c.end(), [&](std::size_t a, std::size_t b) { return tasks[a].point.frequency < tasks[b].point.frequency; });
+  // Largest beds and longest chains first keeps the workers busy to the end.
+  std::stable_sort(chains.begin(), chains.end(), [&](auto& a, auto& b) {
+    return a.size() * tasks[a.front()].point.layers > b.size() * tasks[b.front()].point.layers;
   });
+  return chains;
+}
+
+void run_chain(const std::vector<ScanTask>& tasks, const std::vector<std::size_t>& chain, const SolverLookup& lookup,
+               const std::function<bool()>& cancelled, const std::function<void(std::size_t, Result)>& on_result,
+               const std::function<void(std::size_t, const std::string&)>& on_failure) {
+  const Result* previous = nullptr;
+  Result last;
+  for (std::size_t i : chain) {
+    const ScanTask& t = tasks[i];
+    if (cancelled && cancelled()) return;
+    try {
+      const Scene scene = t.point.scene(*t.base);
+      RunControl control;
+      control.cancelled = cancelled;
+      control.previous = previous;
+      Progress quiet;  // per-point progress would interleave; the scan reports points
+      Result r = lookup(t.point.level)(scene, control, quiet);
+      if (cancelled && cancelled()) return;  // an interrupted point is not stored
+      last = r;
+      previous = &last;
+      on_result(i, std::move(r));
+    } catch (const std::exception& e) {
+      on_failure(i, e.what());
+      previous = nullptr;
+    }
+  }
+}
+
+ScanSummary execute_tasks(const std::vector<ScanTask>& tasks, const SolverLookup& lookup, int threads,
+                          Progress& progress, const std::function<bool()>& cancelled) {
+  if (mpi_world().size > 1) return execute_tasks_mpi(tasks, lookup, threads, progress, cancelled);
+  ScanSummary summary;
+  summary.requested = static_cast<int>(tasks.size());
+  const auto chains = plan_chains(tasks, summary.skipped);
 
   const int to_run = summary.requested - summary.skipped;
   progress.set_total(to_run, "points");
@@ -66,38 +99,26 @@ ScanSummary execute_tasks(const std::vector<ScanTask>& tasks, const SolverLookup
 
   std::atomic<std::size_t> next{0};
   std::mutex summary_mutex;
-  auto worker = [&]() {
-    for (std::size_t c = next++; c < chains.size(); c = next++) {
-      const Result* previous = nullptr;
-      Result last;
-      for (const ScanTask& t : chains[c]) {
-        if (cancelled && cancelled()) return;
-        try {
-          const Scene scene = t.point.scene(*t.base);
-          RunControl control;
-          control.cancelled = cancelled;
-          control.previous = previous;
-          Progress quiet;  // per-point progress would interleave; the scan reports points
-          Result r = lookup(t.point.level)(scene, control, quiet);
-          if (cancelled && cancelled()) return;  // an interrupted point is not stored
-          {
-            std::lock_guard lock(summary_mutex);
-            ++summary.ran;
-            if (!r.complete) ++summary.incomplete;
-          }
-          last = r;
-          previous = &last;
-          t.store->add(t.point.key(), std::move(r));
-        } catch (const std::exception& e) {
-          std::lock_guard lock(summary_mutex);
-          ++summary.failed;
-          summary.failures.push_back(t.point.key() + ": " + e.what());
-          progress.message(fmt::format("point {} failed: {}", t.point.key(), e.what()));
-          previous = nullptr;
-        }
-        progress.add(1);
-      }
+  auto on_result = [&](std::size_t i, Result r) {
+    {
+      std::lock_guard lock(summary_mutex);
+      ++summary.ran;
+      if (!r.complete) ++summary.incomplete;
     }
+    tasks[i].store->add(tasks[i].point.key(), std::move(r));
+    progress.add(1);
+  };
+  auto on_failure = [&](std::size_t i, const std::string& why) {
+    {
+      std::lock_guard lock(summary_mutex);
+      ++summary.failed;
+      summary.failures.push_back(tasks[i].point.key() + ": " + why);
+    }
+    progress.message(fmt::format("point {} failed: {}", tasks[i].point.key(), why));
+    progress.add(1);
+  };
+  auto worker = [&]() {
+    for (std::size_t c = next++; c < chains.size(); c = next++) run_chain(tasks, chains[c], lookup, cancelled, on_result, on_failure);
   };
   const int n = std::max(1, std::min<int>(threads, static_cast<int>(chains.size())));
   std::vector<std::thread> pool;

@@ -28,8 +28,22 @@ struct ScanTask {
   ScanPoint point;
 };
 
+// The units of work of a scan: chains of task indices run in order by one worker (a continuing
+// level's frequency sweep at one n of one scan, in order of f, or a single point otherwise),
+// largest beds and longest chains first. Tasks whose point is already in its store are left out
+// and counted in `skipped`.
+std::vector<std::vector<std::size_t>> plan_chains(const std::vector<ScanTask>& tasks, int& skipped);
+
+// Runs one chain: each point's Result, or its failure, is handed on as soon as it is known (the
+// previous Result of the chain is the next one's warm start). Stops early when `cancelled` (an
+// interrupted point is handed on neither way). Thread-safe as long as the callbacks are.
+void run_chain(const std::vector<ScanTask>& tasks, const std::vector<std::size_t>& chain, const SolverLookup& lookup,
+               const std::function<bool()>& cancelled, const std::function<void(std::size_t task, Result)>& on_result,
+               const std::function<void(std::size_t task, const std::string& why)>& on_failure);
+
 // Runs the tasks whose point is not yet in its store, over one pool of threads (several scans at
-// once keep the cores busy when each scan is small).
+// once keep the cores busy when each scan is small). Under mpirun with more than one rank, the
+// chains are spread over the ranks instead (compare/scan_mpi.hpp): call this on rank 0 only.
 ScanSummary execute_tasks(const std::vector<ScanTask>& tasks, const SolverLookup& lookup, int threads,
                           Progress& progress, const std::function<bool()>& cancelled = {});
 

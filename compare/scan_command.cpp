@@ -7,16 +7,22 @@
 #include "compare/interrupt.hpp"
 #include "compare/levels.hpp"
 #include "compare/scan.hpp"
+#include "compare/scan_mpi.hpp"
 #include "compare/scan_outputs.hpp"
 #include "core/result_io.hpp"
 
 namespace vgas::compare {
 
 int run_scan(const ScanOptions& o) {
-  ScanStore store(o.out, o.scene);
   const auto points = scan_grid(o.levels, o.layers, o.frequencies);
-  Progress progress = Progress::for_stderr(o.common.quiet, "scan");
   InterruptGuard interrupt;
+  if (!mpi_world().writer()) {  // another rank of an MPI job: run what rank 0 hands out, nothing else
+    std::vector<ScanTask> tasks;
+    for (const ScanPoint& p : points) tasks.push_back({&o.scene, nullptr, p});
+    return serve_scan_tasks(tasks, solver_for, o.common.threads, interrupt.flag());
+  }
+  ScanStore store(o.out, o.scene);
+  Progress progress = Progress::for_stderr(o.common.quiet, "scan");
   const ScanSummary s = execute_scan(o.scene, points, store, solver_for, o.common.threads, progress, interrupt.flag());
   std::vector<Result> all;
   for (auto& [k, r] : store.results()) all.push_back(r);
