@@ -11,12 +11,15 @@
 #include "compare/commands.hpp"
 #include "compare/interrupt.hpp"
 #include "compare/levels.hpp"
+#include "compare/scan_mpi.hpp"
 #include "core/errors.hpp"
 #include "core/output_file.hpp"
 #include "core/result_io.hpp"
 #include "core/scene_io.hpp"
 #include "core/value_range.hpp"
+#include "core/xyz_snapshot.hpp"
 #include "particles/memory_estimate.hpp"
+#include "build_info.hpp"
 
 using namespace vgas;
 
@@ -70,6 +73,18 @@ void write_run_outputs(const Result& r, const std::string& out, const std::strin
   if (!failures.empty()) throw RuntimeFailure(failures);
 }
 
+std::string version_text() {
+  return fmt::format("vgas {}\n  git commit  {}{}\n  build type  {}\n  compiler    {}\n  MPI         {}\n",
+                     build_info::version, build_info::git_commit, build_info::git_dirty, build_info::build_type,
+                     build_info::compiler, compare::mpi_description());
+}
+
+// Scans default to the machine's cores, shared between the MPI ranks on it.
+int default_threads() {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, cores / std::max(1, compare::mpi_world().local_size));
+}
+
 int print_result(const Result& r) {
   fmt::print("level {}  ({} disks, n = {:g}, f = {:g} Hz, V = {:.3g} m/s){}\n", r.level, r.scene.disk_count(),
              r.scene.grains.layers, r.scene.piston.frequency, r.scene.piston_speed(), r.complete ? "" : "  INCOMPLETE");
@@ -82,9 +97,21 @@ int print_result(const Result& r) {
 
 }  // namespace
 
+int run_vgas(int argc, char** argv);
+
 int main(int argc, char** argv) {
+  compare::MpiSession mpi;  // MPI only when started by mpirun / srun (compare/scan_mpi.hpp)
+  const int code = run_vgas(argc, argv);
+  // A rank that fails or is interrupted alone would leave the others of an MPI job waiting for it
+  // (or hang in MPI_Finalize): the job ends with it, with its exit code.
+  if (code != 0 && compare::mpi_world().size > 1) compare::mpi_abort(code);
+  return code;
+}
+
+int run_vgas(int argc, char** argv) {
   CLI::App app{"vgas: strongly vibrated granular gases at three levels (particles, DSMC, hydrodynamics)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", version_text, "version, git commit, build type and features (MPI)");
   app.fallthrough();  // --quiet and --threads also after the subcommand
   bool quiet = false;
   int threads = 0;
@@ -141,9 +168,18 @@ int main(int argc, char** argv) {
 
   bench::BenchOptions bench_opts;
   std::string bench_json;
-  auto* bench = app.add_subcommand("bench", "benchmarks of a level (figures, never a pass/fail)");
-  bench->add_option("level", bench_opts.level, "particles, dsmc or hydro")->required()->check(
-      CLI::IsMember({"particles", "dsmc", "hydro"}));
+  auto* bench = app.add_subcommand("bench", "benchmarks of a level, or vgas against LAMMPS (figures, never a pass/fail)");
+  bench->add_option("level", bench_opts.level, "particles, dsmc, hydro, or lammps (the same scene in LAMMPS and vgas)")
+      ->required()
+      ->check(CLI::IsMember({"particles", "dsmc", "hydro", "lammps"}));
+  bench->add_option("scene", bench_opts.scene, "bench lammps: the scene (constant r, sine waveform), e.g. bench/lammps/sine.toml");
+  bench->add_option("--set", bench_opts.overrides, "bench lammps: override a scene value")->type_name("KEY=VALUE");
+  bench->add_option("--cycles", bench_opts.cycles, "bench lammps: LAMMPS's measured cycles (default: the scene's run.cycles)")
+      ->check(CLI::Range(2, 100000));
+  bench->add_option("--transient", bench_opts.transient, "bench lammps: cycles discarded first (default: the scene's run.transient)")
+      ->check(CLI::Range(0, 100000));
+  bench->add_option("--out,-o", bench_opts.out_dir, "bench lammps: folder for the LAMMPS input, log and data (default results/bench/lammps)");
+  bench->add_flag("--input-only", bench_opts.input_only, "bench lammps: write the LAMMPS input, run nothing");
   bench->add_option("--json", bench_json, "write the rows as JSON");
   bench->add_flag("--quick", bench_opts.quick, "fewer, shorter rows");
 
@@ -151,6 +187,8 @@ int main(int argc, char** argv) {
   auto* plot = app.add_subcommand("plot", "draw a result file (snapshot to scale, profiles) as PNG and SVG");
   plot->add_option("file", plot_opts.input, "result HDF5 file")->required();
   plot->add_option("--out,-o", plot_opts.output, "output PNG (default: beside the input)");
+  std::string plot_xyz;
+  plot->add_option("--xyz", plot_xyz, "write the snapshots as extended XYZ (OVITO, VMD, ASE) to this file instead of drawing");
 
   try {
     app.parse(argc, argv);
@@ -160,7 +198,10 @@ int main(int argc, char** argv) {
   }
 
   try {
-    compare::CommonOptions common{threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), quiet};
+    if (compare::mpi_world().size > 1 && !*scan && !*paper)
+      throw InputError("mpirun", app.get_subcommands().front()->get_name(),
+                       "only `scan` and `paper` spread over MPI ranks; allowed: run it without mpirun");
+    compare::CommonOptions common{threads > 0 ? threads : default_threads(), quiet};
     if (*check) {
       const Scene scene = check_args.load();
       fmt::print("{}", describe_scene(scene));
@@ -243,8 +284,22 @@ int main(int argc, char** argv) {
     if (*bench) {
       if (!bench_json.empty()) bench_opts.json = bench_json;
       if (bench_opts.level == "particles") return bench::run_particles(bench_opts);
+      if (bench_opts.level != "lammps" && (!bench_opts.scene.empty() || !bench_opts.overrides.empty()))
+        throw InputError("bench " + bench_opts.level, "scene", "only `bench lammps` takes a scene and --set");
+      if (bench_opts.level == "lammps") {
+        if (!bench_opts.out_dir.empty()) check_output_path(bench_opts.out_dir + "/in.vgas", "--out");
+        return bench::run_lammps(bench_opts);
+      }
       if (bench_opts.level == "dsmc") return bench::run_dsmc(bench_opts);
       return bench::run_hydro(bench_opts);
+    }
+    if (*plot && !plot_xyz.empty()) {
+      check_output_path(plot_xyz, "--xyz");
+      const Result r = read_result_file(plot_opts.input);
+      write_xyz_file(plot_xyz, r);
+      fmt::print("{}: {} snapshot(s) of {} disks as extended XYZ\n", plot_xyz, r.snapshots.size(),
+                 r.snapshots.front().x.size());
+      return 0;
     }
     if (*plot) return compare::run_plot(plot_opts);
   } catch (const InputError& e) {
