@@ -2,17 +2,25 @@
 // `vgas bench LEVEL`: benchmarks that print figures and never fail a build (DESIGN.md).
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace vgas::bench {
 
 struct BenchOptions {
-  std::string level;                // particles, dsmc, hydro
+  std::string level;                // particles, dsmc, hydro, lammps
   std::optional<std::string> json;  // rows as JSON
   bool quick = false;               // fewer and shorter rows (smoke test)
+  // bench lammps only:
+  std::string scene;                   // the scene both codes run
+  std::vector<std::string> overrides;  // --set
+  int cycles = -1, transient = -1;     // LAMMPS's measured and discarded cycles (default: the scene's [run])
+  std::string out_dir;                 // where the LAMMPS input, log and data go
+  bool input_only = false;             // write the LAMMPS input, run nothing
 };
 
 int run_particles(const BenchOptions&);
 int run_dsmc(const BenchOptions&);
 int run_hydro(const BenchOptions&);
+int run_lammps(const BenchOptions&);
 
 }  // namespace vgas::bench
