@@ -99,10 +99,15 @@ LammpsCase lammps_case(const Scene& s, const DemMaterial& material, int transien
   in += fmt::format("variable P equal -c_lid_force/{}\n", L);
   in += "thermo_style custom step time ke v_P\n";
   in += fmt::format("thermo {}\n", c.steps_per_cycle);
-  in += "run ${transient_steps}\n";
-  // P on the lid (N/m) averaged over every step of each cycle: one line per measured cycle.
-  in += fmt::format("fix P_blocks all ave/time 1 {0} {0} v_P file {1}\n", c.steps_per_cycle, c.blocks_file);
-  in += "run ${measured_steps}\n";
+  // P on the lid (N/m) averaged over every step of each cycle after the transient: one line per
+  // measured cycle. One run: a second `run` command restarts the wiggle badly (measured with
+  // LAMMPS 29 Sep 2021: the mean kinetic energy fell from 5e-5 to 5e-6 J per disk at the
+  // restart, the piston no longer heating the bed).
+  in += "variable total_steps equal ${transient_steps}+${measured_steps}\n";
+  in += "variable first_sample equal ${transient_steps}+1\n";  // else the first line would be one sample
+  in += fmt::format("fix P_blocks all ave/time 1 {0} {0} v_P start ${{first_sample}} file {1}\n", c.steps_per_cycle,
+                    c.blocks_file);
+  in += "run ${total_steps}\n";
   c.input = in;
   return c;
 }

@@ -31,7 +31,7 @@ double hertz_contact_time(double mass, double diameter, const DemMaterial& mater
 
 // The LAMMPS input for `scene` (its [run] cycles and transient, unless given here). The run lengths
 // are LAMMPS index variables (transient_steps, measured_steps), so `lmp -var measured_steps 100`
-// shortens a run without editing the file.
+// shortens a run without editing the file. One `run` command: P is averaged from transient_steps on.
 LammpsCase lammps_case(const Scene& scene, const DemMaterial& material = {}, int transient_cycles = -1,
                        int measured_cycles = -1);
 
