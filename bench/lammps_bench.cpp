@@ -67,6 +67,35 @@ Estimate read_blocks(const std::string& path, int& count) {
   return Estimate{mean, std::sqrt(var / static_cast<double>(v.size()))};
 }
 
+// Runs `input` (written to dir/name.in) with LAMMPS; RuntimeFailure naming the log on failure.
+void run_lammps_input(const std::string& lmp, const std::string& dir, const std::string& name, const std::string& input) {
+  write_text_file_atomic(dir + "/" + name + ".in", input);
+  const std::string command = "cd " + quoted(dir) + " && " + quoted(lmp) + " -in " + name + ".in -log " + name +
+                              ".log -screen none > /dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  if (status != 0) throw RuntimeFailure("LAMMPS failed (status " + std::to_string(status) + "); see " + dir + "/" + name + ".log");
+}
+
+// The restitution LAMMPS gives two disks for a `damping tsuji` input.
+double probe_restitution(const std::string& lmp, const std::string& dir, const Scene& scene, double input) {
+  run_lammps_input(lmp, dir, "restitution_probe", restitution_probe_input(scene, DemMaterial{}, input));
+  std::ifstream log(dir + "/restitution_probe.log");
+  for (std::string line; std::getline(log, line);)
+    if (line.rfind("vgas_restitution ", 0) == 0) return std::stod(line.substr(17));
+  throw RuntimeFailure("LAMMPS printed no restitution; see " + dir + "/restitution_probe.log");
+}
+
+// The `damping tsuji` input whose measured restitution is r (bisection: the restitution grows
+// with the input), to 1e-4.
+double calibrate_damping(const std::string& lmp, const std::string& dir, const Scene& scene, double r) {
+  double lo = 0.01, hi = 0.9999;
+  while (hi - lo > 1e-4) {
+    const double mid = 0.5 * (lo + hi);
+    (probe_restitution(lmp, dir, scene, mid) < r ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 }  // namespace
 
 int run_lammps(const BenchOptions& o) {
@@ -74,17 +103,25 @@ int run_lammps(const BenchOptions& o) {
     throw InputError("bench lammps", "SCENE", "is required (a scene with constant r and the sine waveform), e.g. "
                                               "bench/lammps/sine.toml");
   const Scene scene = load_scene(o.scene, o.overrides);
-  const LammpsCase c = lammps_case(scene, DemMaterial{}, o.transient, o.cycles);
+  LammpsCase c = lammps_case(scene, DemMaterial{}, o.transient, o.cycles);  // refuses what LAMMPS cannot describe
   const std::string dir = o.out_dir.empty() ? "results/bench/lammps" : o.out_dir;
   fs::create_directories(dir);
   const std::string input = dir + "/in.vgas";
+  const std::string lmp = o.input_only ? std::string() : find_lammps();
+  const double r_scene = std::get<ConstantRestitution>(scene.restitution).r;
+  double damping = r_scene;
+  if (!lmp.empty()) {
+    damping = calibrate_damping(lmp, dir, scene, r_scene);
+    fmt::print("damping tsuji input {:.5f} gives r = {:.5f} in LAMMPS (input r itself gives {:.5f})\n", damping,
+               probe_restitution(lmp, dir, scene, damping), probe_restitution(lmp, dir, scene, r_scene));
+    c = lammps_case(scene, DemMaterial{}, o.transient, o.cycles, damping);
+  }
   write_text_file_atomic(input, c.input);
   fmt::print("LAMMPS input: {} ({} disks, time step {:.4g} s = Hertz contact time {:.3g} s / {}, {} steps per cycle, "
              "{} + {} cycles)\n",
              input, scene.disk_count(), c.time_step, c.contact_time, DemMaterial{}.steps_per_contact, c.steps_per_cycle,
              c.transient_cycles, c.measured_cycles);
   if (o.input_only) return 0;
-  const std::string lmp = find_lammps();
   if (lmp.empty()) {
     fmt::print("skipped: LAMMPS not found (no lmp on PATH, VGAS_LAMMPS unset); install the Debian package `lammps` "
                "(apt-get install lammps) to run the comparison\n");
@@ -131,6 +168,7 @@ int run_lammps(const BenchOptions& o) {
     j["scene"] = o.scene;
     j["disks"] = scene.disk_count();
     j["time_step"] = c.time_step;
+    j["damping_tsuji_input"] = damping;
     j["lammps"] = {{"P", p_lammps.value}, {"P_stderr", p_lammps.stderr_}, {"cycles", cycles}, {"wall_s", lammps_wall}};
     j["vgas"] = {{"P", p_vgas.value}, {"P_stderr", p_vgas.stderr_}, {"cycles", vgas_cycles}, {"wall_s", vgas_wall}};
     j["wall_ratio"] = lammps_wall / vgas_wall;

@@ -16,7 +16,33 @@ double hertz_contact_time(double mass, double diameter, const DemMaterial& mater
   return 2.868 * std::pow(m_eff * m_eff / (r_eff * e_eff * e_eff * impact_speed), 0.2);
 }
 
-LammpsCase lammps_case(const Scene& s, const DemMaterial& material, int transient_cycles, int measured_cycles) {
+namespace {
+std::string contact_model(const DemMaterial& material, double damping_input) {
+  // pair granular: Hertz with the material's E and nu; damping tsuji takes a restitution-like
+  // number in place of the damping constant; no tangential force (smooth disks).
+  return fmt::format("hertz/material {:.6g} {:.8g} {:.6g} damping tsuji tangential linear_nohistory 0.0 0.0", material.young,
+                     damping_input, material.poisson);
+}
+}  // namespace
+
+std::string restitution_probe_input(const Scene& s, const DemMaterial& material, double damping_input) {
+  const double d = s.grains.diameter, gap = 0.05 * d, v = 1.0;
+  const double dt = hertz_contact_time(s.grains.mass, d, material, 2 * v) / material.steps_per_contact;
+  const long steps = static_cast<long>(std::ceil((gap / (2 * v) + 3 * hertz_contact_time(s.grains.mass, d, material, 2 * v)) / dt));
+  std::string in = "units si\ndimension 2\natom_style sphere\natom_modify map array\nboundary p p p\ncomm_modify vel yes\n";
+  in += fmt::format("region box block 0 {0} 0 {0} {1} {2}\ncreate_box 1 box\n", 10 * d, -0.5 * d, 0.5 * d);
+  in += fmt::format("create_atoms 1 single {} {} 0\ncreate_atoms 1 single {} {} 0\n", 4 * d, 5 * d, 5 * d + gap, 5 * d);
+  in += fmt::format("set type 1 diameter {}\nset type 1 mass {}\n", d, s.grains.mass);
+  in += fmt::format("velocity all set 0 0 0\ngroup left id 1\nvelocity left set {} 0 0\ngroup right id 2\nvelocity right set {} 0 0\n", v, -v);
+  in += "pair_style granular\npair_coeff * * " + contact_model(material, damping_input) + "\n";
+  in += "fix integrate all nve/sphere disc\nfix flat all enforce2d\n";
+  in += fmt::format("timestep {}\nthermo 0\nrun {}\n", dt, steps);
+  in += fmt::format("variable e equal -vx[1]/{}\nprint \"vgas_restitution ${{e}}\"\n", v);
+  return in;
+}
+
+LammpsCase lammps_case(const Scene& s, const DemMaterial& material, int transient_cycles, int measured_cycles,
+                       double damping_input) {
   if (!is_constant(s.restitution))
     throw_scene_error(s, "restitution.law", "the LAMMPS comparison needs law = \"constant\" (its damping gives one r)");
   if (s.wall_restitution && !is_constant(*s.wall_restitution))
@@ -30,6 +56,8 @@ LammpsCase lammps_case(const Scene& s, const DemMaterial& material, int transien
   const double r_wall = std::get<ConstantRestitution>(s.wall_law()).r;
   if (r <= 0 || r >= 1 || r_wall <= 0 || r_wall >= 1)
     throw_scene_error(s, "restitution.r", "the LAMMPS comparison needs 0 < r < 1 (a damped contact)");
+  if (r_wall != r)
+    throw_scene_error(s, "wall_restitution.r", "the LAMMPS comparison uses one restitution for disks and walls; remove [wall_restitution]");
 
   LammpsCase c;
   c.transient_cycles = transient_cycles >= 0 ? transient_cycles : s.run.transient;
@@ -42,7 +70,10 @@ LammpsCase lammps_case(const Scene& s, const DemMaterial& material, int transien
   c.time_step = s.period() / static_cast<double>(c.steps_per_cycle);
 
   // LAMMPS is 2D in x-y: vgas's z is LAMMPS's y. The piston's surface is at (A/2) sin(wt), the
-  // lid's at A/2 + h (core/scene.hpp); wiggle moves a wall by amplitude * sin(2 pi t / period).
+  // lid's at A/2 + h (core/scene.hpp). fix wall/gran wiggle moves a wall from its position y0 to
+  // y0 + amplitude (1 - cos(wt)), i.e. over twice the amplitude above y0 (measured: with y0 = 0 no
+  // disk was ever below 0): so y0 = -A/2, amplitude A/2, and the piston is at
+  // -(A/2) cos(wt) = (A/2) sin(wt - pi/2), a quarter period behind vgas's (time averages agree).
   const double z_lid = s.lid_height(), y_lo = -0.5 * A - d, y_hi = z_lid + d;
   const int N = s.disk_count();
   std::string in;
@@ -78,19 +109,18 @@ LammpsCase lammps_case(const Scene& s, const DemMaterial& material, int transien
   const double speed = s.initial.speed ? *s.initial.speed : 0.5 * V;
   in += fmt::format("velocity all create {:.6g} {} dist gaussian mom yes rot no\n", m * speed * speed / 1.380649e-23,
                     1 + s.run.seed % 900000000);
-  // pair granular: Hertz with the material's E and nu; damping tsuji takes the restitution
-  // coefficient in place of the damping constant; no tangential force (smooth disks).
-  auto contact = [&](double rest) {
-    return fmt::format("hertz/material {:.6g} {:.6g} {:.6g} damping tsuji tangential linear_nohistory 0.0 0.0", material.young,
-                       rest, material.poisson);
-  };
+  // Walls and disks share one restitution here (checked above: r_wall == r when calibrated).
+  const double damping = damping_input > 0 ? damping_input : r;
+  auto contact = [&](double) { return contact_model(material, damping); };
+  in += fmt::format("# damping tsuji input {:.8g} for r = {:g}{}\n", damping, r,
+                    damping_input > 0 ? " (calibrated by a two-disk collision in LAMMPS)" : " (not calibrated)");
   in += "pair_style granular\n";
   in += "pair_coeff * * " + contact(r) + "\n";
   in += fmt::format("neighbor {:.6g} bin\nneigh_modify delay 0 every 1 check yes\n", 0.3 * d);
   in += "fix integrate all nve/sphere disc\n";
   if (s.gravity) in += fmt::format("fix gravity all gravity {} vector 0 -1 0\n", s.gravity->g);
-  in += fmt::format("fix piston all wall/gran granular {} yplane 0.0 NULL wiggle y {} {}\n", contact(r_wall), A / 2,
-                    s.period());
+  in += fmt::format("fix piston all wall/gran granular {} yplane {} NULL wiggle y {} {}\n", contact(r_wall), -A / 2,
+                    A / 2, s.period());
   // `contacts`: per disk, the lid's force on it (column 3 = y), summed below into the lid pressure.
   in += fmt::format("fix lid all wall/gran granular {} yplane NULL {} contacts\n", contact(r_wall), z_lid);
   in += "fix flat all enforce2d\n";

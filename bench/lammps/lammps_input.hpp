@@ -32,7 +32,14 @@ double hertz_contact_time(double mass, double diameter, const DemMaterial& mater
 // The LAMMPS input for `scene` (its [run] cycles and transient, unless given here). The run lengths
 // are LAMMPS index variables (transient_steps, measured_steps), so `lmp -var measured_steps 100`
 // shortens a run without editing the file. One `run` command: P is averaged from transient_steps on.
+// `damping_input`: the number given to `damping tsuji` (default: the scene's r). LAMMPS's Tsuji
+// fit turns an input of 0.9 into a restitution of 0.928 (measured, the same at 0.3 and 3 m/s and
+// for wall contacts), so `vgas bench lammps` calibrates it first (restitution_probe_input).
 LammpsCase lammps_case(const Scene& scene, const DemMaterial& material = {}, int transient_cycles = -1,
-                       int measured_cycles = -1);
+                       int measured_cycles = -1, double damping_input = -1);
+
+// Two disks of the scene colliding head on at 1 m/s each with `damping tsuji` = damping_input;
+// LAMMPS prints "vgas_restitution E", the measured coefficient of restitution.
+std::string restitution_probe_input(const Scene& scene, const DemMaterial& material, double damping_input);
 
 }  // namespace vgas::bench

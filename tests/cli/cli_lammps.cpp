@@ -22,7 +22,9 @@ TEST_CASE("bench lammps writes an input LAMMPS accepts", "[cli][lammps]") {
   const std::string text((std::istreambuf_iterator<char>(in)), {});
   CHECK_THAT(text, Contains("dimension 2"));
   CHECK_THAT(text, Contains("pair_style granular"));
-  CHECK_THAT(text, Contains("wiggle y 0.0125 0.05"));  // amplitude = stroke / 2, period = 1/f
+  // wiggle moves a wall over [y0, y0 + 2 amplitude]: from the piston's lowest position, amplitude
+  // stroke / 2, period 1/f
+  CHECK_THAT(text, Contains("yplane -0.0125 NULL wiggle y 0.0125 0.05"));
   CHECK_THAT(text, Contains("fix flat all enforce2d"));
   CHECK(text.find("create_atoms 1 single") != std::string::npos);
 
