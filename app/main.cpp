@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <thread>
 
 #include "bench/bench.hpp"
@@ -88,8 +89,17 @@ int default_threads() {
 int print_result(const Result& r) {
   fmt::print("level {}  ({} disks, n = {:g}, f = {:g} Hz, V = {:.3g} m/s){}\n", r.level, r.scene.disk_count(),
              r.scene.grains.layers, r.scene.piston.frequency, r.scene.piston_speed(), r.complete ? "" : "  INCOMPLETE");
-  for (auto& [k, e] : r.observables) fmt::print("  {:<14} {:>12.5g} +- {:<10.3g}\n", k, e.value, e.stderr_);
-  for (auto& [k, e] : r.power) fmt::print("  power.{:<8} {:>12.5g} +- {:<10.3g} W\n", k, e.value, e.stderr_);
+  // SI units of the common observables (core/result.hpp); others print without one.
+  static const std::map<std::string, std::string> units{{"P", "N/m"},     {"N_c", "1/s"}, {"dI", "N s"},
+                                                        {"T_total", "J"}, {"T_bed", "J"}, {"piston_force", "N/m"}};
+  std::size_t width = 14;
+  for (auto& [k, e] : r.observables) width = std::max(width, k.size());
+  for (auto& [k, e] : r.power) width = std::max(width, k.size() + 6);
+  for (auto& [k, e] : r.observables) {
+    const auto u = units.find(k);
+    fmt::print("  {:<{}} {:>12.5g} +- {:<10.3g} {}\n", k, width, e.value, e.stderr_, u == units.end() ? "" : u->second);
+  }
+  for (auto& [k, e] : r.power) fmt::print("  {:<{}} {:>12.5g} +- {:<10.3g} W\n", "power." + k, width, e.value, e.stderr_);
   fmt::print("  cost: {:.3f} s wall, {} events, {} steps\n", r.cost.wall_s, r.cost.events, r.cost.steps);
   for (auto& [k, m] : r.messages) fmt::print("  {}: {}\n", k, m);
   return 0;
