@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -39,9 +40,9 @@ bool same(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 // Equal point by point: every observable, power term, diagnostic and profile value, bit for bit.
-void check_same_points(const std::string& a_path, const std::string& b_path) {
+void check_same_points(const std::string& a_path, const std::string& b_path, std::size_t expected = 18) {
   const auto a = vgas::compare::read_scan_points(a_path), b = vgas::compare::read_scan_points(b_path);
-  REQUIRE(a.size() == 18);
+  REQUIRE(a.size() == expected);
   REQUIRE(b.size() == a.size());
   for (auto& [key, ra] : a) {
     INFO(key);
@@ -106,5 +107,26 @@ TEST_CASE("an MPI scan that loses a rank resumes where it stopped", "[cli][mpi]"
   REQUIRE(resumed.status == 0);
   CHECK_THAT(resumed.output, Catch::Matchers::Contains(std::to_string(partial.size()) + " already done"));
   check_same_points(dir / "threads.h5", file);
+}
+
+TEST_CASE("mpirun -n 2 vgas paper stores the same points as a threaded paper run", "[cli][mpi]") {
+  vgas_test::TempDir dir("mpi_paper");
+  const std::string args = "paper --quick --figure checks --levels particles,dsmc -q --out ";
+  const Outcome threaded = shell("timeout 300 \"$VGAS\" -j 2 " + args + dir / "threads");
+  INFO(threaded.output);
+  REQUIRE(threaded.status == 0);
+  const Outcome mpi = shell(mpirun(2) + "-j 1 " + args + dir / "mpi");
+  INFO(mpi.output);
+  REQUIRE(mpi.status == 0);
+  CHECK_THAT(mpi.output, Catch::Matchers::Contains("2 MPI ranks x 1 threads"));
+  int files = 0;
+  for (auto& e : std::filesystem::directory_iterator(dir.path / "threads" / "data")) {
+    if (e.path().extension() != ".h5") continue;
+    ++files;
+    INFO(e.path().filename().string());
+    const auto n = vgas::compare::read_scan_points(e.path().string()).size();
+    check_same_points(e.path().string(), (dir.path / "mpi" / "data" / e.path().filename()).string(), n);
+  }
+  CHECK(files >= 5);
 }
 #endif
