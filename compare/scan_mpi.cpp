@@ -287,7 +287,13 @@ ScanSummary execute_tasks_mpi(const std::vector<ScanTask>& tasks, const SolverLo
           else send(m->source, no_more, {});
           break;
         case point_result: {
-          Outcome o{Outcome::result, index_of(m->bytes), result_from_image(m->bytes.substr(sizeof(std::uint64_t))), {}};
+          Outcome o{Outcome::result, index_of(m->bytes), std::nullopt, {}};
+          try {
+            o.r = result_from_image(m->bytes.substr(sizeof(std::uint64_t)));
+          } catch (const std::exception& e) {  // a point that cannot be read back counts as failed
+            o.kind = Outcome::failure;
+            o.why = fmt::format("its result from rank {} could not be read: {}", m->source, e.what());
+          }
           record(o);
           break;
         }
@@ -297,7 +303,9 @@ ScanSummary execute_tasks_mpi(const std::vector<ScanTask>& tasks, const SolverLo
           break;
         }
         case finished: ++workers_finished; break;
-        default: throw RuntimeFailure(fmt::format("MPI scan: unexpected message tag {} from rank {}", m->tag, m->source));
+        default:  // a protocol error: end the job (throwing here would leave the threads running)
+          std::fprintf(stderr, "vgas: failed: MPI scan: unexpected message tag %d from rank %d\n", m->tag, m->source);
+          mpi_abort(1);
       }
     }
     for (Outcome& o : local.take()) {
@@ -333,8 +341,16 @@ int serve_scan_tasks(const std::vector<ScanTask>& tasks, const SolverLookup& loo
     // Results before requests: what a thread finished reaches rank 0 before that thread asks again.
     for (Outcome& o : queue.take()) {
       busy = true;
-      if (o.kind == Outcome::result) send(0, point_result, with_index(o.task, result_to_image(*o.r)));
-      else if (o.kind == Outcome::failure) send(0, point_failure, with_index(o.task, o.why));
+      if (o.kind == Outcome::result) {
+        std::string image;
+        try {
+          image = result_to_image(*o.r);
+        } catch (const std::exception& e) {
+          send(0, point_failure, with_index(o.task, std::string("its result could not be sent: ") + e.what()));
+          continue;
+        }
+        send(0, point_result, with_index(o.task, image));
+      } else if (o.kind == Outcome::failure) send(0, point_failure, with_index(o.task, o.why));
       else if (stop()) ++closed;
       else send(0, request_chain, {});
     }
@@ -346,7 +362,8 @@ int serve_scan_tasks(const std::vector<ScanTask>& tasks, const SolverLookup& loo
         if (stop()) ++closed;  // interrupted: not started, rank 0 stores nothing of it
         else running.push_back(start_chain(tasks, decode_chain(m->bytes), lookup, cancelled, queue));
       } else {
-        throw RuntimeFailure(fmt::format("MPI scan: unexpected message tag {} from rank {}", m->tag, m->source));
+        std::fprintf(stderr, "vgas: failed: MPI scan: unexpected message tag %d from rank %d\n", m->tag, m->source);
+        mpi_abort(1);
       }
     }
     if (!busy) std::this_thread::sleep_for(poll_interval);

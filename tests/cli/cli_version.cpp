@@ -19,9 +19,18 @@ TEST_CASE("vgas --version prints the version, the git commit, the build type and
 #else
   CHECK_THAT(v.output, Contains("MPI         no"));
 #endif
-  // The commit of the source tree (the build reads it at every build; "unknown" outside git).
-  auto head = shell("git -C '" + std::string(VGAS_SOURCE_DIR) + "' rev-parse HEAD 2>/dev/null").output;
-  while (!head.empty() && (head.back() == '\n' || head.back() == '\r')) head.pop_back();
-  if (head.size() == 40) CHECK_THAT(v.output, Contains("git commit  " + head));
-  else CHECK_THAT(v.output, Contains("git commit  unknown"));
+  // The commit the binary was built from (read at every build; "unknown" outside git): HEAD, or
+  // an ancestor of it when commits were made since the last build.
+  const std::string git = "git -C '" + std::string(VGAS_SOURCE_DIR) + "' ";
+  const bool in_git = shell(git + "rev-parse HEAD > /dev/null 2>&1").status == 0;
+  const std::string tag = "git commit  ";
+  const auto at = v.output.find(tag);
+  REQUIRE(at != std::string::npos);
+  const std::string commit = v.output.substr(at + tag.size(), 40);
+  if (!in_git) {
+    CHECK(commit.rfind("unknown", 0) == 0);
+    return;
+  }
+  REQUIRE(commit.find_first_not_of("0123456789abcdef") == std::string::npos);
+  CHECK(shell(git + "merge-base --is-ancestor " + commit + " HEAD").status == 0);
 }
