@@ -103,7 +103,9 @@ CycleIntegrator::CycleIntegrator(const CycleModel& model, IntegratorOptions opti
   sundials_check(CVodeInit(cv, rhs_fn, 0.0, s_->y), "CVodeInit");
   sundials_check(CVodeSVtolerances(cv, 0.0, s_->abstol), "CVodeSVtolerances");
   sundials_check(CVodeSetUserData(cv, &s_->data), "CVodeSetUserData");
-  sundials_check(CVodeSetMaxNumSteps(cv, options.max_steps), "CVodeSetMaxNumSteps");
+  // CVODE returns every steps_per_check steps so that should_stop is asked; max_steps is the
+  // per-cycle budget counted in advance().
+  sundials_check(CVodeSetMaxNumSteps(cv, std::min(options.max_steps, options.steps_per_check)), "CVodeSetMaxNumSteps");
   // Dense cells near close packing make Newton fail now and then; the step is cut and retried.
   sundials_check(CVodeSetMaxConvFails(cv, 100), "CVodeSetMaxConvFails");
   const int bw = CycleModel::bandwidth;
@@ -196,6 +198,7 @@ CycleTotals CycleIntegrator::advance(double t0, double t1, std::vector<double>& 
   restart(t0, y, contact);
   double t = t0;
   int switches = 0;
+  long steps_taken = 0;  // counted in whole chunks of steps_per_check (CVODE's returns)
   double* yv = N_VGetArrayPointer(s_->y);
   while (t < t1 - eps) {
     double stop = t1;
@@ -206,6 +209,19 @@ CycleTotals CycleIntegrator::advance(double t0, double t1, std::vector<double>& 
     const double target = to_sample ? sample_times[next] : stop;
     double reached = t;
     const int flag = CVode(cv, target, s_->y, &reached, CV_NORMAL);
+    if (flag == CV_TOO_MUCH_WORK) {
+      steps_taken += std::min(options_.max_steps, options_.steps_per_check);
+      if (steps_taken < options_.max_steps) {
+        if (options_.should_stop)
+          if (auto why = options_.should_stop())
+            throw RuntimeFailure(fmt::format("hydro (cycle-resolved): {} at t = {:.9g} s, phase {:.3f} of a cycle, "
+                                             "after {} steps in it",
+                                             *why, reached, (reached - t0) / (t1 - t0), steps_taken));
+        std::copy(yv, yv + y.size(), y.begin());
+        t = reached;
+        continue;  // CVODE goes on from where it returned
+      }
+    }
     if (flag < 0)
       throw RuntimeFailure(fmt::format("hydro (cycle-resolved): CVODE failed at t = {:.9g} s, phase {:.3f} of the "
                                        "cycle (flag {}, {}); {}; walls in contact: piston {}, lid {}",

@@ -7,6 +7,8 @@
 // restarts there. CVODE rather than IDA because each contact state is an ODE once the wall's motion
 // is imposed on the edge node: no algebraic rows are left.
 #include <functional>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "hydro/cycle_model.hpp"
@@ -21,6 +23,10 @@ struct IntegratorOptions {
   double height_scale = 1.0;     // m
   long max_steps = 200000;       // per cycle
   int max_switches = 2000;       // per cycle: a chattering edge is a failure, not a hang
+  long steps_per_check = 2000;   // CVODE steps between two asks of should_stop
+  // Asked every steps_per_check steps: a reason to stop (wall time, cancelled), or nothing. A
+  // dense cluster can take 10^5 steps in one cycle; the run's wall-time limit must still hold.
+  std::function<std::optional<std::string>()> should_stop;
 };
 
 // What one stretch of integration adds up (per unit width).

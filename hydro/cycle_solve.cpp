@@ -118,7 +118,8 @@ MeasuredPeriod measure_period(const Scene& scene, const CycleModel& model, Cycle
 
 }  // namespace
 
-Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const CycleStart& start) {
+Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const CycleStart& start,
+                            std::chrono::steady_clock::time_point run_start) {
   const auto clock_start = std::chrono::steady_clock::now();
   const double m = scene.grains.mass, L = scene.box.width, tau = scene.period();
   const GranularGas gas(m, scene.grains.diameter, scene.restitution, scene.hydro.sonine);
@@ -129,7 +130,9 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   const MassGrid grid = MassGrid::graded(scene.hydro.cells, scene.hydro.grading);
   const CycleModel model(gas, scene.piston_motion(), wall(), wall(), grid, M_total, scene.lid_height(),
                          scene.gravity_g());
+  const StoppingRule rule(scene, control, run_start);
   IntegratorOptions io;
+  io.should_stop = [&rule]() { return rule.interruption(); };
   io.tolerance = scene.hydro.time_tolerance;
   io.speed_scale = scene.piston_speed();
   io.height_scale = scene.lid_height() + 0.5 * scene.piston.stroke;
@@ -137,7 +140,6 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
 
   PeriodicOptions po;
   po.tolerance = scene.hydro.periodic_tolerance;
-  const StoppingRule rule(scene, control, clock_start);
   po.should_stop = [&rule]() { return rule.interruption(); };
   const double t0 = phase_zero_time(scene);
   bool warm = start.previous_periodic.size() == std::size_t(model.size()) + 1;

@@ -2,6 +2,7 @@
 // The cycle-resolved continuum model's driver (PHYSICS.md §5b): from a starting state (the steady
 // solution's heights and temperatures, interpolated onto the model's mass grid), the periodic state of the one-cycle
 // map, then one more cycle sampled for the time averages, the phase-resolved profiles and z_cm.
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,9 @@ struct CycleStart {
   std::vector<double> previous_periodic;
 };
 
-Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const CycleStart& start);
+// run_start: when the level's run began (the wall-time limit counts from there).
+Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const CycleStart& start,
+                            std::chrono::steady_clock::time_point run_start = std::chrono::steady_clock::now());
 
 // The time at which the piston's phase is 0 (lowest position) for the scene's waveform.
 double phase_zero_time(const Scene& scene);

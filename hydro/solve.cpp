@@ -143,15 +143,15 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
                                          stats.converged ? "converged" : "not converged", start_from);
     std::vector<double> s(f.M.size());
     for (std::size_t i = 0; i < s.size(); ++i) s[i] = f.M[i] / f.M.back();
-    CycleStart start{s, f.z, f.T, from, {}};
+    CycleStart cycle_start{s, f.z, f.T, from, {}};
     // Along a scan at fixed bed: start from the neighbour's periodic state (same disks, same grid).
     const Result* prev = control.previous;
     if (prev && prev->level == "hydro" && prev->scene.disk_count() == scene.disk_count() &&
         prev->scene.hydro.cells == scene.hydro.cells && prev->scene.piston.waveform == scene.piston.waveform &&
         prev->scene.piston.stroke == scene.piston.stroke && prev->scene.lid_height() == scene.lid_height() && prev->scene.hydro.grading == scene.hydro.grading)
-      start.previous_periodic = prev->warm_state;
+      cycle_start.previous_periodic = prev->warm_state;
     try {
-      result = solve_cycle_resolved(scene, control, start);
+      result = solve_cycle_resolved(scene, control, cycle_start, start);
       result.diagnostics["steady_newton_iterations"] = double(stats.newton_iterations);
       result.diagnostics["steady_P"] = f.p_lid;
     } catch (const RuntimeFailure& e) {

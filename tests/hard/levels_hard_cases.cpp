@@ -11,8 +11,11 @@
 
 using namespace vgas;
 
-TEST_CASE("hard cases end cleanly at every level", "[hard][levels][slow]") {
-  const std::vector<std::string> scenes{"dense_cluster", "inelastic_collapse", "near_zero_temperature", "extreme_driving"};
+namespace {
+
+// Every level on every scene: a run ends (complete, or stopped with a message saying why) within
+// its wall-time cap, never hangs, and never reports NaN, negative temperatures or pressures.
+void check_hard_cases(const std::vector<std::string>& scenes) {
   for (const std::string level : {"particles", "dsmc", "hydro"})
     for (const std::string& name : scenes) {
       DYNAMIC_SECTION(level << " on " << name) {
@@ -50,6 +53,27 @@ TEST_CASE("hard cases end cleanly at every level", "[hard][levels][slow]") {
           }
       }
     }
+}
+
+}  // namespace
+
+TEST_CASE("hard cases end cleanly at every level", "[hard][levels][slow]") {
+  check_hard_cases({"dense_cluster", "inelastic_collapse", "near_zero_temperature", "extreme_driving"});
+}
+
+TEST_CASE("issue 14's hard cases end cleanly at every level", "[hard][levels][slow]") {
+  // r = 0.3 at n = 6; n = 20; one disk; 5 Hz (Gamma = 1.02); 0.25 mm at 400 Hz; a 0.5 m gap.
+  check_hard_cases({"strong_inelastic_n6", "deep_bed_n20", "single_disk", "slow_drive_5hz", "tiny_stroke_400hz",
+                    "tall_gap_0p5m"});
+}
+
+TEST_CASE("the continuum level says where it is not valid: one disk", "[hard][levels]") {
+  const Scene s = load_scene("data/scenes/hard/single_disk.toml", {"hydro.model=steady"});
+  Progress quiet;
+  const Result r = compare::solver_for("hydro")(s, RunControl{}, quiet);
+  REQUIRE(r.messages.count("validity"));
+  CHECK(r.messages.at("validity").find("not valid") != std::string::npos);
+  CHECK(r.diagnostics.at("max_knudsen") > 0.1);
 }
 
 TEST_CASE("an elastic bed under a moving piston is flagged by every level, naming the key", "[hard][levels]") {
