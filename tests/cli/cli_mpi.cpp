@@ -14,6 +14,7 @@
 #include "compare/scan_store.hpp"
 #include "tests/support/cli_run.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tests/support/bitwise_equal.hpp"
 
 using cli_test::Outcome;
 using cli_test::shell;
@@ -30,14 +31,7 @@ const std::string scan_args =
     "scan data/scenes/default.toml --layers 1,2 --freq 16,20,24 --levels particles,dsmc,hydro -q "
     "--set run.cycles=6 --set run.transient=2 --set run.batches=2 --set hydro.model=steady ";
 
-// Bit for bit, NaN (an empty profile bin) equal to NaN.
-bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
-bool same(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!same(a[i], b[i])) return false;
-  return true;
-}
+using vgas_test::same;
 
 // Equal point by point: every observable, power term, diagnostic and profile value, bit for bit.
 void check_same_points(const std::string& a_path, const std::string& b_path, std::size_t expected = 18) {

@@ -13,6 +13,7 @@
 #include "core/errors.hpp"
 #include "core/result_io.hpp"
 #include "core/scene_io.hpp"
+#include "tests/support/bitwise_equal.hpp"
 
 using namespace vgas;
 namespace fs = std::filesystem;
@@ -23,13 +24,7 @@ const double nan = std::numeric_limits<double>::quiet_NaN();
 
 using vgas_test::TempDir;
 
-bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
-bool same(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!same(a[i], b[i])) return false;
-  return true;
-}
+using vgas_test::same;
 
 Result sample_result() {
   Result r;
