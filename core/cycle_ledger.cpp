@@ -2,6 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
+#include <string>
+#include <utility>
+
+#include "core/measurement_drift.hpp"
 
 namespace vgas {
 
@@ -98,6 +103,22 @@ void CycleLedger::fill(Result& out, const LedgerBox& box, int batches) const {
   for (std::size_t i = 0; i < n; ++i) total_time += dt[i], stored += energy_change_.values()[i];
   dg["stored_energy_rate"] = total_time > 0 ? stored / total_time : 0.0;  // W
   dg["measured_time"] = total_time;
+
+  // A state still changing between the halves of the measurement is not the steady state.
+  std::string drifting;
+  for (auto [name, series] : {std::pair{"P", &lid_impulse_}, std::pair{"T_total", &kinetic_integral_}}) {
+    const auto d = drift_between_halves(series->values(), dt, b);
+    if (!d) continue;
+    dg[std::string(name) + "_drift_relative"] = d->relative;
+    dg[std::string(name) + "_drift_sigma"] = d->sigma();
+    if (std::abs(d->sigma()) > drift_alarm_sigma)
+      drifting += fmt::format("{}{} changes by {:+.1f}% +- {:.1f}% from the first to the second half of the measured "
+                              "cycles ({:.1f} standard errors)",
+                              drifting.empty() ? "" : "; ", name, 100 * d->relative, 100 * d->relative_stderr, d->sigma());
+  }
+  if (!drifting.empty())
+    out.messages["drift"] = drifting + ": a transient not yet over, or fluctuations correlated over more than a batch; "
+                                       "the stated errors contain neither; raise run.transient (or run.cycles)";
 }
 
 }  // namespace vgas

@@ -7,6 +7,7 @@
 
 #include "compare/levels.hpp"
 #include "core/errors.hpp"
+#include "core/measurement_drift.hpp"
 #include "core/scene_io.hpp"
 
 using namespace vgas;
@@ -115,4 +116,23 @@ TEST_CASE("an elastic bed under a moving piston is flagged by every level, namin
   at_rest.push_back("piston.stroke=0");
   Progress quiet;
   CHECK(compare::solver_for("particles")(default_scene(at_rest), RunControl{}, quiet).complete);
+}
+
+TEST_CASE("a measurement that is not yet steady says so, at both counting levels", "[hard][levels]") {
+  // The elastic bed heats all through the run: P more than doubles from the first to the second
+  // half of 60 cycles. The ledger's drift test must report it (and flags no drift on a steady run).
+  const std::vector<std::string> heating{"restitution.law=constant", "restitution.r=1", "gravity.g=0",
+                                         "run.cycles=60", "run.batches=20", "run.transient=0"};
+  for (const std::string level : {"particles", "dsmc"}) {
+    INFO(level);
+    Progress quiet;
+    const Result r = compare::solver_for(level)(default_scene(heating), RunControl{}, quiet);
+    CHECK(r.diagnostics.at("P_drift_relative") > 0.5);
+    CHECK(r.diagnostics.at("P_drift_sigma") > drift_alarm_sigma);
+    REQUIRE(r.messages.count("drift"));
+    CHECK(r.messages.at("drift").find("run.transient") != std::string::npos);
+    const Result steady = compare::solver_for(level)(default_scene({"run.cycles=200", "run.batches=20"}), RunControl{}, quiet);
+    CHECK(std::abs(steady.diagnostics.at("P_drift_sigma")) < drift_alarm_sigma);
+    CHECK_FALSE(steady.messages.count("drift"));
+  }
 }
