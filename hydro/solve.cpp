@@ -147,8 +147,9 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
     // Along a scan at fixed bed: start from the neighbour's periodic state (same disks, same grid).
     const Result* prev = control.previous;
     if (prev && prev->level == "hydro" && prev->scene.disk_count() == scene.disk_count() &&
-        prev->scene.hydro.cells == scene.hydro.cells && prev->scene.piston.waveform == scene.piston.waveform &&
-        prev->scene.piston.stroke == scene.piston.stroke && prev->scene.lid_height() == scene.lid_height() && prev->scene.hydro.grading == scene.hydro.grading)
+        prev->scene.hydro.cells == scene.hydro.cells && prev->scene.hydro.grading == scene.hydro.grading &&
+        prev->scene.piston.waveform == scene.piston.waveform && prev->scene.piston.stroke == scene.piston.stroke &&
+        prev->scene.lid_height() == scene.lid_height())
       cycle_start.previous_periodic = prev->warm_state;
     try {
       result = solve_cycle_resolved(scene, control, cycle_start, start);
