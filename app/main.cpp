@@ -165,7 +165,7 @@ int run_vgas(int argc, char** argv) {
   auto* paper = app.add_subcommand("paper", "reproduce the figures of McNamara & Falcon (2005)");
   paper->add_flag("--quick", paper_quick, "reduced resolution, under 10 minutes on 2 cores (default)");
   paper->add_flag("--full", paper_full, "the paper's resolution");
-  paper->add_option("--figure", paper_figures, "only these figures (1, 2b, 2c, 2d, 3, 4a, 4b, 4c, 4d, checks)");
+  paper->add_option("--figure", paper_figures, "only these figures (1, 2b, 2c, 2d, 3, 3.1, 4a, 4b, 4c, 4d, checks)");
   paper->add_option("--levels", paper_levels, "comma-separated levels")->capture_default_str();
   paper->add_option("--out,-o", paper_out, "output folder")->capture_default_str();
 

@@ -1,6 +1,9 @@
 #pragma once
-// The claims of McNamara & Falcon (2005) that `vgas paper` checks, each evaluated from the scans:
-// what the paper says, what vgas measured (numbers with errors), and whether it agrees.
+// The claims of McNamara & Falcon (2005) that `vgas paper` checks, as data: one table of claim
+// objects (what the paper says, the scans it needs, the criterion written before the numbers were
+// seen, and how it is measured), evaluated at every level into report rows. docs/paper.md gives
+// each criterion's reasoning.
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -12,12 +15,15 @@ namespace vgas::compare {
 
 enum class Verdict { agrees, disagrees, not_measured };
 
+// One row of the report: a claim measured at one level (a claim may give one row per frequency).
 struct Claim {
-  std::string figure;    // "2b", "4a", "checks", ...
+  std::string figure;     // "2b", "4a", "3.1", "3.3", ...
   std::string level;
-  std::string statement; // the paper's claim
-  std::string measured;  // what vgas found
+  std::string statement;  // the paper's claim, for this row
+  std::string measured;   // what vgas found, numbers with errors
   Verdict verdict = Verdict::not_measured;
+  std::string id;         // the claim object's id (filled by evaluate_claims)
+  std::string criterion;  // the test applied (filled by evaluate_claims)
 };
 
 // All results of one paper scan, by point key, with the fits of that scan.
@@ -26,7 +32,33 @@ struct ScanData {
   std::vector<ExponentFit> fits;
 };
 
-std::vector<Claim> evaluate_claims(const std::map<std::string, ScanData>& scans, const std::vector<std::string>& levels);
+using PaperScans = std::map<std::string, ScanData>;
+
+struct ClaimSpec {
+  std::string id;         // e.g. "2b.maximum"
+  std::string figure;
+  std::string paper;      // what the paper says (its words where short)
+  std::string criterion;  // the test, fixed before the numbers were seen
+  bool judgement = false; // the criterion reads a qualitative word of the paper ("roughly", "much")
+  std::vector<std::string> scans;  // paper scans it reads (PaperScan ids)
+  // Rows for one level; none when its scans are missing or hold no points of that level.
+  std::function<std::vector<Claim>(const PaperScans&, const std::string& level)> measure;
+  std::map<std::string, std::string> likely_cause;  // by level: why it is known to disagree there
+};
+
+// The whole table, in report order.
+const std::vector<ClaimSpec>& paper_claim_table();
+
+// Groups of the table, one per file (paper_claims_<group>.cpp).
+std::vector<ClaimSpec> restitution_claims();  // Fig. 1
+std::vector<ClaimSpec> pressure_claims();     // Fig. 2 and Sec. 3.1
+std::vector<ClaimSpec> snapshot_claims();     // Fig. 3
+std::vector<ClaimSpec> exponent_claims();     // Fig. 4, Fig. 5 and the abstract
+std::vector<ClaimSpec> robustness_claims();   // Sec. 3.3
+std::vector<ClaimSpec> balance_claims();      // momentum balance of every point
+
+std::vector<Claim> evaluate_claims(const PaperScans& scans, const std::vector<std::string>& levels);
 std::string verdict_text(Verdict v);
+const ClaimSpec* find_claim_spec(const std::string& id);
 
 }  // namespace vgas::compare

@@ -13,6 +13,8 @@
 #include "compare/interrupt.hpp"
 #include "compare/levels.hpp"
 #include "compare/paper_claims.hpp"
+#include "compare/paper_overlays.hpp"
+#include "compare/paper_report.hpp"
 #include "compare/paper_plan.hpp"
 #include "compare/scan.hpp"
 #include "compare/scan_mpi.hpp"
@@ -78,7 +80,7 @@ int run_paper(const PaperOptions& o) {
   }
 
   // Fits, summaries and figures per scan.
-  std::map<std::string, ScanData> scans;
+  PaperScans scans;
   std::map<std::string, std::vector<std::string>> figure_files;
   figure_files["1"].push_back(draw_restitution_figure(fig_dir));
   for (std::size_t i = 0; i < plan.scans.size(); ++i) {
@@ -104,42 +106,41 @@ int run_paper(const PaperOptions& o) {
       const ScanFigures f = draw_scan_figures(d.points, d.fits, fig_dir + "/" + s.id, s.scene_file);
       for (auto& fig : s.figures)
         for (auto& file : f.files)
-          if ((fig[0] == '2' && file.find("_P.png") != std::string::npos) ||
+          if (((fig[0] == '2' || fig == "3.1") && file.find("_P.png") != std::string::npos) ||
               (fig[0] == '4' && file.find("_theta.png") != std::string::npos))
             figure_files[fig].push_back(file);
     }
     scans[s.id] = std::move(d);
   }
 
+  // The levels overlaid: P(n) and theta(n) per scan, the Fig. 3 profiles.
+  for (const PaperScan& s : plan.scans) {
+    if (s.id.rfind("fig3", 0) == 0 || s.id.rfind("check", 0) == 0) continue;
+    const ScanData& d = scans[s.id];
+    const std::string title = fmt::format("{} ({})", s.id, s.scene_file);
+    const std::string fig = s.figures.front();
+    if (auto f = draw_pressure_overlay(d, fig_dir + "/" + s.id, title); !f.empty()) figure_files[fig].push_back(f);
+    if (auto f = draw_exponent_overlay(d, fig_dir + "/" + s.id, title); !f.empty())
+      for (auto& g : s.figures)
+        if (g[0] == '4') figure_files[g].push_back(f);
+  }
+  if (auto f = draw_profile_overlay(scans, fig_dir); !f.empty()) figure_files["3"].push_back(f);
+
   const std::vector<Claim> claims = evaluate_claims(scans, o.levels);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  int agree = 0, disagree = 0, unmeasured = 0;
-  for (auto& c : claims) (c.verdict == Verdict::agrees ? agree : c.verdict == Verdict::disagrees ? disagree : unmeasured)++;
-
-  std::string md = "# vgas paper report: McNamara & Falcon, Phys. Rev. E 71, 031302 (2005)\n\n";
-  md += fmt::format("Resolution: **{}** ({}); levels: {}; {} points ({} reused from earlier runs, {} failed); "
-                    "wall time {:.0f} s on {}.\n\n",
-                    o.resolution == PaperOptions::Resolution::full ? "full" : "quick",
-                    fmt::join(plan.run_overrides, ", "), fmt::join(o.levels, ", "), summary.requested, summary.skipped,
-                    summary.failed, wall,
-                    mpi_world().size > 1 ? fmt::format("{} MPI ranks x {} threads", mpi_world().size, o.common.threads)
-                                         : fmt::format("{} threads", o.common.threads));
-  md += fmt::format("Claims: {} agree, {} disagree, {} not measured. Quick resolution runs few cycles and frequencies: "
-                    "its error bars are wide and a verdict there is indicative; `vgas paper --full` uses the paper's grid.\n\n",
-                    agree, disagree, unmeasured);
-  md += "| figure | level | the paper says | vgas measured | verdict |\n|---|---|---|---|---|\n";
-  for (auto& c : claims)
-    md += fmt::format("| {} | {} | {} | {} | {} |\n", c.figure, c.level, c.statement, c.measured, verdict_text(c.verdict));
-  md += "\n## Figures\n\n";
+  ReportContext ctx;
+  ctx.levels = o.levels;
+  ctx.failures = summary.failures;
   for (auto& [fig, files] : figure_files)
-    for (auto& f : files) md += fmt::format("- Fig. {}: [{}]({})\n", fig, fs::path(f).filename().string(),
-                                            fs::relative(f, o.out_dir).string());
-  md += "\nData: `data/<scan>.h5` (HDF5, one group per point; docs/hdf5-layout.md), `data/<scan>.csv` and "
-        "`data/<scan>_fits.csv`. Figures: `figures/*.png|svg` with their gnuplot scripts (`.gp`) and data (`.dat`).\n";
-  if (!summary.failures.empty()) {
-    md += "\n## Points that failed\n\n";
-    for (auto& f : summary.failures) md += "- " + f + "\n";
-  }
+    for (auto& f : files) ctx.figures[fig].push_back(fs::relative(f, o.out_dir).string());
+  ctx.heading = fmt::format("Resolution: **{}** ({}); levels: {}; {} points ({} reused from earlier runs, {} failed); "
+                            "wall time {:.0f} s on {}.",
+                            o.resolution == PaperOptions::Resolution::full ? "full" : "quick",
+                            fmt::join(plan.run_overrides, ", "), fmt::join(o.levels, ", "), summary.requested, summary.skipped,
+                            summary.failed, wall,
+                            mpi_world().size > 1 ? fmt::format("{} MPI ranks x {} threads", mpi_world().size, o.common.threads)
+                                                 : fmt::format("{} threads", o.common.threads));
+  const std::string md = paper_report(claims, ctx);
   write_text_file_atomic(o.out_dir + "/REPORT.md", md);
   fmt::print("{}\nreport: {}/REPORT.md\n", md, o.out_dir);
   return 0;

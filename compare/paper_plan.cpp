@@ -41,17 +41,38 @@ PaperPlan paper_plan(const PaperOptions& o) {
   if (want({"2b", "4d"})) plan.scans.push_back({"gravity_rv", "fig2b.toml", {}, n_grid, f_grid, all, {"2b", "4d"}});
   if (want({"2c", "4c"})) plan.scans.push_back({"gravity_r095", "fig2c.toml", {}, n_grid, f_grid, all, {"2c", "4c"}});
   if (want({"2d"})) plan.scans.push_back({"gravity_r070", "fig2d.toml", {"tc.time=1e-5"}, n_grid, f_grid, all, {"2d"}});
-  if (want({"4a"})) plan.scans.push_back({"nogravity_r095", "fig4a.toml", {}, n_grid, f_grid, all, {"4a"}});
-  if (want({"4b"})) plan.scans.push_back({"nogravity_rv", "fig4b.toml", {}, n_grid, f_grid, all, {"4b"}});
+  // Without gravity the claims of Fig. 4b read the density profile (the clustered state).
+  const std::vector<std::string> profiles{"measure.profiles=true", "measure.profiles.bins=30"};
+  if (want({"4a"})) plan.scans.push_back({"nogravity_r095", "fig4a.toml", profiles, n_grid, f_grid, all, {"4a"}});
+  if (want({"4b"})) plan.scans.push_back({"nogravity_rv", "fig4b.toml", profiles, n_grid, f_grid, all, {"4b"}});
+  if (want({"3.1"})) {
+    // Sec. 3.1: the maximum of P(n) under stronger gravity, and the resonance with g x 2.25 at
+    // f x 1.5 (the same sqrt(g/h)/f). The resonance scans stop short of DSMC: a DSMC point of a
+    // bed with n >= 4 costs about ten particle points (docs/paper.md).
+    std::vector<double> below_resonance, f_scaled;
+    for (double n : n_grid)
+      if (n < 4) below_resonance.push_back(n);
+    for (double f : f_grid) f_scaled.push_back(1.5 * f);
+    plan.scans.push_back({"gravity_rv_g19.6", "fig2b.toml", {"gravity.g=19.6"}, below_resonance, f_grid, all, {"3.1"}});
+    const std::vector<double> thick = full ? std::vector<double>{4, 5, 6} : std::vector<double>{4, 6};
+    const auto lv = levels_if({"particles", "hydro"});
+    if (!full) plan.scans.push_back({"resonance_g9.8", "fig2b.toml", {}, thick, f_grid, lv, {"3.1"}});
+    plan.scans.push_back({"resonance_g22.05", "fig2b.toml", {"gravity.g=22.05"}, thick, f_scaled, lv, {"3.1"}});
+  }
   if (want({"3"})) {
-    const auto lv = levels_if({"particles", "dsmc"});
-    plan.scans.push_back({"fig3a", "fig3a.toml", {}, {3}, {30}, lv, {"3"}});
-    plan.scans.push_back({"fig3b", "fig3b.toml", {}, {3}, {30}, lv, {"3"}});
+    // Fig. 3's profiles at the piston's lowest position: the first of 10 phase bins.
+    const std::vector<std::string> phase_profiles{"measure.profiles=true", "measure.profiles.bins=30",
+                                                  "measure.profiles.phase_bins=10"};
+    plan.scans.push_back({"fig3a", "fig3a.toml", phase_profiles, {3}, {30}, all, {"3"}});
+    plan.scans.push_back({"fig3b", "fig3b.toml", phase_profiles, {3}, {30}, all, {"3"}});
   }
   if (want({"checks"})) {
     const auto lv = levels_if(particles_only);
     for (const char* gap : {"0.005", "0.015", "0.05"})
       plan.scans.push_back({std::string("check_gap_") + gap, "fig2b.toml", {std::string("box.gap=") + gap}, n_checks, {20}, lv, {"checks"}});
+    for (const char* gap : {"0.005", "0.015", "0.05"})
+      plan.scans.push_back({std::string("check_gap_r095_") + gap, "fig2c.toml", {std::string("box.gap=") + gap}, n_checks, {20},
+                            lv, {"checks"}});
     for (const char* rt : {"-1", "-0.9", "0", "0.9"})
       plan.scans.push_back({std::string("check_rt_") + rt, "fig2c.toml", {std::string("rotation.tangential=") + rt},
                             n_checks, {20}, lv, {"checks"}});
@@ -62,9 +83,9 @@ PaperPlan paper_plan(const PaperOptions& o) {
     plan.scans.push_back({"check_f200_A2.5mm", "fig2b.toml", {"piston.stroke=0.0025"}, {1, 2}, {200}, lv, {"checks"}});
   }
   for (auto& f : o.figures)
-    if (!(f == "1" || f == "2b" || f == "2c" || f == "2d" || f == "3" || f == "4a" || f == "4b" || f == "4c" || f == "4d" ||
-          f == "checks"))
-      throw InputError("paper", "--figure", "\"" + f + "\"; allowed: 1, 2b, 2c, 2d, 3, 4a, 4b, 4c, 4d, checks");
+    if (!(f == "1" || f == "2b" || f == "2c" || f == "2d" || f == "3" || f == "3.1" || f == "4a" || f == "4b" || f == "4c" ||
+          f == "4d" || f == "checks"))
+      throw InputError("paper", "--figure", "\"" + f + "\"; allowed: 1, 2b, 2c, 2d, 3, 3.1, 4a, 4b, 4c, 4d, checks");
   return plan;
 }
 

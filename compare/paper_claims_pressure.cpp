@@ -1,0 +1,343 @@
+// Fig. 2 and Sec. 3.1: the lid pressure P(n) at fixed frequency.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "compare/paper_claims.hpp"
+#include "compare/paper_curves.hpp"
+
+namespace vgas::compare {
+namespace {
+
+// The paper's resonance in Fig. 2b sets in at n >= 4 (Sec. 3.1).
+constexpr double resonance_layers = 4;
+
+const std::string hydro_closure =
+    "the continuum closure (isotropic Navier–Stokes, local equilibrium) does not carry a bed thrown into the lid every "
+    "cycle (issue 11, docs/hydro.md)";
+
+// Whether X(n) rises again among the beds with n >= from: a thicker bed above a thinner one by more
+// than 3 combined standard errors.
+bool rises_again(const Curve& c, double from) {
+  for (std::size_t a = 0; a < c.size(); ++a)
+    for (std::size_t b = a + 1; b < c.size(); ++b)
+      if (c[a].first >= from && sigmas_apart(c[a].second, c[b].second) > 3) return true;
+  return false;
+}
+
+// One row per frequency: an interior maximum of P(n) at n <= 2, among the beds with n < n_below.
+std::vector<Claim> maximum_rows(const ScanData& s, const std::string& level, const std::string& what, double n_below) {
+  std::vector<Claim> rows;
+  for (double f : frequencies(s, level)) {
+    const Curve all = layer_curve(s, level, f), c = below(all, n_below);
+    if (c.size() < 3) continue;
+    const double nmax = argmax_x(c);
+    rows.push_back(claim_row(fmt::format("{}, f = {:g} Hz: P(n) passes through a maximum near n ≈ 1", what, f),
+                    fmt::format("P (N/m): {}; maximum at n = {:g}", curve_text(all), nmax),
+                    interior_maximum(c) && nmax <= 2 ? Verdict::agrees : Verdict::disagrees));
+  }
+  return rows;
+}
+
+ClaimSpec maximum_2b() {
+  ClaimSpec c;
+  c.id = "2b.maximum";
+  c.figure = "2b";
+  c.paper = "r(v), gravity: at constant driving P passes through a maximum for n roughly one layer";
+  c.criterion = "among the beds with n < 4 (below the resonance) the largest P lies strictly inside the n range, at n ≤ 2";
+  c.scans = {"gravity_rv"};
+  c.measure = [](const PaperScans& scans, const std::string& level) {
+    const ScanData* s = find_scan(scans, "gravity_rv");
+    return s ? maximum_rows(*s, level, "r(v), gravity", resonance_layers) : std::vector<Claim>{};
+  };
+  c.likely_cause["hydro"] = hydro_closure;
+  return c;
+}
+
+ClaimSpec resonance_2b() {
+  ClaimSpec c;
+  c.id = "2b.resonance";
+  c.figure = "2b";
+  c.paper = "r(v), gravity: for n ≥ 4 and certain frequencies a resonance appears";
+  c.criterion = "P rises by more than 3 combined standard errors between two beds with n ≥ 4 at some but not all frequencies "
+                "(needs two beds with n ≥ 4)";
+  c.scans = {"gravity_rv", "resonance_g9.8"};
+  c.measure = [](const PaperScans& scans, const std::string& level) {
+    std::vector<Claim> rows;
+    std::vector<double> rising;
+    int thick = 0;
+    // The quick grid stops at n = 4; its thick beds are in the resonance scan of the same scene.
+    for (const char* id : {"gravity_rv", "resonance_g9.8"}) {
+      const ScanData* s = find_scan(scans, id);
+      if (!s || thick > 0) continue;
+      for (double f : frequencies(*s, level)) {
+        const Curve all = layer_curve(*s, level, f);
+        if (rises_again(all, resonance_layers)) rising.push_back(f);
+        thick += std::count_if(all.begin(), all.end(), [](auto& p) { return p.first >= resonance_layers; }) >= 2;
+      }
+    }
+    if (thick == 0) return rows;
+    const int count = static_cast<int>(rising.size());
+    rows.push_back(claim_row("r(v), gravity: for n ≥ 4 and certain frequencies (not all) a resonance appears: P(n) rises again with n",
+                    fmt::format("P rises by more than 3 standard errors between two beds with n ≥ 4 at {} of {} frequencies{}{}",
+                                count, thick, count > 0 ? ": f (Hz) = " : "", join_numbers(rising)),
+                    count > 0 && count < thick ? Verdict::agrees : Verdict::disagrees));
+    return rows;
+  };
+  c.likely_cause["hydro"] = hydro_closure;
+  return c;
+}
+
+ClaimSpec maximum_without_gravity() {
+  ClaimSpec c;
+  c.id = "3.1.maximum_g0";
+  c.figure = "3.1";
+  c.paper = "the maximum of P(n) is not due to gravity: it also appears in simulations with g = 0 and r = r(v)";
+  c.criterion = "g = 0, r(v), every frequency: the largest P lies strictly inside the n range, at n ≤ 2";
+  c.scans = {"nogravity_rv"};
+  c.measure = [](const PaperScans& scans, const std::string& level) {
+    const ScanData* s = find_scan(scans, "nogravity_rv");
+    return s ? maximum_rows(*s, level, "r(v), g = 0", 1e300) : std::vector<Claim>{};
+  };
+  c.likely_cause["hydro"] = hydro_closure;
+  return c;
+}
+
+ClaimSpec maximum_with_stronger_gravity() {
+  ClaimSpec c;
+  c.id = "3.1.maximum_high_g";
+  c.figure = "3.1";
+  c.paper = "the maximum persists when g is increased above 9.8 m/s²";
+  c.criterion = "g = 19.6 m/s², r(v), every frequency: among the beds with n < 4 the largest P lies strictly inside the n "
+                "range, at n ≤ 2";
+  c.scans = {"gravity_rv_g19.6"};
+  c.measure = [](const PaperScans& scans, const std::string& level) {
+    const ScanData* s = find_scan(scans, "gravity_rv_g19.6");
+    return s ? maximum_rows(*s, level, "r(v), g = 19.6 m/s²", resonance_layers) : std::vector<Claim>{};
+  };
+  c.likely_cause["hydro"] = hydro_closure;
+  return c;
+}
+
+ClaimSpec proportional_below_one_layer() {
+  ClaimSpec c;
+  c.id = "3.1.linear";
+  c.figure = "3.1";
+  c.paper = "for n < 1 most disks are in vertical ballistic flight between piston and lid: P increases roughly proportionally to n";
+  c.criterion = "[judgement: \"roughly\"] the slope of ln P against ln n over the beds with n ≤ 1 (at least two) lies in "
+                "[0.75, 1.25] at every frequency";
+  c.judgement = true;
+  c.scans = {"gravity_rv"};
+  c.measure = [](const PaperScans& scans, const std::string& level) {
+    std::vector<Claim> rows;
+    const ScanData* s = find_scan(scans, "gravity_rv");
+    if (!s) return rows;
+    for (double f : frequencies(*s, level)) {
+      const Curve c = below(layer_curve(*s, level, f), 1 + 1e-9);
+      if (c.size() < 2) continue;
+      // Least squares of ln P on ln n (two points: the chord).
+      double sx = 0, sy = 0, sxx = 0, sxy = 0;
+      for (auto& [n, p] : c) {
+        const double x = std::log(n), y = std::log(p.value);
+        sx += x, sy += y, sxx += x * x, sxy += x * y;
+      }
+      const double k = static_cast<double>(c.size());
+      const double slope = (k * sxy - sx * sy) / (k * sxx - sx * sx);
+      rows.push_back(claim_row(fmt::format("r(v), gravity, f = {:g} Hz: P ∝ n roughly, for n ≤ 1", f),
+                      fmt::format("d ln P / d ln n = {:.2f} over {}", slope, curve_text(c)),
+                      slope >= 0.75 && slope <= 1.25 ? Verdict::agrees : Verdict::disagrees));
+    }
+    return rows;
+  };
+  return c;
+}
+
+// The resonance frequency of one scan: where P(n_max)/P(4) is largest, with that ratio.
+struct Resonance {
+  std::vector<double> f;  // the scan's frequencies with two beds n >= 4
+  std::vector<Estimate> rise;  // P(largest n) / P(n = 4) at each
+  std::size_t peak = 0;
+};
+
+Resonance resonance_of(const ScanData& s, const std::string& level) {
+  Resonance r;
+  for (double f : frequencies(s, level)) {
+    Curve c;
+    for (auto& p : layer_curve(s, level, f))
+      if (p.first >= resonance_layers) c.push_back(p);
+    if (c.size() < 2) continue;
+    const Estimate& lo = c.front().second;
+    const Estimate& hi = c.back().second;
+    const double q = hi.value / lo.value;
+    const double rel = std::hypot(error_or_zero(lo) / lo.value, error_or_zero(hi) / hi.value);
+    r.f.push_back(f);
+    r.rise.push_back(Estimate{q, q * rel});
+  }
+  for (std::size_t i = 1; i < r.rise.size(); ++i)
+    if (r.rise[i].value > r.rise[r.peak].value) r.peak = i;
+  return r;
+}
+
+std::size_t nearest_index(const std::vector<double>& grid, double x) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < grid.size(); ++i)
+    if (std::abs(grid[i] - x) < std::abs(grid[best] - x)) best = i;
+  return best;
+}
+
+ClaimSpec resonance_follows_gravity() {
+  ClaimSpec c;
+  c.id = "3.1.resonance_scaling";
+  c.figure = "3.1";
+  c.paper = "the resonance for n ≥ 4 is controlled by the ratio of the vibration period to the flight time under gravity, √(g/h)/f";
+  c.criterion = "with g × 2.25 and every f × 1.5 (so √(g/h)/f is unchanged), the frequency where P(n_max)/P(4) peaks moves "
+                "by × 1.5: its index on the scaled grid is within one grid step of its index on the original grid and "
+                "closer to it than to the index of the unmoved frequency, and both peaks are a rise (ratio above 1 by 3 "
+                "standard errors)";
+  c.scans = {"resonance_g9.8", "resonance_g22.05"};
+  c.measure = [](const PaperScans& scans, const std::string& level) {
+    std::vector<Claim> rows;
+    const ScanData* base = find_scan(scans, "resonance_g9.8");
+    if (!base) base = find_scan(scans, "gravity_rv");  // the full grid holds n = 4, 5, 6 already
+    const ScanData* strong = find_scan(scans, "resonance_g22.05");
+    if (!base || !strong) return rows;
+    const Resonance a = resonance_of(*base, level), b = resonance_of(*strong, level);
+    if (a.f.size() < 3 || b.f.size() < 3) return rows;
+    // Without the √g dependence the peak would stay at the same physical frequency.
+    const std::size_t unscaled = nearest_index(b.f, a.f[a.peak]);
+    const long shift = static_cast<long>(b.peak) - static_cast<long>(a.peak);
+    auto rising = [](const Estimate& e) { return e.value - 1 > 3 * error_or_zero(e); };
+    const long off_null = static_cast<long>(b.peak) - static_cast<long>(unscaled);
+    const bool ok = std::abs(shift) <= 1 && std::abs(shift) < std::abs(off_null) && rising(a.rise[a.peak]) && rising(b.rise[b.peak]);
+    rows.push_back(claim_row("r(v): the resonance frequency scales as √g (g × 2.25 moves it by × 1.5)",
+                    fmt::format("P(n_max)/P(4) peaks at f = {:g} Hz ({}) with g = 9.8 and at f = {:g} Hz ({}) with g = 22.05; "
+                                "grid index {} → {} (without the √g scaling it would be near index {}, f = {:g} Hz)",
+                                a.f[a.peak], pm(a.rise[a.peak]), b.f[b.peak], pm(b.rise[b.peak]), a.peak, b.peak, unscaled,
+                                b.f[unscaled]),
+                    unscaled == a.peak ? Verdict::not_measured  // the grid cannot tell the two apart
+                    : ok               ? Verdict::agrees
+                                       : Verdict::disagrees));
+    return rows;
+  };
+  c.likely_cause["hydro"] = hydro_closure;
+  return c;
+}
+
+ClaimSpec no_maximum_2c() {
+  ClaimSpec c;
+  c.id = "2c.no_maximum";
+  c.figure = "2c";
+  c.paper = "r = 0.95, gravity: P(n) qualitatively different from the experiment (no maximum near n ≈ 1)";
+  c.criterion = "the largest P lies at n > 2 at every frequency";
+  c.scans = {"gravity_r095"};
+  c.measure = [](const PaperScans& scans, const std::string& level) {
+    std::vector<Claim> rows;
+    const ScanData* s = find_scan(scans, "gravity_r095");
+    if (!s) return rows;
+    for (double f : frequencies(*s, level)) {
+      const Curve c = layer_curve(*s, level, f);
+      if (c.size() < 3) continue;
+      const double nmax = argmax_x(c);
+      rows.push_back(claim_row(fmt::format("r = 0.95, gravity, f = {:g} Hz: no maximum near n ≈ 1 (P keeps rising)", f),
+                      fmt::format("P (N/m): {}; maximum at n = {:g}", curve_text(c), nmax),
+                      nmax > 2 ? Verdict::agrees : Verdict::disagrees));
+    }
+    return rows;
+  };
+  return c;
+}
+
+ClaimSpec decrease_2d() {
+  ClaimSpec c;
+  c.id = "2d.decrease";
+  c.figure = "2d";
+  c.paper = "r = 0.7, gravity: P decreases for large n";
+  c.criterion = "P at the largest n lies more than 2 standard errors below the largest P of the curve, at every frequency";
+  c.scans = {"gravity_r070"};
+  c.measure = [](const PaperScans& scans, const std::string& level) {
+    std::vector<Claim> rows;
+    const ScanData* s = find_scan(scans, "gravity_r070");
+    if (!s) return rows;
+    for (double f : frequencies(*s, level)) {
+      const Curve c = layer_curve(*s, level, f);
+      if (c.size() < 3) continue;
+      const Estimate& last = c.back().second;
+      rows.push_back(claim_row(fmt::format("r = 0.7, gravity, f = {:g} Hz: P decreases for large n", f),
+                      fmt::format("P (N/m): {}", curve_text(c)),
+                      last.value < max_value(c) - 2 * error_or_zero(last) ? Verdict::agrees : Verdict::disagrees));
+    }
+    return rows;
+  };
+  c.likely_cause["particles"] =
+      "at 14–20 Hz the same rise at n = 5, 6 as the resonance of Fig. 2b (a dilute hot layer carrying a dense one); the paper "
+      "reports the resonance for Fig. 2b only";
+  return c;
+}
+
+// Energy lost per disk–disk collision in units of the mean kinetic energy per disk.
+Estimate loss_per_collision(const Result& r) {
+  auto rate_of = [&]() -> double {
+    auto d = [&](const char* k) { auto it = r.diagnostics.find(k); return it == r.diagnostics.end() ? 0.0 : it->second; };
+    const double t = d("simulated_time");
+    if (!(t > 0)) return 0;
+    if (r.level == "particles") return d("events_pair") / t;
+    if (r.level == "dsmc") return d("collisions") * d("weight") / t;  // simulated pairs stand for weight real ones
+    return 0;
+  };
+  const double rate = rate_of();
+  auto it = r.power.find("dissipated_disks");
+  const Estimate T = r.get("T_total");
+  if (!(rate > 0) || it == r.power.end() || !T.known()) return Estimate{};
+  const double e = it->second.value / (rate * T.value);
+  return Estimate{e, e * std::hypot(error_or_zero(it->second) / it->second.value, error_or_zero(T) / T.value)};
+}
+
+ClaimSpec dissipation_per_collision() {
+  ClaimSpec c;
+  c.id = "3.1.dissipation";
+  c.figure = "3.1";
+  c.paper = "for equal collision frequencies, dissipation is much stronger for r = r(v) than for r = 0.95 (the fast "
+            "collisions dominate)";
+  c.criterion = "[judgement: \"much stronger\"] the energy lost per disk–disk collision over T_total is at least twice as large "
+                "with r(v) as with r = 0.95 at every (n, f) of both gravity scans (levels that count collisions)";
+  c.judgement = true;
+  c.scans = {"gravity_rv", "gravity_r095"};
+  c.measure = [](const PaperScans& scans, const std::string& level) {
+    std::vector<Claim> rows;
+    const ScanData* rv = find_scan(scans, "gravity_rv");
+    const ScanData* r95 = find_scan(scans, "gravity_r095");
+    if (!rv || !r95) return rows;
+    int count = 0, strong = 0;
+    double lowest = 1e300, highest = 0;
+    std::string where;
+    for (const Result* a : level_points(*rv, level)) {
+      const Result* b = find_point(*r95, level, a->scene.grains.layers, a->scene.piston.frequency);
+      if (!b) continue;
+      const Estimate ea = loss_per_collision(*a), eb = loss_per_collision(*b);
+      if (!ea.known() || !eb.known() || eb.value <= 0) continue;
+      const double q = ea.value / eb.value;
+      ++count;
+      strong += q >= 2;
+      if (q < lowest) lowest = q, where = fmt::format("n = {:g}, f = {:g} Hz", a->scene.grains.layers, a->scene.piston.frequency);
+      highest = std::max(highest, q);
+    }
+    if (count == 0) return rows;
+    rows.push_back(claim_row("energy lost per disk–disk collision: r(v) much larger than r = 0.95",
+                    fmt::format("ΔE_coll/T_total, r(v) over r = 0.95: {:.2f} … {:.2f} over {} points (≥ 2 at {}; lowest at {})",
+                                lowest, highest, count, strong, where),
+                    strong == count ? Verdict::agrees : Verdict::disagrees));
+    return rows;
+  };
+  return c;
+}
+
+}  // namespace
+
+std::vector<ClaimSpec> pressure_claims() {
+  return {maximum_2b(),          resonance_2b(),      maximum_without_gravity(), maximum_with_stronger_gravity(),
+          proportional_below_one_layer(), resonance_follows_gravity(), dissipation_per_collision(), no_maximum_2c(),
+          decrease_2d()};
+}
+
+}  // namespace vgas::compare

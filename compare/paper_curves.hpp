@@ -1,0 +1,43 @@
+#pragma once
+// What the paper's claims read from the scans: P(n) curves at one frequency, the fitted exponents,
+// the points of one level, and a few comparisons with their standard errors.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "compare/paper_claims.hpp"
+
+namespace vgas::compare {
+
+using Curve = std::vector<std::pair<double, Estimate>>;  // (x, X) sorted by x
+
+const ScanData* find_scan(const PaperScans& scans, const std::string& id);
+
+// X(n) at frequency f for one level (complete or not; absent observables left out).
+Curve layer_curve(const ScanData& s, const std::string& level, double f, const std::string& observable = "P");
+// X(f) at n for one level.
+Curve frequency_curve(const ScanData& s, const std::string& level, double n, const std::string& observable = "P");
+std::vector<double> frequencies(const ScanData& s, const std::string& level);
+std::vector<double> fitted_layers(const ScanData& s, const std::string& level);
+const ExponentFit* find_fit(const ScanData& s, const std::string& level, double n, const std::string& observable);
+std::vector<const Result*> level_points(const ScanData& s, const std::string& level);
+const Result* find_point(const ScanData& s, const std::string& level, double n, double f);
+
+Curve below(const Curve& c, double x_max);  // points with x < x_max
+double argmax_x(const Curve& c);
+double max_value(const Curve& c);
+// Whether the maximum lies strictly inside the curve's x range.
+bool interior_maximum(const Curve& c);
+// Standard error treated as 0 where a level gives none (hydro's deterministic solves).
+double error_or_zero(const Estimate& e);
+// b - a in combined standard errors (inf when both errors are 0 and b != a).
+double sigmas_apart(const Estimate& a, const Estimate& b);
+
+// A report row; evaluate_claims fills its id, figure, level and criterion.
+Claim claim_row(std::string statement, std::string measured, Verdict verdict);
+
+std::string pm(const Estimate& e);
+std::string curve_text(const Curve& c, const std::string& x_name = "n");
+std::string join_numbers(const std::vector<double>& v);
+
+}  // namespace vgas::compare

@@ -1,0 +1,143 @@
+#include "compare/paper_overlays.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <set>
+
+#include "compare/csv_table.hpp"
+#include "compare/gnuplot.hpp"
+#include "compare/paper_curves.hpp"
+#include "core/result_io.hpp"
+
+namespace vgas::compare {
+namespace {
+
+// One line style per level, the same in every overlay.
+std::string level_style(const std::string& level) {
+  if (level == "particles") return "lc rgb '#000000' lw 2 pt 7 ps 0.8 dt 1";
+  if (level == "dsmc") return "lc rgb '#1f5fbf' lw 2 pt 5 ps 0.8 dt 2";
+  if (level == "hydro") return "lc rgb '#c0392b' lw 2 pt 9 ps 0.8 dt 4";
+  return "lw 2";
+}
+
+std::vector<std::string> scan_levels(const ScanData& s) {
+  std::set<std::string> set;
+  for (auto& [k, r] : s.points) set.insert(r.level);
+  // The report's order: the exact level first.
+  std::vector<std::string> out;
+  for (auto l : {"particles", "dsmc", "hydro"})
+    if (set.count(l)) out.push_back(l);
+  for (auto& l : set)
+    if (l != "particles" && l != "dsmc" && l != "hydro") out.push_back(l);
+  return out;
+}
+
+std::string layout(std::size_t panels) {
+  const std::size_t cols = panels <= 1 ? 1 : panels <= 4 ? 2 : panels <= 9 ? 3 : 4;
+  const std::size_t rows = (panels + cols - 1) / cols;
+  return fmt::format("set multiplot layout {},{} title '{{title}}'\n", rows, cols);
+}
+
+// Renders a multiplot; the title replaces {title} in `head`.
+bool render_panels(const std::string& stem, std::string head, const std::string& title, const std::string& body, std::size_t panels) {
+  head.replace(head.find("{title}"), 7, title);
+  const int w = panels <= 1 ? 900 : 1400, h = panels <= 2 ? 650 : panels <= 6 ? 900 : 1200;
+  return render_figure(stem, head + body + "unset multiplot\n", w, h);
+}
+
+}  // namespace
+
+std::string draw_pressure_overlay(const ScanData& scan, const std::string& stem, const std::string& title) {
+  const auto levels = scan_levels(scan);
+  std::set<double> fs;
+  for (auto& l : levels)
+    for (double f : frequencies(scan, l)) fs.insert(f);
+  if (levels.size() < 2 || fs.empty()) return "";
+  // One data block per (f, level), in that order; gnuplot index = f_index * levels + level_index.
+  std::string data, body;
+  int block = 0;
+  for (double f : fs) {
+    body += fmt::format("set title '{:g} Hz'\nset xlabel 'layers n'\nset ylabel 'P (N/m)'\nset grid\nset key top left\nplot ", f);
+    for (std::size_t i = 0; i < levels.size(); ++i) {
+      data += fmt::format("# f = {:g} Hz, {}: n P P_stderr\n", f, levels[i]);
+      for (auto& [n, p] : layer_curve(scan, levels[i], f))
+        data += fmt::format("{} {} {}\n", CsvTable::num(n), CsvTable::num(p.value), CsvTable::num(error_or_zero(p)));
+      data += "nan nan nan\n\n\n";  // keeps a level without this f from stopping gnuplot
+      body += fmt::format("{}{} index {} using 1:2:3 with yerrorlines {} title '{}'", i ? ", " : "", gp_quote(stem + "_levels_P.dat"),
+                          block++, level_style(levels[i]), levels[i]);
+    }
+    body += "\n";
+  }
+  write_text_file_atomic(stem + "_levels_P.dat", data);
+  render_panels(stem + "_levels_P", layout(fs.size()), title + ": P(n), the levels overlaid", body, fs.size());
+  return stem + "_levels_P.png";
+}
+
+std::string draw_exponent_overlay(const ScanData& scan, const std::string& stem, const std::string& title) {
+  const auto levels = scan_levels(scan);
+  int fitted_levels = 0;
+  for (auto& l : levels) fitted_levels += !fitted_layers(scan, l).empty();
+  if (fitted_levels < 2) return "";
+  const std::vector<std::pair<std::string, std::string>> observables{
+      {"T_total", "θ_T"}, {"N_c", "θ_{N_c}"}, {"dI", "θ_{ΔI}"}, {"P", "θ_P"}};
+  std::string data, body;
+  int block = 0;
+  for (auto& [obs, label] : observables) {
+    body += fmt::format("set title '{}'\nset xlabel 'layers n'\nset ylabel '{}'\nset grid\nset key top right\nplot ", label, label);
+    for (std::size_t i = 0; i < levels.size(); ++i) {
+      data += fmt::format("# {}, {}: n theta theta_stderr (power-law fits only)\n", obs, levels[i]);
+      for (double n : fitted_layers(scan, levels[i]))
+        if (const ExponentFit* f = find_fit(scan, levels[i], n, obs); f && f->fit.is_power_law)
+          data += fmt::format("{} {} {}\n", CsvTable::num(n), CsvTable::num(f->fit.theta), CsvTable::num(f->fit.theta_stderr));
+      // A block with no points would stop gnuplot; a NaN row keeps the block and draws nothing.
+      data += "nan nan nan\n\n\n";
+      body += fmt::format("{}{} index {} using 1:2:3 with yerrorlines {} title '{}'", i ? ", " : "",
+                          gp_quote(stem + "_levels_theta.dat"), block++, level_style(levels[i]), levels[i]);
+    }
+    body += "\n";
+  }
+  write_text_file_atomic(stem + "_levels_theta.dat", data);
+  render_panels(stem + "_levels_theta", layout(observables.size()), title + ": θ(n), the levels overlaid", body, observables.size());
+  return stem + "_levels_theta.png";
+}
+
+std::string draw_profile_overlay(const PaperScans& scans, const std::string& dir) {
+  const std::string stem = dir + "/fig3_levels_profiles";
+  std::string data, body;
+  int block = 0, drawn = 0;
+  for (auto [id, law] : {std::pair{"fig3a", "r(v)"}, std::pair{"fig3b", "r = 0.7"}}) {
+    const ScanData* s = find_scan(scans, id);
+    if (!s) continue;
+    for (auto [field, label] : {std::pair{"n", "n (1/m^2)"}, std::pair{"T", "T (J)"}}) {
+      std::string plots;
+      for (const std::string& level : scan_levels(*s)) {
+        const auto points = level_points(*s, level);
+        if (points.empty() || points.front()->profiles.empty()) continue;
+        // The first phase bin (piston near its lowest position, as in the snapshots).
+        const ProfileSet* p = &points.front()->profiles.front();
+        for (const ProfileSet& q : points.front()->profiles)
+          if (q.phase_lo == 0 && q.phase_hi < 1) p = &q;
+        auto it = p->field.find(field);
+        if (it == p->field.end()) continue;
+        data += fmt::format("# {} {} {}: z {} (phase {:g}-{:g})\n", id, level, field, field, p->phase_lo, p->phase_hi);
+        for (std::size_t i = 0; i < p->z.size() && i < it->second.size(); ++i)
+          data += fmt::format("{} {}\n", CsvTable::num(p->z[i]), std::isfinite(it->second[i]) ? CsvTable::num(it->second[i]) : "nan");
+        data += "\n\n";
+        plots += fmt::format("{}{} index {} using 2:1 with linespoints {} title '{}'", plots.empty() ? "plot " : ", ",
+                             gp_quote(stem + ".dat"), block++, level_style(level), level);
+      }
+      if (plots.empty()) continue;
+      ++drawn;
+      body += fmt::format("set title 'Fig. 3{}: {}, {}'\nset xlabel '{}'\nset ylabel 'z (m)'\nset grid\nset key top right\n{}\n",
+                          std::string(id) == "fig3a" ? "a" : "c", law, field, label, plots);
+    }
+  }
+  if (drawn == 0) return "";
+  write_text_file_atomic(stem + ".dat", data);
+  render_panels(stem, layout(drawn), "Fig. 3 profiles, n = 3, f = 30 Hz, piston near its lowest position (first of 10 phase bins)", body,
+                drawn);
+  return stem + ".png";
+}
+
+}  // namespace vgas::compare
