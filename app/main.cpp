@@ -159,7 +159,7 @@ int run_vgas(int argc, char** argv) {
   compare->add_option("--levels", compare_levels, "comma-separated levels")->capture_default_str();
   compare->add_option("--out,-o", compare_out, "output folder")->capture_default_str();
 
-  bool paper_quick = false, paper_full = false;
+  bool paper_quick = false, paper_full = false, paper_claims = false;
   std::vector<std::string> paper_figures;
   std::string paper_levels = "particles,dsmc,hydro", paper_out = "results/paper";
   auto* paper = app.add_subcommand("paper", "reproduce the figures of McNamara & Falcon (2005)");
@@ -168,6 +168,7 @@ int run_vgas(int argc, char** argv) {
   paper->add_option("--figure", paper_figures, "only these figures (1, 2b, 2c, 2d, 3, 3.1, 4a, 4b, 4c, 4d, checks)");
   paper->add_option("--levels", paper_levels, "comma-separated levels")->capture_default_str();
   paper->add_option("--out,-o", paper_out, "output folder")->capture_default_str();
+  paper->add_flag("--claims", paper_claims, "print the claims checked, with their criteria (markdown), and run nothing");
 
   SceneArgs accuracy_args;
   std::string accuracy_levels = "particles,dsmc,hydro", accuracy_out = "results/accuracy";
@@ -272,6 +273,10 @@ int run_vgas(int argc, char** argv) {
       return compare::run_compare(o);
     }
     if (*paper) {
+      if (paper_claims) {
+        fmt::print("{}", compare::claim_table_markdown());
+        return 0;
+      }
       if (paper_quick && paper_full) throw InputError("paper", "--quick/--full", "give one of them, not both");
       compare::PaperOptions o;
       o.common = common;

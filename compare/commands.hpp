@@ -39,6 +39,7 @@ struct PaperOptions {
   std::string out_dir = "results/paper";
 };
 int run_paper(const PaperOptions& options);
+std::string claim_table_markdown();  // `vgas paper --claims`: every claim with its criterion
 
 struct AccuracyOptions {
   CommonOptions common;

@@ -286,8 +286,10 @@ ClaimSpec decrease_continuously() {
         const double fall = (seq.front()->fit.theta - seq.back()->fit.theta) /
                             std::hypot(seq.front()->fit.theta_stderr, seq.back()->fit.theta_stderr);
         ok &= worst_rise <= 3 && fall > 3;
-        text += fmt::format("{}θ_{}: {:.2f} (n = {:g}) → {:.2f} (n = {:g}), largest rise {:.1f} σ", text.empty() ? "" : "; ", obs,
-                            seq.front()->fit.theta, seq.front()->layers, seq.back()->fit.theta, seq.back()->layers, worst_rise);
+        text += fmt::format("{}θ_{}: {:.2f} (n = {:g}) → {:.2f} (n = {:g}), a fall of {:.1f} σ, largest rise between "
+                            "neighbours {:.1f} σ",
+                            text.empty() ? "" : "; ", obs, seq.front()->fit.theta, seq.front()->layers, seq.back()->fit.theta,
+                            seq.back()->layers, fall, worst_rise);
       }
       if (any)
         rows.push_back(claim_row(fmt::format("r(v), {}: all four exponents decrease continuously with n", what), text,

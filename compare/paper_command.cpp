@@ -103,7 +103,7 @@ int run_paper(const PaperOptions& o) {
           figure_files["3"].push_back(stem + ".png");
         }
     } else if (s.id.rfind("check", 0) != 0) {
-      const ScanFigures f = draw_scan_figures(d.points, d.fits, fig_dir + "/" + s.id, s.scene_file);
+      const ScanFigures f = draw_scan_figures(d.points, d.fits, fig_dir + "/" + s.id, s.id + " (" + s.scene_file + ")");
       for (auto& fig : s.figures)
         for (auto& file : f.files)
           if (((fig[0] == '2' || fig == "3.1") && file.find("_P.png") != std::string::npos) ||

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <set>
+#include <tuple>
 
 #include "compare/csv_table.hpp"
 #include "compare/gnuplot.hpp"
@@ -70,7 +71,7 @@ std::string draw_pressure_overlay(const ScanData& scan, const std::string& stem,
     body += "\n";
   }
   write_text_file_atomic(stem + "_levels_P.dat", data);
-  render_panels(stem + "_levels_P", layout(fs.size()), title + ": P(n), the levels overlaid", body, fs.size());
+  if (!render_panels(stem + "_levels_P", layout(fs.size()), title + ": P(n), the levels overlaid", body, fs.size())) return "";
   return stem + "_levels_P.png";
 }
 
@@ -98,7 +99,9 @@ std::string draw_exponent_overlay(const ScanData& scan, const std::string& stem,
     body += "\n";
   }
   write_text_file_atomic(stem + "_levels_theta.dat", data);
-  render_panels(stem + "_levels_theta", layout(observables.size()), title + ": θ(n), the levels overlaid", body, observables.size());
+  if (!render_panels(stem + "_levels_theta", layout(observables.size()), title + ": θ(n), the levels overlaid", body,
+                     observables.size()))
+    return "";
   return stem + "_levels_theta.png";
 }
 
@@ -109,7 +112,8 @@ std::string draw_profile_overlay(const PaperScans& scans, const std::string& dir
   for (auto [id, law] : {std::pair{"fig3a", "r(v)"}, std::pair{"fig3b", "r = 0.7"}}) {
     const ScanData* s = find_scan(scans, id);
     if (!s) continue;
-    for (auto [field, label] : {std::pair{"n", "n (1/m^2)"}, std::pair{"T", "T (J)"}}) {
+    // T in µJ keeps the tick labels readable.
+    for (auto [field, label, scale] : {std::tuple{"n", "n (1/m^2)", 1.0}, std::tuple{"T", "T (µJ)", 1e6}}) {
       std::string plots;
       for (const std::string& level : scan_levels(*s)) {
         const auto points = level_points(*s, level);
@@ -124,8 +128,8 @@ std::string draw_profile_overlay(const PaperScans& scans, const std::string& dir
         for (std::size_t i = 0; i < p->z.size() && i < it->second.size(); ++i)
           data += fmt::format("{} {}\n", CsvTable::num(p->z[i]), std::isfinite(it->second[i]) ? CsvTable::num(it->second[i]) : "nan");
         data += "\n\n";
-        plots += fmt::format("{}{} index {} using 2:1 with linespoints {} title '{}'", plots.empty() ? "plot " : ", ",
-                             gp_quote(stem + ".dat"), block++, level_style(level), level);
+        plots += fmt::format("{}{} index {} using ($2*{:g}):1 with linespoints {} title '{}'", plots.empty() ? "plot " : ", ",
+                             gp_quote(stem + ".dat"), block++, scale, level_style(level), level);
       }
       if (plots.empty()) continue;
       ++drawn;
@@ -135,8 +139,9 @@ std::string draw_profile_overlay(const PaperScans& scans, const std::string& dir
   }
   if (drawn == 0) return "";
   write_text_file_atomic(stem + ".dat", data);
-  render_panels(stem, layout(drawn), "Fig. 3 profiles, n = 3, f = 30 Hz, piston near its lowest position (first of 10 phase bins)", body,
-                drawn);
+  if (!render_panels(stem, layout(drawn), "Fig. 3 profiles, n = 3, f = 30 Hz, piston near its lowest position (first of 10 phase bins)",
+                     body, drawn))
+    return "";
   return stem + ".png";
 }
 

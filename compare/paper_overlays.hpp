@@ -9,7 +9,7 @@
 
 namespace vgas::compare {
 
-// STEM_levels_P.png; empty when the scan holds fewer than two levels.
+// STEM_levels_P.png; empty when the scan holds fewer than two levels or gnuplot failed.
 std::string draw_pressure_overlay(const ScanData& scan, const std::string& stem, const std::string& title);
 // STEM_levels_theta.png; empty when fewer than two levels have fits.
 std::string draw_exponent_overlay(const ScanData& scan, const std::string& stem, const std::string& title);

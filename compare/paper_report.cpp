@@ -1,5 +1,7 @@
 #include "compare/paper_report.hpp"
 
+#include "compare/commands.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -7,10 +9,14 @@
 namespace vgas::compare {
 namespace {
 
-// Table cells must not break the markdown row.
-std::string cell(std::string s) {
-  std::replace(s.begin(), s.end(), '|', '/');
-  return s;
+// Table cells must not break the markdown row: | is escaped.
+std::string cell(const std::string& s) {
+  std::string out;
+  for (char ch : s) {
+    if (ch == '|') out += '\\';
+    out += ch;
+  }
+  return out;
 }
 
 }  // namespace
@@ -82,6 +88,16 @@ std::string paper_report(const std::vector<Claim>& claims, const ReportContext& 
   if (!ctx.failures.empty()) {
     md += "\n## Points that failed\n\n";
     for (auto& f : ctx.failures) md += "- " + f + "\n";
+  }
+  return md;
+}
+
+std::string claim_table_markdown() {
+  std::string md = "| claim | figure | the paper says | criterion (stated before the numbers) | scans |\n|---|---|---|---|---|\n";
+  for (const ClaimSpec& c : paper_claim_table()) {
+    std::string scans;
+    for (auto& s : c.scans) scans += (scans.empty() ? "" : ", ") + s;
+    md += fmt::format("| {} | {} | {} | {} | {} |\n", c.id, c.figure, cell(c.paper), cell(c.criterion), scans.empty() ? "-" : scans);
   }
   return md;
 }

@@ -1,11 +1,14 @@
-// A quick paper run on a small grid produces a complete report, and a rerun reuses every point.
+// A quick paper run at the particle level makes every claim row of the table and every figure it
+// lists, and a rerun reuses every point.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "compare/commands.hpp"
+#include "compare/paper_claims.hpp"
 
 using namespace vgas::compare;
 
@@ -18,26 +21,39 @@ std::string slurp(const std::string& path) {
 }
 }  // namespace
 
-TEST_CASE("vgas paper --quick on Fig. 1 and 2b writes a complete report", "[compare][paper][slow]") {
+TEST_CASE("vgas paper --quick at the particle level writes every claim and figure, and resumes", "[compare][paper][slow]") {
   const auto dir = std::filesystem::temp_directory_path() / "vgas_paper_test";
   std::filesystem::remove_all(dir);
   PaperOptions o;
   o.common.threads = 2;
   o.common.quiet = true;
-  o.figures = {"1", "2b"};
   o.levels = {"particles"};
   o.out_dir = dir.string();
   REQUIRE(run_paper(o) == 0);
   const std::string report = slurp((dir / "REPORT.md").string());
-  CHECK_THAT(report, Catch::Contains("| 1 | - | r(v) is continuous"));
-  CHECK_THAT(report, Catch::Contains("| 2b | particles |"));
-  CHECK_THAT(report, Catch::Contains("momentum balance"));
-  CHECK_THAT(report, Catch::Contains("0 failed"));
-  CHECK_FALSE(report.find("not measured |") != std::string::npos);
-  for (auto f : {"figures/fig1_restitution.png", "figures/gravity_rv_particles_P.png", "figures/gravity_rv_particles_theta.png",
-                 "data/gravity_rv.h5", "data/gravity_rv.csv", "data/gravity_rv_fits.csv"})
-    CHECK(std::filesystem::exists(dir / f));
+  CHECK_THAT(report, Catch::Contains("## Summary"));
+  CHECK_THAT(report, Catch::Contains(" 0 failed"));
+  // Every claim object gives a row in the summary, with a verdict at the particle level.
+  for (const ClaimSpec& c : paper_claim_table()) {
+    INFO(c.id);
+    CHECK_THAT(report, Catch::Contains("| " + c.id + " | " + c.figure + " |"));
+    CHECK_THAT(report, Catch::Contains("| " + c.id + " | " + c.figure + " | " + (c.scans.empty() ? "-" : "particles") + " |"));
+  }
+  // Every figure the report links exists and is not empty.
+  const std::regex link(R"(\]\((figures/[^)]+)\))");
+  int figures = 0;
+  for (std::sregex_iterator it(report.begin(), report.end(), link), end; it != end; ++it, ++figures) {
+    const auto file = dir / (*it)[1].str();
+    INFO(file);
+    CHECK(std::filesystem::exists(file));
+    CHECK(std::filesystem::file_size(file) > 0);
+  }
+  CHECK(figures >= 10);
   // Rerun: every point is reused.
   REQUIRE(run_paper(o) == 0);
-  CHECK_THAT(slurp((dir / "REPORT.md").string()), Catch::Contains("25 points (25 reused"));
+  const std::string again = slurp((dir / "REPORT.md").string());
+  std::smatch m;
+  REQUIRE(std::regex_search(again, m, std::regex(R"((\d+) points \((\d+) reused)")));
+  CHECK(m[1].str() == m[2].str());
+  CHECK(std::stoi(m[1].str()) > 200);
 }

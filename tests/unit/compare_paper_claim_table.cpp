@@ -6,7 +6,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <fstream>
 #include <functional>
+#include <sstream>
 #include <set>
 #include <string>
 #include <vector>
@@ -111,6 +113,14 @@ TEST_CASE("paper claim table: ids unique, every claim states its criterion, judg
     CHECK(c.judgement == (c.criterion.rfind("[judgement", 0) == 0));
   }
   CHECK(ids.size() >= 30);
+  // docs/paper.md gives every criterion's reasoning: no claim without its entry there.
+  std::ifstream in(std::string(VGAS_SOURCE_DIR) + "/docs/paper.md");
+  std::stringstream doc;
+  doc << in.rdbuf();
+  for (const std::string& id : ids) {
+    INFO(id);
+    CHECK(doc.str().find(id) != std::string::npos);
+  }
 }
 
 TEST_CASE("paper claims, Sec. 3.1: the maximum of P(n) without gravity and with stronger gravity", "[compare][paper]") {
