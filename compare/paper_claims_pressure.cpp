@@ -116,7 +116,11 @@ ClaimSpec maximum_with_stronger_gravity() {
     const ScanData* s = find_scan(scans, "gravity_rv_g19.6");
     return s ? maximum_rows(*s, level, "r(v), g = 19.6 m/s²", resonance_layers) : std::vector<Claim>{};
   };
-  c.likely_cause["hydro"] = hydro_closure;
+  // Where it fails, it fails at 10 Hz at every level alike.
+  for (auto level : {"particles", "dsmc", "hydro"})
+    c.likely_cause[level] =
+        "at the weakest driving (10 Hz, Γ ≈ 2.5 with g doubled) the maximum moves to n ≈ 3 at every level alike; at g = 9.8 "
+        "the 10 Hz curve is already flat from n = 2 to 3. The paper does not say at which f it checked";
   return c;
 }
 
@@ -150,6 +154,12 @@ ClaimSpec proportional_below_one_layer() {
     }
     return rows;
   };
+  // Measured (particles, 200 cycles, f = 10, 20, 30 Hz, n = 0.05 ... 1; docs/paper.md): local
+  // slopes 0.86-0.96 below n = 0.2, then 0.25-0.73 between 0.75 and 1.
+  for (auto level : {"particles", "dsmc", "hydro"})
+    c.likely_cause[level] =
+        "P ∝ n holds only below n ≈ 0.2–0.3 (local slopes 0.86–0.96 at 10–30 Hz); from there the curve bends toward its "
+        "maximum near n = 1 (local slope 0.06–0.65 between n = 0.75 and 1), so \"for n < 1\" is looser than the model";
   return c;
 }
 

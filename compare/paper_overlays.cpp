@@ -37,7 +37,7 @@ std::vector<std::string> scan_levels(const ScanData& s) {
 std::string layout(std::size_t panels) {
   const std::size_t cols = panels <= 1 ? 1 : panels <= 4 ? 2 : panels <= 9 ? 3 : 4;
   const std::size_t rows = (panels + cols - 1) / cols;
-  return fmt::format("set multiplot layout {},{} title '{{title}}'\n", rows, cols);
+  return fmt::format("set multiplot layout {},{} title '{{title}}' noenhanced\n", rows, cols);  // scan ids hold '_' 
 }
 
 // Renders a multiplot; the title replaces {title} in `head`.
@@ -133,8 +133,10 @@ std::string draw_profile_overlay(const PaperScans& scans, const std::string& dir
       }
       if (plots.empty()) continue;
       ++drawn;
-      body += fmt::format("set title 'Fig. 3{}: {}, {}'\nset xlabel '{}'\nset ylabel 'z (m)'\nset grid\nset key top right\n{}\n",
-                          std::string(id) == "fig3a" ? "a" : "c", law, field, label, plots);
+      // The density peaks under the lid (top right): the key goes below it.
+      body += fmt::format("set title 'Fig. 3{}: {}, {}'\nset xlabel '{}'\nset ylabel 'z (m)'\nset grid\nset key {} right\n{}\n",
+                          std::string(id) == "fig3a" ? "a" : "c", law, field, label,
+                          std::string(field) == "n" ? "bottom" : "top", plots);
     }
   }
   if (drawn == 0) return "";
