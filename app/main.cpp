@@ -199,6 +199,9 @@ int run_vgas(int argc, char** argv) {
   plot->add_option("--out,-o", plot_opts.output, "output PNG (default: beside the input)");
   std::string plot_xyz;
   plot->add_option("--xyz", plot_xyz, "write the snapshots as extended XYZ (OVITO, VMD, ASE) to this file instead of drawing");
+  plot->add_flag("--movie", plot_opts.movie,
+                 "write the movie frames ([measure] movie_frames) as one animated GIF of a vibration cycle, F_movie.gif or --out X.gif")
+      ->excludes("--xyz");
 
   try {
     app.parse(argc, argv);

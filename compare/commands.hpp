@@ -51,6 +51,7 @@ int run_accuracy(const AccuracyOptions& options);
 struct PlotOptions {
   std::string input;   // a result or scan HDF5 file
   std::string output;  // PNG (and SVG beside it); empty: next to the input
+  bool movie = false;  // the movie frames as one animated GIF (STEM_movie.gif, or --out X.gif)
 };
 int run_plot(const PlotOptions& options);
 

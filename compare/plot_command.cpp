@@ -1,11 +1,14 @@
-// `vgas plot F.h5`: snapshots to scale and profiles of one result file.
+// `vgas plot F.h5`: snapshots to scale and profiles of one result file; `--movie`: its movie frames
+// as an animated GIF.
 #include <fmt/core.h>
 
 #include <filesystem>
 
 #include "compare/commands.hpp"
+#include "compare/movie_figure.hpp"
 #include "compare/snapshot_figure.hpp"
 #include "core/errors.hpp"
+#include "core/output_file.hpp"
 #include "core/result_io.hpp"
 
 namespace vgas::compare {
@@ -13,11 +16,20 @@ namespace vgas::compare {
 int run_plot(const PlotOptions& o) {
   const Result r = read_result_file(o.input);
   std::filesystem::path out = o.output.empty() ? std::filesystem::path(o.input).replace_extension("") : std::filesystem::path(o.output);
+  if (o.movie) {
+    // Beside the input as F_movie.gif (F.gif's script and data would clash with F.png's), or --out X.gif.
+    const std::string stem = o.output.empty() ? out.string() + "_movie" : out.replace_extension("").string();
+    check_output_path(stem + ".gif", "--out");
+    write_movie(r, stem, o.input);
+    fmt::print("{}.gif  ({} frames of one cycle)\n", stem, r.movie.size());
+    return 0;
+  }
   if (out.extension() == ".png" || out.extension() == ".svg") out.replace_extension("");
   const std::string stem = out.string();
   if (r.snapshots.empty() && r.profiles.empty())
-    throw InputError(o.input, "", "has neither snapshots nor profiles to draw; allowed: a result of a scene whose "
-                                  "[measure] asks for snapshots or profiles");
+    throw InputError(o.input, "", std::string("has neither snapshots nor profiles to draw") +
+                                      (r.movie.empty() ? "" : " (it has movie frames: add --movie)") +
+                                      "; allowed: a result of a scene whose [measure] asks for snapshots or profiles");
   bool ok = true;
   for (std::size_t i = 0; i < r.snapshots.size(); ++i) {
     const Snapshot& s = r.snapshots[i];

@@ -8,19 +8,32 @@
 
 namespace vgas::compare {
 
-bool draw_snapshot(const Snapshot& s, const Scene& scene, const std::string& stem, const std::string& title) {
-  const double L = scene.box.width, r = 0.5 * scene.grains.diameter, lid = scene.lid_height();
-  const double bottom = -0.5 * scene.piston.stroke - 2 * r;
-  std::string data = "# x z radius (m); disks near an edge are drawn again across it\n";
+std::string snapshot_rows(const Snapshot& s, const Scene& scene) {
+  const double L = scene.box.width, r = 0.5 * scene.grains.diameter;
+  std::string data;
   for (std::size_t i = 0; i < s.x.size(); ++i) {
     data += fmt::format("{:.6g} {:.6g} {:.6g}\n", s.x[i], s.z[i], r);
     if (s.x[i] < r) data += fmt::format("{:.6g} {:.6g} {:.6g}\n", s.x[i] + L, s.z[i], r);
     if (s.x[i] > L - r) data += fmt::format("{:.6g} {:.6g} {:.6g}\n", s.x[i] - L, s.z[i], r);
   }
-  write_text_file_atomic(stem + ".dat", data);
-  const double aspect = (lid - bottom) / L;
-  const int width = 1400, height = std::max(200, static_cast<int>(width * aspect) + 120);
-  const std::string cmds = fmt::format(
+  return data;
+}
+
+namespace {
+double picture_bottom(const Scene& scene) { return -0.5 * scene.piston.stroke - scene.grains.diameter; }
+}  // namespace
+
+std::pair<int, int> snapshot_picture_size(const Scene& scene, int width) {
+  const double aspect = (scene.lid_height() - picture_bottom(scene)) / scene.box.width;
+  return {width, std::max(200, static_cast<int>(width * aspect) + 120)};
+}
+
+std::string snapshot_commands(const Snapshot& s, const Scene& scene, const std::string& data_file, const std::string& title,
+                              int block) {
+  const double L = scene.box.width, r = 0.5 * scene.grains.diameter, lid = scene.lid_height();
+  const double bottom = picture_bottom(scene);
+  const std::string source = gp_quote(data_file) + (block >= 0 ? fmt::format(" index {}", block) : "");
+  return fmt::format(
       "set title '{}'\nset size ratio -1\nset xrange [0:{}]\nset yrange [{}:{}]\nset xlabel 'x (m)'\nset ylabel 'z (m)'\n"
       "unset key\n"
       "set object 1 rect from 0,{} to {},{} fc rgb '#888888' fs solid 0.6 noborder\n"  // piston
@@ -28,8 +41,13 @@ bool draw_snapshot(const Snapshot& s, const Scene& scene, const std::string& ste
       "set arrow 2 from 0,{} to 0,{} nohead dt 2 lc rgb 'gray40'\n"                    // periodic edges
       "set arrow 3 from {},{} to {},{} nohead dt 2 lc rgb 'gray40'\n"
       "plot {} using 1:2:3 with circles fs solid 0.8 lc rgb '#1f5fa8' notitle\n",
-      title, L, bottom, lid + r, bottom, L, s.piston_z, lid, L, lid, bottom, lid, L, bottom, L, lid, gp_quote(stem + ".dat"));
-  return render_figure(stem, cmds, width, height);
+      title, L, bottom, lid + r, bottom, L, s.piston_z, lid, L, lid, bottom, lid, L, bottom, L, lid, source);
+}
+
+bool draw_snapshot(const Snapshot& s, const Scene& scene, const std::string& stem, const std::string& title) {
+  write_text_file_atomic(stem + ".dat", "# x z radius (m); disks near an edge are drawn again across it\n" + snapshot_rows(s, scene));
+  const auto [width, height] = snapshot_picture_size(scene, 1400);
+  return render_figure(stem, snapshot_commands(s, scene, stem + ".dat", title), width, height);
 }
 
 bool draw_profiles(const Result& result, const std::string& stem) {

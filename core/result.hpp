@@ -68,6 +68,7 @@ struct Result {
   std::map<std::string, Estimate> power;
   std::vector<ProfileSet> profiles;  // [0]: time average; then phase bins if asked
   std::vector<Snapshot> snapshots;
+  std::vector<Snapshot> movie;  // [measure] movie_frames: one cycle, in phase order from phase 0
   TimeSeries time_series;
   std::map<std::string, double> diagnostics;
   std::map<std::string, std::string> messages;  // e.g. "stopped": why a run ended early

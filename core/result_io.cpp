@@ -53,6 +53,41 @@ void write_scene_attrs(hid_t g, const nlohmann::json& j, const std::string& pref
   }
 }
 
+// Snapshots (and movie frames) as /<name>/<k>/{x, z} with attrs time, phase, piston_z; nothing
+// when there are none.
+void write_snapshots(hid_t parent, const std::string& name, const std::vector<Snapshot>& list) {
+  if (list.empty()) return;
+  auto g = h5::create_group(parent, name);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Snapshot& s = list[i];
+    auto sg = h5::create_group(g.id(), std::to_string(i));
+    attr_double(sg.id(), "time", s.time);
+    attr_double(sg.id(), "phase", s.phase);
+    attr_double(sg.id(), "piston_z", s.piston_z);
+    write_vector(sg.id(), "x", s.x);
+    write_vector(sg.id(), "z", s.z);
+  }
+}
+std::vector<Snapshot> read_snapshots(hid_t parent, const std::string& name) {
+  std::vector<Snapshot> list;
+  if (!has_link(parent, name)) return list;
+  auto g = h5::open_group(parent, name);
+  const auto names = children(g.id());
+  list.resize(names.size());
+  for (auto& key : names) {
+    const std::size_t i = std::stoul(key);
+    if (i >= list.size()) continue;
+    auto sg = h5::open_group(g.id(), key);
+    Snapshot& s = list[i];
+    s.time = read_attr_double(sg.id(), "time");
+    s.phase = read_attr_double(sg.id(), "phase");
+    s.piston_z = read_attr_double(sg.id(), "piston_z");
+    s.x = read_vector(sg.id(), "x");
+    s.z = read_vector(sg.id(), "z");
+  }
+  return list;
+}
+
 }  // namespace
 
 void write_result(hid_t group, const Result& r) {
@@ -96,18 +131,8 @@ void write_result(hid_t group, const Result& r) {
       for (auto& [k, v] : p.field_stderr) write_vector(pg.id(), k + "_stderr", v);
     }
   }
-  if (!r.snapshots.empty()) {
-    auto g = h5::create_group(group, "snapshots");
-    for (std::size_t i = 0; i < r.snapshots.size(); ++i) {
-      const Snapshot& s = r.snapshots[i];
-      auto sg = h5::create_group(g.id(), std::to_string(i));
-      attr_double(sg.id(), "time", s.time);
-      attr_double(sg.id(), "phase", s.phase);
-      attr_double(sg.id(), "piston_z", s.piston_z);
-      write_vector(sg.id(), "x", s.x);
-      write_vector(sg.id(), "z", s.z);
-    }
-  }
+  write_snapshots(group, "snapshots", r.snapshots);
+  write_snapshots(group, "movie", r.movie);
   if (!r.time_series.t.empty()) {
     auto g = h5::create_group(group, "time_series");
     write_vector(g.id(), "t", r.time_series.t);
@@ -165,22 +190,8 @@ Result read_result(hid_t group) {
       }
     }
   }
-  if (has_link(group, "snapshots")) {
-    auto g = h5::open_group(group, "snapshots");
-    const auto names = children(g.id());
-    r.snapshots.resize(names.size());
-    for (auto& name : names) {
-      const std::size_t i = std::stoul(name);
-      if (i >= r.snapshots.size()) continue;
-      auto sg = h5::open_group(g.id(), name);
-      Snapshot& s = r.snapshots[i];
-      s.time = read_attr_double(sg.id(), "time");
-      s.phase = read_attr_double(sg.id(), "phase");
-      s.piston_z = read_attr_double(sg.id(), "piston_z");
-      s.x = read_vector(sg.id(), "x");
-      s.z = read_vector(sg.id(), "z");
-    }
-  }
+  r.snapshots = read_snapshots(group, "snapshots");
+  r.movie = read_snapshots(group, "movie");
   if (has_link(group, "time_series")) {
     auto g = h5::open_group(group, "time_series");
     for (auto& k : children(g.id())) {

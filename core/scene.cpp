@@ -55,4 +55,9 @@ double Scene::piston_phase(double t) const {
   return u;
 }
 
+double Scene::movie_frame_time(int k) const {
+  const double start = run.transient + (piston.waveform == Waveform::sine ? 0.75 : 0.0);
+  return (start + static_cast<double>(k) / measure.movie_frames) * period();
+}
+
 }  // namespace vgas

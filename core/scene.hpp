@@ -77,6 +77,10 @@ struct MeasureSpec {
   std::optional<SnapshotSpec> snapshots;
   std::optional<TimeSeriesSpec> time_series;
   bool clustering = false;
+  // Frames of one vibration cycle right after the transient, at phases k / movie_frames from the
+  // piston's lowest position (`vgas plot --movie`); 0 = none, and then nothing is scheduled.
+  int movie_frames = 0;
+  static constexpr int max_movie_frames = 500;
 };
 
 // Accuracy knobs of the DSMC level (PHYSICS.md §6).
@@ -140,6 +144,9 @@ struct Scene {
   const RestitutionLaw& wall_law() const { return wall_restitution ? *wall_restitution : restitution; }
   // Piston phase in [0, 1), 0 = piston at its lowest position, for either waveform.
   double piston_phase(double t) const;
+  // When movie frame k is due: phase k / movie_frames of the cycle that starts at the piston's lowest
+  // position right after the transient (for the sine, 3/4 of a period later than a counted cycle).
+  double movie_frame_time(int k) const;
 };
 
 }  // namespace vgas

@@ -274,7 +274,8 @@ static Scene read_scene(const std::string& text, const std::string& source, cons
       s.measure.time_series = ts;
     }
     s.measure.clustering = t->boolean("clustering", false);
-    t->reject_unknown({"profiles", "snapshots", "time_series", "clustering"});
+    s.measure.movie_frames = t->integer("movie_frames", 0, 0, MeasureSpec::max_movie_frames);
+    t->reject_unknown({"profiles", "snapshots", "time_series", "clustering", "movie_frames"});
   }
   if (auto t = top.sub("dsmc")) {
     DsmcSpec& d = s.dsmc;
@@ -419,6 +420,8 @@ nlohmann::json scene_to_json(const Scene& s) {
   if (s.measure.snapshots) m["snapshots"] = {{"phase", s.measure.snapshots->phase}, {"count", s.measure.snapshots->count}};
   if (s.measure.time_series) m["time_series"] = {{"interval", s.measure.time_series->interval}};
   m["clustering"] = s.measure.clustering;
+  // Only when asked: a scene without frames writes the same result file as before the key existed.
+  if (s.measure.movie_frames > 0) m["movie_frames"] = s.measure.movie_frames;
   j["measure"] = m;
   j["derived"] = {{"N", s.disk_count()},           {"h0", s.bed_height()},
                   {"h", s.lid_gap()},              {"z_lid", s.lid_height()},
@@ -461,6 +464,7 @@ std::string describe_scene(const Scene& s) {
                                                       s.measure.snapshots->phase) : "off");
   line("time series", s.measure.time_series ? fmt::format("every {:g} s", s.measure.time_series->interval) : "off");
   line("clustering", s.measure.clustering ? "on" : "off");
+  line("movie", s.measure.movie_frames > 0 ? fmt::format("{} frames of one cycle after the transient", s.measure.movie_frames) : "off");
   line("continuum model", s.hydro_resolves_cycle() ? "cycle-resolved (moving piston)" : "steady (time-averaged)");
   line("run", s.run.rel_error ? fmt::format("until stderr(P)/P < {:g} (max {} cycles), {} transient", *s.run.rel_error,
                                             s.run.max_cycles, s.run.transient)

@@ -182,14 +182,14 @@ void VibratedBox::record_time_series() {
   ts.value["E"].push_back(weight_ * stored_energy());
 }
 
-void VibratedBox::take_snapshot() {
+Snapshot VibratedBox::snapshot_now() const {
   Snapshot s;
   s.time = t_;
   s.phase = scene_.piston_phase(t_);
   s.piston_z = piston_position(scene_.piston_motion(), t_);
   s.x = p_.x;
   s.z = p_.z;
-  result_.snapshots.push_back(std::move(s));
+  return s;
 }
 
 template <bool Gravity, class Law, bool Spin>
@@ -233,6 +233,7 @@ Result VibratedBox::run_with(const Law& law) {
   progress_.set_total(transient + rule.target_cycles(), "cycles");
   const int snapshot_count = scene_.measure.snapshots ? scene_.measure.snapshots->count : 0;
   const int snapshot_spacing = std::max(1, scene_.run.cycles / std::max(snapshot_count, 1));
+  const int movie_frames = scene_.measure.movie_frames;
   next_series_ = 0;
 
   int cycle = 0;
@@ -274,8 +275,12 @@ Result VibratedBox::run_with(const Law& law) {
       if (snapshot_cycle && !snapshot_taken) {
         double gap = std::abs(scene_.piston_phase(t_) - scene_.measure.snapshots->phase);
         gap = std::min(gap, 1.0 - gap);
-        if (gap <= 0.5 * dt_ / period_ + 1e-12) take_snapshot(), snapshot_taken = true;
+        if (gap <= 0.5 * dt_ / period_ + 1e-12) result_.snapshots.push_back(snapshot_now()), snapshot_taken = true;
       }
+      // Movie frames at the step nearest each frame's time (several per step if the steps are coarser).
+      while (static_cast<int>(result_.movie.size()) < movie_frames &&
+             t_ >= scene_.movie_frame_time(static_cast<int>(result_.movie.size())) - 0.5 * dt_)
+        result_.movie.push_back(snapshot_now());
       if ((steps_ & 255) == 0) {
         if (const auto why = rule.interruption()) {
           result_.messages["stopped"] = fmt::format("{} at t = {:.6g} s (cycle {})", *why, t_, cycle);

@@ -49,7 +49,7 @@ class VibratedBox {
   double stored_energy() const;
   double momentum_z() const;
   void record_time_series();
-  void take_snapshot();
+  Snapshot snapshot_now() const;  // the simulated disks and the piston at t_
   void finish(Result& out);
 
   Scene scene_;

@@ -127,7 +127,7 @@ class Engine {
   void end_cycle();
   void sample_profiles(double t);
   void sample_series(double t);
-  void take_snapshot(double t);
+  void take_snapshot(double t, double phase, std::vector<Snapshot>& into);
   void sample_clustering(double t);
   void check_invariants(Result& out);
   std::size_t bytes_per_disk() const;

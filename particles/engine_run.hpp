@@ -122,10 +122,16 @@ Result Engine<E>::run() {
             // to the next (1 ulp), so `measured` may step by 2 between phase samples.
             const int spacing = std::max(1, scene_.run.cycles / snapshot_count);
             const int taken = static_cast<int>(result_.snapshots.size());
-            if (taken < snapshot_count && measured >= spacing / 2 + taken * spacing) take_snapshot(now_);
+            // The schedule puts snapshots at the asked phase; report it as asked (piston_phase(t) of an
+            // exact multiple of the period can round to 1 - 1e-16).
+            if (taken < snapshot_count && measured >= spacing / 2 + taken * spacing)
+              take_snapshot(now_, scene_.measure.snapshots->phase, result_.snapshots);
           }
           if (scene_.measure.clustering) sample_clustering(now_);
         }
+        break;
+      case Trigger::movie_frame:  // frame k at phase k / frames, as scheduled (exact times)
+        take_snapshot(now_, static_cast<double>(result_.movie.size()) / scene_.measure.movie_frames, result_.movie);
         break;
     }
   }
@@ -165,12 +171,10 @@ void Engine<E>::sample_series(double t) {
 }
 
 template <class E>
-void Engine<E>::take_snapshot(double t) {
+void Engine<E>::take_snapshot(double t, double phase, std::vector<Snapshot>& into) {
   Snapshot s;
   s.time = t;
-  // The schedule puts snapshots at the asked phase; report it as asked (piston_phase(t) of an
-  // exact multiple of the period can round to 1 - 1e-16).
-  s.phase = scene_.measure.snapshots ? scene_.measure.snapshots->phase : scene_.piston_phase(t);
+  s.phase = phase;
   s.piston_z = piston_z(t);
   for (const Disk& a : disk_) {
     double x = std::fmod(x_at(a, t), L_);
@@ -178,7 +182,7 @@ void Engine<E>::take_snapshot(double t) {
     s.x.push_back(x);
     s.z.push_back(z_at(a, t));
   }
-  result_.snapshots.push_back(std::move(s));
+  into.push_back(std::move(s));
 }
 
 template <class E>

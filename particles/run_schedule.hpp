@@ -1,8 +1,8 @@
 #pragma once
 // The engine's timed operations (HOOMD-style triggers created from the scene): the end of each
 // cycle, profile and T_bed samples at regular times within a cycle, time-series samples, and one
-// sample per cycle at the snapshot phase (snapshots and clustering). Only what the scene asks for
-// is scheduled; the engine compares one cached time with its event queue per event.
+// sample per cycle at the snapshot phase (snapshots and clustering), and the movie frames of one
+// cycle after the transient. Only what the scene asks for is scheduled; the engine compares one cached time with its event queue per event.
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -11,7 +11,7 @@
 
 namespace vgas::particles {
 
-enum class Trigger { cycle_end, profile_sample, series_sample, phase_sample };
+enum class Trigger { cycle_end, profile_sample, series_sample, phase_sample, movie_frame };
 
 class RunSchedule {
  public:
@@ -32,6 +32,8 @@ class RunSchedule {
       offset -= std::floor(offset);
       add(Trigger::phase_sample, offset * tau, tau);
     }
+    if (const int frames = s.measure.movie_frames; frames > 0)
+      add(Trigger::movie_frame, s.movie_frame_time(0), tau / frames, frames);
     pick();
   }
   double next_time() const { return next_time_; }
@@ -40,7 +42,8 @@ class RunSchedule {
   void advance() {
     Item& it = items_[next_];
     ++it.count;
-    it.time = it.first + static_cast<double>(it.count) * it.step;
+    it.time = it.count < it.limit ? it.first + static_cast<double>(it.count) * it.step
+                                  : std::numeric_limits<double>::infinity();
     pick();
   }
 
@@ -48,9 +51,11 @@ class RunSchedule {
   struct Item {
     Trigger kind;
     double first, step, time;
-    long long count;
+    long long count, limit;  // a trigger fires `limit` times, then never again
   };
-  void add(Trigger kind, double first, double step) { items_.push_back(Item{kind, first, step, first, 0}); }
+  void add(Trigger kind, double first, double step, long long limit = std::numeric_limits<long long>::max()) {
+    items_.push_back(Item{kind, first, step, first, 0, limit});
+  }
   void pick() {
     next_ = 0;
     for (std::size_t k = 1; k < items_.size(); ++k)
