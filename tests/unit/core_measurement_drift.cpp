@@ -8,7 +8,7 @@
 
 using namespace vgas;
 
-TEST_CASE("a steady noisy rate shows no drift; a ramp shows its size", "[core][unit]") {
+TEST_CASE("a steady noisy rate shows no drift, and a ramp shows its size", "[core][unit]") {
   gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, 7);
   const int n = 400;

@@ -136,7 +136,7 @@ TEST_CASE("same_output_path sees through ./ and ..", "[output]") {
   CHECK(same_output_path(dir / "a/x.h5", dir / "a/y.h5"));
 }
 
-TEST_CASE("an AtomicOutput not committed leaves nothing; committed, it replaces the target", "[output]") {
+TEST_CASE("an AtomicOutput not committed leaves nothing, and committed it replaces the target", "[output]") {
   TempDir dir("atomic");
   std::ofstream(dir / "out.txt") << "old";
   {

@@ -87,7 +87,7 @@ TEST_CASE("profiles: empty bins and no batches give NaN, not garbage", "[profile
   CHECK(one[0].field.at("T_z")[3] == Approx(0.0).margin(1e-20));
 }
 
-TEST_CASE("profiles: phase bins keep their own profiles; the time average combines them", "[profiles]") {
+TEST_CASE("profiles: phase bins keep their own profiles, and the time average combines them", "[profiles]") {
   ProfileAccumulator acc(z_lo, z_hi, bins, width, mass, 2);
   const double dt = 1e-3;
   for (int batch = 0; batch < 10; ++batch) {

@@ -54,7 +54,7 @@ TEST_CASE("dsmc: movie frames near the asked phases of one cycle, the piston on 
   }
 }
 
-TEST_CASE("dsmc: movie frames change no measurement; 0 frames is the run without the key", "[dsmc][movie]") {
+TEST_CASE("dsmc: movie frames change no measurement, and 0 frames is the run without the key", "[dsmc][movie]") {
   const Result plain = run({});
   const Result zero = run({"measure.movie_frames=0"});
   const Result with = run({"measure.movie_frames=12"});

@@ -52,7 +52,7 @@ TEST_CASE("particles: movie frames at the asked phases of one cycle, the piston 
   }
 }
 
-TEST_CASE("particles: movie frames change no measurement; 0 frames is the run without the key", "[particles][movie]") {
+TEST_CASE("particles: movie frames change no measurement, and 0 frames is the run without the key", "[particles][movie]") {
   const Result plain = run({});
   const Result zero = run({"measure.movie_frames=0"});
   const Result with = run({"measure.movie_frames=12"});
