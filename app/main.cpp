@@ -17,6 +17,7 @@
 #include "core/output_file.hpp"
 #include "core/result_io.hpp"
 #include "core/scene_io.hpp"
+#include "core/units.hpp"
 #include "core/value_range.hpp"
 #include "core/xyz_snapshot.hpp"
 #include "particles/memory_estimate.hpp"
@@ -89,17 +90,14 @@ int default_threads() {
 int print_result(const Result& r) {
   fmt::print("level {}  ({} disks, n = {:g}, f = {:g} Hz, V = {:.3g} m/s){}\n", r.level, r.scene.disk_count(),
              r.scene.grains.layers, r.scene.piston.frequency, r.scene.piston_speed(), r.complete ? "" : "  INCOMPLETE");
-  // SI units of the common observables (core/result.hpp); others print without one.
-  static const std::map<std::string, std::string> units{{"P", "N/m"},     {"N_c", "1/s"}, {"dI", "N s"},
-                                                        {"T_total", "J"}, {"T_bed", "J"}, {"piston_force", "N/m"}};
+  // SI units beside every value (core/units.hpp; "1" for a ratio).
   std::size_t width = 14;
   for (auto& [k, e] : r.observables) width = std::max(width, k.size());
   for (auto& [k, e] : r.power) width = std::max(width, k.size() + 6);
-  for (auto& [k, e] : r.observables) {
-    const auto u = units.find(k);
-    fmt::print("  {:<{}} {:>12.5g} +- {:<10.3g} {}\n", k, width, e.value, e.stderr_, u == units.end() ? "" : u->second);
-  }
-  for (auto& [k, e] : r.power) fmt::print("  {:<{}} {:>12.5g} +- {:<10.3g} W\n", "power." + k, width, e.value, e.stderr_);
+  for (auto& [k, e] : r.observables)
+    fmt::print("  {:<{}} {:>12.5g} +- {:<10.3g} {}\n", k, width, e.value, e.stderr_, unit_of(k));
+  for (auto& [k, e] : r.power)
+    fmt::print("  {:<{}} {:>12.5g} +- {:<10.3g} {}\n", "power." + k, width, e.value, e.stderr_, power_unit());
   fmt::print("  cost: {:.3f} s wall, {} events, {} steps\n", r.cost.wall_s, r.cost.events, r.cost.steps);
   for (auto& [k, m] : r.messages) fmt::print("  {}: {}\n", k, m);
   return 0;

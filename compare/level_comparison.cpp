@@ -13,6 +13,7 @@
 #include "compare/profile_distance.hpp"
 #include "core/result_io.hpp"
 #include "core/scene_io.hpp"
+#include "core/units.hpp"
 
 namespace vgas::compare {
 namespace {
@@ -103,7 +104,8 @@ std::string comparison_markdown(const LevelComparison& c) {
   md += "\n";
   const Result* ref = c.results.count(c.reference) ? &c.results.at(c.reference) : nullptr;
   for (auto& name : compared) {
-    md += "| " + name + " |";
+    const std::string unit = unit_of(name);
+    md += "| " + name + (unit.empty() || unit == "1" ? "" : " (" + unit + ")") + " |";
     for (auto& [level, r] : c.results) {
       const Estimate e = r.get(name);
       std::string cell = e.known() ? fmt::format("{:.4g} ± {:.2g}", e.value, e.stderr_) : "—";
