@@ -21,7 +21,11 @@ int run_plot(const PlotOptions& o) {
     const std::string stem = o.output.empty() ? out.string() + "_movie" : out.replace_extension("").string();
     check_output_path(stem + ".gif", "--out");
     write_movie(r, stem, o.input);
-    fmt::print("{}.gif  ({} frames of one cycle)\n", stem, r.movie.size());
+    const int asked = r.scene.measure.movie_frames;
+    if (static_cast<int>(r.movie.size()) < asked)  // a run stopped early (wall time, Ctrl-C) keeps what it drew
+      fmt::print("{}.gif  ({} of the {} frames of one cycle: the run ended first)\n", stem, r.movie.size(), asked);
+    else
+      fmt::print("{}.gif  ({} frames of one cycle)\n", stem, r.movie.size());
     return 0;
   }
   if (out.extension() == ".png" || out.extension() == ".svg") out.replace_extension("");

@@ -2,7 +2,8 @@
 // The engine's timed operations (HOOMD-style triggers created from the scene): the end of each
 // cycle, profile and T_bed samples at regular times within a cycle, time-series samples, and one
 // sample per cycle at the snapshot phase (snapshots and clustering), and the movie frames of one
-// cycle after the transient. Only what the scene asks for is scheduled; the engine compares one cached time with its event queue per event.
+// cycle after the transient. Only what the scene asks for is scheduled; the engine compares one
+// cached time with its event queue per event.
 #include <cmath>
 #include <limits>
 #include <vector>
