@@ -54,7 +54,7 @@ void write_movie(const Result& r, const std::string& stem, const std::string& so
   }
   write_text_file_atomic(stem + ".dat", data);
 
-  const auto [width, height] = snapshot_picture_size(r.scene, 1000);
+  const auto [width, height] = snapshot_picture_size(r.scene, 1400);
   std::string script = fmt::format(
       "# vgas movie: {} frames of one vibration cycle; run `gnuplot {}.gp` to redraw\n"
       "if (!exists('movie_output')) movie_output = {}\n"

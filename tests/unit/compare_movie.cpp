@@ -77,7 +77,7 @@ TEST_CASE("a known frame set becomes a looping GIF of one image per frame", "[co
   CHECK(gif.valid);
   CHECK(gif.loops);
   CHECK(gif.frames == 6);
-  const auto [width, height] = compare::snapshot_picture_size(r.scene, 1000);
+  const auto [width, height] = compare::snapshot_picture_size(r.scene, 1400);
   CHECK(gif.width == width);
   CHECK(gif.height == height);
 
