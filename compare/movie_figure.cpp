@@ -62,8 +62,10 @@ void write_movie(const Result& r, const std::string& stem, const std::string& so
       frames, p.filename().string(), gp_quote(stem + ".gif"), movie_frame_delay(frames), width, height);
   for (int k = 0; k < frames; ++k) {
     const Snapshot& s = r.movie[k];
-    const std::string title = fmt::format("{} level, n = {:g}, f = {:g} Hz: frame {}/{}, piston phase {:.3f}, t = {:.4f} s",
-                                          r.level, r.scene.grains.layers, r.scene.piston.frequency, k + 1, frames, s.phase, s.time);
+    // The disk count, because DSMC frames hold its simulated disks (dsmc.sim_per_real times N).
+    const std::string title = fmt::format("{} level, {} disks, n = {:g}, f = {:g} Hz: frame {}/{}, piston phase {:.3f}, t = {:.4f} s",
+                                          r.level, s.x.size(), r.scene.grains.layers, r.scene.piston.frequency, k + 1, frames,
+                                          s.phase, s.time);
     script += snapshot_commands(s, r.scene, stem + ".dat", title, k);
   }
   script += "set output\n";
