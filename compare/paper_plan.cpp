@@ -47,8 +47,8 @@ PaperPlan paper_plan(const PaperOptions& o) {
   if (want({"4b"})) plan.scans.push_back({"nogravity_rv", "fig4b.toml", profiles, n_grid, f_grid, all, {"4b"}});
   if (want({"3.1"})) {
     // Sec. 3.1: the maximum of P(n) under stronger gravity, and the resonance with g x 2.25 at
-    // f x 1.5 (the same sqrt(g/h)/f). The resonance scans stop short of DSMC: a DSMC point of a
-    // bed with n >= 4 costs about ten particle points (docs/paper.md).
+    // f x 1.5 (the same sqrt(g/h)/f). The resonance scans stop short of DSMC: at n = 6 a DSMC point
+    // costs 65-140 particle points (docs/paper.md, "The DSMC level in dense beds").
     std::vector<double> below_resonance, f_scaled;
     for (double n : n_grid)
       if (n < 4) below_resonance.push_back(n);
