@@ -55,7 +55,7 @@ std::string paper_report(const std::vector<Claim>& claims, const ReportContext& 
     const bool any = std::any_of(claims.begin(), claims.end(), [&](const Claim& c) { return c.id == spec.id; });
     if (!any) continue;
     md += fmt::format("| {} | {} | {} |", spec.id, spec.figure, cell(spec.paper));
-    for (auto& l : ctx.levels) md += " " + summary_cell(claims, spec.id, spec.scans.empty() ? "-" : l) + " |";
+    for (auto& l : ctx.levels) md += fmt::format(" {} |", summary_cell(claims, spec.id, spec.scans.empty() ? "-" : l));
     md += "\n";
   }
   md += "\nn/a: the claim does not apply at that level or its scans were not run there (docs/paper.md, \"What is run\").\n";
