@@ -238,6 +238,12 @@ ClaimSpec resonance_follows_gravity() {
                                        : Verdict::disagrees));
     return rows;
   };
+  // With a constant r the scaled bed would be exactly similar (lengths kept, speeds x 1.5, times
+  // / 1.5); r(v) has its own speed scale v0, which the scaling does not keep.
+  for (auto level : {"particles", "dsmc"})
+    c.likely_cause[level] =
+        "at fixed stroke f × 1.5 also raises V = 2πfA by × 1.5, and r(v) (speed scale v0 = 0.3 m/s) does not scale with it, so "
+        "the scaled bed is not similar to the original; the resonance moves with g, but by less than √g";
   c.likely_cause["hydro"] = hydro_closure;
   return c;
 }
