@@ -192,6 +192,11 @@ int run_vgas(int argc, char** argv) {
   bench->add_flag("--input-only", bench_opts.input_only, "bench lammps: write the LAMMPS input, run nothing");
   bench->add_option("--json", bench_json, "write the rows as JSON");
   bench->add_flag("--quick", bench_opts.quick, "fewer, shorter rows");
+  bench->add_option("--neighbours", bench_opts.neighbours, "bench particles: the neighbour structure of every row")
+      ->check(CLI::IsMember({"auto", "cells", "lists"}))
+      ->capture_default_str();
+  bench->add_option("--group", bench_opts.groups, "bench particles: only these groups (layers, dense, scaling, effects, gas)")
+      ->check(CLI::IsMember({"layers", "dense", "scaling", "effects", "gas"}));
 
   compare::PlotOptions plot_opts;
   auto* plot = app.add_subcommand("plot", "draw a result file (snapshot to scale, profiles) as PNG and SVG");

@@ -10,6 +10,9 @@ struct BenchOptions {
   std::string level;                // particles, dsmc, hydro, lammps
   std::optional<std::string> json;  // rows as JSON
   bool quick = false;               // fewer and shorter rows (smoke test)
+  // bench particles only:
+  std::string neighbours = "auto";  // [particles] neighbours of every row: auto, cells, lists
+  std::vector<std::string> groups;  // the groups to run (empty: all)
   // bench lammps only:
   std::string scene;                   // the scene both codes run
   std::vector<std::string> overrides;  // --set

@@ -103,6 +103,13 @@ struct HydroSpec {
   double periodic_tolerance = 1e-4;  // cycle model: relative change of the cycle observables per cycle
 };
 
+// Knobs of the particle level: its neighbour structure (docs/particles.md, "Neighbour structures").
+struct ParticlesSpec {
+  // cells: the lab-frame cell grid with cell-crossing events; lists: per-disk neighbour lists with
+  // a displacement shell; automatic: chosen from the scene (particles/neighbour_choice.hpp).
+  enum class Neighbours { automatic, cells, lists } neighbours = Neighbours::automatic;
+};
+
 struct Scene {
   BoxSpec box;
   GrainSpec grains;
@@ -117,6 +124,7 @@ struct Scene {
   MeasureSpec measure;
   DsmcSpec dsmc;
   HydroSpec hydro;
+  ParticlesSpec particles;
 
   std::string source_file;  // where it came from ("<embedded default>" for the built-in scene)
   std::string source_text;  // the TOML text as read

@@ -304,8 +304,15 @@ static Scene read_scene(const std::string& text, const std::string& source, cons
     t->reject_unknown({"cells", "grading", "tolerance", "sonine", "bottom", "model", "time_tolerance",
                        "periodic_tolerance"});
   }
+  if (auto t = top.sub("particles")) {
+    const std::string n = t->word("neighbours", "auto", {"auto", "cells", "lists"});
+    s.particles.neighbours = n == "cells"   ? ParticlesSpec::Neighbours::cells
+                             : n == "lists" ? ParticlesSpec::Neighbours::lists
+                                            : ParticlesSpec::Neighbours::automatic;
+    t->reject_unknown({"neighbours"});
+  }
   top.reject_unknown({"box", "grains", "piston", "gravity", "restitution", "wall_restitution", "rotation", "tc",
-                      "initial", "run", "measure", "dsmc", "hydro"});
+                      "initial", "run", "measure", "dsmc", "hydro", "particles"});
 
   // Cross-checks: the disks must be countable, and the bed must fit.
   const double d = s.grains.diameter;

@@ -12,6 +12,9 @@
 // cell crossing, so a crossing only searches the newly adjacent cells. Only disks in rows the
 // piston can reach predict piston contacts (up to their next crossing, which bounds the search over
 // the piston's constant-acceleration segments); only disks in the top row predict lid contacts.
+// With neighbour lists (E::lists, docs/particles.md "Neighbour structures") the crossing is the exit
+// from the disk's displacement shell instead: it rebuilds the disk's list and searches only the
+// disks new to it; pair predictions run over the list instead of the 3 x 3 cells.
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -32,6 +35,7 @@
 #include "particles/event_tree.hpp"
 #include "particles/flight_policy.hpp"
 #include "particles/initial_state.hpp"
+#include "particles/neighbour_lists.hpp"
 #include "particles/run_schedule.hpp"
 #include "particles/zeno_guard.hpp"
 
@@ -45,11 +49,12 @@
 
 namespace vgas::particles {
 
-template <class FlightT, bool Rough, bool Tc, class DiskLaw, class WallLaw>
+template <class FlightT, bool Rough, bool Tc, class DiskLaw, class WallLaw, bool Lists = false>
 struct Effects {
   using Flight = FlightT;
   static constexpr bool rough = Rough;
   static constexpr bool tc = Tc;
+  static constexpr bool lists = Lists;  // neighbour lists with a displacement shell instead of cells
   using disk_law = DiskLaw;
   using wall_law = WallLaw;
 };
@@ -59,6 +64,7 @@ class Engine {
   using Flight = typename E::Flight;
   static constexpr bool kRough = E::rough;
   static constexpr bool kTc = E::tc;
+  static constexpr bool kLists = E::lists;
   static constexpr double inf = std::numeric_limits<double>::infinity();
 
  public:
@@ -97,6 +103,11 @@ class Engine {
   struct Here {
     double x, z, vz;
   };
+  // Lists only: where a disk's shell is centred, and which walls it can reach from inside it.
+  struct Anchor {
+    double x, z;
+    bool near_piston, near_lid;
+  };
   Here here(const Disk& a) const {
     const double ta = now_ - a.t;
     return {a.x + a.vx * ta, flight_.height(a.z, a.vz, ta), flight_.vertical_speed(a.vz, ta)};
@@ -108,6 +119,20 @@ class Engine {
   void search_pair(int i, const Disk& a, double xa, double za, double vza, int j, double shift);
   void predict_crossing(int i, const Here& h);
   void predict_walls(int i, const Here& h);
+  bool may_meet_piston(int i) const {
+    if constexpr (kLists) return anchor_[i].near_piston;
+    else return disk_[i].row < piston_rows_;
+  }
+  bool may_meet_lid(int i) const {
+    if constexpr (kLists) return anchor_[i].near_lid;
+    else return disk_[i].row == grid_.rows() - 1;
+  }
+  // ---- neighbour lists ----
+  void predict_shell_exit(int i, const Here& h);
+  void search_list(int i, const Here& h, bool only_new);
+  void place_anchor(int i, const Here& h);
+  void gather(int i, bool both_ways);
+  void rebuild(int i);
   void schedule(int i) { tree_.set(i, std::min(plan_[i].t_hit, plan_[i].t_cross)); }
 
   // ---- processing ----
@@ -154,6 +179,7 @@ class Engine {
   double piston_speed_;      // V, the largest piston speed
   double half_stroke_;       // A/2, the piston's highest surface
   double contact_tol2_;  // squared-distance tolerance for "touching"
+  double half_L_;
 
   // ---- engine state ----
   CellGrid grid_;
@@ -164,6 +190,11 @@ class Engine {
   EventTree tree_;
   int piston_rows_;  // rows [0, piston_rows_) can meet the piston
   double now_ = 0;
+  // Lists only (empty with cells).
+  NeighbourLists lists_;
+  std::vector<Anchor> anchor_;
+  std::vector<std::uint64_t> mark_;  // == stamp_: in the list before the current rebuild
+  std::uint64_t stamp_ = 0;
 
   // ---- counters ----
   long long events_ = 0, pair_events_ = 0, piston_events_ = 0, lid_events_ = 0, crossing_events_ = 0,
@@ -209,8 +240,10 @@ Engine<E>::Engine(const Scene& scene, const RunControl& control, Progress& progr
       disk_law_(std::get<typename E::disk_law>(scene.restitution)),
       wall_law_(std::get<typename E::wall_law>(scene.wall_law())),
       contact_tol2_(2.0 * contact_tolerance(d_) * d_),
+      half_L_(0.5 * scene.box.width),
       grid_(scene.box.width, -0.5 * scene.piston.stroke, scene.lid_height(),
-            cell_size_for(scene.grains.diameter, scene.area_fraction()), scene.disk_count()),
+            kLists ? list_cell_size(scene.grains.diameter, shell_for(scene.grains.diameter, scene.box.width)) : cell_size_for(scene.grains.diameter, scene.area_fraction()),
+            scene.disk_count()),
       tree_(scene.disk_count()),
       schedule_(scene),
       guard_(scene.run.max_events_per_disk_cycle, scene.disk_count()) {
@@ -224,6 +257,11 @@ Engine<E>::Engine(const Scene& scene, const RunControl& control, Progress& progr
   const double reach = 0.5 * scene.piston.stroke + radius_ + 1e-9 * d_;
   piston_rows_ = 0;
   while (piston_rows_ < grid_.rows() && grid_.row_bottom(piston_rows_) < reach) ++piston_rows_;
+  if constexpr (kLists) {
+    lists_ = NeighbourLists(N_, d_, shell_for(d_, L_));
+    anchor_.resize(N_);
+    mark_.assign(N_, 0);
+  }
 }
 
 // ---------------------------------------------------------------------------- prediction ----
@@ -231,7 +269,11 @@ template <class E>
 void Engine<E>::search_pair(int i, const Disk& a, double xa, double za, double vza, int j, double shift) {
   const Disk& b = disk_[j];
   const double tb = now_ - b.t;
-  const double rx = xa - (b.x + b.vx * tb) + shift;
+  double rx = xa - (b.x + b.vx * tb) + shift;
+  if constexpr (kLists) {  // list partners: the nearest periodic image (shift is 0)
+    if (rx > half_L_) rx -= L_;
+    else if (rx < -half_L_) rx += L_;
+  }
   const double rz = za - flight_.height(b.z, b.vz, tb);
   const double vx = a.vx - b.vx;
   const double vz = vza - flight_.vertical_speed(b.vz, tb);
@@ -282,6 +324,10 @@ template <class E>
 
 template <class E>
 [[gnu::always_inline]] inline void Engine<E>::predict_crossing(int i, const Here& h) {
+  if constexpr (kLists) {
+    predict_shell_exit(i, h);
+    return;
+  }
   const Disk& a = disk_[i];
   Plan& p = plan_[i];
   const double xa = h.x, za = h.z, vza = h.vz;
@@ -319,7 +365,7 @@ template <class E>
   const Disk& a = disk_[i];
   Plan& p = plan_[i];
   const double horizon = std::isfinite(p.t_cross) ? p.t_cross : now_ + period_;
-  if (a.row < piston_rows_) {
+  if (may_meet_piston(i)) {
     // Only if the piston can come up to the disk before the disk leaves its cell: the piston rises
     // at most V (horizon - now) and never above A/2; the disk's lowest point in the window is at
     // one of its ends (a parabola opening downwards, or a line).
@@ -331,7 +377,7 @@ template <class E>
       if (t < p.t_hit) p.t_hit = t, p.hit = hit_piston;
     }
   }
-  if (a.row == grid_.rows() - 1) {
+  if (may_meet_lid(i)) {
     const double t = next_lid_contact(::vgas::Flight{now_, h.z, h.vz, flight_.g}, radius_, z_lid_, inf);
     if (t < p.t_hit) p.t_hit = t, p.hit = hit_lid;
   }
@@ -347,7 +393,8 @@ void Engine<E>::predict_full(int i) {
   const Here h = here(a);
   predict_crossing(i, h);
   predict_walls(i, h);
-  search_cells(i, h, a.column - 1, a.column + 1, a.row - 1, a.row + 1);
+  if constexpr (kLists) search_list(i, h, false);
+  else search_cells(i, h, a.column - 1, a.column + 1, a.row - 1, a.row + 1);
   schedule(i);
 }
 
@@ -382,6 +429,10 @@ void Engine<E>::process_next() {
 
 template <class E>
 void Engine<E>::process_crossing(int i) {
+  if constexpr (kLists) {
+    rebuild(i);
+    return;
+  }
   Disk& a = disk_[i];
   Plan& p = plan_[i];
   const Cross kind = p.cross;
@@ -641,4 +692,5 @@ void Engine<E>::stop(const std::string& why) {
 
 }  // namespace vgas::particles
 
+#include "particles/engine_lists.hpp"
 #include "particles/engine_run.hpp"

@@ -3,6 +3,7 @@
 
 #include "particles/engine.hpp"
 #include "particles/engine_entry.hpp"
+#include "particles/neighbour_choice.hpp"
 
 namespace vgas::particles {
 
@@ -13,12 +14,14 @@ Result run_selected_engine(const Scene& scene, const RunControl& control, Progre
   const Flight flight = scene.gravity_g() > 0 ? Flight(GravityFlight{scene.gravity_g()}) : Flight(StraightFlight{});
   const Switch rough = scene.rotation ? Switch(std::true_type{}) : Switch(std::false_type{});
   const Switch tc = scene.tc ? Switch(std::true_type{}) : Switch(std::false_type{});
+  const Switch lists = use_neighbour_lists(scene) ? Switch(std::true_type{}) : Switch(std::false_type{});
   return std::visit(
-      [&](auto f, auto r, auto t, auto disk_law, auto wall_law) {
-        using E = Effects<decltype(f), decltype(r)::value, decltype(t)::value, decltype(disk_law), decltype(wall_law)>;
+      [&](auto f, auto r, auto t, auto disk_law, auto wall_law, auto l) {
+        using E = Effects<decltype(f), decltype(r)::value, decltype(t)::value, decltype(disk_law), decltype(wall_law),
+                          decltype(l)::value>;
         return run_engine<E>(scene, control, progress);
       },
-      flight, rough, tc, scene.restitution, scene.wall_law());
+      flight, rough, tc, scene.restitution, scene.wall_law(), lists);
 }
 
 }  // namespace vgas::particles

@@ -1,6 +1,6 @@
 #pragma once
 // Entry points of the engine: one explicit instantiation per combination of effects (compiled in
-// engine_<flight>_<spin>.cpp, four files so that the build can use several cores), and the
+// engine_<flight>_<spin>[_lists].cpp, eight files so that the build can use several cores), and the
 // dispatcher that picks the one a scene asks for.
 #include "core/restitution.hpp"
 #include "core/solver.hpp"
@@ -15,31 +15,32 @@ Result run_selected_engine(const Scene& scene, const RunControl& control, Progre
 
 }  // namespace vgas::particles
 
-// Instantiates the eight (TC x disk law x wall law) engines of one flight policy and spin choice.
-#define VGAS_PARTICLES_INSTANTIATE(FLIGHT, ROUGH)                                                     \
+// Instantiates the eight (TC x disk law x wall law) engines of one flight policy, spin choice and
+// neighbour structure.
+#define VGAS_PARTICLES_INSTANTIATE(FLIGHT, ROUGH, LISTS)                                                     \
   namespace vgas::particles {                                                                         \
   template <class E>                                                                                  \
   Result run_engine(const Scene& s, const RunControl& c, Progress& p) {                               \
     return Engine<E>(s, c, p).run();                                                                  \
   }                                                                                                   \
-  template Result run_engine<Effects<FLIGHT, ROUGH, false, ConstantRestitution, ConstantRestitution>>( \
+  template Result run_engine<Effects<FLIGHT, ROUGH, false, ConstantRestitution, ConstantRestitution, LISTS>>( \
       const Scene&, const RunControl&, Progress&);                                                    \
   template Result run_engine<Effects<FLIGHT, ROUGH, false, ConstantRestitution,                        \
-                                     VelocityDependentRestitution>>(const Scene&, const RunControl&,  \
+                                     VelocityDependentRestitution, LISTS>>(const Scene&, const RunControl&,  \
                                                                     Progress&);                       \
   template Result run_engine<Effects<FLIGHT, ROUGH, false, VelocityDependentRestitution,               \
-                                     ConstantRestitution>>(const Scene&, const RunControl&, Progress&); \
+                                     ConstantRestitution, LISTS>>(const Scene&, const RunControl&, Progress&); \
   template Result run_engine<Effects<FLIGHT, ROUGH, false, VelocityDependentRestitution,               \
-                                     VelocityDependentRestitution>>(const Scene&, const RunControl&,  \
+                                     VelocityDependentRestitution, LISTS>>(const Scene&, const RunControl&,  \
                                                                     Progress&);                       \
-  template Result run_engine<Effects<FLIGHT, ROUGH, true, ConstantRestitution, ConstantRestitution>>(  \
+  template Result run_engine<Effects<FLIGHT, ROUGH, true, ConstantRestitution, ConstantRestitution, LISTS>>(  \
       const Scene&, const RunControl&, Progress&);                                                    \
   template Result run_engine<Effects<FLIGHT, ROUGH, true, ConstantRestitution,                         \
-                                     VelocityDependentRestitution>>(const Scene&, const RunControl&,  \
+                                     VelocityDependentRestitution, LISTS>>(const Scene&, const RunControl&,  \
                                                                     Progress&);                       \
   template Result run_engine<Effects<FLIGHT, ROUGH, true, VelocityDependentRestitution,                \
-                                     ConstantRestitution>>(const Scene&, const RunControl&, Progress&); \
+                                     ConstantRestitution, LISTS>>(const Scene&, const RunControl&, Progress&); \
   template Result run_engine<Effects<FLIGHT, ROUGH, true, VelocityDependentRestitution,                \
-                                     VelocityDependentRestitution>>(const Scene&, const RunControl&,  \
+                                     VelocityDependentRestitution, LISTS>>(const Scene&, const RunControl&,  \
                                                                     Progress&);                       \
   }

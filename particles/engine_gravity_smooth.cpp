@@ -2,4 +2,4 @@
 #include "particles/engine.hpp"
 #include "particles/engine_entry.hpp"
 
-VGAS_PARTICLES_INSTANTIATE(GravityFlight, false)
+VGAS_PARTICLES_INSTANTIATE(GravityFlight, false, false)

@@ -35,8 +35,11 @@ Result Engine<E>::run() {
     Disk& a = disk_[i];
     a = Disk{0.0, start.x[i], start.z[i], start.vx[i], start.vz[i], grid_.column_of(start.x[i]),
              grid_.row_of(start.z[i]), 0u};
-    grid_.insert(i, grid_.cell(a.column, a.row));
+    if constexpr (kLists) place_anchor(i, Here{a.x, a.z, a.vz});
+    else grid_.insert(i, grid_.cell(a.column, a.row));
   }
+  if constexpr (kLists)
+    for (int i = 0; i < N_; ++i) gather(i, false);
   now_ = 0;
   for (int i = 0; i < N_; ++i) predict_full(i);
   sums_t_ = 0;
@@ -201,8 +204,16 @@ void Engine<E>::check_invariants(Result& out) {
   for (int i = 0; i < N_; ++i) {
     const Disk& a = disk_[i];
     const double x = x_at(a, now_), z = z_at(a, now_);
-    worst_outside = std::max({worst_outside, (zp + radius_ - z) / d_, (z - (z_lid_ - radius_)) / d_,
-                              (grid_.column_left(a.column) - x) / d_ - 1e-9, (x - grid_.column_left(a.column + 1)) / d_ - 1e-9});
+    worst_outside = std::max({worst_outside, (zp + radius_ - z) / d_, (z - (z_lid_ - radius_)) / d_});
+    // Each disk inside its own cell (cells) or its own shell (lists), on which the pair search relies.
+    if constexpr (kLists) {
+      const double s = lists_.shell();
+      worst_outside = std::max({worst_outside, (std::abs(x - anchor_[i].x) - s) / d_ - 1e-9,
+                                (std::abs(z - anchor_[i].z) - s) / d_ - 1e-9});
+    } else {
+      worst_outside = std::max({worst_outside, (grid_.column_left(a.column) - x) / d_ - 1e-9,
+                                (x - grid_.column_left(a.column + 1)) / d_ - 1e-9});
+    }
     for (int r = std::max(0, a.row - 1); r <= std::min(grid_.rows() - 1, a.row + 1); ++r)
       for (int c = a.column - 1; c <= a.column + 1; ++c) {
         const int cc = (c + nc) % nc;
@@ -229,7 +240,8 @@ void Engine<E>::check_invariants(Result& out) {
 template <class E>
 std::size_t Engine<E>::bytes_per_disk() const {
   std::size_t b = disk_.capacity() * sizeof(Disk) + plan_.capacity() * sizeof(Plan) + tree_.bytes() + grid_.bytes() +
-                  guard_.bytes() + spin_.capacity() * sizeof(double) + last_collision_.capacity() * sizeof(double);
+                  guard_.bytes() + spin_.capacity() * sizeof(double) + last_collision_.capacity() * sizeof(double) +
+                  lists_.bytes() + anchor_.capacity() * sizeof(Anchor) + mark_.capacity() * sizeof(std::uint64_t);
   return b / static_cast<std::size_t>(N_);
 }
 
@@ -255,7 +267,13 @@ Result Engine<E>::finish() {
   dg["events_pair"] = static_cast<double>(pair_events_);
   dg["events_piston"] = static_cast<double>(piston_events_);
   dg["events_lid"] = static_cast<double>(lid_events_);
-  dg["events_cell_crossing"] = static_cast<double>(crossing_events_);
+  // With lists the "crossings" are shell exits (list rebuilds).
+  dg["events_cell_crossing"] = kLists ? 0.0 : static_cast<double>(crossing_events_);
+  if constexpr (kLists) {
+    dg["events_list_rebuild"] = static_cast<double>(crossing_events_);
+    dg["list_shell_over_d"] = lists_.shell() / d_;
+  }
+  dg["neighbour_lists"] = kLists ? 1.0 : 0.0;
   dg["events_recheck"] = static_cast<double>(recheck_events_);
   dg["events_stale"] = static_cast<double>(stale_events_);
   dg["collisions"] = static_cast<double>(collisions);

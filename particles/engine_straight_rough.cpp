@@ -2,4 +2,4 @@
 #include "particles/engine.hpp"
 #include "particles/engine_entry.hpp"
 
-VGAS_PARTICLES_INSTANTIATE(StraightFlight, true)
+VGAS_PARTICLES_INSTANTIATE(StraightFlight, true, false)

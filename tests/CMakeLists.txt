@@ -30,6 +30,15 @@ foreach(kind unit physics levels hard cli)
         target_compile_definitions(${exe} PRIVATE VGAS_MPIEXEC="${MPIEXEC_EXECUTABLE}")
       endif()
     endif()
-    catch_discover_tests(${exe} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${kind}.${level}: ")
+    if(exe STREQUAL "test_physics_particles")
+      # The particle physics on each neighbour structure (tests/physics/particles_support.hpp). The
+      # extra (default) argument only tells Catch's two registrations apart.
+      catch_discover_tests(${exe} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${kind}.${level}: "
+                           PROPERTIES ENVIRONMENT "VGAS_TEST_NEIGHBOURS=cells")
+      catch_discover_tests(${exe} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${kind}.${level}.lists: "
+                           EXTRA_ARGS --order decl PROPERTIES ENVIRONMENT "VGAS_TEST_NEIGHBOURS=lists")
+    else()
+      catch_discover_tests(${exe} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${kind}.${level}: ")
+    endif()
   endforeach()
 endforeach()

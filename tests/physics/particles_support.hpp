@@ -2,6 +2,7 @@
 // Helpers shared by the particle engine's physics tests: run a scene given as TOML text, block
 // means of a time series, and small GSL fits.
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -11,8 +12,15 @@
 
 namespace particles_test {
 
+// Every physics test runs on each neighbour structure: ctest registers this executable once per
+// structure with VGAS_TEST_NEIGHBOURS = cells or lists (tests/CMakeLists.txt).
+inline std::vector<std::string> on_test_structure(std::vector<std::string> overrides) {
+  if (const char* n = std::getenv("VGAS_TEST_NEIGHBOURS")) overrides.push_back(std::string("particles.neighbours=") + n);
+  return overrides;
+}
+
 inline vgas::Result run_scene(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  const vgas::Scene s = vgas::parse_scene(text, "test", overrides);
+  const vgas::Scene s = vgas::parse_scene(text, "test", on_test_structure(overrides));
   vgas::Progress quiet;
   return vgas::particles::solve(s, vgas::RunControl{}, quiet);
 }

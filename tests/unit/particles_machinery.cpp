@@ -206,14 +206,15 @@ struct Oracle {
 };
 }  // namespace
 
-TEST_CASE("the engine follows the brute-force oracle disk by disk", "[particles][unit]") {
+TEST_CASE("the engine follows the brute-force oracle disk by disk, with cells and with lists", "[particles][unit]") {
   // 10 columns; 3 (both periodic images are neighbours); dilute boxes with cells of 1.5 d and 1.9 d,
   // elastic there: with r = 0.8 a sparse bed collapses into a cluster (1216 collisions of 15 disks
   // in two cycles), which the oracle, without the engine's rebound floor, did not finish in minutes.
   const std::tuple<const char*, const char*, double> boxes[] = {
       {"0.02", "2", 0.8}, {"0.007", "2", 0.8}, {"0.06", "0.5", 1.0}, {"0.1", "0.3", 1.0}};
   for (const auto& [width, layers, r_const] : boxes)
-  for (const char* gravity : {"", "[gravity]\ng = 9.8\n"}) {
+  for (const char* gravity : {"", "[gravity]\ng = 9.8\n"})
+  for (const char* structure : {"cells", "lists"}) {
     const std::string text = std::string(R"(
 [box]
 width = )") + width + R"(
@@ -234,7 +235,7 @@ batches = 1
 snapshots = { phase = 0.3, count = 1 }
 )" + std::string(gravity);
     // A bed on a vibrating piston: pair, piston and lid collisions and many cell crossings.
-    const Scene s = parse_scene(text, "oracle", {"run.batches=2", "run.cycles=2"});
+    const Scene s = parse_scene(text, "oracle", {"run.batches=2", "run.cycles=2", std::string("particles.neighbours=") + structure});
     Progress quiet;
     const Result r = particles::solve(s, RunControl{}, quiet);
     REQUIRE(r.snapshots.size() == 1);
@@ -252,7 +253,7 @@ snapshots = { phase = 0.3, count = 1 }
       worst = std::max({worst, std::abs(dx), std::abs(o.z[i] - snap.z[i])});
     }
     INFO("width " << width << ", layers " << layers << " (cells " << cell_size_for(s.grains.diameter, s.area_fraction()) / s.grains.diameter
-                  << " d), gravity: " << (*gravity ? "on" : "off") << ", collisions " << r.diagnostics.at("collisions")
+                  << " d), gravity: " << (*gravity ? "on" : "off") << ", neighbours " << structure << ", collisions " << r.diagnostics.at("collisions")
                      << ", largest position difference " << worst << " m at t = " << snap.time);
     CHECK(r.diagnostics.at("collisions") > 50);
     CHECK(worst < 1e-9);

@@ -1,0 +1,5 @@
+// The engines with GravityFlight, smooth disks and neighbour lists (one translation unit per policy pair).
+#include "particles/engine.hpp"
+#include "particles/engine_entry.hpp"
+
+VGAS_PARTICLES_INSTANTIATE(GravityFlight, false, true)
