@@ -133,7 +133,10 @@ int run_particles(const BenchOptions& options) {
   }
   if (wanted("dense")) {
     fmt::print("the paper's dense states, gravity, L = 0.2 m (n = 6 r(v) is the last layers row):\n");
-    add(measure("dense", "r = 0.7, gravity", 3.0, 0.2, true, false, false, false, cyc, tr, 0.7));
+    // Fig. 3b's cluster at the lid (f = 30 Hz, TC against inelastic collapse, as data/scenes/fig3b.toml).
+    std::string fig3b = scene_text(3.0, 0.2, true, false, false, false, cyc, tr, 0.7) + "[tc]\ntime = 1e-5\n";
+    fig3b.replace(fig3b.find("frequency = 20"), 14, "frequency = 30");
+    add(measure_text("dense", "r = 0.7, 30 Hz, TC", 3.0, fig3b));
     add(measure("dense", "r(v), gravity", 10.0, 0.2, true, true, false, false, quick ? cyc : cyc / 2, tr));
   }
   if (wanted("scaling")) {

@@ -5,17 +5,18 @@
 
 namespace vgas::particles {
 
-// [choice, docs/particles.md] lists from a mean area fraction of kListsFromAreaFraction up (the
-// measured crossover of the elastic gas in a square box); cells below, and for every vibrated bed.
-inline constexpr double kListsFromAreaFraction = 0.5;
-
+// "auto" is cells in every scene [choice, docs/particles.md "Neighbour structures"]: measured
+// (interleaved, pair collisions per CPU second) the lists are 12-17% slower in the elastic gas at
+// area fraction 0.6, within noise at 0.7 (+3% at N = 300, -1% at N = 10^4), slower below 0.6 and
+// 3-4x slower in vibrated beds, whose dilute layers leave their shells at every flight. The
+// switch stays here so that a faster structure can take over where it is measured to be faster.
 inline bool use_neighbour_lists(const Scene& scene) {
   switch (scene.particles.neighbours) {
     case ParticlesSpec::Neighbours::cells: return false;
     case ParticlesSpec::Neighbours::lists: return true;
     case ParticlesSpec::Neighbours::automatic: break;
   }
-  return scene.area_fraction() >= kListsFromAreaFraction;
+  return false;
 }
 
 }  // namespace vgas::particles

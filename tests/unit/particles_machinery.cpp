@@ -259,3 +259,54 @@ snapshots = { phase = 0.3, count = 1 }
     CHECK(worst < 1e-9);
   }
 }
+
+TEST_CASE("the engine follows the oracle in a dilute gas under gravity, where lists are rebuilt at every flight",
+          "[particles][unit]") {
+  // The equilibrium test's gas (200 disks, L = 2 m, mean free path ~70 d) for 0.15 s: about one
+  // collision per disk, few enough that round-off has not grown beyond 1e-9 m.
+  const std::string text = R"(
+[box]
+width = 2.0
+height = 0.08
+[grains]
+layers = 0.2
+[piston]
+stroke = 0
+frequency = 1
+[gravity]
+g = 9.8
+[restitution]
+law = "constant"
+r = 1
+[initial]
+region = "box"
+speed = 0.5
+[run]
+cycles = 2
+transient = 0
+batches = 2
+[measure]
+snapshots = { phase = 0.15, count = 2 }  # the first at t = 0.15 s
+)";
+  for (const char* structure : {"cells", "lists"}) {
+    const Scene s = parse_scene(text, "oracle", {std::string("particles.neighbours=") + structure});
+    Progress quiet;
+    const Result r = particles::solve(s, RunControl{}, quiet);
+    REQUIRE(r.snapshots.size() == 2);
+    const Snapshot& snap = r.snapshots[0];
+    std::mt19937_64 rng(s.run.seed);
+    const InitialDisks start = initial_disks(s, rng);
+    Oracle o{s.box.width, s.grains.diameter, s.gravity_g(), s.lid_height(), 1.0, 1.0,
+             ParabolicPiston{s.piston.stroke, s.piston.frequency}, std::vector<double>(start.x.size(), 0.0),
+             start.x, start.z, start.vx, start.vz};
+    o.run(snap.time);
+    double worst = 0;
+    for (int i = 0; i < o.N(); ++i) {
+      double dx = o.x[i] - snap.x[i];
+      dx -= o.L * std::round(dx / o.L);
+      worst = std::max({worst, std::abs(dx), std::abs(o.z[i] - snap.z[i])});
+    }
+    INFO(structure << ": largest position difference " << worst << " m at t = " << snap.time);
+    CHECK(worst < 1e-9);
+  }
+}

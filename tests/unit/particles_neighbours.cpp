@@ -57,18 +57,20 @@ TEST_CASE("particles.neighbours: auto, cells or lists; anything else is refused 
   CHECK_THROWS_AS(parse_scene(base + "[particles]\nshell = 0.1\n", "s.toml"), InputError);
 }
 
-TEST_CASE("the automatic choice: cells in a dilute gas and a vibrated bed, lists in a dense gas", "[particles][unit]") {
+TEST_CASE("the automatic choice: cells in a dilute gas, a dense gas and a vibrated bed (measured faster)",
+          "[particles][unit]") {
   const Scene dilute = parse_scene(gas(0.05, 300, 4), "test");
-  const Scene dense = parse_scene(gas(0.6, 300, 4), "test");
-  const Scene bed = parse_scene("[grains]\nlayers = 3\n[piston]\nfrequency = 20\n[gravity]\ng = 9.8\n", "test");
+  const Scene dense = parse_scene(gas(0.7, 300, 4), "test");
+  const Scene bed = parse_scene("[grains]\nlayers = 10\n[piston]\nfrequency = 20\n[gravity]\ng = 9.8\n", "test");
   CHECK_FALSE(use_neighbour_lists(dilute));
-  CHECK(use_neighbour_lists(dense));
+  CHECK_FALSE(use_neighbour_lists(dense));
   CHECK_FALSE(use_neighbour_lists(bed));
   // The override wins either way, and the run reports what it used.
   CHECK(use_neighbour_lists(parse_scene(gas(0.05, 300, 4), "test", {"particles.neighbours=lists"})));
-  CHECK_FALSE(use_neighbour_lists(parse_scene(gas(0.6, 300, 4), "test", {"particles.neighbours=cells"})));
+  CHECK_FALSE(use_neighbour_lists(parse_scene(gas(0.7, 300, 4), "test", {"particles.neighbours=cells"})));
   CHECK(run(gas(0.05, 100, 3)).diagnostics.at("neighbour_lists") == 0);
-  CHECK(run(gas(0.6, 100, 3)).diagnostics.at("neighbour_lists") == 1);
+  CHECK(run(gas(0.7, 100, 3)).diagnostics.at("neighbour_lists") == 0);
+  CHECK(run(gas(0.7, 100, 3), {"particles.neighbours=lists"}).diagnostics.at("neighbour_lists") == 1);
 }
 
 TEST_CASE("neighbour lists: disks in their shells touch only if their anchors could_touch; lists grow",
