@@ -36,7 +36,7 @@ double separation(const Estimate& a, const Estimate& b) {
 }
 }  // namespace
 
-TEST_CASE("particles.neighbours: auto, cells or lists; anything else is refused naming file, key and values",
+TEST_CASE("particles.neighbours: auto, cells or lists, anything else refused naming file, key and values",
           "[particles][unit]") {
   const std::string base = gas(0.3, 100, 4);
   CHECK(parse_scene(base, "s.toml").particles.neighbours == ParticlesSpec::Neighbours::automatic);
@@ -73,7 +73,7 @@ TEST_CASE("the automatic choice: cells in a dilute gas, a dense gas and a vibrat
   CHECK(run(gas(0.7, 100, 3), {"particles.neighbours=lists"}).diagnostics.at("neighbour_lists") == 1);
 }
 
-TEST_CASE("neighbour lists: disks in their shells touch only if their anchors could_touch; lists grow",
+TEST_CASE("neighbour lists: disks in their shells touch only if their anchors could_touch, and lists grow",
           "[particles][unit]") {
   const double d = 1.0, s = shell_for(d, 100.0);
   const NeighbourLists lists(1, d, s);
