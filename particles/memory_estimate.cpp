@@ -9,19 +9,24 @@
 
 #include "core/scene_io.hpp"
 #include "particles/cell_grid.hpp"
+#include "particles/neighbour_choice.hpp"
+#include "particles/neighbour_lists.hpp"
 
 namespace vgas::particles {
 
 MemoryEstimate estimate_memory(const Scene& s) {
   // The same grid as Engine builds (particles/engine.hpp: CellGrid over [-A/2, z_lid]).
-  const double size = cell_size_for(s.grains.diameter, s.area_fraction());
+  const bool lists = use_neighbour_lists(s);
+  const double d = s.grains.diameter;
+  const double size = lists ? list_cell_size(d, shell_for(d, s.box.width)) : cell_size_for(d, s.area_fraction());
   const double columns = std::max(3.0, std::floor(s.box.width / size));
   const double rows = std::max(1.0, std::floor((s.lid_height() + 0.5 * s.piston.stroke) / size));
   MemoryEstimate m;
   m.cells = columns * rows;
   m.disks = s.disk_count();
   m.grid_bytes = m.cells * sizeof(int);
-  m.bytes = m.grid_bytes + 256.0 * m.disks;
+  // Lists add anchors, marks and one block of slots per disk (222-275 B per disk measured in total).
+  m.bytes = m.grid_bytes + (lists ? 384.0 : 256.0) * m.disks;
   return m;
 }
 

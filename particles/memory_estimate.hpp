@@ -3,7 +3,8 @@
 // (issue 14: a huge box width ended in std::bad_alloc, or a cell count that overflowed an int).
 // Two terms: the cell grid (one int per cell: the head of its list) and the per-disk state
 // (disk, event plan, event tree node, cell links, spin and collision times: 182 B per disk
-// measured at N = 200, grid included, diagnostics.bytes_per_disk; 256 B taken for margin).
+// measured at N = 200, grid included, diagnostics.bytes_per_disk; 256 B taken for margin; with
+// neighbour lists 222-275 B measured, 384 B taken).
 #include <string>
 
 #include "core/scene.hpp"

@@ -11,9 +11,10 @@ using namespace vgas;
 using Catch::Matchers::Contains;
 
 TEST_CASE("the memory estimate is not below what a run uses", "[particles][unit]") {
+  for (const char* structure : {"particles.neighbours=cells", "particles.neighbours=lists"})
   for (const char* layers : {"grains.layers=0.5", "grains.layers=2", "grains.layers=8"}) {
-    INFO(layers);
-    const Scene s = default_scene({layers, "run.cycles=2", "run.transient=0", "run.batches=2"});
+    INFO(layers << ", " << structure);
+    const Scene s = default_scene({layers, structure, "run.cycles=2", "run.transient=0", "run.batches=2"});
     Progress quiet;
     const Result r = particles::solve(s, RunControl{}, quiet);
     const double used = r.diagnostics.at("bytes_per_disk") * s.disk_count();
