@@ -79,7 +79,7 @@ class Engine {
     std::uint32_t counter;    // bumped at every change of trajectory
   };
   enum Hit : std::int8_t { hit_none, hit_pair, hit_piston, hit_lid };
-  enum Cross : std::int8_t { cross_none, cross_right, cross_left, cross_up, cross_down, cross_recheck };
+  enum Cross : std::int8_t { cross_none, cross_right, cross_left, cross_up, cross_down, cross_recheck, cross_shell };
   struct Plan {
     double t_hit = inf, t_cross = inf;
     std::int32_t partner = -1;

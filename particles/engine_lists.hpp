@@ -22,7 +22,7 @@ void Engine<E>::predict_shell_exit(int i, const Here& h) {
   int dir = 0;
   const double tz = flight_.row_exit(h.z, h.vz, an.z - s, an.z + s, dir);
   p.t_cross = now_ + std::min(tx, tz);
-  p.cross = cross_up;  // any kind but cross_recheck: the shell is left
+  p.cross = cross_shell;
   // Bound the piston search, as with cells: a disk that can meet the piston is re-examined every period.
   if (an.near_piston && piston_moves_ && p.t_cross > now_ + period_) {
     p.t_cross = now_ + period_;
