@@ -256,6 +256,7 @@ snapshots = { phase = 0.3, count = 1 }
                   << " d), gravity: " << (*gravity ? "on" : "off") << ", neighbours " << structure << ", collisions " << r.diagnostics.at("collisions")
                      << ", largest position difference " << worst << " m at t = " << snap.time);
     CHECK(r.diagnostics.at("collisions") > 50);
+    CHECK(r.diagnostics.at("neighbour_lists") == (std::string(structure) == "lists" ? 1 : 0));
     CHECK(worst < 1e-9);
   }
 }
@@ -307,6 +308,7 @@ snapshots = { phase = 0.15, count = 2 }  # the first at t = 0.15 s
       worst = std::max({worst, std::abs(dx), std::abs(o.z[i] - snap.z[i])});
     }
     INFO(structure << ": largest position difference " << worst << " m at t = " << snap.time);
+    CHECK(r.diagnostics.at("neighbour_lists") == (std::string(structure) == "lists" ? 1 : 0));
     CHECK(worst < 1e-9);
   }
 }
