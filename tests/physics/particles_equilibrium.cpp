@@ -43,7 +43,7 @@ time_series = { interval = 0.05 }
 }  // namespace
 
 TEST_CASE("particles: elastic disks at rest under gravity conserve energy, share it equally, and fall off barometrically",
-          "[particles][physics]") {
+          "[particles][physics][cells-only]") {
   // Independent runs (seeds): the errors estimated within one run from block means are 3-4 times
   // too small here (a sparse gas exchanges kinetic and potential energy slowly), so the checks use
   // the spread between seeds. Measured over 9 seeds: per-run deviations of the slope from theory of
