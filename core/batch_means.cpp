@@ -4,6 +4,8 @@
 #include <cmath>
 #include <gsl/gsl_statistics_double.h>
 
+#include "core/correlated_error.hpp"
+
 namespace vgas {
 
 std::vector<double> CycleSeries::batch_means(int batches) const {
@@ -21,7 +23,7 @@ std::vector<double> CycleSeries::batch_means(int batches) const {
   return out;
 }
 
-Estimate CycleSeries::mean(int batches) const { return mean_and_stderr(batch_means(batches)); }
+Estimate CycleSeries::mean() const { return correlated_mean(values_).mean; }
 
 Estimate mean_and_stderr(const std::vector<double>& s) {
   Estimate e;

@@ -1,7 +1,7 @@
 #pragma once
-// Time averages with standard errors from batch means over whole cycles (PHYSICS.md §3).
-// A solver records one total per cycle (e.g. lid impulse, time integral of E_kin); the cycles are
-// grouped into batches at the end, so the batch count can be chosen after the run.
+// Time averages over whole cycles (PHYSICS.md §3). A solver records one total per cycle (e.g. lid
+// impulse, time integral of E_kin); the error of a mean comes from the autocorrelation of the
+// cycles (core/correlated_error.hpp, issue 13); batch means remain for tests and summaries.
 #include <vector>
 
 #include "core/result.hpp"
@@ -13,8 +13,9 @@ class CycleSeries {
   void add(double per_cycle_total) { values_.push_back(per_cycle_total); }
   std::size_t size() const { return values_.size(); }
   const std::vector<double>& values() const { return values_; }
-  // Mean per cycle, with the standard error from `batches` batches of consecutive cycles.
-  Estimate mean(int batches) const;
+  // Mean per cycle, with the standard error from the autocorrelation of the cycles
+  // (core/correlated_error.hpp).
+  Estimate mean() const;
   // Batch sums of consecutive cycles (the last partial batch is folded into the previous ones).
   std::vector<double> batch_means(int batches) const;
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "core/correlated_error.hpp"
 #include "core/measurement_drift.hpp"
 
 namespace vgas {
@@ -24,14 +25,11 @@ void CycleLedger::add(const CycleTotals& c) {
   duration_.add(c.duration);
 }
 
-// Batch means of a per-cycle total divided by the batch means of the cycle durations: a rate.
-Estimate CycleLedger::rate(const CycleSeries& total, int batches) const {
-  return ratio_of_means(total.batch_means(batches), duration_.batch_means(batches));
+Estimate CycleLedger::rate(const CycleSeries& total) const {
+  return correlated_ratio(total.values(), duration_.values()).mean;
 }
 
-Estimate CycleLedger::pressure(double width, int batches) const {
-  return scaled(rate(lid_impulse_, batches), 1.0 / width);
-}
+Estimate CycleLedger::pressure(double width) const { return scaled(rate(lid_impulse_), 1.0 / width); }
 
 void CycleLedger::fill(Result& out, const LedgerBox& box, int batches) const {
   if (cycles() == 0) return;
@@ -44,22 +42,22 @@ void CycleLedger::fill(Result& out, const LedgerBox& box, int batches) const {
   const auto& dt = duration_.values();
 
   // P = sum of lid impulses / (time L); N_c = lid hits / time; dI = impulse / hits (PHYSICS.md §3).
-  out.observables[obs::pressure] = pressure(L, b);
-  out.observables[obs::lid_rate] = rate(lid_hits_, b);
+  out.observables[obs::pressure] = pressure(L);
+  out.observables[obs::lid_rate] = rate(lid_hits_);
   double hits = 0;
   for (double h : lid_hits_.values()) hits += h;
-  if (hits > 0) out.observables[obs::lid_impulse] = ratio_of_means(lid_impulse_.batch_means(b), lid_hits_.batch_means(b));
-  out.observables[obs::T_total] = scaled(rate(kinetic_integral_, b), 1.0 / box.disks);
-  out.observables[obs::piston_force] = scaled(rate(piston_impulse_, b), 1.0 / L);
+  if (hits > 0) out.observables[obs::lid_impulse] = correlated_ratio(lid_impulse_.values(), lid_hits_.values()).mean;
+  out.observables[obs::T_total] = scaled(rate(kinetic_integral_), 1.0 / box.disks);
+  out.observables[obs::piston_force] = scaled(rate(piston_impulse_), 1.0 / L);
 
   CycleSeries loss;
   for (std::size_t i = 0; i < n; ++i)
     loss.add(loss_disks_.values()[i] + loss_lid_.values()[i] + loss_piston_.values()[i]);
-  const Estimate injected = rate(piston_work_, b), dissipated = rate(loss, b);
+  const Estimate injected = rate(piston_work_), dissipated = rate(loss);
   out.power[power::injected] = injected;
-  out.power[power::disks] = rate(loss_disks_, b);
-  out.power[power::lid] = rate(loss_lid_, b);
-  out.power[power::piston] = rate(loss_piston_, b);
+  out.power[power::disks] = rate(loss_disks_);
+  out.power[power::lid] = rate(loss_lid_);
+  out.power[power::piston] = rate(loss_piston_);
   out.power[power::dissipated] = dissipated;
 
   // Balances (PHYSICS.md §3): F_piston = P + N m g / L and injected = dissipated, within errors
@@ -70,7 +68,7 @@ void CycleLedger::fill(Result& out, const LedgerBox& box, int batches) const {
     energy.add(work[i] - loss.values()[i]);
   }
   auto& dg = out.diagnostics;
-  const Estimate mom_imb = rate(momentum_per_length, b);
+  const Estimate mom_imb = rate(momentum_per_length);
   const double F = std::abs(out.observables[obs::piston_force].value);
   const double F_scale = F > 0 ? F : 1.0;
   dg["momentum_imbalance"] = mom_imb.value;  // N/m
@@ -79,7 +77,7 @@ void CycleLedger::fill(Result& out, const LedgerBox& box, int batches) const {
   dg["momentum_imbalance_relative_stderr"] = mom_imb.stderr_ / F_scale;
   dg["weight_per_length"] = M * box.g / L;
 
-  const Estimate en_imb = rate(energy, b);
+  const Estimate en_imb = rate(energy);
   const double scale = std::max(std::abs(injected.value), std::abs(dissipated.value));
   dg["energy_imbalance"] = en_imb.value;  // W
   dg["energy_imbalance_stderr"] = en_imb.stderr_;
@@ -103,6 +101,11 @@ void CycleLedger::fill(Result& out, const LedgerBox& box, int batches) const {
   for (std::size_t i = 0; i < n; ++i) total_time += dt[i], stored += energy_change_.values()[i];
   dg["stored_energy_rate"] = total_time > 0 ? stored / total_time : 0.0;  // W
   dg["measured_time"] = total_time;
+
+  // How many cycles P and T_total stay correlated (0.5: independent cycles); a run of fewer than
+  // ~20 tau_int measured cycles has an uncertain error itself (Wolff 2004, Eq. 42).
+  dg["P_tau_int_cycles"] = correlated_ratio(lid, dt).tau_int;
+  dg["T_total_tau_int_cycles"] = correlated_ratio(kinetic_integral_.values(), dt).tau_int;
 
   // A state still changing between the halves of the measurement is not the steady state.
   std::string drifting;

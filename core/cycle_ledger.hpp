@@ -3,7 +3,7 @@
 // (particles, dsmc): per-cycle totals -> observables (P, N_c, dI, T_total, F_piston), power per
 // channel, the momentum and energy balances and the exact bookkeeping identities, with their
 // scales. Every total is over one whole cycle, in real-disk units (a level with weighted disks
-// multiplies before adding); errors are batch means over whole cycles.
+// multiplies before adding); errors from the autocorrelation of the cycles (core/correlated_error.hpp).
 //
 // Conventions, chosen once (they had drifted between two copies; docs/architecture.md):
 // - dI = lid impulse / lid hits is left out (unknown) when no disk reached the lid, not 0/0.
@@ -46,12 +46,14 @@ class CycleLedger {
   void add(const CycleTotals& c);
   std::size_t cycles() const { return lid_impulse_.size(); }
   // P and its standard error so far (for the rel_error stopping rule).
-  Estimate pressure(double width, int batches) const;
+  Estimate pressure(double width) const;
   // Observables, power and balance diagnostics into `out`; nothing before the first cycle.
+  // `batches` (run.batches) only sets how much data the drift test between halves needs.
   void fill(Result& out, const LedgerBox& box, int batches) const;
 
  private:
-  Estimate rate(const CycleSeries& total, int batches) const;
+  // Sum of a per-cycle total over the summed durations, its error from the correlated cycles.
+  Estimate rate(const CycleSeries& total) const;
 
   CycleSeries lid_impulse_, lid_hits_, piston_impulse_, piston_work_, loss_disks_, loss_lid_, loss_piston_,
       kinetic_integral_, momentum_change_, energy_change_, duration_;

@@ -15,7 +15,8 @@ struct Drift {
   double sigma() const { return relative_stderr > 0 ? relative / relative_stderr : 0.0; }
 };
 
-// Nothing when there are too few cycles or batches (each half needs 2 batches) or the rate is 0.
+// Each half's error from its correlated cycles (core/correlated_error.hpp). Nothing when there are
+// too few cycles (each half needs 2 x `batches` / 2 cycles, as if in 2 batches) or the rate is 0.
 std::optional<Drift> drift_between_halves(const std::vector<double>& totals, const std::vector<double>& durations,
                                           int batches);
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/batch_means.hpp"
+#include "core/correlated_error.hpp"
 
 namespace vgas {
 
@@ -35,12 +35,39 @@ void ProfileAccumulator::add_time(double weight, double phase) {
 }
 
 void ProfileAccumulator::next_batch() {
+  if (++cycles_in_block_ < cycles_per_block_) return;
+  cycles_in_block_ = 0;
+  bool full = false;
   for (auto& s : sets_) {
     if (s.current_time <= 0) continue;
     s.batches.push_back(s.current);
     s.time.push_back(s.current_time);
     s.current = empty_sums();
     s.current_time = 0;
+    full = full || s.batches.size() >= std::size_t(max_blocks);
+  }
+  if (!full) return;
+  for (auto& s : sets_) merge_neighbours(s);
+  cycles_per_block_ *= 2;
+}
+
+void ProfileAccumulator::merge_neighbours(Set& s) {
+  const std::size_t half = s.batches.size() / 2;
+  for (std::size_t k = 0; k < half; ++k) {
+    Sums& a = s.batches[2 * k];
+    const Sums& b = s.batches[2 * k + 1];
+    for (std::size_t i = 0; i < a.w.size(); ++i)
+      a.w[i] += b.w[i], a.vx2[i] += b.vx2[i], a.vz[i] += b.vz[i], a.vz2[i] += b.vz2[i];
+    if (k > 0) s.batches[k] = std::move(a);
+    s.time[k] = s.time[2 * k] + s.time[2 * k + 1];
+  }
+  // An odd block out (a set that skipped a cycle) stays, as the last.
+  if (s.batches.size() % 2 == 1 && half > 0) {
+    s.batches[half] = std::move(s.batches.back());
+    s.time[half] = s.time.back();
+    s.batches.resize(half + 1), s.time.resize(half + 1);
+  } else if (s.batches.size() % 2 == 0) {
+    s.batches.resize(half), s.time.resize(half);
   }
 }
 
@@ -61,34 +88,31 @@ ProfileSet ProfileAccumulator::finish(const Set& s) const {
   double total_time = 0;
   for (double t : s.time) total_time += t;
   if (nb == 0 || total_time <= 0) return p;
+  std::vector<double> w(nb), vx2(nb), vz(nb), centred(nb), kinetic(nb);
   for (int b = 0; b < bins_; ++b) {
-    // Pooled values over all batches, errors from the scatter of the batch values.
+    // Pooled values over all blocks; errors from the correlated block series of each bin, a
+    // temperature or a mean velocity as a ratio to the bin's weight (delta method).
     double W = 0, X2 = 0, Z = 0, Z2 = 0;
     for (auto& bs : s.batches) W += bs.w[b], X2 += bs.vx2[b], Z += bs.vz[b], Z2 += bs.vz2[b];
     n[b] = W / total_time / (width_ * dz);
-    if (W > 0) {
-      uz[b] = Z / W;
-      Tx[b] = mass_ * X2 / W;
-      Tz[b] = mass_ * (Z2 / W - uz[b] * uz[b]);
-      T[b] = 0.5 * (Tx[b] + Tz[b]);
-    }
-    std::vector<double> bn, bT, bTx, bTz, bu;
+    for (std::size_t k = 0; k < nb; ++k) w[k] = s.batches[k].w[b];
+    p.field_stderr["n"][b] = correlated_ratio(w, s.time).mean.stderr_ / (width_ * dz);
+    if (!(W > 0)) continue;
+    uz[b] = Z / W;
+    Tx[b] = mass_ * X2 / W;
+    Tz[b] = mass_ * (Z2 / W - uz[b] * uz[b]);
+    T[b] = 0.5 * (Tx[b] + Tz[b]);
     for (std::size_t k = 0; k < nb; ++k) {
       const Sums& bs = s.batches[k];
-      bn.push_back(bs.w[b] / s.time[k] / (width_ * dz));
-      if (bs.w[b] > 0) {
-        const double u = bs.vz[b] / bs.w[b], tx = mass_ * bs.vx2[b] / bs.w[b],
-                     tz = mass_ * (bs.vz2[b] / bs.w[b] - u * u);
-        bu.push_back(u), bTx.push_back(tx), bTz.push_back(tz), bT.push_back(0.5 * (tx + tz));
-      }
+      vx2[k] = bs.vx2[b], vz[k] = bs.vz[b];
+      // Second moment about the pooled mean flow: its ratio to w is T_z / m, linearised in u_z.
+      centred[k] = bs.vz2[b] - 2 * uz[b] * bs.vz[b] + uz[b] * uz[b] * bs.w[b];
+      kinetic[k] = 0.5 * (vx2[k] + centred[k]);
     }
-    p.field_stderr["n"][b] = mean_and_stderr(bn).stderr_;
-    if (bT.size() == nb) {
-      p.field_stderr["T"][b] = mean_and_stderr(bT).stderr_;
-      p.field_stderr["T_x"][b] = mean_and_stderr(bTx).stderr_;
-      p.field_stderr["T_z"][b] = mean_and_stderr(bTz).stderr_;
-      p.field_stderr["u_z"][b] = mean_and_stderr(bu).stderr_;
-    }
+    p.field_stderr["u_z"][b] = correlated_ratio(vz, w).mean.stderr_;
+    p.field_stderr["T_x"][b] = mass_ * correlated_ratio(vx2, w).mean.stderr_;
+    p.field_stderr["T_z"][b] = mass_ * correlated_ratio(centred, w).mean.stderr_;
+    p.field_stderr["T"][b] = mass_ * correlated_ratio(kinetic, w).mean.stderr_;
   }
   return p;
 }
@@ -100,29 +124,28 @@ std::vector<ProfileSet> ProfileAccumulator::result() const {
 }
 
 Estimate ProfileAccumulator::bed_temperature() const {
-  // Per batch: sum_b n_b T_b / sum_b n_b, with n_b ~ w_b (same bin width), T_b from the bin's own mean.
+  // T_bed = sum_b W_b T_b / sum_b W_b with T_b from the bin's pooled moments (n_b ~ W_b, equal bin
+  // widths). Per block k its linearisation about the pooled mean flow u_b: the thermal energy
+  // sum_b m/2 (vx2 + vz2 - 2 u_b vz + u_b^2 w)_bk over the weight sum_b w_bk, a ratio of block sums
+  // whose totals give T_bed exactly.
   const Set& s = sets_[0];
-  std::vector<double> values;
-  auto bed_T = [this](const Sums& bs) {
-    double num = 0, den = 0;
+  const std::size_t nb = s.batches.size();
+  if (nb == 0) return {};
+  std::vector<double> u(bins_, 0.0);
+  for (int b = 0; b < bins_; ++b) {
+    double W = 0, Z = 0;
+    for (auto& bs : s.batches) W += bs.w[b], Z += bs.vz[b];
+    if (W > 0) u[b] = Z / W;
+  }
+  std::vector<double> energy(nb, 0.0), weight(nb, 0.0);
+  for (std::size_t k = 0; k < nb; ++k) {
+    const Sums& bs = s.batches[k];
     for (int b = 0; b < bins_; ++b) {
-      if (bs.w[b] <= 0) continue;
-      const double u = bs.vz[b] / bs.w[b];
-      const double t = 0.5 * mass_ * (bs.vx2[b] / bs.w[b] + bs.vz2[b] / bs.w[b] - u * u);
-      num += bs.w[b] * t;
-      den += bs.w[b];
+      energy[k] += 0.5 * mass_ * (bs.vx2[b] + bs.vz2[b] - 2 * u[b] * bs.vz[b] + u[b] * u[b] * bs.w[b]);
+      weight[k] += bs.w[b];
     }
-    return den > 0 ? num / den : std::nan("");
-  };
-  for (auto& bs : s.batches) values.push_back(bed_T(bs));
-  Estimate e = mean_and_stderr(values);
-  // Pooled value (all batches together) as the estimate; the batch scatter as its error.
-  Sums all = empty_sums();
-  for (auto& bs : s.batches)
-    for (int b = 0; b < bins_; ++b)
-      all.w[b] += bs.w[b], all.vx2[b] += bs.vx2[b], all.vz[b] += bs.vz[b], all.vz2[b] += bs.vz2[b];
-  if (!s.batches.empty()) e.value = bed_T(all);
-  return e;
+  }
+  return correlated_ratio(energy, weight).mean;
 }
 
 Clustering clustering_measure(const std::vector<double>& x, double width, int columns) {

@@ -3,8 +3,13 @@
 // standard errors from batch means. Shared by the particle and DSMC levels.
 //
 // Usage: for each sampling instant, call add() once per disk with the weight (time) the sample
-// stands for, and add_time() once with that weight; call next_batch() at batch boundaries
-// (whole cycles). Time-uniform averages follow from sampling at regular times.
+// stands for, and add_time() once with that weight; call next_batch() at the end of every
+// measured cycle. Time-uniform averages follow from sampling at regular times.
+//
+// Errors (issue 13): the cycles are kept in blocks of equal length (one cycle per block until
+// max_blocks are full, then neighbouring blocks are merged and the length doubles), and every
+// error comes from the autocorrelation of the block series (core/correlated_error.hpp), so the
+// correlation between cycles is in the error whatever the run length.
 #include <vector>
 
 #include "core/result.hpp"
@@ -24,11 +29,13 @@ class ProfileAccumulator {
     if (phase_bins_ > 0) accumulate(sets_[1 + phase_bin(phase)], b, vx, vz, weight);
   }
   void add_time(double weight, double phase = 0.0);
-  void next_batch();  // close the current batch (call at whole-cycle boundaries)
+  void next_batch();  // a measured cycle ended (call at every whole-cycle boundary)
+  // [choice] At most this many blocks per set: memory (4 x bins doubles each) stays bounded.
+  static constexpr int max_blocks = 512;
 
   // [0]: time average; then one set per phase bin. Fields n, T, T_x, T_z, u_z with stderr.
   std::vector<ProfileSet> result() const;
-  // T_bed = sum n T / sum n (PHYSICS.md §3), with a batch-mean standard error.
+  // T_bed = sum n T / sum n (PHYSICS.md §3), with its error from the correlated block series.
   Estimate bed_temperature() const;
 
   int bins() const { return bins_; }
@@ -43,12 +50,13 @@ class ProfileAccumulator {
     std::vector<double> w, vx2, vz, vz2;
   };
   struct Set {
-    std::vector<Sums> batches;   // closed batches
+    std::vector<Sums> batches;   // closed blocks of cycles_per_block_ cycles
     Sums current;
-    std::vector<double> time;    // sampled time per closed batch
+    std::vector<double> time;    // sampled time per closed block
     double current_time = 0;
     double phase_lo = 0, phase_hi = 1;
   };
+  static void merge_neighbours(Set& s);
   static void accumulate(Set& s, int b, double vx, double vz, double w) {
     s.current.w[b] += w;
     s.current.vx2[b] += w * vx * vx;
@@ -64,6 +72,7 @@ class ProfileAccumulator {
 
   double z_lo_, z_hi_, inv_dz_, width_, mass_;
   int bins_, phase_bins_;
+  int cycles_per_block_ = 1, cycles_in_block_ = 0;
   std::vector<Set> sets_;
 };
 

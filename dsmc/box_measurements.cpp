@@ -39,7 +39,7 @@ void BoxMeasurements::add_cycle(const SimulatedCycleTotals& c) {
   ledger_.add(real);
 }
 
-Estimate BoxMeasurements::pressure() const { return ledger_.pressure(scene_.box.width, scene_.run.batches); }
+Estimate BoxMeasurements::pressure() const { return ledger_.pressure(scene_.box.width); }
 
 void BoxMeasurements::sample_profiles(const ParticleArrays& p, double phase, double weight_time) {
   const double w = weight_ * weight_time;
@@ -63,8 +63,8 @@ void BoxMeasurements::fill(Result& out) const {
   out.observables[obs::T_bed] = profiles_.bed_temperature();
   if (user_profiles_) out.profiles = profiles_.result();
   if (cluster_contrast_.size() > 0) {
-    out.observables["clustering_contrast"] = cluster_contrast_.mean(b);
-    out.observables["densest_quarter_fraction"] = cluster_quarter_.mean(b);
+    out.observables["clustering_contrast"] = cluster_contrast_.mean();
+    out.observables["densest_quarter_fraction"] = cluster_quarter_.mean();
   }
 }
 

@@ -228,8 +228,6 @@ Result VibratedBox::run_with(const Law& law) {
 
   const int transient = scene_.run.transient;
   const StoppingRule rule(scene_, control_, wall_start_);
-  const bool until_precise = rule.until_precise();
-  const int batches = scene_.run.batches;
   progress_.set_total(transient + rule.target_cycles(), "cycles");
   const int snapshot_count = scene_.measure.snapshots ? scene_.measure.snapshots->count : 0;
   const int snapshot_spacing = std::max(1, scene_.run.cycles / std::max(snapshot_count, 1));
@@ -297,11 +295,7 @@ Result VibratedBox::run_with(const Law& law) {
     if (measuring_) {
       measurements_.add_cycle(totals);
       if (scene_.measure.clustering) measurements_.sample_clustering(p_);
-      // Profile batches of whole cycles (one per cycle when the run length is open).
-      const int m = measured + 1;
-      if (until_precise || (static_cast<long long>(m) * batches / scene_.run.cycles !=
-                            static_cast<long long>(m - 1) * batches / scene_.run.cycles))
-        measurements_.next_profile_batch();
+      measurements_.next_profile_batch();  // a whole cycle ended (the accumulator groups them)
     }
     ++cycle;
     progress_.advance_to(cycle);

@@ -57,8 +57,6 @@ Result Engine<E>::run() {
   const int transient = scene_.run.transient;
   const StoppingRule rule(scene_, control_, wall_start_);
   progress_.set_total(transient + rule.target_cycles(), "cycles");
-  const int batches = scene_.run.batches;
-  const int cycles_per_batch = std::max(1, scene_.run.cycles / batches);
   const int snapshot_count = scene_.measure.snapshots ? scene_.measure.snapshots->count : 0;
 
   int cycle = 0;  // cycles completed
@@ -96,7 +94,7 @@ Result Engine<E>::run() {
             cluster_contrast_.add(cluster_contrast_cycle_[k]);
             cluster_quarter_.add(cluster_quarter_cycle_[k]);
           }
-          if ((cycle - transient + 1) % cycles_per_batch == 0) profiles_->next_batch();
+          profiles_->next_batch();
         }
         cluster_contrast_cycle_.clear();
         cluster_quarter_cycle_.clear();
@@ -106,7 +104,7 @@ Result Engine<E>::run() {
         ++cycle;
         progress_.advance_to(cycle);
         // A normal end: complete stays true.
-        if (rule.cycles_done(cycle - transient, [&] { return ledger_.pressure(L_, batches); }, result_)) stopped_ = true;
+        if (rule.cycles_done(cycle - transient, [&] { return ledger_.pressure(L_); }, result_)) stopped_ = true;
         break;
       }
       case Trigger::profile_sample:
@@ -241,13 +239,13 @@ Result Engine<E>::finish() {
   check_invariants(out);
   ledger_.fill(out, LedgerBox{L_, N_, mass_, flight_.g}, scene_.run.batches);
   if (ledger_.cycles() > 0) {
-    profiles_->next_batch();  // a run that stopped between batch boundaries keeps its last samples
+    profiles_->next_batch();  // a run that stopped within a block of cycles keeps its last samples
     out.observables[obs::T_bed] = profiles_->bed_temperature();
     if (user_profiles_) out.profiles = profiles_->result();
   }
   if (cluster_contrast_.size() > 0) {
-    out.observables["clustering_contrast"] = cluster_contrast_.mean(scene_.run.batches);
-    out.observables["densest_quarter_fraction"] = cluster_quarter_.mean(scene_.run.batches);
+    out.observables["clustering_contrast"] = cluster_contrast_.mean();
+    out.observables["densest_quarter_fraction"] = cluster_quarter_.mean();
   }
   const long long collisions = pair_events_ + piston_events_ + lid_events_;
   auto& dg = out.diagnostics;

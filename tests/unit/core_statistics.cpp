@@ -27,16 +27,16 @@ struct Running {
 
 }  // namespace
 
-TEST_CASE("batch means: known mean and standard error of independent cycles", "[statistics]") {
+TEST_CASE("cycle means: known mean and standard error of independent cycles", "[statistics]") {
   std::mt19937_64 rng(42);
   const double mu = 3.5, sigma = 2.0;
   std::normal_distribution<double> X(mu, sigma);
-  const int n = 2000, batches = 20, repetitions = 2000;
+  const int n = 2000, repetitions = 2000;
   Running squared_error, reported_variance, value_error;
   for (int r = 0; r < repetitions; ++r) {
     CycleSeries s;
     for (int i = 0; i < n; ++i) s.add(X(rng));
-    const Estimate e = s.mean(batches);
+    const Estimate e = s.mean();
     squared_error.add((e.value - mu) * (e.value - mu));
     reported_variance.add(e.stderr_ * e.stderr_);
     value_error.add(e.value - mu);
@@ -44,19 +44,19 @@ TEST_CASE("batch means: known mean and standard error of independent cycles", "[
   const double exact_variance = sigma * sigma / n;
   // Unbiased: the mean error is 0 within its own standard error (4 of them).
   CHECK(std::abs(value_error.mean()) < 4 * value_error.stderr_of_mean());
-  // The reported stderr^2 averages to sigma^2 / n (a chi^2 with 19 dof per run: 0.7% over 2000 runs).
+  // The reported stderr^2 averages to sigma^2 / n (the Gamma method, bias-corrected).
   CHECK(reported_variance.mean() / exact_variance == Approx(1.0).margin(4 * reported_variance.stderr_of_mean() / exact_variance));
   CHECK(reported_variance.mean() / exact_variance == Approx(1.0).margin(0.04));
   // And equals the actual scatter of the estimate.
   CHECK(squared_error.mean() / exact_variance == Approx(1.0).margin(4 * squared_error.stderr_of_mean() / exact_variance));
 }
 
-TEST_CASE("batch means: correlated cycles (AR(1)) get the correlated standard error", "[statistics]") {
-  // x_i = phi x_{i-1} + e_i: Var(mean) -> sigma_x^2 (1 + phi) / (1 - phi) / n for batches >> 1/(1 - phi).
+TEST_CASE("cycle means: correlated cycles (AR(1)) get the correlated standard error", "[statistics]") {
+  // x_i = phi x_{i-1} + e_i: Var(mean) -> sigma_x^2 (1 + phi) / (1 - phi) / n.
   std::mt19937_64 rng(7);
   const double phi = 0.6, sigma_e = 1.0;
   std::normal_distribution<double> E(0.0, sigma_e);
-  const int n = 20000, batches = 20, repetitions = 400;
+  const int n = 20000, repetitions = 400;
   const double var_x = sigma_e * sigma_e / (1 - phi * phi);
   const double exact_variance = var_x * (1 + phi) / (1 - phi) / n;
   Running reported, naive;
@@ -67,11 +67,11 @@ TEST_CASE("batch means: correlated cycles (AR(1)) get the correlated standard er
       x = phi * x + E(rng);
       s.add(x);
     }
-    const Estimate e = s.mean(batches);
+    const Estimate e = s.mean();
     reported.add(e.stderr_ * e.stderr_);
     naive.add(mean_and_stderr(s.values()).stderr_ * mean_and_stderr(s.values()).stderr_);
   }
-  // Batch size 1000 >> correlation time 2.5: bias of order 1/(batch size (1 - phi)) < 1%.
+  // n = 20000 >> the correlation time 2: the window's truncation and bias are below 1%.
   CHECK(reported.mean() / exact_variance ==
         Approx(1.0).margin(4 * reported.stderr_of_mean() / exact_variance + 0.01));
   // The naive (independent-sample) error would be 4 times too small in variance.
@@ -87,17 +87,17 @@ TEST_CASE("batch means: batch layout and edge cases", "[statistics]") {
   CHECK(b[1] == 5.0);
   CHECK(b[2] == 8.0);
   CHECK(b[3] == 11.0);
-  const Estimate e = s.mean(4);
+  const Estimate e = mean_and_stderr(s.batch_means(4));
   CHECK(e.value == 6.5);
   CHECK(e.stderr_ == Approx(std::sqrt(15.0 / 4.0)).epsilon(1e-14));  // sd of {2,5,8,11} = sqrt(15), / sqrt(4)
   CHECK(s.batch_means(100).size() == 12);  // at most one batch per cycle
   CHECK(s.batch_means(0).size() == 1);
   CHECK(CycleSeries{}.batch_means(10).empty());
-  CHECK_FALSE(CycleSeries{}.mean(10).known());
+  CHECK_FALSE(CycleSeries{}.mean().known());
   CycleSeries one;
   one.add(4.0);
-  CHECK(one.mean(5).value == 4.0);
-  CHECK(std::isnan(one.mean(5).stderr_));
+  CHECK(one.mean().value == 4.0);
+  CHECK(std::isnan(one.mean().stderr_));
   // Unequal batches (13 cycles in 4) still cover every cycle once.
   s.add(13);
   const auto u = s.batch_means(4);

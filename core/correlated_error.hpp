@@ -1,0 +1,31 @@
+#pragma once
+// The standard error of a time average over correlated cycles (issue 13: batch means of 20 batches
+// of a short run understated the seed-to-seed spread 1.3-1.8x, the clustering contrast ~4x, because
+// consecutive batches were correlated). Wolff's Gamma method (U. Wolff, "Monte Carlo errors with
+// less errors", Comput. Phys. Commun. 156, 143 (2004)): the autocovariance Gamma(t) of the
+// per-cycle (or per-block) values is summed over a window W chosen automatically where the
+// truncation error exp(-W/tau) and the statistical error sqrt(W/n) of the sum balance (S = 1.5),
+// and the bias of Gamma from the subtracted mean is corrected (factor 1 + (2W + 1)/n).
+// A ratio of means (a rate: impulse / time; a bin temperature: moment / weight) is first
+// linearised (delta method): the series num_i - R den_i carries the ratio's fluctuations.
+#include <vector>
+
+#include "core/result.hpp"
+
+namespace vgas {
+
+struct CorrelatedMean {
+  Estimate mean;
+  double tau_int = 0.5;  // integrated autocorrelation time in samples (0.5: uncorrelated)
+  int window = 0;        // W, the number of lags summed
+};
+
+// [choice] Wolff's S: the window is where exp(-W/tau) falls below tau/sqrt(W n), tau from S.
+inline constexpr double gamma_method_S = 1.5;
+
+// Mean of equally spaced samples with its error. n < 2: the error is unknown (NaN).
+CorrelatedMean correlated_mean(const std::vector<double>& samples);
+// sum(num) / sum(den) with the error of the linearised series num - R den. den summing to 0: unknown.
+CorrelatedMean correlated_ratio(const std::vector<double>& num, const std::vector<double>& den);
+
+}  // namespace vgas
