@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "bench/bench.hpp"
+#include "compare/accuracy_knobs.hpp"
 #include "compare/commands.hpp"
 #include "compare/interrupt.hpp"
 #include "compare/levels.hpp"
@@ -175,6 +176,9 @@ int run_vgas(int argc, char** argv) {
   accuracy_args.add_to(accuracy, false);
   accuracy->add_option("--levels", accuracy_levels, "comma-separated levels")->capture_default_str();
   accuracy->add_option("--out,-o", accuracy_out, "output folder")->capture_default_str();
+  std::string accuracy_observables = "P,T_bed,profile";
+  accuracy->add_option("--observables", accuracy_observables, "comma-separated: P, N_c, dI, T_total, T_bed, piston_force, profile")
+      ->capture_default_str();
 
   bench::BenchOptions bench_opts;
   std::string bench_json;
@@ -287,6 +291,7 @@ int run_vgas(int argc, char** argv) {
       o.common = common;
       o.scene = accuracy_args.load();
       o.levels = compare::parse_level_list(accuracy_levels);
+      o.observables = compare::parse_accuracy_observables(accuracy_observables);
       check_output_path(accuracy_out + "/accuracy.md", "--out");
       o.out_dir = accuracy_out;
       return compare::run_accuracy(o);

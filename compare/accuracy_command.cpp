@@ -1,11 +1,17 @@
-// `vgas accuracy SCENE`: what each level's accuracy costs in time. Each level runs a ladder of
-// settings of one accuracy knob; every run reports its pressure with its own error, its deviation
-// from the reference (the most precise particle run) and its wall time.
+// `vgas accuracy SCENE [--levels ...] [--observables ...]`: what each level's accuracy costs in
+// time (issue 13). Every knob that sets a level's error (compare/accuracy_knobs.hpp) is turned one
+// at a time from the scene's setting; every run reports each observable with its own error, its
+// change to the knob's finest setting and its deviation from the reference (the most precise
+// particle run), with its wall time. The error budget at each level's default takes the error
+// apart (compare/accuracy_budget.hpp). Figures: error against wall time, log-log, one curve per
+// knob and level, one figure per observable.
 #include <fmt/core.h>
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 
+#include "compare/accuracy_budget.hpp"
 #include "compare/commands.hpp"
 #include "compare/csv_table.hpp"
 #include "compare/gnuplot.hpp"
@@ -16,93 +22,185 @@
 namespace vgas::compare {
 namespace {
 
-struct Rung {
-  std::string level, knob, value;
-  Result result;
+struct LevelSweep {
+  std::string level;
+  std::vector<std::pair<Knob, std::vector<KnobRun>>> knobs;
+  const Result* scene_default = nullptr;
 };
 
-// The knob each level is refined in, and its ladder (coarse to fine).
-std::vector<std::pair<std::string, std::vector<std::string>>> ladder(const std::string& level) {
-  if (level == "particles") return {{"run.cycles", {"10", "20", "40", "80", "160"}}};
-  if (level == "dsmc") return {{"dsmc.sim_per_real", {"1", "2", "4", "8"}}};
-  return {{"hydro.cells", {"25", "50", "100", "200", "400"}}};
+std::string pct(double x) { return std::isfinite(x) ? fmt::format("{:.2g}%", 100 * x) : "–"; }
+
+// The level's own error of one run for the figure: its statistical error and its change to the
+// knob's finest setting, in quadrature (the finest run: its own error only).
+double own_total(const RungError& e) {
+  const double a = std::isfinite(e.own) ? e.own : 0.0, b = std::isfinite(e.to_finest) ? e.to_finest : 0.0;
+  return std::hypot(a, b);
+}
+
+ErrorBudget budget_of(const LevelSweep& sweep, const Result* reference, const std::string& observable) {
+  ErrorBudget b;
+  if (!sweep.scene_default) return b;
+  const Result& def = *sweep.scene_default;
+  const RungError self = rung_error(def, def, reference, observable);
+  b.statistical = self.own;
+  double budget_sigma = std::isfinite(self.own) ? self.own : 0.0;
+  for (auto& [knob, runs] : sweep.knobs) {
+    if (runs.empty()) continue;
+    if (knob.kind == KnobKind::transient) {
+      const RungError e = rung_error(def, runs.back().result, reference, observable);
+      b.transient = e.to_finest > 2 * e.to_finest_sigma ? e.to_finest : 0.0;
+    }
+    if (knob.kind != KnobKind::discretisation) continue;
+    RungError e = rung_error(def, runs.back().result, reference, observable);
+    const Convergence c = convergence(knob, runs, observable);
+    if (c.extrapolated && c.resolved && std::isfinite(e.value)) e.to_finest = std::abs(e.value / *c.extrapolated - 1);
+    const double d = e.to_finest > 2 * e.to_finest_sigma || observable == "profile" ? e.to_finest : 0.0;
+    if (std::isfinite(d) && !(d <= b.discretisation)) b.discretisation = d, b.discretisation_knob = knob.key;
+  }
+  if (reference) {
+    const double sigma = std::isfinite(self.to_reference_sigma) ? self.to_reference_sigma : budget_sigma;
+    const double explained = std::hypot(2 * sigma, std::isfinite(b.discretisation) ? b.discretisation : 0.0);
+    b.model = self.to_reference > explained ? self.to_reference : 0.0;
+  }
+  return b;
 }
 
 }  // namespace
 
 int run_accuracy(const AccuracyOptions& o) {
   std::filesystem::create_directories(o.out_dir);
-  std::vector<Rung> rungs;
   Progress progress = Progress::for_stderr(o.common.quiet, "accuracy");
+  std::vector<LevelSweep> sweeps;
+  const Scene base = parse_scene(o.scene.source_text, o.scene.source_file, o.scene.overrides);
   int total = 0;
   for (auto& level : o.levels)
-    for (auto& [knob, values] : ladder(level)) total += static_cast<int>(values.size());
+    for (auto& k : accuracy_knobs(level, base)) total += static_cast<int>(k.values.size());
   progress.set_total(total, "runs");
-  for (auto& level : o.levels)
-    for (auto& [knob, values] : ladder(level))
-      for (auto& v : values) {
-        std::vector<std::string> overrides = o.scene.overrides;
-        overrides.push_back(knob + "=" + v);
-        if (knob == "run.cycles") overrides.push_back("run.batches=10");
-        const Scene s = parse_scene(o.scene.source_text, o.scene.source_file, overrides);
+
+  // The scene's default run of each level is run once and shared by all of its knobs.
+  std::map<std::string, Result> defaults;
+  for (auto& level : o.levels) {
+    LevelSweep sweep{level, {}, nullptr};
+    for (auto& knob : accuracy_knobs(level, base)) {
+      std::vector<KnobRun> runs;
+      for (auto& v : knob.values) {
+        const bool is_default = v == knob.scene_value;
         try {
-          Progress quiet;
-          rungs.push_back({level, knob, v, solver_for(level)(s, RunControl{}, quiet)});
+          if (is_default && defaults.count(level)) {
+            runs.push_back({v, defaults.at(level)});
+          } else {
+            std::vector<std::string> overrides = o.scene.overrides;
+            overrides.push_back(knob.key + "=" + (knob.key == "hydro.model" ? "\"" + v + "\"" : v));
+            const Scene s = parse_scene(o.scene.source_text, o.scene.source_file, overrides);
+            Progress quiet;
+            runs.push_back({v, solver_for(level)(s, RunControl{}, quiet)});
+            if (is_default) defaults[level] = runs.back().result;
+          }
         } catch (const std::exception& e) {
-          progress.message(fmt::format("{} {}={} failed: {}", level, knob, v, e.what()));
+          progress.message(fmt::format("{} {}={} failed: {}", level, knob.key, v, e.what()));
         }
         progress.add(1);
       }
-  progress.finish();
-  // Reference: the most precise particle run, else the last run of the first level.
-  const Result* ref = nullptr;
-  for (auto& r : rungs)
-    if (r.level == "particles") ref = &r.result;
-  if (!ref && !rungs.empty()) ref = &rungs.back().result;
-  const Estimate Pref = ref ? ref->get("P") : Estimate{};
-
-  CsvTable t({"level", "knob", "value", "P", "P_stderr", "relative_stderr", "relative_deviation_from_reference", "wall_s"});
-  std::string md = fmt::format("# Accuracy against cost on {}\n\nReference: the most precise particle run, P = {:.5g} ± {:.2g} N/m.\n\n"
-                               "| level | knob | value | P (N/m) | own relative error | deviation from reference | wall time (s) |\n"
-                               "|---|---|---|---|---|---|---|\n",
-                               o.scene.source_file, Pref.value, Pref.stderr_);
-  std::string data;
-  std::map<std::string, int> block_of;
-  std::string plots;
-  for (auto& r : rungs) {
-    const Estimate P = r.result.get("P");
-    const double rel = P.stderr_ / P.value, dev = std::abs(P.value / Pref.value - 1);
-    t.row({r.level, r.knob, r.value, CsvTable::num(P.value), CsvTable::num(P.stderr_), CsvTable::num(rel), CsvTable::num(dev),
-           CsvTable::num(r.result.cost.wall_s)});
-    md += fmt::format("| {} | {} | {} | {:.5g} ± {:.2g} | {:.2g} | {:.2g} | {:.3g} |\n", r.level, r.knob, r.value, P.value, P.stderr_,
-                      rel, dev, r.result.cost.wall_s);
-  }
-  for (auto& level : o.levels) {
-    data += fmt::format("# {}: wall_s relative_error (own stderr, or the change to the finest rung for a deterministic level)\n", level);
-    const Rung* finest = nullptr;
-    for (auto& r : rungs)
-      if (r.level == level) finest = &r;
-    for (auto& r : rungs) {
-      if (r.level != level) continue;
-      const Estimate P = r.result.get("P");
-      double err = P.stderr_ / P.value;
-      if (!(err > 0) && finest && &r != finest) err = std::abs(P.value / finest->result.get("P").value - 1);
-      if (err > 0 && std::isfinite(err)) data += fmt::format("{} {}\n", CsvTable::num(r.result.cost.wall_s), CsvTable::num(err));
+      sweep.knobs.emplace_back(knob, std::move(runs));
     }
-    data += "\n\n";
-    plots += fmt::format("{}{} index {} using 1:2 with linespoints title '{}'", block_of.empty() ? "plot " : ", ",
-                         gp_quote(o.out_dir + "/accuracy.dat"), block_of.size(), level);
-    block_of[level] = static_cast<int>(block_of.size());
+    sweeps.push_back(std::move(sweep));
   }
-  t.write(o.out_dir + "/accuracy.csv");
-  write_text_file_atomic(o.out_dir + "/accuracy.dat", data);
-  render_figure(o.out_dir + "/accuracy",
-                "set title 'error of P against wall time'\nset logscale xy\nset xlabel 'wall time (s)'\n"
-                "set ylabel 'relative error of P'\nset grid\n" + plots + "\n");
-  md += "\nThe particle and DSMC errors are their own batch-mean standard errors; the hydro error is the change to its "
-        "finest grid (discretisation), its deviation from the reference is the model error.\n";
+  progress.finish();
+  for (auto& sweep : sweeps)
+    if (defaults.count(sweep.level)) sweep.scene_default = &defaults.at(sweep.level);
+
+  // Reference: the particle run with the most measured cycles (the exact dynamics, least noise).
+  const Result* ref = nullptr;
+  for (auto& sweep : sweeps)
+    for (auto& [knob, runs] : sweep.knobs)
+      if (sweep.level == "particles" && knob.key == "run.cycles" && !runs.empty()) ref = &runs.back().result;
+
+  std::vector<std::string> header{"level", "knob", "kind", "value", "scene_default", "wall_s"};
+  for (auto& ob : o.observables)
+    for (auto col : {"value", "own_relative_error", "change_to_finest", "change_to_finest_sigma", "deviation_from_reference"})
+      header.push_back(ob + "_" + col);
+  CsvTable csv(header);
+  std::string md = fmt::format("# What accuracy costs on {}\n\nReference: the particle run with the most cycles{}.\n"
+                               "Relative errors: own = the run's standard error; to finest = the change to the knob's finest "
+                               "setting (± its standard error); to reference = the deviation from the reference. "
+                               "profile = the distance of n(z) (docs/compare.md).\n",
+                               o.scene.source_file, ref ? fmt::format(" (P = {:.5g} ± {:.2g} N/m)", ref->get("P").value, ref->get("P").stderr_) : " (none: particles not run)");
+  std::map<std::string, std::string> data;  // per observable: gnuplot blocks
+  std::map<std::string, std::string> plots;
+  int block = 0;
+  for (auto& sweep : sweeps) {
+    md += fmt::format("\n## {}\n\n| knob | kind | value | wall (s) |", sweep.level);
+    for (auto& ob : o.observables) md += fmt::format(" {} own | {} to finest | {} to reference |", ob, ob, ob);
+    md += "\n|---|---|---|---|";
+    for (std::size_t i = 0; i < o.observables.size(); ++i) md += "---|---|---|";
+    md += "\n";
+    for (auto& [knob, runs] : sweep.knobs) {
+      if (runs.empty()) continue;
+      const Result& finest = runs.back().result;
+      for (auto& ob : o.observables) data[ob] += fmt::format("# {} {}: wall_s error value\n", sweep.level, knob.key);
+      for (auto& run : runs) {
+        std::vector<std::string> row{sweep.level, knob.key, kind_name(knob.kind), run.value, run.value == knob.scene_value ? "1" : "0",
+                                     CsvTable::num(run.result.cost.wall_s)};
+        md += fmt::format("| {} | {} | {}{} | {:.3g} |", knob.key, kind_name(knob.kind), run.value,
+                          run.value == knob.scene_value ? " (default)" : "", run.result.cost.wall_s);
+        for (auto& ob : o.observables) {
+          const RungError e = rung_error(run.result, finest, ref, ob);
+          row.insert(row.end(), {CsvTable::num(e.value), CsvTable::num(e.own), CsvTable::num(e.to_finest),
+                                 CsvTable::num(e.to_finest_sigma), CsvTable::num(e.to_reference)});
+          md += fmt::format(" {} | {}{} | {} |", pct(e.own), pct(e.to_finest),
+                            std::isfinite(e.to_finest_sigma) && &run.result != &finest ? " ± " + pct(e.to_finest_sigma) : "",
+                            pct(e.to_reference));
+          const double err = ob == "profile" ? e.to_finest : own_total(e);
+          if (err > 0 && std::isfinite(err))
+            data[ob] += fmt::format("{} {} {}\n", CsvTable::num(run.result.cost.wall_s), CsvTable::num(err), run.value);
+        }
+        md += "\n";
+        csv.row(row);
+      }
+      for (auto& ob : o.observables) {
+        data[ob] += "\n\n";
+        plots[ob] += fmt::format("{}{} index {} using 1:2 with linespoints title '{} {}'", plots[ob].empty() ? "plot " : ", ",
+                                 gp_quote(o.out_dir + "/accuracy_" + ob + ".dat"), block, sweep.level, knob.key);
+      }
+      ++block;
+      for (auto& ob : o.observables) {
+        const Convergence c = convergence(knob, runs, ob);
+        if (c.observed_order)
+          md += fmt::format("\n{} {}: observed order {:.2g} on the three finest settings{}{}.\n", knob.key, ob, *c.observed_order,
+                            c.resolved ? "" : " (the finest difference is within 2 standard errors: not resolved)",
+                            c.extrapolated ? fmt::format("; extrapolated with order {:g}: {:.5g}", *knob.order, *c.extrapolated) : "");
+      }
+      md += "\n";
+    }
+  }
+
+  md += "\n## Errors taken apart at each level's default\n\n"
+        "Relative errors; a transient, discretisation or model error is counted only beyond 2 standard errors of the "
+        "difference (else 0); discretisation: the largest over the level's discretisation knobs, against the "
+        "extrapolated value where the order is known and the finest differences are resolved; model: the deviation from "
+        "the reference beyond what the level's own errors explain.\n\n"
+        "| level | observable | statistical | transient | discretisation (knob) | model | dominant |\n|---|---|---|---|---|---|---|\n";
+  for (auto& sweep : sweeps)
+    for (auto& ob : o.observables) {
+      const ErrorBudget b = budget_of(sweep, sweep.level == "particles" ? nullptr : ref, ob);
+      md += fmt::format("| {} | {} | {} | {} | {}{} | {} | {} |\n", sweep.level, ob, pct(b.statistical), pct(b.transient),
+                        pct(b.discretisation), b.discretisation_knob.empty() ? "" : " (" + b.discretisation_knob + ")",
+                        sweep.level == "particles" ? "0 (the reference)" : pct(b.model), b.dominant());
+    }
+
+  csv.write(o.out_dir + "/accuracy.csv");
+  for (auto& ob : o.observables) {
+    write_text_file_atomic(o.out_dir + "/accuracy_" + ob + ".dat", data[ob]);
+    if (plots[ob].empty()) continue;
+    render_figure(o.out_dir + "/accuracy_" + ob,
+                  fmt::format("set title 'error of {} against wall time (own error and change to the finest setting)'\n"
+                              "set logscale xy\nset xlabel 'wall time (s)'\nset ylabel 'relative error of {}'\nset grid\n"
+                              "set key outside right\n{}\n",
+                              ob, ob, plots[ob]),
+                  1100, 650);
+  }
   write_text_file_atomic(o.out_dir + "/accuracy.md", md);
-  fmt::print("{}\nfiles: {}/accuracy.csv accuracy.md accuracy.png\n", md, o.out_dir);
+  fmt::print("{}\nfiles: {}/accuracy.csv accuracy.md accuracy_<observable>.png\n", md, o.out_dir);
   return 0;
 }
 

@@ -44,6 +44,7 @@ struct AccuracyOptions {
   CommonOptions common;
   Scene scene;
   std::vector<std::string> levels{"particles", "dsmc", "hydro"};
+  std::vector<std::string> observables{"P", "T_bed", "profile"};  // compare/accuracy_knobs.hpp
   std::string out_dir = "results/accuracy";
 };
 int run_accuracy(const AccuracyOptions& options);

@@ -110,3 +110,39 @@ TEST_CASE("dsmc, Fig. 3b quick: stated errors match the spread over 24 seeds", "
 TEST_CASE("dsmc, Fig. 3b quick: T_bed's stated error matches the spread over 24 seeds", "[levels][slow][!mayfail]") {
   check_level("dsmc", fig3b_quick() + "[dsmc]\nsim_per_real = 1\n", {"T_bed"});
 }
+
+namespace {
+
+// A run with run.rel_error stops once its stated error of P is within the target: over 24 seeds
+// every run must end within it (or report the cap), and the stated errors must be honest by the
+// same chi^2 test (stopping when the error estimate happens to be low would show as spread > error).
+void check_precision_target(const std::string& level, const std::string& scene_text, double target) {
+  std::vector<double> values, errors;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const Scene s = parse_scene(scene_text, "precision-target",
+                                {"run.seed=" + std::to_string(2000 + seed), "run.rel_error=" + std::to_string(target)});
+    Progress quiet;
+    const Result r = compare::solver_for(level)(s, RunControl{}, quiet);
+    REQUIRE(r.complete);
+    REQUIRE_FALSE(r.messages.count("cap"));
+    const Estimate P = r.get("P");
+    CHECK(P.stderr_ <= target * P.value);
+    values.push_back(P.value);
+    errors.push_back(P.stderr_);
+  }
+  const Spread s = spread_over_error(values, errors);
+  std::cout << level << " P with rel_error = " << target << ": spread / stated error = " << s.ratio << " (allowed " << s.lo
+            << " .. " << s.hi << ")\n";
+  CHECK(s.ratio >= s.lo);
+  CHECK(s.ratio <= s.hi);
+}
+
+}  // namespace
+
+TEST_CASE("particles: a precision-targeted run stops within its target with an honest error", "[levels][slow]") {
+  check_precision_target("particles", bed(60, 30), 0.01);
+}
+
+TEST_CASE("dsmc: a precision-targeted run stops within its target with an honest error", "[levels][slow]") {
+  check_precision_target("dsmc", bed(40, 20) + "[dsmc]\nsim_per_real = 1\n", 0.02);
+}
