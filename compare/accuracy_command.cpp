@@ -161,6 +161,7 @@ int run_accuracy(const AccuracyOptions& o) {
         data[ob] += "\n\n";
         plots[ob] += fmt::format("{}{} index {} using 1:2 with linespoints title '{} {}'", plots[ob].empty() ? "plot " : ", ",
                                  gp_quote(o.out_dir + "/accuracy_" + ob + ".dat"), block, sweep.level, knob.key);
+        plots[ob] += " noenhanced";
       }
       ++block;
       for (auto& ob : o.observables) {
@@ -184,7 +185,7 @@ int run_accuracy(const AccuracyOptions& o) {
     for (auto& ob : o.observables) {
       const ErrorBudget b = budget_of(sweep, sweep.level == "particles" ? nullptr : ref, ob);
       md += fmt::format("| {} | {} | {} | {} | {}{} | {} | {} |\n", sweep.level, ob, pct(b.statistical), pct(b.transient),
-                        pct(b.discretisation), b.discretisation_knob.empty() ? "" : " (" + b.discretisation_knob + ")",
+                        pct(b.discretisation), b.discretisation > 0 ? " (" + b.discretisation_knob + ")" : "",
                         sweep.level == "particles" ? "0 (the reference)" : pct(b.model), b.dominant());
     }
 
@@ -193,8 +194,8 @@ int run_accuracy(const AccuracyOptions& o) {
     write_text_file_atomic(o.out_dir + "/accuracy_" + ob + ".dat", data[ob]);
     if (plots[ob].empty()) continue;
     render_figure(o.out_dir + "/accuracy_" + ob,
-                  fmt::format("set title 'error of {} against wall time (own error and change to the finest setting)'\n"
-                              "set logscale xy\nset xlabel 'wall time (s)'\nset ylabel 'relative error of {}'\nset grid\n"
+                  fmt::format("set title 'error of {} against wall time (own error and change to the finest setting)' noenhanced\n"
+                              "set logscale xy\nset xlabel 'wall time (s)'\nset ylabel 'relative error of {}' noenhanced\nset grid\n"
                               "set key outside right\n{}\n",
                               ob, ob, plots[ob]),
                   1100, 650);

@@ -57,15 +57,23 @@ std::vector<Knob> accuracy_knobs(const std::string& level, const Scene& s) {
         // (Alexander, Garcia & Alder 1998; Hadjiconstantinou 2000; Garcia & Wagner 2000, for
         // Bird's DSMC); this Enskog variant's orders are measured by the ladder (docs/accuracy.md).
         ladder("dsmc.cell_per_mfp", s.dsmc.cell_per_mfp, {4.0, 2.0, 0.5}, false, KnobKind::discretisation, 1e-3, 100, false, 2.0),
+        // The cells are also bounded below by dsmc.min_per_cell simulated disks each: at the default
+        // scene that bound, not cell_per_mfp <= 0.66, sets them (docs/accuracy.md).
+        ladder("dsmc.min_per_cell", s.dsmc.min_per_cell, {4.0, 2.0, 0.5}, false, KnobKind::discretisation, 2, 1e6, true),
         ladder("dsmc.dt_per_collision", s.dsmc.dt_per_collision, {4.0, 2.0, 0.5}, false, KnobKind::discretisation, 1e-3, 10,
                false, 2.0),
+        // The step is also at most a period / dsmc.steps_per_period (PHYSICS.md §6: <= tau / 200).
+        ladder("dsmc.steps_per_period", s.dsmc.steps_per_period, {0.25, 0.5, 2.0}, true, KnobKind::discretisation, 10, 1e7, true),
         ladder("run.cycles", cycles, {0.25, 0.5, 2.0}, true, KnobKind::statistical, s.run.batches, 1e6, true),
         ladder("run.transient", transient, {0.0, 0.4, 2.0}, true, KnobKind::transient, 0, 1e6, true)};
   if (level == "hydro") {
     // The model is a knob too: the steady (time-averaged) against the cycle-resolved model.
     const Knob models{"hydro.model", {"steady", "cycle"}, s.hydro_resolves_cycle() ? "cycle" : "steady", KnobKind::model,
                       std::nullopt};
-    return {ladder("hydro.cells", s.hydro.cells, {0.125, 0.25, 0.5, 2.0}, true, KnobKind::discretisation, 10, 1e6, true, 2.0),
+    // Grid order (tests/physics/hydro_grid_order.cpp): steady 2 (trapezoid collocation), cycle-resolved
+    // 1 (the shock the piston drives each cycle, spread by artificial viscosity).
+    const double grid_order = s.hydro_resolves_cycle() ? 1.0 : 2.0;
+    return {ladder("hydro.cells", s.hydro.cells, {0.125, 0.25, 0.5, 2.0}, true, KnobKind::discretisation, 10, 1e6, true, grid_order),
             ladder("hydro.time_tolerance", s.hydro.time_tolerance, {100.0, 10.0, 0.1}, false, KnobKind::discretisation, 1e-12,
                    1e-2, false),
             ladder("hydro.periodic_tolerance", s.hydro.periodic_tolerance, {100.0, 10.0, 0.1}, false,

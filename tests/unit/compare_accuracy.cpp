@@ -40,16 +40,16 @@ TEST_CASE("accuracy knobs: every level's ladder runs coarse to fine through the 
     return out;
   };
   CHECK(keys("particles") == std::vector<std::string>{"run.cycles", "run.transient"});
-  CHECK(keys("dsmc") == std::vector<std::string>{"dsmc.sim_per_real", "dsmc.cell_per_mfp", "dsmc.dt_per_collision", "run.cycles",
-                                                 "run.transient"});
+  CHECK(keys("dsmc") == std::vector<std::string>{"dsmc.sim_per_real", "dsmc.cell_per_mfp", "dsmc.min_per_cell",
+                                                 "dsmc.dt_per_collision", "dsmc.steps_per_period", "run.cycles", "run.transient"});
   CHECK(keys("hydro") == std::vector<std::string>{"hydro.cells", "hydro.time_tolerance", "hydro.periodic_tolerance", "hydro.model"});
   // Coarse to fine: cycles grow, the DSMC time step shrinks.
   const auto particles = accuracy_knobs("particles", s);
   CHECK(particles[0].values.front() == "25");
   CHECK(particles[0].values.back() == "400");
   const auto dsmc = accuracy_knobs("dsmc", s);
-  CHECK(std::stod(dsmc[2].values.front()) > std::stod(dsmc[2].values.back()));
-  CHECK(dsmc[2].order == 2.0);
+  CHECK(std::stod(dsmc[3].values.front()) > std::stod(dsmc[3].values.back()));
+  CHECK(dsmc[3].order == 2.0);
   CHECK_THROWS_AS(accuracy_knobs("nonsense", s), InputError);
 }
 

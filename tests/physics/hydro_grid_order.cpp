@@ -1,0 +1,56 @@
+// Hydro grid error at the design order (issue 13), on the default scene (n = 2, 20 Hz, r(v)):
+// the steady model's trapezoid collocation is second order; the cycle-resolved model's shock
+// capturing (artificial viscosity spreading the shock the piston drives each cycle over a few
+// cells) is first order. The order seen on three grids doubling in cells, from P and T_bed.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/scene_io.hpp"
+#include "hydro/solve.hpp"
+#include "tests/support/vibrated_bed.hpp"
+
+using namespace vgas;
+
+namespace {
+
+Result run(const std::string& model, int cells) {
+  const Scene s = parse_scene(vgas_test::vibrated_bed_toml() + "[restitution]\nlaw = \"velocity-dependent\"\n", "grid-order",
+                              {"hydro.model=\"" + model + "\"", "hydro.cells=" + std::to_string(cells)});
+  Progress quiet;
+  return hydro::solve(s, RunControl{}, quiet);
+}
+
+// log2 of the ratio of successive differences on cells, 2 cells, 4 cells.
+double observed_order(const std::string& model, int cells, const std::string& observable) {
+  const double f1 = run(model, cells).get(observable).value, f2 = run(model, 2 * cells).get(observable).value,
+               f3 = run(model, 4 * cells).get(observable).value;
+  INFO(model << " " << observable << ": " << f1 << " " << f2 << " " << f3);
+  REQUIRE(std::abs(f2 - f3) > 0);
+  return std::log2((f1 - f2) / (f2 - f3));
+}
+
+}  // namespace
+
+TEST_CASE("hydro steady: the grid error falls at second order", "[hydro][physics]") {
+  // Measured: P 2.004, T_bed 2.000 (100, 200, 400 cells). The solver tolerance (1e-10) is far below
+  // the differences (5e-7 relative at 200 -> 400 cells), so the order is the scheme's.
+  for (const std::string ob : {"P", "T_bed"}) {
+    const double p = observed_order("steady", 100, ob);
+    INFO(ob << " observed order " << p);
+    CHECK(std::abs(p - 2.0) < 0.1);
+  }
+}
+
+TEST_CASE("hydro cycle-resolved: the grid error falls at first order", "[hydro][physics][slow]") {
+  // Measured: P 0.92, T_bed 1.11 (25, 50, 100 cells; `vgas accuracy`: 0.89 and 1.0 on 100, 200,
+  // 400). The periodic
+  // tolerance (1e-4 relative per cycle) is below the differences (0.4% relative between 50 and 100).
+  for (const std::string ob : {"P", "T_bed"}) {
+    const double p = observed_order("cycle", 25, ob);
+    INFO(ob << " observed order " << p);
+    CHECK(std::abs(p - 1.0) < 0.3);
+  }
+}
