@@ -152,6 +152,10 @@ int run_vgas(int argc, char** argv) {
   scan->add_option("--levels", scan_levels, "comma-separated levels")->capture_default_str();
   scan->add_option("--out,-o", scan_out, "scan HDF5 file")->capture_default_str();
   scan->add_option("--json", scan_json, "JSON summary of the fits");
+  std::optional<double> scan_theta_error;
+  scan->add_option("--theta-error", scan_theta_error,
+                   "target statistical error of theta(P): each particle/DSMC point runs until its P is as precise as the fit needs")
+      ->check(CLI::Range(1e-6, 10.0));
 
   SceneArgs compare_args;
   std::string compare_levels = "particles,dsmc,hydro", compare_out = "results/compare";
@@ -264,6 +268,7 @@ int run_vgas(int argc, char** argv) {
       check_outputs(scan_out, scan_json);  // after every input is parsed: the check may create the folder
       o.out = scan_out;
       if (!scan_json.empty()) o.json = scan_json;
+      o.theta_error = scan_theta_error;
       return compare::run_scan(o);
     }
     if (*compare) {

@@ -20,6 +20,9 @@ struct ScanOptions {
   std::vector<std::string> levels{"particles"};
   std::string out = "scan.h5";
   std::optional<std::string> json;
+  // --theta-error E: each stochastic point runs until stderr(P)/P reaches what theta(P) of its
+  // (level, n) sweep needs for a statistical error E (compare/theta_precision.hpp).
+  std::optional<double> theta_error;
 };
 int run_scan(const ScanOptions& options);
 

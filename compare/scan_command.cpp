@@ -2,6 +2,7 @@
 #include <fmt/core.h>
 
 #include <filesystem>
+#include <map>
 
 #include "compare/commands.hpp"
 #include "compare/interrupt.hpp"
@@ -9,21 +10,57 @@
 #include "compare/scan.hpp"
 #include "compare/scan_mpi.hpp"
 #include "compare/scan_outputs.hpp"
+#include "compare/theta_precision.hpp"
+#include "core/errors.hpp"
 #include "core/result_io.hpp"
 
 namespace vgas::compare {
 
+namespace {
+
+// With --theta-error: one base scene per frequency, with the precision target its speed needs
+// (a stochastic level's points only; the continuum level is deterministic).
+std::map<double, Scene> targeted_bases(const ScanOptions& o) {
+  std::map<double, Scene> bases;
+  if (!o.theta_error) return bases;
+  std::vector<double> V;
+  for (double f : o.frequencies) V.push_back(ScanPoint{"particles", o.layers.front(), f}.scene(o.scene).piston_speed());
+  const auto e = relative_errors_for_theta(V, *o.theta_error);
+  for (std::size_t i = 0; i < o.frequencies.size(); ++i) {
+    Scene s = o.scene;  // a point's scene is parsed again from the base's text and overrides
+    s.overrides.push_back(fmt::format("run.rel_error={:.6g}", e[i]));
+    s.run.rel_error = e[i];
+    bases[o.frequencies[i]] = s;
+  }
+  return bases;
+}
+
+std::vector<ScanTask> scan_tasks(const ScanOptions& o, const std::vector<ScanPoint>& points, const std::map<double, Scene>& bases,
+                                 ScanStore* store) {
+  std::vector<ScanTask> tasks;
+  for (const ScanPoint& p : points) {
+    const bool targeted = !bases.empty() && p.level != "hydro";
+    tasks.push_back({targeted ? &bases.at(p.frequency) : &o.scene, store, p});
+  }
+  return tasks;
+}
+
+}  // namespace
+
 int run_scan(const ScanOptions& o) {
   const auto points = scan_grid(o.levels, o.layers, o.frequencies);
+  if (o.theta_error && o.frequencies.size() < 2)
+    throw InputError("--theta-error", "theta-error", "needs two or more frequencies (--freq) to fit theta");
+  const std::map<double, Scene> bases = targeted_bases(o);
   InterruptGuard interrupt;
-  if (!mpi_world().writer()) {  // another rank of an MPI job: run what rank 0 hands out, nothing else
-    std::vector<ScanTask> tasks;
-    for (const ScanPoint& p : points) tasks.push_back({&o.scene, nullptr, p});
-    return serve_scan_tasks(tasks, solver_for, o.common.threads, interrupt.flag());
-  }
+  if (!mpi_world().writer())  // another rank of an MPI job: run what rank 0 hands out, nothing else
+    return serve_scan_tasks(scan_tasks(o, points, bases, nullptr), solver_for, o.common.threads, interrupt.flag());
   ScanStore store(o.out, o.scene);
   Progress progress = Progress::for_stderr(o.common.quiet, "scan");
-  const ScanSummary s = execute_scan(o.scene, points, store, solver_for, o.common.threads, progress, interrupt.flag());
+  const ScanSummary s = bases.empty()
+                            ? execute_scan(o.scene, points, store, solver_for, o.common.threads, progress, interrupt.flag())
+                            : execute_tasks(scan_tasks(o, points, bases, &store), solver_for, o.common.threads, progress,
+                                            interrupt.flag());
   std::vector<Result> all;
   for (auto& [k, r] : store.results()) all.push_back(r);
   const auto fits = fit_exponents(all);
@@ -50,6 +87,11 @@ int run_scan(const ScanOptions& o) {
   for (auto& f : fits)
     fmt::print("{:<10} {:>6g} {:>8} {:>7.3f}±{:<6.3f} {:>10}\n", f.level, f.layers, f.observable, f.fit.theta,
                f.fit.theta_stderr, f.fit.is_power_law ? "yes" : "no");
+  if (o.theta_error) {
+    const std::string md = theta_precision_report(all, fits, *o.theta_error);
+    fmt::print("\ntheta(P) with --theta-error {:g}: the cost of the target\n{}", *o.theta_error, md);
+    write_text_file_atomic(stem + "_theta_precision.md", md);
+  }
   if (interrupt.fired()) {
     fmt::print("interrupted: finished points are in {}; rerun the same command to resume\n", o.out);
     return 1;

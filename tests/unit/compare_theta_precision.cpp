@@ -1,0 +1,50 @@
+// Precision-targeted scans (compare/theta_precision.hpp): the per-point errors that --theta-error
+// allocates give theta its target error, on a synthetic level with known noise.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+#include <vector>
+
+#include "compare/theta_precision.hpp"
+#include "core/power_law_fit.hpp"
+
+using namespace vgas;
+using namespace vgas::compare;
+
+TEST_CASE("theta precision: the allocated point errors give theta its target on a synthetic level", "[compare][unit]") {
+  // The paper's sweep: f = 10 ... 30 Hz, V = 4 A f with A = 25 mm.
+  std::vector<double> V;
+  for (int f = 10; f <= 30; f += 2) V.push_back(4 * 0.025 * f);
+  const double E = 0.01;
+  const auto e = relative_errors_for_theta(V, E);
+  REQUIRE(e.size() == V.size());
+  // The ends carry the slope: they get the smallest errors (the most cycles); none above the cap.
+  CHECK(e.front() < e[5]);
+  CHECK(e.back() < e[5]);
+  for (double x : e) CHECK(x <= max_relative_error);
+  CHECK(theta_stderr_from_points(V, e) <= E * (1 + 1e-12));
+  // A synthetic level: P = 0.3 V^1.2 (1 + e_i g), g ~ N(0, 1). The fitted theta scatters by E.
+  gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, 17);
+  const int reps = 4000;
+  double sum = 0, sum2 = 0;
+  for (int r = 0; r < reps; ++r) {
+    std::vector<double> P;
+    for (std::size_t i = 0; i < V.size(); ++i) P.push_back(0.3 * std::pow(V[i], 1.2) * (1 + e[i] * gsl_ran_gaussian(rng, 1.0)));
+    const double theta = fit_power_law(V, P).theta;
+    sum += theta, sum2 += theta * theta;
+  }
+  gsl_rng_free(rng);
+  const double mean = sum / reps, sd = std::sqrt((sum2 - sum * sum / reps) / (reps - 1));
+  CHECK(std::abs(mean - 1.2) < 4 * sd / std::sqrt(double(reps)));
+  // sd of a sample sd over 4000 repetitions: sd / sqrt(2 * 3999) ~ 1.1%; 4 of them, plus the
+  // second-order term of ln(1 + e g) (e <= 0.05: < 0.2%).
+  const double predicted = theta_stderr_from_points(V, e);
+  CHECK(sd / predicted == Approx(1.0).margin(4 / std::sqrt(2.0 * (reps - 1)) + 0.002));
+  // With no cap in play the target is met exactly.
+  CHECK(predicted == Approx(E).epsilon(1e-9));
+  CHECK_THROWS(relative_errors_for_theta({1.0, 1.0}, 0.01));
+  CHECK_THROWS(relative_errors_for_theta(V, 0.0));
+}
