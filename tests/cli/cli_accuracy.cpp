@@ -13,3 +13,13 @@ TEST_CASE("accuracy refuses an unknown observable, naming --observables and the 
   CHECK(o.output.find("\"Tbed\" is not an observable") != std::string::npos);
   CHECK(o.output.find("allowed: P, N_c, dI, T_total, T_bed, piston_force, profile") != std::string::npos);
 }
+
+TEST_CASE("scan --theta-error refuses a target out of range or a single frequency, naming --theta-error", "[cli][errors]") {
+  const Outcome zero = run_vgas("scan data/scenes/default.toml --layers 1 --freq 10:30:10 --theta-error 0 --out /tmp/vgas-cli-theta-never.h5 --quiet");
+  CHECK(zero.status == 2);
+  CHECK(zero.output.find("--theta-error") != std::string::npos);
+  const Outcome one = run_vgas("scan data/scenes/default.toml --layers 1 --freq 20 --theta-error 0.05 --out /tmp/vgas-cli-theta-never.h5 --quiet");
+  CHECK(one.status == 2);
+  CHECK(one.output.find("--theta-error") != std::string::npos);
+  CHECK(one.output.find("two or more frequencies") != std::string::npos);
+}
