@@ -1,5 +1,6 @@
 #include "core/stopping_rule.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -34,7 +35,11 @@ bool StoppingRule::cycles_done(int measured, const std::function<Estimate()>& pr
     }
     return true;
   }
-  return rel_error_ && measured >= min_cycles_for_error_ && precise_enough(pressure(), *rel_error_);
+  // The error of P costs O(measured x window) (core/correlated_error.cpp): tested every cycle up to
+  // 200 measured cycles, then every measured/100 cycles (at most 1% more cycles than needed), so a
+  // long targeted run does not spend quadratic time on its own error bars.
+  const bool test_now = measured % std::max(1, measured / 100) == 0;
+  return rel_error_ && measured >= min_cycles_for_error_ && test_now && precise_enough(pressure(), *rel_error_);
 }
 
 }  // namespace vgas

@@ -3,7 +3,8 @@
 // - interrupted (the run ends flagged incomplete): the wall-time limit, RunControl::wall_time
 //   overriding the scene's run.wall_time, or a cancel through RunControl::cancelled;
 // - complete: after run.cycles measured cycles, or with run.rel_error once stderr(P) <= rel_error |P|
-//   (tested from 2 x run.batches measured cycles on, so the batch error means something), at most
+//   (tested from 2 x run.batches measured cycles on, every cycle up to 200 and every measured/100
+//   cycles beyond, since the correlated error costs O(cycles x window)), at most
 //   run.max_cycles measured cycles, when a "cap" message and the rel_error_cap_hit diagnostic say
 //   the target was not reached.
 // A level polls interruption() now and then (it costs a clock read) and asks cycles_done() at each

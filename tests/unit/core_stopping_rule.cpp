@@ -40,6 +40,9 @@ TEST_CASE("stopping rule: a precision target stops once stderr(P) <= rel_error |
   CHECK(rule.cycles_done(10, [] { return precise; }, r));
   CHECK_FALSE(rule.cycles_done(100, [] { return rough; }, r));
   CHECK_FALSE(rule.cycles_done(100, [] { return Estimate{}; }, r));  // unknown P never satisfies it
+  // Beyond 200 measured cycles the target is tested every measured/100 cycles (the error's cost).
+  CHECK_FALSE(rule.cycles_done(251, [] { return precise; }, r));
+  CHECK(rule.cycles_done(252, [] { return precise; }, r));
   CHECK(r.messages.empty());
   CHECK(rule.cycles_done(300, [] { return rough; }, r));
   CHECK(r.messages.at("cap") == "run.max_cycles = 300 reached before stderr(P)/P < 0.01");
