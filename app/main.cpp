@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "bench/bench.hpp"
+#include "compare/accuracy_knobs.hpp"
 #include "compare/commands.hpp"
 #include "compare/interrupt.hpp"
 #include "compare/levels.hpp"
@@ -149,6 +150,10 @@ int run_vgas(int argc, char** argv) {
   scan->add_option("--levels", scan_levels, "comma-separated levels")->capture_default_str();
   scan->add_option("--out,-o", scan_out, "scan HDF5 file")->capture_default_str();
   scan->add_option("--json", scan_json, "JSON summary of the fits");
+  std::optional<double> scan_theta_error;
+  scan->add_option("--theta-error", scan_theta_error,
+                   "target statistical error of theta(P): each particle/DSMC point runs until its P is as precise as the fit needs")
+      ->check(CLI::Range(1e-6, 10.0));
 
   SceneArgs compare_args;
   std::string compare_levels = "particles,dsmc,hydro", compare_out = "results/compare";
@@ -174,6 +179,9 @@ int run_vgas(int argc, char** argv) {
   accuracy_args.add_to(accuracy, false);
   accuracy->add_option("--levels", accuracy_levels, "comma-separated levels")->capture_default_str();
   accuracy->add_option("--out,-o", accuracy_out, "output folder")->capture_default_str();
+  std::string accuracy_observables = "P,T_bed,profile";
+  accuracy->add_option("--observables", accuracy_observables, "comma-separated: P, N_c, dI, T_total, T_bed, piston_force, profile")
+      ->capture_default_str();
 
   bench::BenchOptions bench_opts;
   std::string bench_json;
@@ -267,6 +275,7 @@ int run_vgas(int argc, char** argv) {
       check_outputs(scan_out, scan_json);  // after every input is parsed: the check may create the folder
       o.out = scan_out;
       if (!scan_json.empty()) o.json = scan_json;
+      o.theta_error = scan_theta_error;
       return compare::run_scan(o);
     }
     if (*compare) {
@@ -298,6 +307,7 @@ int run_vgas(int argc, char** argv) {
       o.common = common;
       o.scene = accuracy_args.load();
       o.levels = compare::parse_level_list(accuracy_levels);
+      o.observables = compare::parse_accuracy_observables(accuracy_observables);
       check_output_path(accuracy_out + "/accuracy.md", "--out");
       o.out_dir = accuracy_out;
       return compare::run_accuracy(o);

@@ -20,6 +20,9 @@ struct ScanOptions {
   std::vector<std::string> levels{"particles"};
   std::string out = "scan.h5";
   std::optional<std::string> json;
+  // --theta-error E: each stochastic point runs until stderr(P)/P reaches what theta(P) of its
+  // (level, n) sweep needs for a statistical error E (compare/theta_precision.hpp).
+  std::optional<double> theta_error;
 };
 int run_scan(const ScanOptions& options);
 
@@ -45,6 +48,7 @@ struct AccuracyOptions {
   CommonOptions common;
   Scene scene;
   std::vector<std::string> levels{"particles", "dsmc", "hydro"};
+  std::vector<std::string> observables{"P", "T_bed", "profile"};  // compare/accuracy_knobs.hpp
   std::string out_dir = "results/accuracy";
 };
 int run_accuracy(const AccuracyOptions& options);
