@@ -1,6 +1,7 @@
 // The cycle-resolved continuum model's periodic state (PHYSICS.md §5b) through hydro::solve: the
-// balance laws over the periodic cycle, the exact V^2 scaling without gravity, grid convergence of
-// P, and the phase-resolved profiles (mass in every phase bin, z_cm(phase)).
+// balance laws over the periodic cycle, the exact V^2 scaling without gravity and the similarity
+// under gravity, grid convergence of P, and the phase-resolved profiles (mass in every phase bin,
+// z_cm(phase)).
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -53,6 +54,25 @@ TEST_CASE("Cycle model: without gravity and with constant r, P scales exactly as
   };
   const double theta = std::log(P_at(40.0) / P_at(20.0)) / std::log(2.0);
   CHECK(theta == Approx(2.0).margin(1e-3));
+}
+
+TEST_CASE("Cycle model: with gravity and constant r, g x k^2 with f x k scales P, T by k^2 and N_c, dI by k",
+          "[hydro][physics]") {
+  // Lengths kept (the stroke), speeds x k, times / k: the only scales of a constant-r bed under
+  // gravity (tests/physics/particles_similarity.cpp for the particles; r(v) breaks it).
+  const double k = 1.5;
+  auto at = [](double g, double f) {
+    const Result r = run({"restitution.law=constant", "restitution.r=0.9", "hydro.cells=60", "gravity.g=" + std::to_string(g),
+                          "piston.frequency=" + std::to_string(f), "hydro.periodic_tolerance=1e-6", "hydro.time_tolerance=1e-7"});
+    REQUIRE(r.complete);
+    return r;
+  };
+  const Result a = at(9.8, 20), b = at(9.8 * k * k, 20 * k);
+  for (auto [name, power] : {std::pair{"P", 2.0}, std::pair{"T_bed", 2.0}, std::pair{"N_c", 1.0}, std::pair{"dI", 1.0}}) {
+    INFO(name);
+    // Measured to within 1e-6; 1e-5 is ten periodic tolerances.
+    CHECK(b.get(name).value / a.get(name).value == Approx(std::pow(k, power)).epsilon(1e-5));
+  }
 }
 
 TEST_CASE("Cycle model: a warm start from the neighbouring frequency reaches the same periodic state", "[hydro][physics]") {
