@@ -17,9 +17,6 @@ const std::vector<std::pair<std::string, double>>& classical() {
   return c;
 }
 
-const std::string hydro_closure =
-    "the continuum closure (isotropic Navier–Stokes, local equilibrium) misses the inelastic, anisotropic bed thrown into "
-    "the lid (issue 11): its θ_P falls too slowly with n";
 
 std::string theta_text(const ExponentFit& f) { return fmt::format("{:.3f} ± {:.3f}", f.fit.theta, f.fit.theta_stderr); }
 
@@ -69,7 +66,7 @@ ClaimSpec three_halves_4b() {
                                                                                               : Verdict::disagrees));
     return rows;
   };
-  c.likely_cause["hydro"] = hydro_closure;
+  c.likely_cause["hydro"] = continuum_closure_cause();
   return c;
 }
 
@@ -95,7 +92,7 @@ ClaimSpec near_one_4b() {
     }
     return rows;
   };
-  c.likely_cause["hydro"] = hydro_closure;
+  c.likely_cause["hydro"] = continuum_closure_cause();
   return c;
 }
 
@@ -221,7 +218,7 @@ ClaimSpec theta_p_falls_4d() {
                     dec ? Verdict::agrees : Verdict::disagrees));
     return rows;
   };
-  c.likely_cause["hydro"] = hydro_closure;
+  c.likely_cause["hydro"] = continuum_closure_cause();
   return c;
 }
 
@@ -253,7 +250,7 @@ ClaimSpec no_power_law_4d() {
   };
   c.likely_cause["particles"] = "the power law fails from n ≈ 4–5 on in the particle model, not yet at n = 3–4";
   c.likely_cause["dsmc"] = c.likely_cause["particles"];
-  c.likely_cause["hydro"] = hydro_closure;
+  c.likely_cause["hydro"] = continuum_closure_cause();
   return c;
 }
 
@@ -297,7 +294,7 @@ ClaimSpec decrease_continuously() {
     }
     return rows;
   };
-  c.likely_cause["hydro"] = hydro_closure;
+  c.likely_cause["hydro"] = continuum_closure_cause();
   return c;
 }
 
@@ -338,7 +335,7 @@ ClaimSpec like_4b() {
                     db < dc ? Verdict::agrees : Verdict::disagrees));
     return rows;
   };
-  c.likely_cause["hydro"] = hydro_closure;
+  c.likely_cause["hydro"] = continuum_closure_cause();
   return c;
 }
 
@@ -368,7 +365,7 @@ ClaimSpec limits_fig5() {
                     ok ? Verdict::agrees : Verdict::disagrees));
     return rows;
   };
-  c.likely_cause["hydro"] = hydro_closure;
+  c.likely_cause["hydro"] = continuum_closure_cause();
   return c;
 }
 

@@ -13,9 +13,6 @@ namespace {
 // The paper's resonance in Fig. 2b sets in at n >= 4 (Sec. 3.1).
 constexpr double resonance_layers = 4;
 
-const std::string hydro_closure =
-    "the continuum closure (isotropic Navier–Stokes, local equilibrium) does not carry a bed thrown into the lid every "
-    "cycle (issue 11, docs/hydro.md)";
 
 // Whether X(n) rises again among the beds with n >= from: a thicker bed above a thinner one by more
 // than 3 combined standard errors.
@@ -51,7 +48,7 @@ ClaimSpec maximum_2b() {
     const ScanData* s = find_scan(scans, "gravity_rv");
     return s ? maximum_rows(*s, level, "r(v), gravity", resonance_layers) : std::vector<Claim>{};
   };
-  c.likely_cause["hydro"] = hydro_closure;
+  c.likely_cause["hydro"] = continuum_closure_cause();
   return c;
 }
 
@@ -85,7 +82,7 @@ ClaimSpec resonance_2b() {
                     count > 0 && count < thick ? Verdict::agrees : Verdict::disagrees));
     return rows;
   };
-  c.likely_cause["hydro"] = hydro_closure;
+  c.likely_cause["hydro"] = continuum_closure_cause();
   return c;
 }
 
@@ -100,7 +97,7 @@ ClaimSpec maximum_without_gravity() {
     const ScanData* s = find_scan(scans, "nogravity_rv");
     return s ? maximum_rows(*s, level, "r(v), g = 0", 1e300) : std::vector<Claim>{};
   };
-  c.likely_cause["hydro"] = hydro_closure;
+  c.likely_cause["hydro"] = continuum_closure_cause();
   return c;
 }
 
@@ -244,7 +241,7 @@ ClaimSpec resonance_follows_gravity() {
     c.likely_cause[level] =
         "at fixed stroke f × 1.5 also raises V = 2πfA by × 1.5, and r(v) (speed scale v0 = 0.3 m/s) does not scale with it, so "
         "the scaled bed is not similar to the original; the resonance moves with g, but by less than √g";
-  c.likely_cause["hydro"] = hydro_closure;
+  c.likely_cause["hydro"] = continuum_closure_cause();
   return c;
 }
 

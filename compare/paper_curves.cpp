@@ -105,6 +105,13 @@ double sigmas_apart(const Estimate& a, const Estimate& b) {
   return d == 0 ? 0.0 : std::copysign(std::numeric_limits<double>::infinity(), d);
 }
 
+const std::string& continuum_closure_cause() {
+  static const std::string text =
+      "the continuum closure (isotropic Navier–Stokes, local equilibrium) does not carry the inelastic, anisotropic bed "
+      "thrown into the lid every cycle (issue 11, docs/hydro.md)";
+  return text;
+}
+
 Claim claim_row(std::string statement, std::string measured, Verdict verdict) {
   Claim c;
   c.statement = std::move(statement);

@@ -33,6 +33,9 @@ double error_or_zero(const Estimate& e);
 // b - a in combined standard errors (inf when both errors are 0 and b != a).
 double sigmas_apart(const Estimate& a, const Estimate& b);
 
+// The known cause of the continuum level's disagreements (issue 11), one text for every claim.
+const std::string& continuum_closure_cause();
+
 // A report row; evaluate_claims fills its id, figure, level and criterion.
 Claim claim_row(std::string statement, std::string measured, Verdict verdict);
 

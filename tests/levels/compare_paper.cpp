@@ -9,17 +9,9 @@
 
 #include "compare/commands.hpp"
 #include "compare/paper_claims.hpp"
+#include "tests/support/read_text.hpp"
 
 using namespace vgas::compare;
-
-namespace {
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-}  // namespace
 
 TEST_CASE("vgas paper --quick at the particle level writes every claim and figure, and resumes", "[compare][paper][slow]") {
   const auto dir = std::filesystem::temp_directory_path() / "vgas_paper_test";
@@ -30,7 +22,7 @@ TEST_CASE("vgas paper --quick at the particle level writes every claim and figur
   o.levels = {"particles"};
   o.out_dir = dir.string();
   REQUIRE(run_paper(o) == 0);
-  const std::string report = slurp((dir / "REPORT.md").string());
+  const std::string report = vgas_test::read_text((dir / "REPORT.md").string());
   CHECK_THAT(report, Catch::Contains("## Summary"));
   CHECK_THAT(report, Catch::Contains(" 0 failed"));
   // Every claim object gives a row in the summary, with a verdict at the particle level.
@@ -51,7 +43,7 @@ TEST_CASE("vgas paper --quick at the particle level writes every claim and figur
   CHECK(figures >= 10);
   // Rerun: every point is reused.
   REQUIRE(run_paper(o) == 0);
-  const std::string again = slurp((dir / "REPORT.md").string());
+  const std::string again = vgas_test::read_text((dir / "REPORT.md").string());
   std::smatch m;
   REQUIRE(std::regex_search(again, m, std::regex(R"((\d+) points \((\d+) reused)")));
   CHECK(m[1].str() == m[2].str());

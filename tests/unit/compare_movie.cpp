@@ -14,6 +14,7 @@
 #include "core/errors.hpp"
 #include "core/scene_io.hpp"
 #include "tests/support/gif_frames.hpp"
+#include "tests/support/read_text.hpp"
 
 using namespace vgas;
 using Catch::Matchers::Contains;
@@ -34,13 +35,6 @@ Result known_movie() {
     r.movie.push_back(s);
   }
   return r;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // The blocks of a gnuplot data file (separated by two blank lines), each as its rows of numbers.
@@ -82,7 +76,7 @@ TEST_CASE("a known frame set becomes a looping GIF of one image per frame", "[co
   CHECK(gif.height == height);
 
   // The data: one block per frame, the disks as given (6 significant digits) with their radius.
-  const auto blocks = blocks_of(slurp(stem + ".dat"));
+  const auto blocks = blocks_of(vgas_test::read_text(stem + ".dat"));
   REQUIRE(blocks.size() == 6);
   for (std::size_t k = 0; k < 6; ++k) {
     INFO("frame " << k);
@@ -95,7 +89,7 @@ TEST_CASE("a known frame set becomes a looping GIF of one image per frame", "[co
   }
   // The script: each frame plots its own block with the piston at that frame's position, and by
   // default redraws to the final name (the program drew into a temporary).
-  const std::string gp = slurp(stem + ".gp");
+  const std::string gp = vgas_test::read_text(stem + ".gp");
   CHECK_THAT(gp, Contains("set terminal gif animate delay"));
   CHECK_THAT(gp, Contains("movie_output = '" + stem + ".gif'"));
   for (int k = 0; k < 6; ++k) {

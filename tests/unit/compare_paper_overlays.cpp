@@ -11,19 +11,13 @@
 #include "compare/paper_overlays.hpp"
 #include "core/scene_io.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tests/support/read_text.hpp"
 
 using namespace vgas;
 using namespace vgas::compare;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 ScanData three_levels() {
   ScanData s;
@@ -62,13 +56,13 @@ TEST_CASE("paper overlays: the three levels in one P(n), θ(n) and profile figur
   const std::string t = draw_exponent_overlay(s, dir / "scan", "scan");
   const std::string q = draw_profile_overlay({{"fig3a", s}, {"fig3b", s}}, dir.path.string());
   // The data always; the figures where gnuplot rendered them.
-  const std::string data = slurp(dir / "scan_levels_P.dat");
+  const std::string data = vgas_test::read_text(dir / "scan_levels_P.dat");
   for (auto level : {"particles", "dsmc", "hydro"}) CHECK_THAT(data, Catch::Contains(fmt::format("f = 20 Hz, {}", level)));
-  CHECK_THAT(slurp(dir / "scan_levels_theta.dat"), Catch::Contains("P, hydro"));
-  CHECK_THAT(slurp(dir / "fig3_levels_profiles.dat"), Catch::Contains("fig3b dsmc T"));
+  CHECK_THAT(vgas_test::read_text(dir / "scan_levels_theta.dat"), Catch::Contains("P, hydro"));
+  CHECK_THAT(vgas_test::read_text(dir / "fig3_levels_profiles.dat"), Catch::Contains("fig3b dsmc T"));
   for (const std::string& png : {p, t, q})
     if (!png.empty()) CHECK(fs::file_size(png) > 0);
-  const std::string script = slurp(dir / "scan_levels_P.gp");
+  const std::string script = vgas_test::read_text(dir / "scan_levels_P.gp");
   CHECK_THAT(script, Catch::Contains("multiplot layout"));
 }
 
