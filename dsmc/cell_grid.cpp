@@ -2,12 +2,34 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace vgas::dsmc {
 
+namespace {
+
+// The share of the circle of radius d around height z that lies in [lo, hi): the height offset
+// d sin(phi) of a uniform angle has the arcsine law, P(sin(phi) <= y) = 1/2 + asin(y) / pi.
+double circle_share(double z, double lo, double hi, double d) {
+  const double a = std::clamp((lo - z) / d, -1.0, 1.0), b = std::clamp((hi - z) / d, -1.0, 1.0);
+  return (std::asin(b) - std::asin(a)) / std::numbers::pi;
+}
+
+// Its maximum over z in [z0, z1]: between the points where an end of the band is exactly d away,
+// both ends move inside [-1, 1] (where the share is convex in z: the arcsine density is convex) or
+// one end stays outside (monotone), so the maximum sits at an end of such a piece.
+double max_circle_share(double z0, double z1, double lo, double hi, double d) {
+  double best = std::max(circle_share(z0, lo, hi, d), circle_share(z1, lo, hi, d));
+  for (double z : {lo - d, lo + d, hi - d, hi + d})
+    if (z > z0 && z < z1) best = std::max(best, circle_share(z, lo, hi, d));
+  return best;
+}
+
+}  // namespace
+
 CellGrid::CellGrid(std::vector<double> z_edges, int columns, double width, double reach, bool periodic_z)
-    : edges_(std::move(z_edges)), columns_(std::max(columns, 1)), width_(width), periodic_z_(periodic_z) {
+    : edges_(std::move(z_edges)), columns_(std::max(columns, 1)), width_(width), periodic_z_(periodic_z), reach_(reach) {
   if (edges_.size() < 2) throw std::invalid_argument("CellGrid: at least one row is needed");
   column_width_ = width_ / columns_;
   inv_column_width_ = 1.0 / column_width_;
@@ -46,6 +68,24 @@ CellGrid::CellGrid(std::vector<double> z_edges, int columns, double width, doubl
                (edges_[j + 1] - height > lo && edges_[j] - height < hi);
       if (near) row_reach_[k].push_back(j);
     }
+  }
+  // Partner bands: every row (or image) whose span comes closer than `reach` to row k's span, so a
+  // point of row k at distance `reach` from the partner can lie in it.
+  bands_.assign(n, {});
+  own_band_.assign(n, 0);
+  for (int k = 0; k < n; ++k) {
+    const double lo = edges_[k] - reach, hi = edges_[k + 1] + reach;
+    for (int image : periodic_z_ ? std::vector<int>{-1, 0, 1} : std::vector<int>{0})
+      for (int j = 0; j < n; ++j) {
+        const double b_lo = edges_[j] + image * height, b_hi = edges_[j + 1] + image * height;
+        if (!(b_hi > lo && b_lo < hi)) continue;
+        // A hair more than the exact maximum: the rounding of the shares must not exceed it.
+        const double share = (1.0 + 1e-12) * max_circle_share(edges_[k], edges_[k + 1], b_lo, b_hi, reach);
+        if (share > 0) bands_[k].push_back({j, b_lo, b_hi, share});
+      }
+    std::sort(bands_[k].begin(), bands_[k].end(), [](const PartnerBand& a, const PartnerBand& b) { return a.lo < b.lo; });
+    for (int b = 0; b < static_cast<int>(bands_[k].size()); ++b)
+      if (bands_[k][b].row == k && bands_[k][b].lo == edges_[k]) own_band_[k] = b;
   }
   column_reach_.assign(columns_, {});
   const int span = static_cast<int>(std::ceil(reach / column_width_));

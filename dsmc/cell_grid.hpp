@@ -6,10 +6,21 @@
 // Each cell knows its "reach": the cells that can hold the partner of a disk in it, i.e. every cell
 // within one diameter (the Enskog partner sits at distance d, PHYSICS.md §6). The majorants of the
 // collision rate are maxima over the reach.
+//
+// Each row also knows its partner bands: the rows in reach as height intervals in unwrapped
+// coordinates (a periodic grid lists the images one period up or down separately), each with the
+// largest share of the circle of radius `reach` around a point of the row that falls in the band.
+// The collider draws a band first and the partner's direction within it (dsmc/enskog_collider.hpp).
 #include <cmath>
 #include <vector>
 
 namespace vgas::dsmc {
+
+struct PartnerBand {
+  int row;          // the row holding the partner
+  double lo, hi;    // its height interval, unwrapped (an image of the row for a periodic grid)
+  double max_share; // the largest share of the circle around a point of the own row inside [lo, hi)
+};
 
 class CellGrid {
  public:
@@ -67,6 +78,10 @@ class CellGrid {
   // Rows and columns within one reach of row k / column c (including themselves).
   const std::vector<int>& rows_in_reach(int k) const { return row_reach_[k]; }
   const std::vector<int>& columns_in_reach(int c) const { return column_reach_[c]; }
+  // The partner bands of row k, ascending in height; own_band(k) is the index of row k itself.
+  const std::vector<PartnerBand>& partner_bands(int k) const { return bands_[k]; }
+  int own_band(int k) const { return own_band_[k]; }
+  double reach() const { return reach_; }
 
  private:
   std::vector<double> edges_;
@@ -79,6 +94,9 @@ class CellGrid {
   double inv_fine_ = 0;
   std::vector<int> fine_to_row_;
   std::vector<std::vector<int>> row_reach_, column_reach_;
+  double reach_;
+  std::vector<std::vector<PartnerBand>> bands_;
+  std::vector<int> own_band_;
 };
 
 }  // namespace vgas::dsmc
