@@ -31,6 +31,26 @@ Estimate CycleLedger::rate(const CycleSeries& total) const {
 
 Estimate CycleLedger::pressure(double width) const { return scaled(rate(lid_impulse_), 1.0 / width); }
 
+const std::vector<std::string>& CycleLedger::target_observables() {
+  static const std::vector<std::string> names{obs::pressure, obs::lid_rate, obs::lid_impulse, obs::T_total,
+                                              obs::piston_force};
+  return names;
+}
+
+Estimate CycleLedger::observable(const std::string& name, const LedgerBox& box) const {
+  if (cycles() == 0) return {};
+  if (name == obs::pressure) return pressure(box.width);
+  if (name == obs::lid_rate) return rate(lid_hits_);
+  if (name == obs::lid_impulse) {
+    double hits = 0;
+    for (double h : lid_hits_.values()) hits += h;
+    return hits > 0 ? correlated_ratio(lid_impulse_.values(), lid_hits_.values()).mean : Estimate{};
+  }
+  if (name == obs::T_total) return scaled(rate(kinetic_integral_), 1.0 / box.disks);
+  if (name == obs::piston_force) return scaled(rate(piston_impulse_), 1.0 / box.width);
+  return {};
+}
+
 void CycleLedger::fill(Result& out, const LedgerBox& box, int batches) const {
   if (cycles() == 0) return;
   const int b = batches;
@@ -41,14 +61,12 @@ void CycleLedger::fill(Result& out, const LedgerBox& box, int batches) const {
   const auto& work = piston_work_.values();
   const auto& dt = duration_.values();
 
-  // P = sum of lid impulses / (time L); N_c = lid hits / time; dI = impulse / hits (PHYSICS.md §3).
-  out.observables[obs::pressure] = pressure(L);
-  out.observables[obs::lid_rate] = rate(lid_hits_);
-  double hits = 0;
-  for (double h : lid_hits_.values()) hits += h;
-  if (hits > 0) out.observables[obs::lid_impulse] = correlated_ratio(lid_impulse_.values(), lid_hits_.values()).mean;
-  out.observables[obs::T_total] = scaled(rate(kinetic_integral_), 1.0 / box.disks);
-  out.observables[obs::piston_force] = scaled(rate(piston_impulse_), 1.0 / L);
+  // P = sum of lid impulses / (time L); N_c = lid hits / time; dI = impulse / hits (left out
+  // without hits); T_total; the piston's force per length (PHYSICS.md §3).
+  for (const std::string& name : target_observables()) {
+    const Estimate e = observable(name, box);
+    if (e.known() || name != obs::lid_impulse) out.observables[name] = e;
+  }
 
   CycleSeries loss;
   for (std::size_t i = 0; i < n; ++i)

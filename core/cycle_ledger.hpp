@@ -12,6 +12,8 @@
 // - The momentum identity's round-off scale is the sum of the magnitudes of all three terms,
 //   piston impulse, lid impulse and the weight's impulse M g dt.
 #include <cstddef>
+#include <string>
+#include <vector>
 
 #include "core/batch_means.hpp"
 #include "core/result.hpp"
@@ -45,8 +47,12 @@ class CycleLedger {
  public:
   void add(const CycleTotals& c);
   std::size_t cycles() const { return lid_impulse_.size(); }
-  // P and its standard error so far (for the rel_error stopping rule).
+  // P and its standard error so far.
   Estimate pressure(double width) const;
+  // One observable so far, for the precision target of the stopping rule (run.rel_error_of):
+  // P, N_c, dI, T_total or piston_force (target_observables()); unknown before the first cycle.
+  Estimate observable(const std::string& name, const LedgerBox& box) const;
+  static const std::vector<std::string>& target_observables();
   // Observables, power and balance diagnostics into `out`; nothing before the first cycle.
   // `batches` (run.batches) only sets how much data the drift test between halves needs.
   void fill(Result& out, const LedgerBox& box, int batches) const;

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "core/cycle_ledger.hpp"
 #include "core/embedded_default_scene.hpp"
 #include "core/errors.hpp"
 
@@ -242,12 +243,13 @@ static Scene read_scene(const std::string& text, const std::string& source, cons
     r.transient = t->integer("transient", r.transient, 0, 100000000);
     r.seed = static_cast<std::uint64_t>(t->integer("seed", static_cast<int>(r.seed), 0, 2147483647));
     if (t->has("rel_error")) r.rel_error = t->number("rel_error", 0, 0, 1, true, true, "0 < rel_error < 1");
+    r.rel_error_of = t->word("rel_error_of", r.rel_error_of, CycleLedger::target_observables());
     r.max_cycles = t->integer("max_cycles", r.max_cycles, 1, 100000000);
     r.batches = t->integer("batches", r.batches, 2, 10000);
     r.max_events_per_disk_cycle =
         t->number("max_events_per_disk_cycle", r.max_events_per_disk_cycle, 0, inf, true, false, "> 0");
     if (t->has("wall_time")) r.wall_time = t->number("wall_time", 0, 0, inf, true, false, "wall_time > 0 (s)");
-    t->reject_unknown({"cycles", "transient", "seed", "rel_error", "max_cycles", "batches",
+    t->reject_unknown({"cycles", "transient", "seed", "rel_error", "rel_error_of", "max_cycles", "batches",
                        "max_events_per_disk_cycle", "wall_time"});
     if (r.cycles < r.batches && !r.rel_error)
       t->fail("cycles", nullptr, fmt::format("{} cycles cannot make {} batches; allowed: cycles >= batches", r.cycles, r.batches));
@@ -421,7 +423,7 @@ nlohmann::json scene_to_json(const Scene& s) {
   if (s.tc) j["tc"] = {{"time", s.tc->time}};
   j["run"] = {{"cycles", s.run.cycles}, {"transient", s.run.transient}, {"seed", s.run.seed},
               {"batches", s.run.batches}, {"max_cycles", s.run.max_cycles}};
-  if (s.run.rel_error) j["run"]["rel_error"] = *s.run.rel_error;
+  if (s.run.rel_error) j["run"]["rel_error"] = *s.run.rel_error, j["run"]["rel_error_of"] = s.run.rel_error_of;
   json m = json::object();
   if (s.measure.profiles) m["profiles"] = {{"bins", s.measure.profiles->bins}, {"phase_bins", s.measure.profiles->phase_bins}};
   if (s.measure.snapshots) m["snapshots"] = {{"phase", s.measure.snapshots->phase}, {"count", s.measure.snapshots->count}};
@@ -473,8 +475,8 @@ std::string describe_scene(const Scene& s) {
   line("clustering", s.measure.clustering ? "on" : "off");
   line("movie", s.measure.movie_frames > 0 ? fmt::format("{} frames of one cycle after the transient", s.measure.movie_frames) : "off");
   line("continuum model", s.hydro_resolves_cycle() ? "cycle-resolved (moving piston)" : "steady (time-averaged)");
-  line("run", s.run.rel_error ? fmt::format("until stderr(P)/P < {:g} (max {} cycles), {} transient", *s.run.rel_error,
-                                            s.run.max_cycles, s.run.transient)
+  line("run", s.run.rel_error ? fmt::format("until stderr({0})/{0} < {1:g} (max {2} cycles), {3} transient",
+                                            s.run.rel_error_of, *s.run.rel_error, s.run.max_cycles, s.run.transient)
                               : fmt::format("{} cycles after {} transient, seed {}", s.run.cycles, s.run.transient, s.run.seed));
   return out;
 }

@@ -11,6 +11,7 @@ StoppingRule::StoppingRule(const Scene& scene, const RunControl& control, Clock:
       start_(start),
       wall_limit_(control.wall_time ? control.wall_time : scene.run.wall_time),
       rel_error_(scene.run.rel_error),
+      target_name_(scene.run.rel_error_of),
       target_(scene.run.rel_error ? scene.run.max_cycles : scene.run.cycles),
       max_cycles_(scene.run.max_cycles),
       min_cycles_for_error_(2 * scene.run.batches) {}
@@ -22,24 +23,24 @@ std::optional<std::string> StoppingRule::interruption() const {
   return std::nullopt;
 }
 
-bool StoppingRule::precise_enough(const Estimate& P, double rel_error) {
-  return P.known() && std::isfinite(P.stderr_) && P.stderr_ <= rel_error * std::abs(P.value);
+bool StoppingRule::precise_enough(const Estimate& X, double rel_error) {
+  return X.known() && std::isfinite(X.stderr_) && X.stderr_ <= rel_error * std::abs(X.value);
 }
 
-bool StoppingRule::cycles_done(int measured, const std::function<Estimate()>& pressure, Result& out) const {
+bool StoppingRule::cycles_done(int measured, const std::function<Estimate()>& target, Result& out) const {
   if (measured >= target_) {
     if (rel_error_) {
-      out.messages["cap"] =
-          fmt::format("run.max_cycles = {} reached before stderr(P)/P < {:g}", max_cycles_, *rel_error_);
+      out.messages["cap"] = fmt::format("run.max_cycles = {} reached before stderr({})/{} < {:g}", max_cycles_,
+                                        target_name_, target_name_, *rel_error_);
       out.diagnostics["rel_error_cap_hit"] = 1;
     }
     return true;
   }
-  // The error of P costs O(measured x window) (core/correlated_error.cpp): tested every cycle up to
+  // The error costs O(measured x window) (core/correlated_error.cpp): tested every cycle up to
   // 200 measured cycles, then every measured/100 cycles (at most 1% more cycles than needed), so a
   // long targeted run does not spend quadratic time on its own error bars.
   const bool test_now = measured % std::max(1, measured / 100) == 0;
-  return rel_error_ && measured >= min_cycles_for_error_ && test_now && precise_enough(pressure(), *rel_error_);
+  return rel_error_ && measured >= min_cycles_for_error_ && test_now && precise_enough(target(), *rel_error_);
 }
 
 }  // namespace vgas

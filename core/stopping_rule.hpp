@@ -4,7 +4,8 @@
 //   overriding the scene's run.wall_time, or a cancel through RunControl::cancelled;
 // - complete: after run.cycles measured cycles, or with run.rel_error once stderr(P) <= rel_error |P|
 //   (tested from 2 x run.batches measured cycles on, every cycle up to 200 and every measured/100
-//   cycles beyond, since the correlated error costs O(cycles x window)), at most
+//   cycles beyond, since the correlated error costs O(cycles x window)); the target is on
+//   run.rel_error_of (P unless the scene names another observable of the cycle ledger), at most
 //   run.max_cycles measured cycles, when a "cap" message and the rel_error_cap_hit diagnostic say
 //   the target was not reached.
 // A level polls interruption() now and then (it costs a clock read) and asks cycles_done() at each
@@ -33,17 +34,19 @@ class StoppingRule {
   bool until_precise() const { return rel_error_.has_value(); }
   // The most measured cycles the run may take: run.cycles, or run.max_cycles with a precision target.
   int target_cycles() const { return target_; }
-  // At a cycle end with `measured` cycles measured: is the run complete? `pressure` (P so far) is
-  // called only when the precision target is tested. Writes the cap message into `out`.
-  bool cycles_done(int measured, const std::function<Estimate()>& pressure, Result& out) const;
-  // stderr(P) <= rel_error |P| for a known P with a finite error.
-  static bool precise_enough(const Estimate& P, double rel_error);
+  // At a cycle end with `measured` cycles measured: is the run complete? `target` (the targeted
+  // observable so far) is called only when the precision target is tested. Writes the cap message
+  // into `out`.
+  bool cycles_done(int measured, const std::function<Estimate()>& target, Result& out) const;
+  // stderr(X) <= rel_error |X| for a known X with a finite error.
+  static bool precise_enough(const Estimate& X, double rel_error);
 
  private:
   std::function<bool()> cancelled_;  // a copy: callers pass temporary RunControls (issue 14)
   Clock::time_point start_;
   std::optional<double> wall_limit_;
   std::optional<double> rel_error_;
+  std::string target_name_;  // run.rel_error_of
   int target_, max_cycles_, min_cycles_for_error_;
 };
 

@@ -39,7 +39,11 @@ void BoxMeasurements::add_cycle(const SimulatedCycleTotals& c) {
   ledger_.add(real);
 }
 
-Estimate BoxMeasurements::pressure() const { return ledger_.pressure(scene_.box.width); }
+LedgerBox BoxMeasurements::ledger_box() const {
+  return LedgerBox{scene_.box.width, scene_.disk_count(), scene_.grains.mass, scene_.gravity_g()};
+}
+
+Estimate BoxMeasurements::target() const { return ledger_.observable(scene_.run.rel_error_of, ledger_box()); }
 
 void BoxMeasurements::sample_profiles(const ParticleArrays& p, double phase, double weight_time) {
   const double w = weight_ * weight_time;
@@ -59,7 +63,7 @@ void BoxMeasurements::sample_clustering(const ParticleArrays& p) {
 void BoxMeasurements::fill(Result& out) const {
   if (cycles() == 0) return;
   const int b = scene_.run.batches;
-  ledger_.fill(out, LedgerBox{scene_.box.width, scene_.disk_count(), scene_.grains.mass, scene_.gravity_g()}, b);
+  ledger_.fill(out, ledger_box(), b);
   out.observables[obs::T_bed] = profiles_.bed_temperature();
   if (user_profiles_) out.profiles = profiles_.result();
   if (cluster_contrast_.size() > 0) {

@@ -32,7 +32,8 @@ class BoxMeasurements {
 
   void add_cycle(const SimulatedCycleTotals& c);
   std::size_t cycles() const { return ledger_.cycles(); }
-  Estimate pressure() const;  // so far, for the rel_error stopping rule
+  // The observable run.rel_error_of so far, for the stopping rule's precision target.
+  Estimate target() const;
 
   // A sampling instant for profiles / T_bed standing for `weight_time` seconds.
   void sample_profiles(const ParticleArrays& p, double phase, double weight_time);
@@ -43,6 +44,8 @@ class BoxMeasurements {
   void fill(Result& out) const;
 
  private:
+  LedgerBox ledger_box() const;
+
   const Scene& scene_;
   double weight_;
   bool user_profiles_;

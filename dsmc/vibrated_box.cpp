@@ -206,7 +206,7 @@ double VibratedBox::step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTota
   collisions_.violations += tally.violations;
   if (measuring_) {
     measured_collisions_.candidates += tally.candidates, measured_collisions_.collisions += tally.collisions;
-    measured_collisions_.violations += tally.violations;
+    measured_collisions_.violations += tally.violations, measured_collisions_.band_cells += tally.band_cells;
     ++measured_steps_;
     int occupied = 0;
     for (int c : occ_.count) occupied += c > 0;
@@ -307,7 +307,7 @@ Result VibratedBox::run_with(const Law& law) {
     if (cycle <= rebuild_every_cycle_until || cycle % rebuild_interval == 0) plan_grid();
     steps_per_cycle_ = steps_for(period_, std::max(cycle_peak, histogram_rate_));
     peak_rate_ = cycle_peak;
-    if (rule.cycles_done(cycle - transient, [&] { return measurements_.pressure(); }, result_)) stopped = true;
+    if (rule.cycles_done(cycle - transient, [&] { return measurements_.target(); }, result_)) stopped = true;
   }
   result_.diagnostics["cycles_completed"] = cycle;
   result_.diagnostics["measured_cycles"] = std::max(0, cycle - transient);
@@ -356,6 +356,8 @@ void VibratedBox::finish(Result& out) {
                          : 0.0;
   dg["majorant_refreshes"] = static_cast<double>(steps_);  // (chi n)_max and w_max: every step, every cell
   dg["majorant_violations"] = static_cast<double>(collisions_.violations);
+  // The share of the cell steps whose candidates were drawn by partner bands (dsmc/enskog_collider.hpp).
+  dg["band_cell_share"] = occupied_cells_sum_ > 0 ? measured_collisions_.band_cells / occupied_cells_sum_ : 0.0;
   dg["mean_cells"] = occupied_cells_sum_ / ms;  // occupied cells per step
   dg["cells"] = grid_->cells();
   dg["cell_rows"] = grid_->rows();

@@ -107,7 +107,10 @@ Result Engine<E>::run() {
         ++cycle;
         progress_.advance_to(cycle);
         // A normal end: complete stays true.
-        if (rule.cycles_done(cycle - transient, [&] { return ledger_.pressure(L_); }, result_)) stopped_ = true;
+        const auto target = [&] {
+          return ledger_.observable(scene_.run.rel_error_of, LedgerBox{L_, N_, mass_, flight_.g});
+        };
+        if (rule.cycles_done(cycle - transient, target, result_)) stopped_ = true;
         break;
       }
       case Trigger::profile_sample:

@@ -332,6 +332,8 @@ TEST_CASE("rejections name the key, the line and the allowed range", "[scene]") 
       {"zero cycles", "[run]\ncycles = 0\n", "run.cycles", 2, "[1,"},
       {"negative transient", "[run]\ntransient = -1\n", "run.transient", 2, "[0,"},
       {"rel_error = 1", "[run]\nrel_error = 1.0\n", "run.rel_error", 2, "rel_error < 1"},
+      {"a precision target on an observable the cycle ledger does not have", "[run]\nrel_error_of = \"T_bed\"\n",
+       "run.rel_error_of", 2, "allowed: \"P\", \"N_c\", \"dI\", \"T_total\", \"piston_force\""},
       {"fewer cycles than batches", "[run]\ncycles = 5\nbatches = 20\n", "run.cycles", 2, "cycles >= batches"},
       {"zero profile bins", "[measure]\nprofiles = { bins = 0 }\n", "measure.profiles.bins", 2, "[1,"},
       {"snapshot phase = 1", "[measure]\nsnapshots = { phase = 1.0 }\n", "measure.snapshots.phase", 2,

@@ -49,6 +49,16 @@ TEST_CASE("stopping rule: a precision target stops once stderr(P) <= rel_error |
   CHECK(r.diagnostics.at("rel_error_cap_hit") == 1);
 }
 
+TEST_CASE("stopping rule: the precision target can be on another observable, named in the cap message", "[core][unit]") {
+  const Scene s = scene_with("cycles = 50\nbatches = 5\nrel_error = 0.01\nrel_error_of = \"N_c\"\nmax_cycles = 300\n");
+  CHECK(s.run.rel_error_of == "N_c");
+  const StoppingRule rule(s, RunControl{});
+  Result r;
+  CHECK(rule.cycles_done(10, [] { return precise; }, r));
+  CHECK(rule.cycles_done(300, [] { return rough; }, r));
+  CHECK(r.messages.at("cap") == "run.max_cycles = 300 reached before stderr(N_c)/N_c < 0.01");
+}
+
 TEST_CASE("stopping rule: wall time (control over scene) and cancel interrupt a run", "[core][unit]") {
   const auto long_ago = StoppingRule::Clock::now() - std::chrono::seconds(10);
   const Scene s = scene_with("wall_time = 5\n");

@@ -87,16 +87,23 @@ void check_rate(int columns, bool periodic) {
   EnskogCollider<ConstantRestitution, false> collider(d, mass, ConstantRestitution{1.0});
   RandomStream rng(5);
   CollisionTally tally;
-  const double dt = 5e-5;  // about two collisions per step: the updates inside a step hardly matter
-  const int steps = 40000;
-  long long collisions = 0, candidates = 0, violations = 0;
+  // About 0.25 collisions per step: the velocity updates inside a step (a cold disk struck by a hot
+  // one collides more often afterwards) stay below 0.3% (at 1.3 per step they were +1%).
+  const double dt = 1e-5;
+  const int steps = 200000;
+  long long collisions = 0, candidates = 0, violations = 0, band_cells = 0, cell_steps = 0;
   for (int k = 0; k < steps; ++k) {
     ParticleArrays copy = s.p;  // frozen: every step starts from the same state
     tally.clear();
     collider.collide(copy, s.grid, s.occ, s.density, s.area, s.weight, dt, rng, tally);
     collisions += tally.collisions, candidates += tally.candidates, violations += tally.violations;
+    band_cells += tally.band_cells;
+    for (int c : s.occ.count) cell_steps += c > 0;
   }
   CHECK(violations <= 1e-4 * candidates);
+  // Both draws of the collider take part: bands in the cluster's thin rows, uniform in the gas.
+  CHECK(band_cells > 0);
+  CHECK(band_cells < cell_steps);
   // Simulated disks stand for `weight` real disks; n is the real density: the simulated disks'
   // collision count is the real rate of the simulated disks.
   const double expected = enskog_rate(s, collider.chi()) * dt * steps;
