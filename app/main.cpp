@@ -21,7 +21,9 @@
 #include "core/units.hpp"
 #include "core/value_range.hpp"
 #include "core/xyz_snapshot.hpp"
+#include "dsmc/solve.hpp"
 #include "particles/memory_estimate.hpp"
+#include "particles/solve.hpp"
 #include "build_info.hpp"
 
 using namespace vgas;
@@ -235,6 +237,9 @@ int run_vgas(int argc, char** argv) {
       fmt::print("  {:<26} about {:.3g} MiB ({:.3g} grid cells, {} disks)\n", "memory, particle level", memory.bytes / 1048576.0,
                  memory.cells, scene.disk_count());
       particles::refuse_if_too_large(scene);
+      // A law a level is not compiled for is refused here, naming the key, not inside a run.
+      particles::refuse_unusable_laws(scene);
+      dsmc::refuse_unusable_laws(scene);
       return 0;
     }
     if (*run) {

@@ -108,7 +108,7 @@ int run_lammps(const BenchOptions& o) {
   fs::create_directories(dir);
   const std::string input = dir + "/in.vgas";
   const std::string lmp = o.input_only ? std::string() : find_lammps();
-  const double r_scene = std::get<ConstantRestitution>(scene.restitution).r;
+  const double r_scene = scene.restitution.get_if<ConstantRestitution>()->r;  // lammps_case refused any other law
   double damping = r_scene;
   if (!lmp.empty()) {
     damping = calibrate_damping(lmp, dir, scene, r_scene);

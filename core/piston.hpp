@@ -1,73 +1,17 @@
 #pragma once
-// Piston waveforms (PHYSICS.md §1). Position z_p(t), velocity, acceleration, and for the parabolic
-// waveform the piecewise-constant-acceleration segments that make the particle engine exact.
-#include <cmath>
-#include <numbers>
+// Piston waveforms (PHYSICS.md §1): one file per waveform (core/piston_<name>.hpp), each carrying
+// its scene key, position, velocity, acceleration, maximum speed and acceleration, the times where
+// its acceleration jumps (`next_switch`) and its phase convention (`lowest_phase`: the fraction of a
+// period after t = 0 at which the piston is lowest, phase 0 of every measurement). This is the one
+// registration place: the variant below lists them, scene_io accepts their keys.
+#include <string>
 #include <variant>
+#include <vector>
+
+#include "core/piston_parabolic.hpp"
+#include "core/piston_sine.hpp"
 
 namespace vgas {
-
-// Two parabolas joined: the piston velocity is a triangle wave, |a_p| = 16 A f^2, max|v_p| = 4 A f.
-struct ParabolicPiston {
-  double stroke = 0.025;    // A, peak to peak (m)
-  double frequency = 30.0;  // f (Hz)
-
-  double period() const { return 1.0 / frequency; }
-  double t0() const { return 0.25 / frequency; }
-  double max_speed() const { return 4.0 * stroke * frequency; }
-  double max_acceleration() const { return 16.0 * stroke * frequency * frequency; }
-
-  // Phase time in [-t0, 3 t0). The remainder of t + t0 by the period, computed as x - k tau with one
-  // fused multiply-add: the remainder is representable, so this is exact (bit for bit what fmod
-  // gives for x >= 0) at a tenth of fmod's cost; the corrections catch a rounded quotient.
-  double reduced(double t) const {
-    const double tau = period(), s = t0();
-    const double x = t + s;
-    double u = std::fma(-std::floor(x / tau), tau, x);
-    if (u < 0) u += tau;
-    else if (u >= tau) u -= tau;
-    return u - s;
-  }
-  double position(double t) const {
-    const double u = reduced(t), s = t0();
-    if (u <= s) return 0.5 * stroke * (u * u / (s * s) - 1.0);
-    const double w = u - 2.0 * s;
-    return 0.5 * stroke * (1.0 - w * w / (s * s));
-  }
-  double velocity(double t) const {
-    const double u = reduced(t), s = t0();
-    if (u <= s) return stroke * u / (s * s);
-    return -stroke * (u - 2.0 * s) / (s * s);
-  }
-  double acceleration(double t) const {
-    const double u = reduced(t), s = t0();
-    return (u < s ? 1.0 : -1.0) * stroke / (s * s);
-  }
-  // The first time strictly after t at which the acceleration changes sign (u = t0 or u = 3t0).
-  // Switches sit at odd multiples of t0; an integer index keeps this strictly after t even when t is
-  // itself a (rounded) switch time, where the fmod in reduced() can land on either side.
-  double next_switch(double t) const {
-    const double s = t0();
-    double k = std::floor((t + s) / (2.0 * s));  // segment [(2k-1) t0, (2k+1) t0] holds t
-    while ((2.0 * k + 1.0) * s <= t) k += 1.0;
-    while ((2.0 * k - 1.0) * s > t) k -= 1.0;
-    return (2.0 * k + 1.0) * s;
-  }
-};
-
-// z_p = (A/2) sin(2 pi f t); max|v_p| = pi A f.
-struct SinePiston {
-  double stroke = 0.025;
-  double frequency = 30.0;
-
-  double period() const { return 1.0 / frequency; }
-  double omega() const { return 2.0 * std::numbers::pi * frequency; }
-  double max_speed() const { return std::numbers::pi * stroke * frequency; }
-  double max_acceleration() const { return 0.5 * stroke * omega() * omega(); }
-  double position(double t) const { return 0.5 * stroke * std::sin(omega() * t); }
-  double velocity(double t) const { return 0.5 * stroke * omega() * std::cos(omega() * t); }
-  double acceleration(double t) const { return -0.5 * stroke * omega() * omega() * std::sin(omega() * t); }
-};
 
 using PistonMotion = std::variant<ParabolicPiston, SinePiston>;
 
@@ -83,8 +27,40 @@ inline double piston_acceleration(const PistonMotion& p, double t) {
 inline double piston_max_speed(const PistonMotion& p) {
   return std::visit([](const auto& w) { return w.max_speed(); }, p);
 }
+inline double piston_max_acceleration(const PistonMotion& p) {
+  return std::visit([](const auto& w) { return w.max_acceleration(); }, p);
+}
 inline double piston_period(const PistonMotion& p) {
   return std::visit([](const auto& w) { return w.period(); }, p);
+}
+// The first time strictly after t at which the acceleration jumps (infinity for a smooth waveform).
+inline double piston_next_switch(const PistonMotion& p, double t) {
+  return std::visit([t](const auto& w) { return w.next_switch(t); }, p);
+}
+// The phase convention, written once per waveform: phase 0 = piston lowest, at this fraction of a
+// period after t = 0, and at this time in the first period.
+inline double piston_lowest_phase(const PistonMotion& p) {
+  return std::visit([](const auto& w) { return w.lowest_phase; }, p);
+}
+inline double piston_lowest_time(const PistonMotion& p) {
+  return std::visit([](const auto& w) { return w.lowest_phase * w.period(); }, p);
+}
+inline std::string waveform_key(const PistonMotion& p) {
+  return std::visit([](const auto& w) { return std::string(w.key); }, p);
+}
+
+// The waveforms a scene may name, and the one a key names (stroke A, frequency f).
+inline std::vector<std::string> waveform_keys() {
+  std::vector<std::string> out;
+  [&]<class... W>(std::variant<W...>*) { (out.push_back(W::key), ...); }(static_cast<PistonMotion*>(nullptr));
+  return out;
+}
+inline PistonMotion make_piston(const std::string& key, double stroke, double frequency) {
+  PistonMotion out = ParabolicPiston{stroke, frequency};
+  [&]<class... W>(std::variant<W...>*) {
+    ((key == W::key ? void(out = W{stroke, frequency}) : void()), ...);
+  }(static_cast<PistonMotion*>(nullptr));
+  return out;
 }
 
 }  // namespace vgas

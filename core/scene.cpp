@@ -16,8 +16,7 @@ double Scene::lid_gap() const { return box.height ? *box.height : bed_height() +
 double Scene::lid_height() const { return 0.5 * piston.stroke + lid_gap(); }
 
 PistonMotion Scene::piston_motion() const {
-  if (piston.waveform == Waveform::sine) return SinePiston{piston.stroke, piston.frequency};
-  return ParabolicPiston{piston.stroke, piston.frequency};
+  return make_piston(piston.waveform, piston.stroke, piston.frequency);
 }
 bool Scene::hydro_resolves_cycle() const {
   if (hydro.model != HydroSpec::Model::automatic) return hydro.model == HydroSpec::Model::cycle;
@@ -27,7 +26,7 @@ bool Scene::hydro_resolves_cycle() const {
 double Scene::piston_speed() const { return piston_max_speed(piston_motion()); }
 
 double Scene::reduced_acceleration() const {
-  const double amax = std::visit([](const auto& p) { return p.max_acceleration(); }, piston_motion());
+  const double amax = piston_max_acceleration(piston_motion());
   const double g = gravity_g();
   return g > 0 ? amax / g : std::numeric_limits<double>::infinity();
 }
@@ -47,8 +46,7 @@ double Scene::knudsen_estimate() const {
 
 double Scene::piston_phase(double t) const {
   const double tau = period();
-  // Parabolic: lowest at t = 0. Sine: lowest at t = 3 tau / 4.
-  const double shift = piston.waveform == Waveform::sine ? 0.75 * tau : 0.0;
+  const double shift = piston_lowest_time(piston_motion());  // the waveform's phase convention
   double u = std::fmod(t - shift, tau) / tau;
   if (u < 0) u += 1.0;
   if (u >= 1.0) u = 0.0;
@@ -56,7 +54,7 @@ double Scene::piston_phase(double t) const {
 }
 
 double Scene::movie_frame_time(int k) const {
-  const double start = run.transient + (piston.waveform == Waveform::sine ? 0.75 : 0.0);
+  const double start = run.transient + piston_lowest_phase(piston_motion());
   return (start + static_cast<double>(k) / measure.movie_frames) * period();
 }
 

@@ -23,12 +23,10 @@ struct GrainSpec {
   double layers = 1.0;      // n = N d / L
 };
 
-enum class Waveform { parabolic, sine };
-
 struct PistonSpec {
   double stroke = 0.025;    // A, peak to peak (m); 0 = piston at rest
   double frequency = 30.0;  // f (Hz); also the cycle used for time averages when A = 0
-  Waveform waveform = Waveform::parabolic;
+  std::string waveform = ParabolicPiston::key;  // a key of core/piston.hpp's waveforms
 };
 
 struct GravitySpec {

@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -109,25 +110,40 @@ class TableReader {
   std::set<std::string> used_;
 };
 
-RestitutionLaw read_law(TableReader& t) {
-  const std::string law = t.word("law", "velocity-dependent", {"velocity-dependent", "constant"});
-  RestitutionLaw out;
-  if (law == "constant") {
-    out = ConstantRestitution{t.number("r", 0.95, 0, 1, true, false, "0 < r <= 1")};
-  } else {
-    out = VelocityDependentRestitution{t.number("r0", 0.95, 0, 1, true, false, "0 < r0 <= 1"),
-                                       t.number("v0", 0.3, 0, 1e6, true, false, "v0 > 0 (m/s)")};
+// A [restitution] or [wall_restitution] section: `law` picks an entry of the catalogue, whose
+// parameters are read and range-checked here; a parameter of another law is named as such.
+RestitutionLaw read_law(TableReader& t, const LawCatalog& laws) {
+  const LawEntry& law = *laws.find(t.word("law", laws.fallback, laws.keys()));
+  std::vector<std::string> own{"law"};
+  for (const auto& p : law.parameters) own.push_back(p.key);
+  std::string own_text;
+  for (std::size_t k = 1; k < own.size(); ++k) own_text += (k > 1 ? ", " : "") + own[k];
+  std::vector<double> values;
+  for (const auto& p : law.parameters)
+    values.push_back(t.number(p.key, p.fallback, p.range.lo, p.range.hi, p.range.lo_open, p.range.hi_open, p.range.text));
+  for (const auto& other : laws.laws) {
+    if (other.key == law.key) continue;
+    std::vector<std::string> foreign;
+    for (const auto& p : other.parameters)
+      if (t.has(p.key) && !law.has(p.key)) foreign.push_back(p.key);
+    if (foreign.empty()) continue;
+    std::string names;
+    for (const auto& p : other.parameters)
+      if (!law.has(p.key)) names += (names.empty() ? "" : " and ") + p.key;
+    t.fail(foreign.front(), nullptr,
+           fmt::format("{} belong{} to law = \"{}\"; allowed with law = \"{}\": {}", names,
+                       names.find(" and ") == std::string::npos ? "s" : "", other.key, law.key,
+                       own_text.empty() ? std::string("(no parameters)") : own_text));
   }
-  for (const char* key : {"r0", "v0"})
-    if (law == "constant" && t.has(key))
-      t.fail(key, nullptr, "r0 and v0 belong to law = \"velocity-dependent\"; allowed with law = \"constant\": r");
-  if (law != "constant" && t.has("r"))
-    t.fail("r", nullptr, "r belongs to law = \"constant\"; allowed with law = \"velocity-dependent\": r0, v0");
-  t.reject_unknown({"law", "r", "r0", "v0"});
-  return out;
+  std::vector<std::string> known{"law"};
+  for (const auto& other : laws.laws)
+    for (const auto& p : other.parameters)
+      if (std::find(known.begin(), known.end(), p.key) == known.end()) known.push_back(p.key);
+  t.reject_unknown(known);
+  return law.make(values);
 }
 
-void apply_override(toml::table& root, const std::string& assignment) {
+void apply_override(toml::table& root, const std::string& assignment, const LawCatalog& laws) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError("--set", assignment, "expected KEY=VALUE, e.g. piston.frequency=20");
@@ -166,24 +182,26 @@ void apply_override(toml::table& root, const std::string& assignment) {
   // law (e.g. --set restitution.law=constant on a file with r0 and v0); override nodes have no line.
   if (parts.back() == "law") {
     const auto* law = t->get_as<std::string>("law");
-    const bool constant = law && law->get() == "constant";
-    for (const char* other : constant ? std::vector<const char*>{"r0", "v0"} : std::vector<const char*>{"r"}) {
-      const toml::node* n = t->get(other);
-      if (n && n->source().begin.line > 0) t->erase(other);
-    }
+    const LawEntry* chosen = law ? laws.find(law->get()) : nullptr;
+    for (const auto& other : laws.laws)
+      for (const auto& p : other.parameters) {
+        const toml::node* n = t->get(p.key);
+        if (chosen && !chosen->has(p.key) && n && n->source().begin.line > 0) t->erase(p.key);
+      }
   }
 }
 
 }  // namespace
 
-static Scene read_scene(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
+static Scene read_scene(const std::string& text, const std::string& source, const std::vector<std::string>& overrides,
+                        const LawCatalog& laws) {
   toml::table root;
   try {
     root = toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     throw InputError(source, "", std::string(e.description()), static_cast<int>(e.source().begin.line));
   }
-  for (auto& o : overrides) apply_override(root, o);
+  for (auto& o : overrides) apply_override(root, o, laws);
 
   Scene s;
   s.source_file = source;
@@ -209,16 +227,15 @@ static Scene read_scene(const std::string& text, const std::string& source, cons
     s.piston.stroke = t->number("stroke", s.piston.stroke, 0, inf, false, false, "stroke >= 0 (m; 0 = at rest)");
     // Up to ultrasound; beyond, a level's cycle counts and time steps lose their meaning [choice].
     s.piston.frequency = t->number("frequency", s.piston.frequency, 0, 1e6, true, false, "frequency > 0 and <= 1e6 (Hz)");
-    s.piston.waveform =
-        t->word("waveform", "parabolic", {"parabolic", "sine"}) == "sine" ? Waveform::sine : Waveform::parabolic;
+    s.piston.waveform = t->word("waveform", ParabolicPiston::key, waveform_keys());
     t->reject_unknown({"stroke", "frequency", "waveform"});
   }
   if (auto t = top.sub("gravity")) {
     s.gravity = GravitySpec{t->number("g", 9.8, 0, inf, false, false, "g >= 0 (m/s^2)")};
     t->reject_unknown({"g"});
   }
-  if (auto t = top.sub("restitution")) s.restitution = read_law(*t);
-  if (auto t = top.sub("wall_restitution")) s.wall_restitution = read_law(*t);
+  if (auto t = top.sub("restitution")) s.restitution = read_law(*t, laws);
+  if (auto t = top.sub("wall_restitution")) s.wall_restitution = read_law(*t, laws);
   if (auto t = top.sub("rotation")) {
     RotationSpec r;
     r.tangential = t->number("tangential", r.tangential, -1, 1, false, false, "-1 <= tangential <= 1");
@@ -358,9 +375,10 @@ static bool overridden(const std::vector<std::string>& overrides, const std::str
   return false;
 }
 
-Scene parse_scene(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
+Scene parse_scene(const std::string& text, const std::string& source, const std::vector<std::string>& overrides,
+                  const LawCatalog& laws) {
   try {
-    return read_scene(text, source, overrides);
+    return read_scene(text, source, overrides, laws);
   } catch (const InputError& e) {
     // A value that came from --set is blamed on --set: the file may not even mention the key.
     if (e.file() == source && !e.key().empty() && overridden(overrides, e.key())) throw InputError("--set", e.key(), e.problem());
@@ -405,15 +423,15 @@ Scene default_scene(const std::vector<std::string>& overrides) {
 nlohmann::json scene_to_json(const Scene& s) {
   using nlohmann::json;
   auto law_json = [](const RestitutionLaw& law) {
-    if (auto c = std::get_if<ConstantRestitution>(&law)) return json{{"law", "constant"}, {"r", c->r}};
-    auto v = std::get<VelocityDependentRestitution>(law);
-    return json{{"law", "velocity-dependent"}, {"r0", v.r0}, {"v0", v.v0}};
+    json j{{"law", std::string(law.key())}};
+    for (const auto& [key, value] : law.parameters()) j[key] = value;
+    return j;
   };
   json j;
   j["box"] = {{"width", s.box.width}, {"gap", s.lid_gap() - s.bed_height()}, {"height", s.lid_gap()}};
   j["grains"] = {{"diameter", s.grains.diameter}, {"mass", s.grains.mass}, {"layers", s.grains.layers}};
   j["piston"] = {{"stroke", s.piston.stroke}, {"frequency", s.piston.frequency},
-                 {"waveform", s.piston.waveform == Waveform::sine ? "sine" : "parabolic"}};
+                 {"waveform", s.piston.waveform}};
   if (s.gravity) j["gravity"] = {{"g", s.gravity->g}};
   j["restitution"] = law_json(s.restitution);
   if (s.wall_restitution) j["wall_restitution"] = law_json(*s.wall_restitution);
@@ -448,7 +466,7 @@ std::string describe_scene(const Scene& s) {
   line("lid gap h", fmt::format("{:.4g} m above the piston's top (h - h0 = {:.4g} m)", s.lid_gap(), s.lid_gap() - s.bed_height()));
   line("lid height z_lid", fmt::format("{:.4g} m", s.lid_height()));
   line("area fraction", fmt::format("{:.4f} (N pi d^2/4 over L z_lid)", s.area_fraction()));
-  line("piston", fmt::format("{} waveform, A = {:g} m, f = {:g} Hz", s.piston.waveform == Waveform::sine ? "sine" : "parabolic",
+  line("piston", fmt::format("{} waveform, A = {:g} m, f = {:g} Hz", s.piston.waveform,
                              s.piston.stroke, s.piston.frequency));
   line("max piston speed V", fmt::format("{:.4g} m/s", s.piston_speed()));
   line("Gamma = a_max / g", std::isfinite(s.reduced_acceleration()) ? fmt::format("{:.4g}", s.reduced_acceleration())
@@ -456,13 +474,8 @@ std::string describe_scene(const Scene& s) {
   line("Knudsen (estimate)", fmt::format("{:.3g} (mean free path at mean density / z_lid)", s.knudsen_estimate()));
   out += "effects:\n";
   line("gravity", s.gravity ? fmt::format("on, g = {:g} m/s^2", s.gravity->g) : "off");
-  auto law_text = [](const RestitutionLaw& law) {
-    if (auto c = std::get_if<ConstantRestitution>(&law)) return fmt::format("constant r = {:g}", c->r);
-    auto v = std::get<VelocityDependentRestitution>(law);
-    return fmt::format("r(v), r0 = {:g}, v0 = {:g} m/s", v.r0, v.v0);
-  };
-  line("restitution (disks)", law_text(s.restitution));
-  line("restitution (walls)", s.wall_restitution ? law_text(*s.wall_restitution) : "same as disks");
+  line("restitution (disks)", s.restitution.describe());
+  line("restitution (walls)", s.wall_restitution ? s.wall_restitution->describe() : "same as disks");
   line("rotation", s.rotation ? fmt::format("on, r_t = {:g}, q = {:g}", s.rotation->tangential, s.rotation->inertia) : "off");
   line("TC model", s.tc ? fmt::format("on, t_c = {:g} s", s.tc->time) : "off");
   line("profiles", s.measure.profiles ? fmt::format("{} bins, {} phase bins", s.measure.profiles->bins,

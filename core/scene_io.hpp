@@ -12,8 +12,9 @@ namespace vgas {
 // `overrides` are "section.key=value" strings (the CLI's --set), applied on top of the file and
 // validated like it; value is TOML (a number, "string", true, { inline = 1 }) or a bare word.
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+// `laws` are the restitution laws a scene may name (a test extends the built-in list).
 Scene parse_scene(const std::string& toml_text, const std::string& source_name,
-                  const std::vector<std::string>& overrides = {});
+                  const std::vector<std::string>& overrides = {}, const LawCatalog& laws = builtin_law_catalog());
 // An InputError about a value of a loaded scene found after loading (e.g. a level's memory
 // estimate): blamed on --set when an override gave `key` its value, else on the scene's file.
 [[noreturn]] void throw_scene_error(const Scene& scene, const std::string& key, const std::string& problem);

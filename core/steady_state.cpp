@@ -5,11 +5,9 @@
 namespace vgas {
 namespace {
 
-// Constant r = 1 is elastic; r(v) always dissipates above v0 (r = r0 (v/v0)^(-1/4) < 1).
-bool elastic(const RestitutionLaw& law) {
-  const auto* constant = std::get_if<ConstantRestitution>(&law);
-  return constant && constant->r == 1.0;
-}
+// Constant r = 1 is elastic; a law that depends on v is taken to dissipate (r(v) of the paper does
+// above v0: r = r0 (v/v0)^(-1/4) < 1).
+bool elastic(const RestitutionLaw& law) { return law.constant() && law(1.0) == 1.0; }
 
 }  // namespace
 

@@ -40,6 +40,7 @@ struct CollisionTally {
 template <class Law, bool Spin>
 class EnskogCollider {
  public:
+  static constexpr bool spin = Spin;
   EnskogCollider(double diameter, double mass, Law law, RoughParams rough = {-1.0, 0.5, 0.0})
       : d_(diameter), m_(mass), law_(law), rough_(rough) {
     rough_.radius = 0.5 * diameter;

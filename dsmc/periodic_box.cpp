@@ -15,20 +15,16 @@ std::vector<double> uniform_edges(double lo, double hi, int rows) {
   return e;
 }
 
-using AnyCollider =
-    std::variant<EnskogCollider<ConstantRestitution, false>, EnskogCollider<VelocityDependentRestitution, false>,
-                 EnskogCollider<ConstantRestitution, true>, EnskogCollider<VelocityDependentRestitution, true>>;
-
-AnyCollider make_collider(const PeriodicBoxSpec& s) {
+PeriodicBox::AnyCollider make_collider(const PeriodicBoxSpec& s) {
   const RoughParams rough{s.rotation ? s.rotation->tangential : -1.0, s.rotation ? s.rotation->inertia : 0.5,
                           0.5 * s.diameter};
-  if (auto c = std::get_if<ConstantRestitution>(&s.law)) {
-    if (s.rotation) return EnskogCollider<ConstantRestitution, true>(s.diameter, s.mass, *c, rough);
-    return EnskogCollider<ConstantRestitution, false>(s.diameter, s.mass, *c, rough);
-  }
-  const auto v = std::get<VelocityDependentRestitution>(s.law);
-  if (s.rotation) return EnskogCollider<VelocityDependentRestitution, true>(s.diameter, s.mass, v, rough);
-  return EnskogCollider<VelocityDependentRestitution, false>(s.diameter, s.mass, v, rough);
+  return std::visit(
+      [&](const auto& law) -> PeriodicBox::AnyCollider {
+        using Law = std::decay_t<decltype(law)>;
+        if (s.rotation) return EnskogCollider<Law, true>(s.diameter, s.mass, law, rough);
+        return EnskogCollider<Law, false>(s.diameter, s.mass, law, rough);
+      },
+      BuiltinLaws::to_variant(s.law));
 }
 
 }  // namespace
@@ -105,8 +101,7 @@ void PeriodicBox::advance(double dt, int steps) {
 
 template <class Collider>
 void PeriodicBox::run(Collider& collider, double dt, int steps) {
-  constexpr bool spin = std::is_same_v<Collider, EnskogCollider<ConstantRestitution, true>> ||
-                        std::is_same_v<Collider, EnskogCollider<VelocityDependentRestitution, true>>;
+  constexpr bool spin = Collider::spin;
   const double L = spec_.width, H = spec_.height;
   const double weight = density_ * L * H / static_cast<double>(p_.size());  // real disks per simulated disk
   const double cell_area = grid_.column_width() * (H / grid_.rows());

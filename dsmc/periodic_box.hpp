@@ -29,8 +29,17 @@ struct PeriodicBoxSpec {
   bool stream = true;                // move the disks (off: a purely homogeneous collision process)
 };
 
+// One collider per (law of the list, spin on/off), chosen once per box.
+template <class Laws>
+struct ColliderVariant;
+template <class... Laws>
+struct ColliderVariant<LawList<Laws...>> {
+  using type = std::variant<EnskogCollider<Laws, false>..., EnskogCollider<Laws, true>...>;
+};
+
 class PeriodicBox {
  public:
+  using AnyCollider = ColliderVariant<BuiltinLaws>::type;
   explicit PeriodicBox(const PeriodicBoxSpec& spec);
 
   void advance(double dt, int steps);
@@ -61,9 +70,7 @@ class PeriodicBox {
   CollisionTally tally_;
   double time_ = 0;
   long long steps_ = 0;
-  std::variant<EnskogCollider<ConstantRestitution, false>, EnskogCollider<VelocityDependentRestitution, false>,
-               EnskogCollider<ConstantRestitution, true>, EnskogCollider<VelocityDependentRestitution, true>>
-      collider_;
+  AnyCollider collider_;
 };
 
 }  // namespace vgas::dsmc

@@ -1,13 +1,17 @@
 #include "dsmc/solve.hpp"
 
+#include "core/level_laws.hpp"
 #include "core/steady_state.hpp"
 #include "dsmc/vibrated_box.hpp"
 
 namespace vgas::dsmc {
 
+void refuse_unusable_laws(const Scene& scene) { refuse_uncompiled_laws<BuiltinLaws>(scene, "DSMC"); }
+
 // Single-threaded per run (RunControl::threads is not used): the result depends only on the
 // scene's seed; scans parallelise over points.
 Result solve(const Scene& scene, const RunControl& control, Progress& progress) {
+  refuse_unusable_laws(scene);
   VibratedBox box(scene, control, progress);
   Result r = box.run();
   flag_if_no_steady_state(scene, r);

@@ -330,7 +330,7 @@ Result VibratedBox::run() {
     if (gravity) return spin ? run_with<true, Law, true>(law) : run_with<true, Law, false>(law);
     return spin ? run_with<false, Law, true>(law) : run_with<false, Law, false>(law);
   };
-  return std::visit(go, scene_.restitution);
+  return std::visit(go, BuiltinLaws::to_variant(scene_.restitution));
 }
 
 void VibratedBox::finish(Result& out) {

@@ -18,7 +18,7 @@ struct WallBounceResult {
 };
 
 // normal_z = +1 (piston) or -1 (lid); u = the wall's velocity (along z).
-inline WallBounceResult bounce_off_wall(const RestitutionLaw& law, const std::optional<RotationSpec>& rotation,
+inline WallBounceResult bounce_off_wall(const BuiltinLaws::variant& law, const std::optional<RotationSpec>& rotation,
                                         double diameter, double mass, double normal_z, double u, double& vx,
                                         double& vz, double* spin) {
   const double gn = (vz - u) * normal_z;  // < 0 when approaching

@@ -29,7 +29,7 @@ class WallStreamer {
  public:
   WallStreamer(const Scene& scene)
       : piston_(scene.piston_motion()),
-        law_(scene.wall_law()),
+        law_(BuiltinLaws::to_variant(scene.wall_law())),
         rotation_(scene.rotation),
         g_(scene.gravity_g()),
         radius_(0.5 * scene.grains.diameter),
@@ -56,7 +56,7 @@ class WallStreamer {
   }
 
   PistonMotion piston_;
-  RestitutionLaw law_;
+  BuiltinLaws::variant law_;  // the concrete law: one visit per bounce, r(v) inlined
   std::optional<RotationSpec> rotation_;
   double g_, radius_, diameter_, mass_, z_lid_, width_, a_max_;
   bool moving_;

@@ -191,7 +191,8 @@ CycleTotals CycleIntegrator::advance(double t0, double t1, std::vector<double>& 
                                      const std::vector<double>& sample_times, const Sampler& sample) {
   CycleTotals totals;
   void* cv = s_->cvode;
-  const auto* parabolic = std::get_if<ParabolicPiston>(&model_.piston());
+  const PistonMotion& piston = model_.piston();
+  const bool moves = piston_max_speed(piston) > 0;
   const double eps = 1e-12 * (t1 - t0);
   std::size_t next = std::upper_bound(sample_times.begin(), sample_times.end(), t0) - sample_times.begin();
   contact = settle_contacts(t0, y, contact);
@@ -202,8 +203,9 @@ CycleTotals CycleIntegrator::advance(double t0, double t1, std::vector<double>& 
   double* yv = N_VGetArrayPointer(s_->y);
   while (t < t1 - eps) {
     double stop = t1;
-    // The parabolic piston's acceleration jumps: only a gas in contact feels it.
-    if (parabolic && contact.piston && parabolic->stroke > 0) stop = std::min(stop, parabolic->next_switch(t + eps));
+    // Where the piston's acceleration jumps (the parabolic waveform's switches): only a gas in
+    // contact feels it.
+    if (moves && contact.piston) stop = std::min(stop, piston_next_switch(piston, t + eps));
     sundials_check(CVodeSetStopTime(cv, stop), "CVodeSetStopTime");
     const bool to_sample = next < sample_times.size() && sample_times[next] <= stop;
     const double target = to_sample ? sample_times[next] : stop;

@@ -16,8 +16,7 @@
 namespace vgas::hydro {
 
 double phase_zero_time(const Scene& scene) {
-  // Scene::piston_phase: the parabolic piston is lowest at t = 0, the sine piston at 3/4 period.
-  return scene.piston.waveform == Waveform::sine ? 0.75 * scene.period() : 0.0;
+  return piston_lowest_time(scene.piston_motion());  // the waveform's phase convention
 }
 
 namespace {

@@ -4,8 +4,10 @@
 //   1 + e_p(T)  = sqrt(2/pi) int_0^inf x^2 e^{-x^2/2} (1 + r(s x)) dx
 // with s the speed scale of the impacts: s^2 = 2T/m for disk pairs (relative speed, Rayleigh with
 // s^2 = 2T/m), s^2 = T/m for a disk on a wall at rest (then D and Delta I of the lid follow, see
-// wall_flux.hpp). The integrals are split at the kink x0 = v0/s (GSL) and tabulated in ln T; a
-// constant r is the exact special case eps = 1 - r^2, e_p = r, with no table and no quadrature.
+// wall_flux.hpp). A law's closed forms are used where it has them (a constant r: eps = 1 - r^2,
+// e_p = r, no table, no quadrature); otherwise the integrals are split at the law's kinks (x0 = v0/s
+// for r(v)), done by GSL and tabulated in ln T. Any law of core/restitution_laws.hpp, or a law a test
+// defines, works here through RestitutionLaw's interface.
 #include <memory>
 #include <optional>
 
@@ -22,7 +24,7 @@ double rayleigh_pressure_factor(const RestitutionLaw& law, double speed, double 
 // The viscoelastic limit eps ~ 2.2432 (1 - r0) (s/v0)^(1/5) (s << v0), PHYSICS.md §4.
 double viscoelastic_inelasticity(const VelocityDependentRestitution& law, double speed);
 
-// eps and 1 + e_p tabulated in ln(s^2) for one r(v) law: shared by the disk pairs (s^2 = 2T/m)
+// eps and 1 + e_p tabulated in ln(s^2) for one law that depends on v: shared by the disk pairs (s^2 = 2T/m)
 // and the walls (s^2 = T/m) when they obey the same law, so the quadrature is done once (by fixed
 // Gauss–Legendre panels split at the kink; the adaptive functions above are the reference).
 struct RayleighTables {

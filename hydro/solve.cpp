@@ -87,7 +87,7 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
   }
 
   const GranularGas gas(scene.grains.mass, scene.grains.diameter, scene.restitution, scene.hydro.sonine);
-  PistonWall piston(scene.wall_law(), scene.piston.waveform, scene.piston_speed(), scene.grains.mass);
+  PistonWall piston(scene.wall_law(), scene.piston_motion(), scene.grains.mass);
   // The walls share the disks' r(v) tables unless [wall_restitution] gives them another law.
   LidWall lid = scene.wall_restitution ? LidWall(*scene.wall_restitution, scene.grains.mass)
                                        : LidWall(gas.restitution(), scene.grains.mass);

@@ -20,17 +20,18 @@ struct PistonPowerPerDensity {
   double work = 0, loss = 0;
   double net() const { return work - loss; }
 };
-PistonPowerPerDensity piston_power_per_density(const RestitutionLaw& wall_law, Waveform waveform, double V,
+// V = the waveform's maximum speed; the waveform's velocity over a cycle sets the kernels.
+PistonPowerPerDensity piston_power_per_density(const RestitutionLaw& wall_law, const PistonMotion& piston,
                                                double mass, double T);  // adaptive (the reference)
 // The same by fixed Gauss–Legendre panels between the breaks (for the table); gl_table is a
 // gsl_integration_glfixed_table*.
-PistonPowerPerDensity piston_power_gauss_legendre(const RestitutionLaw& wall_law, Waveform waveform, double V,
+PistonPowerPerDensity piston_power_gauss_legendre(const RestitutionLaw& wall_law, const PistonMotion& piston,
                                                   double mass, double T, const void* gl_table);
 
 // The vibrating bottom wall, time averaged: power into the gas <Pi>(n_w, T_w), tabulated in ln T.
 class PistonWall {
  public:
-  PistonWall(const RestitutionLaw& wall_law, Waveform waveform, double V, double mass);
+  PistonWall(const RestitutionLaw& wall_law, const PistonMotion& piston, double mass);
   double power_into_gas(double n, double T) const { return n * per_density(T).net(); }
   PistonPowerPerDensity per_density(double T) const;
   double max_speed() const { return V_; }

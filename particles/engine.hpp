@@ -237,8 +237,8 @@ Engine<E>::Engine(const Scene& scene, const RunControl& control, Progress& progr
       flight_{scene.gravity_g()},
       motion_(scene.piston_motion()),
       piston_moves_(scene.piston.stroke > 0),
-      disk_law_(std::get<typename E::disk_law>(scene.restitution)),
-      wall_law_(std::get<typename E::wall_law>(scene.wall_law())),
+      disk_law_(*scene.restitution.get_if<typename E::disk_law>()),  // the dispatcher chose E from these
+      wall_law_(*scene.wall_law().get_if<typename E::wall_law>()),
       contact_tol2_(2.0 * contact_tolerance(d_) * d_),
       half_L_(0.5 * scene.box.width),
       grid_(scene.box.width, -0.5 * scene.piston.stroke, scene.lid_height(),

@@ -1,8 +1,8 @@
 #include <type_traits>
 #include <variant>
 
-#include "particles/engine.hpp"
 #include "particles/engine_entry.hpp"
+#include "particles/flight_policy.hpp"
 #include "particles/neighbour_choice.hpp"
 
 namespace vgas::particles {
@@ -13,15 +13,13 @@ Result run_selected_engine(const Scene& scene, const RunControl& control, Progre
   // A [gravity] section with g = 0 is a straight flight too: nothing to pay for.
   const Flight flight = scene.gravity_g() > 0 ? Flight(GravityFlight{scene.gravity_g()}) : Flight(StraightFlight{});
   const Switch rough = scene.rotation ? Switch(std::true_type{}) : Switch(std::false_type{});
-  const Switch tc = scene.tc ? Switch(std::true_type{}) : Switch(std::false_type{});
   const Switch lists = use_neighbour_lists(scene) ? Switch(std::true_type{}) : Switch(std::false_type{});
+  // TC and the restitution laws are chosen inside (particles/engine_laws.hpp).
   return std::visit(
-      [&](auto f, auto r, auto t, auto disk_law, auto wall_law, auto l) {
-        using E = Effects<decltype(f), decltype(r)::value, decltype(t)::value, decltype(disk_law), decltype(wall_law),
-                          decltype(l)::value>;
-        return run_engine<E>(scene, control, progress);
+      [&](auto f, auto r, auto l) {
+        return run_engines<decltype(f), decltype(r)::value, decltype(l)::value>(scene, control, progress);
       },
-      flight, rough, tc, scene.restitution, scene.wall_law(), lists);
+      flight, rough, lists);
 }
 
 }  // namespace vgas::particles

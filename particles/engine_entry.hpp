@@ -1,46 +1,24 @@
 #pragma once
-// Entry points of the engine: one explicit instantiation per combination of effects (compiled in
-// engine_<flight>_<spin>[_lists].cpp, eight files so that the build can use several cores), and the
-// dispatcher that picks the one a scene asks for.
+// Entry points of the engine: the engines of one flight policy, spin choice and neighbour structure
+// (compiled in engine_<flight>_<spin>[_lists].cpp, eight files so that the build can use several
+// cores), and the dispatcher that picks the one a scene asks for.
 #include "core/restitution.hpp"
 #include "core/solver.hpp"
 
 namespace vgas::particles {
 
-template <class Effects>
-Result run_engine(const Scene& scene, const RunControl& control, Progress& progress);
+// Runs the engine for the scene's TC choice and restitution laws (each law of BuiltinLaws, for the
+// disks and the walls): defined in particles/engine_laws.hpp, instantiated by the macro below.
+template <class Flight, bool Rough, bool Lists>
+Result run_engines(const Scene& scene, const RunControl& control, Progress& progress);
 
 // Chooses the instantiation from the scene (gravity, rotation, TC, the two restitution laws).
 Result run_selected_engine(const Scene& scene, const RunControl& control, Progress& progress);
 
 }  // namespace vgas::particles
 
-// Instantiates the eight (TC x disk law x wall law) engines of one flight policy, spin choice and
-// neighbour structure.
-#define VGAS_PARTICLES_INSTANTIATE(FLIGHT, ROUGH, LISTS)                                                     \
-  namespace vgas::particles {                                                                         \
-  template <class E>                                                                                  \
-  Result run_engine(const Scene& s, const RunControl& c, Progress& p) {                               \
-    return Engine<E>(s, c, p).run();                                                                  \
-  }                                                                                                   \
-  template Result run_engine<Effects<FLIGHT, ROUGH, false, ConstantRestitution, ConstantRestitution, LISTS>>( \
-      const Scene&, const RunControl&, Progress&);                                                    \
-  template Result run_engine<Effects<FLIGHT, ROUGH, false, ConstantRestitution,                        \
-                                     VelocityDependentRestitution, LISTS>>(const Scene&, const RunControl&,  \
-                                                                    Progress&);                       \
-  template Result run_engine<Effects<FLIGHT, ROUGH, false, VelocityDependentRestitution,               \
-                                     ConstantRestitution, LISTS>>(const Scene&, const RunControl&, Progress&); \
-  template Result run_engine<Effects<FLIGHT, ROUGH, false, VelocityDependentRestitution,               \
-                                     VelocityDependentRestitution, LISTS>>(const Scene&, const RunControl&,  \
-                                                                    Progress&);                       \
-  template Result run_engine<Effects<FLIGHT, ROUGH, true, ConstantRestitution, ConstantRestitution, LISTS>>(  \
-      const Scene&, const RunControl&, Progress&);                                                    \
-  template Result run_engine<Effects<FLIGHT, ROUGH, true, ConstantRestitution,                         \
-                                     VelocityDependentRestitution, LISTS>>(const Scene&, const RunControl&,  \
-                                                                    Progress&);                       \
-  template Result run_engine<Effects<FLIGHT, ROUGH, true, VelocityDependentRestitution,                \
-                                     ConstantRestitution, LISTS>>(const Scene&, const RunControl&, Progress&); \
-  template Result run_engine<Effects<FLIGHT, ROUGH, true, VelocityDependentRestitution,                \
-                                     VelocityDependentRestitution, LISTS>>(const Scene&, const RunControl&,  \
-                                                                    Progress&);                       \
-  }
+// Instantiates the (TC x disk law x wall law) engines of one flight policy, spin choice and
+// neighbour structure; the laws come from the one list in core/restitution_laws.hpp.
+#define VGAS_PARTICLES_INSTANTIATE(FLIGHT, ROUGH, LISTS)                                             \
+  template vgas::Result vgas::particles::run_engines<vgas::particles::FLIGHT, ROUGH, LISTS>(          \
+      const vgas::Scene&, const vgas::RunControl&, vgas::Progress&);

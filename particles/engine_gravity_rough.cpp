@@ -1,5 +1,4 @@
 // The engines with GravityFlight, rough (spinning) disks (one translation unit per policy pair).
-#include "particles/engine.hpp"
-#include "particles/engine_entry.hpp"
+#include "particles/engine_laws.hpp"
 
 VGAS_PARTICLES_INSTANTIATE(GravityFlight, true, false)

@@ -1,5 +1,4 @@
 // The engines with StraightFlight, smooth disks and neighbour lists (one translation unit per policy pair).
-#include "particles/engine.hpp"
-#include "particles/engine_entry.hpp"
+#include "particles/engine_laws.hpp"
 
 VGAS_PARTICLES_INSTANTIATE(StraightFlight, false, true)

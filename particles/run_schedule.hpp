@@ -28,8 +28,8 @@ class RunSchedule {
     if (s.measure.time_series) add(Trigger::series_sample, 0.0, s.measure.time_series->interval);
     if (s.measure.snapshots || s.measure.clustering) {
       const double phase = s.measure.snapshots ? s.measure.snapshots->phase : 0.0;
-      // Phase 0 = piston lowest: t = 0 for the parabolic waveform, 3 tau / 4 for the sine.
-      double offset = phase + (s.piston.waveform == Waveform::sine ? 0.75 : 0.0);
+      // Phase 0 = piston lowest, where the waveform says (core/piston.hpp).
+      double offset = phase + piston_lowest_phase(s.piston_motion());
       offset -= std::floor(offset);
       add(Trigger::phase_sample, offset * tau, tau);
     }

@@ -43,17 +43,17 @@ std::string restitution_probe_input(const Scene& s, const DemMaterial& material,
 
 LammpsCase lammps_case(const Scene& s, const DemMaterial& material, int transient_cycles, int measured_cycles,
                        double damping_input) {
-  if (!is_constant(s.restitution))
+  if (!s.restitution.get_if<ConstantRestitution>())
     throw_scene_error(s, "restitution.law", "the LAMMPS comparison needs law = \"constant\" (its damping gives one r)");
-  if (s.wall_restitution && !is_constant(*s.wall_restitution))
+  if (s.wall_restitution && !s.wall_restitution->get_if<ConstantRestitution>())
     throw_scene_error(s, "wall_restitution.law", "the LAMMPS comparison needs law = \"constant\"");
-  if (s.piston.waveform != Waveform::sine)
+  if (!std::holds_alternative<SinePiston>(s.piston_motion()))
     throw_scene_error(s, "piston.waveform", "the LAMMPS comparison needs waveform = \"sine\" (fix wall/gran wiggle is a sine)");
   if (s.rotation) throw_scene_error(s, "rotation", "the LAMMPS comparison is for smooth disks; remove [rotation]");
   if (s.tc) throw_scene_error(s, "tc", "the LAMMPS comparison has no TC model; remove [tc]");
   if (s.piston.stroke <= 0) throw_scene_error(s, "piston.stroke", "the LAMMPS comparison needs a moving piston (stroke > 0)");
-  const double r = std::get<ConstantRestitution>(s.restitution).r;
-  const double r_wall = std::get<ConstantRestitution>(s.wall_law()).r;
+  const double r = s.restitution.get_if<ConstantRestitution>()->r;
+  const double r_wall = s.wall_law().get_if<ConstantRestitution>()->r;
   if (r <= 0 || r >= 1 || r_wall <= 0 || r_wall >= 1)
     throw_scene_error(s, "restitution.r", "the LAMMPS comparison needs 0 < r < 1 (a damped contact)");
   if (r_wall != r)

@@ -231,3 +231,26 @@ TEST_CASE("the PistonMotion helpers dispatch to the waveform", "[piston]") {
   CHECK(piston_velocity(sine, 0.013) == SinePiston{0.02, 25}.velocity(0.013));
   CHECK(piston_acceleration(sine, 0.013) == SinePiston{0.02, 25}.acceleration(0.013));
 }
+
+TEST_CASE("each waveform carries its phase convention, switches and scene key", "[piston]") {
+  const PistonMotion para = ParabolicPiston{0.02, 25}, sine = SinePiston{0.02, 25};
+  // Phase 0 = piston lowest: where each waveform says, and nowhere else.
+  for (const PistonMotion& p : {para, sine}) {
+    const double t_low = piston_lowest_time(p);
+    CHECK(t_low == Approx(piston_lowest_phase(p) * piston_period(p)));
+    CHECK(piston_position(p, t_low) == Approx(-0.01).margin(1e-15));
+    CHECK(piston_velocity(p, t_low) == Approx(0.0).margin(1e-12));
+  }
+  CHECK(piston_lowest_time(sine) == Approx(0.75 * 0.04));
+  CHECK(piston_lowest_time(para) == 0.0);
+  // The parabolic acceleration jumps at odd multiples of t0; the sine never.
+  CHECK(piston_next_switch(para, 0.001) == Approx(0.01));
+  CHECK(std::isinf(piston_next_switch(sine, 0.001)));
+  // The keys a scene names, and the waveform a key builds.
+  CHECK(waveform_keys() == std::vector<std::string>{"parabolic", "sine"});
+  for (const std::string& key : waveform_keys()) {
+    const PistonMotion p = make_piston(key, 0.02, 25);
+    CHECK(waveform_key(p) == key);
+    CHECK(piston_period(p) == Approx(0.04));
+  }
+}

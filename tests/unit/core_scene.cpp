@@ -68,12 +68,13 @@ TEST_CASE("defaults are the paper's scene (PHYSICS.md §1)", "[scene]") {
   CHECK(s.piston.stroke == 0.025);
   CHECK(s.box.gap == 0.015);
   CHECK_FALSE(s.box.height.has_value());
-  CHECK(s.piston.waveform == Waveform::parabolic);
+  CHECK(s.piston.waveform == "parabolic");
+  CHECK(std::holds_alternative<ParabolicPiston>(s.piston_motion()));
   CHECK(s.piston.frequency >= 5.0);
   CHECK(s.piston.frequency <= 50.0);
-  REQUIRE(std::holds_alternative<VelocityDependentRestitution>(s.restitution));
-  CHECK(std::get<VelocityDependentRestitution>(s.restitution).r0 == 0.95);
-  CHECK(std::get<VelocityDependentRestitution>(s.restitution).v0 == 0.3);
+  REQUIRE(s.restitution.get_if<VelocityDependentRestitution>());
+  CHECK(s.restitution.get_if<VelocityDependentRestitution>()->r0 == 0.95);
+  CHECK(s.restitution.get_if<VelocityDependentRestitution>()->v0 == 0.3);
   // Absent sections are switched off.
   CHECK_FALSE(s.gravity.has_value());
   CHECK_FALSE(s.rotation.has_value());
@@ -167,14 +168,14 @@ bottom = "lowest"
   CHECK(s.disk_count() == 50);
   CHECK(s.piston.stroke == 0.02);
   CHECK(s.piston.frequency == 12);
-  CHECK(s.piston.waveform == Waveform::sine);
+  CHECK(s.piston.waveform == "sine");
   CHECK(s.gravity_g() == 1.62);
-  REQUIRE(std::holds_alternative<ConstantRestitution>(s.restitution));
-  CHECK(std::get<ConstantRestitution>(s.restitution).r == 0.8);
+  REQUIRE(s.restitution.get_if<ConstantRestitution>());
+  CHECK(s.restitution.get_if<ConstantRestitution>()->r == 0.8);
   REQUIRE(s.wall_restitution.has_value());
-  REQUIRE(std::holds_alternative<VelocityDependentRestitution>(s.wall_law()));
-  CHECK(std::get<VelocityDependentRestitution>(s.wall_law()).r0 == 0.9);
-  CHECK(std::get<VelocityDependentRestitution>(s.wall_law()).v0 == 0.5);
+  REQUIRE(s.wall_law().get_if<VelocityDependentRestitution>());
+  CHECK(s.wall_law().get_if<VelocityDependentRestitution>()->r0 == 0.9);
+  CHECK(s.wall_law().get_if<VelocityDependentRestitution>()->v0 == 0.5);
   REQUIRE(s.rotation.has_value());
   CHECK(s.rotation->tangential == 0.4);
   CHECK(s.rotation->inertia == 0.4);
@@ -375,15 +376,15 @@ TEST_CASE("scene overrides (--set KEY=VALUE)", "[scene]") {
     CHECK(s.piston.frequency == 20);
     CHECK(s.grains.layers == 3);
     CHECK(s.disk_count() == 300);
-    REQUIRE(std::holds_alternative<ConstantRestitution>(s.restitution));
-    CHECK(std::get<ConstantRestitution>(s.restitution).r == 0.7);
+    REQUIRE(s.restitution.get_if<ConstantRestitution>());
+    CHECK(s.restitution.get_if<ConstantRestitution>()->r == 0.7);
     CHECK(s.gravity_g() == 0.0);
     CHECK(s.run.seed == 7u);
     CHECK(s.overrides.size() == 6);
   }
   SECTION("spaces around = and bare words") {
     const Scene s = parse_scene("", "t.toml", {" piston.waveform = sine ", "piston.frequency = 12.5"});
-    CHECK(s.piston.waveform == Waveform::sine);
+    CHECK(s.piston.waveform == "sine");
     CHECK(s.piston.frequency == 12.5);
   }
   SECTION("a new section") {

@@ -16,7 +16,7 @@ struct Setup {
   Scene scene = default_scene({"restitution.law=constant", "restitution.r=0.9", "hydro.cells=60"});
   GranularGas gas{scene.grains.mass, scene.grains.diameter, scene.restitution, false};
   HydroModel model{gas,
-                   PistonWall(scene.wall_law(), scene.piston.waveform, scene.piston_speed(), scene.grains.mass),
+                   PistonWall(scene.wall_law(), scene.piston_motion(), scene.grains.mass),
                    LidWall(scene.wall_law(), scene.grains.mass), MassGrid::graded(scene.hydro.cells, 1.0),
                    ModelGeometry{scene.disk_count() / scene.box.width, 0.0, scene.lid_height(), scene.gravity_g()}};
   double T0 = *dilute_balance_temperature(model);

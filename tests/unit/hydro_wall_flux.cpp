@@ -28,13 +28,17 @@ double power_at(const RestitutionLaw& law, double u, double T) {
   return 0.5 * m * q.finite(integrand, 0.0, top, breaks);
 }
 
+// Waveforms of maximum speed V (1 Hz; only V and the shape of the velocity enter the fluxes).
+PistonMotion parabolic(double V) { return ParabolicPiston{V / 4.0, 1.0}; }
+PistonMotion sine(double V) { return SinePiston{V / std::numbers::pi, 1.0}; }
+
 // The piston wall's tabulated work and loss per unit density against the direct evaluation.
-void check_table_against_direct(const RestitutionLaw& law, Waveform waveform, double V,
+void check_table_against_direct(const RestitutionLaw& law, const PistonMotion& waveform,
                                 std::initializer_list<double> temperatures_over_m, double tolerance) {
-  PistonWall wall(law, waveform, V, m);
+  PistonWall wall(law, waveform, m);
   for (double T_over_m : temperatures_over_m) {
     const double T = m * T_over_m;
-    const auto direct = piston_power_per_density(law, waveform, V, m, T);
+    const auto direct = piston_power_per_density(law, waveform, m, T);
     const auto table = wall.per_density(T);
     INFO("T/m = " << T_over_m);
     CHECK(table.work == Approx(direct.work).epsilon(tolerance));
@@ -46,7 +50,7 @@ void check_table_against_direct(const RestitutionLaw& law, Waveform waveform, do
 TEST_CASE("Elastic piston, V << sqrt(T/m): <Pi> = (2/3) sqrt(2/pi) n sqrt(m T) V^2", "[hydro][walls]") {
   const double T = m * 1.0;  // sigma = 1 m/s
   for (double V : {1e-2, 3e-2}) {
-    const auto p = piston_power_per_density(ConstantRestitution{1.0}, Waveform::parabolic, V, m, T);
+    const auto p = piston_power_per_density(ConstantRestitution{1.0}, parabolic(V), m, T);
     const double limit = 2.0 / 3.0 * std::sqrt(2.0 / std::numbers::pi) * std::sqrt(m * T) * V * V;
     CHECK(p.loss == 0.0);
     // Corrections are O((V/sigma)^2) relative.
@@ -58,7 +62,7 @@ TEST_CASE("Elastic piston, V >> sqrt(T/m): <Pi> -> m n (V^3/4 + (T/m) V/2)", "[h
   double previous_gap = 1.0;
   for (double V : {10.0, 30.0, 100.0}) {
     const double T = m * 1.0;
-    const auto p = piston_power_per_density(ConstantRestitution{1.0}, Waveform::parabolic, V, m, T);
+    const auto p = piston_power_per_density(ConstantRestitution{1.0}, parabolic(V), m, T);
     const double limit = m * (V * V * V / 4.0 + (T / m) * V / 2.0);
     const double gap = std::abs(p.net() / limit - 1.0);
     INFO("V/sigma = " << V << " gap " << gap);
@@ -74,7 +78,7 @@ TEST_CASE("The triangle-wave reduction equals (1/2V) int Pi(u) du of PHYSICS.md"
   for (double T_over_m : {0.02, 0.5, 4.0}) {
     const double T = m * T_over_m, V = 2.0;
     const double direct = outer.finite([&](double u) { return power_at(law, u, T); }, -V, V, {0.0, 0.3, -0.3}) / (2 * V);
-    const auto p = piston_power_per_density(law, Waveform::parabolic, V, m, T);
+    const auto p = piston_power_per_density(law, parabolic(V), m, T);
     INFO("T/m = " << T_over_m);
     CHECK(p.net() == Approx(direct).epsilon(1e-7));
   }
@@ -91,14 +95,14 @@ TEST_CASE("The sine waveform averages Pi(u) over the arcsine distribution", "[hy
         outer.finite([&](double phi) { return power_at(law, V * std::cos(phi), T); }, 0.0, std::numbers::pi) /
         std::numbers::pi;
     INFO("T/m = " << T_over_m);
-    CHECK(piston_power_per_density(law, Waveform::sine, V, m, T).net() == Approx(direct).epsilon(1e-6));
+    CHECK(piston_power_per_density(law, sine(V), m, T).net() == Approx(direct).epsilon(1e-6));
   }
 }
 
 TEST_CASE("The sine piston table agrees with the adaptive (qaws) reference", "[hydro][walls]") {
   const RestitutionLaw law = VelocityDependentRestitution{0.95, 0.3};
   // Cold (qaws) and warm (midpoint rule) kernels.
-  check_table_against_direct(law, Waveform::sine, 2.5, {1e-6, 2e-3, 0.05, 0.8, 6.0}, 1e-4);
+  check_table_against_direct(law, sine(2.5), {1e-6, 2e-3, 0.05, 0.8, 6.0}, 1e-4);
 }
 
 TEST_CASE("A piston at rest is a lid: its loss is D and it does no work", "[hydro][walls]") {
@@ -106,7 +110,7 @@ TEST_CASE("A piston at rest is a lid: its loss is D and it does no work", "[hydr
   LidWall lid(law, m);
   for (double T_over_m : {1e-6, 1e-3, 0.09, 1.0}) {
     const double T = m * T_over_m;
-    const auto p = piston_power_per_density(law, Waveform::parabolic, 0.0, m, T);
+    const auto p = piston_power_per_density(law, parabolic(0.0), m, T);
     INFO("T/m = " << T_over_m);
     CHECK(p.work == 0.0);
     CHECK(p.loss == Approx(lid.loss(1.0, T)).epsilon(3e-5));  // lid: from the ln T table
@@ -130,5 +134,5 @@ TEST_CASE("Lid: elastic impulse times collision rate is the ideal-gas pressure n
 
 TEST_CASE("The piston table agrees with direct quadrature", "[hydro][walls]") {
   const RestitutionLaw law = VelocityDependentRestitution{0.95, 0.3};
-  check_table_against_direct(law, Waveform::parabolic, 2.0, {1e-7, 1e-3, 0.07, 0.6, 5.0}, 1e-5);
+  check_table_against_direct(law, parabolic(2.0), {1e-7, 1e-3, 0.07, 0.6, 5.0}, 1e-5);
 }
