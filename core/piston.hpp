@@ -5,6 +5,7 @@
 // period after t = 0 at which the piston is lowest, phase 0 of every measurement). This is the one
 // registration place: the variant below lists them, scene_io accepts their keys.
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -45,8 +46,9 @@ inline double piston_lowest_phase(const PistonMotion& p) {
 inline double piston_lowest_time(const PistonMotion& p) {
   return std::visit([](const auto& w) { return w.lowest_phase * w.period(); }, p);
 }
-inline std::string waveform_key(const PistonMotion& p) {
-  return std::visit([](const auto& w) { return std::string(w.key); }, p);
+// The waveform's scene key (a view of the type's static key: it outlives any Scene).
+inline std::string_view waveform_key(const PistonMotion& p) {
+  return std::visit([](const auto& w) { return std::string_view(w.key); }, p);
 }
 
 // The waveforms a scene may name, and the one a key names (stroke A, frequency f).
@@ -55,7 +57,7 @@ inline std::vector<std::string> waveform_keys() {
   [&]<class... W>(std::variant<W...>*) { (out.push_back(W::key), ...); }(static_cast<PistonMotion*>(nullptr));
   return out;
 }
-inline PistonMotion make_piston(const std::string& key, double stroke, double frequency) {
+inline PistonMotion make_piston(std::string_view key, double stroke, double frequency) {
   PistonMotion out = ParabolicPiston{stroke, frequency};
   [&]<class... W>(std::variant<W...>*) {
     ((key == W::key ? void(out = W{stroke, frequency}) : void()), ...);

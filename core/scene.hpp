@@ -26,7 +26,7 @@ struct GrainSpec {
 struct PistonSpec {
   double stroke = 0.025;    // A, peak to peak (m); 0 = piston at rest
   double frequency = 30.0;  // f (Hz); also the cycle used for time averages when A = 0
-  std::string waveform = ParabolicPiston::key;  // a key of core/piston.hpp's waveforms
+  std::string_view waveform = ParabolicPiston::key;  // a key of core/piston.hpp's waveforms (static)
 };
 
 struct GravitySpec {

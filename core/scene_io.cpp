@@ -227,7 +227,8 @@ static Scene read_scene(const std::string& text, const std::string& source, cons
     s.piston.stroke = t->number("stroke", s.piston.stroke, 0, inf, false, false, "stroke >= 0 (m; 0 = at rest)");
     // Up to ultrasound; beyond, a level's cycle counts and time steps lose their meaning [choice].
     s.piston.frequency = t->number("frequency", s.piston.frequency, 0, 1e6, true, false, "frequency > 0 and <= 1e6 (Hz)");
-    s.piston.waveform = t->word("waveform", ParabolicPiston::key, waveform_keys());
+    const std::string waveform = t->word("waveform", ParabolicPiston::key, waveform_keys());
+    s.piston.waveform = waveform_key(make_piston(waveform, s.piston.stroke, s.piston.frequency));
     t->reject_unknown({"stroke", "frequency", "waveform"});
   }
   if (auto t = top.sub("gravity")) {
@@ -431,7 +432,7 @@ nlohmann::json scene_to_json(const Scene& s) {
   j["box"] = {{"width", s.box.width}, {"gap", s.lid_gap() - s.bed_height()}, {"height", s.lid_gap()}};
   j["grains"] = {{"diameter", s.grains.diameter}, {"mass", s.grains.mass}, {"layers", s.grains.layers}};
   j["piston"] = {{"stroke", s.piston.stroke}, {"frequency", s.piston.frequency},
-                 {"waveform", s.piston.waveform}};
+                 {"waveform", std::string(s.piston.waveform)}};
   if (s.gravity) j["gravity"] = {{"g", s.gravity->g}};
   j["restitution"] = law_json(s.restitution);
   if (s.wall_restitution) j["wall_restitution"] = law_json(*s.wall_restitution);
