@@ -149,7 +149,7 @@ TEST_CASE("Levels not compiled for a law refuse it at load time, naming the key"
   dsmc::refuse_unusable_laws(bed(""));
 }
 
-TEST_CASE("A particle engine compiled for the new law runs it; with slope 0 it is the constant law bit for bit",
+TEST_CASE("A particle engine compiled for the new law runs it and with slope 0 is the constant law bit for bit",
           "[laws]") {
   Progress quiet;
   using Own = LawList<LinearRestitution>;
