@@ -15,7 +15,21 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 #   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVGAS_SANITIZE=ON
 option(VGAS_SANITIZE "build with -fsanitize=address,undefined" OFF)
 if(VGAS_SANITIZE)
+  # -O1, as the sanitizers' documentation advises: readable stacks, and the build in half the time.
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g -DNDEBUG")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# libFuzzer targets for the scene loader and the --set parser (fuzz/, `make fuzz`), clang only:
+#   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DVGAS_FUZZ=ON -DBUILD_TESTING=OFF
+# Everything is compiled with the fuzzer's coverage and ASan + UBSan; the normal build is untouched.
+option(VGAS_FUZZ "build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(VGAS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "VGAS_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -52,6 +66,9 @@ add_subdirectory(hydro)
 add_subdirectory(compare)
 add_subdirectory(bench)
 add_subdirectory(app)
+if(VGAS_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

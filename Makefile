@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 VGAS := $(BUILD)/app/vgas
 
-.PHONY: all deps configure build demo test bench clean
+.PHONY: all deps configure build demo test test-asan fuzz bench clean
 
 all: build
 
@@ -27,6 +27,34 @@ demo: build
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS) --timeout 1500
+
+# The fast tests (ctest label `fast`: all but Catch's [slow]) under AddressSanitizer and
+# UndefinedBehaviorSanitizer, gcc from Debian, in a build folder of their own (docs/sanitizers.md).
+# Not part of `make test`. Open MPI is left out: its own allocations are not ours to check.
+ASAN_BUILD ?= build-asan
+ASAN_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=1 \
+            UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+test-asan: deps
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVGAS_SANITIZE=ON -DVGAS_MPI=OFF \
+	      -DCMAKE_C_COMPILER=gcc -DCMAKE_CXX_COMPILER=g++
+	cmake --build $(ASAN_BUILD) -j$(JOBS)
+	cd $(ASAN_BUILD) && $(ASAN_ENV) ctest -L fast --output-on-failure -j$(JOBS) --timeout 1500
+
+# libFuzzer on the scene loader and the --set parser (fuzz/, docs/sanitizers.md), clang from Debian,
+# FUZZ_SECONDS each. Seeds: the shipped scenes and a few overrides, copied into the build folder;
+# what a fuzzer finds is left there as crash-*/timeout-* files.
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_FLAGS = -max_total_time=$(FUZZ_SECONDS) -timeout=10 -max_len=8192 -dict=$(CURDIR)/fuzz/scene.dict -print_final_stats=1
+fuzz: deps
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVGAS_FUZZ=ON -DVGAS_MPI=OFF -DBUILD_TESTING=OFF \
+	      -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
+	cmake --build $(FUZZ_BUILD) -j$(JOBS) --target fuzz_scene_text fuzz_set_override
+	mkdir -p $(FUZZ_BUILD)/corpus/scene $(FUZZ_BUILD)/corpus/set $(FUZZ_BUILD)/findings
+	cp data/scenes/*.toml data/scenes/*/*.toml $(FUZZ_BUILD)/corpus/scene/
+	cp fuzz/seeds/set/* $(FUZZ_BUILD)/corpus/set/
+	cd $(FUZZ_BUILD)/findings && ../fuzz/fuzz_scene_text $(FUZZ_FLAGS) ../corpus/scene
+	cd $(FUZZ_BUILD)/findings && ../fuzz/fuzz_set_override $(FUZZ_FLAGS) ../corpus/set
 
 bench: build
 	$(VGAS) bench particles --json results/bench/particles.json

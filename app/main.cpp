@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <thread>
 
 #include "bench/bench.hpp"
@@ -15,13 +16,13 @@
 #include "compare/levels.hpp"
 #include "compare/scan_mpi.hpp"
 #include "core/errors.hpp"
+#include "core/memory_estimate.hpp"
 #include "core/output_file.hpp"
 #include "core/result_io.hpp"
 #include "core/scene_io.hpp"
 #include "core/units.hpp"
 #include "core/value_range.hpp"
 #include "core/xyz_snapshot.hpp"
-#include "particles/memory_estimate.hpp"
 #include "build_info.hpp"
 
 using namespace vgas;
@@ -38,6 +39,23 @@ struct SceneArgs {
   }
   Scene load() const { return path.empty() ? default_scene(overrides) : load_scene(path, overrides); }
 };
+
+// Each level's memory estimate, then the first refusal: `vgas check` refuses what `vgas run` would
+// refuse at some level, the same way (a level's solve applies its refusal before allocating).
+void print_memory_estimates(const Scene& scene) {
+  std::optional<InputError> refused;
+  for (const auto& level : compare::level_names()) {
+    const MemoryEstimate m = compare::memory_estimate_for(level)(scene);
+    fmt::print("  {:<26} about {} (largest: {}, {})\n", "memory, " + level + " level", format_bytes(m.bytes()),
+               m.largest().what, format_bytes(m.largest().bytes));
+    try {
+      compare::memory_refusal_for(level)(scene, physical_memory_bytes());
+    } catch (const InputError& e) {
+      if (!refused) refused = e;
+    }
+  }
+  if (refused) throw *refused;
+}
 
 // The outputs of a command, refused before any work (issue 14: an unwritable --out used to be found
 // only after the whole run, and a --json on the same path overwrote the HDF5 file).
@@ -230,11 +248,7 @@ int run_vgas(int argc, char** argv) {
     if (*check) {
       const Scene scene = check_args.load();
       fmt::print("{}", describe_scene(scene));
-      // The particle level's memory, refused by `run --level particles` the same way.
-      const auto memory = particles::estimate_memory(scene);
-      fmt::print("  {:<26} about {:.3g} MiB ({:.3g} grid cells, {} disks)\n", "memory, particle level", memory.bytes / 1048576.0,
-                 memory.cells, scene.disk_count());
-      particles::refuse_if_too_large(scene);
+      print_memory_estimates(scene);
       return 0;
     }
     if (*run) {

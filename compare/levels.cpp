@@ -3,8 +3,11 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "dsmc/memory_estimate.hpp"
 #include "dsmc/solve.hpp"
+#include "hydro/memory_estimate.hpp"
 #include "hydro/solve.hpp"
+#include "particles/memory_estimate.hpp"
 #include "particles/solve.hpp"
 
 namespace vgas::compare {
@@ -19,6 +22,18 @@ SolveFunction solver_for(const std::string& level) {
   if (level == "dsmc") return dsmc::solve;
   if (level == "hydro") return hydro::solve;
   throw InputError("--level", "level", "\"" + level + "\" is not a level; allowed: particles, dsmc, hydro");
+}
+
+MemoryEstimateFunction memory_estimate_for(const std::string& level) {
+  solver_for(level);  // validates the name
+  return level == "particles" ? particles::estimate_memory : level == "dsmc" ? dsmc::estimate_memory : hydro::estimate_memory;
+}
+
+MemoryRefusalFunction memory_refusal_for(const std::string& level) {
+  solver_for(level);
+  return level == "particles" ? particles::refuse_if_too_large
+         : level == "dsmc"    ? dsmc::refuse_if_too_large
+                              : hydro::refuse_if_too_large;
 }
 
 std::vector<std::string> parse_level_list(const std::string& text) {

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "core/memory_estimate.hpp"
+#include "core/scene.hpp"
 #include "core/solver.hpp"
 
 namespace vgas::compare {
@@ -11,5 +13,12 @@ namespace vgas::compare {
 const std::vector<std::string>& level_names();  // "particles", "dsmc", "hydro"
 SolveFunction solver_for(const std::string& level);  // InputError for an unknown name
 std::vector<std::string> parse_level_list(const std::string& comma_separated);
+
+// A level's memory estimate and its refusal above the machine's memory, which the level's solve
+// also applies before allocating (`vgas check` prints and applies them for every level).
+using MemoryEstimateFunction = MemoryEstimate (*)(const Scene&);
+using MemoryRefusalFunction = void (*)(const Scene&, double machine_bytes);
+MemoryEstimateFunction memory_estimate_for(const std::string& level);
+MemoryRefusalFunction memory_refusal_for(const std::string& level);
 
 }  // namespace vgas::compare

@@ -127,6 +127,24 @@ RestitutionLaw read_law(TableReader& t) {
   return out;
 }
 
+// The value of an override as TOML ("v = VALUE"), or else as a bare word (a string). A word that is
+// no TOML string either (a quote, a backslash, invalid UTF-8: found by fuzz/fuzz_set_override)
+// escaped as toml::parse_error instead of an InputError naming the flag.
+toml::table parse_override_value(const std::string& key, const std::string& value) {
+  try {
+    return toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+  }
+  try {
+    return toml::parse("v = \"" + value + "\"");
+  } catch (const toml::parse_error& e) {
+    throw InputError("--set", key,
+                     fmt::format("the value is neither TOML nor a plain word ({}); allowed: a number, true or false, a "
+                                 "\"quoted string\" or a word without quotes, backslashes or control characters",
+                                 e.description()));
+  }
+}
+
 void apply_override(toml::table& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
@@ -138,12 +156,7 @@ void apply_override(toml::table& root, const std::string& assignment) {
   };
   key = trim(key);
   value = trim(value);
-  toml::table parsed;
-  try {
-    parsed = toml::parse("v = " + value);
-  } catch (const toml::parse_error&) {
-    parsed = toml::parse("v = \"" + value + "\"");  // a bare word: a string
-  }
+  const toml::table parsed = parse_override_value(key, value);
   std::vector<std::string> parts;
   std::stringstream ss(key);
   for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
@@ -348,12 +361,15 @@ static Scene read_scene(const std::string& text, const std::string& source, cons
   return s;
 }
 
-// Whether `key` ("section.key") was given a value by one of the --set overrides.
+// Whether `key` ("section.key", or a table such as "measure.profiles") was given a value, or one of
+// its keys a value, by one of the --set overrides.
 static bool overridden(const std::vector<std::string>& overrides, const std::string& key) {
   for (auto& o : overrides) {
     const std::string k = o.substr(0, o.find('='));
     const auto a = k.find_first_not_of(" \t"), b = k.find_last_not_of(" \t");
-    if (a != std::string::npos && k.substr(a, b - a + 1) == key) return true;
+    if (a == std::string::npos) continue;
+    const std::string given = k.substr(a, b - a + 1);
+    if (given == key || given.rfind(key + ".", 0) == 0) return true;
   }
   return false;
 }

@@ -1,6 +1,7 @@
 #include "dsmc/solve.hpp"
 
 #include "core/steady_state.hpp"
+#include "dsmc/memory_estimate.hpp"
 #include "dsmc/vibrated_box.hpp"
 
 namespace vgas::dsmc {
@@ -8,6 +9,7 @@ namespace vgas::dsmc {
 // Single-threaded per run (RunControl::threads is not used): the result depends only on the
 // scene's seed; scans parallelise over points.
 Result solve(const Scene& scene, const RunControl& control, Progress& progress) {
+  refuse_if_too_large(scene);  // before anything is allocated
   VibratedBox box(scene, control, progress);
   Result r = box.run();
   flag_if_no_steady_state(scene, r);

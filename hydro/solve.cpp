@@ -16,6 +16,7 @@
 #include "hydro/hydro_model.hpp"
 #include "hydro/initial_guess.hpp"
 #include "hydro/mass_continuation.hpp"
+#include "hydro/memory_estimate.hpp"
 #include "hydro/result_builder.hpp"
 #include "hydro/steady_solver.hpp"
 
@@ -77,6 +78,7 @@ Result rest_state(const Scene& scene) {
 Result solve(const Scene& scene, const RunControl& control, Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
   reject_unsupported(scene);
+  refuse_if_too_large(scene);  // before anything is allocated
   if (auto why = no_steady_state(scene)) throw InputError(scene.source_file, "restitution", *why);
   progress.set_total(1, "solve");
   if (scene.piston.stroke == 0.0) {

@@ -4,6 +4,25 @@ include(Catch)
 add_library(vgas_catch_main OBJECT catch_main.cpp)
 target_link_libraries(vgas_catch_main PUBLIC Catch2::Catch2)
 
+# Labels: `slow` for the tests Catch tags [slow], `fast` for the others, so `ctest -L fast` runs the
+# fast tests (`make test-asan`); the kind is the name's prefix (`ctest -R '^unit\.'`). A group with
+# [slow] tests is registered twice, once per side of the tag: names and count stay those of one
+# registration. (One label each: catch_discover_tests splits a list-valued property.)
+function(vgas_discover_tests exe has_slow prefix spec)
+  if(has_slow)
+    catch_discover_tests(${exe} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${prefix}"
+                         TEST_SPEC "${spec}[slow]" ${ARGN} PROPERTIES LABELS slow ${VGAS_TEST_ENV})
+    set(spec "${spec}~[slow]")
+  endif()
+  if(spec STREQUAL "")
+    catch_discover_tests(${exe} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${prefix}"
+                         ${ARGN} PROPERTIES LABELS fast ${VGAS_TEST_ENV})
+  else()
+    catch_discover_tests(${exe} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${prefix}"
+                         TEST_SPEC "${spec}" ${ARGN} PROPERTIES LABELS fast ${VGAS_TEST_ENV})
+  endif()
+endfunction()
+
 foreach(kind unit physics levels hard cli)
   file(GLOB files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*.cpp)
   set(groups "")
@@ -30,18 +49,26 @@ foreach(kind unit physics levels hard cli)
         target_compile_definitions(${exe} PRIVATE VGAS_MPIEXEC="${MPIEXEC_EXECUTABLE}")
       endif()
     endif()
+    set(has_slow FALSE)
+    foreach(f ${files_${kind}_${level}})
+      file(STRINGS ${f} slow_tags REGEX "\\[slow\\]")
+      if(slow_tags)
+        set(has_slow TRUE)
+      endif()
+    endforeach()
     if(exe STREQUAL "test_physics_particles")
       # The particle physics on each neighbour structure (tests/physics/particles_support.hpp). The
       # extra (default) argument only tells Catch's two registrations apart.
-      catch_discover_tests(${exe} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${kind}.${level}: "
-                           PROPERTIES ENVIRONMENT "VGAS_TEST_NEIGHBOURS=cells")
+      set(VGAS_TEST_ENV ENVIRONMENT "VGAS_TEST_NEIGHBOURS=cells")
+      vgas_discover_tests(${exe} ${has_slow} "${kind}.${level}: " "")
       # [cells-only]: the barometric equilibrium test, whose 6-seed check failed once on lists at 4.6
       # standard errors while 24 seeds show no difference between the structures (docs/particles.md,
       # "Neighbour structures"); on lists it takes 75 s, and auto never picks lists.
-      catch_discover_tests(${exe} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${kind}.${level}.lists: "
-                           TEST_SPEC "~[cells-only]" EXTRA_ARGS --order decl PROPERTIES ENVIRONMENT "VGAS_TEST_NEIGHBOURS=lists")
+      set(VGAS_TEST_ENV ENVIRONMENT "VGAS_TEST_NEIGHBOURS=lists")
+      vgas_discover_tests(${exe} ${has_slow} "${kind}.${level}.lists: " "~[cells-only]" EXTRA_ARGS --order decl)
+      unset(VGAS_TEST_ENV)
     else()
-      catch_discover_tests(${exe} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${kind}.${level}: ")
+      vgas_discover_tests(${exe} ${has_slow} "${kind}.${level}: " "")
     endif()
   endforeach()
 endforeach()

@@ -18,7 +18,7 @@ TEST_CASE("the memory estimate is not below what a run uses", "[particles][unit]
     Progress quiet;
     const Result r = particles::solve(s, RunControl{}, quiet);
     const double used = r.diagnostics.at("bytes_per_disk") * s.disk_count();
-    const double estimated = particles::estimate_memory(s).bytes;
+    const double estimated = particles::estimate_memory(s).bytes();
     CHECK(estimated >= used);
     CHECK(estimated <= 4 * used + 1e5);  // an estimate, not a bound too loose to mean anything
   }
@@ -38,8 +38,8 @@ TEST_CASE("a grid or a bed too large for the machine is refused with the figure"
   }
   // 5e8 disks at 256 B each: more than any test machine's memory.
   const Scene deep = default_scene({"box.width=100", "grains.layers=1e4"});
-  REQUIRE(particles::physical_memory_bytes() > 0);
-  REQUIRE(particles::physical_memory_bytes() < 100e9);
+  REQUIRE(physical_memory_bytes() > 0);
+  REQUIRE(physical_memory_bytes() < 100e9);
   try {
     particles::solve(deep, RunControl{}, quiet);
     FAIL("ran");

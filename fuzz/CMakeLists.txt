@@ -1,0 +1,7 @@
+# libFuzzer targets for the scene loader and the --set parser (issue 14; `make fuzz`,
+# docs/sanitizers.md). Built only with -DVGAS_FUZZ=ON and clang.
+foreach(target fuzz_scene_text fuzz_set_override)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE vgas_core vgas_warnings)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
