@@ -46,7 +46,8 @@ test-asan: deps
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_FLAGS = -max_total_time=$(FUZZ_SECONDS) -timeout=10 -max_len=8192 -dict=$(CURDIR)/fuzz/scene.dict -print_final_stats=1
-fuzz: deps
+fuzz:
+	bash scripts/install-deps --clang
 	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVGAS_FUZZ=ON -DVGAS_MPI=OFF -DBUILD_TESTING=OFF \
 	      -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
 	cmake --build $(FUZZ_BUILD) -j$(JOBS) --target fuzz_scene_text fuzz_set_override
