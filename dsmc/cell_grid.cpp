@@ -71,6 +71,8 @@ CellGrid::CellGrid(std::vector<double> z_edges, int columns, double width, doubl
   }
   // Partner bands: every row (or image) whose span comes closer than `reach` to row k's span, so a
   // point of row k at distance `reach` from the partner can lie in it.
+  if (periodic_z_ && height <= reach)  // the images one period up and down would not suffice
+    throw std::invalid_argument("CellGrid: a periodic grid must be taller than the reach");
   bands_.assign(n, {});
   own_band_.assign(n, 0);
   for (int k = 0; k < n; ++k) {
