@@ -39,23 +39,27 @@ std::vector<std::vector<std::size_t>> plan_chains(const std::vector<ScanTask>& t
   skipped = 0;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const ScanTask& t = tasks[i];
-    if (t.store->has(t.point.key())) {
-      ++skipped;
-      continue;
-    }
+    const bool stored = t.store->has(t.point.key());
+    skipped += stored;
     if (uses_continuation(t.point.level)) {
       auto [it, fresh] = chain_of.try_emplace({t.store, t.point.level, t.point.layers}, chains.size());
       if (fresh) chains.emplace_back();
-      chains[it->second].push_back(i);
-    } else {
+      chains[it->second].push_back(stored ? i | warm_up_flag : i);
+    } else if (!stored) {
       chains.push_back({i});
     }
   }
-  for (auto& c : chains)
-    std::sort(c.begin(), c.end(), [&](std::size_t a, std::size_t b) { return tasks[a].point.frequency < tasks[b].point.frequency; });
+  auto task_of = [&](std::size_t entry) -> const ScanTask& { return tasks[entry & ~warm_up_flag]; };
+  for (auto& c : chains) {
+    std::sort(c.begin(), c.end(),
+              [&](std::size_t a, std::size_t b) { return task_of(a).point.frequency < task_of(b).point.frequency; });
+    // Stored points after the last one to run are not needed as warm-ups.
+    while (!c.empty() && (c.back() & warm_up_flag)) c.pop_back();
+  }
+  std::erase_if(chains, [](const auto& c) { return c.empty(); });
   // Largest beds and longest chains first keeps the workers busy to the end.
   std::stable_sort(chains.begin(), chains.end(), [&](auto& a, auto& b) {
-    return a.size() * tasks[a.front()].point.layers > b.size() * tasks[b.front()].point.layers;
+    return a.size() * task_of(a.front()).point.layers > b.size() * task_of(b.front()).point.layers;
   });
   return chains;
 }
@@ -65,7 +69,9 @@ void run_chain(const std::vector<ScanTask>& tasks, const std::vector<std::size_t
                const std::function<void(std::size_t, const std::string&)>& on_failure) {
   const Result* previous = nullptr;
   Result last;
-  for (std::size_t i : chain) {
+  for (std::size_t entry : chain) {
+    const std::size_t i = entry & ~warm_up_flag;
+    const bool warm_up = entry & warm_up_flag;
     const ScanTask& t = tasks[i];
     if (cancelled && cancelled()) return;
     try {
@@ -78,9 +84,9 @@ void run_chain(const std::vector<ScanTask>& tasks, const std::vector<std::size_t
       if (cancelled && cancelled()) return;  // an interrupted point is not stored
       last = r;
       previous = &last;
-      on_result(i, std::move(r));
+      if (!warm_up) on_result(i, std::move(r));
     } catch (const std::exception& e) {
-      on_failure(i, e.what());
+      if (!warm_up) on_failure(i, e.what());
       previous = nullptr;
     }
   }

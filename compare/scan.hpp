@@ -30,12 +30,15 @@ struct ScanTask {
 
 // The units of work of a scan: chains of task indices run in order by one worker (a continuing
 // level's frequency sweep at one n of one scan, in order of f, or a single point otherwise),
-// largest beds and longest chains first. Tasks whose point is already in its store are left out
-// and counted in `skipped`.
+// largest beds and longest chains first. Tasks whose point is already in its store are counted in
+// `skipped` and left out, except in a continuing chain with points still to run: there a stored
+// point before the last one to run is rerun as a warm-up (its index carries warm_up_flag), so a
+// resumed sweep continues from the same states as an uninterrupted one and gives the same points.
 std::vector<std::vector<std::size_t>> plan_chains(const std::vector<ScanTask>& tasks, int& skipped);
+inline constexpr std::size_t warm_up_flag = std::size_t(1) << 63;
 
 // Runs one chain: each point's Result, or its failure, is handed on as soon as it is known (the
-// previous Result of the chain is the next one's warm start). Stops early when `cancelled` (an
+// previous Result of the chain is the next one's warm start; a warm-up's is handed on neither way). Stops early when `cancelled` (an
 // interrupted point is handed on neither way). Thread-safe as long as the callbacks are.
 void run_chain(const std::vector<ScanTask>& tasks, const std::vector<std::size_t>& chain, const SolverLookup& lookup,
                const std::function<bool()>& cancelled, const std::function<void(std::size_t task, Result)>& on_result,

@@ -193,3 +193,51 @@ TEST_CASE("theta(n) fits recover the exponents of synthetic power laws", "[compa
   }
   CHECK(seen == 2);
 }
+
+TEST_CASE("a resumed continuing sweep reruns its stored points as warm-ups and gives the same points",
+          "[compare][scan]") {
+  // A stand-in for a continuing level (named "hydro": compare/ continues that level along f):
+  // each point's value depends on the chain before it, as a warm start does at the solver's
+  // tolerance.
+  const Scene base = parse_scene("[run]\ncycles = 40\n", "scan-test");
+  std::atomic<int> calls{0};
+  SolverLookup lookup = [&](const std::string&) -> SolveFunction {
+    return [&](const Scene& s, const RunControl& control, Progress&) {
+      ++calls;
+      Result r;
+      r.level = "hydro";
+      r.scene = s;
+      const double history = control.previous ? control.previous->observables.at("P").value : 0.0;
+      r.observables["P"] = Estimate{s.piston_speed() + 1e-3 * history, 0.0};
+      return r;
+    };
+  };
+  Progress quiet;
+  const auto all = scan_grid({"hydro"}, {1}, {10, 15, 20, 25});
+  const std::string ref_path = temp_path("chain_ref.h5");
+  {
+    ScanStore ref(ref_path, base);
+    execute_scan(base, all, ref, lookup, 1, quiet);
+  }
+  // Interrupted after two points of the sweep (f = 10 and 15 stored), then resumed.
+  const std::string path = temp_path("chain_resumed.h5");
+  {
+    ScanStore partial(path, base);
+    calls = 0;
+    execute_scan(base, all, partial, lookup, 1, quiet, [&] { return calls >= 3; });  // the third is not stored
+  }
+  REQUIRE(ScanStore(path, base).loaded_points() == 2);
+  calls = 0;
+  ScanStore store(path, base);
+  const ScanSummary s = execute_scan(base, all, store, lookup, 1, quiet);
+  CHECK(s.skipped == 2);
+  CHECK(s.ran == 2);
+  CHECK(calls == 4);  // f = 10 and 15 again as warm-ups, then 20 and 25
+  const auto a = read_scan_points(ref_path), b = read_scan_points(path);
+  REQUIRE(a.size() == 4);
+  REQUIRE(b.size() == 4);
+  for (auto& [key, r] : a) {
+    INFO(key);
+    CHECK(r.observables.at("P").value == b.at(key).observables.at("P").value);
+  }
+}
