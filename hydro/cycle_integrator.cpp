@@ -34,10 +34,19 @@ namespace {
 struct UserData {
   const CycleModel* model;
   WallContact contact;
+  // The stopping rule, asked at every right-hand side (also those of the DQ Jacobian): on a large
+  // grid even the 2000 steps between CVODE's returns took minutes (docs/errors.md). A stop is an
+  // unrecoverable error of the callback (-1): CVode returns at once with a negative flag.
+  const std::function<std::optional<std::string>()>* should_stop = nullptr;
+  std::optional<std::string> stopped;
 };
 
 int rhs_fn(realtype t, N_Vector y, N_Vector ydot, void* data) {
-  const auto* d = static_cast<const UserData*>(data);
+  auto* d = static_cast<UserData*>(data);
+  if (d->should_stop && *d->should_stop) {
+    if (!d->stopped) d->stopped = (*d->should_stop)();
+    if (d->stopped) return -1;
+  }
   return d->model->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), d->contact) ? 0 : 1;
 }
 
@@ -97,6 +106,7 @@ CycleIntegrator::CycleIntegrator(const CycleModel& model, IntegratorOptions opti
   N_VConst(0.0, s_->y);
   N_VConst(0.0, s_->q);
   s_->data.model = &model;
+  s_->data.should_stop = &options_.should_stop;
   void* cv = sundials_handle(CVodeCreate(CV_BDF, s_->ctx), "CVodeCreate");
   s_->cvode = cv;
   sundials_check(CVodeSetErrHandlerFn(cv, quiet_errors, nullptr), "CVodeSetErrHandlerFn");
@@ -122,6 +132,10 @@ CycleIntegrator::CycleIntegrator(const CycleModel& model, IntegratorOptions opti
 }
 
 CycleIntegrator::~CycleIntegrator() { delete s_; }
+
+void CycleIntegrator::set_should_stop(std::function<std::optional<std::string>()> should_stop) {
+  options_.should_stop = std::move(should_stop);
+}
 
 void CycleIntegrator::restart(double t, std::vector<double>& y, WallContact contact) {
   // Contact holds only to the integrator's tolerance: put the edges back on their walls.
@@ -195,6 +209,7 @@ CycleTotals CycleIntegrator::advance(double t0, double t1, std::vector<double>& 
   const bool moves = piston_max_speed(piston) > 0;
   const double eps = 1e-12 * (t1 - t0);
   std::size_t next = std::upper_bound(sample_times.begin(), sample_times.end(), t0) - sample_times.begin();
+  s_->data.stopped.reset();
   contact = settle_contacts(t0, y, contact);
   restart(t0, y, contact);
   double t = t0;
@@ -216,7 +231,7 @@ CycleTotals CycleIntegrator::advance(double t0, double t1, std::vector<double>& 
       if (steps_taken < options_.max_steps) {
         if (options_.should_stop)
           if (auto why = options_.should_stop())
-            throw RuntimeFailure(fmt::format("hydro (cycle-resolved): {} at t = {:.9g} s, phase {:.3f} of a cycle, "
+            throw IntegrationInterrupted(fmt::format("hydro (cycle-resolved): {} at t = {:.9g} s, phase {:.3f} of a cycle, "
                                              "after {} steps in it",
                                              *why, reached, (reached - t0) / (t1 - t0), steps_taken));
         std::copy(yv, yv + y.size(), y.begin());
@@ -224,6 +239,9 @@ CycleTotals CycleIntegrator::advance(double t0, double t1, std::vector<double>& 
         continue;  // CVODE goes on from where it returned
       }
     }
+    if (flag < 0 && s_->data.stopped)
+      throw IntegrationInterrupted(fmt::format("hydro (cycle-resolved): {} at t = {:.9g} s, phase {:.3f} of a cycle",
+                                       *s_->data.stopped, reached, (reached - t0) / (t1 - t0)));
     if (flag < 0)
       throw RuntimeFailure(fmt::format("hydro (cycle-resolved): CVODE failed at t = {:.9g} s, phase {:.3f} of the "
                                        "cycle (flag {}, {}); {}; walls in contact: piston {}, lid {}",

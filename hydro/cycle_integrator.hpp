@@ -11,9 +11,16 @@
 #include <string>
 #include <vector>
 
+#include "core/errors.hpp"
 #include "hydro/cycle_model.hpp"
 
 namespace vgas::hydro {
+
+// The stopping rule ended an integration (wall time, cancelled): not a failure of the model.
+class IntegrationInterrupted : public RuntimeFailure {
+ public:
+  using RuntimeFailure::RuntimeFailure;
+};
 
 // Absolute tolerances only (CVODE's relative tolerance is 0): the log variables' absolute error is
 // a relative error of T and tau, which a relative tolerance on |ln tau| ~ 10 would not be.
@@ -23,9 +30,10 @@ struct IntegratorOptions {
   double height_scale = 1.0;     // m
   long max_steps = 200000;       // per cycle
   int max_switches = 2000;       // per cycle: a chattering edge is a failure, not a hang
-  long steps_per_check = 2000;   // CVODE steps between two asks of should_stop
-  // Asked every steps_per_check steps: a reason to stop (wall time, cancelled), or nothing. A
-  // dense cluster can take 10^5 steps in one cycle; the run's wall-time limit must still hold.
+  long steps_per_check = 2000;   // CVODE steps between two returns of CVode (and asks of should_stop)
+  // Asked at every right-hand side evaluation and every steps_per_check steps: a reason to stop
+  // (wall time, cancelled), or nothing. A dense cluster can take 10^5 steps in one cycle, and one
+  // step on 20000 cells takes ~10 ms; the run's wall-time limit must still hold.
   std::function<std::optional<std::string>()> should_stop;
 };
 
@@ -50,9 +58,13 @@ class CycleIntegrator {
 
   using Sampler = std::function<void(double t, const double* y, WallContact contact)>;
   // Integrates y from t0 to t1 in place (contact flags too), calling `sample` at each of the sorted
-  // `sample_times` inside (t0, t1]. Throws RuntimeFailure when the integration fails.
+  // `sample_times` inside (t0, t1]. Throws RuntimeFailure when the integration fails, and
+  // IntegrationInterrupted (y then part-way) when should_stop gives a reason.
   CycleTotals advance(double t0, double t1, std::vector<double>& y, WallContact& contact,
                       const std::vector<double>& sample_times = {}, const Sampler& sample = {});
+
+  // Replaces the options' should_stop (the measured period after an interruption gets a grace).
+  void set_should_stop(std::function<std::optional<std::string>()> should_stop);
 
   // Contact flags consistent with a state at time t: an edge at (or past) its wall is in contact
   // unless the wall would pull it; the state is snapped onto the walls it touches.

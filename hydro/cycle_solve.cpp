@@ -5,6 +5,8 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "core/errors.hpp"
 #include "core/stopping_rule.hpp"
@@ -20,6 +22,15 @@ double phase_zero_time(const Scene& scene) {
 }
 
 namespace {
+
+// [choice] After the stopping rule said stop, the measured cycle may still run for max(0.5 s, 5% of
+// the run up to the stop): its averages are the Result's (a small grid measures its cycle in
+// milliseconds), while one cycle of a large grid can take longer than the whole wall-time limit
+// (20000 cells: ~13 s). Past the grace the integrator throws IntegrationInterrupted and solve()
+// keeps the steady fields, flagged; a run then ends within ~max(1 s, 10%) of its limit.
+double grace_after(std::chrono::steady_clock::time_point first_stop, std::chrono::steady_clock::time_point run_start) {
+  return std::max(0.5, 0.05 * std::chrono::duration<double>(first_stop - run_start).count());
+}
 
 // The averages of one cycle (per box: power in W; forces per width).
 struct CycleAverages {
@@ -120,6 +131,11 @@ MeasuredPeriod measure_period(const Scene& scene, const CycleModel& model, Cycle
 Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const CycleStart& start,
                             std::chrono::steady_clock::time_point run_start) {
   const auto clock_start = std::chrono::steady_clock::now();
+  if (start.stopped_at &&
+      std::chrono::duration<double>(clock_start - *start.stopped_at).count() > grace_after(*start.stopped_at, run_start))
+    throw IntegrationInterrupted(fmt::format(
+        "hydro (cycle-resolved): not started: {} in the steady solve that starts it",
+        StoppingRule(scene, control, run_start).interruption().value_or("stopped")));
   const double m = scene.grains.mass, L = scene.box.width, tau = scene.period();
   const GranularGas gas(m, scene.grains.diameter, scene.restitution, scene.hydro.sonine);
   auto wall = [&]() {
@@ -167,6 +183,19 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
     warm = false;
   }
 
+  // The measured period runs even after the stopping rule said stop (its averages are the Result's),
+  // but within a grace from the first stop (grace_after).
+  integrator.set_should_stop([&rule, run_start, first_stop = start.stopped_at]() mutable -> std::optional<std::string> {
+    const auto now = std::chrono::steady_clock::now();
+    if (!first_stop) {
+      if (!rule.interruption()) return std::nullopt;
+      first_stop = now;
+    }
+    const double grace = grace_after(*first_stop, run_start);
+    if (std::chrono::duration<double>(now - *first_stop).count() <= grace) return std::nullopt;
+    return fmt::format("{}, and the measured cycle did not end within a grace of {:.3g} s",
+                       rule.interruption().value_or("stopped"), grace);
+  });
   const MeasuredPeriod period = measure_period(scene, model, integrator, stats, t0, S, contact);
   const CycleTotals& c = period.totals;
   const double span = period.cycles * tau;

@@ -3,6 +3,7 @@
 // solution's heights and temperatures, interpolated onto the model's mass grid), the periodic state of the one-cycle
 // map, then one more cycle sampled for the time averages, the phase-resolved profiles and z_cm.
 #include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,9 @@ struct CycleStart {
   // The periodic state of a neighbouring scene (same bed and grid), at phase 0, with its piston
   // speed (the last element): when given, the start; z, T above are the fallback.
   std::vector<double> previous_periodic;
+  // When the stopping rule stopped the steady stage: the grace of the measured cycle
+  // (cycle_solve.cpp) runs from there, and past it the cycle model is not started.
+  std::optional<std::chrono::steady_clock::time_point> stopped_at;
 };
 
 // run_start: when the level's run began (the wall-time limit counts from there).

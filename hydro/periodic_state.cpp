@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "core/errors.hpp"
+#include "hydro/cycle_integrator.hpp"
 #include "hydro/sundials_check.hpp"
 
 namespace vgas::hydro {
@@ -134,7 +135,16 @@ PeriodicStats PeriodicSolver::solve(std::vector<double>& S, WallContact& contact
       }
     const std::vector<double> before = S;
     const WallContact before_contact = contact;
-    const CycleTotals cycle = map(S, contact);
+    CycleTotals cycle;
+    try {
+      cycle = map(S, contact);
+    } catch (const IntegrationInterrupted&) {
+      // Stopped inside a cycle: the state and the totals of the last whole cycle stand.
+      S = before;
+      contact = before_contact;
+      stats.failure = options_.should_stop ? options_.should_stop().value_or("interrupted") : "interrupted";
+      break;
+    }
     stats.work.add(cycle);
     stats.cycle_before_last = stats.last_cycle;
     stats.last_cycle = cycle;

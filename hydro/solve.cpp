@@ -12,6 +12,7 @@
 #include "core/steady_state.hpp"
 #include "core/stopping_rule.hpp"
 #include "hydro/constitutive.hpp"
+#include "hydro/cycle_integrator.hpp"
 #include "hydro/cycle_solve.hpp"
 #include "hydro/hydro_model.hpp"
 #include "hydro/initial_guess.hpp"
@@ -118,9 +119,16 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
 
   SolverOptions options;
   options.tolerance = scene.hydro.tolerance;
-  // Between rungs of the ladder the solver asks whether to stop: cancelled, or out of wall time.
+  // At every residual evaluation and between rungs the solver asks whether to stop: cancelled, or
+  // out of wall time.
   const StoppingRule rule(scene, control, start);
-  options.should_stop = [&rule]() { return rule.interruption(); };
+  // The first stop is remembered: the cycle-resolved model's grace runs from it (cycle_solve.cpp).
+  std::optional<std::chrono::steady_clock::time_point> first_stop;
+  options.should_stop = [&rule, &first_stop]() {
+    auto why = rule.interruption();
+    if (why && !first_stop) first_stop = std::chrono::steady_clock::now();
+    return why;
+  };
   SolverStats stats;
   {
     SteadySolver solver(model, options);
@@ -145,7 +153,7 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
                                          stats.converged ? "converged" : "not converged", start_from);
     std::vector<double> s(f.M.size());
     for (std::size_t i = 0; i < s.size(); ++i) s[i] = f.M[i] / f.M.back();
-    CycleStart cycle_start{s, f.z, f.T, from, {}};
+    CycleStart cycle_start{s, f.z, f.T, from, {}, first_stop};
     // Along a scan at fixed bed: start from the neighbour's periodic state (same disks, same grid).
     const Result* prev = control.previous;
     if (prev && prev->level == "hydro" && prev->scene.disk_count() == scene.disk_count() &&
@@ -157,6 +165,14 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
       result = solve_cycle_resolved(scene, control, cycle_start, start);
       result.diagnostics["steady_newton_iterations"] = double(stats.newton_iterations);
       result.diagnostics["steady_P"] = f.p_lid;
+    } catch (const IntegrationInterrupted& e) {
+      // Stopped (wall time, cancelled) before a cycle could be measured: the steady fields, flagged.
+      result = build_result(scene, model, y, stats);
+      result.complete = false;
+      result.messages["model"] = "steady (time-averaged), in place of the cycle-resolved model, which was stopped";
+      result.messages["stopped"] = std::string(e.what()) + "; the fields are the steady model's" +
+                                   (stats.converged ? "" : " (not converged: " + stats.failure + ")") +
+                                   ", which does not hold for this drive";
     } catch (const RuntimeFailure& e) {
       // Nothing is lost: the steady solution stands, flagged, with the reason the cycle failed.
       result = build_result(scene, model, y, stats);

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <optional>
+#include <string>
 
 #include "hydro/sundials_check.hpp"
 
@@ -21,14 +23,31 @@ SUNContext ctx_of(void* p) { return static_cast<SUNContext>(p); }
 
 void quiet_errors(int, const char*, const char*, char*, void*) {}  // reported through flags instead
 
+// What KINSOL's and IDA's residual callbacks see. The stopping rule is asked at every residual
+// evaluation (a clock read against a residual of K nodes): one KINSol or IDASolve call on a large
+// grid runs for many seconds, and between the rungs alone a 5 s limit was overrun by 5 s at 20000
+// cells (docs/errors.md). A stop is an unrecoverable error of the callback (return -1), so KINSOL
+// returns KIN_SYSFUNC_FAIL and IDA IDA_RES_FAIL at once; `stopped` keeps the reason.
+struct ResidualData {
+  const HydroModel* model;
+  const SolverOptions* options;
+  std::optional<std::string> stopped;
+  bool stop_now() {
+    if (!stopped) stopped = options->stop_reason();
+    return stopped.has_value();
+  }
+};
+
 int kinsol_residual(N_Vector u, N_Vector f, void* data) {
-  const auto* model = static_cast<const HydroModel*>(data);
-  return model->residual(N_VGetArrayPointer(u), N_VGetArrayPointer(f)) ? 0 : 1;
+  auto* d = static_cast<ResidualData*>(data);
+  if (d->stop_now()) return -1;
+  return d->model->residual(N_VGetArrayPointer(u), N_VGetArrayPointer(f)) ? 0 : 1;
 }
 
 int ida_residual(realtype, N_Vector y, N_Vector yp, N_Vector r, void* data) {
-  const auto* model = static_cast<const HydroModel*>(data);
-  return model->residual(N_VGetArrayPointer(y), N_VGetArrayPointer(r), N_VGetArrayPointer(yp)) ? 0 : 1;
+  auto* d = static_cast<ResidualData*>(data);
+  if (d->stop_now()) return -1;
+  return d->model->residual(N_VGetArrayPointer(y), N_VGetArrayPointer(r), N_VGetArrayPointer(yp)) ? 0 : 1;
 }
 
 // Owns the SUNDIALS objects of one attempt, freed whatever happens.
@@ -87,7 +106,8 @@ bool SteadySolver::newton(std::vector<double>& y, SolverStats& stats, bool line_
   N_VConst(1.0, scale);
   s.kinsol = sundials_handle(KINCreate(ctx), "KINCreate");
   sundials_check(KINInit(s.kinsol, kinsol_residual, u), "KINInit");
-  sundials_check(KINSetUserData(s.kinsol, const_cast<HydroModel*>(&model_)), "KINSetUserData");
+  ResidualData data{&model_, &options_, std::nullopt};
+  sundials_check(KINSetUserData(s.kinsol, &data), "KINSetUserData");
   sundials_check(KINSetErrHandlerFn(s.kinsol, quiet_errors, nullptr), "KINSetErrHandlerFn");
   s.matrix = sundials_handle(SUNBandMatrix(n, HydroModel::upper_bandwidth, HydroModel::lower_bandwidth, ctx), "SUNBandMatrix");
   s.linear = sundials_handle(SUNLinSol_Band(u, s.matrix, ctx), "SUNLinSol_Band");
@@ -116,7 +136,10 @@ bool SteadySolver::newton(std::vector<double>& y, SolverStats& stats, bool line_
   // KINSOL may stop on a tiny step with the residual at its round-off floor: accept that floor.
   const bool ok = (flag >= 0) && norm <= 10.0 * options_.tolerance;
   if (std::isfinite(norm) && norm <= residual_norm(y)) y = candidate;
-  if (!ok)
+  if (!ok && data.stopped)
+    stats.failure += fmt::format("{}stopped during Newton ({}): {} (residual {:.3g})", stats.failure.empty() ? "" : "; ",
+                                 line_search ? "line search" : "full steps", *data.stopped, norm);
+  else if (!ok)
     stats.failure += fmt::format("{}Newton ({}, KINSOL flag {}) stopped with residual {:.3g}",
                                  stats.failure.empty() ? "" : "; ", line_search ? "line search" : "full steps", flag, norm);
   return ok;
@@ -139,7 +162,8 @@ bool SteadySolver::pseudo_transient(std::vector<double>& y, SolverStats& stats) 
   N_VConst(1e-7, atol);
   s.ida = sundials_handle(IDACreate(ctx), "IDACreate");
   sundials_check(IDAInit(s.ida, ida_residual, 0.0, yy, yp), "IDAInit");
-  sundials_check(IDASetUserData(s.ida, const_cast<HydroModel*>(&model_)), "IDASetUserData");
+  ResidualData data{&model_, &options_, std::nullopt};
+  sundials_check(IDASetUserData(s.ida, &data), "IDASetUserData");
   sundials_check(IDASetErrHandlerFn(s.ida, quiet_errors, nullptr), "IDASetErrHandlerFn");
   sundials_check(IDASVtolerances(s.ida, 1e-5, atol), "IDASVtolerances");
   s.matrix = sundials_handle(SUNBandMatrix(n, HydroModel::upper_bandwidth, HydroModel::lower_bandwidth, ctx), "SUNBandMatrix");
@@ -155,7 +179,8 @@ bool SteadySolver::pseudo_transient(std::vector<double>& y, SolverStats& stats) 
   const double H = model_.geometry().z_lid - model_.geometry().z_bottom;
   double t_out = 0.1 * H / std::sqrt(Tmean / model_.gas().mass());
   if (IDACalcIC(s.ida, IDA_YA_YDP_INIT, 1e-3 * t_out) < 0) {
-    stats.failure += "; IDA could not make the initial state consistent";
+    stats.failure += data.stopped ? "; stopped during pseudo-transient continuation: " + *data.stopped
+                                  : std::string("; IDA could not make the initial state consistent");
     return false;
   }
   for (int stage = 0; stage < options_.pseudo_stages; ++stage, t_out *= 4.0) {
@@ -173,7 +198,11 @@ bool SteadySolver::pseudo_transient(std::vector<double>& y, SolverStats& stats) 
     copy_out(yy, trial);
     if (flag < 0) {
       if (residual_norm(trial) < residual_norm(y)) y = trial;
-      stats.failure += fmt::format("; IDA stopped at pseudo time {:.3g} s (flag {})", t_reached, flag);
+      if (data.stopped)
+        stats.failure += fmt::format("; stopped during pseudo-transient continuation: {} (at pseudo time {:.3g} s)",
+                                     *data.stopped, t_reached);
+      else
+        stats.failure += fmt::format("; IDA stopped at pseudo time {:.3g} s (flag {})", t_reached, flag);
       return false;
     }
     stats.path += fmt::format(">ida({})", stage + 1);
@@ -203,6 +232,11 @@ bool SteadySolver::newton_ladder(std::vector<double>& y, SolverStats& stats) {
   std::vector<double> start = y;
   stats.path += stats.path.empty() ? "newton" : ">newton";
   if (newton(y, stats, false)) return true;
+  if (const auto why = options_.stop_reason()) {
+    if (stats.failure.find("stopped during") == std::string::npos)
+      stats.failure += "; stopped before Newton with line search: " + *why;
+    return false;
+  }
   std::vector<double> damped = start;
   stats.path += ">newton-ls";
   const bool ok = newton(damped, stats, true);
@@ -212,6 +246,13 @@ bool SteadySolver::newton_ladder(std::vector<double>& y, SolverStats& stats) {
 
 SolverStats SteadySolver::solve(std::vector<double>& y) {
   SolverStats stats;
+  if (const auto why = options_.stop_reason()) {
+    // Out of time already (a large grid's initial guess can take longer than the limit): no
+    // KINSOL set up at all (its banded Jacobian alone is ~100 bytes per unknown to clear).
+    stats.failure = "stopped before Newton: " + *why;
+    stats.residual_norm = residual_norm(y);
+    return stats;
+  }
   stats.converged = newton_ladder(y, stats);
   if (!stats.converged && options_.allow_pseudo_transient) {
     if (const auto why = options_.stop_reason()) stats.failure += "; stopped before pseudo-transient continuation: " + *why;
