@@ -29,8 +29,6 @@ Estimate CycleLedger::rate(const CycleSeries& total) const {
   return correlated_ratio(total.values(), duration_.values()).mean;
 }
 
-Estimate CycleLedger::pressure(double width) const { return scaled(rate(lid_impulse_), 1.0 / width); }
-
 const std::vector<std::string>& CycleLedger::target_observables() {
   static const std::vector<std::string> names{obs::pressure, obs::lid_rate, obs::lid_impulse, obs::T_total,
                                               obs::piston_force};
@@ -39,7 +37,7 @@ const std::vector<std::string>& CycleLedger::target_observables() {
 
 Estimate CycleLedger::observable(const std::string& name, const LedgerBox& box) const {
   if (cycles() == 0) return {};
-  if (name == obs::pressure) return pressure(box.width);
+  if (name == obs::pressure) return scaled(rate(lid_impulse_), 1.0 / box.width);
   if (name == obs::lid_rate) return rate(lid_hits_);
   if (name == obs::lid_impulse) {
     double hits = 0;

@@ -47,8 +47,6 @@ class CycleLedger {
  public:
   void add(const CycleTotals& c);
   std::size_t cycles() const { return lid_impulse_.size(); }
-  // P and its standard error so far.
-  Estimate pressure(double width) const;
   // One observable so far, for the precision target of the stopping rule (run.rel_error_of):
   // P, N_c, dI, T_total or piston_force (target_observables()); unknown before the first cycle.
   Estimate observable(const std::string& name, const LedgerBox& box) const;
