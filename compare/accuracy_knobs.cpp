@@ -60,8 +60,10 @@ std::vector<Knob> accuracy_knobs(const std::string& level, const Scene& s) {
         // The cells are also bounded below by dsmc.min_per_cell simulated disks each: at the default
         // scene that bound, not cell_per_mfp <= 0.66, sets them (docs/accuracy.md).
         ladder("dsmc.min_per_cell", s.dsmc.min_per_cell, {4.0, 2.0, 0.5}, false, KnobKind::discretisation, 2, 1e6, true),
+        // The time step's order is measured, not the literature's 2: P - P(0) ~ h^1.5 over
+        // h = period/25 ... period/400 (tests/physics/dsmc_time_step_order.cpp, docs/accuracy.md).
         ladder("dsmc.dt_per_collision", s.dsmc.dt_per_collision, {4.0, 2.0, 0.5}, false, KnobKind::discretisation, 1e-3, 10,
-               false, 2.0),
+               false, 1.5),
         // The step is also at most a period / dsmc.steps_per_period (PHYSICS.md §6: <= tau / 200).
         ladder("dsmc.steps_per_period", s.dsmc.steps_per_period, {0.25, 0.5, 2.0}, true, KnobKind::discretisation, 10, 1e7, true),
         ladder("run.cycles", cycles, {0.25, 0.5, 2.0}, true, KnobKind::statistical, s.run.batches, 1e6, true),

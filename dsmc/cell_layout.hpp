@@ -3,6 +3,7 @@
 // is dense, >= 20 simulated disks per occupied cell"): a fine histogram of the time-averaged density
 // and kinetic energy over z, and the planner that turns it into graded row edges. The grid is
 // rebuilt from it as the profile settles (every cycle early in the transient, then now and then).
+#include <algorithm>
 #include <vector>
 
 namespace vgas::dsmc {
@@ -24,7 +25,16 @@ class DensityHistogram {
   void clear();
   double samples() const { return samples_; }
   // Mean simulated disks per sample in bin b (over the time the bin is open), and <v^2> there.
-  double mean_count(int b) const { return open_[b] > 0 ? count_[b] / open_[b] : 0.0; }
+  // The open time counts as at least a tenth of the samples [choice]: the bin at the bottom of the
+  // piston's stroke is open only a sliver of the cycle, and a disk riding the piston there would
+  // otherwise fake a density of 1/sliver (seen: a histogram collision rate of 3e13/s, which
+  // capped every cycle's steps at 100 x steps_per_period). While such a bin is open, the
+  // collider measures its rate itself (CollisionTally::peak_rate) and refines the steps.
+  double mean_count(int b) const {
+    const double open = std::max(open_[b], min_open_share * samples_);
+    return open > 0 ? count_[b] / open : 0.0;
+  }
+  static constexpr double min_open_share = 0.1;
   double mean_v2(int b) const { return count_[b] > 0 ? v2_[b] / count_[b] : 0.0; }
 
  private:

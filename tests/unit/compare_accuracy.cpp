@@ -49,7 +49,7 @@ TEST_CASE("accuracy knobs: every level's ladder runs coarse to fine through the 
   CHECK(particles[0].values.back() == "400");
   const auto dsmc = accuracy_knobs("dsmc", s);
   CHECK(std::stod(dsmc[3].values.front()) > std::stod(dsmc[3].values.back()));
-  CHECK(dsmc[3].order == 2.0);
+  CHECK(dsmc[3].order == 1.5);  // measured: tests/physics/dsmc_time_step_order.cpp
   CHECK_THROWS_AS(accuracy_knobs("nonsense", s), InputError);
 }
 

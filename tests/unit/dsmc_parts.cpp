@@ -173,6 +173,35 @@ TEST_CASE("layout: rows no taller than cell_per_mfp x the mean free path unless 
   }
 }
 
+TEST_CASE("histogram: a disk riding the piston in a bin open a sliver of the time fakes no dense layer", "[dsmc][unit]") {
+  // A gas of 200 disks spread over 4 cm, sampled 100 times with the piston's exclusion height
+  // sweeping bin 0 (0 ... 0.1 mm) up to within 1e-9 of its top, once; there a disk rides the piston.
+  const double dz = 1e-4;
+  DensityHistogram h(0.0, 0.04, 400);
+  RandomStream rng(3);
+  for (int s = 0; s < 100; ++s) {
+    const double low = s == 0 ? dz - 1e-9 : dz;  // bin 0 open for 1e-5 of one sample, else shut
+    if (s == 0) h.add(low, 1.0);                 // the riding disk
+    for (int i = 0; i < 200; ++i) h.add(dz + rng.uniform() * (0.04 - dz), 1.0);
+    h.close_sample(low);
+  }
+  // The gas above: ~0.5 disks per bin per sample. Bin 0 counts as open at least a tenth of the
+  // samples, so its one disk is 0.1 per sample, not 1e5.
+  CHECK(h.mean_count(200) == Approx(0.5).margin(0.1));
+  CHECK(h.mean_count(0) == Approx(1.0 / (DensityHistogram::min_open_share * 100)));
+  LayoutKnobs k;
+  k.weight = 1.0, k.width = 0.2;
+  // The shortest collision time over rows of 10 bins is that of the gas (mean_count ~ 0.5 per bin),
+  // within a factor of 3 for the sliver row's lower density: not 1e5 times shorter.
+  std::vector<double> edges;
+  for (int r = 0; r <= 40; ++r) edges.push_back(r * 10 * dz);
+  const double n = 200 / (0.2 * 0.04), T = 0.5 * k.mass * 1.0;
+  const double rate_gas = 2 * n * k.diameter * std::sqrt(std::numbers::pi * T / k.mass);  // chi ~ 1 (nu = 8e-5)
+  const double tau = shortest_collision_time(h, edges, k);
+  CHECK(tau * rate_gas > 1.0 / 3);
+  CHECK(tau * rate_gas < 3.0);
+}
+
 TEST_CASE("random stream: same seed gives same numbers and unit vectors are unit and uniform", "[dsmc][unit]") {
   RandomStream a(42), b(42);
   for (int k = 0; k < 100; ++k) CHECK(a.uniform() == b.uniform());
