@@ -92,6 +92,11 @@ void VibratedBox::place_initial_disks() {
     p_.vx[i] = speed * rng_.normal();
     p_.vz[i] = speed * rng_.normal();
   }
+  // Zero total x-momentum, as at the particle level: pair collisions and smooth walls conserve it
+  // in the periodic box, so a drift drawn at the start would ride along for the whole run.
+  double mean_vx = 0;
+  for (double v : p_.vx) mean_vx += v / static_cast<double>(p_.size());
+  for (double& v : p_.vx) v -= mean_vx;
   if (p_.has_spin()) {
     const double q = scene_.rotation->inertia;
     const double spin_scale = speed / (std::sqrt(q) * radius_);  // equipartition with translation
@@ -366,6 +371,11 @@ void VibratedBox::finish(Result& out) {
   dg["sim_disks"] = static_cast<double>(p_.size());
   dg["disks"] = real_disks_;
   dg["weight"] = weight_;
+  // The bed's horizontal centre-of-mass velocity (m/s): zero from the start and kept by smooth
+  // walls and pair collisions; rough walls change it.
+  double sum_vx = 0;
+  for (double v : p_.vx) sum_vx += v;
+  dg["centre_of_mass_vx"] = p_.size() > 0 ? sum_vx / static_cast<double>(p_.size()) : 0.0;
   dg["wall_rides"] = static_cast<double>(sticks_);
   dg["max_outside_over_d"] = outside_ / diameter_;
   dg["simulated_time"] = t_;

@@ -67,6 +67,10 @@ TEST_CASE("dsmc: steady vibrated box with r(v) and gravity balances momentum and
   CHECK(r.diagnostics.at("time_step") <= r.scene.period() / r.scene.dsmc.steps_per_period * (1 + 1e-9));
   CHECK(r.profiles.empty());  // not asked for
   CHECK(r.snapshots.empty());
+  // No horizontal drift: the initial x-momentum is zero and smooth walls and pair collisions keep it
+  // (a drift drawn at the start rode along and put each seed's T_bed off by its own ~1%,
+  // docs/accuracy.md). Round-off only, against the initial speed scale V/2 ~ 0.1 m/s.
+  CHECK(std::abs(r.diagnostics.at("centre_of_mass_vx")) < 1e-12);
 }
 
 TEST_CASE("dsmc: rough disks, constant r, sine piston, with every optional measurement", "[dsmc][levels]") {

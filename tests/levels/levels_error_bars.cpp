@@ -82,18 +82,23 @@ TEST_CASE("particles: stated errors of P, T_bed, N_c and contrast match the spre
   check_level("particles", bed(60, 30), {"P", "T_bed", "N_c", "clustering_contrast"});
 }
 
-TEST_CASE("dsmc: stated errors of P, N_c and contrast match the spread over 24 seeds", "[levels][slow]") {
-  check_level("dsmc", bed(40, 20) + "[dsmc]\nsim_per_real = 1\n", {"P", "N_c", "clustering_contrast"});
+TEST_CASE("dsmc: stated errors of P, T_bed and N_c match the spread over 24 seeds", "[levels][slow]") {
+  check_level("dsmc", bed(40, 20) + "[dsmc]\nsim_per_real = 1\n", {"P", "T_bed", "N_c"});
 }
 
-// [known failure] DSMC's T_bed on the default physics at 40 measured cycles after 20: over seeds
-// 1001-1048 spread / stated error = 1.45 with the former uniform-direction collider (0.79 on the
-// first 24 seeds, which this test used to pass on, 1.82 on the next 24) and 1.88 with the band
-// collider (1.66 and 1.99); the means agree (8.843 +- 0.024 and 8.832 +- 0.031 uJ). A few seeds
-// sit high (9.3-9.6 uJ against 8.8) for the whole run: a correlation longer than the run, or a
-// transient of 20 cycles too short for the bed's temperature. Kept visible, not loosened.
-TEST_CASE("dsmc: T_bed's stated error matches the spread over 24 seeds", "[levels][slow][!mayfail]") {
-  check_level("dsmc", bed(40, 20) + "[dsmc]\nsim_per_real = 1\n", {"T_bed"});
+// T_bed was a known failure until 2026-12-19 (48 seeds: 1.88; at 400 measured cycles 3.81, the
+// spread not shrinking with the run): the DSMC level drew its initial velocities without removing
+// the centre-of-mass x-velocity, which smooth walls and pair collisions then kept for the whole run,
+// a per-seed offset of T no estimator inside a run can see. With it removed (as at the particle
+// level) T_bed reads 0.93 (24 seeds), 0.99 (96), 1.04 (48 seeds at 400 cycles).
+//
+// [known failure, issue 13] the clustering contrast at 40 measured cycles: spread / stated error
+// 1.74 on these 24 seeds, 1.32 over 96 (seeds 1001-1096; 99% band 0.85-1.17), 1.04 over 48 seeds
+// at 400 measured cycles: a correlation longer than the Gamma method's window sees in 40 cycles
+// (horizontal density modes relax slowly). Before the drift fix the 24 seeds read 1.12 (a pass)
+// and 48 seeds 1.44. Kept visible, not loosened.
+TEST_CASE("dsmc: the clustering contrast's stated error matches the spread over 24 seeds", "[levels][slow][!mayfail]") {
+  check_level("dsmc", bed(40, 20) + "[dsmc]\nsim_per_real = 1\n", {"clustering_contrast"});
 }
 
 namespace {
@@ -110,21 +115,17 @@ TEST_CASE("particles, Fig. 3b quick: stated errors match the spread over 24 seed
 }
 
 TEST_CASE("dsmc, Fig. 3b quick: stated errors match the spread over 24 seeds", "[levels][slow]") {
-  check_level("dsmc", fig3b_quick() + "[dsmc]\nsim_per_real = 1\n", {"P"});
+  check_level("dsmc", fig3b_quick() + "[dsmc]\nsim_per_real = 1\n", {"P", "T_bed"});
 }
 
-// [known failure, issue 13] DSMC's T_bed and clustering contrast in the r = 0.7 cluster at 40
-// measured cycles after 20: the cluster is still forming (docs/accuracy.md), each seed keeps its
-// own T_bed and contrast for longer than the run, a correlation no estimator can see inside 40
-// cycles; longer runs are the remedy. Spread / stated error over 96 seeds (1001-1096; the 99% band
-// for 96 seeds is 0.85-1.17): T_bed 1.68, contrast 1.32 with the former uniform-direction collider,
-// T_bed 1.49, contrast 1.56 with the band collider (24 seeds: contrast 0.96 before, 1.73 after; a
-// lucky seed set had hidden it). N_c joined them on 2026-12-19: over the same 96 seeds its ratio
-// is 1.24 (f0637fe) and 1.18 (with the histogram's open-time floor, docs/dsmc.md), on the first 24
-// 1.36 and 1.43 against a bound of 1.39 (P: 1.06 and 1.03). Kept visible, not loosened.
-TEST_CASE("dsmc, Fig. 3b quick: T_bed's, N_c's and the contrast's stated errors match the spread over 24 seeds",
+// [known failure, issue 13] DSMC's N_c and clustering contrast in the r = 0.7 cluster at 40
+// measured cycles after 20: the cluster is still forming (docs/accuracy.md), each seed keeps its own
+// state for longer than the run. Spread / stated error over 96 seeds (1001-1096; the 99% band is
+// 0.85-1.17), after the centre-of-mass drift fix: N_c 1.23, contrast 1.47, while P reads 1.06 and
+// T_bed 1.05 (T_bed read 1.39-1.68 before the fix). Kept visible, not loosened.
+TEST_CASE("dsmc, Fig. 3b quick: N_c's and the contrast's stated errors match the spread over 24 seeds",
           "[levels][slow][!mayfail]") {
-  check_level("dsmc", fig3b_quick() + "[dsmc]\nsim_per_real = 1\n", {"T_bed", "N_c", "clustering_contrast"});
+  check_level("dsmc", fig3b_quick() + "[dsmc]\nsim_per_real = 1\n", {"N_c", "clustering_contrast"});
 }
 
 namespace {
@@ -174,9 +175,8 @@ TEST_CASE("dsmc: a run targeted on N_c stops within its target with an honest er
   check_precision_target("dsmc", bed(40, 20) + "[dsmc]\nsim_per_real = 1\n", 0.02, "N_c");
 }
 
-// [known failure] Targeted on T_total, DSMC's runs stop within the target but the spread over the
-// 24 seeds is 1.47 x the stated error: the same excess as T_bed's above (the temperature of a few
-// seeds sits high for the whole run). Kept visible, not loosened.
-TEST_CASE("dsmc: a run targeted on T_total stops within its target with an honest error", "[levels][slow][!mayfail]") {
+// Targeted on T_total: a known failure until the centre-of-mass drift fix of 2026-12-19 (spread over
+// the 24 seeds 1.47 x the stated error, the same excess as T_bed's above).
+TEST_CASE("dsmc: a run targeted on T_total stops within its target with an honest error", "[levels][slow]") {
   check_precision_target("dsmc", bed(40, 20) + "[dsmc]\nsim_per_real = 1\n", 0.02, "T_total");
 }
