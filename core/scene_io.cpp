@@ -207,148 +207,155 @@ void apply_override(toml::table& root, const std::string& assignment, const LawC
 
 }  // namespace
 
-static Scene read_scene(const std::string& text, const std::string& source, const std::vector<std::string>& overrides,
-                        const LawCatalog& laws) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    throw InputError(source, "", std::string(e.description()), static_cast<int>(e.source().begin.line));
-  }
-  for (auto& o : overrides) apply_override(root, o, laws);
+namespace {
 
-  Scene s;
-  s.source_file = source;
-  s.source_text = text;
-  s.overrides = overrides;
+constexpr double inf = 1e300;  // "no upper bound" for TableReader::number
 
-  TableReader top(&root, "", source);
-  const double inf = 1e300;
-  if (auto t = top.sub("box")) {
-    s.box.width = t->number("width", s.box.width, 0, inf, true, false, "width > 0 (m)");
-    if (t->has("height") && t->has("gap")) t->fail("height", nullptr, "give either gap or height, not both");
-    s.box.gap = t->number("gap", s.box.gap, 0, inf, true, false, "gap > 0 (m)");
-    if (t->has("height")) s.box.height = t->number("height", 0, 0, inf, true, false, "height > 0 (m)");
-    t->reject_unknown({"width", "gap", "height"});
-  }
-  if (auto t = top.sub("grains")) {
-    s.grains.diameter = t->number("diameter", s.grains.diameter, 0, inf, true, false, "diameter > 0 (m)");
-    s.grains.mass = t->number("mass", s.grains.mass, 0, inf, true, false, "mass > 0 (kg)");
-    s.grains.layers = t->number("layers", s.grains.layers, 0, inf, true, false, "layers > 0");
-    t->reject_unknown({"diameter", "mass", "layers"});
-  }
-  if (auto t = top.sub("piston")) {
-    s.piston.stroke = t->number("stroke", s.piston.stroke, 0, inf, false, false, "stroke >= 0 (m; 0 = at rest)");
-    // Up to ultrasound; beyond, a level's cycle counts and time steps lose their meaning [choice].
-    s.piston.frequency = t->number("frequency", s.piston.frequency, 0, 1e6, true, false, "frequency > 0 and <= 1e6 (Hz)");
-    const std::string waveform = t->word("waveform", ParabolicPiston::key, waveform_keys());
-    s.piston.waveform = waveform_key(make_piston(waveform, s.piston.stroke, s.piston.frequency));
-    t->reject_unknown({"stroke", "frequency", "waveform"});
-  }
-  if (auto t = top.sub("gravity")) {
-    s.gravity = GravitySpec{t->number("g", 9.8, 0, inf, false, false, "g >= 0 (m/s^2)")};
-    t->reject_unknown({"g"});
-  }
-  if (auto t = top.sub("restitution")) s.restitution = read_law(*t, laws);
-  if (auto t = top.sub("wall_restitution")) s.wall_restitution = read_law(*t, laws);
-  if (auto t = top.sub("rotation")) {
-    RotationSpec r;
-    r.tangential = t->number("tangential", r.tangential, -1, 1, false, false, "-1 <= tangential <= 1");
-    r.inertia = t->number("inertia", r.inertia, 0, 1, true, false, "0 < inertia <= 1 (q in I = q m (d/2)^2)");
-    t->reject_unknown({"tangential", "inertia"});
-    s.rotation = r;
-  }
-  if (auto t = top.sub("tc")) {
-    s.tc = TcSpec{t->number("time", 1e-5, 0, inf, true, false, "time > 0 (s)")};
-    t->reject_unknown({"time"});
-  }
-  if (auto t = top.sub("initial")) {
-    s.initial.region = t->word("region", "bed", {"bed", "box"}) == "box" ? InitialSpec::Region::box
-                                                                        : InitialSpec::Region::bed;
-    if (t->has("speed")) s.initial.speed = t->number("speed", 0, 0, inf, true, false, "speed > 0 (m/s)");
-    t->reject_unknown({"region", "speed"});
-  }
-  if (auto t = top.sub("run")) {
-    RunSpec& r = s.run;
-    r.cycles = t->integer("cycles", r.cycles, 1, 100000000);
-    r.transient = t->integer("transient", r.transient, 0, 100000000);
-    r.seed = static_cast<std::uint64_t>(t->integer("seed", static_cast<int>(r.seed), 0, 2147483647));
-    if (t->has("rel_error")) r.rel_error = t->number("rel_error", 0, 0, 1, true, true, "0 < rel_error < 1");
-    r.rel_error_of = t->word("rel_error_of", r.rel_error_of, CycleLedger::target_observables());
-    r.max_cycles = t->integer("max_cycles", r.max_cycles, 1, 100000000);
-    r.batches = t->integer("batches", r.batches, 2, 10000);
-    r.max_events_per_disk_cycle =
-        t->number("max_events_per_disk_cycle", r.max_events_per_disk_cycle, 0, inf, true, false, "> 0");
-    if (t->has("wall_time")) r.wall_time = t->number("wall_time", 0, 0, inf, true, false, "wall_time > 0 (s)");
-    t->reject_unknown({"cycles", "transient", "seed", "rel_error", "rel_error_of", "max_cycles", "batches",
-                       "max_events_per_disk_cycle", "wall_time"});
-    if (r.cycles < r.batches && !r.rel_error)
-      t->fail("cycles", nullptr, fmt::format("{} cycles cannot make {} batches; allowed: cycles >= batches", r.cycles, r.batches));
-  }
-  if (auto t = top.sub("measure")) {
-    if (auto p = t->sub("profiles")) {
-      ProfileSpec ps;
-      ps.bins = p->integer("bins", ps.bins, 1, 100000);
-      ps.phase_bins = p->integer("phase_bins", ps.phase_bins, 0, 1000);
-      p->reject_unknown({"bins", "phase_bins"});
-      s.measure.profiles = ps;
-    }
-    if (auto p = t->sub("snapshots")) {
-      SnapshotSpec ss;
-      ss.phase = p->number("phase", ss.phase, 0, 1, false, true, "0 <= phase < 1 (0 = piston lowest)");
-      ss.count = p->integer("count", ss.count, 1, 100000);
-      p->reject_unknown({"phase", "count"});
-      s.measure.snapshots = ss;
-    }
-    if (auto p = t->sub("time_series")) {
-      TimeSeriesSpec ts;
-      ts.interval = p->number("interval", ts.interval, 0, inf, true, false, "interval > 0 (s)");
-      p->reject_unknown({"interval"});
-      s.measure.time_series = ts;
-    }
-    s.measure.clustering = t->boolean("clustering", false);
-    s.measure.movie_frames = t->integer("movie_frames", 0, 0, MeasureSpec::max_movie_frames);
-    t->reject_unknown({"profiles", "snapshots", "time_series", "clustering", "movie_frames"});
-  }
-  if (auto t = top.sub("dsmc")) {
-    DsmcSpec& d = s.dsmc;
-    d.sim_per_real = t->number("sim_per_real", d.sim_per_real, 1, 1e6, false, false, "sim_per_real >= 1");
-    d.cell_per_mfp = t->number("cell_per_mfp", d.cell_per_mfp, 0, 100, true, false, "0 < cell_per_mfp <= 100");
-    d.dt_per_collision = t->number("dt_per_collision", d.dt_per_collision, 0, 10, true, false, "0 < dt_per_collision <= 10");
-    d.steps_per_period = t->integer("steps_per_period", d.steps_per_period, 10, 10000000);
-    d.min_per_cell = t->integer("min_per_cell", d.min_per_cell, 2, 1000000);
-    d.cells_x = t->integer("cells_x", d.cells_x, 0, 100000);
-    t->reject_unknown({"sim_per_real", "cell_per_mfp", "dt_per_collision", "steps_per_period", "min_per_cell", "cells_x"});
-  }
-  if (auto t = top.sub("hydro")) {
-    HydroSpec& h = s.hydro;
-    h.cells = t->integer("cells", h.cells, 10, 1000000);
-    h.grading = t->number("grading", h.grading, 1, 1e6, false, false, "grading >= 1");
-    h.tolerance = t->number("tolerance", h.tolerance, 0, 1e-2, true, false, "0 < tolerance <= 1e-2");
-    h.sonine = t->boolean("sonine", h.sonine);
-    h.bottom = t->word("bottom", "mean", {"mean", "lowest"}) == "lowest" ? HydroSpec::Bottom::lowest
-                                                                           : HydroSpec::Bottom::mean;
-    const std::string model = t->word("model", "auto", {"auto", "steady", "cycle"});
-    h.model = model == "steady" ? HydroSpec::Model::steady
-              : model == "cycle" ? HydroSpec::Model::cycle
-                                 : HydroSpec::Model::automatic;
-    h.time_tolerance = t->number("time_tolerance", h.time_tolerance, 0, 1e-2, true, false, "0 < time_tolerance <= 1e-2");
-    h.periodic_tolerance =
-        t->number("periodic_tolerance", h.periodic_tolerance, 0, 1e-1, true, false, "0 < periodic_tolerance <= 0.1");
-    t->reject_unknown({"cells", "grading", "tolerance", "sonine", "bottom", "model", "time_tolerance",
-                       "periodic_tolerance"});
-  }
-  if (auto t = top.sub("particles")) {
-    const std::string n = t->word("neighbours", "auto", {"auto", "cells", "lists"});
-    s.particles.neighbours = n == "cells"   ? ParticlesSpec::Neighbours::cells
-                             : n == "lists" ? ParticlesSpec::Neighbours::lists
-                                            : ParticlesSpec::Neighbours::automatic;
-    t->reject_unknown({"neighbours"});
-  }
-  top.reject_unknown({"box", "grains", "piston", "gravity", "restitution", "wall_restitution", "rotation", "tc",
-                      "initial", "run", "measure", "dsmc", "hydro", "particles"});
+// [box]: the width L and the lid: its gap above the piston's top or its height.
+void read_box(TableReader& t, Scene& s) {
+  s.box.width = t.number("width", s.box.width, 0, inf, true, false, "width > 0 (m)");
+  if (t.has("height") && t.has("gap")) t.fail("height", nullptr, "give either gap or height, not both");
+  s.box.gap = t.number("gap", s.box.gap, 0, inf, true, false, "gap > 0 (m)");
+  if (t.has("height")) s.box.height = t.number("height", 0, 0, inf, true, false, "height > 0 (m)");
+  t.reject_unknown({"width", "gap", "height"});
+}
 
-  // Cross-checks: the disks must be countable, and the bed must fit.
+// [grains]: the disks' diameter, mass and the number of layers n (N = n L / d).
+void read_grains(TableReader& t, Scene& s) {
+  s.grains.diameter = t.number("diameter", s.grains.diameter, 0, inf, true, false, "diameter > 0 (m)");
+  s.grains.mass = t.number("mass", s.grains.mass, 0, inf, true, false, "mass > 0 (kg)");
+  s.grains.layers = t.number("layers", s.grains.layers, 0, inf, true, false, "layers > 0");
+  t.reject_unknown({"diameter", "mass", "layers"});
+}
+
+// [piston]: the drive, stroke A, frequency f and the waveform (core/piston.hpp).
+void read_piston(TableReader& t, Scene& s) {
+  s.piston.stroke = t.number("stroke", s.piston.stroke, 0, inf, false, false, "stroke >= 0 (m; 0 = at rest)");
+  // Up to ultrasound; beyond, a level's cycle counts and time steps lose their meaning [choice].
+  s.piston.frequency = t.number("frequency", s.piston.frequency, 0, 1e6, true, false, "frequency > 0 and <= 1e6 (Hz)");
+  const std::string waveform = t.word("waveform", ParabolicPiston::key, waveform_keys());
+  s.piston.waveform = waveform_key(make_piston(waveform, s.piston.stroke, s.piston.frequency));
+  t.reject_unknown({"stroke", "frequency", "waveform"});
+}
+
+// [gravity]: present means on (g defaults to 9.8 m/s^2); absent, no gravity at all.
+void read_gravity(TableReader& t, Scene& s) {
+  s.gravity = GravitySpec{t.number("g", 9.8, 0, inf, false, false, "g >= 0 (m/s^2)")};
+  t.reject_unknown({"g"});
+}
+
+// [rotation]: rough disks (spin), the tangential restitution and the moment of inertia factor.
+void read_rotation(TableReader& t, Scene& s) {
+  RotationSpec r;
+  r.tangential = t.number("tangential", r.tangential, -1, 1, false, false, "-1 <= tangential <= 1");
+  r.inertia = t.number("inertia", r.inertia, 0, 1, true, false, "0 < inertia <= 1 (q in I = q m (d/2)^2)");
+  t.reject_unknown({"tangential", "inertia"});
+  s.rotation = r;
+}
+
+// [tc]: the TC model against inelastic collapse (particles only).
+void read_tc(TableReader& t, Scene& s) {
+  s.tc = TcSpec{t.number("time", 1e-5, 0, inf, true, false, "time > 0 (s)")};
+  t.reject_unknown({"time"});
+}
+
+// [initial]: where the disks start and their initial speed scale.
+void read_initial(TableReader& t, Scene& s) {
+  s.initial.region = t.word("region", "bed", {"bed", "box"}) == "box" ? InitialSpec::Region::box
+                                                                      : InitialSpec::Region::bed;
+  if (t.has("speed")) s.initial.speed = t.number("speed", 0, 0, inf, true, false, "speed > 0 (m/s)");
+  t.reject_unknown({"region", "speed"});
+}
+
+// [run]: run length, seed, precision target and wall-time limit (core/stopping_rule.hpp).
+void read_run(TableReader& t, Scene& s) {
+  RunSpec& r = s.run;
+  r.cycles = t.integer("cycles", r.cycles, 1, 100000000);
+  r.transient = t.integer("transient", r.transient, 0, 100000000);
+  r.seed = static_cast<std::uint64_t>(t.integer("seed", static_cast<int>(r.seed), 0, 2147483647));
+  if (t.has("rel_error")) r.rel_error = t.number("rel_error", 0, 0, 1, true, true, "0 < rel_error < 1");
+  r.rel_error_of = t.word("rel_error_of", r.rel_error_of, CycleLedger::target_observables());
+  r.max_cycles = t.integer("max_cycles", r.max_cycles, 1, 100000000);
+  r.batches = t.integer("batches", r.batches, 2, 10000);
+  r.max_events_per_disk_cycle =
+      t.number("max_events_per_disk_cycle", r.max_events_per_disk_cycle, 0, inf, true, false, "> 0");
+  if (t.has("wall_time")) r.wall_time = t.number("wall_time", 0, 0, inf, true, false, "wall_time > 0 (s)");
+  t.reject_unknown({"cycles", "transient", "seed", "rel_error", "rel_error_of", "max_cycles", "batches",
+                     "max_events_per_disk_cycle", "wall_time"});
+  if (r.cycles < r.batches && !r.rel_error)
+    t.fail("cycles", nullptr, fmt::format("{} cycles cannot make {} batches; allowed: cycles >= batches", r.cycles, r.batches));
+}
+
+// [measure]: the optional measurements; each costs only when asked for.
+void read_measure(TableReader& t, Scene& s) {
+  if (auto p = t.sub("profiles")) {
+    ProfileSpec ps;
+    ps.bins = p->integer("bins", ps.bins, 1, 100000);
+    ps.phase_bins = p->integer("phase_bins", ps.phase_bins, 0, 1000);
+    p->reject_unknown({"bins", "phase_bins"});
+    s.measure.profiles = ps;
+  }
+  if (auto p = t.sub("snapshots")) {
+    SnapshotSpec ss;
+    ss.phase = p->number("phase", ss.phase, 0, 1, false, true, "0 <= phase < 1 (0 = piston lowest)");
+    ss.count = p->integer("count", ss.count, 1, 100000);
+    p->reject_unknown({"phase", "count"});
+    s.measure.snapshots = ss;
+  }
+  if (auto p = t.sub("time_series")) {
+    TimeSeriesSpec ts;
+    ts.interval = p->number("interval", ts.interval, 0, inf, true, false, "interval > 0 (s)");
+    p->reject_unknown({"interval"});
+    s.measure.time_series = ts;
+  }
+  s.measure.clustering = t.boolean("clustering", false);
+  s.measure.movie_frames = t.integer("movie_frames", 0, 0, MeasureSpec::max_movie_frames);
+  t.reject_unknown({"profiles", "snapshots", "time_series", "clustering", "movie_frames"});
+}
+
+// [dsmc]: the DSMC level's knobs (docs/dsmc.md).
+void read_dsmc(TableReader& t, Scene& s) {
+  DsmcSpec& d = s.dsmc;
+  d.sim_per_real = t.number("sim_per_real", d.sim_per_real, 1, 1e6, false, false, "sim_per_real >= 1");
+  d.cell_per_mfp = t.number("cell_per_mfp", d.cell_per_mfp, 0, 100, true, false, "0 < cell_per_mfp <= 100");
+  d.dt_per_collision = t.number("dt_per_collision", d.dt_per_collision, 0, 10, true, false, "0 < dt_per_collision <= 10");
+  d.steps_per_period = t.integer("steps_per_period", d.steps_per_period, 10, 10000000);
+  d.min_per_cell = t.integer("min_per_cell", d.min_per_cell, 2, 1000000);
+  d.cells_x = t.integer("cells_x", d.cells_x, 0, 100000);
+  t.reject_unknown({"sim_per_real", "cell_per_mfp", "dt_per_collision", "steps_per_period", "min_per_cell", "cells_x"});
+}
+
+// [hydro]: the continuum level's knobs (docs/hydro.md).
+void read_hydro(TableReader& t, Scene& s) {
+  HydroSpec& h = s.hydro;
+  h.cells = t.integer("cells", h.cells, 10, 1000000);
+  h.grading = t.number("grading", h.grading, 1, 1e6, false, false, "grading >= 1");
+  h.tolerance = t.number("tolerance", h.tolerance, 0, 1e-2, true, false, "0 < tolerance <= 1e-2");
+  h.sonine = t.boolean("sonine", h.sonine);
+  h.bottom = t.word("bottom", "mean", {"mean", "lowest"}) == "lowest" ? HydroSpec::Bottom::lowest
+                                                                         : HydroSpec::Bottom::mean;
+  const std::string model = t.word("model", "auto", {"auto", "steady", "cycle"});
+  h.model = model == "steady" ? HydroSpec::Model::steady
+            : model == "cycle" ? HydroSpec::Model::cycle
+                               : HydroSpec::Model::automatic;
+  h.time_tolerance = t.number("time_tolerance", h.time_tolerance, 0, 1e-2, true, false, "0 < time_tolerance <= 1e-2");
+  h.periodic_tolerance =
+      t.number("periodic_tolerance", h.periodic_tolerance, 0, 1e-1, true, false, "0 < periodic_tolerance <= 0.1");
+  t.reject_unknown({"cells", "grading", "tolerance", "sonine", "bottom", "model", "time_tolerance",
+                     "periodic_tolerance"});
+}
+
+// [particles]: the event-driven level's neighbour structure.
+void read_particles(TableReader& t, Scene& s) {
+  const std::string n = t.word("neighbours", "auto", {"auto", "cells", "lists"});
+  s.particles.neighbours = n == "cells"   ? ParticlesSpec::Neighbours::cells
+                           : n == "lists" ? ParticlesSpec::Neighbours::lists
+                                          : ParticlesSpec::Neighbours::automatic;
+  t.reject_unknown({"neighbours"});
+}
+
+// Cross-checks between sections: the disks must be countable, the bed must fit, the drive be physical.
+void check_scene(const Scene& s, const std::string& source) {
   const double d = s.grains.diameter;
   // N is an int everywhere; a larger value wrapped (a valid-looking scene ran with N = 4). The key
   // blamed is the larger factor of N = n (L / d).
@@ -378,6 +385,44 @@ static Scene read_scene(const std::string& text, const std::string& source, cons
                                  s.piston_speed(), s.piston.stroke, s.piston.frequency));
   if (s.box.width < 3 * d)
     throw InputError(source, "box.width", fmt::format("{} m is narrower than 3 diameters; allowed: width >= 3 d", s.box.width));
+}
+
+}  // namespace
+
+static Scene read_scene(const std::string& text, const std::string& source, const std::vector<std::string>& overrides,
+                        const LawCatalog& laws) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw InputError(source, "", std::string(e.description()), static_cast<int>(e.source().begin.line));
+  }
+  for (auto& o : overrides) apply_override(root, o, laws);
+
+  Scene s;
+  s.source_file = source;
+  s.source_text = text;
+  s.overrides = overrides;
+
+  TableReader top(&root, "", source);
+  if (auto t = top.sub("box")) read_box(*t, s);
+  if (auto t = top.sub("grains")) read_grains(*t, s);
+  if (auto t = top.sub("piston")) read_piston(*t, s);
+  if (auto t = top.sub("gravity")) read_gravity(*t, s);
+  if (auto t = top.sub("restitution")) s.restitution = read_law(*t, laws);
+  if (auto t = top.sub("wall_restitution")) s.wall_restitution = read_law(*t, laws);
+  if (auto t = top.sub("rotation")) read_rotation(*t, s);
+  if (auto t = top.sub("tc")) read_tc(*t, s);
+  if (auto t = top.sub("initial")) read_initial(*t, s);
+  if (auto t = top.sub("run")) read_run(*t, s);
+  if (auto t = top.sub("measure")) read_measure(*t, s);
+  if (auto t = top.sub("dsmc")) read_dsmc(*t, s);
+  if (auto t = top.sub("hydro")) read_hydro(*t, s);
+  if (auto t = top.sub("particles")) read_particles(*t, s);
+  top.reject_unknown({"box", "grains", "piston", "gravity", "restitution", "wall_restitution", "rotation", "tc",
+                      "initial", "run", "measure", "dsmc", "hydro", "particles"});
+
+  check_scene(s, source);
   return s;
 }
 
