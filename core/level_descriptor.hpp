@@ -1,0 +1,48 @@
+#pragma once
+// What compare/ and app/ know about a level, declared by the level itself (particles/level.hpp,
+// dsmc/level.hpp, hydro/level.hpp) and registered in one list (compare/levels.cpp). A plain value
+// of functions and flags: compare/ asks the descriptor, never the level's name.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/accuracy_knob.hpp"
+#include "core/memory_estimate.hpp"
+#include "core/result.hpp"
+#include "core/scene.hpp"
+#include "core/solver.hpp"
+
+namespace vgas {
+
+// A level's memory estimate and its refusal above the machine's memory, which the level's solve
+// also applies before allocating (`vgas check` prints and applies them for every level).
+using MemoryEstimateFunction = std::function<MemoryEstimate(const Scene&)>;
+using MemoryRefusalFunction = std::function<void(const Scene&, double machine_bytes)>;
+
+struct LevelDescriptor {
+  std::string name;           // --level, --levels and Result::level
+  std::string description;    // one line
+  std::string scene_section;  // the scene's [section] of this level's settings (read by core/scene_io)
+  SolveFunction solve;
+  MemoryEstimateFunction estimate_memory;
+  MemoryRefusalFunction refuse_if_too_large;
+  // InputError naming restitution.law or wall_restitution.law for a law the level is not compiled
+  // for (`vgas check`; its solve applies it too); empty when the level takes every law.
+  std::function<void(const Scene&)> refuse_unusable_laws;
+  // The knobs that set the level's error on a scene, each a ladder through the scene's setting
+  // (`vgas accuracy`).
+  std::function<std::vector<Knob>(const Scene&)> accuracy_knobs;
+  // Along a frequency sweep of a scan each point starts from the previous point's Result
+  // (RunControl::previous), so the sweep runs in order of f on one worker.
+  bool continues_along_scan = false;
+  // Its results are noisy: it accepts a precision target (run.rel_error, `scan --theta-error`).
+  bool stochastic = false;
+  // It solves the exact dynamics: the reference of level comparisons and accuracy studies when run.
+  bool exact_dynamics = false;
+  std::string plot_style = "lw 2";  // gnuplot line style, the same in every overlay
+  // Disk-disk collisions per second of simulated time, in real disks, from a Result's diagnostics
+  // (0 when the run has none); empty when the level counts no collisions.
+  std::function<double(const Result&)> pair_collision_rate;
+};
+
+}  // namespace vgas
