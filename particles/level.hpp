@@ -1,0 +1,10 @@
+#pragma once
+// The particles level as compare/ and app/ see it (core/level_descriptor.hpp; registered in
+// compare/levels.cpp).
+#include "core/level_descriptor.hpp"
+
+namespace vgas::particles {
+
+const LevelDescriptor& level();
+
+}  // namespace vgas::particles
