@@ -23,8 +23,6 @@
 #include "core/units.hpp"
 #include "core/value_range.hpp"
 #include "core/xyz_snapshot.hpp"
-#include "dsmc/solve.hpp"
-#include "particles/solve.hpp"
 #include "build_info.hpp"
 
 using namespace vgas;
@@ -46,12 +44,12 @@ struct SceneArgs {
 // refuse at some level, the same way (a level's solve applies its refusal before allocating).
 void print_memory_estimates(const Scene& scene) {
   std::optional<InputError> refused;
-  for (const auto& level : compare::level_names()) {
-    const MemoryEstimate m = compare::memory_estimate_for(level)(scene);
-    fmt::print("  {:<26} about {} (largest: {}, {})\n", "memory, " + level + " level", format_bytes(m.bytes()),
+  for (const auto& level : compare::registered_levels()) {
+    const MemoryEstimate m = level.estimate_memory(scene);
+    fmt::print("  {:<26} about {} (largest: {}, {})\n", "memory, " + level.name + " level", format_bytes(m.bytes()),
                m.largest().what, format_bytes(m.largest().bytes));
     try {
-      compare::memory_refusal_for(level)(scene, physical_memory_bytes());
+      level.refuse_if_too_large(scene, physical_memory_bytes());
     } catch (const InputError& e) {
       if (!refused) refused = e;
     }
@@ -124,6 +122,15 @@ int print_result(const Result& r) {
   return 0;
 }
 
+// "particles,dsmc,hydro" (a --levels default: every registered level) or "particles, dsmc or hydro".
+std::string joined_level_names(const std::string& separator, const std::string& last_separator) {
+  const auto names = compare::level_names();
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? last_separator : separator) + names[i];
+  return out;
+}
+
 }  // namespace
 
 int run_vgas(int argc, char** argv);
@@ -156,7 +163,7 @@ int run_vgas(int argc, char** argv) {
   bool run_force = false;
   auto* run = app.add_subcommand("run", "run one level on a scene");
   run_args.add_to(run, false);
-  run->add_option("--level,-l", run_level, "particles, dsmc or hydro")->capture_default_str();
+  run->add_option("--level,-l", run_level, joined_level_names(", ", " or "))->capture_default_str();
   run->add_option("--out,-o", run_out, "HDF5 result file");
   run->add_option("--json", run_json, "JSON summary file");
   run->add_flag("--force", run_force, "replace --out even if it holds a file of another kind (e.g. a scan)");
@@ -176,7 +183,7 @@ int run_vgas(int argc, char** argv) {
       ->check(CLI::Range(1e-6, 10.0));
 
   SceneArgs compare_args;
-  std::string compare_levels = "particles,dsmc,hydro", compare_out = "results/compare";
+  std::string compare_levels = joined_level_names(",", ","), compare_out = "results/compare";
   auto* compare = app.add_subcommand("compare", "the levels side by side on one scene");
   compare_args.add_to(compare, false);
   compare->add_option("--levels", compare_levels, "comma-separated levels")->capture_default_str();
@@ -184,7 +191,7 @@ int run_vgas(int argc, char** argv) {
 
   bool paper_quick = false, paper_full = false, paper_claims = false;
   std::vector<std::string> paper_figures;
-  std::string paper_levels = "particles,dsmc,hydro", paper_out = "results/paper";
+  std::string paper_levels = joined_level_names(",", ","), paper_out = "results/paper";
   auto* paper = app.add_subcommand("paper", "reproduce the figures of McNamara & Falcon (2005)");
   paper->add_flag("--quick", paper_quick, "reduced resolution, under 10 minutes on 2 cores (default)");
   paper->add_flag("--full", paper_full, "the paper's resolution");
@@ -194,7 +201,7 @@ int run_vgas(int argc, char** argv) {
   paper->add_flag("--claims", paper_claims, "print the claims checked, with their criteria (markdown), and run nothing");
 
   SceneArgs accuracy_args;
-  std::string accuracy_levels = "particles,dsmc,hydro", accuracy_out = "results/accuracy";
+  std::string accuracy_levels = joined_level_names(",", ","), accuracy_out = "results/accuracy";
   auto* accuracy = app.add_subcommand("accuracy", "accuracy against cost for each level on a scene");
   accuracy_args.add_to(accuracy, false);
   accuracy->add_option("--levels", accuracy_levels, "comma-separated levels")->capture_default_str();
@@ -208,6 +215,7 @@ int run_vgas(int argc, char** argv) {
   auto* bench = app.add_subcommand("bench", "benchmarks of a level, or vgas against LAMMPS (figures, never a pass/fail)");
   bench->add_option("level", bench_opts.level, "particles, dsmc, hydro, or lammps (the same scene in LAMMPS and vgas)")
       ->required()
+      // Benchmarks are programs per level in bench/, not read from the level registry.
       ->check(CLI::IsMember({"particles", "dsmc", "hydro", "lammps"}));
   bench->add_option("scene", bench_opts.scene, "bench lammps: the scene (constant r, sine waveform), e.g. bench/lammps/sine.toml");
   bench->add_option("--set", bench_opts.overrides, "bench lammps: override a scene value")->type_name("KEY=VALUE");
@@ -252,8 +260,8 @@ int run_vgas(int argc, char** argv) {
       fmt::print("{}", describe_scene(scene));
       print_memory_estimates(scene);
       // A law a level is not compiled for is refused here, naming the key, not inside a run.
-      particles::refuse_unusable_laws(scene);
-      dsmc::refuse_unusable_laws(scene);
+      for (const auto& level : compare::registered_levels())
+        if (level.refuse_unusable_laws) level.refuse_unusable_laws(scene);
       return 0;
     }
     if (*run) {

@@ -22,6 +22,12 @@
 namespace vgas::compare {
 namespace {
 
+// A level of the exact dynamics (the particle level): the reference of the study.
+bool is_exact(const std::string& level) {
+  const LevelDescriptor* l = find_level(level);
+  return l && l->exact_dynamics;
+}
+
 struct LevelSweep {
   std::string level;
   std::vector<std::pair<Knob, std::vector<KnobRun>>> knobs;
@@ -109,11 +115,11 @@ int run_accuracy(const AccuracyOptions& o) {
   for (auto& sweep : sweeps)
     if (defaults.count(sweep.level)) sweep.scene_default = &defaults.at(sweep.level);
 
-  // Reference: the particle run with the most measured cycles (the exact dynamics, least noise).
+  // Reference: the particle run (the exact dynamics) with the most measured cycles (least noise).
   const Result* ref = nullptr;
   for (auto& sweep : sweeps)
     for (auto& [knob, runs] : sweep.knobs)
-      if (sweep.level == "particles" && knob.key == "run.cycles" && !runs.empty()) ref = &runs.back().result;
+      if (is_exact(sweep.level) && knob.key == "run.cycles" && !runs.empty()) ref = &runs.back().result;
 
   std::vector<std::string> header{"level", "knob", "kind", "value", "scene_default", "wall_s"};
   for (auto& ob : o.observables)
@@ -183,10 +189,11 @@ int run_accuracy(const AccuracyOptions& o) {
         "| level | observable | statistical | transient | discretisation (knob) | model | dominant |\n|---|---|---|---|---|---|---|\n";
   for (auto& sweep : sweeps)
     for (auto& ob : o.observables) {
-      const ErrorBudget b = budget_of(sweep, sweep.level == "particles" ? nullptr : ref, ob);
+      const bool reference = is_exact(sweep.level);
+      const ErrorBudget b = budget_of(sweep, reference ? nullptr : ref, ob);
       md += fmt::format("| {} | {} | {} | {} | {}{} | {} | {} |\n", sweep.level, ob, pct(b.statistical), pct(b.transient),
                         pct(b.discretisation), b.discretisation > 0 ? " (" + b.discretisation_knob + ")" : "",
-                        sweep.level == "particles" ? "0 (the reference)" : pct(b.model), b.dominant());
+                        reference ? "0 (the reference)" : pct(b.model), b.dominant());
     }
 
   csv.write(o.out_dir + "/accuracy.csv");

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "compare/levels.hpp"
 #include "core/scene.hpp"
 
 namespace vgas::compare {
@@ -29,7 +30,7 @@ int run_scan(const ScanOptions& options);
 struct CompareOptions {
   CommonOptions common;
   Scene scene;
-  std::vector<std::string> levels{"particles", "dsmc", "hydro"};
+  std::vector<std::string> levels = level_names();  // all registered levels
   std::string out_dir = "results/compare";
 };
 int run_compare(const CompareOptions& options);
@@ -38,7 +39,7 @@ struct PaperOptions {
   CommonOptions common;
   enum class Resolution { quick, full } resolution = Resolution::quick;
   std::vector<std::string> figures;  // empty: all
-  std::vector<std::string> levels{"particles", "dsmc", "hydro"};
+  std::vector<std::string> levels = level_names();  // all registered levels
   std::string out_dir = "results/paper";
 };
 int run_paper(const PaperOptions& options);
@@ -47,7 +48,7 @@ std::string claim_table_markdown();  // `vgas paper --claims`: every claim with 
 struct AccuracyOptions {
   CommonOptions common;
   Scene scene;
-  std::vector<std::string> levels{"particles", "dsmc", "hydro"};
+  std::vector<std::string> levels = level_names();  // all registered levels
   std::vector<std::string> observables{"P", "T_bed", "profile"};  // compare/accuracy_knobs.hpp
   std::string out_dir = "results/accuracy";
 };

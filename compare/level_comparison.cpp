@@ -35,7 +35,13 @@ LevelComparison compare_results(const Scene& scene, std::map<std::string, Result
   LevelComparison c;
   c.scene = scene;
   c.results = std::move(results);
-  c.reference = c.results.count("particles") ? "particles" : (c.results.empty() ? "" : c.results.begin()->first);
+  // The reference: a level of the exact dynamics when it ran (the registry's first), else the first by name.
+  for (const auto& l : registered_levels())
+    if (l.exact_dynamics && c.results.count(l.name)) {
+      c.reference = l.name;
+      break;
+    }
+  if (c.reference.empty() && !c.results.empty()) c.reference = c.results.begin()->first;
   if (c.reference.empty()) return c;
   const Result& ref = c.results.at(c.reference);
   for (auto& [level, r] : c.results) {

@@ -3,48 +3,61 @@
 #include <sstream>
 
 #include "core/errors.hpp"
-#include "dsmc/memory_estimate.hpp"
-#include "dsmc/solve.hpp"
-#include "hydro/memory_estimate.hpp"
-#include "hydro/solve.hpp"
-#include "particles/memory_estimate.hpp"
-#include "particles/solve.hpp"
+#include "dsmc/level.hpp"
+#include "hydro/level.hpp"
+#include "particles/level.hpp"
 
 namespace vgas::compare {
 
-const std::vector<std::string>& level_names() {
-  static const std::vector<std::string> names{"particles", "dsmc", "hydro"};
+// The one registration list: one line per level.
+const LevelRegistry& registered_levels() {
+  static const LevelRegistry levels{
+      particles::level(),
+      dsmc::level(),
+      hydro::level(),
+  };
+  return levels;
+}
+
+const LevelDescriptor* find_level(const std::string& name, const LevelRegistry& levels) {
+  for (const auto& l : levels)
+    if (l.name == name) return &l;
+  return nullptr;
+}
+
+const LevelDescriptor& level_named(const std::string& name, const LevelRegistry& levels) {
+  if (const LevelDescriptor* l = find_level(name, levels)) return *l;
+  throw InputError("--level", "level", "\"" + name + "\" is not a level; allowed: " + level_names_text(levels));
+}
+
+std::vector<std::string> level_names(const LevelRegistry& levels) {
+  std::vector<std::string> names;
+  for (const auto& l : levels) names.push_back(l.name);
   return names;
 }
 
-SolveFunction solver_for(const std::string& level) {
-  if (level == "particles") return particles::solve;
-  if (level == "dsmc") return dsmc::solve;
-  if (level == "hydro") return hydro::solve;
-  throw InputError("--level", "level", "\"" + level + "\" is not a level; allowed: particles, dsmc, hydro");
+std::string level_names_text(const LevelRegistry& levels) {
+  std::string out;
+  for (const auto& l : levels) out += (out.empty() ? "" : ", ") + l.name;
+  return out;
 }
 
-MemoryEstimateFunction memory_estimate_for(const std::string& level) {
-  solver_for(level);  // validates the name
-  return level == "particles" ? particles::estimate_memory : level == "dsmc" ? dsmc::estimate_memory : hydro::estimate_memory;
-}
+SolveFunction solver_for(const std::string& level) { return level_named(level).solve; }
 
-MemoryRefusalFunction memory_refusal_for(const std::string& level) {
-  solver_for(level);
-  return level == "particles" ? particles::refuse_if_too_large
-         : level == "dsmc"    ? dsmc::refuse_if_too_large
-                              : hydro::refuse_if_too_large;
-}
+MemoryEstimateFunction memory_estimate_for(const std::string& level) { return level_named(level).estimate_memory; }
 
-std::vector<std::string> parse_level_list(const std::string& text) {
+MemoryRefusalFunction memory_refusal_for(const std::string& level) { return level_named(level).refuse_if_too_large; }
+
+std::vector<std::string> parse_level_list(const std::string& text, const LevelRegistry& levels) {
   std::vector<std::string> out;
   std::stringstream ss(text);
   for (std::string item; std::getline(ss, item, ',');) {
     if (item.empty()) continue;
-    solver_for(item);  // validates the name
+    level_named(item, levels);  // validates the name
     out.push_back(item);
   }
-  if (out.empty()) throw InputError("--levels", "levels", "empty; allowed: a comma-separated list of particles, dsmc, hydro");
+  if (out.empty())
+    throw InputError("--levels", "levels", "empty; allowed: a comma-separated list of " + level_names_text(levels));
   return out;
 }
 

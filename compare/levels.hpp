@@ -1,23 +1,36 @@
 #pragma once
-// The levels by name: compare/ is written once against the solver contract and never knows which
-// level produced a Result.
+// The registry of levels: compare/ is written once against the solver contract and asks a level's
+// descriptor (core/level_descriptor.hpp) what it needs to know, never its name. Adding a level is
+// its folder (with its `level()` descriptor) and one line in registered_levels().
 #include <string>
 #include <vector>
 
-#include "core/memory_estimate.hpp"
+#include "core/level_descriptor.hpp"
 #include "core/scene.hpp"
 #include "core/solver.hpp"
 
 namespace vgas::compare {
 
-const std::vector<std::string>& level_names();  // "particles", "dsmc", "hydro"
-SolveFunction solver_for(const std::string& level);  // InputError for an unknown name
-std::vector<std::string> parse_level_list(const std::string& comma_separated);
+using LevelRegistry = std::vector<LevelDescriptor>;
 
-// A level's memory estimate and its refusal above the machine's memory, which the level's solve
-// also applies before allocating (`vgas check` prints and applies them for every level).
-using MemoryEstimateFunction = MemoryEstimate (*)(const Scene&);
-using MemoryRefusalFunction = void (*)(const Scene&, double machine_bytes);
+// The registered levels, in the order reports and overlays list them: particles, dsmc, hydro.
+// Every lookup below reads this list unless given another (tests add stand-in levels that way).
+const LevelRegistry& registered_levels();
+
+// The level named `name`, or null.
+const LevelDescriptor* find_level(const std::string& name, const LevelRegistry& levels = registered_levels());
+// The level named `name`; InputError naming --level with the allowed names otherwise.
+const LevelDescriptor& level_named(const std::string& name, const LevelRegistry& levels = registered_levels());
+
+std::vector<std::string> level_names(const LevelRegistry& levels = registered_levels());
+// "particles, dsmc, hydro": the allowed names in an error message.
+std::string level_names_text(const LevelRegistry& levels = registered_levels());
+
+// The registered level's functions (a SolverLookup, compare/scan.hpp); InputError for an unknown name.
+SolveFunction solver_for(const std::string& level);
+// InputError for an unknown or no name.
+std::vector<std::string> parse_level_list(const std::string& comma_separated, const LevelRegistry& levels = registered_levels());
+
 MemoryEstimateFunction memory_estimate_for(const std::string& level);
 MemoryRefusalFunction memory_refusal_for(const std::string& level);
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "compare/levels.hpp"
 #include "compare/paper_claims.hpp"
 #include "compare/paper_curves.hpp"
 
@@ -298,15 +299,8 @@ ClaimSpec decrease_2d() {
 
 // Energy lost per disk–disk collision in units of the mean kinetic energy per disk.
 Estimate loss_per_collision(const Result& r) {
-  auto rate_of = [&]() -> double {
-    auto d = [&](const char* k) { auto it = r.diagnostics.find(k); return it == r.diagnostics.end() ? 0.0 : it->second; };
-    const double t = d("simulated_time");
-    if (!(t > 0)) return 0;
-    if (r.level == "particles") return d("events_pair") / t;
-    if (r.level == "dsmc") return d("collisions") * d("weight") / t;  // simulated pairs stand for weight real ones
-    return 0;
-  };
-  const double rate = rate_of();
+  const LevelDescriptor* level = find_level(r.level);
+  const double rate = level && level->pair_collision_rate ? level->pair_collision_rate(r) : 0.0;
   auto it = r.power.find("dissipated_disks");
   const Estimate T = r.get("T_total");
   if (!(rate > 0) || it == r.power.end() || !T.known()) return Estimate{};

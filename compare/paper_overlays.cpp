@@ -8,6 +8,7 @@
 
 #include "compare/csv_table.hpp"
 #include "compare/gnuplot.hpp"
+#include "compare/levels.hpp"
 #include "compare/paper_curves.hpp"
 #include "core/result_io.hpp"
 
@@ -16,21 +17,19 @@ namespace {
 
 // One line style per level, the same in every overlay.
 std::string level_style(const std::string& level) {
-  if (level == "particles") return "lc rgb '#000000' lw 2 pt 7 ps 0.8 dt 1";
-  if (level == "dsmc") return "lc rgb '#1f5fbf' lw 2 pt 5 ps 0.8 dt 2";
-  if (level == "hydro") return "lc rgb '#c0392b' lw 2 pt 9 ps 0.8 dt 4";
-  return "lw 2";
+  const LevelDescriptor* l = find_level(level);
+  return l ? l->plot_style : "lw 2";
 }
 
 std::vector<std::string> scan_levels(const ScanData& s) {
   std::set<std::string> set;
   for (auto& [k, r] : s.points) set.insert(r.level);
-  // The report's order: the exact level first.
+  // The report's order: the registry's (the exact level first), then any other level by name.
   std::vector<std::string> out;
-  for (auto l : {"particles", "dsmc", "hydro"})
-    if (set.count(l)) out.push_back(l);
+  for (auto& l : registered_levels())
+    if (set.count(l.name)) out.push_back(l.name);
   for (auto& l : set)
-    if (l != "particles" && l != "dsmc" && l != "hydro") out.push_back(l);
+    if (!find_level(l)) out.push_back(l);
   return out;
 }
 

@@ -9,12 +9,16 @@
 #include <thread>
 #include <tuple>
 
+#include "compare/levels.hpp"
 #include "compare/scan_mpi.hpp"
 #include "core/errors.hpp"
 
 namespace vgas::compare {
 
-bool uses_continuation(const std::string& level) { return level == "hydro"; }
+bool uses_continuation(const std::string& level, const LevelRegistry& levels) {
+  const LevelDescriptor* l = find_level(level, levels);
+  return l && l->continues_along_scan;
+}
 
 std::vector<ScanPoint> scan_grid(const std::vector<std::string>& levels, const std::vector<double>& layers,
                                  const std::vector<double>& frequencies) {

@@ -4,6 +4,7 @@
 #include <functional>
 #include <vector>
 
+#include "compare/levels.hpp"
 #include "compare/scan_point.hpp"
 #include "compare/scan_store.hpp"
 #include "core/solver.hpp"
@@ -56,7 +57,8 @@ ScanSummary execute_scan(const Scene& base, const std::vector<ScanPoint>& points
                          const SolverLookup& lookup, int threads, Progress& progress,
                          const std::function<bool()>& cancelled = {});
 
-// Whether a level benefits from continuation along a frequency sweep.
-bool uses_continuation(const std::string& level);
+// Whether a level continues along a frequency sweep (its descriptor's continues_along_scan; false
+// for a name not in `levels`).
+bool uses_continuation(const std::string& level, const LevelRegistry& levels = registered_levels());
 
 }  // namespace vgas::compare

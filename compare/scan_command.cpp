@@ -19,12 +19,12 @@ namespace vgas::compare {
 namespace {
 
 // With --theta-error: one base scene per frequency, with the precision target its speed needs
-// (a stochastic level's points only; the continuum level is deterministic).
+// (a stochastic level's points only; a deterministic level, the continuum, takes no target).
 std::map<double, Scene> targeted_bases(const ScanOptions& o) {
   std::map<double, Scene> bases;
   if (!o.theta_error) return bases;
-  std::vector<double> V;
-  for (double f : o.frequencies) V.push_back(ScanPoint{"particles", o.layers.front(), f}.scene(o.scene).piston_speed());
+  std::vector<double> V;  // a point's scene does not depend on its level
+  for (double f : o.frequencies) V.push_back(ScanPoint{{}, o.layers.front(), f}.scene(o.scene).piston_speed());
   const auto e = relative_errors_for_theta(V, *o.theta_error);
   for (std::size_t i = 0; i < o.frequencies.size(); ++i) {
     Scene s = o.scene;  // a point's scene is parsed again from the base's text and overrides
@@ -39,7 +39,8 @@ std::vector<ScanTask> scan_tasks(const ScanOptions& o, const std::vector<ScanPoi
                                  ScanStore* store) {
   std::vector<ScanTask> tasks;
   for (const ScanPoint& p : points) {
-    const bool targeted = !bases.empty() && p.level != "hydro";
+    const LevelDescriptor* level = find_level(p.level);
+    const bool targeted = !bases.empty() && level && level->stochastic;
     tasks.push_back({targeted ? &bases.at(p.frequency) : &o.scene, store, p});
   }
   return tasks;
