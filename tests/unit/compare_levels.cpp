@@ -1,0 +1,163 @@
+// The level registry (issue 15): every level declares itself in one descriptor
+// (core/level_descriptor.hpp), registered in one list (compare/levels.cpp), and compare/ asks the
+// descriptor, never the name; a level added to a registry is found by the generic code.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <set>
+
+#include "compare/accuracy_knobs.hpp"
+#include "compare/levels.hpp"
+#include "compare/scan.hpp"  // uses_continuation
+#include "core/errors.hpp"
+#include "core/scene_io.hpp"
+
+using namespace vgas;
+using namespace vgas::compare;
+using Catch::Matchers::Contains;
+
+namespace {
+
+// The problem text of the InputError `f` throws ("" if it throws none).
+template <class F>
+std::string input_error_of(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.key() + ": " + e.problem();
+  }
+  return "";
+}
+
+// A stand-in fourth level, declared as a level declares itself: nothing else knows it.
+LevelDescriptor toy_level() {
+  LevelDescriptor d;
+  d.name = "toy";
+  d.description = "a stand-in: P = V^2";
+  d.scene_section = "toy";
+  d.solve = [](const Scene& s, const RunControl&, Progress&) {
+    Result r;
+    r.level = "toy";
+    r.scene = s;
+    r.observables["P"] = Estimate{s.piston_speed() * s.piston_speed(), 0.0};
+    r.diagnostics["simulated_time"] = 2.0;
+    r.diagnostics["toy_collisions"] = 10.0;
+    return r;
+  };
+  d.estimate_memory = [](const Scene&) {
+    MemoryEstimate m;
+    m.add("toy.cells", "1 cell", 8);
+    return m;
+  };
+  d.refuse_if_too_large = [](const Scene&, double) {};
+  d.accuracy_knobs = [](const Scene&) {
+    return std::vector<Knob>{ladder("toy.cells", 100, {0.5, 2.0}, true, KnobKind::discretisation, 10, 1e6, true, 2.0)};
+  };
+  d.continues_along_scan = true;
+  d.stochastic = false;
+  d.plot_style = "lw 3";
+  d.pair_collision_rate = [](const Result& r) { return r.diagnostics.at("toy_collisions") / r.diagnostics.at("simulated_time"); };
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("level registry: every level has a unique name, a solver, a memory estimate and knobs through its scene values",
+          "[compare][unit]") {
+  const Scene s = parse_scene("[run]\ncycles = 200\ntransient = 50\n", "registry");
+  const LevelRegistry& levels = registered_levels();
+  REQUIRE(levels.size() >= 3);
+  std::set<std::string> names;
+  for (const LevelDescriptor& l : levels) {
+    INFO(l.name);
+    CHECK(names.insert(l.name).second);
+    CHECK(!l.description.empty());
+    CHECK(!l.scene_section.empty());
+    CHECK(!l.plot_style.empty());
+    CHECK(static_cast<bool>(l.solve));
+    REQUIRE(static_cast<bool>(l.estimate_memory));
+    CHECK(l.estimate_memory(s).bytes() > 0);
+    REQUIRE(static_cast<bool>(l.refuse_if_too_large));
+    CHECK_NOTHROW(l.refuse_if_too_large(s, 0));  // 0: the machine's memory unknown, never refused
+    CHECK(&level_named(l.name) == &l);
+    REQUIRE(static_cast<bool>(l.accuracy_knobs));
+    const auto knobs = l.accuracy_knobs(s);
+    REQUIRE(!knobs.empty());
+    for (const Knob& k : knobs) {
+      INFO(k.key);
+      // A level's knobs are its own section's keys or the run's.
+      CHECK((k.key.rfind(l.scene_section + ".", 0) == 0 || k.key.rfind("run.", 0) == 0));
+      CHECK(std::count(k.values.begin(), k.values.end(), k.scene_value) == 1);
+      CHECK(k.values.size() >= 2);
+    }
+  }
+  CHECK(level_names().size() == names.size());
+}
+
+TEST_CASE("level registry: the roles compare/ reads from the descriptors", "[compare][unit]") {
+  CHECK(level_names() == std::vector<std::string>{"particles", "dsmc", "hydro"});
+  // The particle level is the exact dynamics (the reference); only hydro continues along a scan;
+  // the stochastic levels take precision targets.
+  CHECK(level_named("particles").exact_dynamics);
+  CHECK(!level_named("dsmc").exact_dynamics);
+  CHECK(!level_named("hydro").exact_dynamics);
+  CHECK(uses_continuation("hydro"));
+  CHECK(!uses_continuation("particles"));
+  CHECK(!uses_continuation("dsmc"));
+  CHECK(!uses_continuation("fake"));  // a name not registered does not continue
+  CHECK(level_named("particles").stochastic);
+  CHECK(level_named("dsmc").stochastic);
+  CHECK(!level_named("hydro").stochastic);
+  // Pair collision rates from the diagnostics: the particle events, DSMC's simulated pairs times the weight.
+  Result r;
+  r.diagnostics = {{"simulated_time", 2.0}, {"events_pair", 10.0}, {"collisions", 3.0}, {"weight", 4.0}};
+  CHECK(level_named("particles").pair_collision_rate(r) == 5.0);
+  CHECK(level_named("dsmc").pair_collision_rate(r) == 6.0);
+  CHECK(!level_named("hydro").pair_collision_rate);
+  r.diagnostics["simulated_time"] = 0;
+  CHECK(level_named("particles").pair_collision_rate(r) == 0.0);
+}
+
+TEST_CASE("level registry: an unknown name is an InputError naming the allowed levels", "[compare][unit]") {
+  const Scene s = parse_scene("", "registry");
+  CHECK(input_error_of([] { level_named("nonsense"); }) == "level: \"nonsense\" is not a level; allowed: particles, dsmc, hydro");
+  CHECK_THAT(input_error_of([] { solver_for("nonsense"); }), Contains("allowed: particles, dsmc, hydro"));
+  CHECK_THAT(input_error_of([] { memory_estimate_for("nonsense"); }), Contains("allowed: particles, dsmc, hydro"));
+  CHECK_THAT(input_error_of([] { memory_refusal_for("nonsense"); }), Contains("allowed: particles, dsmc, hydro"));
+  CHECK(input_error_of([] { parse_level_list("particles,nonsense"); }) ==
+        "level: \"nonsense\" is not a level; allowed: particles, dsmc, hydro");
+  CHECK(input_error_of([] { parse_level_list(","); }) == "levels: empty; allowed: a comma-separated list of particles, dsmc, hydro");
+  CHECK(input_error_of([&] { accuracy_knobs("nonsense", s); }) ==
+        "levels: \"nonsense\" has no accuracy knobs; allowed: particles, dsmc, hydro");
+  CHECK(parse_level_list("hydro,particles") == std::vector<std::string>{"hydro", "particles"});
+}
+
+TEST_CASE("level registry: a fourth level is one descriptor, found by the generic code", "[compare][unit]") {
+  LevelRegistry levels = registered_levels();
+  levels.push_back(toy_level());
+  const Scene s = parse_scene("", "registry");
+
+  CHECK(level_names(levels).back() == "toy");
+  CHECK(parse_level_list("particles,toy", levels) == std::vector<std::string>{"particles", "toy"});
+  CHECK_THAT(input_error_of([&] { level_named("nonsense", levels); }), Contains("allowed: particles, dsmc, hydro, toy"));
+  CHECK_THROWS_AS(parse_level_list("toy"), InputError);  // not in the built-in registry
+
+  // Its solver, memory estimate and knobs through its descriptor and the lookups compare/ uses.
+  Progress quiet;
+  const LevelDescriptor& toy = level_named("toy", levels);
+  const Result r = toy.solve(s, RunControl{}, quiet);
+  CHECK(r.level == "toy");
+  CHECK(r.get("P").value == Approx(s.piston_speed() * s.piston_speed()));
+  CHECK(toy.estimate_memory(s).largest().key == "toy.cells");
+  CHECK_NOTHROW(toy.refuse_if_too_large(s, 1.0));
+  const auto knobs = accuracy_knobs("toy", s, levels);
+  REQUIRE(knobs.size() == 1);
+  CHECK(knobs[0].key == "toy.cells");
+  CHECK(knobs[0].values == std::vector<std::string>{"50", "100", "200"});
+  CHECK_THROWS_AS(accuracy_knobs("toy", s), InputError);
+
+  // Its flags: it continues along a scan where it is registered.
+  CHECK(uses_continuation("toy", levels));
+  CHECK(!uses_continuation("toy"));
+  CHECK(toy.pair_collision_rate(r) == 5.0);
+}
