@@ -10,12 +10,14 @@
 #include "compare/commands.hpp"
 #include "compare/paper_claims.hpp"
 #include "tests/support/read_text.hpp"
+#include "tests/support/temp_dir.hpp"
 
 using namespace vgas::compare;
 
 TEST_CASE("vgas paper --quick at the particle level writes every claim and figure, and resumes", "[compare][paper][slow]") {
-  const auto dir = std::filesystem::temp_directory_path() / "vgas_paper_test";
-  std::filesystem::remove_all(dir);
+  // Per process: two suites run at once (two checkouts on one machine) shared a fixed folder.
+  const vgas_test::TempDir temp("paper");
+  const auto dir = temp.path;
   PaperOptions o;
   o.common.threads = 2;
   o.common.quiet = true;

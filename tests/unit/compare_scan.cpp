@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <unistd.h>
 #include <random>
 
 #include "compare/exponents.hpp"
@@ -31,7 +32,7 @@ Result fake_solve(const Scene& s, std::atomic<int>& calls) {
 }
 
 std::string temp_path(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / "vgas_tests";
+  auto dir = std::filesystem::temp_directory_path() / ("vgas_tests_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   auto p = dir / name;
   std::filesystem::remove(p);
