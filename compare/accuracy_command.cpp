@@ -130,7 +130,7 @@ int run_accuracy(const AccuracyOptions& o) {
                                "Relative errors: own = the run's standard error; to finest = the change to the knob's finest "
                                "setting (± its standard error); to reference = the deviation from the reference. "
                                "profile = the distance of n(z) (docs/compare.md).\n",
-                               o.scene.source_file, ref ? fmt::format(" (P = {:.5g} ± {:.2g} N/m)", ref->get("P").value, ref->get("P").stderr_) : " (none: particles not run)");
+                               o.scene.source_file, ref ? fmt::format(" (P = {:.5g} ± {:.2g} N/m)", ref->get(obs::pressure).value, ref->get(obs::pressure).stderr_) : " (none: particles not run)");
   std::map<std::string, std::string> data;  // per observable: gnuplot blocks
   std::map<std::string, std::string> plots;
   int block = 0;

@@ -18,7 +18,7 @@
 namespace vgas::compare {
 namespace {
 
-const std::vector<std::string> compared{"P", "N_c", "dI", "T_total", "T_bed", "piston_force"};
+const std::vector<std::string>& compared = obs::common();
 
 // Profiles, and 8 phase bins for the comparison through the cycle, unless the scene sets them.
 Scene with_profiles(const Scene& s) {

@@ -23,7 +23,7 @@ std::vector<ClaimSpec> balance_claims() {
     for (auto& [id, s] : scans)
       for (const Result* r : level_points(s, level)) {
         if (!r->complete) continue;
-        const Estimate P = r->get("P"), F = r->get("piston_force");
+        const Estimate P = r->get(obs::pressure), F = r->get(obs::piston_force);
         if (!P.known() || !F.known()) continue;
         const double weight = r->scene.disk_count() * r->scene.grains.mass * r->scene.gravity_g() / r->scene.box.width;
         const double diff = F.value - P.value - weight;

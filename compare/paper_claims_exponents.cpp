@@ -60,7 +60,7 @@ ClaimSpec three_halves_4b() {
   c.measure = [](const PaperScans& scans, const std::string& level) {
     std::vector<Claim> rows;
     const ScanData* s = find_scan(scans, "nogravity_rv");
-    if (const ExponentFit* f = s ? find_fit(*s, level, 1, "P") : nullptr)
+    if (const ExponentFit* f = s ? find_fit(*s, level, 1, obs::pressure) : nullptr)
       rows.push_back(claim_row("g = 0, r(v), n = 1: θ_P ≈ 3/2 (the low-gravity experiment)", "θ_P = " + theta_text(*f),
                       std::abs(f->fit.theta - 1.5) <= std::max(0.2, 3 * f->fit.theta_stderr) ? Verdict::agrees
                                                                                               : Verdict::disagrees));
@@ -82,7 +82,7 @@ ClaimSpec near_one_4b() {
     const ScanData* s = find_scan(scans, "nogravity_rv");
     if (!s) return rows;
     for (double n : fitted_layers(*s, level)) {
-      const ExponentFit* p = find_fit(*s, level, n, "P");
+      const ExponentFit* p = find_fit(*s, level, n, obs::pressure);
       const ExponentFit* t = find_fit(*s, level, n, "T_total");
       if (n <= 2 || !p || !t) continue;
       auto near = [](const ExponentFit* f) { return std::abs(f->fit.theta - 1) <= std::max(0.3, 3 * f->fit.theta_stderr); };
@@ -209,8 +209,8 @@ ClaimSpec theta_p_falls_4d() {
     if (!s) return rows;
     const auto ns = fitted_layers(*s, level);
     if (ns.size() < 2) return rows;
-    const ExponentFit* lo = find_fit(*s, level, ns.front(), "P");
-    const ExponentFit* hi = find_fit(*s, level, ns.back(), "P");
+    const ExponentFit* lo = find_fit(*s, level, ns.front(), obs::pressure);
+    const ExponentFit* hi = find_fit(*s, level, ns.back(), obs::pressure);
     if (!lo || !hi) return rows;
     const bool dec = lo->fit.theta - hi->fit.theta > 2 * std::hypot(lo->fit.theta_stderr, hi->fit.theta_stderr);
     rows.push_back(claim_row("gravity, r(v): θ_P decreases strongly with n (as in the experiment, Fig. 5)",

@@ -86,7 +86,7 @@ std::string phase_markdown(const PhaseComparison& p, const LevelComparison& c) {
   md += "\nThermal T_bed (phase-resolved, about each phase bin's local mean velocity):";
   for (auto& [level, T] : p.thermal_T_bed) {
     md += fmt::format(" {} {:.4g} J", level, T);
-    const Estimate plain = c.results.at(level).get("T_bed");
+    const Estimate plain = c.results.at(level).get(obs::T_bed);
     if (plain.known()) md += fmt::format(" (T_bed reported {:.4g})", plain.value);
     md += ";";
   }

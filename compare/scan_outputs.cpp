@@ -12,7 +12,7 @@ namespace vgas::compare {
 
 void write_points_csv(const std::map<std::string, Result>& results, const std::string& path) {
   std::vector<std::string> header{"level", "layers", "frequency", "V", "N", "complete"};
-  const std::vector<std::string> names{"P", "N_c", "dI", "T_total", "T_bed", "piston_force"};
+  const std::vector<std::string>& names = obs::common();
   for (auto& n : names) header.push_back(n), header.push_back(n + "_stderr");
   for (auto n : {"injected", "dissipated"}) header.push_back(std::string("power_") + n), header.push_back(std::string("power_") + n + "_stderr");
   header.push_back("wall_s");
@@ -61,7 +61,7 @@ ScanFigures draw_scan_figures(const std::map<std::string, Result>& results, cons
       std::sort(list.begin(), list.end(), [](auto* a, auto* b) { return a->scene.grains.layers < b->scene.grains.layers; });
       data += fmt::format("# f = {:g} Hz: n P P_stderr complete\n", f);
       for (auto* r : list) {
-        const Estimate p = r->get("P");
+        const Estimate p = r->get(obs::pressure);
         data += fmt::format("{} {} {} {}\n", CsvTable::num(r->scene.grains.layers), CsvTable::num(p.value),
                             CsvTable::num(p.stderr_), r->complete ? 1 : 0);
       }

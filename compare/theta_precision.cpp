@@ -51,7 +51,7 @@ std::string theta_precision_report(const std::vector<Result>& results, const std
   std::map<std::pair<std::string, double>, Sweep> sweeps;
   for (const Result& r : results) {
     Sweep& s = sweeps[{r.level, r.scene.grains.layers}];
-    const Estimate P = r.get("P");
+    const Estimate P = r.get(obs::pressure);
     s.V.push_back(r.scene.piston_speed());
     s.e.push_back(P.known() ? P.relative_error() : NAN);
     s.wall += r.cost.wall_s;
@@ -63,7 +63,7 @@ std::string theta_precision_report(const std::vector<Result>& results, const std
   for (auto& [key, s] : sweeps) {
     const ExponentFit* fit = nullptr;
     for (auto& f : fits)
-      if (f.level == key.first && f.layers == key.second && f.observable == "P") fit = &f;
+      if (f.level == key.first && f.layers == key.second && f.observable == obs::pressure) fit = &f;
     md += fmt::format("| {} | {:g} | {} | {:.3g} | {:g} | {} | {:.0f} | {:.3g} |\n", key.first, key.second,
                       fit ? fmt::format("{:.3f} ± {:.3f}", fit->fit.theta, fit->fit.theta_stderr) : "–",
                       theta_stderr_from_points(s.V, s.e), theta_error, s.capped, s.cycles, s.wall);
