@@ -44,7 +44,7 @@ bool HydroModel::residual(const double* y, double* F, const double* ydot) const 
   const int K = grid_.cells();
   const double m = gas_.mass(), H = geo_.z_lid - geo_.z_bottom;
   // Node values.
-  thread_local std::vector<double> T, n, zeta, q, sink, cond;
+  auto& [T, n, zeta, q, sink, cond] = scratch_;
   T.resize(K + 1);
   n.resize(K + 1);
   zeta.resize(K + 1);

@@ -93,6 +93,12 @@ class HydroModel {
   };
   mutable std::vector<NodeMemo> node_memo_;
   mutable std::vector<CellMemo> cell_memo_;
+  // The residual's node arrays (T, n, zeta, q, sink, conductivity), kept between calls so that a
+  // residual allocates nothing; scratch, not state (one model per thread, as the memos).
+  struct Scratch {
+    std::vector<double> T, n, zeta, q, sink, cond;
+  };
+  mutable Scratch scratch_;
   const GranularGas& gas_;
   BottomWall bottom_;
   TopWall top_;
