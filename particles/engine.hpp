@@ -15,11 +15,16 @@
 // With neighbour lists (E::lists, docs/particles.md "Neighbour structures") the crossing is the exit
 // from the disk's displacement shell instead: it rebuilds the disk's list and searches only the
 // disks new to it; pair predictions run over the list instead of the 3 x 3 cells.
-#include <chrono>
+//
+// The parts (docs/architecture.md, "The particle engine: its parts"): the hot state and the event machinery
+// live here (prediction, processing) and in engine_lists.hpp, the run loop in engine_run.hpp. The
+// event counters (event_counters.hpp), the energy and momentum bookkeeping (bookkeeping.hpp), the
+// measurement operations (samplers.hpp), the invariant checks (invariants.hpp) and the Result
+// assembly (result_assembly.hpp) are plain data and non-template code, compiled once: the engine
+// hands them every disk brought to one time (disks_at), the only thing they need from the flight.
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <optional>
 #include <random>
 #include <vector>
 
@@ -29,14 +34,18 @@
 #include "core/cycle_ledger.hpp"
 #include "core/errors.hpp"
 #include "core/flight.hpp"
-#include "core/profile_grid.hpp"
 #include "core/solver.hpp"
+#include "particles/bookkeeping.hpp"
 #include "particles/cell_grid.hpp"
+#include "particles/disk_state.hpp"
+#include "particles/event_counters.hpp"
 #include "particles/event_tree.hpp"
 #include "particles/flight_policy.hpp"
 #include "particles/initial_state.hpp"
 #include "particles/neighbour_lists.hpp"
+#include "particles/run_clock.hpp"
 #include "particles/run_schedule.hpp"
+#include "particles/samplers.hpp"
 #include "particles/zeno_guard.hpp"
 
 // Event tracing for debugging (compiled out unless VGAS_PARTICLES_TRACE is defined).
@@ -72,12 +81,7 @@ class Engine {
   Result run();
 
  private:
-  // ---- state ----
-  struct Disk {
-    double t, x, z, vx, vz;   // state at the disk's own last update time t
-    std::int32_t column, row;
-    std::uint32_t counter;    // bumped at every change of trajectory
-  };
+  // ---- state (Disk and Anchor: particles/disk_state.hpp) ----
   enum Hit : std::int8_t { hit_none, hit_pair, hit_piston, hit_lid };
   enum Cross : std::int8_t { cross_none, cross_right, cross_left, cross_up, cross_down, cross_recheck, cross_shell };
   struct Plan {
@@ -102,11 +106,6 @@ class Engine {
   // A disk's position and vertical speed now, computed once per prediction and shared by its parts.
   struct Here {
     double x, z, vz;
-  };
-  // Lists only: where a disk's shell is centred, and which walls it can reach from inside it.
-  struct Anchor {
-    double x, z;
-    bool near_piston, near_lid;
   };
   Here here(const Disk& a) const {
     const double ta = now_ - a.t;
@@ -144,17 +143,17 @@ class Engine {
   bool elastic_by_tc(int i, int j) const;
   void count_collision(int i, bool at_wall);
 
-  // ---- bookkeeping and measurement ----
+  // ---- bookkeeping (what needs the flight; the rest is Bookkeeping, compiled once) ----
   void advance_sums(double t);
   void resync_sums();
   double stored_energy() const;
   double total_z_momentum() const;
-  void end_cycle();
+  // The profile sample feeds the accumulator disk by disk (a warm path: samplers.hpp).
   void sample_profiles(double t);
-  void sample_series(double t);
-  void take_snapshot(double t, double phase, std::vector<Snapshot>& into);
-  void sample_clustering(double t);
-  void check_invariants(Result& out);
+  // ---- the way out to the cold paths (samplers, checks, Result assembly) ----
+  const DisksAt& disks_at(double t);  // every disk brought to t, into a reused buffer
+  EngineConstants constants() const;
+  static RoughParams rough_params(const Scene& scene, double radius);
   std::size_t bytes_per_disk() const;
   void stop(const std::string& why);
   Result finish();
@@ -196,28 +195,17 @@ class Engine {
   std::vector<std::uint64_t> mark_;  // == stamp_: in the list before the current rebuild
   std::uint64_t stamp_ = 0;
 
-  // ---- counters ----
-  long long events_ = 0, pair_events_ = 0, piston_events_ = 0, lid_events_ = 0, crossing_events_ = 0,
-            recheck_events_ = 0, stale_events_ = 0, tc_activations_ = 0,
-            floor_activations_ = 0;
-  double max_overlap_ = 0;  // in units of d
-  long long cycle_start_events_ = 0;
-
-  // ---- measurement ----
+  // ---- the other parts: the hot ones (counters, guard, the cycle's totals and running sums at the
+  // start of Bookkeeping) where their members always were, the cold ones after ----
+  EventCounters counts_;
   RunSchedule schedule_;
   ZenoGuard guard_;
-  CycleTotals cycle_;
-  CycleLedger ledger_;
-  double sums_t_ = 0, kinetic_ = 0, vz_sum_ = 0;  // running translational E_kin and sum of v_z
-  double cycle_start_energy_ = 0, cycle_start_momentum_ = 0;
-  std::optional<ProfileAccumulator> profiles_;  // asked-for profiles, or the internal T_bed grid
-  bool user_profiles_ = false;
-  CycleSeries cluster_contrast_, cluster_quarter_;
-  std::vector<double> cluster_contrast_cycle_, cluster_quarter_cycle_;
+  Bookkeeping book_;
+  Samplers samplers_;
   Result result_;
-  std::chrono::steady_clock::time_point wall_start_;
-  double cpu_start_ = 0;
+  RunClock clock_;
   bool stopped_ = false;
+  DisksAt at_;  // the buffer of disks_at
 };
 
 // ============================================================================================
@@ -239,6 +227,7 @@ Engine<E>::Engine(const Scene& scene, const RunControl& control, Progress& progr
       piston_moves_(scene.piston.stroke > 0),
       disk_law_(*scene.restitution.get_if<typename E::disk_law>()),  // the dispatcher chose E from these
       wall_law_(*scene.wall_law().get_if<typename E::wall_law>()),
+      rough_(rough_params(scene, radius_)),
       contact_tol2_(2.0 * contact_tolerance(d_) * d_),
       half_L_(0.5 * scene.box.width),
       grid_(scene.box.width, -0.5 * scene.piston.stroke, scene.lid_height(),
@@ -246,12 +235,12 @@ Engine<E>::Engine(const Scene& scene, const RunControl& control, Progress& progr
             scene.disk_count()),
       tree_(scene.disk_count()),
       schedule_(scene),
-      guard_(scene.run.max_events_per_disk_cycle, scene.disk_count()) {
+      guard_(scene.run.max_events_per_disk_cycle, scene.disk_count()),
+      samplers_(scene, constants()) {
   // 1e-4 of the velocity scale of the run (V, or the initial speed for a piston at rest).
   piston_speed_ = scene.piston_speed();
   half_stroke_ = 0.5 * scene.piston.stroke;
   wall_floor_speed_ = 1e-4 * (piston_moves_ ? scene.piston_speed() : initial_speed(scene));
-  if constexpr (kRough) rough_ = RoughParams{scene.rotation->tangential, scene.rotation->inertia, radius_};
   if constexpr (kTc) tc_time_ = scene.tc->time;
   // Rows whose bottom edge lies below the highest centre that can touch the piston (A/2 + d/2).
   const double reach = 0.5 * scene.piston.stroke + radius_ + 1e-9 * d_;
@@ -403,7 +392,7 @@ template <class E>
 void Engine<E>::process_next() {
   const int i = tree_.top();
   now_ = tree_.top_time();
-  ++events_;
+  ++counts_.events;
   Plan& p = plan_[i];
   if (p.t_cross <= p.t_hit) {
     process_crossing(i);
@@ -414,7 +403,7 @@ void Engine<E>::process_next() {
       const int j = p.partner;
       if (disk_[j].counter != p.partner_counter) {
         VGAS_TRACE("stale pair %d-%d at %.17g\n", i, j, now_);
-        ++stale_events_;
+        ++counts_.stale;
         predict_full(i);
       } else {
         collide_pair(i, j);
@@ -436,7 +425,7 @@ void Engine<E>::process_crossing(int i) {
   Disk& a = disk_[i];
   Plan& p = plan_[i];
   const Cross kind = p.cross;
-  ++crossing_events_;
+  ++counts_.crossing;
   int col_lo = 0, col_hi = -1, row_lo = 0, row_hi = -1;  // the newly adjacent cells
   const int nc = grid_.columns();
   switch (kind) {
@@ -465,8 +454,8 @@ void Engine<E>::process_crossing(int i) {
       col_lo = a.column - 1, col_hi = a.column + 1, row_lo = row_hi = a.row - 1;
       break;
     default:
-      --crossing_events_;
-      ++recheck_events_;
+      --counts_.crossing;
+      ++counts_.recheck;
       break;
   }
   // The kept hit stays valid (its partner's counter is checked when it fires); a piston hit could
@@ -515,31 +504,31 @@ void Engine<E>::collide_pair(int i, int j) {
   const double gn = (a.vx - b.vx) * nx + (a.vz - b.vz) * nz;
   if (gn >= 0) {  // not approaching after all (round-off at grazing): nothing happens
     VGAS_TRACE("receding pair %d-%d at %.17g gn %g gap %g\n", i, j, now_, gn, dist - d_);
-    ++stale_events_;
+    ++counts_.stale;
     predict_full(i);
     predict_full(j);
     return;
   }
-  ++pair_events_;
-  max_overlap_ = std::max(max_overlap_, (d_ - dist) / d_);
+  ++counts_.pair;
+  counts_.max_overlap = std::max(counts_.max_overlap, (d_ - dist) / d_);
   advance_sums(now_);
   Motion ma{a.vx, a.vz, 0.0}, mb{b.vx, b.vz, 0.0};
   if constexpr (kRough) ma.spin = spin_[i], mb.spin = spin_[j];
   const double before = 0.5 * (a.vx * a.vx + a.vz * a.vz + b.vx * b.vx + b.vz * b.vz);
   const bool elastic = elastic_by_tc(i, j);
-  if (elastic) ++tc_activations_;
+  if (elastic) ++counts_.tc_activations;
   const double r = elastic ? 1.0 : disk_law_(-gn);
   collide_disks<kRough>(ma, mb, nx, nz, gn, r, rough_, !elastic);
   a.vx = ma.vx, a.vz = ma.vz, b.vx = mb.vx, b.vz = mb.vz;
   const double after = 0.5 * (a.vx * a.vx + a.vz * a.vz + b.vx * b.vx + b.vz * b.vz);
   double loss = mass_ * (before - after);
-  kinetic_ += mass_ * (after - before);
+  book_.kinetic += mass_ * (after - before);
   if constexpr (kRough) {
     const double inertia = rough_.q * radius_ * radius_;  // I / m
     loss += 0.5 * mass_ * inertia * (spin_[i] * spin_[i] + spin_[j] * spin_[j] - ma.spin * ma.spin - mb.spin * mb.spin);
     spin_[i] = ma.spin, spin_[j] = mb.spin;
   }
-  cycle_.loss_disks += loss;
+  book_.cycle.loss_disks += loss;
   count_collision(i, false);
   count_collision(j, false);
   predict_full(i);
@@ -554,15 +543,15 @@ void Engine<E>::collide_piston(int i) {
   const double w = a.vz - u;
   if (w > wall_floor_speed_) {  // receding from the piston (round-off): nothing happens
     VGAS_TRACE("receding piston %d at %.17g w %g gap %g\n", i, now_, w, a.z - radius_ - piston_z(now_));
-    ++stale_events_;
+    ++counts_.stale;
     predict_full(i);
     return;
   }
-  ++piston_events_;
-  max_overlap_ = std::max(max_overlap_, (piston_z(now_) + radius_ - a.z) / d_);
+  ++counts_.piston;
+  counts_.max_overlap = std::max(counts_.max_overlap, (piston_z(now_) + radius_ - a.z) / d_);
   advance_sums(now_);
   const bool elastic = elastic_by_tc(i, -1);
-  if (elastic) ++tc_activations_;
+  if (elastic) ++counts_.tc_activations;
   const double impact = std::max(-w, 0.0);
   double r = elastic ? 1.0 : wall_law_(impact);
   // A disk carried by the accelerating piston meets it at ever smaller relative speeds (a Zeno
@@ -570,7 +559,7 @@ void Engine<E>::collide_piston(int i) {
   // therefore never below wall_floor_speed_ [choice, docs/particles.md]: the disk rides the piston
   // on bounces of that size and leaves it when the piston decelerates.
   bool floored = false;
-  if (r * impact < wall_floor_speed_) floored = true, ++floor_activations_;
+  if (r * impact < wall_floor_speed_) floored = true, ++counts_.floor_activations;
   Motion ma{a.vx, a.vz, 0.0};
   if constexpr (kRough) ma.spin = spin_[i];
   if (floored) {
@@ -581,17 +570,17 @@ void Engine<E>::collide_piston(int i) {
   const double before = 0.5 * (a.vx * a.vx + a.vz * a.vz), after = 0.5 * (ma.vx * ma.vx + ma.vz * ma.vz);
   const double impulse = mass_ * (ma.vz - a.vz);
   double gain = mass_ * (after - before);
-  kinetic_ += gain;
-  vz_sum_ += ma.vz - a.vz;
+  book_.kinetic += gain;
+  book_.vz_sum += ma.vz - a.vz;
   if constexpr (kRough) {
     const double inertia = rough_.q * radius_ * radius_;
     gain += 0.5 * mass_ * inertia * (ma.spin * ma.spin - spin_[i] * spin_[i]);
     spin_[i] = ma.spin;
   }
   a.vx = ma.vx, a.vz = ma.vz;
-  cycle_.piston_impulse += impulse;
-  cycle_.piston_work += impulse * u;  // the wall's force times its velocity
-  cycle_.loss_piston += impulse * u - gain;
+  book_.cycle.piston_impulse += impulse;
+  book_.cycle.piston_work += impulse * u;  // the wall's force times its velocity
+  book_.cycle.loss_piston += impulse * u - gain;
   count_collision(i, true);
   predict_full(i);
 }
@@ -602,31 +591,31 @@ void Engine<E>::collide_lid(int i) {
   bring_to(a, now_);
   if (a.vz <= 0) {
     VGAS_TRACE("receding lid %d at %.17g\n", i, now_);
-    ++stale_events_;
+    ++counts_.stale;
     predict_full(i);
     return;
   }
-  ++lid_events_;
-  max_overlap_ = std::max(max_overlap_, (a.z - (z_lid_ - radius_)) / d_);
+  ++counts_.lid;
+  counts_.max_overlap = std::max(counts_.max_overlap, (a.z - (z_lid_ - radius_)) / d_);
   advance_sums(now_);
   const bool elastic = elastic_by_tc(i, -1);
-  if (elastic) ++tc_activations_;
+  if (elastic) ++counts_.tc_activations;
   const double r = elastic ? 1.0 : wall_law_(a.vz);
   Motion ma{a.vx, a.vz, 0.0};
   if constexpr (kRough) ma.spin = spin_[i];
   collide_wall<kRough>(ma, -1.0, 0.0, r, rough_, !elastic);
   const double before = 0.5 * (a.vx * a.vx + a.vz * a.vz), after = 0.5 * (ma.vx * ma.vx + ma.vz * ma.vz);
   double loss = mass_ * (before - after);
-  kinetic_ -= loss;
-  vz_sum_ += ma.vz - a.vz;
+  book_.kinetic -= loss;
+  book_.vz_sum += ma.vz - a.vz;
   if constexpr (kRough) {
     const double inertia = rough_.q * radius_ * radius_;
     loss += 0.5 * mass_ * inertia * (spin_[i] * spin_[i] - ma.spin * ma.spin);
     spin_[i] = ma.spin;
   }
-  cycle_.lid_impulse += mass_ * (a.vz - ma.vz);
-  cycle_.lid_hits += 1;
-  cycle_.loss_lid += loss;
+  book_.cycle.lid_impulse += mass_ * (a.vz - ma.vz);
+  book_.cycle.lid_hits += 1;
+  book_.cycle.loss_lid += loss;
   a.vx = ma.vx, a.vz = ma.vz;
   count_collision(i, true);
   predict_full(i);
@@ -637,29 +626,29 @@ template <class E>
 void Engine<E>::advance_sums(double t) {
   // Between collisions every v_z falls at rate g, so E_kin(t) is a quadratic in t; integrate it
   // exactly (T_total is a uniform time average, PHYSICS.md §3).
-  const double dt = t - sums_t_;
+  const double dt = t - book_.sums_t;
   if (dt <= 0) return;
   if constexpr (Flight::has_gravity) {
     const double g = flight_.g;
-    cycle_.kinetic_integral += kinetic_ * dt - 0.5 * mass_ * g * vz_sum_ * dt * dt + mass_ * N_ * g * g * dt * dt * dt / 6.0;
-    kinetic_ += -mass_ * g * vz_sum_ * dt + 0.5 * mass_ * N_ * g * g * dt * dt;
-    vz_sum_ -= N_ * g * dt;
+    book_.cycle.kinetic_integral += book_.kinetic * dt - 0.5 * mass_ * g * book_.vz_sum * dt * dt + mass_ * N_ * g * g * dt * dt * dt / 6.0;
+    book_.kinetic += -mass_ * g * book_.vz_sum * dt + 0.5 * mass_ * N_ * g * g * dt * dt;
+    book_.vz_sum -= N_ * g * dt;
   } else {
-    cycle_.kinetic_integral += kinetic_ * dt;
+    book_.cycle.kinetic_integral += book_.kinetic * dt;
   }
-  sums_t_ = t;
+  book_.sums_t = t;
 }
 
 template <class E>
 void Engine<E>::resync_sums() {
   double k = 0, s = 0;
   for (const Disk& a : disk_) {
-    const double vz = vz_at(a, sums_t_);
+    const double vz = vz_at(a, book_.sums_t);
     k += 0.5 * mass_ * (a.vx * a.vx + vz * vz);
     s += vz;
   }
-  kinetic_ = k;
-  vz_sum_ = s;
+  book_.kinetic = k;
+  book_.vz_sum = s;
 }
 
 template <class E>
@@ -680,6 +669,31 @@ double Engine<E>::total_z_momentum() const {
   double p = 0;
   for (const Disk& a : disk_) p += mass_ * vz_at(a, now_);
   return p;
+}
+
+template <class E>
+const DisksAt& Engine<E>::disks_at(double t) {
+  at_.t = t;
+  at_.x.resize(N_), at_.z.resize(N_), at_.vx.resize(N_), at_.vz.resize(N_);
+  for (int i = 0; i < N_; ++i) {
+    const Disk& a = disk_[i];
+    at_.x[i] = x_at(a, t);
+    at_.z[i] = z_at(a, t);
+    at_.vx[i] = a.vx;
+    at_.vz[i] = vz_at(a, t);
+  }
+  return at_;
+}
+
+template <class E>
+EngineConstants Engine<E>::constants() const {
+  return EngineConstants{N_, L_, d_, radius_, mass_, z_lid_, period_, flight_.g, Flight::has_gravity, kRough, rough_.q};
+}
+
+template <class E>
+RoughParams Engine<E>::rough_params(const Scene& scene, double radius) {
+  if constexpr (kRough) return RoughParams{scene.rotation->tangential, scene.rotation->inertia, radius};
+  else return RoughParams{};
 }
 
 template <class E>

@@ -78,7 +78,7 @@ void Engine<E>::rebuild(int i) {
   Plan& p = plan_[i];
   const bool left_shell = p.cross != cross_recheck;
   if (left_shell) {
-    ++crossing_events_;
+    ++counts_.crossing;
     // Anchors live in [0, L): wrap the disk as a cell crossing does (x shifted, t untouched).
     const double x = x_at(a, now_);
     if (x >= L_) a.x -= L_;
@@ -94,7 +94,7 @@ void Engine<E>::rebuild(int i) {
     place_anchor(i, h);
     gather(i, true);
   } else {
-    ++recheck_events_;
+    ++counts_.recheck;
   }
   if (p.hit == hit_piston) p.t_hit = inf, p.hit = hit_none;  // as after a cell crossing
   const Here h = here(a);

@@ -1,0 +1,114 @@
+#include "particles/samplers.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "particles/run_schedule.hpp"
+
+namespace vgas::particles {
+
+Samplers::Samplers(const Scene& scene, const EngineConstants& constants) : scene_(scene), c_(constants) {
+  const double z_lo = -0.5 * scene.piston.stroke;
+  if (scene.measure.profiles) {
+    user_profiles_ = true;
+    profiles_.emplace(z_lo, c_.z_lid, scene.measure.profiles->bins, c_.L, c_.mass, scene.measure.profiles->phase_bins);
+  } else {
+    // T_bed needs a z grid even when no profiles are asked: a coarse internal one [choice].
+    profiles_.emplace(z_lo, c_.z_lid, 30, c_.L, c_.mass, 0);
+  }
+  snapshot_count_ = scene.measure.snapshots ? scene.measure.snapshots->count : 0;
+}
+
+Samplers::ProfileSample Samplers::profile_sample(double t) {
+  const double weight = c_.period / (user_profiles_ ? RunSchedule::profile_samples_per_cycle
+                                                    : RunSchedule::bed_samples_per_cycle);
+  return ProfileSample{*profiles_, weight, scene_.piston_phase(t)};
+}
+
+void Samplers::sample_series(const DisksAt& at, const std::vector<double>& spin) {
+  const double m = c_.mass;
+  double kx = 0, kz = 0, energy = 0, rot = 0;
+  for (int i = 0; i < c_.N; ++i) {
+    const double vz = at.vz[i];
+    kx += m * at.vx[i] * at.vx[i];
+    kz += m * vz * vz;
+    if (c_.gravity) energy += m * c_.g * at.z[i];
+    if (c_.rough) rot += 0.5 * m * c_.q * c_.radius * c_.radius * spin[i] * spin[i];
+  }
+  energy += 0.5 * (kx + kz) + rot;
+  series_.t.push_back(at.t);
+  series_.value["T_total"].push_back(0.5 * (kx + kz) / c_.N);
+  series_.value["T_x"].push_back(kx / c_.N);
+  series_.value["T_z"].push_back(kz / c_.N);
+  series_.value["E"].push_back(energy);
+  if (c_.rough) series_.value["T_rot"].push_back(rot / c_.N);
+}
+
+Snapshot Samplers::snapshot(const DisksAt& at, double phase, double piston_z) const {
+  Snapshot s;
+  s.time = at.t;
+  s.phase = phase;
+  s.piston_z = piston_z;
+  for (int i = 0, n = at.size(); i < n; ++i) {
+    double x = std::fmod(at.x[i], c_.L);
+    if (x < 0) x += c_.L;
+    s.x.push_back(x);
+    s.z.push_back(at.z[i]);
+  }
+  return s;
+}
+
+void Samplers::sample_phase(const DisksAt& at, double piston_z, int measured) {
+  if (snapshot_count_ > 0) {
+    // Snapshots spread evenly over the measured cycles. A threshold, not an equality: when the
+    // phase sample and the cycle end fall on the same time, their order can flip from one cycle
+    // to the next (1 ulp), so `measured` may step by 2 between phase samples.
+    const int spacing = std::max(1, scene_.run.cycles / snapshot_count_);
+    const int taken = static_cast<int>(snapshots_.size());
+    // The schedule puts snapshots at the asked phase; report it as asked (piston_phase(t) of an
+    // exact multiple of the period can round to 1 - 1e-16).
+    if (taken < snapshot_count_ && measured >= spacing / 2 + taken * spacing)
+      snapshots_.push_back(snapshot(at, scene_.measure.snapshots->phase, piston_z));
+  }
+  if (scene_.measure.clustering) {
+    // Columns about five diameters wide [choice, docs/particles.md].
+    const int columns = std::max(4, static_cast<int>(c_.L / (5.0 * c_.d)));
+    const Clustering c = clustering_measure(at.x, c_.L, columns);
+    cluster_contrast_cycle_.push_back(c.contrast);
+    cluster_quarter_cycle_.push_back(c.densest_quarter_fraction);
+  }
+}
+
+void Samplers::take_movie_frame(const DisksAt& at, double piston_z) {
+  movie_.push_back(snapshot(at, static_cast<double>(movie_.size()) / scene_.measure.movie_frames, piston_z));
+}
+
+void Samplers::end_cycle(bool measuring) {
+  if (measuring) {
+    for (std::size_t k = 0; k < cluster_contrast_cycle_.size(); ++k) {
+      cluster_contrast_.add(cluster_contrast_cycle_[k]);
+      cluster_quarter_.add(cluster_quarter_cycle_[k]);
+    }
+    profiles_->next_batch();
+  }
+  cluster_contrast_cycle_.clear();
+  cluster_quarter_cycle_.clear();
+}
+
+void Samplers::finish(Result& out, bool measured) {
+  if (measured) {
+    profiles_->next_batch();  // a run that stopped within a block of cycles keeps its last samples
+    out.observables[obs::T_bed] = profiles_->bed_temperature();
+    if (user_profiles_) out.profiles = profiles_->result();
+  }
+  if (cluster_contrast_.size() > 0) {
+    out.observables["clustering_contrast"] = cluster_contrast_.mean();
+    out.observables["densest_quarter_fraction"] = cluster_quarter_.mean();
+  }
+  out.snapshots = std::move(snapshots_);
+  out.movie = std::move(movie_);
+  out.time_series = std::move(series_);
+}
+
+}  // namespace vgas::particles

@@ -1,0 +1,61 @@
+#pragma once
+// The engine's measurement operations (HOOMD-style: created from the scene's [measure], called by
+// the run loop when their trigger in RunSchedule is due): the profiles (or the internal T_bed grid),
+// the time series, the snapshots and the clustering measure at the snapshot phase, and the movie
+// frames. They read every disk brought to the sample time (DisksAt, filled by the engine), so they
+// are compiled once rather than once per instantiation of Engine<E>.
+#include <optional>
+#include <vector>
+
+#include "core/batch_means.hpp"
+#include "core/profile_grid.hpp"
+#include "core/result.hpp"
+#include "core/scene.hpp"
+#include "particles/disk_state.hpp"
+
+namespace vgas::particles {
+
+class Samplers {
+ public:
+  // References: the scene outlives the engine that owns these (engine_entry.hpp).
+  Samplers(const Scene& scene, const EngineConstants& constants);
+
+  // Trigger::profile_sample, measured cycles only. The one sampler the engine feeds itself, disk by
+  // disk (16 or 64 samples of every disk per cycle: as many as the events of a cycle at n = 3, too
+  // many to copy the disks into a DisksAt first, which cost 1% of the instructions):
+  //   auto s = samplers.profile_sample(t);  for each disk: s.add(z, vx, vz);  s.close();
+  struct ProfileSample {
+    ProfileAccumulator& grid;
+    double weight, phase;
+    void add(double z, double vx, double vz) { grid.add(z, vx, vz, weight, phase); }
+    void close() { grid.add_time(weight, phase); }
+  };
+  ProfileSample profile_sample(double t);
+  // Trigger::series_sample (all cycles); `spin` is empty for smooth disks.
+  void sample_series(const DisksAt& at, const std::vector<double>& spin);
+  // Trigger::phase_sample, measured cycles only (`measured` of them completed): a snapshot when the
+  // next one is due, and the clustering measure.
+  void sample_phase(const DisksAt& at, double piston_z, int measured);
+  // Trigger::movie_frame: frame k at phase k / frames, as scheduled (exact times).
+  void take_movie_frame(const DisksAt& at, double piston_z);
+  // At each cycle end, after the ledger took the cycle.
+  void end_cycle(bool measuring);
+  // T_bed, the profiles, the clustering means, snapshots, movie and time series into `out`;
+  // `measured` when the ledger holds at least one cycle.
+  void finish(Result& out, bool measured);
+
+ private:
+  Snapshot snapshot(const DisksAt& at, double phase, double piston_z) const;
+
+  const Scene& scene_;
+  EngineConstants c_;
+  std::optional<ProfileAccumulator> profiles_;  // asked-for profiles, or the internal T_bed grid
+  bool user_profiles_ = false;
+  int snapshot_count_ = 0;
+  CycleSeries cluster_contrast_, cluster_quarter_;
+  std::vector<double> cluster_contrast_cycle_, cluster_quarter_cycle_;
+  std::vector<Snapshot> snapshots_, movie_;
+  TimeSeries series_;
+};
+
+}  // namespace vgas::particles
