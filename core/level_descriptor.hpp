@@ -14,6 +14,12 @@
 
 namespace vgas {
 
+// A Result's diagnostic, or 0 when the level did not record it (for the descriptors' rates).
+inline double diagnostic_or_zero(const Result& r, const char* key) {
+  const auto it = r.diagnostics.find(key);
+  return it == r.diagnostics.end() ? 0.0 : it->second;
+}
+
 // A level's memory estimate and its refusal above the machine's memory, which the level's solve
 // also applies before allocating (`vgas check` prints and applies them for every level).
 using MemoryEstimateFunction = std::function<MemoryEstimate(const Scene&)>;

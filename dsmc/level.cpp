@@ -7,11 +7,6 @@ namespace vgas::dsmc {
 
 namespace {
 
-double diagnostic(const Result& r, const char* key) {
-  auto it = r.diagnostics.find(key);
-  return it == r.diagnostics.end() ? 0.0 : it->second;
-}
-
 std::vector<Knob> knobs(const Scene& s) {
   const double cycles = s.run.cycles, transient = s.run.transient;
   return {
@@ -48,9 +43,9 @@ LevelDescriptor describe() {
   d.exact_dynamics = false;
   d.plot_style = "lc rgb '#1f5fbf' lw 2 pt 5 ps 0.8 dt 2";
   d.pair_collision_rate = [](const Result& r) {
-    const double t = diagnostic(r, "simulated_time");
+    const double t = diagnostic_or_zero(r, "simulated_time");
     if (!(t > 0)) return 0.0;
-    return diagnostic(r, "collisions") * diagnostic(r, "weight") / t;  // simulated pairs stand for weight real ones
+    return diagnostic_or_zero(r, "collisions") * diagnostic_or_zero(r, "weight") / t;  // simulated pairs stand for weight real ones
   };
   return d;
 }

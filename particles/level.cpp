@@ -7,11 +7,6 @@ namespace vgas::particles {
 
 namespace {
 
-double diagnostic(const Result& r, const char* key) {
-  auto it = r.diagnostics.find(key);
-  return it == r.diagnostics.end() ? 0.0 : it->second;
-}
-
 std::vector<Knob> knobs(const Scene& s) {
   const double cycles = s.run.cycles, transient = s.run.transient;
   const std::vector<double> halvings{0.125, 0.25, 0.5, 2.0};
@@ -34,9 +29,9 @@ LevelDescriptor describe() {
   d.exact_dynamics = true;
   d.plot_style = "lc rgb '#000000' lw 2 pt 7 ps 0.8 dt 1";
   d.pair_collision_rate = [](const Result& r) {
-    const double t = diagnostic(r, "simulated_time");
+    const double t = diagnostic_or_zero(r, "simulated_time");
     if (!(t > 0)) return 0.0;
-    return diagnostic(r, "events_pair") / t;
+    return diagnostic_or_zero(r, "events_pair") / t;
   };
   return d;
 }
