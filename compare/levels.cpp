@@ -44,10 +44,6 @@ std::string level_names_text(const LevelRegistry& levels) {
 
 SolveFunction solver_for(const std::string& level) { return level_named(level).solve; }
 
-MemoryEstimateFunction memory_estimate_for(const std::string& level) { return level_named(level).estimate_memory; }
-
-MemoryRefusalFunction memory_refusal_for(const std::string& level) { return level_named(level).refuse_if_too_large; }
-
 std::vector<std::string> parse_level_list(const std::string& text, const LevelRegistry& levels) {
   std::vector<std::string> out;
   std::stringstream ss(text);

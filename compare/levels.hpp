@@ -31,7 +31,4 @@ SolveFunction solver_for(const std::string& level);
 // InputError for an unknown or no name.
 std::vector<std::string> parse_level_list(const std::string& comma_separated, const LevelRegistry& levels = registered_levels());
 
-MemoryEstimateFunction memory_estimate_for(const std::string& level);
-MemoryRefusalFunction memory_refusal_for(const std::string& level);
-
 }  // namespace vgas::compare

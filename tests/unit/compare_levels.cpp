@@ -122,8 +122,6 @@ TEST_CASE("level registry: an unknown name is an InputError naming the allowed l
   const Scene s = parse_scene("", "registry");
   CHECK(input_error_of([] { level_named("nonsense"); }) == "level: \"nonsense\" is not a level; allowed: particles, dsmc, hydro");
   CHECK_THAT(input_error_of([] { solver_for("nonsense"); }), Contains("allowed: particles, dsmc, hydro"));
-  CHECK_THAT(input_error_of([] { memory_estimate_for("nonsense"); }), Contains("allowed: particles, dsmc, hydro"));
-  CHECK_THAT(input_error_of([] { memory_refusal_for("nonsense"); }), Contains("allowed: particles, dsmc, hydro"));
   CHECK(input_error_of([] { parse_level_list("particles,nonsense"); }) ==
         "level: \"nonsense\" is not a level; allowed: particles, dsmc, hydro");
   CHECK(input_error_of([] { parse_level_list(","); }) == "levels: empty; allowed: a comma-separated list of particles, dsmc, hydro");
