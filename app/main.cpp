@@ -2,6 +2,7 @@
 // 1 runtime failure.
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <fmt/format.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -179,8 +180,12 @@ int run_vgas(int argc, char** argv) {
   scan->add_option("--json", scan_json, "JSON summary of the fits");
   std::optional<double> scan_theta_error;
   scan->add_option("--theta-error", scan_theta_error,
-                   "target statistical error of theta(P): each particle/DSMC point runs until its P is as precise as the fit needs")
+                   "target statistical error of theta: each particle/DSMC point runs until the observables of --theta-of are as "
+                   "precise as the fit needs")
       ->check(CLI::Range(1e-6, 10.0));
+  std::string scan_theta_of = fmt::format("{}", fmt::join(compare::targetable_theta_observables(), ","));
+  scan->add_option("--theta-of", scan_theta_of, "comma-separated observables whose theta --theta-error targets")
+      ->capture_default_str();
 
   SceneArgs compare_args;
   std::string compare_levels = joined_level_names(",", ","), compare_out = "results/compare";
@@ -303,6 +308,7 @@ int run_vgas(int argc, char** argv) {
       o.out = scan_out;
       if (!scan_json.empty()) o.json = scan_json;
       o.theta_error = scan_theta_error;
+      o.theta_of = compare::parse_theta_observables(scan_theta_of);
       return compare::run_scan(o);
     }
     if (*compare) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "compare/levels.hpp"
+#include "compare/theta_precision.hpp"
 #include "core/scene.hpp"
 
 namespace vgas::compare {
@@ -21,9 +22,11 @@ struct ScanOptions {
   std::vector<std::string> levels{"particles"};
   std::string out = "scan.h5";
   std::optional<std::string> json;
-  // --theta-error E: each stochastic point runs until stderr(P)/P reaches what theta(P) of its
-  // (level, n) sweep needs for a statistical error E (compare/theta_precision.hpp).
+  // --theta-error E: each stochastic point runs until stderr(X)/X, for every X of theta_of,
+  // reaches what theta(X) of its (level, n) sweep needs for a statistical error E
+  // (compare/theta_precision.hpp).
   std::optional<double> theta_error;
+  std::vector<std::string> theta_of = targetable_theta_observables();  // --theta-of
 };
 int run_scan(const ScanOptions& options);
 

@@ -1,5 +1,6 @@
 // `vgas scan`: the grid, the store, the run, the fits, the summaries.
 #include <fmt/core.h>
+#include <fmt/format.h>
 
 #include <filesystem>
 #include <map>
@@ -28,8 +29,12 @@ std::map<double, Scene> targeted_bases(const ScanOptions& o) {
   const auto e = relative_errors_for_theta(V, *o.theta_error);
   for (std::size_t i = 0; i < o.frequencies.size(); ++i) {
     Scene s = o.scene;  // a point's scene is parsed again from the base's text and overrides
+    std::string names;  // a TOML array, as the point's scene parses its overrides again
+    for (auto& X : o.theta_of) names += (names.empty() ? "\"" : ", \"") + X + "\"";
     s.overrides.push_back(fmt::format("run.rel_error={:.6g}", e[i]));
+    s.overrides.push_back(fmt::format("run.rel_error_of=[{}]", names));
     s.run.rel_error = e[i];
+    s.run.rel_error_of = o.theta_of;
     bases[o.frequencies[i]] = s;
   }
   return bases;
@@ -89,8 +94,9 @@ int run_scan(const ScanOptions& o) {
     fmt::print("{:<10} {:>6g} {:>8} {:>7.3f}±{:<6.3f} {:>10}\n", f.level, f.layers, f.observable, f.fit.theta,
                f.fit.theta_stderr, f.fit.is_power_law ? "yes" : "no");
   if (o.theta_error) {
-    const std::string md = theta_precision_report(all, fits, *o.theta_error);
-    fmt::print("\ntheta(P) with --theta-error {:g}: the cost of the target\n{}", *o.theta_error, md);
+    const std::string md = theta_precision_report(all, fits, *o.theta_error, o.theta_of);
+    fmt::print("\ntheta with --theta-error {:g} on {}: the cost of the target\n{}", *o.theta_error,
+               fmt::join(o.theta_of, ", "), md);
     write_text_file_atomic(stem + "_theta_precision.md", md);
   }
   if (interrupt.fired()) {

@@ -7,6 +7,10 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "compare/levels.hpp"
+#include "core/cycle_ledger.hpp"
+#include "core/errors.hpp"
+
 namespace vgas::compare {
 
 namespace {
@@ -20,6 +24,35 @@ std::vector<double> centred_logs(const std::vector<double>& V) {
 }
 
 }  // namespace
+
+const std::vector<std::string>& targetable_theta_observables() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    const auto& ledger = CycleLedger::target_observables();
+    for (auto& X : exponent_observables())
+      if (std::find(ledger.begin(), ledger.end(), X) != ledger.end()) out.push_back(X);
+    return out;
+  }();
+  return names;
+}
+
+std::vector<std::string> parse_theta_observables(const std::string& list) {
+  const auto& allowed = targetable_theta_observables();
+  const std::string allowed_text = fmt::format("{}", fmt::join(allowed, ", "));
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    const std::string X = list.substr(start, comma - start);
+    if (std::find(allowed.begin(), allowed.end(), X) == allowed.end())
+      throw InputError("--theta-of", "theta-of",
+                       fmt::format("\"{}\" cannot be targeted{}; allowed: {}", X,
+                                   X == obs::T_bed ? " (its sampler is outside the cycle ledger)" : "", allowed_text));
+    if (std::find(out.begin(), out.end(), X) == out.end()) out.push_back(X);
+    start = comma + 1;
+  }
+  return out;
+}
 
 std::vector<double> relative_errors_for_theta(const std::vector<double>& V, double theta_error) {
   const auto w = centred_logs(V);
@@ -42,32 +75,44 @@ double theta_stderr_from_points(const std::vector<double>& V, const std::vector<
 }
 
 std::string theta_precision_report(const std::vector<Result>& results, const std::vector<ExponentFit>& fits,
-                                   double theta_error) {
+                                   double theta_error, const std::vector<std::string>& targeted) {
   struct Sweep {
-    std::vector<double> V, e;
+    std::vector<double> V;
+    std::map<std::string, std::vector<double>> e;  // relative errors per exponent observable
     double wall = 0, cycles = 0;
     int capped = 0;
   };
   std::map<std::pair<std::string, double>, Sweep> sweeps;
   for (const Result& r : results) {
     Sweep& s = sweeps[{r.level, r.scene.grains.layers}];
-    const Estimate P = r.get(obs::pressure);
     s.V.push_back(r.scene.piston_speed());
-    s.e.push_back(P.known() ? P.relative_error() : NAN);
+    for (auto& X : exponent_observables()) {
+      const Estimate x = r.get(X);
+      s.e[X].push_back(x.known() ? x.relative_error() : NAN);
+    }
     s.wall += r.cost.wall_s;
     if (auto it = r.diagnostics.find("measured_cycles"); it != r.diagnostics.end()) s.cycles += it->second;
     if (r.diagnostics.count("rel_error_cap_hit")) ++s.capped;
   }
-  std::string md = fmt::format("| level | n | theta(P) ± fit error | statistical error from the points | target | points at "
-                               "the cycle cap | measured cycles | wall (s) |\n|---|---|---|---|---|---|---|---|\n");
-  for (auto& [key, s] : sweeps) {
-    const ExponentFit* fit = nullptr;
-    for (auto& f : fits)
-      if (f.level == key.first && f.layers == key.second && f.observable == obs::pressure) fit = &f;
-    md += fmt::format("| {} | {:g} | {} | {:.3g} | {:g} | {} | {:.0f} | {:.3g} |\n", key.first, key.second,
-                      fit ? fmt::format("{:.3f} ± {:.3f}", fit->fit.theta, fit->fit.theta_stderr) : "–",
-                      theta_stderr_from_points(s.V, s.e), theta_error, s.capped, s.cycles, s.wall);
-  }
+  std::string md = "| level | n | X | theta(X) ± fit error | statistical error from the points | target | points at "
+                   "the cycle cap | measured cycles (sweep) | wall s (sweep) |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (auto& [key, s] : sweeps)
+    for (auto& X : exponent_observables()) {
+      const ExponentFit* fit = nullptr;
+      for (auto& f : fits)
+        if (f.level == key.first && f.layers == key.second && f.observable == X) fit = &f;
+      const LevelDescriptor* level = find_level(key.first);
+      const bool deterministic = level && !level->stochastic;  // its points take no target (scan_command.cpp)
+      const bool is_target = std::find(targeted.begin(), targeted.end(), X) != targeted.end();
+      md += fmt::format("| {} | {:g} | {} | {} | {:.3g} | {} | {} | {:.0f} | {:.3g} |\n", key.first, key.second, X,
+                        fit ? fmt::format("{:.3f} ± {:.3f}", fit->fit.theta, fit->fit.theta_stderr) : "–",
+                        theta_stderr_from_points(s.V, s.e.at(X)),
+                        deterministic ? std::string("– (deterministic)")
+                        : is_target   ? fmt::format("{:g}", theta_error)
+                                      : std::string("not targeted"),
+                        s.capped, s.cycles,
+                        s.wall);
+    }
   return md;
 }
 

@@ -52,8 +52,8 @@ struct RunSpec {
   int cycles = 400;                // measured cycles (fixed-length runs)
   int transient = 100;             // discarded cycles
   std::uint64_t seed = 1;
-  std::optional<double> rel_error;  // run until stderr(X)/X reaches this (then max_cycles caps it)
-  std::string rel_error_of = "P";   // X: an observable of the cycle ledger (CycleLedger::target_observables)
+  std::optional<double> rel_error;  // run until stderr(X)/X reaches this for every X (then max_cycles caps it)
+  std::vector<std::string> rel_error_of{"P"};  // the Xs: observables of the cycle ledger (CycleLedger::target_observables)
   int max_cycles = 20000;
   int batches = 20;                     // batch means over whole cycles
   double max_events_per_disk_cycle = 2e5;  // Zeno / collapse guard

@@ -62,6 +62,31 @@ class TableReader {
       if (s->get() == a) return a;
     fail(key, node, fmt::format("\"{}\" is not allowed; allowed: {}", s->get(), list));
   }
+  // One allowed word or an array of them ("P" or ["P", "N_c"]); no word twice, at least one.
+  std::vector<std::string> words(const std::string& key, const std::vector<std::string>& fallback,
+                                 const std::vector<std::string>& allowed) {
+    const toml::node* node = take(key);
+    if (!node) return fallback;
+    std::string list;
+    for (auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
+    std::vector<const toml::node*> items;
+    if (auto arr = node->as_array())
+      for (auto& item : *arr) items.push_back(&item);
+    else
+      items.push_back(node);
+    if (items.empty()) fail(key, node, "must name at least one; allowed: " + list);
+    std::vector<std::string> out;
+    for (const toml::node* item : items) {
+      auto s = item->as_string();
+      if (!s) fail(key, node, "must be a string or an array of strings; allowed: " + list);
+      if (std::find(allowed.begin(), allowed.end(), s->get()) == allowed.end())
+        fail(key, node, fmt::format("\"{}\" is not allowed; allowed: {}", s->get(), list));
+      if (std::find(out.begin(), out.end(), s->get()) != out.end())
+        fail(key, node, fmt::format("\"{}\" is named twice; allowed: each of {} at most once", s->get(), list));
+      out.push_back(s->get());
+    }
+    return out;
+  }
   bool boolean(const std::string& key, bool fallback) {
     const toml::node* node = take(key);
     if (!node) return fallback;
@@ -274,7 +299,7 @@ void read_run(TableReader& t, Scene& s) {
   r.transient = t.integer("transient", r.transient, 0, 100000000);
   r.seed = static_cast<std::uint64_t>(t.integer("seed", static_cast<int>(r.seed), 0, 2147483647));
   if (t.has("rel_error")) r.rel_error = t.number("rel_error", 0, 0, 1, true, true, "0 < rel_error < 1");
-  r.rel_error_of = t.word("rel_error_of", r.rel_error_of, CycleLedger::target_observables());
+  r.rel_error_of = t.words("rel_error_of", r.rel_error_of, CycleLedger::target_observables());
   r.max_cycles = t.integer("max_cycles", r.max_cycles, 1, 100000000);
   r.batches = t.integer("batches", r.batches, 2, 10000);
   r.max_events_per_disk_cycle =
@@ -550,8 +575,9 @@ std::string describe_scene(const Scene& s) {
   line("clustering", s.measure.clustering ? "on" : "off");
   line("movie", s.measure.movie_frames > 0 ? fmt::format("{} frames of one cycle after the transient", s.measure.movie_frames) : "off");
   line("continuum model", s.hydro_resolves_cycle() ? "cycle-resolved (moving piston)" : "steady (time-averaged)");
-  line("run", s.run.rel_error ? fmt::format("until stderr({0})/{0} < {1:g} (max {2} cycles), {3} transient",
-                                            s.run.rel_error_of, *s.run.rel_error, s.run.max_cycles, s.run.transient)
+  line("run", s.run.rel_error ? fmt::format("until stderr(X)/X < {:g} for X = {} (max {} cycles), {} transient",
+                                            *s.run.rel_error, fmt::join(s.run.rel_error_of, ", "), s.run.max_cycles,
+                                            s.run.transient)
                               : fmt::format("{} cycles after {} transient, seed {}", s.run.cycles, s.run.transient, s.run.seed));
   return out;
 }

@@ -11,7 +11,7 @@ StoppingRule::StoppingRule(const Scene& scene, const RunControl& control, Clock:
       start_(start),
       wall_limit_(control.wall_time ? control.wall_time : scene.run.wall_time),
       rel_error_(scene.run.rel_error),
-      target_name_(scene.run.rel_error_of),
+      targets_(scene.run.rel_error_of),
       target_(scene.run.rel_error ? scene.run.max_cycles : scene.run.cycles),
       max_cycles_(scene.run.max_cycles),
       min_cycles_for_error_(2 * scene.run.batches) {}
@@ -27,11 +27,18 @@ bool StoppingRule::precise_enough(const Estimate& X, double rel_error) {
   return X.known() && std::isfinite(X.stderr_) && X.stderr_ <= rel_error * std::abs(X.value);
 }
 
-bool StoppingRule::cycles_done(int measured, const std::function<Estimate()>& target, Result& out) const {
+bool StoppingRule::cycles_done(int measured, const Observable& observable, Result& out) const {
   if (measured >= target_) {
     if (rel_error_) {
-      out.messages["cap"] = fmt::format("run.max_cycles = {} reached before stderr({})/{} < {:g}", max_cycles_,
-                                        target_name_, target_name_, *rel_error_);
+      std::string missed;  // the targets not reached (all of them when nothing was measured)
+      for (const std::string& name : targets_)
+        if (!precise_enough(observable(name), *rel_error_)) missed += (missed.empty() ? "" : ", ") + name;
+      if (missed.empty()) return true;  // reached exactly at the cap
+      out.messages["cap"] = targets_.size() == 1
+                                ? fmt::format("run.max_cycles = {} reached before stderr({})/{} < {:g}", max_cycles_,
+                                              missed, missed, *rel_error_)
+                                : fmt::format("run.max_cycles = {} reached before stderr(X)/X < {:g} for X = {}",
+                                              max_cycles_, *rel_error_, missed);
       out.diagnostics["rel_error_cap_hit"] = 1;
     }
     return true;
@@ -40,7 +47,9 @@ bool StoppingRule::cycles_done(int measured, const std::function<Estimate()>& ta
   // 200 measured cycles, then every measured/100 cycles (at most 1% more cycles than needed), so a
   // long targeted run does not spend quadratic time on its own error bars.
   const bool test_now = measured % std::max(1, measured / 100) == 0;
-  return rel_error_ && measured >= min_cycles_for_error_ && test_now && precise_enough(target(), *rel_error_);
+  if (!rel_error_ || measured < min_cycles_for_error_ || !test_now) return false;
+  return std::all_of(targets_.begin(), targets_.end(),
+                     [&](const std::string& name) { return precise_enough(observable(name), *rel_error_); });
 }
 
 }  // namespace vgas

@@ -2,10 +2,10 @@
 // The stopping rule every level applies, written once (DESIGN.md "Written once"):
 // - interrupted (the run ends flagged incomplete): the wall-time limit, RunControl::wall_time
 //   overriding the scene's run.wall_time, or a cancel through RunControl::cancelled;
-// - complete: after run.cycles measured cycles, or with run.rel_error once stderr(P) <= rel_error |P|
-//   (tested from 2 x run.batches measured cycles on, every cycle up to 200 and every measured/100
-//   cycles beyond, since the correlated error costs O(cycles x window)); the target is on
-//   run.rel_error_of (P unless the scene names another observable of the cycle ledger), at most
+// - complete: after run.cycles measured cycles, or with run.rel_error once stderr(X) <= rel_error |X|
+//   for every X of run.rel_error_of (P unless the scene names other observables of the cycle
+//   ledger; tested from 2 x run.batches measured cycles on, every cycle up to 200 and every
+//   measured/100 cycles beyond, since the correlated error costs O(cycles x window)), at most
 //   run.max_cycles measured cycles, when a "cap" message and the rel_error_cap_hit diagnostic say
 //   the target was not reached.
 // A level polls interruption() now and then (it costs a clock read) and asks cycles_done() at each
@@ -14,6 +14,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/result.hpp"
 #include "core/scene.hpp"
@@ -34,10 +35,12 @@ class StoppingRule {
   bool until_precise() const { return rel_error_.has_value(); }
   // The most measured cycles the run may take: run.cycles, or run.max_cycles with a precision target.
   int target_cycles() const { return target_; }
-  // At a cycle end with `measured` cycles measured: is the run complete? `target` (the targeted
-  // observable so far) is called only when the precision target is tested. Writes the cap message
-  // into `out`.
-  bool cycles_done(int measured, const std::function<Estimate()>& target, Result& out) const;
+  // An observable of the cycle ledger so far, by name (the level's ledger).
+  using Observable = std::function<Estimate(const std::string& name)>;
+  // At a cycle end with `measured` cycles measured: is the run complete? `observable` is called
+  // (for each targeted name, until one is not yet precise) only when the precision target is
+  // tested. Writes the cap message into `out`.
+  bool cycles_done(int measured, const Observable& observable, Result& out) const;
   // stderr(X) <= rel_error |X| for a known X with a finite error.
   static bool precise_enough(const Estimate& X, double rel_error);
 
@@ -46,7 +49,7 @@ class StoppingRule {
   Clock::time_point start_;
   std::optional<double> wall_limit_;
   std::optional<double> rel_error_;
-  std::string target_name_;  // run.rel_error_of
+  std::vector<std::string> targets_;  // run.rel_error_of
   int target_, max_cycles_, min_cycles_for_error_;
 };
 

@@ -32,8 +32,8 @@ class BoxMeasurements {
 
   void add_cycle(const SimulatedCycleTotals& c);
   std::size_t cycles() const { return ledger_.cycles(); }
-  // The observable run.rel_error_of so far, for the stopping rule's precision target.
-  Estimate target() const;
+  // An observable of the cycle ledger so far, for the stopping rule's precision target.
+  Estimate observable(const std::string& name) const;
 
   // A sampling instant for profiles / T_bed standing for `weight_time` seconds.
   void sample_profiles(const ParticleArrays& p, double phase, double weight_time);

@@ -312,7 +312,8 @@ Result VibratedBox::run_with(const Law& law) {
     if (cycle <= rebuild_every_cycle_until || cycle % rebuild_interval == 0) plan_grid();
     steps_per_cycle_ = steps_for(period_, std::max(cycle_peak, histogram_rate_));
     peak_rate_ = cycle_peak;
-    if (rule.cycles_done(cycle - transient, [&] { return measurements_.target(); }, result_)) stopped = true;
+    const auto observable = [&](const std::string& name) { return measurements_.observable(name); };
+    if (rule.cycles_done(cycle - transient, observable, result_)) stopped = true;
   }
   result_.diagnostics["cycles_completed"] = cycle;
   result_.diagnostics["measured_cycles"] = std::max(0, cycle - transient);

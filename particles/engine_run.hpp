@@ -76,10 +76,10 @@ Result Engine<E>::run() {
         ++cycle;
         progress_.advance_to(cycle);
         // A normal end: complete stays true.
-        const auto target = [&] {
-          return book_.ledger.observable(scene_.run.rel_error_of, LedgerBox{L_, N_, mass_, flight_.g});
+        const auto observable = [&](const std::string& name) {
+          return book_.ledger.observable(name, LedgerBox{L_, N_, mass_, flight_.g});
         };
-        if (rule.cycles_done(cycle - transient, target, result_)) stopped_ = true;
+        if (rule.cycles_done(cycle - transient, observable, result_)) stopped_ = true;
         break;
       }
       case Trigger::profile_sample:

@@ -130,30 +130,39 @@ TEST_CASE("dsmc, Fig. 3b quick: N_c's and the contrast's stated errors match the
 
 namespace {
 
-// A run with run.rel_error stops once its stated error of P is within the target: over 24 seeds
-// every run must end within it (or report the cap), and the stated errors must be honest by the
-// same chi^2 test (stopping when the error estimate happens to be low would show as spread > error).
+// A run with run.rel_error stops once its stated errors of the targeted observables (P unless
+// named) are within the target: over 24 seeds every run must end within it (or report the cap),
+// and the stated errors must be honest by the same chi^2 test (stopping when the error estimate
+// happens to be low would show as spread > error).
 void check_precision_target(const std::string& level, const std::string& scene_text, double target,
-                            const std::string& observable = "P") {
-  std::vector<double> values, errors;
+                            const std::vector<std::string>& observables = {"P"}) {
+  std::map<std::string, std::vector<double>> values, errors;
+  std::string names;  // a TOML array
+  for (auto& X : observables) names += (names.empty() ? "\"" : ", \"") + X + "\"";
   for (int seed = 1; seed <= seeds; ++seed) {
     const Scene s = parse_scene(scene_text, "precision-target",
                                 {"run.seed=" + std::to_string(2000 + seed), "run.rel_error=" + std::to_string(target),
-                                 "run.rel_error_of=\"" + observable + "\""});
+                                 "run.rel_error_of=[" + names + "]"});
     Progress quiet;
     const Result r = compare::solver_for(level)(s, RunControl{}, quiet);
     REQUIRE(r.complete);
     REQUIRE_FALSE(r.messages.count("cap"));
-    const Estimate X = r.get(observable);
-    CHECK(X.stderr_ <= target * std::abs(X.value));
-    values.push_back(X.value);
-    errors.push_back(X.stderr_);
+    for (auto& X : observables) {
+      const Estimate x = r.get(X);
+      INFO(X << " of seed " << 2000 + seed);
+      CHECK(x.stderr_ <= target * std::abs(x.value));
+      values[X].push_back(x.value);
+      errors[X].push_back(x.stderr_);
+    }
   }
-  const Spread s = spread_over_error(values, errors);
-  std::cout << level << " " << observable << " with rel_error = " << target << ": spread / stated error = " << s.ratio
-            << " (allowed " << s.lo << " .. " << s.hi << ")\n";
-  CHECK(s.ratio >= s.lo);
-  CHECK(s.ratio <= s.hi);
+  for (auto& X : observables) {
+    const Spread s = spread_over_error(values[X], errors[X]);
+    std::cout << level << " " << X << " with rel_error = " << target << " on " << names << ": spread / stated error = "
+              << s.ratio << " (allowed " << s.lo << " .. " << s.hi << ")\n";
+    INFO(X);
+    CHECK(s.ratio >= s.lo);
+    CHECK(s.ratio <= s.hi);
+  }
 }
 
 }  // namespace
@@ -168,15 +177,23 @@ TEST_CASE("dsmc: a precision-targeted run stops within its target with an honest
 
 // The target on another observable of the cycle ledger: the lid collision rate at both levels.
 TEST_CASE("particles: a run targeted on N_c stops within its target with an honest error", "[levels][slow]") {
-  check_precision_target("particles", bed(60, 30), 0.01, "N_c");
+  check_precision_target("particles", bed(60, 30), 0.01, {"N_c"});
 }
 
 TEST_CASE("dsmc: a run targeted on N_c stops within its target with an honest error", "[levels][slow]") {
-  check_precision_target("dsmc", bed(40, 20) + "[dsmc]\nsim_per_real = 1\n", 0.02, "N_c");
+  check_precision_target("dsmc", bed(40, 20) + "[dsmc]\nsim_per_real = 1\n", 0.02, {"N_c"});
 }
 
 // Targeted on T_total: a known failure until the centre-of-mass drift fix of 2026-12-19 (spread over
 // the 24 seeds 1.47 x the stated error, the same excess as T_bed's above).
 TEST_CASE("dsmc: a run targeted on T_total stops within its target with an honest error", "[levels][slow]") {
-  check_precision_target("dsmc", bed(40, 20) + "[dsmc]\nsim_per_real = 1\n", 0.02, "T_total");
+  check_precision_target("dsmc", bed(40, 20) + "[dsmc]\nsim_per_real = 1\n", 0.02, {"T_total"});
+}
+
+// Targeted on several observables at once (vgas scan --theta-error on every ledger exponent): the
+// run goes on until the last of them is precise, so each ends within the target; stopping on the
+// slowest one must not make any of the stated errors dishonest.
+TEST_CASE("particles: a run targeted on P, N_c and T_total at once ends with all three within it, honestly",
+          "[levels][slow]") {
+  check_precision_target("particles", bed(60, 30), 0.01, {"P", "N_c", "T_total"});
 }

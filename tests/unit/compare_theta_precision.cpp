@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "compare/theta_precision.hpp"
+#include "core/errors.hpp"
 #include "core/power_law_fit.hpp"
 
 using namespace vgas;
@@ -47,4 +48,40 @@ TEST_CASE("theta precision: the allocated point errors give theta its target on 
   CHECK(predicted == Approx(E).epsilon(1e-9));
   CHECK_THROWS(relative_errors_for_theta({1.0, 1.0}, 0.01));
   CHECK_THROWS(relative_errors_for_theta(V, 0.0));
+}
+
+TEST_CASE("theta precision: --theta-of names the ledger's exponent observables; T_bed is refused with the reason",
+          "[compare][unit]") {
+  CHECK(targetable_theta_observables() == std::vector<std::string>{"T_total", "N_c", "dI", "P"});
+  CHECK(parse_theta_observables("P") == std::vector<std::string>{"P"});
+  CHECK(parse_theta_observables("N_c,P,N_c") == std::vector<std::string>{"N_c", "P"});
+  try {
+    parse_theta_observables("P,T_bed");
+    FAIL("T_bed accepted");
+  } catch (const InputError& e) {
+    CHECK(e.file() == "--theta-of");
+    CHECK(std::string(e.what()).find("outside the cycle ledger") != std::string::npos);
+    CHECK(std::string(e.what()).find("allowed: T_total, N_c, dI, P") != std::string::npos);
+  }
+  CHECK_THROWS_AS(parse_theta_observables(""), InputError);
+}
+
+TEST_CASE("theta precision: the report has a row per exponent observable, targeted ones with the target",
+          "[compare][unit]") {
+  std::vector<Result> results;
+  for (double f : {10.0, 20.0, 30.0}) {
+    Result r;
+    r.level = "particles";
+    r.scene.piston.frequency = f;
+    r.observables["P"] = {f, 0.01 * f};
+    r.observables["N_c"] = {2 * f, 0.02 * f};
+    r.diagnostics["measured_cycles"] = 100;
+    r.cost.wall_s = 1;
+    results.push_back(r);
+  }
+  const std::string md = theta_precision_report(results, {}, 0.05, {"P"});
+  CHECK(md.find("| particles | 1 | P | – | ") != std::string::npos);
+  CHECK(md.find("| 0.05 | 0 | 300 | 3 |") != std::string::npos);       // P: targeted, 3 points, 1 s each
+  CHECK(md.find("| N_c | – | ") != std::string::npos);
+  CHECK(md.find("| not targeted |") != std::string::npos);               // N_c, T_total, T_bed, dI
 }

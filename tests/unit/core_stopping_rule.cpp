@@ -20,7 +20,7 @@ TEST_CASE("stopping rule: a fixed-length run ends after run.cycles measured cycl
   const StoppingRule rule(s, control);
   Result r;
   int asked = 0;
-  auto P = [&] { ++asked; return precise; };
+  auto P = [&](const std::string&) { ++asked; return precise; };
   CHECK_FALSE(rule.until_precise());
   CHECK(rule.target_cycles() == 50);
   CHECK_FALSE(rule.cycles_done(49, P, r));
@@ -36,27 +36,47 @@ TEST_CASE("stopping rule: a precision target stops once stderr(P) <= rel_error |
   Result r;
   CHECK(rule.until_precise());
   CHECK(rule.target_cycles() == 300);
-  CHECK_FALSE(rule.cycles_done(9, [] { return precise; }, r));  // fewer than 2 x batches cycles
-  CHECK(rule.cycles_done(10, [] { return precise; }, r));
-  CHECK_FALSE(rule.cycles_done(100, [] { return rough; }, r));
-  CHECK_FALSE(rule.cycles_done(100, [] { return Estimate{}; }, r));  // unknown P never satisfies it
+  CHECK_FALSE(rule.cycles_done(9, [](const std::string&) { return precise; }, r));  // fewer than 2 x batches cycles
+  CHECK(rule.cycles_done(10, [](const std::string&) { return precise; }, r));
+  CHECK_FALSE(rule.cycles_done(100, [](const std::string&) { return rough; }, r));
+  CHECK_FALSE(rule.cycles_done(100, [](const std::string&) { return Estimate{}; }, r));  // unknown P never satisfies it
   // Beyond 200 measured cycles the target is tested every measured/100 cycles (the error's cost).
-  CHECK_FALSE(rule.cycles_done(251, [] { return precise; }, r));
-  CHECK(rule.cycles_done(252, [] { return precise; }, r));
+  CHECK_FALSE(rule.cycles_done(251, [](const std::string&) { return precise; }, r));
+  CHECK(rule.cycles_done(252, [](const std::string&) { return precise; }, r));
   CHECK(r.messages.empty());
-  CHECK(rule.cycles_done(300, [] { return rough; }, r));
+  CHECK(rule.cycles_done(300, [](const std::string&) { return rough; }, r));
   CHECK(r.messages.at("cap") == "run.max_cycles = 300 reached before stderr(P)/P < 0.01");
   CHECK(r.diagnostics.at("rel_error_cap_hit") == 1);
 }
 
 TEST_CASE("stopping rule: the precision target can be on another observable, named in the cap message", "[core][unit]") {
   const Scene s = scene_with("cycles = 50\nbatches = 5\nrel_error = 0.01\nrel_error_of = \"N_c\"\nmax_cycles = 300\n");
-  CHECK(s.run.rel_error_of == "N_c");
+  CHECK(s.run.rel_error_of == std::vector<std::string>{"N_c"});
   const StoppingRule rule(s, RunControl{});
   Result r;
-  CHECK(rule.cycles_done(10, [] { return precise; }, r));
-  CHECK(rule.cycles_done(300, [] { return rough; }, r));
+  CHECK(rule.cycles_done(10, [](const std::string&) { return precise; }, r));
+  CHECK(rule.cycles_done(300, [](const std::string&) { return rough; }, r));
   CHECK(r.messages.at("cap") == "run.max_cycles = 300 reached before stderr(N_c)/N_c < 0.01");
+}
+
+// A scan targeting theta of several observables (vgas scan --theta-error) needs every one of them
+// precise: the run goes on while any is not, and the cap message names the ones that missed.
+TEST_CASE("stopping rule: a precision target on several observables needs all of them", "[core][unit]") {
+  const Scene s = scene_with("cycles = 50\nbatches = 5\nrel_error = 0.01\nrel_error_of = [\"P\", \"N_c\", \"dI\"]\nmax_cycles = 300\n");
+  CHECK(s.run.rel_error_of == std::vector<std::string>{"P", "N_c", "dI"});
+  const StoppingRule rule(s, RunControl{});
+  Result r;
+  const auto all_but_N_c = [](const std::string& name) { return name == "N_c" ? rough : precise; };
+  CHECK_FALSE(rule.cycles_done(10, all_but_N_c, r));
+  CHECK(rule.cycles_done(10, [](const std::string&) { return precise; }, r));
+  CHECK(r.messages.empty());
+  CHECK(rule.cycles_done(300, all_but_N_c, r));
+  CHECK(r.messages.at("cap") == "run.max_cycles = 300 reached before stderr(X)/X < 0.01 for X = N_c");
+  // Reached exactly at the cap: complete, no cap message.
+  Result reached;
+  CHECK(rule.cycles_done(300, [](const std::string&) { return precise; }, reached));
+  CHECK(reached.messages.empty());
+  CHECK_FALSE(reached.diagnostics.count("rel_error_cap_hit"));
 }
 
 TEST_CASE("stopping rule: wall time (control over scene) and cancel interrupt a run", "[core][unit]") {
