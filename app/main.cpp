@@ -10,7 +10,7 @@
 #include <optional>
 #include <thread>
 
-#include "bench/bench.hpp"
+#include "bench/benches.hpp"
 #include "compare/accuracy_knobs.hpp"
 #include "compare/commands.hpp"
 #include "compare/interrupt.hpp"
@@ -218,10 +218,9 @@ int run_vgas(int argc, char** argv) {
   bench::BenchOptions bench_opts;
   std::string bench_json;
   auto* bench = app.add_subcommand("bench", "benchmarks of a level, or vgas against LAMMPS (figures, never a pass/fail)");
-  bench->add_option("level", bench_opts.level, "particles, dsmc, hydro, or lammps (the same scene in LAMMPS and vgas)")
-      ->required()
-      // Benchmarks are programs per level in bench/, not read from the level registry.
-      ->check(CLI::IsMember({"particles", "dsmc", "hydro", "lammps"}));
+  std::string bench_help;  // from bench/benches.cpp, the one list
+  for (const auto& b : bench::benchmarks()) bench_help += (bench_help.empty() ? "" : "; ") + b.name + ": " + b.what;
+  bench->add_option("level", bench_opts.level, bench_help)->required()->check(CLI::IsMember(bench::benchmark_names()));
   bench->add_option("scene", bench_opts.scene, "bench lammps: the scene (constant r, sine waveform), e.g. bench/lammps/sine.toml");
   bench->add_option("--set", bench_opts.overrides, "bench lammps: override a scene value")->type_name("KEY=VALUE");
   bench->add_option("--cycles", bench_opts.cycles, "bench lammps: LAMMPS's measured cycles (default: the scene's run.cycles)")
@@ -347,15 +346,11 @@ int run_vgas(int argc, char** argv) {
     }
     if (*bench) {
       if (!bench_json.empty()) bench_opts.json = bench_json;
-      if (bench_opts.level == "particles") return bench::run_particles(bench_opts);
-      if (bench_opts.level != "lammps" && (!bench_opts.scene.empty() || !bench_opts.overrides.empty()))
-        throw InputError("bench " + bench_opts.level, "scene", "only `bench lammps` takes a scene and --set");
-      if (bench_opts.level == "lammps") {
-        if (!bench_opts.out_dir.empty()) check_output_path(bench_opts.out_dir + "/in.vgas", "--out");
-        return bench::run_lammps(bench_opts);
-      }
-      if (bench_opts.level == "dsmc") return bench::run_dsmc(bench_opts);
-      return bench::run_hydro(bench_opts);
+      const bench::Benchmark& b = *bench::find_benchmark(bench_opts.level);  // CLI checked the name
+      if (!b.takes_scene && (!bench_opts.scene.empty() || !bench_opts.overrides.empty() || !bench_opts.out_dir.empty()))
+        throw InputError("bench " + b.name, "scene", "only `bench lammps` takes a scene, --set and --out");
+      if (!bench_opts.out_dir.empty()) check_output_path(bench_opts.out_dir + "/in.vgas", "--out");
+      return b.run(bench_opts);
     }
     if (*plot && !plot_xyz.empty()) {
       check_output_path(plot_xyz, "--xyz");

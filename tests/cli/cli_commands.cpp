@@ -118,6 +118,11 @@ TEST_CASE("bad command lines exit 2", "[cli]") {
   const Outcome bench = vgas("bench bogus");
   CHECK(bench.status == 2);
   CHECK_THAT(bench.output, Contains("bogus"));
+  // A level's benchmark takes no scene: refused before any row runs (bench particles once ran and
+  // ignored it).
+  const Outcome bench_scene = vgas("bench particles data/scenes/default.toml");
+  CHECK(bench_scene.status == 2);
+  CHECK_THAT(bench_scene.output, Contains("only `bench lammps` takes a scene"));
   const Outcome scan_levels = vgas("scan data/scenes/default.toml --levels bogus --out /nonexistent/x.h5");
   CHECK(scan_levels.status == 2);
   const Outcome scan_freq = vgas("scan data/scenes/default.toml --freq 30:10:2 --out /nonexistent/x.h5");
