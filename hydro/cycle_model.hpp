@@ -23,7 +23,7 @@
 #include "core/piston.hpp"
 #include "hydro/constitutive.hpp"
 #include "hydro/mass_grid.hpp"
-#include "hydro/wall_flux.hpp"
+#include "hydro/lid_wall.hpp"
 
 namespace vgas::hydro {
 

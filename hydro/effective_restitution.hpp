@@ -4,7 +4,7 @@
 //   1 + e_p(T)  = sqrt(2/pi) int_0^inf x^2 e^{-x^2/2} (1 + r(s x)) dx
 // with s the speed scale of the impacts: s^2 = 2T/m for disk pairs (relative speed, Rayleigh with
 // s^2 = 2T/m), s^2 = T/m for a disk on a wall at rest (then D and Delta I of the lid follow, see
-// wall_flux.hpp). A law's closed forms are used where it has them (a constant r: eps = 1 - r^2,
+// lid_wall.hpp). A law's closed forms are used where it has them (a constant r: eps = 1 - r^2,
 // e_p = r, no table, no quadrature); otherwise the integrals are split at the law's kinks (x0 = v0/s
 // for r(v)), done by GSL and tabulated in ln T. Any law of core/restitution_laws.hpp, or a law a test
 // defines, works here through RestitutionLaw's interface.

@@ -86,18 +86,9 @@ bool HydroModel::residual(const double* y, double* F, const double* ydot) const 
     cond[i] += 0.5 * c;
     cond[i + 1] += 0.5 * c;
   }
-  q[0] = std::visit(
-      [&](const auto& w) -> double {
-        if constexpr (std::is_same_v<std::decay_t<decltype(w)>, PistonWall>) return w.power_into_gas(n[0], T[0]);
-        else return 0.0;
-      },
-      bottom_);
-  q[K + 1] = std::visit(
-      [&](const auto& w) -> double {
-        if constexpr (std::is_same_v<std::decay_t<decltype(w)>, LidWall>) return w.loss(n[K], T[K]);
-        else return 0.0;
-      },
-      top_);
+  // The walls' boundary terms (q is positive upwards: out of the gas at the top).
+  q[0] = bottom_.power_into_gas(n[0], T[0]);
+  q[K + 1] = -top_.power_into_gas(n[K], T[K]);
 
   for (int i = 0; i <= K; ++i) {
     // z rows
@@ -115,9 +106,9 @@ bool HydroModel::residual(const double* y, double* F, const double* ydot) const 
     // p_lid copies, and the lid height closing the system
     F[3 * i + 2] = i < K ? y[3 * i + 2] - y[3 * i + 5] : y[3 * K] - 1.0;
   }
-  // Isothermal walls own their energy rows outright.
-  if (auto w = std::get_if<IsothermalWall>(&bottom_)) F[1] = y[1] - std::log(w->temperature / m);
-  if (auto w = std::get_if<IsothermalWall>(&top_)) F[3 * K + 1] = y[3 * K + 1] - std::log(w->temperature / m);
+  // A wall that fixes the temperature owns its edge's energy row outright.
+  if (auto Tw = bottom_.fixed_temperature()) F[1] = y[1] - std::log(*Tw / m);
+  if (auto Tw = top_.fixed_temperature()) F[3 * K + 1] = y[3 * K + 1] - std::log(*Tw / m);
   for (int k = 0; k < size(); ++k)
     if (!std::isfinite(F[k])) return false;
   return true;
@@ -126,8 +117,8 @@ bool HydroModel::residual(const double* y, double* F, const double* ydot) const 
 std::vector<double> HydroModel::differential_ids() const {
   std::vector<double> id(size(), 0.0);
   for (int i = 0; i < nodes(); ++i) id[3 * i + 1] = 1.0;
-  if (std::holds_alternative<IsothermalWall>(bottom_)) id[1] = 0.0;
-  if (std::holds_alternative<IsothermalWall>(top_)) id[3 * (nodes() - 1) + 1] = 0.0;
+  if (bottom_.fixed_temperature()) id[1] = 0.0;
+  if (top_.fixed_temperature()) id[3 * (nodes() - 1) + 1] = 0.0;
   return id;
 }
 
@@ -159,23 +150,17 @@ HydroFields HydroModel::fields(const double* y) const {
     const auto tr = gas_.transport(nm, Tm);
     f.q[i + 1] = -nm * (tr.kappa * (f.T[i + 1] - f.T[i]) + tr.mu * (f.n[i + 1] - f.n[i])) / dM_[i];
   }
-  if (auto w = std::get_if<PistonWall>(&bottom_)) {
-    const auto pd = w->per_density(f.T[0]);
-    f.power_into_gas = f.n[0] * pd.net();
-    f.piston_work = f.n[0] * pd.work;
-    f.piston_loss = f.n[0] * pd.loss;
-    f.q[0] = f.power_into_gas;
-  } else {
-    f.q[0] = f.q[1] + 0.5 * dM_[0] * f.zeta[0] * f.T[0];  // what the thermal wall supplies
-    f.power_into_gas = f.q[0];
-  }
-  if (auto w = std::get_if<LidWall>(&top_)) {
-    f.lid_loss = w->loss(f.n[K], f.T[K]);
-    f.q[K + 1] = f.lid_loss;
-  } else {
-    f.q[K + 1] = f.q[K] - 0.5 * dM_[K - 1] * f.zeta[K] * f.T[K];
-    f.lid_loss = f.q[K + 1];
-  }
+  // The face fluxes at the walls: a wall's boundary term, or, where it fixes the temperature, what
+  // closes the edge cell's balance (the heat the thermal wall supplies or takes).
+  f.q[0] = bottom_.fixed_temperature() ? f.q[1] + 0.5 * dM_[0] * f.zeta[0] * f.T[0]
+                                       : bottom_.power_into_gas(f.n[0], f.T[0]);
+  f.q[K + 1] = top_.fixed_temperature() ? f.q[K] - 0.5 * dM_[K - 1] * f.zeta[K] * f.T[K]
+                                        : -top_.power_into_gas(f.n[K], f.T[K]);
+  const WallPower split = bottom_.power_split(f.n[0], f.T[0]);
+  f.power_into_gas = f.q[0];
+  f.piston_work = split.work;
+  f.piston_loss = split.loss;
+  f.lid_loss = f.q[K + 1];
   return f;
 }
 

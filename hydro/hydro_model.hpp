@@ -12,8 +12,9 @@
 //   3i:   i = 0: z_0 = z_bottom;  i > 0: z_i - z_{i-1} = dM (1/n_{i-1} + 1/n_i)/2  (trapezoid)
 //   3i+1: energy on the control volume [M_{i-1/2}, M_{i+1/2}]:
 //         q_{i+1/2} - q_{i-1/2} + dM_cv zeta_i T_i = 0,  q_{i+1/2} = -n [kappa dT + mu dn] / dM
-//         at the cell midpoint; the walls supply q_{-1/2} (piston power into the gas) and
-//         q_{K+1/2} (lid loss D), or own the row outright (an isothermal wall: T = T_w).
+//         at the cell midpoint; the walls supply q_{-1/2} (power into the gas) and q_{K+1/2}
+//         (power out of it), or own the row outright (a wall that fixes T: T = T_w). The model asks
+//         the walls through `Boundary` (hydro/boundary.hpp) and never which wall it has.
 //   3i+2: i < K: p_lid copies equal;  i = K: z_K = z_lid.
 // Rows are made dimensionless: the z rows relative to the cell's own dz, the energy rows relative
 // to the size of their terms (plus the conductive scale n kappa T / dM, so a uniform-T state is not
@@ -37,10 +38,10 @@ struct HydroFields {
   std::vector<double> M, z, T, n, p, zeta;
   std::vector<double> q;  // at the K + 2 faces: q[0] = wall flux at the piston, ..., q[K+1] at the lid
   double p_lid = 0;
-  double power_into_gas = 0;   // <Pi> (net, from the bottom wall)
-  double piston_work = 0;      // work of the piston on the gas (bottom wall a piston)
-  double piston_loss = 0;      // inelastic loss at the piston
-  double lid_loss = 0;         // D
+  double power_into_gas = 0;   // q[0]: net into the gas at the bottom (<Pi> for the piston)
+  double piston_work = 0;      // the bottom wall's work on the gas
+  double piston_loss = 0;      // the inelastic loss at the bottom wall
+  double lid_loss = 0;         // q[K+1]: net out of the gas at the top (D for the lid)
   double bulk_loss = 0;        // sum dM_cv zeta T  (= int Gamma dz)
 };
 

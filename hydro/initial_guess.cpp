@@ -14,14 +14,9 @@ std::optional<double> dilute_balance_temperature(const HydroModel& model) {
   const double nbar = geo.mass_per_width / (geo.z_lid - geo.z_bottom);
   auto budget = [&](double x) {  // x = ln(T/m)
     const double T = m * std::exp(x);
-    double in = std::visit(
-        [&](const auto& w) -> double {
-          if constexpr (std::is_same_v<std::decay_t<decltype(w)>, PistonWall>) return w.power_into_gas(nbar, T);
-          else return 0.0;
-        },
-        model.bottom());
+    const double in = model.bottom().power_into_gas(nbar, T);
     double out = gas.transport(nbar, T).zeta * T * geo.mass_per_width;
-    if (auto lid = std::get_if<LidWall>(&model.top())) out += lid->loss(nbar, T);
+    out += -model.top().power_into_gas(nbar, T);  // the lid's loss
     return in - out;
   };
   double lo = EffectiveRestitution::log_lo, hi = EffectiveRestitution::log_hi;

@@ -76,8 +76,7 @@ Result build_result(const Scene& scene, const HydroModel& model, const std::vect
 
   // --- observables (PHYSICS.md §4, "lid observables at the continuum level") ---
   const double P = f.p_lid;
-  double impulse = 2.0 * std::sqrt(m * f.T[K]) * std::sqrt(std::numbers::pi / 2.0);
-  if (auto lid = std::get_if<LidWall>(&model.top())) impulse = lid->impulse_per_collision(f.T[K]);
+  const double impulse = model.top().mean_impulse(f.T[K], m);
   double T_bed = 0;
   for (int i = 0; i < K; ++i) T_bed += 0.5 * (f.T[i] + f.T[i + 1]) * (f.M[i + 1] - f.M[i]);
   T_bed /= geo.mass_per_width;

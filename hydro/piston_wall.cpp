@@ -1,4 +1,4 @@
-#include "hydro/wall_flux.hpp"
+#include "hydro/piston_wall.hpp"
 
 #include <gsl/gsl_integration.h>
 
@@ -224,16 +224,5 @@ PistonPowerPerDensity PistonWall::per_density(double T) const {
   const double scale = mass_ * s * s * s;
   return {work_(x) * scale, std::max(0.0, loss_(x)) * scale};
 }
-
-LidWall::LidWall(const RestitutionLaw& wall_law, double mass) : mass_(mass), law_(wall_law, mass, ImpactScale::wall) {}
-LidWall::LidWall(const EffectiveRestitution& disk_law, double mass) : mass_(mass), law_(disk_law, ImpactScale::wall) {}
-
-double LidWall::loss(double n, double T) const {
-  return n * T * std::sqrt(T / (2.0 * std::numbers::pi * mass_)) * law_.inelasticity(T);
-}
-double LidWall::impulse_per_collision(double T) const {
-  return mass_ * std::sqrt(T / mass_) * std::sqrt(std::numbers::pi / 2.0) * law_.pressure_factor(T);
-}
-double LidWall::collision_rate(double n, double T) const { return n * std::sqrt(T / mass_) / sqrt2pi; }
 
 }  // namespace vgas::hydro
