@@ -138,13 +138,11 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
         StoppingRule(scene, control, run_start).interruption().value_or("stopped")));
   const double m = scene.grains.mass, L = scene.box.width, tau = scene.period();
   const GranularGas gas(m, scene.grains.diameter, scene.restitution, scene.hydro.sonine);
-  auto wall = [&]() {
-    return scene.wall_restitution ? LidWall(*scene.wall_restitution, m) : LidWall(gas.restitution(), m);
-  };
   const double M_total = double(scene.disk_count()) / L;
   const MassGrid grid = MassGrid::graded(scene.hydro.cells, scene.hydro.grading);
-  const CycleModel model(gas, scene.piston_motion(), wall(), wall(), grid, M_total, scene.lid_height(),
-                         scene.gravity_g());
+  // Both walls at rest in their own frames: the lid's loss and collision rate serve the piston too.
+  const CycleModel model(gas, scene.piston_motion(), LidWall::for_scene(scene, gas), LidWall::for_scene(scene, gas),
+                         grid, M_total, scene.lid_height(), scene.gravity_g());
   const StoppingRule rule(scene, control, run_start);
   IntegratorOptions io;
   io.should_stop = [&rule]() { return rule.interruption(); };

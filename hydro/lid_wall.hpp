@@ -6,7 +6,9 @@
 #include <optional>
 
 #include "core/restitution.hpp"
+#include "core/scene.hpp"
 #include "hydro/boundary.hpp"
+#include "hydro/constitutive.hpp"
 #include "hydro/effective_restitution.hpp"
 
 namespace vgas::hydro {
@@ -16,6 +18,9 @@ class LidWall {
   LidWall(const RestitutionLaw& wall_law, double mass);
   // A lid obeying the disks' law: shares their tables.
   LidWall(const EffectiveRestitution& disk_law, double mass);
+  // The scene's wall (both models' lid, and the cycle-resolved model's piston): the disks' law and
+  // tables unless [wall_restitution] gives the walls another law.
+  static LidWall for_scene(const Scene& scene, const GranularGas& gas);
   double loss(double n, double T) const;
   double impulse_per_collision(double T) const;
   double collision_rate(double n, double T) const;  // per unit length, n sigma / sqrt(2 pi)

@@ -6,6 +6,7 @@
 
 #include "core/piston.hpp"
 #include "core/restitution.hpp"
+#include "core/scene.hpp"
 #include "hydro/boundary.hpp"
 #include "hydro/effective_restitution.hpp"
 #include "hydro/log_table.hpp"
@@ -32,6 +33,10 @@ PistonPowerPerDensity piston_power_gauss_legendre(const RestitutionLaw& wall_law
 class PistonWall {
  public:
   PistonWall(const RestitutionLaw& wall_law, const PistonMotion& piston, double mass);
+  // The scene's piston: its waveform and the walls' law.
+  static PistonWall for_scene(const Scene& scene) {
+    return PistonWall(scene.wall_law(), scene.piston_motion(), scene.grains.mass);
+  }
   PistonPowerPerDensity per_density(double T) const;
   double max_speed() const { return V_; }
 

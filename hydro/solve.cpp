@@ -90,14 +90,10 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
   }
 
   const GranularGas gas(scene.grains.mass, scene.grains.diameter, scene.restitution, scene.hydro.sonine);
-  PistonWall piston(scene.wall_law(), scene.piston_motion(), scene.grains.mass);
-  // The walls share the disks' r(v) tables unless [wall_restitution] gives them another law.
-  LidWall lid = scene.wall_restitution ? LidWall(*scene.wall_restitution, scene.grains.mass)
-                                       : LidWall(gas.restitution(), scene.grains.mass);
   ModelGeometry geo{double(scene.disk_count()) / scene.box.width, bottom_height(scene), scene.lid_height(),
                     scene.gravity_g()};
-  HydroModel model(gas, std::move(piston), std::move(lid), MassGrid::graded(scene.hydro.cells, scene.hydro.grading),
-                   geo);
+  HydroModel model(gas, PistonWall::for_scene(scene), LidWall::for_scene(scene, gas),
+                   MassGrid::graded(scene.hydro.cells, scene.hydro.grading), geo);
 
   // Initial state: the previous solution of a neighbouring scene when given, else dilute isothermal.
   std::vector<double> y;

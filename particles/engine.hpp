@@ -42,7 +42,9 @@
 #include "particles/event_tree.hpp"
 #include "particles/flight_policy.hpp"
 #include "particles/initial_state.hpp"
+#include "particles/lid_wall.hpp"
 #include "particles/neighbour_lists.hpp"
+#include "particles/piston_wall.hpp"
 #include "particles/run_clock.hpp"
 #include "particles/run_schedule.hpp"
 #include "particles/samplers.hpp"
@@ -102,7 +104,7 @@ class Engine {
     a.vz = vz_at(a, t);
     a.t = t;
   }
-  double piston_z(double t) const { return piston_position(motion_, t); }
+  double piston_z(double t) const { return piston_.position(t); }
   // A disk's position and vertical speed now, computed once per prediction and shared by its parts.
   struct Here {
     double x, z, vz;
@@ -138,8 +140,9 @@ class Engine {
   void process_next();
   void process_crossing(int i);
   void collide_pair(int i, int j);
-  void collide_piston(int i);
-  void collide_lid(int i);
+  // A contact with a wall (PistonWall, LidWall): the shared flow here, the wall's physics in its type.
+  template <class Wall>
+  void collide_with(int i, const Wall& wall);
   bool elastic_by_tc(int i, int j) const;
   void count_collision(int i, bool at_wall);
 
@@ -166,17 +169,15 @@ class Engine {
   const RunControl& control_;
   Progress& progress_;
   int N_;
-  double L_, d_, radius_, d2_, mass_, z_lid_, period_;
+  double L_, d_, radius_, d2_, mass_;
+  LidWall lid_;  // one double, where the lid height always was: the hot members keep their places
+  double period_;
   Flight flight_;
-  PistonMotion motion_;
-  bool piston_moves_;
+  PistonWall piston_;
   typename E::disk_law disk_law_;
   typename E::wall_law wall_law_;
   RoughParams rough_;
   double tc_time_ = 0;
-  double wall_floor_speed_;  // smallest rebound speed off the piston (m/s)
-  double piston_speed_;      // V, the largest piston speed
-  double half_stroke_;       // A/2, the piston's highest surface
   double contact_tol2_;  // squared-distance tolerance for "touching"
   double half_L_;
 
@@ -220,11 +221,10 @@ Engine<E>::Engine(const Scene& scene, const RunControl& control, Progress& progr
       radius_(0.5 * d_),
       d2_(d_ * d_),
       mass_(scene.grains.mass),
-      z_lid_(scene.lid_height()),
+      lid_{scene.lid_height()},
       period_(scene.period()),
       flight_{scene.gravity_g()},
-      motion_(scene.piston_motion()),
-      piston_moves_(scene.piston.stroke > 0),
+      piston_(PistonWall::for_scene(scene)),
       disk_law_(*scene.restitution.get_if<typename E::disk_law>()),  // the dispatcher chose E from these
       wall_law_(*scene.wall_law().get_if<typename E::wall_law>()),
       rough_(rough_params(scene, radius_)),
@@ -237,10 +237,6 @@ Engine<E>::Engine(const Scene& scene, const RunControl& control, Progress& progr
       schedule_(scene),
       guard_(scene.run.max_events_per_disk_cycle, scene.disk_count()),
       samplers_(scene, constants()) {
-  // 1e-4 of the velocity scale of the run (V, or the initial speed for a piston at rest).
-  piston_speed_ = scene.piston_speed();
-  half_stroke_ = 0.5 * scene.piston.stroke;
-  wall_floor_speed_ = 1e-4 * (piston_moves_ ? scene.piston_speed() : initial_speed(scene));
   if constexpr (kTc) tc_time_ = scene.tc->time;
   // Rows whose bottom edge lies below the highest centre that can touch the piston (A/2 + d/2).
   const double reach = 0.5 * scene.piston.stroke + radius_ + 1e-9 * d_;
@@ -343,7 +339,7 @@ template <class E>
     p.cross = dir > 0 ? cross_up : cross_down;
   }
   // Bound the piston search: a disk that stays in a piston row is re-examined every period.
-  if (a.row < piston_rows_ && piston_moves_ && p.t_cross > now_ + period_) {
+  if (a.row < piston_rows_ && piston_.moves && p.t_cross > now_ + period_) {
     p.t_cross = now_ + period_;
     p.cross = cross_recheck;
   }
@@ -355,19 +351,14 @@ template <class E>
   Plan& p = plan_[i];
   const double horizon = std::isfinite(p.t_cross) ? p.t_cross : now_ + period_;
   if (may_meet_piston(i)) {
-    // Only if the piston can come up to the disk before the disk leaves its cell: the piston rises
-    // at most V (horizon - now) and never above A/2; the disk's lowest point in the window is at
-    // one of its ends (a parabola opening downwards, or a line).
+    // Before the disk leaves its cell; its lowest point in the window is at one of its ends (a
+    // parabola opening downwards, or a line).
     const double z_low = std::min(h.z, flight_.height(a.z, a.vz, horizon - a.t));
-    const double piston_high = std::min(half_stroke_, piston_z(now_) + piston_speed_ * (horizon - now_));
-    if (z_low - radius_ <= piston_high + 1e-9 * d_) {
-      const ::vgas::Flight f{now_, h.z, h.vz, flight_.g};
-      const double t = next_piston_contact(f, radius_, motion_, horizon);
-      if (t < p.t_hit) p.t_hit = t, p.hit = hit_piston;
-    }
+    const double t = piston_.predict(::vgas::Flight{now_, h.z, h.vz, flight_.g}, z_low, now_, horizon, radius_, 1e-9 * d_);
+    if (t < p.t_hit) p.t_hit = t, p.hit = hit_piston;
   }
   if (may_meet_lid(i)) {
-    const double t = next_lid_contact(::vgas::Flight{now_, h.z, h.vz, flight_.g}, radius_, z_lid_, inf);
+    const double t = lid_.predict(::vgas::Flight{now_, h.z, h.vz, flight_.g}, radius_);
     if (t < p.t_hit) p.t_hit = t, p.hit = hit_lid;
   }
 }
@@ -410,8 +401,8 @@ void Engine<E>::process_next() {
       }
       break;
     }
-    case hit_piston: collide_piston(i); break;
-    case hit_lid: collide_lid(i); break;
+    case hit_piston: collide_with(i, piston_); break;
+    case hit_lid: collide_with(i, lid_); break;
     default: predict_full(i); break;
   }
 }
@@ -485,7 +476,7 @@ void Engine<E>::count_collision(int i, bool at_wall) {
   if (guard_.count(i)) [[unlikely]] {
     const Disk& a = disk_[i];
     const double x = x_at(a, now_), z = z_at(a, now_);
-    stop(guard_.diagnose_disk(i, x, z, z - piston_z(now_) - radius_, z_lid_ - radius_ - z, d_, now_, period_, at_wall));
+    stop(guard_.diagnose_disk(i, x, z, z - piston_z(now_) - radius_, lid_.z - radius_ - z, d_, now_, period_, at_wall));
   }
 }
 
@@ -536,37 +527,27 @@ void Engine<E>::collide_pair(int i, int j) {
 }
 
 template <class E>
-void Engine<E>::collide_piston(int i) {
+template <class Wall>
+void Engine<E>::collide_with(int i, const Wall& wall) {
   Disk& a = disk_[i];
   bring_to(a, now_);
-  const double u = piston_velocity(motion_, now_);
-  const double w = a.vz - u;
-  if (w > wall_floor_speed_) {  // receding from the piston (round-off): nothing happens
-    VGAS_TRACE("receding piston %d at %.17g w %g gap %g\n", i, now_, w, a.z - radius_ - piston_z(now_));
+  const double u = wall.velocity(now_);
+  if (wall.receding(a.vz, u)) {
+    VGAS_TRACE("receding from a wall %d at %.17g vz %g\n", i, now_, a.vz - u);
     ++counts_.stale;
     predict_full(i);
     return;
   }
-  ++counts_.piston;
-  counts_.max_overlap = std::max(counts_.max_overlap, (piston_z(now_) + radius_ - a.z) / d_);
+  wall.count(counts_);
+  counts_.max_overlap = std::max(counts_.max_overlap, wall.overlap(a.z, now_, radius_) / d_);
   advance_sums(now_);
   const bool elastic = elastic_by_tc(i, -1);
   if (elastic) ++counts_.tc_activations;
-  const double impact = std::max(-w, 0.0);
-  double r = elastic ? 1.0 : wall_law_(impact);
-  // A disk carried by the accelerating piston meets it at ever smaller relative speeds (a Zeno
-  // cascade ending at relative rest, where no free flight can leave it). The rebound speed is
-  // therefore never below wall_floor_speed_ [choice, docs/particles.md]: the disk rides the piston
-  // on bounces of that size and leaves it when the piston decelerates.
-  bool floored = false;
-  if (r * impact < wall_floor_speed_) floored = true, ++counts_.floor_activations;
+  const double impact = wall.impact_speed(a.vz, u);
+  const double r = elastic ? 1.0 : wall_law_(impact);
   Motion ma{a.vx, a.vz, 0.0};
   if constexpr (kRough) ma.spin = spin_[i];
-  if (floored) {
-    ma.vz = u + wall_floor_speed_;  // normal rebound at the floor speed; no tangential impulse
-  } else {
-    collide_wall<kRough>(ma, +1.0, u, r, rough_, !elastic);
-  }
+  wall.template collide<kRough>(ma, u, r, impact, rough_, !elastic, counts_);
   const double before = 0.5 * (a.vx * a.vx + a.vz * a.vz), after = 0.5 * (ma.vx * ma.vx + ma.vz * ma.vz);
   const double impulse = mass_ * (ma.vz - a.vz);
   double gain = mass_ * (after - before);
@@ -578,45 +559,7 @@ void Engine<E>::collide_piston(int i) {
     spin_[i] = ma.spin;
   }
   a.vx = ma.vx, a.vz = ma.vz;
-  book_.cycle.piston_impulse += impulse;
-  book_.cycle.piston_work += impulse * u;  // the wall's force times its velocity
-  book_.cycle.loss_piston += impulse * u - gain;
-  count_collision(i, true);
-  predict_full(i);
-}
-
-template <class E>
-void Engine<E>::collide_lid(int i) {
-  Disk& a = disk_[i];
-  bring_to(a, now_);
-  if (a.vz <= 0) {
-    VGAS_TRACE("receding lid %d at %.17g\n", i, now_);
-    ++counts_.stale;
-    predict_full(i);
-    return;
-  }
-  ++counts_.lid;
-  counts_.max_overlap = std::max(counts_.max_overlap, (a.z - (z_lid_ - radius_)) / d_);
-  advance_sums(now_);
-  const bool elastic = elastic_by_tc(i, -1);
-  if (elastic) ++counts_.tc_activations;
-  const double r = elastic ? 1.0 : wall_law_(a.vz);
-  Motion ma{a.vx, a.vz, 0.0};
-  if constexpr (kRough) ma.spin = spin_[i];
-  collide_wall<kRough>(ma, -1.0, 0.0, r, rough_, !elastic);
-  const double before = 0.5 * (a.vx * a.vx + a.vz * a.vz), after = 0.5 * (ma.vx * ma.vx + ma.vz * ma.vz);
-  double loss = mass_ * (before - after);
-  book_.kinetic -= loss;
-  book_.vz_sum += ma.vz - a.vz;
-  if constexpr (kRough) {
-    const double inertia = rough_.q * radius_ * radius_;
-    loss += 0.5 * mass_ * inertia * (spin_[i] * spin_[i] - ma.spin * ma.spin);
-    spin_[i] = ma.spin;
-  }
-  book_.cycle.lid_impulse += mass_ * (a.vz - ma.vz);
-  book_.cycle.lid_hits += 1;
-  book_.cycle.loss_lid += loss;
-  a.vx = ma.vx, a.vz = ma.vz;
+  wall.record(book_.cycle, impulse, gain, u);
   count_collision(i, true);
   predict_full(i);
 }
@@ -687,7 +630,7 @@ const DisksAt& Engine<E>::disks_at(double t) {
 
 template <class E>
 EngineConstants Engine<E>::constants() const {
-  return EngineConstants{N_, L_, d_, radius_, mass_, z_lid_, period_, flight_.g, Flight::has_gravity, kRough, rough_.q};
+  return EngineConstants{N_, L_, d_, radius_, mass_, lid_.z, period_, flight_.g, Flight::has_gravity, kRough, rough_.q};
 }
 
 template <class E>

@@ -129,7 +129,7 @@ Result Engine<E>::finish() {
                           .cpu_s = cpu,
                           .lists = kLists,
                           .shell = kLists ? lists_.shell() : 0.0,
-                          .piston_floor_speed = wall_floor_speed_,
+                          .piston_floor_speed = piston_.floor_speed,
                           .bytes_per_disk = bytes_per_disk(),
                           .simulated_time = now_,
                           .grid_columns = grid_.columns(),
