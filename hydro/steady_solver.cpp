@@ -7,7 +7,6 @@
 #include <sunmatrix/sunmatrix_band.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
@@ -122,7 +121,7 @@ bool SteadySolver::newton(std::vector<double>& y, SolverStats& stats, bool line_
   // A step may change ln T by a few units per node at most (rms), so that one bad direction cannot
   // throw the iterate into an unphysical corner.
   sundials_check(KINSetMaxNewtonStep(s.kinsol, 3.0 * std::sqrt(double(n))), "KINSetMaxNewtonStep");
-  if (std::getenv("VGAS_KINSOL_PRINT")) KINSetPrintLevel(s.kinsol, 1);
+  if (options_.kinsol_print_level > 0) sundials_check(KINSetPrintLevel(s.kinsol, options_.kinsol_print_level), "KINSetPrintLevel");
   const int flag = KINSol(s.kinsol, u, line_search ? KIN_LINESEARCH : KIN_NONE, scale, scale);
   long iters = 0, fevals = 0;
   KINGetNumNonlinSolvIters(s.kinsol, &iters);

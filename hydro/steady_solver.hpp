@@ -20,6 +20,9 @@ struct SolverOptions {
   int pseudo_stages = 14;     // stages of pseudo time, each ~ 4x longer than the last
   int pseudo_steps_per_stage = 300;
   bool allow_pseudo_transient = true;
+  // KINSOL's own per-iteration print (0 none, 1-3 more detail): for debugging a solve from a test
+  // or a bench; library code reads no environment.
+  int kinsol_print_level = 0;
   // Asked between rungs and stages: a reason to stop (cancelled, out of wall time), or nothing.
   std::function<std::optional<std::string>()> should_stop;
   std::optional<std::string> stop_reason() const { return should_stop ? should_stop() : std::nullopt; }
