@@ -93,7 +93,7 @@ int run_paper(const PaperOptions& o) {
     stores[i]->set_fits(d.fits);
     write_points_csv(d.points, data_dir + "/" + s.id + ".csv");
     write_fits_csv(d.fits, data_dir + "/" + s.id + "_fits.csv");
-    if (s.id.rfind("fig3", 0) == 0) {
+    if (s.is_snapshot_scan()) {
       for (auto& [k, r] : d.points)
         for (std::size_t j = 0; j < r.snapshots.size() && j < 1; ++j) {
           const std::string stem = fmt::format("{}/{}_{}_snapshot", fig_dir, s.id, r.level);
@@ -102,7 +102,7 @@ int run_paper(const PaperOptions& o) {
                                     s.id == "fig3a" ? "r(v)" : "r = 0.7"));
           figure_files["3"].push_back(stem + ".png");
         }
-    } else if (s.id.rfind("check", 0) != 0) {
+    } else if (!s.is_check_scan()) {
       const ScanFigures f = draw_scan_figures(d.points, d.fits, fig_dir + "/" + s.id, s.id + " (" + s.scene_file + ")");
       for (auto& fig : s.figures)
         for (auto& file : f.files)
@@ -115,7 +115,7 @@ int run_paper(const PaperOptions& o) {
 
   // The levels overlaid: P(n) and theta(n) per scan, the Fig. 3 profiles.
   for (const PaperScan& s : plan.scans) {
-    if (s.id.rfind("fig3", 0) == 0 || s.id.rfind("check", 0) == 0) continue;
+    if (s.is_snapshot_scan() || s.is_check_scan()) continue;
     const ScanData& d = scans[s.id];
     const std::string title = fmt::format("{} ({})", s.id, s.scene_file);
     const std::string fig = s.figures.front();

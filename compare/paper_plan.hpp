@@ -2,6 +2,7 @@
 // What `vgas paper` runs: one scan per scene of the paper (shared between the figures that use
 // the same scene, e.g. Fig. 2b and Fig. 4d), the snapshots of Fig. 3 and the checks of Sec. 3.3,
 // at quick or full resolution.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,15 @@ struct PaperScan {
   std::vector<std::string> overrides;
   std::vector<double> layers, frequencies;
   std::vector<std::string> levels;
-  std::vector<std::string> figures;  // which figures use it ("2b", "4d", "checks", ...)
+  std::vector<std::string> figures;  // which figures use it ("2b", "4d", "3", "checks", ...)
+
+  // What it is drawn as, from its figures: the snapshots and phase profiles of Fig. 3, the
+  // robustness checks of Sec. 3.3 (claims only), or else a sweep drawn as P(n), theta(n).
+  bool is_snapshot_scan() const { return uses("3"); }
+  bool is_check_scan() const { return uses("checks"); }
+  bool uses(const std::string& figure) const {
+    return std::find(figures.begin(), figures.end(), figure) != figures.end();
+  }
 };
 
 struct PaperPlan {
