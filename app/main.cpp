@@ -38,7 +38,11 @@ struct SceneArgs {
     if (required) opt->required();
     cmd->add_option("--set", overrides, "override a scene value, e.g. --set piston.frequency=20")->type_name("KEY=VALUE");
   }
-  Scene load() const { return path.empty() ? default_scene(overrides) : load_scene(path, overrides); }
+  // Every scene is read with the registered levels' sections ([particles], [dsmc], [hydro]).
+  Scene load() const {
+    const SceneSections sections = compare::scene_sections();
+    return path.empty() ? default_scene(overrides, sections) : load_scene(path, overrides, sections);
+  }
 };
 
 // Each level's memory estimate, then the first refusal: `vgas check` refuses what `vgas run` would
@@ -261,7 +265,7 @@ int run_vgas(int argc, char** argv) {
     compare::CommonOptions common{threads > 0 ? threads : default_threads(), quiet};
     if (*check) {
       const Scene scene = check_args.load();
-      fmt::print("{}", describe_scene(scene));
+      fmt::print("{}", describe_scene(scene, compare::scene_sections()));
       print_memory_estimates(scene);
       // A law a level is not compiled for is refused here, naming the key, not inside a run.
       for (const auto& level : compare::registered_levels())
@@ -354,7 +358,7 @@ int run_vgas(int argc, char** argv) {
     }
     if (*plot && !plot_xyz.empty()) {
       check_output_path(plot_xyz, "--xyz");
-      const Result r = read_result_file(plot_opts.input);
+      const Result r = read_result_file(plot_opts.input, compare::scene_sections());
       write_xyz_file(plot_xyz, r);
       fmt::print("{}: {} snapshot(s) of {} disks as extended XYZ\n", plot_xyz, r.snapshots.size(),
                  r.snapshots.front().x.size());

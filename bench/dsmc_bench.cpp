@@ -18,10 +18,14 @@
 #include "bench/bench.hpp"
 #include "core/scene_io.hpp"
 #include "dsmc/periodic_box.hpp"
+#include "dsmc/settings.hpp"
 #include "dsmc/solve.hpp"
 
 namespace vgas::bench {
 namespace {
+
+// A benchmark of one level reads its scenes with that level's section alone.
+SceneSections own_section() { return {dsmc::settings_section()}; }
 
 // CPU seconds of this process: the machine is shared, so rates per CPU second of one core are the
 // figures that mean something (wall seconds are reported beside them).
@@ -75,10 +79,10 @@ Row standard_case(int sims, double particle_steps_budget) {
 }
 
 Row vibrated_case(int sims, int cycles) {
-  const Scene base = default_scene();
+  const Scene base = default_scene({}, own_section());
   const double spr = double(sims) / base.disk_count();
   const Scene s = default_scene({fmt::format("dsmc.sim_per_real={}", spr), fmt::format("run.cycles={}", cycles),
-                                 "run.transient=1", "run.batches=2"});
+                                 "run.transient=1", "run.batches=2"}, own_section());
   Progress quiet;
   const double t0 = cpu_seconds();
   const Result res = dsmc::solve(s, RunControl{}, quiet);

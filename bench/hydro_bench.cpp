@@ -17,10 +17,14 @@
 #include "core/power_law_fit.hpp"
 #include "core/result_io.hpp"
 #include "core/scene_io.hpp"
+#include "hydro/settings.hpp"
 #include "hydro/solve.hpp"
 
 namespace vgas::bench {
 namespace {
+
+// A benchmark of one level reads its scenes with that level's section alone.
+SceneSections own_section() { return {hydro::settings_section()}; }
 
 double cpu_seconds() { return double(std::clock()) / CLOCKS_PER_SEC; }
 
@@ -31,7 +35,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 Scene scan_scene(double layers, double frequency, const std::string& model) {
   // The paper's Fig. 2b/4d setup; profiles on so that continuation can hand the profile on.
   return default_scene({fmt::format("grains.layers={}", layers), fmt::format("piston.frequency={}", frequency),
-                        "measure.profiles.bins=60", "hydro.cells=200", "hydro.model=" + model});
+                        "measure.profiles.bins=60", "hydro.cells=200", "hydro.model=" + model}, own_section());
 }
 
 }  // namespace
@@ -42,7 +46,7 @@ int run_hydro(const BenchOptions& options) {
 
   // --- one steady solve from scratch (tables, dilute isothermal guess, Newton) ---
   const int repeats = options.quick ? 3 : 15;
-  const Scene one = default_scene({"hydro.cells=200", "hydro.model=steady"});
+  const Scene one = default_scene({"hydro.cells=200", "hydro.model=steady"}, own_section());
   std::vector<double> ms;
   Result last;
   const double cpu0 = cpu_seconds();
@@ -76,7 +80,7 @@ int run_hydro(const BenchOptions& options) {
 
   // --- one cycle-resolved periodic state from scratch (steady start, then the cycles) ---
   {
-    const Scene cycle = default_scene({"hydro.cells=200", "hydro.model=cycle"});
+    const Scene cycle = default_scene({"hydro.cells=200", "hydro.model=cycle"}, own_section());
     std::vector<double> s;
     Result r;
     for (int k = 0; k < (options.quick ? 1 : 3); ++k) {
@@ -92,13 +96,13 @@ int run_hydro(const BenchOptions& options) {
     // Warm-started from the periodic state at 19 Hz, as along a scan's frequency sweep.
     std::vector<double> ws;
     Result w;
-    const Result from19 = hydro::solve(default_scene({"hydro.cells=200", "hydro.model=cycle", "piston.frequency=19"}),
+    const Result from19 = hydro::solve(default_scene({"hydro.cells=200", "hydro.model=cycle", "piston.frequency=19"}, own_section()),
                                        RunControl{}, quiet);
     RunControl warm;
     warm.previous = &from19;
     for (int k = 0; k < (options.quick ? 1 : 3); ++k) {
       const auto t0 = std::chrono::steady_clock::now();
-      w = hydro::solve(default_scene({"hydro.cells=200", "hydro.model=cycle"}), warm, quiet);
+      w = hydro::solve(default_scene({"hydro.cells=200", "hydro.model=cycle"}, own_section()), warm, quiet);
       ws.push_back(seconds_since(t0));
     }
     std::sort(ws.begin(), ws.end());

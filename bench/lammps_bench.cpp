@@ -102,7 +102,7 @@ int run_lammps(const BenchOptions& o) {
   if (o.scene.empty())
     throw InputError("bench lammps", "SCENE", "is required (a scene with constant r and the sine waveform), e.g. "
                                               "bench/lammps/sine.toml");
-  const Scene scene = load_scene(o.scene, o.overrides);
+  const Scene scene = load_scene(o.scene, o.overrides, compare::scene_sections());
   LammpsCase c = lammps_case(scene, DemMaterial{}, o.transient, o.cycles);  // refuses what LAMMPS cannot describe
   const std::string dir = o.out_dir.empty() ? "results/bench/lammps" : o.out_dir;
   fs::create_directories(dir);
@@ -144,7 +144,7 @@ int run_lammps(const BenchOptions& o) {
   std::vector<std::string> overrides = scene.overrides;
   overrides.push_back(fmt::format("run.rel_error={:.6g}", std::min(0.5, p_lammps.relative_error())));
   overrides.push_back(fmt::format("run.transient={}", c.transient_cycles));
-  const Scene target = parse_scene(scene.source_text, scene.source_file, overrides);
+  const Scene target = parse_scene(scene.source_text, scene.source_file, overrides, compare::scene_sections());
   fmt::print("running vgas (particles) to stderr(P)/P = {:.3g} ...\n", p_lammps.relative_error());
   std::fflush(stdout);
   Progress quiet;

@@ -17,10 +17,14 @@
 
 #include "bench/bench.hpp"
 #include "core/scene_io.hpp"
+#include "particles/settings.hpp"
 #include "particles/solve.hpp"
 
 namespace vgas::bench {
 namespace {
+
+// A benchmark of one level reads its scenes with that level's section alone.
+SceneSections own_section() { return {particles::settings_section()}; }
 
 struct Row {
   std::string group, label;
@@ -60,7 +64,7 @@ std::string gas_text(double phi, int N, int cycles, int transient) {
 std::string neighbours_ = "auto";  // set by run_particles from --neighbours
 
 Row measure_text(const std::string& group, const std::string& label, double layers, const std::string& text) {
-  const Scene s = parse_scene(text + "[particles]\nneighbours = \"" + neighbours_ + "\"\n", "bench");
+  const Scene s = parse_scene(text + "[particles]\nneighbours = \"" + neighbours_ + "\"\n", "bench", {}, own_section());
   Progress quiet;
   const Result r = particles::solve(s, RunControl{}, quiet);
   Row row;

@@ -77,7 +77,7 @@ int run_accuracy(const AccuracyOptions& o) {
   std::filesystem::create_directories(o.out_dir);
   Progress progress = Progress::for_stderr(o.common.quiet, "accuracy");
   std::vector<LevelSweep> sweeps;
-  const Scene base = parse_scene(o.scene.source_text, o.scene.source_file, o.scene.overrides);
+  const Scene base = parse_scene(o.scene.source_text, o.scene.source_file, o.scene.overrides, scene_sections());
   int total = 0;
   for (auto& level : o.levels)
     for (auto& k : accuracy_knobs(level, base)) total += static_cast<int>(k.values.size());
@@ -97,7 +97,7 @@ int run_accuracy(const AccuracyOptions& o) {
           } else {
             std::vector<std::string> overrides = o.scene.overrides;
             overrides.push_back(knob.key + "=" + (knob.key == "hydro.model" ? "\"" + v + "\"" : v));
-            const Scene s = parse_scene(o.scene.source_text, o.scene.source_file, overrides);
+            const Scene s = parse_scene(o.scene.source_text, o.scene.source_file, overrides, scene_sections());
             Progress quiet;
             runs.push_back({v, solver_for(level)(s, RunControl{}, quiet)});
             if (is_default) defaults[level] = runs.back().result;

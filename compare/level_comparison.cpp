@@ -26,7 +26,7 @@ Scene with_profiles(const Scene& s) {
   std::vector<std::string> overrides = s.overrides;
   if (!s.measure.profiles) overrides.push_back("measure.profiles.bins=60");
   overrides.push_back("measure.profiles.phase_bins=8");
-  return parse_scene(s.source_text, s.source_file, overrides);
+  return parse_scene(s.source_text, s.source_file, overrides, scene_sections());
 }
 
 }  // namespace

@@ -42,6 +42,13 @@ std::string level_names_text(const LevelRegistry& levels) {
   return out;
 }
 
+SceneSections scene_sections(const LevelRegistry& levels) {
+  SceneSections out;
+  for (const auto& l : levels)
+    if (!l.scene_section.name.empty()) out.push_back(l.scene_section);
+  return out;
+}
+
 SolveFunction solver_for(const std::string& level) { return level_named(level).solve; }
 
 std::vector<std::string> parse_level_list(const std::string& text, const LevelRegistry& levels) {

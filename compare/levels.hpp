@@ -26,6 +26,10 @@ std::vector<std::string> level_names(const LevelRegistry& levels = registered_le
 // "particles, dsmc, hydro": the allowed names in an error message.
 std::string level_names_text(const LevelRegistry& levels = registered_levels());
 
+// The levels' own scene sections ([particles], [dsmc], [hydro]), for the scene loader: every scene
+// the app and compare read (core/scene_io.hpp, core/result_io.hpp) is read with these.
+SceneSections scene_sections(const LevelRegistry& levels = registered_levels());
+
 // The registered level's functions (a SolverLookup, compare/scan.hpp); InputError for an unknown name.
 SolveFunction solver_for(const std::string& level);
 // InputError for an unknown or no name.

@@ -63,7 +63,7 @@ int run_paper(const PaperOptions& o) {
   for (const PaperScan& s : plan.scans) {
     std::vector<std::string> overrides = plan.run_overrides;
     overrides.insert(overrides.end(), s.overrides.begin(), s.overrides.end());
-    bases.push_back(load_scene(scenes_directory() + "/" + s.scene_file, overrides));
+    bases.push_back(load_scene(scenes_directory() + "/" + s.scene_file, overrides, scene_sections()));
     stores.push_back(writer ? std::make_unique<ScanStore>(data_dir + "/" + s.id + ".h5", bases.back()) : nullptr);
   }
   std::vector<ScanTask> tasks;

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "compare/commands.hpp"
+#include "compare/levels.hpp"
 #include "compare/movie_figure.hpp"
 #include "compare/snapshot_figure.hpp"
 #include "core/errors.hpp"
@@ -14,7 +15,7 @@
 namespace vgas::compare {
 
 int run_plot(const PlotOptions& o) {
-  const Result r = read_result_file(o.input);
+  const Result r = read_result_file(o.input, scene_sections());
   std::filesystem::path out = o.output.empty() ? std::filesystem::path(o.input).replace_extension("") : std::filesystem::path(o.output);
   if (o.movie) {
     // Beside the input as F_movie.gif (F.gif's script and data would clash with F.png's), or --out X.gif.

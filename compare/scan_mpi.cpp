@@ -7,6 +7,7 @@
 #include <cstring>
 #include <string>
 
+#include "compare/levels.hpp"
 #include "core/errors.hpp"
 
 #ifdef VGAS_HAVE_MPI
@@ -289,7 +290,7 @@ ScanSummary execute_tasks_mpi(const std::vector<ScanTask>& tasks, const SolverLo
         case point_result: {
           Outcome o{Outcome::result, index_of(m->bytes), std::nullopt, {}};
           try {
-            o.r = result_from_image(m->bytes.substr(sizeof(std::uint64_t)));
+            o.r = result_from_image(m->bytes.substr(sizeof(std::uint64_t)), scene_sections());
           } catch (const std::exception& e) {  // a point that cannot be read back counts as failed
             o.kind = Outcome::failure;
             o.why = fmt::format("its result from rank {} could not be read: {}", m->source, e.what());

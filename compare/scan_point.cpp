@@ -5,6 +5,7 @@
 #include <bit>
 #include <cstring>
 
+#include "compare/levels.hpp"
 #include "core/scene_io.hpp"
 
 namespace vgas::compare {
@@ -33,7 +34,7 @@ Scene ScanPoint::scene(const Scene& base) const {
   overrides.push_back(fmt::format("grains.layers={:.17g}", layers));
   overrides.push_back(fmt::format("piston.frequency={:.17g}", frequency));
   overrides.push_back(fmt::format("run.seed={}", point_seed(base.run.seed, layers, frequency)));
-  return parse_scene(base.source_text, base.source_file, overrides);
+  return parse_scene(base.source_text, base.source_file, overrides, scene_sections());
 }
 
 }  // namespace vgas::compare

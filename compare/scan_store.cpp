@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "compare/levels.hpp"
 #include "core/errors.hpp"
 #include "core/hdf5_util.hpp"
 #include "core/result_io.hpp"
@@ -24,7 +25,7 @@ std::map<std::string, Result> read_points(hid_t file) {
     auto lg = h5::open_group(points.id(), level);
     for (auto& name : h5::children(lg.id())) {
       auto g = h5::open_group(lg.id(), name);
-      out[level + "/" + name] = read_result(g.id());
+      out[level + "/" + name] = read_result(g.id(), scene_sections());
     }
   }
   return out;

@@ -6,7 +6,9 @@ target_compile_definitions(vgas_core PUBLIC VGAS_VERSION="${PROJECT_VERSION}"
 target_link_libraries(vgas_core
   PUBLIC fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen GSL::gsl Threads::Threads
   PUBLIC ${HDF5_C_LIBRARIES}
-  PRIVATE vgas_warnings tomlplusplus::tomlplusplus)
+  # public: the levels read their own scene sections with core/table_reader.hpp
+  PUBLIC tomlplusplus::tomlplusplus
+  PRIVATE vgas_warnings)
 target_include_directories(vgas_core SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
 # The default demo scene is compiled in, so `vgas run` works with no file (and stays equal to the file).
 file(READ ${PROJECT_SOURCE_DIR}/data/scenes/default.toml VGAS_DEFAULT_SCENE_TEXT)

@@ -10,6 +10,7 @@
 #include "core/memory_estimate.hpp"
 #include "core/result.hpp"
 #include "core/scene.hpp"
+#include "core/scene_section.hpp"
 #include "core/solver.hpp"
 
 namespace vgas {
@@ -28,7 +29,9 @@ using MemoryRefusalFunction = std::function<void(const Scene&, double machine_by
 struct LevelDescriptor {
   std::string name;           // --level, --levels and Result::level
   std::string description;    // one line
-  std::string scene_section;  // the scene's [section] of this level's settings (read by core/scene_io)
+  // Its own [section] of the scene: the name and the reader (<level>/settings.cpp); an empty name
+  // when the level has no settings. The registry hands it to the scene loader (compare::scene_sections()).
+  SceneSection scene_section;
   SolveFunction solve;
   MemoryEstimateFunction estimate_memory;
   MemoryRefusalFunction refuse_if_too_large;

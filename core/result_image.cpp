@@ -41,14 +41,14 @@ std::string result_to_image(const Result& result) {
   return image;
 }
 
-Result result_from_image(const std::string& image) {
+Result result_from_image(const std::string& image, const SceneSections& levels) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   h5::Object fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "H5Pcreate");
   check(H5Pset_fapl_core(fapl.id(), 1 << 16, 0), "H5Pset_fapl_core");
   // HDF5 copies the buffer; it is not modified.
   check(H5Pset_file_image(fapl.id(), const_cast<char*>(image.data()), image.size()), "H5Pset_file_image");
   h5::Object file(H5Fopen(image_name().c_str(), H5F_ACC_RDONLY, fapl.id()), H5Fclose, "opening a result image");
-  return read_result(file.id());
+  return read_result(file.id(), levels);
 }
 
 }  // namespace vgas

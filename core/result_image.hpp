@@ -5,11 +5,13 @@
 #include <string>
 
 #include "core/result.hpp"
+#include "core/scene_section.hpp"
 
 namespace vgas {
 
 std::string result_to_image(const Result& result);
 // RuntimeFailure when `image` is not such a file.
-Result result_from_image(const std::string& image);
+// `levels`: the levels' sections its scene may hold (core/scene_io.hpp, parse_scene).
+Result result_from_image(const std::string& image, const SceneSections& levels = {});
 
 }  // namespace vgas

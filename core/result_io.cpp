@@ -140,7 +140,7 @@ void write_result(hid_t group, const Result& r) {
   }
 }
 
-Result read_result(hid_t group) {
+Result read_result(hid_t group, const SceneSections& levels) {
   Result r;
   r.level = read_attr_string(group, "level");
   r.complete = read_attr_double(group, "complete") != 0.0;
@@ -154,7 +154,7 @@ Result read_result(hid_t group) {
       for (std::string line; std::getline(lines, line);)
         if (!line.empty()) overrides.push_back(line);
     }
-    r.scene = parse_scene(text, source, overrides);
+    r.scene = parse_scene(text, source, overrides, levels);
   }
   r.observables = read_estimates(group, "observables");
   r.power = read_estimates(group, "power");
@@ -206,7 +206,7 @@ void write_result_file(const std::string& path, const Result& result) {
   h5::write_file_atomic(path, [&](hid_t file) { write_result(file, result); });
 }
 
-Result read_result_file(const std::string& path) {
+Result read_result_file(const std::string& path, const SceneSections& levels) {
   if (!std::filesystem::exists(path)) throw InputError(path, "", "no such result file");
   auto f = h5::open_file_readonly(path);
   // A scan, a comparison or another program's HDF5 file is bad input, not a runtime failure.
@@ -214,7 +214,7 @@ Result read_result_file(const std::string& path) {
     throw InputError(path, "", std::string("is not a vgas run result") +
                                    (h5::has_attr(f.id(), "kind") ? " (it is a vgas " + h5::read_attr_string(f.id(), "kind") + " file)" : "") +
                                    "; allowed: a file written by vgas run --out");
-  return read_result(f.id());
+  return read_result(f.id(), levels);
 }
 
 std::string output_file_kind(const std::string& path) {

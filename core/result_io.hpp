@@ -9,17 +9,19 @@
 #include <string>
 
 #include "core/result.hpp"
+#include "core/scene_section.hpp"
 
 namespace vgas {
 
 // Write / read one Result into / from an open HDF5 group.
 void write_result(hid_t group, const Result& result);
-Result read_result(hid_t group);
+// `levels`: the levels' sections the stored scene may hold (core/scene_io.hpp, parse_scene).
+Result read_result(hid_t group, const SceneSections& levels = {});
 
 // A whole file holding one Result at its root. Atomic; RuntimeFailure naming `path` on failure.
 void write_result_file(const std::string& path, const Result& result);
 // InputError when `path` is not a vgas run result (missing, not HDF5, a scan file, ...).
-Result read_result_file(const std::string& path);
+Result read_result_file(const std::string& path, const SceneSections& levels = {});
 
 // What an existing output path holds, so that a file of another kind is never replaced without
 // --force: "" (nothing there, or an empty file), "run" (a vgas run result), "scan" / "compare" (their `kind`

@@ -18,10 +18,6 @@ double Scene::lid_height() const { return 0.5 * piston.stroke + lid_gap(); }
 PistonMotion Scene::piston_motion() const {
   return make_piston(piston.waveform, piston.stroke, piston.frequency);
 }
-bool Scene::hydro_resolves_cycle() const {
-  if (hydro.model != HydroSpec::Model::automatic) return hydro.model == HydroSpec::Model::cycle;
-  return piston.stroke > 0.2 * (lid_gap() - bed_height());
-}
 
 double Scene::piston_speed() const { return piston_max_speed(piston_motion()); }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/level_sections.hpp"
 #include "core/piston.hpp"
 #include "core/restitution.hpp"
 
@@ -82,37 +83,6 @@ struct MeasureSpec {
   static constexpr int max_movie_frames = 500;
 };
 
-// Accuracy knobs of the DSMC level (PHYSICS.md §6).
-struct DsmcSpec {
-  double sim_per_real = 4.0;        // N_sim / N (>= 1)
-  double cell_per_mfp = 0.33;       // cell size / local mean free path where dense
-  double dt_per_collision = 0.2;    // time step / local mean collision time
-  int steps_per_period = 200;       // time step <= period / this
-  int min_per_cell = 20;            // simulated disks per occupied cell
-  int cells_x = 0;                  // 0: 1D cells spanning the width; k > 0: k cells along x
-};
-
-// Knobs of the continuum level (PHYSICS.md §5, §5b).
-struct HydroSpec {
-  // steady: time-averaged (§5); cycle: the moving piston resolved, the periodic state (§5b);
-  // automatic: cycle unless the drive can be averaged (HydroSpec::resolves_cycle).
-  enum class Model { steady, cycle, automatic } model = Model::automatic;
-  int cells = 200;
-  double grading = 1.0;       // ratio of the largest to the smallest mass cell
-  double tolerance = 1e-10;   // scaled residual tolerance of Newton
-  bool sonine = false;        // keep the a2 correction in the cooling rate
-  enum class Bottom { mean, lowest } bottom = Bottom::mean;  // time-averaged piston position
-  double time_tolerance = 1e-6;      // cycle model: relative tolerance of the time integration
-  double periodic_tolerance = 1e-4;  // cycle model: relative change of the cycle observables per cycle
-};
-
-// Knobs of the particle level: its neighbour structure (docs/particles.md, "Neighbour structures").
-struct ParticlesSpec {
-  // cells: the lab-frame cell grid with cell-crossing events; lists: per-disk neighbour lists with
-  // a displacement shell; automatic: chosen from the scene (particles/neighbour_choice.hpp).
-  enum class Neighbours { automatic, cells, lists } neighbours = Neighbours::automatic;
-};
-
 struct Scene {
   BoxSpec box;
   GrainSpec grains;
@@ -125,9 +95,9 @@ struct Scene {
   InitialSpec initial;
   RunSpec run;
   MeasureSpec measure;
-  DsmcSpec dsmc;
-  HydroSpec hydro;
-  ParticlesSpec particles;
+  // The levels' own sections ([dsmc], [hydro], [particles]), each read and reached through its
+  // level (e.g. dsmc::settings(scene), dsmc/settings.hpp).
+  LevelSections level_sections;
 
   std::string source_file;  // where it came from ("<embedded default>" for the built-in scene)
   std::string source_text;  // the TOML text as read
@@ -145,9 +115,6 @@ struct Scene {
   double knudsen_estimate() const;   // mean free path at mean density over the mean box height
   double period() const { return 1.0 / piston.frequency; }
   PistonMotion piston_motion() const;
-  // Whether the continuum level resolves the cycle ([hydro] model, "auto": when the stroke is not
-  // small against the free space above the bed, A > 0.2 (h - h0) [choice], docs/hydro.md).
-  bool hydro_resolves_cycle() const;
   const RestitutionLaw& wall_law() const { return wall_restitution ? *wall_restitution : restitution; }
   // Piston phase in [0, 1), 0 = piston at its lowest position, for either waveform.
   double piston_phase(double t) const;

@@ -11,130 +11,17 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
-#include <set>
 #include <sstream>
-#include <toml++/toml.h>
+#include <stdexcept>
 
 #include "core/cycle_ledger.hpp"
 #include "core/embedded_default_scene.hpp"
 #include "core/errors.hpp"
+#include "core/scene_section.hpp"
+#include "core/table_reader.hpp"
 
 namespace vgas {
 namespace {
-
-// Reads one table, remembering which keys were used so that unknown keys can be rejected.
-class TableReader {
- public:
-  TableReader(const toml::table* table, std::string path, const std::string& file)
-      : table_(table), path_(std::move(path)), file_(file) {}
-
-  bool has(const std::string& key) const { return table_ && table_->contains(key); }
-
-  double number(const std::string& key, double fallback, double lo, double hi, bool lo_open, bool hi_open,
-                const std::string& range_text) {
-    const toml::node* node = take(key);
-    if (!node) return fallback;
-    double v;
-    if (auto i = node->as_integer()) v = static_cast<double>(i->get());
-    else if (auto f = node->as_floating_point()) v = f->get();
-    else fail(key, node, "must be a number; allowed: " + range_text);
-    const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-    if (!ok) fail(key, node, fmt::format("{} is out of range; allowed: {}", v, range_text));
-    return v;
-  }
-  int integer(const std::string& key, int fallback, long long lo, long long hi) {
-    const toml::node* node = take(key);
-    if (!node) return fallback;
-    auto i = node->as_integer();
-    const std::string range = fmt::format("an integer in [{}, {}]", lo, hi);
-    if (!i) fail(key, node, "must be an integer; allowed: " + range);
-    if (i->get() < lo || i->get() > hi) fail(key, node, fmt::format("{} is out of range; allowed: {}", i->get(), range));
-    return static_cast<int>(i->get());
-  }
-  std::string word(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed) {
-    const toml::node* node = take(key);
-    if (!node) return fallback;
-    auto s = node->as_string();
-    std::string list;
-    for (auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
-    if (!s) fail(key, node, "must be a string; allowed: " + list);
-    for (auto& a : allowed)
-      if (s->get() == a) return a;
-    fail(key, node, fmt::format("\"{}\" is not allowed; allowed: {}", s->get(), list));
-  }
-  // One allowed word or an array of them ("P" or ["P", "N_c"]); no word twice, at least one.
-  std::vector<std::string> words(const std::string& key, const std::vector<std::string>& fallback,
-                                 const std::vector<std::string>& allowed) {
-    const toml::node* node = take(key);
-    if (!node) return fallback;
-    std::string list;
-    for (auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
-    std::vector<const toml::node*> items;
-    if (auto arr = node->as_array())
-      for (auto& item : *arr) items.push_back(&item);
-    else
-      items.push_back(node);
-    if (items.empty()) fail(key, node, "must name at least one; allowed: " + list);
-    std::vector<std::string> out;
-    for (const toml::node* item : items) {
-      auto s = item->as_string();
-      if (!s) fail(key, node, "must be a string or an array of strings; allowed: " + list);
-      if (std::find(allowed.begin(), allowed.end(), s->get()) == allowed.end())
-        fail(key, node, fmt::format("\"{}\" is not allowed; allowed: {}", s->get(), list));
-      if (std::find(out.begin(), out.end(), s->get()) != out.end())
-        fail(key, node, fmt::format("\"{}\" is named twice; allowed: each of {} at most once", s->get(), list));
-      out.push_back(s->get());
-    }
-    return out;
-  }
-  bool boolean(const std::string& key, bool fallback) {
-    const toml::node* node = take(key);
-    if (!node) return fallback;
-    auto b = node->as_boolean();
-    if (!b) fail(key, node, "must be true or false");
-    return b->get();
-  }
-  // A sub-table (inline or not); `true` also switches on a sub-table with default values.
-  std::optional<TableReader> sub(const std::string& key) {
-    const toml::node* node = take(key);
-    if (!node) return std::nullopt;
-    if (auto b = node->as_boolean()) {
-      if (b->get()) return TableReader(nullptr, child(key), file_);
-      return std::nullopt;
-    }
-    auto t = node->as_table();
-    if (!t) fail(key, node, "must be a table such as { bins = 60 }, or true for the defaults");
-    return TableReader(t, child(key), file_);
-  }
-  void reject_unknown(const std::vector<std::string>& known_for_message) {
-    if (!table_) return;
-    for (auto&& [k, node] : *table_) {
-      const std::string key(k.str());
-      if (!used_.count(key)) {
-        std::string list;
-        for (auto& a : known_for_message) list += (list.empty() ? "" : ", ") + a;
-        fail(key, &node, "unknown key; allowed keys here: " + list);
-      }
-    }
-  }
-  [[noreturn]] void fail(const std::string& key, const toml::node* node, const std::string& why) const {
-    if (!node && table_) node = table_->get(key);  // cross-key checks: still point at the key's line
-    const int line = node ? static_cast<int>(node->source().begin.line) : 0;
-    throw InputError(file_, child(key), why, line);
-  }
-  const std::string& path() const { return path_; }
-  std::string child(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-
- private:
-  const toml::node* take(const std::string& key) {
-    used_.insert(key);
-    return table_ ? table_->get(key) : nullptr;
-  }
-  const toml::table* table_;
-  std::string path_;
-  const std::string& file_;
-  std::set<std::string> used_;
-};
 
 // A [restitution] or [wall_restitution] section: `law` picks an entry of the catalogue, whose
 // parameters are read and range-checked here; a parameter of another law is named as such.
@@ -338,47 +225,6 @@ void read_measure(TableReader& t, Scene& s) {
   t.reject_unknown({"profiles", "snapshots", "time_series", "clustering", "movie_frames"});
 }
 
-// [dsmc]: the DSMC level's knobs (docs/dsmc.md).
-void read_dsmc(TableReader& t, Scene& s) {
-  DsmcSpec& d = s.dsmc;
-  d.sim_per_real = t.number("sim_per_real", d.sim_per_real, 1, 1e6, false, false, "sim_per_real >= 1");
-  d.cell_per_mfp = t.number("cell_per_mfp", d.cell_per_mfp, 0, 100, true, false, "0 < cell_per_mfp <= 100");
-  d.dt_per_collision = t.number("dt_per_collision", d.dt_per_collision, 0, 10, true, false, "0 < dt_per_collision <= 10");
-  d.steps_per_period = t.integer("steps_per_period", d.steps_per_period, 10, 10000000);
-  d.min_per_cell = t.integer("min_per_cell", d.min_per_cell, 2, 1000000);
-  d.cells_x = t.integer("cells_x", d.cells_x, 0, 100000);
-  t.reject_unknown({"sim_per_real", "cell_per_mfp", "dt_per_collision", "steps_per_period", "min_per_cell", "cells_x"});
-}
-
-// [hydro]: the continuum level's knobs (docs/hydro.md).
-void read_hydro(TableReader& t, Scene& s) {
-  HydroSpec& h = s.hydro;
-  h.cells = t.integer("cells", h.cells, 10, 1000000);
-  h.grading = t.number("grading", h.grading, 1, 1e6, false, false, "grading >= 1");
-  h.tolerance = t.number("tolerance", h.tolerance, 0, 1e-2, true, false, "0 < tolerance <= 1e-2");
-  h.sonine = t.boolean("sonine", h.sonine);
-  h.bottom = t.word("bottom", "mean", {"mean", "lowest"}) == "lowest" ? HydroSpec::Bottom::lowest
-                                                                         : HydroSpec::Bottom::mean;
-  const std::string model = t.word("model", "auto", {"auto", "steady", "cycle"});
-  h.model = model == "steady" ? HydroSpec::Model::steady
-            : model == "cycle" ? HydroSpec::Model::cycle
-                               : HydroSpec::Model::automatic;
-  h.time_tolerance = t.number("time_tolerance", h.time_tolerance, 0, 1e-2, true, false, "0 < time_tolerance <= 1e-2");
-  h.periodic_tolerance =
-      t.number("periodic_tolerance", h.periodic_tolerance, 0, 1e-1, true, false, "0 < periodic_tolerance <= 0.1");
-  t.reject_unknown({"cells", "grading", "tolerance", "sonine", "bottom", "model", "time_tolerance",
-                     "periodic_tolerance"});
-}
-
-// [particles]: the event-driven level's neighbour structure.
-void read_particles(TableReader& t, Scene& s) {
-  const std::string n = t.word("neighbours", "auto", {"auto", "cells", "lists"});
-  s.particles.neighbours = n == "cells"   ? ParticlesSpec::Neighbours::cells
-                           : n == "lists" ? ParticlesSpec::Neighbours::lists
-                                          : ParticlesSpec::Neighbours::automatic;
-  t.reject_unknown({"neighbours"});
-}
-
 // Cross-checks between sections: the disks must be countable, the bed must fit, the drive be physical.
 void check_scene(const Scene& s, const std::string& source) {
   const double d = s.grains.diameter;
@@ -415,7 +261,7 @@ void check_scene(const Scene& s, const std::string& source) {
 }  // namespace
 
 static Scene read_scene(const std::string& text, const std::string& source, const std::vector<std::string>& overrides,
-                        const LawCatalog& laws) {
+                        const SceneSections& levels, const LawCatalog& laws) {
   toml::table root;
   try {
     root = toml::parse(text, source);
@@ -441,11 +287,20 @@ static Scene read_scene(const std::string& text, const std::string& source, cons
   if (auto t = top.sub("initial")) read_initial(*t, s);
   if (auto t = top.sub("run")) read_run(*t, s);
   if (auto t = top.sub("measure")) read_measure(*t, s);
-  if (auto t = top.sub("dsmc")) read_dsmc(*t, s);
-  if (auto t = top.sub("hydro")) read_hydro(*t, s);
-  if (auto t = top.sub("particles")) read_particles(*t, s);
-  top.reject_unknown({"box", "grains", "piston", "gravity", "restitution", "wall_restitution", "rotation", "tc",
-                      "initial", "run", "measure", "dsmc", "hydro", "particles"});
+  // The levels' sections, each by its level's reader: after the shared sections, before unknown
+  // sections are refused and the shared ones cross-checked (the order of the readers when they were
+  // in core/, so that a scene with several errors still reports the same one first).
+  std::vector<std::string> known{"box", "grains", "piston", "gravity", "restitution", "wall_restitution",
+                                 "rotation", "tc", "initial", "run", "measure"};
+  for (const auto& level : levels) {
+    if (std::find(known.begin(), known.end(), level.name) != known.end())
+      throw std::logic_error("scene section [" + level.name + "] is declared twice");
+    known.push_back(level.name);
+    auto t = top.sub(level.name);
+    TableReader table = t ? std::move(*t) : TableReader(nullptr, level.name, source);  // absent: the defaults
+    s.level_sections.set(level.name, level.read(table, s));
+  }
+  top.reject_unknown(known);
 
   check_scene(s, source);
   return s;
@@ -465,9 +320,9 @@ static bool overridden(const std::vector<std::string>& overrides, const std::str
 }
 
 Scene parse_scene(const std::string& text, const std::string& source, const std::vector<std::string>& overrides,
-                  const LawCatalog& laws) {
+                  const SceneSections& levels, const LawCatalog& laws) {
   try {
-    return read_scene(text, source, overrides, laws);
+    return read_scene(text, source, overrides, levels, laws);
   } catch (const InputError& e) {
     // A value that came from --set is blamed on --set: the file may not even mention the key.
     if (e.file() == source && !e.key().empty() && overridden(overrides, e.key())) throw InputError("--set", e.key(), e.problem());
@@ -479,7 +334,7 @@ void throw_scene_error(const Scene& scene, const std::string& key, const std::st
   throw InputError(overridden(scene.overrides, key) ? "--set" : scene.source_file, key, problem);
 }
 
-Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides, const SceneSections& levels) {
   // A directory opens fine as a stream and reads as empty: it ran the built-in defaults. Regular
   // files, pipes and terminals (e.g. <(generate_scene) or /dev/stdin) are read.
   struct stat st;
@@ -497,7 +352,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   text.resize(static_cast<std::size_t>(in.gcount()));
   if (in.bad()) throw InputError(path, "", "cannot read the scene file");
   if (text.size() > limit) throw InputError(path, "", "is longer than 1 MiB (a scene is a small TOML file); allowed: at most 1048576 bytes");
-  return parse_scene(text, path, overrides);
+  return parse_scene(text, path, overrides, levels);
 }
 
 const std::string& default_scene_text() {
@@ -505,8 +360,8 @@ const std::string& default_scene_text() {
   return text;
 }
 
-Scene default_scene(const std::vector<std::string>& overrides) {
-  return parse_scene(default_scene_text(), "<embedded default>", overrides);
+Scene default_scene(const std::vector<std::string>& overrides, const SceneSections& levels) {
+  return parse_scene(default_scene_text(), "<embedded default>", overrides, levels);
 }
 
 nlohmann::json scene_to_json(const Scene& s) {
@@ -545,7 +400,7 @@ nlohmann::json scene_to_json(const Scene& s) {
   return j;
 }
 
-std::string describe_scene(const Scene& s) {
+std::string describe_scene(const Scene& s, const SceneSections& levels) {
   std::string out;
   auto line = [&out](const std::string& a, const std::string& b) { out += fmt::format("  {:<26} {}\n", a, b); };
   out += fmt::format("scene {}\n", s.source_file);
@@ -574,7 +429,9 @@ std::string describe_scene(const Scene& s) {
   line("time series", s.measure.time_series ? fmt::format("every {:g} s", s.measure.time_series->interval) : "off");
   line("clustering", s.measure.clustering ? "on" : "off");
   line("movie", s.measure.movie_frames > 0 ? fmt::format("{} frames of one cycle after the transient", s.measure.movie_frames) : "off");
-  line("continuum model", s.hydro_resolves_cycle() ? "cycle-resolved (moving piston)" : "steady (time-averaged)");
+  for (const auto& level : levels)
+    if (level.describe)
+      for (const auto& [label, text] : level.describe(s)) line(label, text);
   line("run", s.run.rel_error ? fmt::format("until stderr(X)/X < {:g} for X = {} (max {} cycles), {} transient",
                                             *s.run.rel_error, fmt::join(s.run.rel_error_of, ", "), s.run.max_cycles,
                                             s.run.transient)

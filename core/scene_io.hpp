@@ -6,26 +6,33 @@
 #include <vector>
 
 #include "core/scene.hpp"
+#include "core/scene_section.hpp"
 
 namespace vgas {
 
 // `overrides` are "section.key=value" strings (the CLI's --set), applied on top of the file and
 // validated like it; value is TOML (a number, "string", true, { inline = 1 }) or a bare word.
-Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+// `levels` are the levels' own sections the scene may hold, each read by its level's reader
+// (core/scene_section.hpp); the app and compare pass the registered ones (compare::scene_sections()).
+// With none, a level's section is refused as unknown and the Scene holds no level settings (each
+// level's accessor then gives its defaults): core/'s own tests read scenes so.
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {}, const SceneSections& levels = {});
 // `laws` are the restitution laws a scene may name (a test extends the built-in list).
 Scene parse_scene(const std::string& toml_text, const std::string& source_name,
-                  const std::vector<std::string>& overrides = {}, const LawCatalog& laws = builtin_law_catalog());
+                  const std::vector<std::string>& overrides = {}, const SceneSections& levels = {},
+                  const LawCatalog& laws = builtin_law_catalog());
 // An InputError about a value of a loaded scene found after loading (e.g. a level's memory
 // estimate): blamed on --set when an override gave `key` its value, else on the scene's file.
 [[noreturn]] void throw_scene_error(const Scene& scene, const std::string& key, const std::string& problem);
 
 // The default demo scene (data/scenes/default.toml, embedded at build time).
-Scene default_scene(const std::vector<std::string>& overrides = {});
+Scene default_scene(const std::vector<std::string>& overrides = {}, const SceneSections& levels = {});
 const std::string& default_scene_text();
 
 // The parsed values, one object per section, in SI units (for JSON and HDF5 attributes).
 nlohmann::json scene_to_json(const Scene& scene);
-// Derived quantities and the effects the scene turns on, for `vgas check`.
-std::string describe_scene(const Scene& scene);
+// Derived quantities and the effects the scene turns on, for `vgas check`, with the lines of the
+// given levels' sections.
+std::string describe_scene(const Scene& scene, const SceneSections& levels = {});
 
 }  // namespace vgas

@@ -22,7 +22,7 @@ constexpr int rebuild_every_cycle_until = 10;  // cycles; then every `rebuild_in
 constexpr int rebuild_interval = 10;
 
 int simulated_count(const Scene& s) {
-  const double n = std::round(s.dsmc.sim_per_real * s.disk_count());
+  const double n = std::round(settings(s).sim_per_real * s.disk_count());
   if (n > 5e7)
     throw InputError(s.source_file, "dsmc.sim_per_real",
                      fmt::format("gives {:.3g} simulated disks; allowed: sim_per_real * N <= 5e7", n));
@@ -32,10 +32,10 @@ int simulated_count(const Scene& s) {
 // Columns of the cells: the scene's dsmc.cells_x, or when the scene asks for horizontal structure
 // (clustering) about five diameters per column, keeping >= 8 rows' worth of disks [choice].
 int cell_columns(const Scene& s, int sims) {
-  if (s.dsmc.cells_x > 0) return s.dsmc.cells_x;
+  if (settings(s).cells_x > 0) return settings(s).cells_x;
   if (!s.measure.clustering) return 1;
   const int by_width = static_cast<int>(s.box.width / (5.0 * s.grains.diameter));
-  const int by_count = sims / (8 * s.dsmc.min_per_cell);
+  const int by_count = sims / (8 * settings(s).min_per_cell);
   return std::max(1, std::min(by_width, by_count));
 }
 
@@ -47,6 +47,7 @@ int fine_bins(double height, double d) {
 
 VibratedBox::VibratedBox(const Scene& scene, const RunControl& control, Progress& progress)
     : scene_(scene),
+      settings_(settings(scene)),
       control_(control),
       progress_(progress),
       real_disks_(scene.disk_count()),
@@ -64,8 +65,8 @@ VibratedBox::VibratedBox(const Scene& scene, const RunControl& control, Progress
       histogram_(-0.5 * scene.piston.stroke + 0.5 * scene.grains.diameter, scene.lid_height() - 0.5 * scene.grains.diameter,
                  fine_bins(scene.lid_height() + 0.5 * scene.piston.stroke - scene.grains.diameter, scene.grains.diameter)),
       measurements_(scene_, weight_) {
-  knobs_.cell_per_mfp = scene.dsmc.cell_per_mfp;
-  knobs_.min_per_cell = scene.dsmc.min_per_cell;
+  knobs_.cell_per_mfp = settings_.cell_per_mfp;
+  knobs_.min_per_cell = settings_.min_per_cell;
   knobs_.columns = columns_;
   knobs_.diameter = diameter_;
   knobs_.mass = mass_;
@@ -122,9 +123,9 @@ void VibratedBox::plan_grid() {
 int VibratedBox::steps_for(double time, double rate) {
   // Time step (PHYSICS.md §6): <= dt_per_collision x the shortest local collision time and
   // <= period / steps_per_period.
-  double k = std::ceil(time / period_ * scene_.dsmc.steps_per_period - 1e-9);
-  if (rate > 0) k = std::max(k, std::ceil(time * rate / scene_.dsmc.dt_per_collision));
-  const double cap = std::ceil(time / period_ * max_steps_factor * scene_.dsmc.steps_per_period);
+  double k = std::ceil(time / period_ * settings_.steps_per_period - 1e-9);
+  if (rate > 0) k = std::max(k, std::ceil(time * rate / settings_.dt_per_collision));
+  const double cap = std::ceil(time / period_ * max_steps_factor * settings_.steps_per_period);
   if (k > cap) k = cap, ++steps_cap_hits_;
   return std::max(1, static_cast<int>(k));
 }
@@ -229,7 +230,7 @@ Result VibratedBox::run_with(const Law& law) {
   const RoughParams rough{scene_.rotation ? scene_.rotation->tangential : -1.0,
                           scene_.rotation ? scene_.rotation->inertia : 0.5, radius_};
   EnskogCollider<Law, Spin> collider(diameter_, mass_, law, rough);
-  collider.set_rate_min_count(scene_.dsmc.min_per_cell);
+  collider.set_rate_min_count(settings_.min_per_cell);
 
   const int transient = scene_.run.transient;
   const StoppingRule rule(scene_, control_, wall_start_);
@@ -260,7 +261,7 @@ Result VibratedBox::run_with(const Law& law) {
       --left;
       cycle_peak = std::max(cycle_peak, peak);
       // The gas got denser or hotter than the step was planned for: finer steps for the rest of the cycle.
-      if (left > 0 && peak * dt_ > 2.0 * scene_.dsmc.dt_per_collision) {
+      if (left > 0 && peak * dt_ > 2.0 * settings_.dt_per_collision) {
         const int more = steps_for(cycle_end - t_, peak);
         if (more > left) left = more, ++refinements_;
       }

@@ -16,6 +16,7 @@
 #include "dsmc/enskog_collider.hpp"
 #include "dsmc/particle_arrays.hpp"
 #include "dsmc/random_stream.hpp"
+#include "dsmc/settings.hpp"
 #include "dsmc/wall_streaming.hpp"
 
 namespace vgas::dsmc {
@@ -53,6 +54,7 @@ class VibratedBox {
   void finish(Result& out);
 
   Scene scene_;
+  const Settings settings_;  // the scene's [dsmc] knobs, looked up once
   // A copy, not a reference: callers pass temporaries (VibratedBox box(s, RunControl{}, quiet)) and
   // run() is called later; a reference dangled (ASan: stack-use-after-scope).
   const RunControl control_;

@@ -2,6 +2,7 @@
 # docs/sanitizers.md). Built only with -DVGAS_FUZZ=ON and clang.
 foreach(target fuzz_scene_text fuzz_set_override)
   add_executable(${target} ${target}.cpp)
-  target_link_libraries(${target} PRIVATE vgas_core vgas_warnings)
+  # vgas_compare: the scenes are read with the registered levels' sections, as `vgas check` does
+  target_link_libraries(${target} PRIVATE vgas_compare vgas_warnings)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()

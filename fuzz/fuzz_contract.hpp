@@ -8,6 +8,7 @@
 #include <exception>
 #include <string>
 
+#include "compare/levels.hpp"
 #include "core/errors.hpp"
 #include "core/scene.hpp"
 #include "core/scene_io.hpp"
@@ -20,7 +21,7 @@ template <class Load>
 void check_contract(Load&& load) {
   try {
     const Scene scene = load();
-    (void)describe_scene(scene);
+    (void)describe_scene(scene, compare::scene_sections());
     (void)scene_to_json(scene).dump();
   } catch (const InputError&) {
     // the documented refusal

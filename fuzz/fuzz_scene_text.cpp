@@ -8,6 +8,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  vgas::fuzz::check_contract([&] { return vgas::parse_scene(text, "fuzz.toml"); });
+  vgas::fuzz::check_contract([&] { return vgas::parse_scene(text, "fuzz.toml", {}, vgas::compare::scene_sections()); });
   return 0;
 }

@@ -14,6 +14,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (data[i] == '\n') overrides.emplace_back();
     else overrides.back() += static_cast<char>(data[i]);
   }
-  vgas::fuzz::check_contract([&] { return vgas::parse_scene(vgas::default_scene_text(), "default.toml", overrides); });
+  vgas::fuzz::check_contract([&] {
+    return vgas::parse_scene(vgas::default_scene_text(), "default.toml", overrides, vgas::compare::scene_sections());
+  });
   return 0;
 }

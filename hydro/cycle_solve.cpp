@@ -14,6 +14,7 @@
 #include "hydro/cycle_profiles.hpp"
 #include "hydro/knudsen.hpp"
 #include "hydro/periodic_state.hpp"
+#include "hydro/settings.hpp"
 
 namespace vgas::hydro {
 
@@ -137,22 +138,22 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
         "hydro (cycle-resolved): not started: {} in the steady solve that starts it",
         StoppingRule(scene, control, run_start).interruption().value_or("stopped")));
   const double m = scene.grains.mass, L = scene.box.width, tau = scene.period();
-  const GranularGas gas(m, scene.grains.diameter, scene.restitution, scene.hydro.sonine);
+  const GranularGas gas(m, scene.grains.diameter, scene.restitution, settings(scene).sonine);
   const double M_total = double(scene.disk_count()) / L;
-  const MassGrid grid = MassGrid::graded(scene.hydro.cells, scene.hydro.grading);
+  const MassGrid grid = MassGrid::graded(settings(scene).cells, settings(scene).grading);
   // Both walls at rest in their own frames: the lid's loss and collision rate serve the piston too.
   const CycleModel model(gas, scene.piston_motion(), LidWall::for_scene(scene, gas), LidWall::for_scene(scene, gas),
                          grid, M_total, scene.lid_height(), scene.gravity_g());
   const StoppingRule rule(scene, control, run_start);
   IntegratorOptions io;
   io.should_stop = [&rule]() { return rule.interruption(); };
-  io.tolerance = scene.hydro.time_tolerance;
+  io.tolerance = settings(scene).time_tolerance;
   io.speed_scale = scene.piston_speed();
   io.height_scale = scene.lid_height() + 0.5 * scene.piston.stroke;
   CycleIntegrator integrator(model, io);
 
   PeriodicOptions po;
-  po.tolerance = scene.hydro.periodic_tolerance;
+  po.tolerance = settings(scene).periodic_tolerance;
   po.should_stop = [&rule]() { return rule.interruption(); };
   const double t0 = phase_zero_time(scene);
   bool warm = start.previous_periodic.size() == std::size_t(model.size()) + 1;

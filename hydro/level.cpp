@@ -1,6 +1,7 @@
 #include "hydro/level.hpp"
 
 #include "hydro/memory_estimate.hpp"
+#include "hydro/settings.hpp"
 #include "hydro/solve.hpp"
 
 namespace vgas::hydro {
@@ -9,15 +10,15 @@ namespace {
 
 std::vector<Knob> knobs(const Scene& s) {
   // The model is a knob too: the steady (time-averaged) against the cycle-resolved model.
-  const Knob models{"hydro.model", {"steady", "cycle"}, s.hydro_resolves_cycle() ? "cycle" : "steady", KnobKind::model,
+  const Knob models{"hydro.model", {"steady", "cycle"}, resolves_cycle(s) ? "cycle" : "steady", KnobKind::model,
                     std::nullopt};
   // Grid order (tests/physics/hydro_grid_order.cpp): steady 2 (trapezoid collocation), cycle-resolved
   // 1 (the shock the piston drives each cycle, spread by artificial viscosity).
-  const double grid_order = s.hydro_resolves_cycle() ? 1.0 : 2.0;
-  return {ladder("hydro.cells", s.hydro.cells, {0.125, 0.25, 0.5, 2.0}, true, KnobKind::discretisation, 10, 1e6, true, grid_order),
-          ladder("hydro.time_tolerance", s.hydro.time_tolerance, {100.0, 10.0, 0.1}, false, KnobKind::discretisation, 1e-12,
+  const double grid_order = resolves_cycle(s) ? 1.0 : 2.0;
+  return {ladder("hydro.cells", settings(s).cells, {0.125, 0.25, 0.5, 2.0}, true, KnobKind::discretisation, 10, 1e6, true, grid_order),
+          ladder("hydro.time_tolerance", settings(s).time_tolerance, {100.0, 10.0, 0.1}, false, KnobKind::discretisation, 1e-12,
                  1e-2, false),
-          ladder("hydro.periodic_tolerance", s.hydro.periodic_tolerance, {100.0, 10.0, 0.1}, false,
+          ladder("hydro.periodic_tolerance", settings(s).periodic_tolerance, {100.0, 10.0, 0.1}, false,
                  KnobKind::discretisation, 1e-9, 0.1, false),
           models};
 }
@@ -26,7 +27,7 @@ LevelDescriptor describe() {
   LevelDescriptor d;
   d.name = "hydro";
   d.description = "continuum hydrodynamics: steady (time-averaged) or cycle-resolved";
-  d.scene_section = "hydro";
+  d.scene_section = settings_section();
   d.solve = solve;
   d.estimate_memory = estimate_memory;
   d.refuse_if_too_large = [](const Scene& s, double machine_bytes) { refuse_if_too_large(s, machine_bytes); };

@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include "hydro/settings.hpp"
+
 namespace vgas::hydro {
 
 // Bytes per cell, all solvers and their workspaces together: 3 unknowns, each with ~16 band entries
@@ -12,7 +14,7 @@ constexpr double bytes_per_cell = 4096;
 
 MemoryEstimate estimate_memory(const Scene& s) {
   MemoryEstimate m;
-  const double cells = s.hydro.cells;
+  const double cells = settings(s).cells;
   m.add("hydro.cells", fmt::format("{:.3g} cells", cells), bytes_per_cell * cells);
   // Profiles (hydro/cycle_profiles.hpp): 4 sums per bin and set; the Result's sets hold z and 5
   // fields with their errors, twice when written (the HDF5 image is built in memory).

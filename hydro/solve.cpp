@@ -19,6 +19,7 @@
 #include "hydro/mass_continuation.hpp"
 #include "hydro/memory_estimate.hpp"
 #include "hydro/result_builder.hpp"
+#include "hydro/settings.hpp"
 #include "hydro/steady_solver.hpp"
 
 namespace vgas::hydro {
@@ -34,7 +35,7 @@ void reject_unsupported(const Scene& scene) {
 double bottom_height(const Scene& scene) {
   // [choice] The time-averaged domain starts at the piston's mean position (0 for both waveforms),
   // or at its lowest position (-A/2) with [hydro] bottom = "lowest". docs/hydro.md explains why.
-  return scene.hydro.bottom == HydroSpec::Bottom::mean ? 0.0 : -0.5 * scene.piston.stroke;
+  return settings(scene).bottom == Settings::Bottom::mean ? 0.0 : -0.5 * scene.piston.stroke;
 }
 
 // No driving (piston at rest): every disk ends at rest on the bottom, T = 0, and the lid feels
@@ -89,11 +90,11 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
     return r;
   }
 
-  const GranularGas gas(scene.grains.mass, scene.grains.diameter, scene.restitution, scene.hydro.sonine);
+  const GranularGas gas(scene.grains.mass, scene.grains.diameter, scene.restitution, settings(scene).sonine);
   ModelGeometry geo{double(scene.disk_count()) / scene.box.width, bottom_height(scene), scene.lid_height(),
                     scene.gravity_g()};
   HydroModel model(gas, PistonWall::for_scene(scene), LidWall::for_scene(scene, gas),
-                   MassGrid::graded(scene.hydro.cells, scene.hydro.grading), geo);
+                   MassGrid::graded(settings(scene).cells, settings(scene).grading), geo);
 
   // Initial state: the previous solution of a neighbouring scene when given, else dilute isothermal.
   std::vector<double> y;
@@ -114,7 +115,7 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
   }
 
   SolverOptions options;
-  options.tolerance = scene.hydro.tolerance;
+  options.tolerance = settings(scene).tolerance;
   // At every residual evaluation and between rungs the solver asks whether to stop: cancelled, or
   // out of wall time.
   const StoppingRule rule(scene, control, start);
@@ -142,7 +143,7 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
   }
 
   Result result;
-  if (scene.hydro_resolves_cycle()) {
+  if (resolves_cycle(scene)) {
     // The cycle-resolved model starts from the steady solution (or the best state Newton found).
     const HydroFields f = model.fields(y.data());
     const std::string from = fmt::format("the steady solution ({}; from a {})",
@@ -153,7 +154,7 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
     // Along a scan at fixed bed: start from the neighbour's periodic state (same disks, same grid).
     const Result* prev = control.previous;
     if (prev && prev->level == "hydro" && prev->scene.disk_count() == scene.disk_count() &&
-        prev->scene.hydro.cells == scene.hydro.cells && prev->scene.hydro.grading == scene.hydro.grading &&
+        settings(prev->scene).cells == settings(scene).cells && settings(prev->scene).grading == settings(scene).grading &&
         prev->scene.piston.waveform == scene.piston.waveform && prev->scene.piston.stroke == scene.piston.stroke &&
         prev->scene.lid_height() == scene.lid_height())
       cycle_start.previous_periodic = prev->warm_state;

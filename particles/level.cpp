@@ -1,6 +1,7 @@
 #include "particles/level.hpp"
 
 #include "particles/memory_estimate.hpp"
+#include "particles/settings.hpp"
 #include "particles/solve.hpp"
 
 namespace vgas::particles {
@@ -18,7 +19,7 @@ LevelDescriptor describe() {
   LevelDescriptor d;
   d.name = "particles";
   d.description = "event-driven hard disks: the exact dynamics of the model";
-  d.scene_section = "particles";
+  d.scene_section = settings_section();
   d.solve = solve;
   d.estimate_memory = estimate_memory;
   d.refuse_if_too_large = [](const Scene& s, double machine_bytes) { refuse_if_too_large(s, machine_bytes); };

@@ -2,6 +2,7 @@
 // Which neighbour structure a scene runs with ([particles] neighbours; docs/particles.md,
 // "Neighbour structures"): the scene's word, or for "auto" the structure measured faster there.
 #include "core/scene.hpp"
+#include "particles/settings.hpp"
 
 namespace vgas::particles {
 
@@ -11,10 +12,10 @@ namespace vgas::particles {
 // 3-4x slower in vibrated beds, whose dilute layers leave their shells at every flight. The
 // switch stays here so that a faster structure can take over where it is measured to be faster.
 inline bool use_neighbour_lists(const Scene& scene) {
-  switch (scene.particles.neighbours) {
-    case ParticlesSpec::Neighbours::cells: return false;
-    case ParticlesSpec::Neighbours::lists: return true;
-    case ParticlesSpec::Neighbours::automatic: break;
+  switch (settings(scene).neighbours) {
+    case Settings::Neighbours::cells: return false;
+    case Settings::Neighbours::lists: return true;
+    case Settings::Neighbours::automatic: break;
   }
   return false;
 }

@@ -8,12 +8,13 @@
 
 #include "core/scene_io.hpp"
 #include "dsmc/solve.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 
 namespace {
 Result run_hard(const std::string& file, const std::vector<std::string>& overrides) {
-  const Scene s = load_scene(std::string(VGAS_SOURCE_DIR) + "/data/scenes/hard/" + file, overrides);
+  const Scene s = load_scene(std::string(VGAS_SOURCE_DIR) + "/data/scenes/hard/" + file, overrides, vgas_test::dsmc_only());
   Progress quiet;
   return dsmc::solve(s, RunControl{}, quiet);
 }

@@ -7,6 +7,7 @@
 
 #include "core/scene_io.hpp"
 #include "hydro/solve.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 
@@ -18,7 +19,7 @@ Result run(std::vector<std::string> overrides) {
   overrides.push_back("measure.profiles.bins=60");
   overrides.push_back("measure.profiles.phase_bins=4");
   Progress progress;
-  return hydro::solve(default_scene(overrides), RunControl{}, progress);
+  return hydro::solve(default_scene(overrides, vgas_test::hydro_only()), RunControl{}, progress);
 }
 
 void check_sane(const Result& r) {
@@ -91,7 +92,7 @@ TEST_CASE("Cycle hard: a cancelled solve stops between cycles and says so", "[hy
   Progress progress;
   RunControl control;
   control.cancelled = [] { return true; };
-  const Result r = hydro::solve(default_scene({"hydro.model=cycle", "hydro.cells=50", "measure.profiles.bins=40"}),
+  const Result r = hydro::solve(default_scene({"hydro.model=cycle", "hydro.cells=50", "measure.profiles.bins=40"}, vgas_test::hydro_only()),
                                 control, progress);
   REQUIRE_FALSE(r.complete);
   CHECK(r.messages.at("stopped").find("cancelled") != std::string::npos);

@@ -8,6 +8,7 @@
 #include "core/kinetic.hpp"
 #include "core/scene_io.hpp"
 #include "hydro/solve.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 
@@ -18,7 +19,7 @@ Result run(const std::vector<std::string>& overrides) {
   auto o = overrides;
   o.push_back("measure.profiles.bins=80");
   o.push_back("hydro.model=steady");  // the steady model's hard cases (the cycle model's: hydro_cycle_hard.cpp)
-  return hydro::solve(default_scene(o), RunControl{}, progress);
+  return hydro::solve(default_scene(o, vgas_test::hydro_only()), RunControl{}, progress);
 }
 
 void check_sane(const Result& r) {
@@ -47,7 +48,7 @@ void check_converged(const Result& r) {
   INFO("path " << r.messages.at("solver_path") << (r.complete ? "" : " stopped: " + r.messages.at("stopped")));
   REQUIRE(r.complete);
   check_sane(r);
-  CHECK(r.diagnostics.at("residual_norm") <= 10 * r.scene.hydro.tolerance);
+  CHECK(r.diagnostics.at("residual_norm") <= 10 * hydro::settings(r.scene).tolerance);
   CHECK(r.diagnostics.at("energy_balance_rel") < 1e-5);
 }
 
@@ -81,14 +82,14 @@ TEST_CASE("Hard: the dense-cluster and extreme-driving scenes of data/scenes/har
                            "data/scenes/hard/inelastic_collapse.toml"}) {
     INFO(file);
     Progress progress;
-    const Result r = hydro::solve(load_scene(file, {"measure.profiles.bins=50", "hydro.model=steady"}), RunControl{}, progress);
+    const Result r = hydro::solve(load_scene(file, {"measure.profiles.bins=50", "hydro.model=steady"}, vgas_test::hydro_only()), RunControl{}, progress);
     check_converged(r);
   }
 }
 
 TEST_CASE("Hard: the piston at rest gives the bed at rest, T = 0, without a solve", "[hydro][hard]") {
   Progress progress;
-  const Result r = hydro::solve(load_scene("data/scenes/hard/near_zero_temperature.toml"), RunControl{}, progress);
+  const Result r = hydro::solve(load_scene("data/scenes/hard/near_zero_temperature.toml", {}, vgas_test::hydro_only()), RunControl{}, progress);
   CHECK(r.complete);
   CHECK(r.get("T_bed").value == 0.0);
   CHECK(r.get("P").value == 0.0);
@@ -112,7 +113,7 @@ TEST_CASE("Hard: a cancelled solve stops between rungs and says so", "[hydro][ha
   RunControl control;
   control.cancelled = [] { return true; };
   const Result r = hydro::solve(default_scene({"grains.layers=10", "restitution.law=constant", "restitution.r=0.7",
-                                               "measure.profiles.bins=40", "hydro.model=steady"}),
+                                               "measure.profiles.bins=40", "hydro.model=steady"}, vgas_test::hydro_only()),
                                 control, progress);
   if (!r.complete) {
     CHECK(r.messages.at("stopped").find("cancelled") != std::string::npos);
@@ -122,6 +123,6 @@ TEST_CASE("Hard: a cancelled solve stops between rungs and says so", "[hydro][ha
 
 TEST_CASE("Hard: rough disks are refused with the key named", "[hydro][hard]") {
   Progress progress;
-  Scene s = default_scene({"rotation.tangential=0.5"});
+  Scene s = default_scene({"rotation.tangential=0.5"}, vgas_test::hydro_only());
   CHECK_THROWS_AS(hydro::solve(s, RunControl{}, progress), InputError);
 }

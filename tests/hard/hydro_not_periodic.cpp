@@ -9,6 +9,7 @@
 
 #include "core/scene_io.hpp"
 #include "hydro/solve.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 using Catch::Matchers::Contains;
@@ -16,7 +17,7 @@ using Catch::Matchers::Contains;
 TEST_CASE("hydro: a cycle-resolved run that reaches no periodic state says so and is flagged incomplete", "[hydro][hard]") {
   Progress quiet;
   const Result r = hydro::solve(
-      default_scene({"hydro.model=cycle", "hydro.cells=20", "hydro.periodic_tolerance=1e-12"}), RunControl{}, quiet);
+      default_scene({"hydro.model=cycle", "hydro.cells=20", "hydro.periodic_tolerance=1e-12"}, vgas_test::hydro_only()), RunControl{}, quiet);
   CHECK_FALSE(r.complete);
   REQUIRE(r.messages.count("stopped"));
   CHECK_THAT(r.messages.at("stopped"), Contains("reached no periodic state") && Contains("still change by"));
@@ -26,7 +27,7 @@ TEST_CASE("hydro: a cycle-resolved run that reaches no periodic state says so an
   }
   CHECK(r.get("P").value > 0);
   // The same scene at a tolerance it can meet is complete and says nothing of the kind.
-  const Result met = hydro::solve(default_scene({"hydro.model=cycle", "hydro.cells=20"}), RunControl{}, quiet);
+  const Result met = hydro::solve(default_scene({"hydro.model=cycle", "hydro.cells=20"}, vgas_test::hydro_only()), RunControl{}, quiet);
   CHECK(met.complete);
   CHECK(met.messages.count("stopped") == 0);
 }

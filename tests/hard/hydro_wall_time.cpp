@@ -10,6 +10,7 @@
 
 #include "core/scene_io.hpp"
 #include "hydro/solve.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 
@@ -17,7 +18,7 @@ namespace {
 
 void check_stops_in_time(const std::string& model) {
   const double limit = 2.0;
-  const Scene scene = default_scene({"hydro.cells=20000", "hydro.model=" + model, "run.wall_time=2"});
+  const Scene scene = default_scene({"hydro.cells=20000", "hydro.model=" + model, "run.wall_time=2"}, vgas_test::hydro_only());
   Progress progress;
   const auto start = std::chrono::steady_clock::now();
   const Result r = hydro::solve(scene, RunControl{}, progress);

@@ -21,7 +21,7 @@ void check_hard_cases(const std::vector<std::string>& scenes) {
     for (const std::string& name : scenes) {
       DYNAMIC_SECTION(level << " on " << name) {
         // A wall-time cap turns a hang into a stopped run; the cap itself must be honoured.
-        const Scene s = load_scene("data/scenes/hard/" + name + ".toml", {"run.wall_time=10"});
+        const Scene s = load_scene("data/scenes/hard/" + name + ".toml", {"run.wall_time=10"}, compare::scene_sections());
         Progress quiet;
         const auto start = std::chrono::steady_clock::now();
         Result r;
@@ -69,7 +69,7 @@ TEST_CASE("issue 14's hard cases end cleanly at every level", "[hard][levels][sl
 }
 
 TEST_CASE("the continuum level says where it is not valid: one disk", "[hard][levels]") {
-  const Scene s = load_scene("data/scenes/hard/single_disk.toml", {"hydro.model=steady"});
+  const Scene s = load_scene("data/scenes/hard/single_disk.toml", {"hydro.model=steady"}, compare::scene_sections());
   Progress quiet;
   const Result r = compare::solver_for("hydro")(s, RunControl{}, quiet);
   REQUIRE(r.messages.count("validity"));
@@ -87,7 +87,7 @@ TEST_CASE("an elastic bed under a moving piston is flagged by every level, namin
   for (const std::string level : {"particles", "dsmc"}) {
     INFO(level);
     Progress quiet;
-    const Result r = compare::solver_for(level)(default_scene(elastic), RunControl{}, quiet);
+    const Result r = compare::solver_for(level)(default_scene(elastic, compare::scene_sections()), RunControl{}, quiet);
     CHECK_FALSE(r.complete);
     REQUIRE(r.messages.count("stopped"));
     CHECK(r.messages.at("stopped").find("nothing dissipates") != std::string::npos);
@@ -95,7 +95,7 @@ TEST_CASE("an elastic bed under a moving piston is flagged by every level, namin
   {
     Progress quiet;
     try {
-      compare::solver_for("hydro")(default_scene(elastic), RunControl{}, quiet);
+      compare::solver_for("hydro")(default_scene(elastic, compare::scene_sections()), RunControl{}, quiet);
       FAIL("the continuum level solved an elastic bed under a moving piston");
     } catch (const InputError& e) {
       CHECK(std::string(e.what()).find("restitution") != std::string::npos);
@@ -108,14 +108,14 @@ TEST_CASE("an elastic bed under a moving piston is flagged by every level, namin
     std::vector<std::string> o = elastic;
     o.insert(o.end(), extra.begin(), extra.end());
     Progress quiet;
-    const Result r = compare::solver_for("particles")(default_scene(o), RunControl{}, quiet);
+    const Result r = compare::solver_for("particles")(default_scene(o, compare::scene_sections()), RunControl{}, quiet);
     CHECK(r.complete);
   }
   // And a piston at rest has its equilibrium.
   std::vector<std::string> at_rest = elastic;
   at_rest.push_back("piston.stroke=0");
   Progress quiet;
-  CHECK(compare::solver_for("particles")(default_scene(at_rest), RunControl{}, quiet).complete);
+  CHECK(compare::solver_for("particles")(default_scene(at_rest, compare::scene_sections()), RunControl{}, quiet).complete);
 }
 
 TEST_CASE("a measurement that is not yet steady says so, at both counting levels", "[hard][levels]") {
@@ -126,12 +126,12 @@ TEST_CASE("a measurement that is not yet steady says so, at both counting levels
   for (const std::string level : {"particles", "dsmc"}) {
     INFO(level);
     Progress quiet;
-    const Result r = compare::solver_for(level)(default_scene(heating), RunControl{}, quiet);
+    const Result r = compare::solver_for(level)(default_scene(heating, compare::scene_sections()), RunControl{}, quiet);
     CHECK(r.diagnostics.at("P_drift_relative") > 0.5);
     CHECK(r.diagnostics.at("P_drift_sigma") > drift_alarm_sigma);
     REQUIRE(r.messages.count("drift"));
     CHECK(r.messages.at("drift").find("run.transient") != std::string::npos);
-    const Result steady = compare::solver_for(level)(default_scene({"run.cycles=200", "run.batches=20"}), RunControl{}, quiet);
+    const Result steady = compare::solver_for(level)(default_scene({"run.cycles=200", "run.batches=20"}, compare::scene_sections()), RunControl{}, quiet);
     CHECK(std::abs(steady.diagnostics.at("P_drift_sigma")) < drift_alarm_sigma);
     CHECK_FALSE(steady.messages.count("drift"));
   }

@@ -9,6 +9,7 @@
 #include "core/errors.hpp"
 #include "core/scene_io.hpp"
 #include "particles/solve.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 
@@ -24,7 +25,7 @@ TEST_CASE("particles: every shipped scene runs with no overlap and nobody outsid
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".toml") continue;
-    const Scene s = load_scene(entry.path().string(), {"run.cycles=100", "run.transient=20", "run.batches=4"});
+    const Scene s = load_scene(entry.path().string(), {"run.cycles=100", "run.transient=20", "run.batches=4"}, vgas_test::particles_only());
     const Result r = run(s);
     INFO(entry.path().filename().string() << ": " << (r.messages.count("stopped") ? r.messages.at("stopped") : "complete")
                                           << ", events " << r.cost.events);
@@ -37,9 +38,9 @@ TEST_CASE("particles: every shipped scene runs with no overlap and nobody outsid
 }
 
 TEST_CASE("particles: the same seed gives identical results, another seed different ones", "[particles][hard]") {
-  const Scene s = default_scene({"run.cycles=10", "run.transient=2", "run.batches=5"});
+  const Scene s = default_scene({"run.cycles=10", "run.transient=2", "run.batches=5"}, vgas_test::particles_only());
   const Result a = run(s), b = run(s);
-  const Result c = run(default_scene({"run.cycles=10", "run.transient=2", "run.batches=5", "run.seed=7"}));
+  const Result c = run(default_scene({"run.cycles=10", "run.transient=2", "run.batches=5", "run.seed=7"}, vgas_test::particles_only()));
   for (auto& [name, e] : a.observables) {
     CHECK(e.value == b.get(name).value);
     CHECK(e.stderr_ == b.get(name).stderr_);
@@ -73,7 +74,7 @@ max_events_per_disk_cycle = 10000
 TEST_CASE("particles: the Zeno guard stops a disk pinned to the floor and says so", "[particles][hard]") {
   // One inelastic disk bouncing on a piston at rest under gravity: infinitely many bounces in a
   // finite time (a Zeno cascade). The run must stop, flagged incomplete, naming the cause.
-  const Scene s = parse_scene(bouncing_disk, "zeno");
+  const Scene s = parse_scene(bouncing_disk, "zeno", {}, vgas_test::particles_only());
   REQUIRE(s.disk_count() == 1);
   const Result r = run(s);
   CHECK_FALSE(r.complete);
@@ -85,26 +86,26 @@ TEST_CASE("particles: the Zeno guard stops a disk pinned to the floor and says s
 }
 
 TEST_CASE("particles: the TC model turns the same cascade into elastic bounces", "[particles][hard]") {
-  const Scene s = parse_scene(bouncing_disk, "tc", {"tc.time=1e-3", "run.cycles=10"});
+  const Scene s = parse_scene(bouncing_disk, "tc", {"tc.time=1e-3", "run.cycles=10"}, vgas_test::particles_only());
   const Result r = run(s);
   CHECK(r.complete);
   CHECK(r.diagnostics.at("tc_activations") > 0);
 }
 
 TEST_CASE("particles: rel_error stops when P is precise enough, and the cap is reported", "[particles][hard]") {
-  const Scene loose = default_scene({"run.rel_error=0.05", "run.transient=5", "run.batches=5", "run.max_cycles=400"});
+  const Scene loose = default_scene({"run.rel_error=0.05", "run.transient=5", "run.batches=5", "run.max_cycles=400"}, vgas_test::particles_only());
   const Result a = run(loose);
   CHECK(a.complete);
   CHECK(a.get(obs::pressure).relative_error() <= 0.05);
   CHECK(a.diagnostics.at("measured_cycles") < 400);
-  const Scene capped = default_scene({"run.rel_error=1e-5", "run.transient=2", "run.batches=5", "run.max_cycles=12"});
+  const Scene capped = default_scene({"run.rel_error=1e-5", "run.transient=2", "run.batches=5", "run.max_cycles=12"}, vgas_test::particles_only());
   const Result b = run(capped);
   CHECK(b.diagnostics.at("measured_cycles") == 12);
   CHECK(b.messages.count("cap") == 1);
 }
 
 TEST_CASE("particles: wall time and cancellation stop a run, flagged incomplete", "[particles][hard]") {
-  const Scene s = default_scene({"run.cycles=100000", "run.transient=0"});
+  const Scene s = default_scene({"run.cycles=100000", "run.transient=0"}, vgas_test::particles_only());
   RunControl c;
   c.wall_time = 0.3;
   const Result a = run(s, c);
@@ -133,7 +134,7 @@ TEST_CASE("particles: every combination of effects and both waveforms run cleanl
               if (gravity) text += "[gravity]\ng = 9.8\n";
               if (rotation) text += "[rotation]\ntangential = 0.3\ninertia = 0.4\n";
               if (tc) text += "[tc]\ntime = 1e-5\n";
-              const Result r = run(parse_scene(text, "combination"));
+              const Result r = run(parse_scene(text, "combination", {}, vgas_test::particles_only()));
               INFO(text);
               CHECK(r.complete);
               CHECK(r.diagnostics.at("max_overlap_over_d") <= 1e-9);
@@ -152,7 +153,7 @@ TEST_CASE("particles: the shipped hard cases stop or finish cleanly", "[particle
   if (!std::filesystem::exists(dir)) return;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".toml") continue;
-    const Scene s = load_scene(entry.path().string(), {"run.wall_time=60"});
+    const Scene s = load_scene(entry.path().string(), {"run.wall_time=60"}, vgas_test::particles_only());
     const Result r = run(s);
     INFO(entry.path().filename().string() << ": " << (r.messages.count("stopped") ? r.messages.at("stopped") : "complete"));
     CHECK(r.diagnostics.at("max_overlap_over_d") <= 1e-9);
@@ -165,10 +166,10 @@ TEST_CASE("particles: the shipped hard cases stop or finish cleanly", "[particle
   // Inelastic collapse: stopped by the guard without the TC model, run to the end with it.
   const std::string collapse = (dir / "inelastic_collapse.toml").string();
   if (std::filesystem::exists(collapse)) {
-    const Result a = run(load_scene(collapse, {}));
+    const Result a = run(load_scene(collapse, {}, vgas_test::particles_only()));
     CHECK_FALSE(a.complete);
     CHECK(a.messages.at("stopped").find("inelastic collapse") != std::string::npos);
-    const Result b = run(load_scene(collapse, {"tc.time=1e-5"}));
+    const Result b = run(load_scene(collapse, {"tc.time=1e-5"}, vgas_test::particles_only()));
     CHECK(b.complete);
     CHECK(b.diagnostics.at("tc_activations") > 0);
   }

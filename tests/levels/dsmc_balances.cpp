@@ -7,13 +7,14 @@
 #include "core/errors.hpp"
 #include "core/scene_io.hpp"
 #include "dsmc/solve.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 
 namespace {
 
 Result run(const std::string& toml, int threads = 1) {
-  const Scene s = parse_scene(toml, "test");
+  const Scene s = parse_scene(toml, "test", {}, vgas_test::dsmc_only());
   Progress quiet;
   RunControl control;
   control.threads = threads;
@@ -64,7 +65,7 @@ TEST_CASE("dsmc: steady vibrated box with r(v) and gravity balances momentum and
   CHECK(r.diagnostics.at("candidates_per_step") >= r.diagnostics.at("collisions_per_step"));
   CHECK(r.diagnostics.at("majorant_refreshes") == r.diagnostics.at("steps"));
   CHECK(r.diagnostics.at("mean_cells") >= 1);
-  CHECK(r.diagnostics.at("time_step") <= r.scene.period() / r.scene.dsmc.steps_per_period * (1 + 1e-9));
+  CHECK(r.diagnostics.at("time_step") <= r.scene.period() / dsmc::settings(r.scene).steps_per_period * (1 + 1e-9));
   CHECK(r.profiles.empty());  // not asked for
   CHECK(r.snapshots.empty());
   // No horizontal drift: the initial x-momentum is zero and smooth walls and pair collisions keep it
@@ -111,7 +112,7 @@ TEST_CASE("dsmc: same seed gives the same result whatever the thread count and a
   }
   CHECK(a.diagnostics.at("collisions") == c.diagnostics.at("collisions"));
   const Result d = run(short_run + "", 1);
-  const Scene other = parse_scene(short_run, "test", {"run.seed=6"});
+  const Scene other = parse_scene(short_run, "test", {"run.seed=6"}, vgas_test::dsmc_only());
   Progress quiet;
   const Result e = dsmc::solve(other, RunControl{}, quiet);
   CHECK(e.get(obs::pressure).value != a.get(obs::pressure).value);
@@ -119,7 +120,7 @@ TEST_CASE("dsmc: same seed gives the same result whatever the thread count and a
 }
 
 TEST_CASE("dsmc: wall-time limit stops a run flagged incomplete with the reason", "[dsmc][levels]") {
-  const Scene s = parse_scene(vibrated_rv, "test", {"run.cycles=100000", "run.wall_time=0.3"});
+  const Scene s = parse_scene(vibrated_rv, "test", {"run.cycles=100000", "run.wall_time=0.3"}, vgas_test::dsmc_only());
   Progress quiet;
   const Result r = dsmc::solve(s, RunControl{}, quiet);
   CHECK_FALSE(r.complete);
@@ -127,7 +128,7 @@ TEST_CASE("dsmc: wall-time limit stops a run flagged incomplete with the reason"
 }
 
 TEST_CASE("dsmc: knobs it cannot honour are input errors naming the key", "[dsmc][levels]") {
-  const Scene s = parse_scene(vibrated_rv, "test", {"dsmc.sim_per_real=1e6"});
+  const Scene s = parse_scene(vibrated_rv, "test", {"dsmc.sim_per_real=1e6"}, vgas_test::dsmc_only());
   Progress quiet;
   try {
     dsmc::solve(s, RunControl{}, quiet);

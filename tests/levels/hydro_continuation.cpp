@@ -5,6 +5,7 @@
 
 #include "core/scene_io.hpp"
 #include "hydro/solve.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 
@@ -16,7 +17,7 @@ TEST_CASE("Continuation from a neighbouring scene reaches the cold-start solutio
     auto scene_at = [&](double f) {
       auto o = base;
       o.push_back("piston.frequency=" + std::to_string(f));
-      return default_scene(o);
+      return default_scene(o, vgas_test::hydro_only());
     };
     Result previous = hydro::solve(scene_at(10), RunControl{}, progress);
     REQUIRE(previous.complete);
@@ -44,7 +45,7 @@ TEST_CASE("A previous Result of another level is not used as a guess", "[hydro][
   other.observables["T_bed"] = Estimate{1.0, 0.1};  // absurd for this scene: must be ignored
   RunControl control;
   control.previous = &other;
-  const Result r = hydro::solve(default_scene({"hydro.model=steady"}), control, progress);
+  const Result r = hydro::solve(default_scene({"hydro.model=steady"}, vgas_test::hydro_only()), control, progress);
   REQUIRE(r.complete);
   CHECK(r.messages.at("initial_state") == "dilute isothermal guess");
 }

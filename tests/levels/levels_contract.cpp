@@ -23,7 +23,7 @@ seed = 3
 )";
 
 Result run_level(const std::string& level) {
-  const Scene s = parse_scene(scene_text, "levels-contract");
+  const Scene s = parse_scene(scene_text, "levels-contract", {}, compare::scene_sections());
   Progress quiet;
   return compare::solver_for(level)(s, RunControl{}, quiet);
 }

@@ -48,7 +48,7 @@ Spread spread_over_error(const std::vector<double>& values, const std::vector<do
 void check_level(const std::string& level, const std::string& scene_text, const std::vector<std::string>& observables) {
   std::map<std::string, std::vector<double>> values, errors;
   for (int seed = 1; seed <= seeds; ++seed) {
-    const Scene s = parse_scene(scene_text, "error-bars", {"run.seed=" + std::to_string(1000 + seed)});
+    const Scene s = parse_scene(scene_text, "error-bars", {"run.seed=" + std::to_string(1000 + seed)}, compare::scene_sections());
     Progress quiet;
     const Result r = compare::solver_for(level)(s, RunControl{}, quiet);
     REQUIRE(r.complete);
@@ -142,7 +142,7 @@ void check_precision_target(const std::string& level, const std::string& scene_t
   for (int seed = 1; seed <= seeds; ++seed) {
     const Scene s = parse_scene(scene_text, "precision-target",
                                 {"run.seed=" + std::to_string(2000 + seed), "run.rel_error=" + std::to_string(target),
-                                 "run.rel_error_of=[" + names + "]"});
+                                 "run.rel_error_of=[" + names + "]"}, compare::scene_sections());
     Progress quiet;
     const Result r = compare::solver_for(level)(s, RunControl{}, quiet);
     REQUIRE(r.complete);

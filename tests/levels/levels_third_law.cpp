@@ -13,6 +13,7 @@
 
 #include <fmt/core.h>
 
+#include "compare/levels.hpp"
 #include "core/errors.hpp"
 #include "core/restitution.hpp"
 #include "core/scene_io.hpp"
@@ -60,7 +61,7 @@ const std::string linear_section = "[restitution]\nlaw = \"linear\"\nr1 = 0.9\ns
 Scene bed(const std::string& restitution_section) {
   return parse_scene(restitution_section, "third_law.toml",
                      {"grains.layers=0.5", "run.cycles=20", "run.transient=5", "run.batches=4", "gravity.g=9.8"},
-                     test_catalog());
+                     compare::scene_sections(), test_catalog());
 }
 
 InputError input_error_of(const std::function<void()>& f) {
@@ -97,10 +98,10 @@ TEST_CASE("A law registered in a test is read from a scene, checked and evaluate
   CHECK(std::string(foreign.what()).find("law = \"velocity-dependent\"") != std::string::npos);
   // --set switches to it and drops the file's parameters of the law it replaces.
   const Scene switched = parse_scene("[restitution]\nlaw = \"constant\"\nr = 0.7\n", "t.toml",
-                                     {"restitution.law=linear", "restitution.slope=0"}, test_catalog());
+                                     {"restitution.law=linear", "restitution.slope=0"}, compare::scene_sections(), test_catalog());
   CHECK(switched.restitution(3.0) == 0.95);
   // Without the registration the built-in catalogue does not know it.
-  const InputError unknown = input_error_of([] { parse_scene(linear_section, "t.toml"); });
+  const InputError unknown = input_error_of([] { parse_scene(linear_section, "t.toml", {}, compare::scene_sections()); });
   CHECK(unknown.key() == "restitution.law");
 }
 

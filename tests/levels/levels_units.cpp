@@ -12,7 +12,7 @@ TEST_CASE("every observable a level fills has a unit", "[levels][units]") {
   // Every optional measurement on, so that the observables only some scenes give are there too.
   const Scene s = parse_scene("[grains]\nlayers = 0.5\n[gravity]\ng = 9.8\n[run]\ncycles = 20\ntransient = 5\n"
                               "[measure]\nclustering = true\nprofiles = true\n",
-                              "units");
+                              "units", {}, compare::scene_sections());
   for (const std::string level : {"particles", "dsmc", "hydro"}) {
     INFO(level);
     Progress quiet;

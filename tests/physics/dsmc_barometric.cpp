@@ -9,6 +9,7 @@
 #include "core/kinetic.hpp"
 #include "core/scene_io.hpp"
 #include "dsmc/vibrated_box.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 
@@ -19,7 +20,7 @@ TEST_CASE("dsmc: elastic gas under gravity has the Enskog barometric profile and
       "[gravity]\ng = 9.8\n[restitution]\nlaw = \"constant\"\nr = 1\n[initial]\nspeed = 0.5\n"
       "[run]\ncycles = 40\ntransient = 10\nbatches = 10\n[dsmc]\nsim_per_real = 20\n"
       "[measure]\nprofiles = { bins = 60 }\n",
-      "barometric");
+      "barometric", {}, vgas_test::dsmc_only());
   Progress quiet;
   dsmc::VibratedBox box(s, RunControl{}, quiet);
   const Result r = box.run();

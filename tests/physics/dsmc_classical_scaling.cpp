@@ -8,6 +8,7 @@
 
 #include "core/scene_io.hpp"
 #include "dsmc/solve.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 
@@ -17,8 +18,8 @@ TEST_CASE("dsmc: without gravity and with constant r the exponents are exactly c
       "[restitution]\nlaw = \"constant\"\nr = 0.9\n[run]\ncycles = 100\ntransient = 20\nbatches = 10\n"
       "[dsmc]\nsim_per_real = 16\n";
   Progress quiet;
-  const Result slow = dsmc::solve(parse_scene(text, "scaling", {"piston.frequency=12"}), RunControl{}, quiet);
-  const Result fast = dsmc::solve(parse_scene(text, "scaling", {"piston.frequency=24"}), RunControl{}, quiet);
+  const Result slow = dsmc::solve(parse_scene(text, "scaling", {"piston.frequency=12"}, vgas_test::dsmc_only()), RunControl{}, quiet);
+  const Result fast = dsmc::solve(parse_scene(text, "scaling", {"piston.frequency=24"}, vgas_test::dsmc_only()), RunControl{}, quiet);
   REQUIRE(slow.complete);
   REQUIRE(fast.complete);
   const double ratio_V = fast.scene.piston_speed() / slow.scene.piston_speed();

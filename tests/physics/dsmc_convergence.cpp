@@ -7,6 +7,7 @@
 
 #include "core/scene_io.hpp"
 #include "dsmc/solve.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 
@@ -14,7 +15,7 @@ namespace {
 
 Result run(const std::string& text, const std::vector<std::string>& overrides) {
   Progress quiet;
-  return dsmc::solve(parse_scene(text, "convergence", overrides), RunControl{}, quiet);
+  return dsmc::solve(parse_scene(text, "convergence", overrides, vgas_test::dsmc_only()), RunControl{}, quiet);
 }
 
 }  // namespace

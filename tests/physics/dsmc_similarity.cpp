@@ -10,6 +10,7 @@
 
 #include "core/scene_io.hpp"
 #include "dsmc/solve.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 
@@ -20,9 +21,9 @@ TEST_CASE("dsmc: g x k^2 with f x k at fixed stroke scales P and T by k^2, N_c a
       "[restitution]\nlaw = \"constant\"\nr = 0.9\n[run]\ncycles = 100\ntransient = 20\n";
   const double k = 1.5;
   Progress quiet;
-  const Result a = dsmc::solve(parse_scene(text, "similarity"), RunControl{}, quiet);
+  const Result a = dsmc::solve(parse_scene(text, "similarity", {}, vgas_test::dsmc_only()), RunControl{}, quiet);
   const Result b = dsmc::solve(
-      parse_scene(text, "similarity", {fmt::format("gravity.g={}", 9.8 * k * k), fmt::format("piston.frequency={}", 16 * k)}),
+      parse_scene(text, "similarity", {fmt::format("gravity.g={}", 9.8 * k * k), fmt::format("piston.frequency={}", 16 * k)}, vgas_test::dsmc_only()),
       RunControl{}, quiet);
   REQUIRE(a.complete);
   REQUIRE(b.complete);

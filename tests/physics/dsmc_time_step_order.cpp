@@ -17,6 +17,7 @@
 
 #include "core/scene_io.hpp"
 #include "dsmc/solve.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 
@@ -65,7 +66,7 @@ TEST_CASE("dsmc: the time-step error of the lid pressure falls as a power of the
   Progress quiet;
   for (int steps : {25, 50, 100, 200, 400}) {
     const Result r =
-        dsmc::solve(parse_scene(text, "time step order", {"dsmc.steps_per_period=" + std::to_string(steps)}), RunControl{},
+        dsmc::solve(parse_scene(text, "time step order", {"dsmc.steps_per_period=" + std::to_string(steps)}, vgas_test::dsmc_only()), RunControl{},
                     quiet);
     REQUIRE(r.complete);
     REQUIRE(r.diagnostics.at("steps_per_cycle") == steps);  // uniform steps: the ladder is what it says

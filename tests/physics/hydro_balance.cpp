@@ -7,6 +7,7 @@
 #include "core/scene_io.hpp"
 #include "hydro/constitutive.hpp"
 #include "hydro/solve.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 
@@ -15,7 +16,7 @@ Result run(const std::vector<std::string>& overrides) {
   Progress progress;
   auto o = overrides;
   o.push_back("hydro.model=steady");  // the steady model's own balances
-  return hydro::solve(default_scene(o), RunControl{}, progress);
+  return hydro::solve(default_scene(o, vgas_test::hydro_only()), RunControl{}, progress);
 }
 }  // namespace
 
@@ -28,10 +29,10 @@ TEST_CASE("Mass, energy and momentum balance of the steady solution", "[hydro][p
            {"piston.waveform=sine", "hydro.sonine=true", "hydro.grading=4"}}) {
     const Result r = run(overrides);
     INFO("overrides: " << (overrides.empty() ? "none" : overrides.front()) << " path " << r.messages.at("solver_path"));
-    const double z_bottom = r.scene.hydro.bottom == HydroSpec::Bottom::lowest ? -0.5 * r.scene.piston.stroke : 0.0;
+    const double z_bottom = hydro::settings(r.scene).bottom == hydro::Settings::Bottom::lowest ? -0.5 * r.scene.piston.stroke : 0.0;
     CHECK(r.diagnostics.at("z_bottom") == z_bottom);
     REQUIRE(r.complete);
-    const double tol = r.scene.hydro.tolerance;
+    const double tol = hydro::settings(r.scene).tolerance;
     CHECK(r.diagnostics.at("residual_norm") <= 10 * tol);
     CHECK(r.diagnostics.at("mass_rel_error") < 1e3 * tol);
     CHECK(r.diagnostics.at("energy_balance_rel") < 1e4 * tol);

@@ -7,6 +7,7 @@
 
 #include "core/scene_io.hpp"
 #include "hydro/solve.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 
@@ -14,7 +15,7 @@ namespace {
 Result run(std::vector<std::string> overrides) {
   overrides.push_back("hydro.model=cycle");
   Progress progress;
-  return hydro::solve(default_scene(overrides), RunControl{}, progress);
+  return hydro::solve(default_scene(overrides, vgas_test::hydro_only()), RunControl{}, progress);
 }
 }  // namespace
 
@@ -81,7 +82,7 @@ TEST_CASE("Cycle model: a warm start from the neighbouring frequency reaches the
   // in no more cycles.
   Progress progress;
   auto scene = [](double f) {
-    return default_scene({"hydro.model=cycle", "grains.layers=1", "piston.frequency=" + std::to_string(f)});
+    return default_scene({"hydro.model=cycle", "grains.layers=1", "piston.frequency=" + std::to_string(f)}, vgas_test::hydro_only());
   };
   const Result neighbour = hydro::solve(scene(28), RunControl{}, progress);
   REQUIRE(neighbour.complete);

@@ -11,6 +11,7 @@
 #include "core/power_law_fit.hpp"
 #include "core/scene_io.hpp"
 #include "hydro/solve.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 
@@ -24,7 +25,7 @@ Result run(double frequency, bool gravity) {
                              "measure.profiles.bins=60", "hydro.model=steady"};
   if (!gravity) o.push_back("gravity.g=0");
   Progress progress;
-  return hydro::solve(default_scene(o), RunControl{}, progress);
+  return hydro::solve(default_scene(o, vgas_test::hydro_only()), RunControl{}, progress);
 }
 
 double estimate(const Scene& s) {

@@ -10,6 +10,7 @@
 
 #include "core/scene_io.hpp"
 #include "hydro/solve.hpp"
+#include "tests/support/level_sections.hpp"
 #include "tests/support/vibrated_bed.hpp"
 
 using namespace vgas;
@@ -18,7 +19,7 @@ namespace {
 
 Result run(const std::string& model, int cells) {
   const Scene s = parse_scene(vgas_test::vibrated_bed_toml() + "[restitution]\nlaw = \"velocity-dependent\"\n", "grid-order",
-                              {"hydro.model=\"" + model + "\"", "hydro.cells=" + std::to_string(cells)});
+                              {"hydro.model=\"" + model + "\"", "hydro.cells=" + std::to_string(cells)}, vgas_test::hydro_only());
   Progress quiet;
   return hydro::solve(s, RunControl{}, quiet);
 }

@@ -9,6 +9,7 @@
 #include "core/batch_means.hpp"
 #include "core/scene_io.hpp"
 #include "particles/solve.hpp"
+#include "tests/support/level_sections.hpp"
 
 namespace particles_test {
 
@@ -20,7 +21,7 @@ inline std::vector<std::string> on_test_structure(std::vector<std::string> overr
 }
 
 inline vgas::Result run_scene(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  const vgas::Scene s = vgas::parse_scene(text, "test", on_test_structure(overrides));
+  const vgas::Scene s = vgas::parse_scene(text, "test", on_test_structure(overrides), vgas_test::particles_only());
   vgas::Progress quiet;
   return vgas::particles::solve(s, vgas::RunControl{}, quiet);
 }

@@ -7,6 +7,7 @@
 
 #include "compare/accuracy_budget.hpp"
 #include "compare/accuracy_knobs.hpp"
+#include "compare/levels.hpp"
 #include "core/errors.hpp"
 #include "core/scene_io.hpp"
 
@@ -24,7 +25,7 @@ Result with_P(double value, double stderr_) {
 }  // namespace
 
 TEST_CASE("accuracy knobs: every level's ladder runs coarse to fine through the scene's setting", "[compare][unit]") {
-  const Scene s = parse_scene("[run]\ncycles = 200\ntransient = 50\n", "knobs");
+  const Scene s = parse_scene("[run]\ncycles = 200\ntransient = 50\n", "knobs", {}, compare::scene_sections());
   for (const std::string level : {"particles", "dsmc", "hydro"}) {
     const auto knobs = accuracy_knobs(level, s);
     REQUIRE(!knobs.empty());

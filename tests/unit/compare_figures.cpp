@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "compare/gnuplot.hpp"
+#include "compare/levels.hpp"
 #include "compare/scan_outputs.hpp"
 #include "core/scene_io.hpp"
 
@@ -36,7 +37,7 @@ TEST_CASE("a one-point scan draws P(n) and no empty theta(n) figure", "[compare]
   TempDir dir;
   Result r;
   r.level = "particles";
-  r.scene = default_scene();
+  r.scene = default_scene({}, compare::scene_sections());
   r.observables["P"] = Estimate{0.4, 0.01};
   const std::string stem = (dir.path / "one").string();
   const ScanFigures out = draw_scan_figures({{"particles/n=2,f=20", r}}, {}, stem, "one point");

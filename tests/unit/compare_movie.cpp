@@ -1,6 +1,7 @@
 // The movie writer (issue 16, `vgas plot --movie`, compare/movie_figure.hpp): a known set of frames
 // becomes one looping GIF with one image per frame, the box to scale, and data and a script beside
 // it that hold the frames' disks and pistons exactly as given.
+#include "compare/levels.hpp"
 #include "tests/support/temp_dir.hpp"
 #include <catch2/catch.hpp>
 
@@ -26,7 +27,7 @@ namespace {
 Result known_movie() {
   Result r;
   r.level = "particles";
-  r.scene = default_scene({"grains.layers=0.1", "measure.movie_frames=6"});
+  r.scene = default_scene({"grains.layers=0.1", "measure.movie_frames=6"}, compare::scene_sections());
   const PistonMotion motion = r.scene.piston_motion();
   for (int k = 0; k < 6; ++k) {
     Snapshot s;

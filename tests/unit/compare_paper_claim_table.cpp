@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "compare/levels.hpp"
 #include "compare/paper_claims.hpp"
 #include "compare/paper_report.hpp"
 #include "core/scene_io.hpp"
@@ -27,7 +28,7 @@ Result point(double n, double f, const std::vector<std::string>& extra = {}, con
   r.level = level;
   std::vector<std::string> o{fmt::format("grains.layers={}", n), fmt::format("piston.frequency={}", f)};
   o.insert(o.end(), extra.begin(), extra.end());
-  r.scene = default_scene(o);
+  r.scene = default_scene(o, compare::scene_sections());
   return r;
 }
 

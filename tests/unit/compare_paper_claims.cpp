@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "compare/levels.hpp"
 #include "compare/paper_claims.hpp"
 #include "core/scene_io.hpp"
 
@@ -24,7 +25,7 @@ ScanData gravity_rv(const std::vector<double>& layers, const std::vector<double>
     for (double n : layers) {
       Result r;
       r.level = "particles";
-      r.scene = default_scene({fmt::format("piston.frequency={}", f), fmt::format("grains.layers={}", n)});
+      r.scene = default_scene({fmt::format("piston.frequency={}", f), fmt::format("grains.layers={}", n)}, compare::scene_sections());
       double P = n <= 1 ? n : 1.0 / n;
       for (double g : resonant)
         if (g == f && n >= 5) P += 0.5 * (n - 4);

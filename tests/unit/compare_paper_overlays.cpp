@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "compare/levels.hpp"
 #include "compare/paper_overlays.hpp"
 #include "core/scene_io.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -26,7 +27,7 @@ ScanData three_levels() {
       for (double n : {0.5, 1.0, 2.0}) {
         Result r;
         r.level = level;
-        r.scene = default_scene({fmt::format("grains.layers={}", n), fmt::format("piston.frequency={}", f)});
+        r.scene = default_scene({fmt::format("grains.layers={}", n), fmt::format("piston.frequency={}", f)}, compare::scene_sections());
         r.observables["P"] = Estimate{n * f / 100, 0.01};
         ProfileSet p;
         p.z = {0.0, 0.01, 0.02};

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "compare/knudsen_map.hpp"
+#include "compare/levels.hpp"
 #include "compare/phase_comparison.hpp"
 #include "compare/profile_distance.hpp"
 #include "core/kinetic.hpp"
@@ -33,7 +34,7 @@ TEST_CASE("the profile distance is zero for identical profiles and symmetric", "
 }
 
 TEST_CASE("the Knudsen map of an isothermal barometric profile is l / (T / m g)", "[compare][profiles]") {
-  const vgas::Scene s = vgas::parse_scene("[gravity]\ng = 9.8\n", "kn-test");
+  const vgas::Scene s = vgas::parse_scene("[gravity]\ng = 9.8\n", "kn-test", {}, vgas::compare::scene_sections());
   vgas::ProfileSet p;
   const double T = 1e-5, n0 = 1e4;  // dilute: chi ~ 1
   for (int i = 0; i < 40; ++i) {

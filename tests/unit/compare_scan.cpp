@@ -8,6 +8,7 @@
 #include <random>
 
 #include "compare/exponents.hpp"
+#include "compare/levels.hpp"
 #include "compare/scan.hpp"
 #include "core/scene_io.hpp"
 
@@ -42,7 +43,7 @@ std::string temp_path(const std::string& name) {
 }  // namespace
 
 TEST_CASE("an interrupted scan resumes without recomputing finished points", "[compare][scan]") {
-  const Scene base = parse_scene("[run]\ncycles = 40\n", "scan-test");
+  const Scene base = parse_scene("[run]\ncycles = 40\n", "scan-test", {}, compare::scene_sections());
   const auto points = scan_grid({"fake"}, {1, 2}, {10, 15, 20, 25});
   std::atomic<int> calls{0};
   SolverLookup lookup = [&](const std::string&) -> SolveFunction {
@@ -89,7 +90,7 @@ TEST_CASE("an interrupted scan resumes without recomputing finished points", "[c
 }
 
 TEST_CASE("a scan file of another scene is refused", "[compare][scan]") {
-  const Scene base = parse_scene("[run]\ncycles = 40\n", "scan-test");
+  const Scene base = parse_scene("[run]\ncycles = 40\n", "scan-test", {}, compare::scene_sections());
   const std::string path = temp_path("other.h5");
   std::atomic<int> calls{0};
   SolverLookup lookup = [&](const std::string&) -> SolveFunction {
@@ -100,12 +101,12 @@ TEST_CASE("a scan file of another scene is refused", "[compare][scan]") {
     Progress quiet;
     execute_scan(base, scan_grid({"fake"}, {1}, {10}), store, lookup, 1, quiet);
   }
-  const Scene other = parse_scene("[run]\ncycles = 50\n", "scan-test");
+  const Scene other = parse_scene("[run]\ncycles = 50\n", "scan-test", {}, compare::scene_sections());
   CHECK_THROWS_WITH(ScanStore(path, other), Catch::Contains("different scene"));
 }
 
 TEST_CASE("a second store on the same scan file is refused while the first holds it", "[compare][scan]") {
-  const Scene base = parse_scene("[run]\ncycles = 40\n", "scan-test");
+  const Scene base = parse_scene("[run]\ncycles = 40\n", "scan-test", {}, compare::scene_sections());
   const std::string path = temp_path("locked.h5");
   std::atomic<int> calls{0};
   {
@@ -123,7 +124,7 @@ TEST_CASE("grid values closer than 6 significant digits are distinct points", "[
   const ScanPoint a{"particles", 1.0000001, 20}, b{"particles", 1.0000002, 20};
   CHECK(a.key() != b.key());
   CHECK(ScanPoint{"particles", 1.5, 20}.key() == "particles/n=1.5,f=20");  // ordinary keys as before
-  const Scene base = parse_scene("[run]\ncycles = 40\n", "scan-test");
+  const Scene base = parse_scene("[run]\ncycles = 40\n", "scan-test", {}, compare::scene_sections());
   const std::string path = temp_path("close.h5");
   std::atomic<int> calls{0};
   SolverLookup lookup = [&](const std::string&) -> SolveFunction {
@@ -140,11 +141,11 @@ TEST_CASE("a scan resumes whatever the order of the --set flags", "[compare][sca
   const std::string text = "[run]\ncycles = 40\n";
   const std::string path = temp_path("setorder.h5");
   {
-    ScanStore store(path, parse_scene(text, "scan-test", {"grains.mass=4e-5", "piston.stroke=0.02"}));
+    ScanStore store(path, parse_scene(text, "scan-test", {"grains.mass=4e-5", "piston.stroke=0.02"}, compare::scene_sections()));
     store.set_fits({});  // writes the file
   }
-  CHECK_NOTHROW(ScanStore(path, parse_scene(text, "scan-test", {"piston.stroke = 0.02", "grains.mass=4e-5"})));
-  CHECK_THROWS_WITH(ScanStore(path, parse_scene(text, "scan-test", {"piston.stroke=0.03", "grains.mass=4e-5"})),
+  CHECK_NOTHROW(ScanStore(path, parse_scene(text, "scan-test", {"piston.stroke = 0.02", "grains.mass=4e-5"}, compare::scene_sections())));
+  CHECK_THROWS_WITH(ScanStore(path, parse_scene(text, "scan-test", {"piston.stroke=0.03", "grains.mass=4e-5"}, compare::scene_sections())),
                     Catch::Contains("different scene"));
   CHECK(canonical_overrides({"a.b=1", "c.d=2", "a.b=3"}) == canonical_overrides({"c.d = 2", "a.b=3"}));
 }
@@ -154,7 +155,7 @@ TEST_CASE("point seeds depend only on the base seed and (n, f)", "[compare][scan
   CHECK(point_seed(1, 2.0, 20.0) != point_seed(2, 2.0, 20.0));
   CHECK(point_seed(1, 2.0, 20.0) != point_seed(1, 2.0, 22.0));
   CHECK(point_seed(1, 2.0, 20.0) != point_seed(1, 2.5, 20.0));
-  const Scene base = parse_scene("", "seed-test");
+  const Scene base = parse_scene("", "seed-test", {}, compare::scene_sections());
   const Scene s = ScanPoint{"particles", 2.5, 22}.scene(base);
   CHECK(s.grains.layers == 2.5);
   CHECK(s.piston.frequency == 22);
@@ -162,7 +163,7 @@ TEST_CASE("point seeds depend only on the base seed and (n, f)", "[compare][scan
 }
 
 TEST_CASE("theta(n) fits recover the exponents of synthetic power laws", "[compare][fit]") {
-  const Scene base = parse_scene("", "fit-test");
+  const Scene base = parse_scene("", "fit-test", {}, compare::scene_sections());
   std::mt19937_64 rng(7);
   std::normal_distribution<double> noise(0.0, 0.02);
   std::vector<Result> results;
@@ -200,7 +201,7 @@ TEST_CASE("a resumed continuing sweep reruns its stored points as warm-ups and g
   // A stand-in for a continuing level (named "hydro": compare/ continues that level along f):
   // each point's value depends on the chain before it, as a warm start does at the solver's
   // tolerance.
-  const Scene base = parse_scene("[run]\ncycles = 40\n", "scan-test");
+  const Scene base = parse_scene("[run]\ncycles = 40\n", "scan-test", {}, compare::scene_sections());
   std::atomic<int> calls{0};
   SolverLookup lookup = [&](const std::string&) -> SolveFunction {
     return [&](const Scene& s, const RunControl& control, Progress&) {

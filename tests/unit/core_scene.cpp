@@ -144,19 +144,6 @@ profiles = { bins = 30, phase_bins = 4 }
 snapshots = { phase = 0.25, count = 3 }
 time_series = { interval = 2e-3 }
 clustering = true
-[dsmc]
-sim_per_real = 2
-cell_per_mfp = 0.5
-dt_per_collision = 0.1
-steps_per_period = 400
-min_per_cell = 30
-cells_x = 8
-[hydro]
-cells = 100
-grading = 5
-tolerance = 1e-8
-sonine = true
-bottom = "lowest"
 )",
                               "all.toml");
   CHECK(s.box.width == 0.1);
@@ -203,17 +190,7 @@ bottom = "lowest"
   REQUIRE(s.measure.time_series.has_value());
   CHECK(s.measure.time_series->interval == 2e-3);
   CHECK(s.measure.clustering);
-  CHECK(s.dsmc.sim_per_real == 2);
-  CHECK(s.dsmc.cell_per_mfp == 0.5);
-  CHECK(s.dsmc.dt_per_collision == 0.1);
-  CHECK(s.dsmc.steps_per_period == 400);
-  CHECK(s.dsmc.min_per_cell == 30);
-  CHECK(s.dsmc.cells_x == 8);
-  CHECK(s.hydro.cells == 100);
-  CHECK(s.hydro.grading == 5);
-  CHECK(s.hydro.tolerance == 1e-8);
-  CHECK(s.hydro.sonine);
-  CHECK(s.hydro.bottom == HydroSpec::Bottom::lowest);
+  // The levels' own sections are read by the levels: tests/unit/levels_scene_sections.cpp.
   // Integers are accepted where a real number goes.
   CHECK(parse_scene("[piston]\nfrequency = 25\n", "i.toml").piston.frequency == 25.0);
 }
@@ -346,8 +323,6 @@ TEST_CASE("rejections name the key, the line and the allowed range", "[scene]") 
        "phase < 1"},
       {"negative time-series interval", "[measure]\ntime_series = { interval = -1e-3 }\n",
        "measure.time_series.interval", 2, "interval > 0"},
-      {"DSMC with fewer simulated than real disks", "[dsmc]\nsim_per_real = 0.5\n", "dsmc.sim_per_real", 2, ">= 1"},
-      {"hydro grading < 1", "[hydro]\ngrading = 0.5\n", "hydro.grading", 2, "grading >= 1"},
       {"too few layers for one disk", "[grains]\nlayers = 0.001\n", "grains.layers", 0, "layers >="},
       {"a lid lower than one diameter", "[box]\nheight = 0.001\n[grains]\nlayers = 0.25\n", "box.height", 0,
        "h > d"},

@@ -6,16 +6,17 @@
 #include "core/scene_io.hpp"
 #include "dsmc/memory_estimate.hpp"
 #include "dsmc/solve.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 using Catch::Matchers::Contains;
 
 TEST_CASE("dsmc: the memory estimate follows the simulated disks and the cell columns", "[dsmc][unit]") {
-  const auto disks = dsmc::estimate_memory(default_scene({"dsmc.sim_per_real=100"}));
+  const auto disks = dsmc::estimate_memory(default_scene({"dsmc.sim_per_real=100"}, vgas_test::dsmc_only()));
   REQUIRE(disks.terms.front().key == "dsmc.sim_per_real");
   CHECK(disks.terms.front().bytes == Approx(100 * 200 * 128.0));  // 128 B per simulated disk
-  CHECK(dsmc::estimate_memory(default_scene()).bytes() < 1e6);      // the default scene: under 1 MB
-  const auto columns = dsmc::estimate_memory(default_scene({"box.width=0.0061", "dsmc.cells_x=100000"}));
+  CHECK(dsmc::estimate_memory(default_scene({}, vgas_test::dsmc_only())).bytes() < 1e6);      // the default scene: under 1 MB
+  const auto columns = dsmc::estimate_memory(default_scene({"box.width=0.0061", "dsmc.cells_x=100000"}, vgas_test::dsmc_only()));
   CHECK(columns.largest().key == "dsmc.cells_x");
   CHECK(columns.bytes() > 40e9);  // 1e5 columns, each listing the 65575 within one diameter
 }
@@ -23,7 +24,7 @@ TEST_CASE("dsmc: the memory estimate follows the simulated disks and the cell co
 TEST_CASE("dsmc: a run too large for the machine is refused with the figure", "[dsmc][unit]") {
   Progress quiet;
   // Profiles of 1e5 bins in 1000 phase bins over 1000 cycles: ~1.5 TiB of batch sums.
-  const Scene profiles = default_scene({"measure.profiles.bins=100000", "measure.profiles.phase_bins=1000", "run.cycles=1000"});
+  const Scene profiles = default_scene({"measure.profiles.bins=100000", "measure.profiles.phase_bins=1000", "run.cycles=1000"}, vgas_test::dsmc_only());
   REQUIRE(physical_memory_bytes() > 0);
   REQUIRE(physical_memory_bytes() < 1e12);
   try {
@@ -35,7 +36,7 @@ TEST_CASE("dsmc: a run too large for the machine is refused with the figure", "[
     CHECK_THAT(e.what(), Contains("the DSMC level would need about") && Contains("TiB") && Contains("this machine has"));
   }
   // 1e5 cell columns 3 diameters wide (~49 GiB of neighbour lists) on a 16 GiB machine.
-  const Scene columns = default_scene({"box.width=0.0061", "dsmc.cells_x=100000"});
+  const Scene columns = default_scene({"box.width=0.0061", "dsmc.cells_x=100000"}, vgas_test::dsmc_only());
   try {
     dsmc::refuse_if_too_large(columns, 16.0 * (1 << 30));
     FAIL("accepted");
@@ -43,5 +44,5 @@ TEST_CASE("dsmc: a run too large for the machine is refused with the figure", "[
     CHECK(e.key() == "dsmc.cells_x");
     CHECK_THAT(e.what(), Contains("cell columns") && Contains("this machine has 16 GiB"));
   }
-  CHECK_NOTHROW(dsmc::refuse_if_too_large(default_scene(), 16.0 * (1 << 30)));
+  CHECK_NOTHROW(dsmc::refuse_if_too_large(default_scene({}, vgas_test::dsmc_only()), 16.0 * (1 << 30)));
 }

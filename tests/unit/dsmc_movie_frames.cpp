@@ -7,6 +7,7 @@
 
 #include "core/scene_io.hpp"
 #include "dsmc/solve.hpp"
+#include "tests/support/level_sections.hpp"
 #include "tests/support/same_result.hpp"
 
 using namespace vgas;
@@ -18,7 +19,7 @@ const char* bed = "[grains]\nlayers = 0.5\n[gravity]\ng = 9.8\n[run]\ntransient 
 
 Result run(const std::vector<std::string>& overrides) {
   Progress quiet;
-  return dsmc::solve(parse_scene(bed, "movie", overrides), RunControl{}, quiet);
+  return dsmc::solve(parse_scene(bed, "movie", overrides, vgas_test::dsmc_only()), RunControl{}, quiet);
 }
 
 double phase_distance(double a, double b) {
@@ -32,13 +33,13 @@ TEST_CASE("dsmc: movie frames near the asked phases of one cycle, the piston on 
   for (const char* waveform : {"parabolic", "sine"}) {
     INFO(waveform);
     const std::vector<std::string> set = {"measure.movie_frames=10", std::string("piston.waveform=") + waveform};
-    const Scene s = parse_scene(bed, "movie", set);
+    const Scene s = parse_scene(bed, "movie", set, vgas_test::dsmc_only());
     const Result r = run(set);
     REQUIRE(r.movie.size() == 10);
     const PistonMotion motion = s.piston_motion();
     // The steps are at most period / steps_per_period long (200 by default), usually finer; a frame
     // is taken at the step nearest its time, within one step where the step length changes.
-    const double step = 1.0 / s.dsmc.steps_per_period;
+    const double step = 1.0 / dsmc::settings(s).steps_per_period;
     for (int k = 0; k < 10; ++k) {
       INFO("frame " << k);
       const Snapshot& f = r.movie[k];

@@ -7,6 +7,7 @@
 
 #include "core/scene_io.hpp"
 #include "dsmc/vibrated_box.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 
@@ -21,7 +22,7 @@ RunControl cancel_at_once() {
 }  // namespace
 
 TEST_CASE("a VibratedBox honours a RunControl passed as a temporary", "[dsmc][unit]") {
-  const Scene s = parse_scene("[run]\ncycles = 1000\ntransient = 0\n", "run-control");
+  const Scene s = parse_scene("[run]\ncycles = 1000\ntransient = 0\n", "run-control", {}, vgas_test::dsmc_only());
   Progress quiet;
   dsmc::VibratedBox box(s, cancel_at_once(), quiet);
   const Result r = box.run();

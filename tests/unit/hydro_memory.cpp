@@ -5,17 +5,18 @@
 #include "core/errors.hpp"
 #include "core/scene_io.hpp"
 #include "hydro/memory_estimate.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 using Catch::Matchers::Contains;
 
 TEST_CASE("hydro: the memory estimate follows the cells and the profiles", "[hydro][unit]") {
-  const auto cells = hydro::estimate_memory(default_scene({"hydro.cells=1000000"}));
+  const auto cells = hydro::estimate_memory(default_scene({"hydro.cells=1000000"}, vgas_test::hydro_only()));
   CHECK(cells.largest().key == "hydro.cells");
   CHECK(cells.bytes() > 1e9);
-  const auto profiles = hydro::estimate_memory(default_scene({"measure.profiles.bins=100000", "measure.profiles.phase_bins=1000"}));
+  const auto profiles = hydro::estimate_memory(default_scene({"measure.profiles.bins=100000", "measure.profiles.phase_bins=1000"}, vgas_test::hydro_only()));
   CHECK(profiles.largest().key == "measure.profiles");
-  CHECK(hydro::estimate_memory(default_scene()).bytes() < 2e6);  // the default scene: under 2 MB
+  CHECK(hydro::estimate_memory(default_scene({}, vgas_test::hydro_only())).bytes() < 2e6);  // the default scene: under 2 MB
 }
 
 TEST_CASE("hydro: a run too large for the machine is refused with the figure", "[hydro][unit]") {
@@ -23,7 +24,7 @@ TEST_CASE("hydro: a run too large for the machine is refused with the figure", "
   // phase bins), so the machine is given: 1 GiB.
   const double machine = 1.0 * (1 << 30);
   try {
-    hydro::refuse_if_too_large(default_scene({"hydro.cells=1000000"}), machine);
+    hydro::refuse_if_too_large(default_scene({"hydro.cells=1000000"}, vgas_test::hydro_only()), machine);
     FAIL("accepted");
   } catch (const InputError& e) {
     CHECK(e.file() == "--set");
@@ -32,11 +33,11 @@ TEST_CASE("hydro: a run too large for the machine is refused with the figure", "
                              Contains("this machine has 1 GiB"));
   }
   try {
-    hydro::refuse_if_too_large(default_scene({"measure.profiles.bins=100000", "measure.profiles.phase_bins=1000"}), machine);
+    hydro::refuse_if_too_large(default_scene({"measure.profiles.bins=100000", "measure.profiles.phase_bins=1000"}, vgas_test::hydro_only()), machine);
     FAIL("accepted");
   } catch (const InputError& e) {
     CHECK(e.key() == "measure.profiles");
   }
-  CHECK_NOTHROW(hydro::refuse_if_too_large(default_scene(), machine));
-  CHECK_NOTHROW(hydro::refuse_if_too_large(default_scene({"hydro.cells=1000000"}), 0));  // unknown machine: never refused
+  CHECK_NOTHROW(hydro::refuse_if_too_large(default_scene({}, vgas_test::hydro_only()), machine));
+  CHECK_NOTHROW(hydro::refuse_if_too_large(default_scene({"hydro.cells=1000000"}, vgas_test::hydro_only()), 0));  // unknown machine: never refused
 }

@@ -7,17 +7,18 @@
 #include "hydro/initial_guess.hpp"
 #include "hydro/mass_continuation.hpp"
 #include "hydro/steady_solver.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 using namespace vgas::hydro;
 
 namespace {
 struct Setup {
-  Scene scene = default_scene({"restitution.law=constant", "restitution.r=0.9", "hydro.cells=60"});
+  Scene scene = default_scene({"restitution.law=constant", "restitution.r=0.9", "hydro.cells=60"}, vgas_test::hydro_only());
   GranularGas gas{scene.grains.mass, scene.grains.diameter, scene.restitution, false};
   HydroModel model{gas,
                    PistonWall(scene.wall_law(), scene.piston_motion(), scene.grains.mass),
-                   LidWall(scene.wall_law(), scene.grains.mass), MassGrid::graded(scene.hydro.cells, 1.0),
+                   LidWall(scene.wall_law(), scene.grains.mass), MassGrid::graded(hydro::settings(scene).cells, 1.0),
                    ModelGeometry{scene.disk_count() / scene.box.width, 0.0, scene.lid_height(), scene.gravity_g()}};
   double T0 = *dilute_balance_temperature(model);
 };

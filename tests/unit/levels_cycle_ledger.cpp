@@ -15,7 +15,7 @@ using namespace vgas;
 
 namespace {
 Result run_level(const std::string& level, const std::string& text, const std::vector<std::string>& overrides = {}) {
-  const Scene s = parse_scene(text, "levels-cycle-ledger", overrides);
+  const Scene s = parse_scene(text, "levels-cycle-ledger", overrides, compare::scene_sections());
   Progress quiet;
   return compare::solver_for(level)(s, RunControl{}, quiet);
 }

@@ -17,6 +17,7 @@
 #include "particles/event_tree.hpp"
 #include "particles/initial_state.hpp"
 #include "particles/solve.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 using namespace vgas::particles;
@@ -121,7 +122,7 @@ TEST_CASE("collision rules: momentum, restitution and energy (PHYSICS.md §2)", 
 
 TEST_CASE("initial state: no overlap, inside the box, zero x-momentum, reproducible", "[particles][unit]") {
   for (const char* region : {"bed", "box"}) {
-    const Scene s = default_scene({std::string("initial.region=") + region, "grains.layers=4"});
+    const Scene s = default_scene({std::string("initial.region=") + region, "grains.layers=4"}, vgas_test::particles_only());
     std::mt19937_64 rng(1), rng2(1);
     const InitialDisks a = initial_disks(s, rng), b = initial_disks(s, rng2);
     const int N = s.disk_count();
@@ -235,7 +236,7 @@ batches = 1
 snapshots = { phase = 0.3, count = 1 }
 )" + std::string(gravity);
     // A bed on a vibrating piston: pair, piston and lid collisions and many cell crossings.
-    const Scene s = parse_scene(text, "oracle", {"run.batches=2", "run.cycles=2", std::string("particles.neighbours=") + structure});
+    const Scene s = parse_scene(text, "oracle", {"run.batches=2", "run.cycles=2", std::string("particles.neighbours=") + structure}, vgas_test::particles_only());
     Progress quiet;
     const Result r = particles::solve(s, RunControl{}, quiet);
     REQUIRE(r.snapshots.size() == 1);
@@ -290,7 +291,7 @@ batches = 2
 snapshots = { phase = 0.15, count = 2 }  # the first at t = 0.15 s
 )";
   for (const char* structure : {"cells", "lists"}) {
-    const Scene s = parse_scene(text, "oracle", {std::string("particles.neighbours=") + structure});
+    const Scene s = parse_scene(text, "oracle", {std::string("particles.neighbours=") + structure}, vgas_test::particles_only());
     Progress quiet;
     const Result r = particles::solve(s, RunControl{}, quiet);
     REQUIRE(r.snapshots.size() == 2);

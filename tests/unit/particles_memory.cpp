@@ -6,6 +6,7 @@
 #include "core/scene_io.hpp"
 #include "particles/memory_estimate.hpp"
 #include "particles/solve.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 using Catch::Matchers::Contains;
@@ -14,7 +15,7 @@ TEST_CASE("the memory estimate is not below what a run uses", "[particles][unit]
   for (const char* structure : {"particles.neighbours=cells", "particles.neighbours=lists"})
   for (const char* layers : {"grains.layers=0.5", "grains.layers=2", "grains.layers=8"}) {
     INFO(layers << ", " << structure);
-    const Scene s = default_scene({layers, structure, "run.cycles=2", "run.transient=0", "run.batches=2"});
+    const Scene s = default_scene({layers, structure, "run.cycles=2", "run.transient=0", "run.batches=2"}, vgas_test::particles_only());
     Progress quiet;
     const Result r = particles::solve(s, RunControl{}, quiet);
     const double used = r.diagnostics.at("bytes_per_disk") * s.disk_count();
@@ -27,7 +28,7 @@ TEST_CASE("the memory estimate is not below what a run uses", "[particles][unit]
 TEST_CASE("a grid or a bed too large for the machine is refused with the figure", "[particles][unit]") {
   Progress quiet;
   // 1e7 m wide: about 1e10 cells, more than an int can number (it ended in std::bad_alloc).
-  const Scene wide = default_scene({"box.width=1e7", "grains.layers=1e-6"});
+  const Scene wide = default_scene({"box.width=1e7", "grains.layers=1e-6"}, vgas_test::particles_only());
   try {
     particles::solve(wide, RunControl{}, quiet);
     FAIL("ran");
@@ -37,7 +38,7 @@ TEST_CASE("a grid or a bed too large for the machine is refused with the figure"
     CHECK_THAT(e.what(), Contains("1e+10 cells"));
   }
   // 5e8 disks at 256 B each: more than any test machine's memory.
-  const Scene deep = default_scene({"box.width=100", "grains.layers=1e4"});
+  const Scene deep = default_scene({"box.width=100", "grains.layers=1e4"}, vgas_test::particles_only());
   REQUIRE(physical_memory_bytes() > 0);
   REQUIRE(physical_memory_bytes() < 100e9);
   try {

@@ -5,6 +5,7 @@
 
 #include "core/scene_io.hpp"
 #include "particles/solve.hpp"
+#include "tests/support/level_sections.hpp"
 #include "tests/support/same_result.hpp"
 
 using namespace vgas;
@@ -16,7 +17,7 @@ const char* bed = "[grains]\nlayers = 0.5\n[gravity]\ng = 9.8\n[run]\ntransient 
 
 Result run(const std::vector<std::string>& overrides) {
   Progress quiet;
-  return particles::solve(parse_scene(bed, "movie", overrides), RunControl{}, quiet);
+  return particles::solve(parse_scene(bed, "movie", overrides, vgas_test::particles_only()), RunControl{}, quiet);
 }
 
 }  // namespace
@@ -25,7 +26,7 @@ TEST_CASE("particles: movie frames at the asked phases of one cycle, the piston 
   for (const char* waveform : {"parabolic", "sine"}) {
     INFO(waveform);
     const std::vector<std::string> set = {"measure.movie_frames=8", std::string("piston.waveform=") + waveform};
-    const Scene s = parse_scene(bed, "movie", set);
+    const Scene s = parse_scene(bed, "movie", set, vgas_test::particles_only());
     const Result r = run(set);
     REQUIRE(r.movie.size() == 8);
     const PistonMotion motion = s.piston_motion();

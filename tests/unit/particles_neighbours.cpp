@@ -14,6 +14,7 @@
 #include "particles/neighbour_choice.hpp"
 #include "particles/neighbour_lists.hpp"
 #include "particles/solve.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 using namespace vgas::particles;
@@ -29,7 +30,7 @@ std::string gas(double phi, int N, int cycles) {
 }
 Result run(const std::string& text, const std::vector<std::string>& overrides = {}) {
   Progress quiet;
-  return particles::solve(parse_scene(text, "test", overrides), RunControl{}, quiet);
+  return particles::solve(parse_scene(text, "test", overrides, vgas_test::particles_only()), RunControl{}, quiet);
 }
 double separation(const Estimate& a, const Estimate& b) {
   return std::abs(a.value - b.value) / std::hypot(a.stderr_, b.stderr_);
@@ -39,13 +40,13 @@ double separation(const Estimate& a, const Estimate& b) {
 TEST_CASE("particles.neighbours: auto, cells or lists, anything else refused naming file, key and values",
           "[particles][unit]") {
   const std::string base = gas(0.3, 100, 4);
-  CHECK(parse_scene(base, "s.toml").particles.neighbours == ParticlesSpec::Neighbours::automatic);
-  CHECK(parse_scene(base + "[particles]\nneighbours = \"lists\"\n", "s.toml").particles.neighbours ==
-        ParticlesSpec::Neighbours::lists);
-  CHECK(parse_scene(base, "s.toml", {"particles.neighbours=cells"}).particles.neighbours ==
-        ParticlesSpec::Neighbours::cells);
+  CHECK(particles::settings(parse_scene(base, "s.toml", {}, vgas_test::particles_only())).neighbours == particles::Settings::Neighbours::automatic);
+  CHECK(particles::settings(parse_scene(base + "[particles]\nneighbours = \"lists\"\n", "s.toml", {}, vgas_test::particles_only())).neighbours ==
+        particles::Settings::Neighbours::lists);
+  CHECK(particles::settings(parse_scene(base, "s.toml", {"particles.neighbours=cells"}, vgas_test::particles_only())).neighbours ==
+        particles::Settings::Neighbours::cells);
   try {
-    parse_scene(base + "[particles]\nneighbours = \"verlet\"\n", "s.toml");
+    parse_scene(base + "[particles]\nneighbours = \"verlet\"\n", "s.toml", {}, vgas_test::particles_only());
     FAIL("accepted neighbours = \"verlet\"");
   } catch (const InputError& e) {
     const std::string what = e.what();
@@ -54,20 +55,20 @@ TEST_CASE("particles.neighbours: auto, cells or lists, anything else refused nam
     CHECK(what.find("particles.neighbours") != std::string::npos);
     CHECK(what.find("\"auto\", \"cells\", \"lists\"") != std::string::npos);
   }
-  CHECK_THROWS_AS(parse_scene(base + "[particles]\nshell = 0.1\n", "s.toml"), InputError);
+  CHECK_THROWS_AS(parse_scene(base + "[particles]\nshell = 0.1\n", "s.toml", {}, vgas_test::particles_only()), InputError);
 }
 
 TEST_CASE("the automatic choice: cells in a dilute gas, a dense gas and a vibrated bed (measured faster)",
           "[particles][unit]") {
-  const Scene dilute = parse_scene(gas(0.05, 300, 4), "test");
-  const Scene dense = parse_scene(gas(0.7, 300, 4), "test");
-  const Scene bed = parse_scene("[grains]\nlayers = 10\n[piston]\nfrequency = 20\n[gravity]\ng = 9.8\n", "test");
+  const Scene dilute = parse_scene(gas(0.05, 300, 4), "test", {}, vgas_test::particles_only());
+  const Scene dense = parse_scene(gas(0.7, 300, 4), "test", {}, vgas_test::particles_only());
+  const Scene bed = parse_scene("[grains]\nlayers = 10\n[piston]\nfrequency = 20\n[gravity]\ng = 9.8\n", "test", {}, vgas_test::particles_only());
   CHECK_FALSE(use_neighbour_lists(dilute));
   CHECK_FALSE(use_neighbour_lists(dense));
   CHECK_FALSE(use_neighbour_lists(bed));
   // The override wins either way, and the run reports what it used.
-  CHECK(use_neighbour_lists(parse_scene(gas(0.05, 300, 4), "test", {"particles.neighbours=lists"})));
-  CHECK_FALSE(use_neighbour_lists(parse_scene(gas(0.7, 300, 4), "test", {"particles.neighbours=cells"})));
+  CHECK(use_neighbour_lists(parse_scene(gas(0.05, 300, 4), "test", {"particles.neighbours=lists"}, vgas_test::particles_only())));
+  CHECK_FALSE(use_neighbour_lists(parse_scene(gas(0.7, 300, 4), "test", {"particles.neighbours=cells"}, vgas_test::particles_only())));
   CHECK(run(gas(0.05, 100, 3)).diagnostics.at("neighbour_lists") == 0);
   CHECK(run(gas(0.7, 100, 3)).diagnostics.at("neighbour_lists") == 0);
   CHECK(run(gas(0.7, 100, 3), {"particles.neighbours=lists"}).diagnostics.at("neighbour_lists") == 1);

@@ -4,13 +4,14 @@
 
 #include "core/scene_io.hpp"
 #include "particles/solve.hpp"
+#include "tests/support/level_sections.hpp"
 #include "tests/support/vibrated_bed.hpp"
 
 using namespace vgas;
 
 namespace {
 Result run_text(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  const Scene s = parse_scene(text, "test", overrides);
+  const Scene s = parse_scene(text, "test", overrides, vgas_test::particles_only());
   Progress quiet;
   return particles::solve(s, RunControl{}, quiet);
 }

@@ -3,6 +3,7 @@
 
 #include "core/scene_io.hpp"
 #include "particles/solve.hpp"
+#include "tests/support/level_sections.hpp"
 
 using namespace vgas;
 
@@ -10,7 +11,7 @@ TEST_CASE("the asked number of snapshots is taken, evenly spread", "[particles][
   for (int cycles : {40, 200, 400}) {
     const Scene s = parse_scene("[grains]\nlayers = 0.5\n[gravity]\ng = 9.8\n[run]\ntransient = 10\n"
                                 "[measure]\nsnapshots = { phase = 0.0, count = 4 }\n",
-                                "snapshots", {"run.cycles=" + std::to_string(cycles)});
+                                "snapshots", {"run.cycles=" + std::to_string(cycles)}, vgas_test::particles_only());
     Progress quiet;
     const Result r = particles::solve(s, RunControl{}, quiet);
     INFO(cycles << " cycles");

@@ -1,0 +1,50 @@
+#include "hydro/settings.hpp"
+
+#include "core/table_reader.hpp"
+
+namespace vgas::hydro {
+
+namespace {
+
+constexpr const char* section = "hydro";
+
+Settings read(TableReader& t) {
+  Settings h;
+  h.cells = t.integer("cells", h.cells, 10, 1000000);
+  h.grading = t.number("grading", h.grading, 1, 1e6, false, false, "grading >= 1");
+  h.tolerance = t.number("tolerance", h.tolerance, 0, 1e-2, true, false, "0 < tolerance <= 1e-2");
+  h.sonine = t.boolean("sonine", h.sonine);
+  h.bottom = t.word("bottom", "mean", {"mean", "lowest"}) == "lowest" ? Settings::Bottom::lowest
+                                                                         : Settings::Bottom::mean;
+  const std::string model = t.word("model", "auto", {"auto", "steady", "cycle"});
+  h.model = model == "steady" ? Settings::Model::steady
+            : model == "cycle" ? Settings::Model::cycle
+                               : Settings::Model::automatic;
+  h.time_tolerance = t.number("time_tolerance", h.time_tolerance, 0, 1e-2, true, false, "0 < time_tolerance <= 1e-2");
+  h.periodic_tolerance =
+      t.number("periodic_tolerance", h.periodic_tolerance, 0, 1e-1, true, false, "0 < periodic_tolerance <= 0.1");
+  t.reject_unknown({"cells", "grading", "tolerance", "sonine", "bottom", "model", "time_tolerance",
+                     "periodic_tolerance"});
+  return h;
+}
+
+}  // namespace
+
+const Settings& settings(const Scene& scene) { return scene.level_sections.value_or_default<Settings>(section); }
+Settings& settings(Scene& scene) { return scene.level_sections.value<Settings>(section); }
+
+bool resolves_cycle(const Scene& scene) {
+  const Settings& h = settings(scene);
+  if (h.model != Settings::Model::automatic) return h.model == Settings::Model::cycle;
+  return scene.piston.stroke > 0.2 * (scene.lid_gap() - scene.bed_height());
+}
+
+SceneSection settings_section() {
+  return {section, [](TableReader& t, const Scene&) { return std::any(read(t)); },
+          [](const Scene& s) {
+            return std::vector<SceneLine>{
+                {"continuum model", resolves_cycle(s) ? "cycle-resolved (moving piston)" : "steady (time-averaged)"}};
+          }};
+}
+
+}  // namespace vgas::hydro

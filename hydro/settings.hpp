@@ -1,0 +1,34 @@
+#pragma once
+// The [hydro] section of a scene: the continuum level's knobs (PHYSICS.md §5, §5b; docs/hydro.md).
+// Read and range-checked in hydro/settings.cpp, declared through the level's descriptor (hydro/level.cpp).
+#include "core/scene.hpp"
+#include "core/scene_section.hpp"
+
+namespace vgas::hydro {
+
+struct Settings {
+  // steady: time-averaged (§5); cycle: the moving piston resolved, the periodic state (§5b);
+  // automatic: cycle unless the drive can be averaged (resolves_cycle below).
+  enum class Model { steady, cycle, automatic } model = Model::automatic;
+  int cells = 200;
+  double grading = 1.0;       // ratio of the largest to the smallest mass cell
+  double tolerance = 1e-10;   // scaled residual tolerance of Newton
+  bool sonine = false;        // keep the a2 correction in the cooling rate
+  enum class Bottom { mean, lowest } bottom = Bottom::mean;  // time-averaged piston position
+  double time_tolerance = 1e-6;      // cycle model: relative tolerance of the time integration
+  double periodic_tolerance = 1e-4;  // cycle model: relative change of the cycle observables per cycle
+};
+
+// The scene's [hydro] settings; the defaults when it holds none (a Scene built in code).
+const Settings& settings(const Scene& scene);
+// The same, to change a knob (tests, benchmarks); the defaults are stored first when absent.
+Settings& settings(Scene& scene);
+
+// Whether the continuum level resolves the cycle ([hydro] model, "auto": when the stroke is not
+// small against the free space above the bed, A > 0.2 (h - h0) [choice], docs/hydro.md).
+bool resolves_cycle(const Scene& scene);
+
+// The section's name, reader and `vgas check` line, for the level's descriptor.
+SceneSection settings_section();
+
+}  // namespace vgas::hydro
