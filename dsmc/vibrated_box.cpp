@@ -9,6 +9,7 @@
 #include "core/errors.hpp"
 #include "core/kinetic.hpp"
 #include "core/stopping_rule.hpp"
+#include "dsmc/cell_columns.hpp"
 
 namespace vgas::dsmc {
 
@@ -26,17 +27,7 @@ int simulated_count(const Scene& s) {
   if (n > 5e7)
     throw InputError(s.source_file, "dsmc.sim_per_real",
                      fmt::format("gives {:.3g} simulated disks; allowed: sim_per_real * N <= 5e7", n));
-  return std::max(1, static_cast<int>(n));
-}
-
-// Columns of the cells: the scene's dsmc.cells_x, or when the scene asks for horizontal structure
-// (clustering) about five diameters per column, keeping >= 8 rows' worth of disks [choice].
-int cell_columns(const Scene& s, int sims) {
-  if (settings(s).cells_x > 0) return settings(s).cells_x;
-  if (!s.measure.clustering) return 1;
-  const int by_width = static_cast<int>(s.box.width / (5.0 * s.grains.diameter));
-  const int by_count = sims / (8 * settings(s).min_per_cell);
-  return std::max(1, std::min(by_width, by_count));
+  return simulated_disks(settings(s), s.disk_count());
 }
 
 int fine_bins(double height, double d) {
@@ -59,7 +50,7 @@ VibratedBox::VibratedBox(const Scene& scene, const RunControl& control, Progress
       z_lid_(scene.lid_height()),
       period_(scene.period()),
       g_(scene.gravity_g()),
-      columns_(cell_columns(scene, simulated_count(scene))),
+      columns_(cell_columns(scene).count),
       streamer_(scene_),
       rng_(scene.run.seed),
       histogram_(-0.5 * scene.piston.stroke + 0.5 * scene.grains.diameter, scene.lid_height() - 0.5 * scene.grains.diameter,

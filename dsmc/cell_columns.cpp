@@ -1,0 +1,31 @@
+#include "dsmc/cell_columns.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace vgas::dsmc {
+
+int simulated_disks(const Settings& knobs, int real_disks) {
+  return std::max(1, static_cast<int>(std::min(std::round(knobs.sim_per_real * real_disks), 2e9)));
+}
+
+int most_columns(const Settings& knobs, int real_disks) {
+  return std::max(1, simulated_disks(knobs, real_disks) / (8 * knobs.min_per_cell));
+}
+
+CellColumns cell_columns(const Scene& s) {
+  const Settings& knobs = settings(s);
+  if (knobs.cells_x > 0) return {knobs.cells_x, fmt::format("{} columns (dsmc.cells_x)", knobs.cells_x)};
+  if (!s.measure.clustering) return {1, "rows over the whole width (1D; dsmc.cells_x = 0, clustering off)"};
+  const int by_width = std::max(1, static_cast<int>(s.box.width / (5.0 * s.grains.diameter)));
+  const int most = most_columns(knobs, s.disk_count());
+  const int count = std::min(by_width, most);
+  // Measuring clustering changes the dynamics: it needs partners drawn near each other across x.
+  return {count, fmt::format("{} columns, chosen because measure.clustering asks for horizontal structure "
+                             "(~5 d wide, at most N_sim / (8 min_per_cell) = {}); pin with dsmc.cells_x",
+                             count, most)};
+}
+
+}  // namespace vgas::dsmc

@@ -1,0 +1,29 @@
+#pragma once
+// The columns of the DSMC cells and why (docs/dsmc.md, "2D cells"; docs/accuracy.md, "The DSMC cell
+// geometry"): one rule shared by the level (dsmc/vibrated_box.cpp), the [dsmc] reader, which refuses
+// an explicit count that leaves too few rows (dsmc/settings.cpp), and `vgas check`.
+#include <string>
+
+#include "core/scene.hpp"
+#include "dsmc/settings.hpp"
+
+namespace vgas::dsmc {
+
+// round(sim_per_real N), at least 1 (the level refuses more than 5e7 itself).
+int simulated_disks(const Settings& knobs, int real_disks);
+
+// The most columns that leave at least 8 rows' worth of disks: a row holds min_per_cell simulated
+// disks per column, so N_sim / (8 min_per_cell), at least 1. Beyond it the rows smear the bed's
+// density over the box: 20 columns at the default scene's 800 simulated disks put P 75% high.
+int most_columns(const Settings& knobs, int real_disks);
+
+struct CellColumns {
+  int count = 1;
+  std::string why;  // for `vgas check`
+};
+
+// dsmc.cells_x when given; else, when the scene asks for horizontal structure (measure.clustering),
+// columns about 5 d wide, at most most_columns [choice]; else 1 (rows over the whole width).
+CellColumns cell_columns(const Scene& scene);
+
+}  // namespace vgas::dsmc

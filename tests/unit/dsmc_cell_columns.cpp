@@ -1,0 +1,73 @@
+// The DSMC cell columns (dsmc/cell_columns.hpp): the automatic choice, the refusal of a count that
+// leaves too few rows (it put P 75% high, docs/accuracy.md "The DSMC cell geometry"), and that the
+// dynamics follows the geometry, not the clustering flag that chooses it.
+#include <catch2/catch.hpp>
+
+#include "core/errors.hpp"
+#include "core/scene_io.hpp"
+#include "dsmc/cell_columns.hpp"
+#include "dsmc/solve.hpp"
+#include "tests/support/level_sections.hpp"
+
+using namespace vgas;
+using Catch::Matchers::Contains;
+
+namespace {
+Scene scene(std::vector<std::string> overrides) { return default_scene(overrides, vgas_test::dsmc_only()); }
+}  // namespace
+
+TEST_CASE("dsmc: cell columns follow the scene, and say why", "[dsmc][unit]") {
+  // Default scene: N = 200, 800 simulated disks, L = 100 d, clustering on.
+  const dsmc::CellColumns automatic = dsmc::cell_columns(scene({}));
+  CHECK(automatic.count == 5);  // min(L / 5d = 20, 800 / (8 * 20) = 5)
+  CHECK_THAT(automatic.why, Contains("measure.clustering") && Contains("= 5"));
+  CHECK(dsmc::cell_columns(scene({"dsmc.min_per_cell=10"})).count == 10);
+  CHECK(dsmc::cell_columns(scene({"dsmc.sim_per_real=64"})).count == 20);  // the width decides
+  const dsmc::CellColumns rows = dsmc::cell_columns(scene({"measure.clustering=false"}));
+  CHECK(rows.count == 1);
+  CHECK_THAT(rows.why, Contains("1D"));
+  CHECK(dsmc::cell_columns(scene({"measure.clustering=false", "dsmc.cells_x=3"})).count == 3);
+  CHECK(dsmc::most_columns(dsmc::settings(scene({})), 200) == 5);
+}
+
+TEST_CASE("dsmc: a column count that leaves fewer than 8 rows is refused, naming the key and the limit", "[dsmc][unit]") {
+  CHECK_NOTHROW(scene({"dsmc.cells_x=5"}));
+  try {
+    scene({"dsmc.cells_x=20"});
+    FAIL("accepted");
+  } catch (const InputError& e) {
+    CHECK(e.key() == "dsmc.cells_x");
+    CHECK(e.file() == "--set");
+    CHECK_THAT(e.what(), Contains("cells_x <= N_sim / (8 min_per_cell) = 5") && Contains("800 simulated disks"));
+  }
+  // More simulated disks or fewer per cell allow more columns.
+  CHECK_NOTHROW(scene({"dsmc.cells_x=20", "dsmc.min_per_cell=5"}));
+  CHECK_NOTHROW(scene({"dsmc.cells_x=20", "dsmc.sim_per_real=16"}));
+  const std::string file = R"(
+[grains]
+layers = 2
+[dsmc]
+cells_x = 40
+)";
+  try {
+    parse_scene(file, "columns.toml", {}, vgas_test::dsmc_only());
+    FAIL("accepted");
+  } catch (const InputError& e) {
+    CHECK(e.file() == "columns.toml");
+    CHECK(e.key() == "dsmc.cells_x");
+    CHECK(e.line() == 5);
+  }
+}
+
+TEST_CASE("dsmc: the dynamics follows the cell geometry, not the clustering flag that chose it", "[dsmc][unit]") {
+  Progress quiet;
+  const std::vector<std::string> short_run = {"run.cycles=8", "run.batches=4", "run.transient=2", "measure.profiles=false"};
+  auto P = [&](std::vector<std::string> extra) {
+    extra.insert(extra.end(), short_run.begin(), short_run.end());
+    return dsmc::solve(scene(extra), RunControl{}, quiet).observables.at("P").value;
+  };
+  const double automatic = P({});                                                  // clustering on: 5 columns
+  CHECK(P({"dsmc.cells_x=5"}) == automatic);                                       // the same cells
+  CHECK(P({"dsmc.cells_x=5", "measure.clustering=false"}) == automatic);           // measuring it changes nothing
+  CHECK(P({"measure.clustering=false"}) != automatic);                             // 1D rows: other dynamics
+}
