@@ -25,8 +25,8 @@ std::vector<double> knudsen_profile(const ProfileSet& p, const Scene& scene) {
     if (std::isfinite(dT) && dT != 0) scale = std::min(scale, T[i] / std::abs(dT));
     if (std::isfinite(dn) && dn != 0) scale = std::min(scale, n[i] / std::abs(dn));
     if (g > 0) scale = std::min(scale, T[i] / (mass * g));
-    const double nu = std::min(area_fraction_of(n[i], d), 0.8);
-    const double mfp = 1.0 / (std::sqrt(8.0) * n[i] * d * pair_correlation(nu));
+    // A measured profile's density can pass close packing: chi at core's cap, as DSMC's cells.
+    const double mfp = enskog_mean_free_path(n[i], d, capped_pair_correlation(area_fraction_of(n[i], d)));
     kn[i] = mfp / scale;
   }
   return kn;
