@@ -16,7 +16,9 @@ struct RunControl {
   int threads = 1;                      // a level may use several threads for one run
   std::optional<double> wall_time;      // s; overrides scene.run.wall_time
   std::function<bool()> cancelled;      // polled now and then; true stops the run (flagged incomplete)
-  // Warm start for continuation (hydro): the previous Result of a neighbouring scene, or null.
+  // Warm start for continuation (a level whose descriptor continues along a scan, today hydro):
+  // the previous Result of a neighbouring scene at the same level, or null. A level takes from it
+  // only what matches (its own level name, same disk count), else starts cold.
   const Result* previous = nullptr;
 };
 

@@ -1,4 +1,5 @@
 #include "hydro/cycle_solve.hpp"
+#include "hydro/level.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -201,7 +202,7 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   const CycleTotals& previous = period.previous;
 
   Result r;
-  r.level = "hydro";
+  r.level = level_name;
   r.scene = scene;
   const CycleAverages now = cycle_averages(c, L, span, M_total), before = cycle_averages(previous, L, span, M_total);
   // The integration error, measured by how well the discrete balances close once the change of

@@ -25,7 +25,7 @@ std::vector<Knob> knobs(const Scene& s) {
 
 LevelDescriptor describe() {
   LevelDescriptor d;
-  d.name = "hydro";
+  d.name = level_name;
   d.description = "continuum hydrodynamics: steady (time-averaged) or cycle-resolved";
   d.scene_section = settings_section();
   d.solve = solve;

@@ -5,6 +5,10 @@
 
 namespace vgas::hydro {
 
+// The level's name in scenes, Results and the registry: a Result whose level is another one is no
+// warm start for this one.
+inline constexpr const char* level_name = "hydro";
+
 const LevelDescriptor& level();
 
 }  // namespace vgas::hydro

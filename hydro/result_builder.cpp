@@ -1,4 +1,5 @@
 #include "hydro/result_builder.hpp"
+#include "hydro/level.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -66,7 +67,7 @@ ProfileSet profile_on_bins(const HydroFields& f, const std::vector<double>& Kn, 
 
 Result build_result(const Scene& scene, const HydroModel& model, const std::vector<double>& y, const SolverStats& stats) {
   Result r;
-  r.level = "hydro";
+  r.level = level_name;
   r.scene = scene;
   const HydroFields f = model.fields(y.data());
   const auto& gas = model.gas();

@@ -1,4 +1,5 @@
 #include "hydro/solve.hpp"
+#include "hydro/level.hpp"
 
 #include <chrono>
 #include <optional>
@@ -42,7 +43,7 @@ double bottom_height(const Scene& scene) {
 // nothing. That is the steady state; the continuum equations (T > 0) are not needed for it.
 Result rest_state(const Scene& scene) {
   Result r;
-  r.level = "hydro";
+  r.level = level_name;
   r.scene = scene;
   const double weight = scene.disk_count() * scene.grains.mass * scene.gravity_g() / scene.box.width;
   for (const char* name : {obs::pressure, obs::lid_rate, obs::lid_impulse, obs::T_total, obs::T_bed})
@@ -99,7 +100,7 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
   // Initial state: the previous solution of a neighbouring scene when given, else dilute isothermal.
   std::vector<double> y;
   std::string start_from = "dilute isothermal guess";
-  if (control.previous && control.previous->level == "hydro") {
+  if (control.previous && control.previous->level == level_name) {
     if (auto T = previous_temperatures(model, *control.previous)) {
       y = model.state_from(*T, model.lid_pressure_for(*T));
       start_from = "previous solution";
@@ -153,7 +154,7 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
     CycleStart cycle_start{s, f.z, f.T, from, {}, first_stop};
     // Along a scan at fixed bed: start from the neighbour's periodic state (same disks, same grid).
     const Result* prev = control.previous;
-    if (prev && prev->level == "hydro" && prev->scene.disk_count() == scene.disk_count() &&
+    if (prev && prev->level == level_name && prev->scene.disk_count() == scene.disk_count() &&
         settings(prev->scene).cells == settings(scene).cells && settings(prev->scene).grading == settings(scene).grading &&
         prev->scene.piston.waveform == scene.piston.waveform && prev->scene.piston.stroke == scene.piston.stroke &&
         prev->scene.lid_height() == scene.lid_height())
