@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "compare/levels.hpp"
-#include "core/cycle_ledger.hpp"
+#include "core/stopping_rule.hpp"
 #include "core/errors.hpp"
 
 namespace vgas::compare {
@@ -28,9 +28,9 @@ std::vector<double> centred_logs(const std::vector<double>& V) {
 const std::vector<std::string>& targetable_theta_observables() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> out;
-    const auto& ledger = CycleLedger::target_observables();
+    const auto& targets = precision_target_observables();
     for (auto& X : exponent_observables())
-      if (std::find(ledger.begin(), ledger.end(), X) != ledger.end()) out.push_back(X);
+      if (std::find(targets.begin(), targets.end(), X) != targets.end()) out.push_back(X);
     return out;
   }();
   return names;
@@ -46,8 +46,7 @@ std::vector<std::string> parse_theta_observables(const std::string& list) {
     const std::string X = list.substr(start, comma - start);
     if (std::find(allowed.begin(), allowed.end(), X) == allowed.end())
       throw InputError("--theta-of", "theta-of",
-                       fmt::format("\"{}\" cannot be targeted{}; allowed: {}", X,
-                                   X == obs::T_bed ? " (its sampler is outside the cycle ledger)" : "", allowed_text));
+                       fmt::format("\"{}\" cannot be targeted; allowed: {}", X, allowed_text));
     if (std::find(out.begin(), out.end(), X) == out.end()) out.push_back(X);
     start = comma + 1;
   }

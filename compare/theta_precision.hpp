@@ -16,8 +16,8 @@
 
 namespace vgas::compare {
 
-// The exponents' observables (exponent_observables()) a run can target: those of the cycle ledger
-// (T_total, N_c, dI, P). T_bed's sampler is outside the ledger: its theta gets what the others give.
+// The exponents' observables (exponent_observables()) a run can target (precision_target_observables,
+// core/stopping_rule.hpp): all five, T_total, T_bed, N_c, dI, P.
 const std::vector<std::string>& targetable_theta_observables();
 // "P,N_c" -> {"P", "N_c"}; an unknown or untargetable name is an InputError naming --theta-of and
 // the allowed names.

@@ -54,7 +54,7 @@ struct RunSpec {
   int transient = 100;             // discarded cycles
   std::uint64_t seed = 1;
   std::optional<double> rel_error;  // run until stderr(X)/X reaches this for every X (then max_cycles caps it)
-  std::vector<std::string> rel_error_of{"P"};  // the Xs: observables of the cycle ledger (CycleLedger::target_observables)
+  std::vector<std::string> rel_error_of{"P"};  // the Xs: precision_target_observables() (core/stopping_rule.hpp)
   int max_cycles = 20000;
   int batches = 20;                     // batch means over whole cycles
   double max_events_per_disk_cycle = 2e5;  // Zeno / collapse guard

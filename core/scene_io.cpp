@@ -18,6 +18,7 @@
 #include "core/embedded_default_scene.hpp"
 #include "core/errors.hpp"
 #include "core/scene_section.hpp"
+#include "core/stopping_rule.hpp"
 #include "core/table_reader.hpp"
 
 namespace vgas {
@@ -186,7 +187,7 @@ void read_run(TableReader& t, Scene& s) {
   r.transient = t.integer("transient", r.transient, 0, 100000000);
   r.seed = static_cast<std::uint64_t>(t.integer("seed", static_cast<int>(r.seed), 0, 2147483647));
   if (t.has("rel_error")) r.rel_error = t.number("rel_error", 0, 0, 1, true, true, "0 < rel_error < 1");
-  r.rel_error_of = t.words("rel_error_of", r.rel_error_of, CycleLedger::target_observables());
+  r.rel_error_of = t.words("rel_error_of", r.rel_error_of, precision_target_observables());
   r.max_cycles = t.integer("max_cycles", r.max_cycles, 1, 100000000);
   r.batches = t.integer("batches", r.batches, 2, 10000);
   r.max_events_per_disk_cycle =

@@ -4,7 +4,19 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "core/cycle_ledger.hpp"
+
 namespace vgas {
+
+const std::vector<std::string>& precision_target_observables() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out = CycleLedger::target_observables();
+    out.push_back(obs::T_bed);
+    return out;
+  }();
+  return names;
+}
+
 
 StoppingRule::StoppingRule(const Scene& scene, const RunControl& control, Clock::time_point start)
     : cancelled_(control.cancelled),

@@ -43,7 +43,10 @@ LedgerBox BoxMeasurements::ledger_box() const {
   return LedgerBox{scene_.box.width, scene_.disk_count(), scene_.grains.mass, scene_.gravity_g()};
 }
 
-Estimate BoxMeasurements::observable(const std::string& name) const { return ledger_.observable(name, ledger_box()); }
+Estimate BoxMeasurements::observable(const std::string& name) const {
+  if (name == obs::T_bed) return profiles_.bed_temperature();  // the closed blocks of cycles so far
+  return ledger_.observable(name, ledger_box());
+}
 
 void BoxMeasurements::sample_profiles(const ParticleArrays& p, double phase, double weight_time) {
   const double w = weight_ * weight_time;

@@ -40,6 +40,8 @@ class Samplers {
   void take_movie_frame(const DisksAt& at, double piston_z);
   // At each cycle end, after the ledger took the cycle.
   void end_cycle(bool measuring);
+  // T_bed over the measured cycles so far (closed blocks), for a precision target on it.
+  Estimate bed_temperature() const { return profiles_ ? profiles_->bed_temperature() : Estimate{}; }
   // T_bed, the profiles, the clustering means, snapshots, movie and time series into `out`;
   // `measured` when the ledger holds at least one cycle.
   void finish(Result& out, bool measured);

@@ -24,11 +24,11 @@ TEST_CASE("scan --theta-error refuses a target out of range or a single frequenc
   CHECK(one.output.find("two or more frequencies") != std::string::npos);
 }
 
-TEST_CASE("scan --theta-of refuses T_bed, naming --theta-of, the reason and the allowed list", "[cli][errors]") {
-  const Outcome o = run_vgas("scan data/scenes/default.toml --layers 1 --freq 10:30:10 --theta-error 0.05 --theta-of P,T_bed "
-                             "--out /tmp/vgas-cli-theta-never.h5 --quiet");
+TEST_CASE("scan --theta-of refuses what no level can target, naming --theta-of and the allowed list", "[cli][errors]") {
+  const Outcome o = run_vgas("scan data/scenes/default.toml --layers 1 --freq 10:30:10 --theta-error 0.05 "
+                             "--theta-of P,clustering_contrast --out /tmp/vgas-cli-theta-never.h5 --quiet");
   CHECK(o.status == 2);
   CHECK(o.output.find("--theta-of") != std::string::npos);
-  CHECK(o.output.find("outside the cycle ledger") != std::string::npos);
-  CHECK(o.output.find("allowed: T_total, N_c, dI, P") != std::string::npos);
+  CHECK(o.output.find("cannot be targeted") != std::string::npos);
+  CHECK(o.output.find("allowed: T_total, T_bed, N_c, dI, P") != std::string::npos);
 }

@@ -190,6 +190,16 @@ TEST_CASE("dsmc: a run targeted on T_total stops within its target with an hones
   check_precision_target("dsmc", bed(40, 20) + "[dsmc]\nsim_per_real = 1\n", 0.02, {"T_total"});
 }
 
+// Targeted on T_bed, which each level keeps in its profile sampler's blocks of cycles, not in the
+// ledger: the stopping rule reads the same estimate the Result reports.
+TEST_CASE("particles: a run targeted on T_bed stops within its target with an honest error", "[levels][slow]") {
+  check_precision_target("particles", bed(60, 30), 0.01, {"T_bed"});
+}
+
+TEST_CASE("dsmc: a run targeted on T_bed stops within its target with an honest error", "[levels][slow]") {
+  check_precision_target("dsmc", bed(40, 20) + "[dsmc]\nsim_per_real = 1\n", 0.02, {"T_bed"});
+}
+
 // Targeted on several observables at once (vgas scan --theta-error on every ledger exponent): the
 // run goes on until the last of them is precise, so each ends within the target; stopping on the
 // slowest one must not make any of the stated errors dishonest.

@@ -50,18 +50,19 @@ TEST_CASE("theta precision: the allocated point errors give theta its target on 
   CHECK_THROWS(relative_errors_for_theta(V, 0.0));
 }
 
-TEST_CASE("theta precision: --theta-of names the ledger's exponent observables; T_bed is refused with the reason",
+TEST_CASE("theta precision: --theta-of names every exponent observable, T_bed included; others are refused",
           "[compare][unit]") {
-  CHECK(targetable_theta_observables() == std::vector<std::string>{"T_total", "N_c", "dI", "P"});
+  CHECK(targetable_theta_observables() == std::vector<std::string>{"T_total", "T_bed", "N_c", "dI", "P"});
   CHECK(parse_theta_observables("P") == std::vector<std::string>{"P"});
   CHECK(parse_theta_observables("N_c,P,N_c") == std::vector<std::string>{"N_c", "P"});
+  CHECK(parse_theta_observables("T_bed,P") == std::vector<std::string>{"T_bed", "P"});
   try {
-    parse_theta_observables("P,T_bed");
-    FAIL("T_bed accepted");
+    parse_theta_observables("P,clustering_contrast");
+    FAIL("clustering_contrast accepted");
   } catch (const InputError& e) {
     CHECK(e.file() == "--theta-of");
-    CHECK(std::string(e.what()).find("outside the cycle ledger") != std::string::npos);
-    CHECK(std::string(e.what()).find("allowed: T_total, N_c, dI, P") != std::string::npos);
+    CHECK(std::string(e.what()).find("\"clustering_contrast\" cannot be targeted") != std::string::npos);
+    CHECK(std::string(e.what()).find("allowed: T_total, T_bed, N_c, dI, P") != std::string::npos);
   }
   CHECK_THROWS_AS(parse_theta_observables(""), InputError);
 }
