@@ -17,7 +17,6 @@ const std::vector<std::string>& precision_target_observables() {
   return names;
 }
 
-
 StoppingRule::StoppingRule(const Scene& scene, const RunControl& control, Clock::time_point start)
     : cancelled_(control.cancelled),
       start_(start),
