@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/scene_io.hpp"
+
 namespace vgas::dsmc {
 
 int simulated_disks(const Settings& knobs, int real_disks) {
@@ -26,6 +28,17 @@ CellColumns cell_columns(const Scene& s) {
   return {count, fmt::format("{} columns, chosen because measure.clustering asks for horizontal structure "
                              "(~5 d wide, at most N_sim / (8 min_per_cell) = {}); pin with dsmc.cells_x",
                              count, most)};
+}
+
+void refuse_too_few_rows(const Scene& s) {
+  const Settings& knobs = settings(s);
+  const int most = most_columns(knobs, s.disk_count());
+  if (knobs.cells_x <= most) return;
+  throw_scene_error(s, "dsmc.cells_x",
+                    fmt::format("{} columns leave fewer than 8 rows of min_per_cell = {} simulated disks per column "
+                                "({} simulated disks); allowed: 0 <= cells_x <= N_sim / (8 min_per_cell) = {}, or "
+                                "raise dsmc.sim_per_real or lower dsmc.min_per_cell",
+                                knobs.cells_x, knobs.min_per_cell, simulated_disks(knobs, s.disk_count()), most));
 }
 
 }  // namespace vgas::dsmc

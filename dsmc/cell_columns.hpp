@@ -1,7 +1,7 @@
 #pragma once
 // The columns of the DSMC cells and why (docs/dsmc.md, "2D cells"; docs/accuracy.md, "The DSMC cell
-// geometry"): one rule shared by the level (dsmc/vibrated_box.cpp), the [dsmc] reader, which refuses
-// an explicit count that leaves too few rows (dsmc/settings.cpp), and `vgas check`.
+// geometry"): one rule shared by the level (dsmc/vibrated_box.cpp), its refusal of an explicit count
+// that leaves too few rows (before a run and in `vgas check`), and `vgas check`'s description.
 #include <string>
 
 #include "core/scene.hpp"
@@ -25,5 +25,9 @@ struct CellColumns {
 // dsmc.cells_x when given; else, when the scene asks for horizontal structure (measure.clustering),
 // columns about 5 d wide, at most most_columns [choice]; else 1 (rows over the whole width).
 CellColumns cell_columns(const Scene& scene);
+
+// InputError naming dsmc.cells_x (and the file or --set) when it exceeds most_columns. Refused before
+// a run, not when a scene is read: a result file holding such a scene stays readable.
+void refuse_too_few_rows(const Scene& scene);
 
 }  // namespace vgas::dsmc

@@ -1,5 +1,6 @@
 #include "dsmc/level.hpp"
 
+#include "dsmc/cell_columns.hpp"
 #include "dsmc/memory_estimate.hpp"
 #include "dsmc/settings.hpp"
 #include "dsmc/solve.hpp"
@@ -36,7 +37,11 @@ LevelDescriptor describe() {
   d.scene_section = settings_section();
   d.solve = solve;
   d.estimate_memory = estimate_memory;
-  d.refuse_if_too_large = [](const Scene& s, double machine_bytes) { refuse_if_too_large(s, machine_bytes); };
+  // `vgas check` asks this before any run: the cell geometry's refusal goes with the memory's, as in solve().
+  d.refuse_if_too_large = [](const Scene& s, double machine_bytes) {
+    refuse_too_few_rows(s);
+    refuse_if_too_large(s, machine_bytes);
+  };
   d.refuse_unusable_laws = refuse_unusable_laws;
   d.accuracy_knobs = knobs;
   d.continues_along_scan = false;

@@ -1,7 +1,5 @@
 #include "dsmc/settings.hpp"
 
-#include <fmt/core.h>
-
 #include "core/table_reader.hpp"
 #include "dsmc/cell_columns.hpp"
 
@@ -11,7 +9,7 @@ namespace {
 
 constexpr const char* section = "dsmc";
 
-Settings read(TableReader& t, const Scene& shared) {
+Settings read(TableReader& t) {
   Settings d;
   d.sim_per_real = t.number("sim_per_real", d.sim_per_real, 1, 1e6, false, false, "sim_per_real >= 1");
   d.cell_per_mfp = t.number("cell_per_mfp", d.cell_per_mfp, 0, 100, true, false, "0 < cell_per_mfp <= 100");
@@ -20,13 +18,6 @@ Settings read(TableReader& t, const Scene& shared) {
   d.min_per_cell = t.integer("min_per_cell", d.min_per_cell, 2, 1000000);
   d.cells_x = t.integer("cells_x", d.cells_x, 0, 100000);
   t.reject_unknown({"sim_per_real", "cell_per_mfp", "dt_per_collision", "steps_per_period", "min_per_cell", "cells_x"});
-  // Rows hold min_per_cell disks per column: too many columns leave the bed a row or two tall.
-  if (const int most = most_columns(d, shared.disk_count()); d.cells_x > most)
-    t.fail("cells_x", nullptr,
-           fmt::format("{} columns leave fewer than 8 rows of min_per_cell = {} simulated disks per column "
-                       "({} simulated disks); allowed: 0 <= cells_x <= N_sim / (8 min_per_cell) = {}, or raise "
-                       "dsmc.sim_per_real or lower dsmc.min_per_cell",
-                       d.cells_x, d.min_per_cell, simulated_disks(d, shared.disk_count()), most));
   return d;
 }
 
@@ -36,7 +27,7 @@ const Settings& settings(const Scene& scene) { return scene.level_sections.value
 Settings& settings(Scene& scene) { return scene.level_sections.value<Settings>(section); }
 
 SceneSection settings_section() {
-  return {section, [](TableReader& t, const Scene& shared) { return std::any(read(t, shared)); },
+  return {section, [](TableReader& t, const Scene&) { return std::any(read(t)); },
           [](const Scene& s) { return std::vector<SceneLine>{{"DSMC cells", cell_columns(s).why}}; }};
 }
 

@@ -2,6 +2,7 @@
 
 #include "core/level_laws.hpp"
 #include "core/steady_state.hpp"
+#include "dsmc/cell_columns.hpp"
 #include "dsmc/memory_estimate.hpp"
 #include "dsmc/vibrated_box.hpp"
 
@@ -13,6 +14,7 @@ void refuse_unusable_laws(const Scene& scene) { refuse_uncompiled_laws<BuiltinLa
 // scene's seed; scans parallelise over points.
 Result solve(const Scene& scene, const RunControl& control, Progress& progress) {
   refuse_unusable_laws(scene);
+  refuse_too_few_rows(scene);
   refuse_if_too_large(scene);  // before anything is allocated
   VibratedBox box(scene, control, progress);
   Result r = box.run();

@@ -1,5 +1,5 @@
-// The DSMC cell columns (dsmc/cell_columns.hpp): the automatic choice, the refusal of a count that
-// leaves too few rows (it put P 75% high, docs/accuracy.md "The DSMC cell geometry"), and that the
+// The DSMC cell columns (dsmc/cell_columns.hpp): the automatic choice, the refusal (before a run) of
+// a count that leaves too few rows (it put P 75% high, docs/accuracy.md "The DSMC cell geometry"), and that the
 // dynamics follows the geometry, not the clustering flag that chooses it.
 #include <catch2/catch.hpp>
 
@@ -30,19 +30,23 @@ TEST_CASE("dsmc: cell columns follow the scene, and say why", "[dsmc][unit]") {
   CHECK(dsmc::most_columns(dsmc::settings(scene({})), 200) == 5);
 }
 
-TEST_CASE("dsmc: a column count that leaves fewer than 8 rows is refused, naming the key and the limit", "[dsmc][unit]") {
-  CHECK_NOTHROW(scene({"dsmc.cells_x=5"}));
+TEST_CASE("dsmc: a column count that leaves fewer than 8 rows is refused before a run, naming the key and the limit",
+          "[dsmc][unit]") {
+  CHECK_NOTHROW(dsmc::refuse_too_few_rows(scene({"dsmc.cells_x=5"})));
+  const Scene twenty = scene({"dsmc.cells_x=20"});  // read: a stored result with it stays readable
   try {
-    scene({"dsmc.cells_x=20"});
+    dsmc::refuse_too_few_rows(twenty);
     FAIL("accepted");
   } catch (const InputError& e) {
     CHECK(e.key() == "dsmc.cells_x");
     CHECK(e.file() == "--set");
     CHECK_THAT(e.what(), Contains("cells_x <= N_sim / (8 min_per_cell) = 5") && Contains("800 simulated disks"));
   }
+  Progress quiet;
+  CHECK_THROWS_AS(dsmc::solve(twenty, RunControl{}, quiet), InputError);  // before anything runs
   // More simulated disks or fewer per cell allow more columns.
-  CHECK_NOTHROW(scene({"dsmc.cells_x=20", "dsmc.min_per_cell=5"}));
-  CHECK_NOTHROW(scene({"dsmc.cells_x=20", "dsmc.sim_per_real=16"}));
+  CHECK_NOTHROW(dsmc::refuse_too_few_rows(scene({"dsmc.cells_x=20", "dsmc.min_per_cell=5"})));
+  CHECK_NOTHROW(dsmc::refuse_too_few_rows(scene({"dsmc.cells_x=20", "dsmc.sim_per_real=16"})));
   const std::string file = R"(
 [grains]
 layers = 2
@@ -50,12 +54,11 @@ layers = 2
 cells_x = 40
 )";
   try {
-    parse_scene(file, "columns.toml", {}, vgas_test::dsmc_only());
+    dsmc::refuse_too_few_rows(parse_scene(file, "columns.toml", {}, vgas_test::dsmc_only()));
     FAIL("accepted");
   } catch (const InputError& e) {
     CHECK(e.file() == "columns.toml");
     CHECK(e.key() == "dsmc.cells_x");
-    CHECK(e.line() == 5);
   }
 }
 

@@ -11,19 +11,12 @@
 using namespace vgas;
 using Catch::Matchers::Contains;
 
-namespace {
-// 1e5 cell columns 3 diameters wide: 6 disks, 1.8e6 simulated, so that 1e5 columns of 2 simulated
-// disks per cell still leave 8 rows' worth (the [dsmc] reader refuses fewer, dsmc/cell_columns.hpp).
-const std::vector<std::string> wide_columns = {"box.width=0.0061", "dsmc.sim_per_real=300000", "dsmc.min_per_cell=2",
-                                               "dsmc.cells_x=100000"};
-}  // namespace
-
 TEST_CASE("dsmc: the memory estimate follows the simulated disks and the cell columns", "[dsmc][unit]") {
   const auto disks = dsmc::estimate_memory(default_scene({"dsmc.sim_per_real=100"}, vgas_test::dsmc_only()));
   REQUIRE(disks.terms.front().key == "dsmc.sim_per_real");
   CHECK(disks.terms.front().bytes == Approx(100 * 200 * 128.0));  // 128 B per simulated disk
   CHECK(dsmc::estimate_memory(default_scene({}, vgas_test::dsmc_only())).bytes() < 1e6);      // the default scene: under 1 MB
-  const auto columns = dsmc::estimate_memory(default_scene(wide_columns, vgas_test::dsmc_only()));
+  const auto columns = dsmc::estimate_memory(default_scene({"box.width=0.0061", "dsmc.cells_x=100000"}, vgas_test::dsmc_only()));
   CHECK(columns.largest().key == "dsmc.cells_x");
   CHECK(columns.bytes() > 40e9);  // 1e5 columns, each listing the 65575 within one diameter
 }
@@ -43,7 +36,7 @@ TEST_CASE("dsmc: a run too large for the machine is refused with the figure", "[
     CHECK_THAT(e.what(), Contains("the DSMC level would need about") && Contains("TiB") && Contains("this machine has"));
   }
   // 1e5 cell columns 3 diameters wide (~49 GiB of neighbour lists) on a 16 GiB machine.
-  const Scene columns = default_scene(wide_columns, vgas_test::dsmc_only());
+  const Scene columns = default_scene({"box.width=0.0061", "dsmc.cells_x=100000"}, vgas_test::dsmc_only());
   try {
     dsmc::refuse_if_too_large(columns, 16.0 * (1 << 30));
     FAIL("accepted");

@@ -42,7 +42,7 @@ cell_per_mfp = 0.5
 dt_per_collision = 0.1
 steps_per_period = 400
 min_per_cell = 30
-cells_x = 1
+cells_x = 8
 [hydro]
 cells = 100
 grading = 5
@@ -61,7 +61,7 @@ neighbours = "lists"
   CHECK(d.dt_per_collision == 0.1);
   CHECK(d.steps_per_period == 400);
   CHECK(d.min_per_cell == 30);
-  CHECK(d.cells_x == 1);
+  CHECK(d.cells_x == 8);
   const hydro::Settings& h = hydro::settings(s);
   CHECK(h.cells == 100);
   CHECK(h.grading == 5);
