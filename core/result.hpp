@@ -26,6 +26,8 @@ inline constexpr const char* lid_impulse = "dI";          // mean impulse per li
 inline constexpr const char* T_total = "T_total";         // <E_kin>/N (J)
 inline constexpr const char* T_bed = "T_bed";             // sum n T / sum n (J)
 inline constexpr const char* piston_force = "piston_force";  // mean force per length on the piston (N/m)
+// Horizontal clustering (measure.clustering): the columns' count spread over the random one (core/profile_grid.hpp).
+inline constexpr const char* clustering_contrast = "clustering_contrast";
 // The common observables in the order tables show them.
 inline const std::vector<std::string>& common() {
   static const std::vector<std::string> names{pressure, lid_rate, lid_impulse, T_total, T_bed, piston_force};

@@ -257,6 +257,11 @@ void check_scene(const Scene& s, const std::string& source) {
                                  s.piston_speed(), s.piston.stroke, s.piston.frequency));
   if (s.box.width < 3 * d)
     throw InputError(source, "box.width", fmt::format("{} m is narrower than 3 diameters; allowed: width >= 3 d", s.box.width));
+  const auto& targets = s.run.rel_error_of;
+  if (!s.measure.clustering && std::find(targets.begin(), targets.end(), obs::clustering_contrast) != targets.end())
+    throw InputError(source, "run.rel_error_of",
+                     "names clustering_contrast, which this scene does not measure; allowed: set measure.clustering = "
+                     "true, or target other observables");
 }
 
 }  // namespace

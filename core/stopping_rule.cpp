@@ -12,6 +12,7 @@ const std::vector<std::string>& precision_target_observables() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> out = CycleLedger::target_observables();
     out.push_back(obs::T_bed);
+    out.push_back(obs::clustering_contrast);
     return out;
   }();
   return names;

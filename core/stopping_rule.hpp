@@ -23,8 +23,9 @@
 namespace vgas {
 
 // What a counting level can be asked to make precise (run.rel_error_of): the cycle ledger's
-// observables (CycleLedger::target_observables) and T_bed, which each level's profile sampler keeps
-// in blocks of cycles with its correlated error. The clustering contrast is not among them.
+// observables (CycleLedger::target_observables), T_bed, which each level's profile sampler keeps
+// in blocks of cycles with its correlated error, and the clustering contrast (measure.clustering;
+// the DSMC level refuses it, dsmc/precision_target.hpp).
 const std::vector<std::string>& precision_target_observables();
 
 class StoppingRule {

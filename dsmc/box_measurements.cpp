@@ -70,7 +70,7 @@ void BoxMeasurements::fill(Result& out) const {
   out.observables[obs::T_bed] = profiles_.bed_temperature();
   if (user_profiles_) out.profiles = profiles_.result();
   if (cluster_contrast_.size() > 0) {
-    out.observables["clustering_contrast"] = cluster_contrast_.mean();
+    out.observables[obs::clustering_contrast] = cluster_contrast_.mean();
     out.observables["densest_quarter_fraction"] = cluster_quarter_.mean();
   }
 }

@@ -19,15 +19,15 @@ int most_columns(const Settings& knobs, int real_disks) {
 
 CellColumns cell_columns(const Scene& s) {
   const Settings& knobs = settings(s);
-  if (knobs.cells_x > 0) return {knobs.cells_x, fmt::format("{} columns (dsmc.cells_x)", knobs.cells_x)};
+  if (knobs.cells_x > 0) return {knobs.cells_x, fmt::format("{} column{} (dsmc.cells_x)", knobs.cells_x, knobs.cells_x == 1 ? "" : "s")};
   if (!s.measure.clustering) return {1, "rows over the whole width (1D; dsmc.cells_x = 0, clustering off)"};
   const int by_width = std::max(1, static_cast<int>(s.box.width / (5.0 * s.grains.diameter)));
   const int most = most_columns(knobs, s.disk_count());
   const int count = std::min(by_width, most);
   // Measuring clustering changes the dynamics: it needs partners drawn near each other across x.
-  return {count, fmt::format("{} columns, chosen because measure.clustering asks for horizontal structure "
+  return {count, fmt::format("{} column{}, chosen because measure.clustering asks for horizontal structure "
                              "(~5 d wide, at most N_sim / (8 min_per_cell) = {}); pin with dsmc.cells_x",
-                             count, most)};
+                             count, count == 1 ? "" : "s", most)};
 }
 
 void refuse_too_few_rows(const Scene& s) {
@@ -39,6 +39,30 @@ void refuse_too_few_rows(const Scene& s) {
                                 "({} simulated disks); allowed: 0 <= cells_x <= N_sim / (8 min_per_cell) = {}, or "
                                 "raise dsmc.sim_per_real or lower dsmc.min_per_cell",
                                 knobs.cells_x, knobs.min_per_cell, simulated_disks(knobs, s.disk_count()), most));
+}
+
+namespace {
+
+bool one_column_clustering(const Scene& s) { return s.measure.clustering && cell_columns(s).count == 1; }
+
+// The sim_per_real that gives two columns at the scene's min_per_cell (most_columns >= 2).
+double sim_per_real_for_two_columns(const Scene& s) { return 16.0 * settings(s).min_per_cell / s.disk_count(); }
+
+}  // namespace
+
+std::string one_column_contrast_warning(const Scene& s) {
+  if (!one_column_clustering(s)) return "";
+  const Settings& knobs = settings(s);
+  const bool pinned = knobs.cells_x > 0;
+  const std::string cause = pinned ? "dsmc.cells_x = 1"
+                                   : fmt::format("N_sim / (8 min_per_cell) = {} / {} < 2",
+                                                 simulated_disks(knobs, s.disk_count()), 8 * knobs.min_per_cell);
+  const std::string remedy = pinned ? "set dsmc.cells_x = 0 (automatic) or above 1"
+                                    : fmt::format("raise dsmc.sim_per_real to >= {:.3g} or lower dsmc.min_per_cell",
+                                                  sim_per_real_for_two_columns(s));
+  return fmt::format("one DSMC cell column ({}): no horizontal structure can form, so the clustering contrast is that "
+                     "of diffusing disks, correlated over tens of cycles; for columns {}",
+                     cause, remedy);
 }
 
 }  // namespace vgas::dsmc

@@ -2,6 +2,7 @@
 
 #include "dsmc/cell_columns.hpp"
 #include "dsmc/memory_estimate.hpp"
+#include "dsmc/precision_target.hpp"
 #include "dsmc/settings.hpp"
 #include "dsmc/solve.hpp"
 
@@ -40,6 +41,7 @@ LevelDescriptor describe() {
   // `vgas check` asks this before any run: the cell geometry's refusal goes with the memory's, as in solve().
   d.refuse_if_too_large = [](const Scene& s, double machine_bytes) {
     refuse_too_few_rows(s);
+    refuse_untrusted_targets(s);
     refuse_if_too_large(s, machine_bytes);
   };
   d.refuse_unusable_laws = refuse_unusable_laws;

@@ -28,7 +28,11 @@ Settings& settings(Scene& scene) { return scene.level_sections.value<Settings>(s
 
 SceneSection settings_section() {
   return {section, [](TableReader& t, const Scene&) { return std::any(read(t)); },
-          [](const Scene& s) { return std::vector<SceneLine>{{"DSMC cells", cell_columns(s).why}}; }};
+          [](const Scene& s) {
+            std::vector<SceneLine> lines{{"DSMC cells", cell_columns(s).why}};
+            if (const std::string w = one_column_contrast_warning(s); !w.empty()) lines.push_back({"DSMC clustering", w});
+            return lines;
+          }};
 }
 
 }  // namespace vgas::dsmc

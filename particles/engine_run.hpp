@@ -79,6 +79,7 @@ Result Engine<E>::run() {
         // Asked only for the targeted observables: T_bed's block sums cost nothing unless targeted.
         const auto observable = [&](const std::string& name) {
           if (name == obs::T_bed) return samplers_.bed_temperature();
+          if (name == obs::clustering_contrast) return samplers_.clustering_contrast();
           return book_.ledger.observable(name, LedgerBox{L_, N_, mass_, flight_.g});
         };
         if (rule.cycles_done(cycle - transient, observable, result_)) stopped_ = true;

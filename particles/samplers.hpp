@@ -42,6 +42,8 @@ class Samplers {
   void end_cycle(bool measuring);
   // T_bed over the measured cycles so far (closed blocks), for a precision target on it.
   Estimate bed_temperature() const { return profiles_ ? profiles_->bed_temperature() : Estimate{}; }
+  // The clustering contrast over the measured cycles so far, for a precision target on it.
+  Estimate clustering_contrast() const { return cluster_contrast_.size() ? cluster_contrast_.mean() : Estimate{}; }
   // T_bed, the profiles, the clustering means, snapshots, movie and time series into `out`;
   // `measured` when the ledger holds at least one cycle.
   void finish(Result& out, bool measured);

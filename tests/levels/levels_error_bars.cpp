@@ -92,13 +92,15 @@ TEST_CASE("dsmc: stated errors of P, T_bed and N_c match the spread over 24 seed
 // a per-seed offset of T no estimator inside a run can see. With it removed (as at the particle
 // level) T_bed reads 0.93 (24 seeds), 0.99 (96), 1.04 (48 seeds at 400 cycles).
 //
-// [known failure, issue 13] the clustering contrast at 40 measured cycles: spread / stated error
-// 1.74 on these 24 seeds, 1.32 over 96 (seeds 1001-1096; 99% band 0.85-1.17), 1.04 over 48 seeds
-// at 400 measured cycles: a correlation longer than the Gamma method's window sees in 40 cycles
-// (horizontal density modes relax slowly). Before the drift fix the 24 seeds read 1.12 (a pass)
-// and 48 seeds 1.44. Kept visible, not loosened.
+// [known failure, issue 13] the clustering contrast at 40 measured cycles, at the level's own
+// sim_per_real = 4 (5 cell columns). At sim_per_real = 1 the cells are one column: no horizontal
+// structure forms, the contrast is that of diffusing disks with correlations over tens of cycles
+// (the result says so, dsmc/cell_columns.hpp), and spread / stated error read 1.32 over 96 seeds.
+// With 5 columns that slow tail is gone (rho(10) = 0.009 against 0.06 over 10^4 cycles), but the
+// faster correlations are not all inside the window at 40 cycles: 1.64 on these 24 seeds, 1.17 over
+// 96 (seeds 1001-1096; 99% band 0.82-1.19). Kept visible, not loosened (docs/accuracy.md).
 TEST_CASE("dsmc: the clustering contrast's stated error matches the spread over 24 seeds", "[levels][slow][!mayfail]") {
-  check_level("dsmc", bed(40, 20) + "[dsmc]\nsim_per_real = 1\n", {"clustering_contrast"});
+  check_level("dsmc", bed(40, 20), {"clustering_contrast"});
 }
 
 namespace {
@@ -118,14 +120,15 @@ TEST_CASE("dsmc, Fig. 3b quick: stated errors match the spread over 24 seeds", "
   check_level("dsmc", fig3b_quick() + "[dsmc]\nsim_per_real = 1\n", {"P", "T_bed"});
 }
 
-// [known failure, issue 13] DSMC's N_c and clustering contrast in the r = 0.7 cluster at 40
-// measured cycles after 20: the cluster is still forming (docs/accuracy.md), each seed keeps its own
-// state for longer than the run. Spread / stated error over 96 seeds (1001-1096; the 99% band is
-// 0.85-1.17), after the centre-of-mass drift fix: N_c 1.23, contrast 1.47, while P reads 1.06 and
-// T_bed 1.05 (T_bed read 1.39-1.68 before the fix). Kept visible, not loosened.
-TEST_CASE("dsmc, Fig. 3b quick: N_c's and the contrast's stated errors match the spread over 24 seeds",
-          "[levels][slow][!mayfail]") {
-  check_level("dsmc", fig3b_quick() + "[dsmc]\nsim_per_real = 1\n", {"N_c", "clustering_contrast"});
+// [known failure, issue 13] DSMC's N_c at 40 measured cycles after 20, sim_per_real = 1: spread /
+// stated error over 96 seeds (1001-1096; the 99% band is 0.82-1.19), after the centre-of-mass drift
+// fix, 1.23, while P reads 1.06 and T_bed 1.05 (T_bed read 1.39-1.68 before the fix). One cell column:
+// the r = 0.7 cluster does not form (contrast 0.99 over 2 x 10^4 cycles, particles 2.42), so the
+// contrast is not tested here. At sim_per_real = 4 (7 columns) it forms, but 20 transient cycles
+// leave each seed at its own stage (contrast 1.54 against 2.56 steady): over 96 seeds P reads 1.68,
+// T_bed 1.94, N_c 1.31, contrast 2.74, a transient error (docs/accuracy.md). Kept visible, not loosened.
+TEST_CASE("dsmc, Fig. 3b quick: N_c's stated error matches the spread over 24 seeds", "[levels][slow][!mayfail]") {
+  check_level("dsmc", fig3b_quick() + "[dsmc]\nsim_per_real = 1\n", {"N_c"});
 }
 
 namespace {
@@ -198,6 +201,15 @@ TEST_CASE("particles: a run targeted on T_bed stops within its target with an ho
 
 TEST_CASE("dsmc: a run targeted on T_bed stops within its target with an honest error", "[levels][slow]") {
   check_precision_target("dsmc", bed(40, 20) + "[dsmc]\nsim_per_real = 1\n", 0.02, {"T_bed"});
+}
+
+// Targeted on the clustering contrast (the samplers' per-cycle series), at the particle level: 1.25
+// on these 24 seeds, 1.18 over 96 (2001-2096; 99% band 0.82-1.19), while fixed 60-cycle runs read
+// 0.87: stopping at the first look whose error is within the target selects low error estimates.
+// The DSMC level refuses this target (dsmc/precision_target.hpp: 1.58 over 96 seeds).
+TEST_CASE("particles: a run targeted on the clustering contrast stops within its target with an honest error",
+          "[levels][slow]") {
+  check_precision_target("particles", bed(60, 30), 0.02, {"clustering_contrast"});
 }
 
 // Targeted on several observables at once (vgas scan --theta-error on every ledger exponent): the

@@ -74,3 +74,22 @@ TEST_CASE("dsmc: the dynamics follows the cell geometry, not the clustering flag
   CHECK(P({"dsmc.cells_x=5", "measure.clustering=false"}) == automatic);           // measuring it changes nothing
   CHECK(P({"measure.clustering=false"}) != automatic);                             // 1D rows: other dynamics
 }
+
+// On one column the contrast is that of diffusing disks (docs/accuracy.md, "The clustering contrast
+// at the DSMC level"): the result says so.
+TEST_CASE("dsmc: one cell column under measure.clustering is said in the result", "[dsmc][unit]") {
+  const std::vector<std::string> one_column = {"dsmc.sim_per_real=1"};  // 200 / (8 * 20) = 1 column
+  REQUIRE(dsmc::cell_columns(scene(one_column)).count == 1);
+  CHECK_THAT(dsmc::one_column_contrast_warning(scene(one_column)),
+             Contains("one DSMC cell column") && Contains("dsmc.sim_per_real to >= 1.6"));
+  CHECK(dsmc::one_column_contrast_warning(scene({})).empty());  // 5 columns
+  CHECK(dsmc::one_column_contrast_warning(scene({"measure.clustering=false"})).empty());
+  CHECK_FALSE(dsmc::one_column_contrast_warning(scene({"dsmc.cells_x=1"})).empty());
+  Progress quiet;
+  const Result r = dsmc::solve(scene({"dsmc.sim_per_real=1", "run.cycles=4", "run.batches=2", "run.transient=1"}),
+                               RunControl{}, quiet);
+  REQUIRE(r.messages.count("clustering"));
+  CHECK_THAT(r.messages.at("clustering"), Contains("diffusing disks"));
+  CHECK_FALSE(dsmc::solve(scene({"run.cycles=4", "run.batches=2", "run.transient=1"}), RunControl{}, quiet)
+                  .messages.count("clustering"));
+}

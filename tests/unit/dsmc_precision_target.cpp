@@ -1,0 +1,33 @@
+// The DSMC level refuses a precision target on the clustering contrast (dsmc/precision_target.hpp;
+// the measurement behind it: docs/accuracy.md, "The clustering contrast as a precision target").
+#include <catch2/catch.hpp>
+
+#include "core/errors.hpp"
+#include "core/scene_io.hpp"
+#include "dsmc/precision_target.hpp"
+#include "dsmc/solve.hpp"
+#include "tests/support/level_sections.hpp"
+
+using namespace vgas;
+using Catch::Matchers::Contains;
+
+namespace {
+Scene scene(std::vector<std::string> overrides) { return default_scene(overrides, vgas_test::dsmc_only()); }
+}  // namespace
+
+// Refused before the run, naming the key; other targets and an untargeted contrast pass.
+TEST_CASE("dsmc: a precision target on the clustering contrast is refused", "[dsmc][unit]") {
+  const std::vector<std::string> target = {"run.rel_error=0.02", "run.rel_error_of=[\"P\", \"clustering_contrast\"]"};
+  try {
+    dsmc::refuse_untrusted_targets(scene(target));
+    FAIL("accepted");
+  } catch (const InputError& e) {
+    CHECK(e.key() == "run.rel_error_of");
+    CHECK(e.file() == "--set");
+    CHECK_THAT(e.what(), Contains("allowed at the DSMC level") && Contains("particle level"));
+  }
+  Progress quiet;
+  CHECK_THROWS_AS(dsmc::solve(scene(target), RunControl{}, quiet), InputError);
+  CHECK_NOTHROW(dsmc::refuse_untrusted_targets(scene({"run.rel_error=0.02", "run.rel_error_of=[\"P\", \"T_bed\"]"})));
+  CHECK_NOTHROW(dsmc::refuse_untrusted_targets(scene({"run.rel_error_of=[\"clustering_contrast\"]"})));  // no rel_error
+}
