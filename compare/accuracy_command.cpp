@@ -1,10 +1,10 @@
 // `vgas accuracy SCENE [--levels ...] [--observables ...]`: what each level's accuracy costs in
 // time (issue 13). Every knob that sets a level's error (compare/accuracy_knobs.hpp) is turned one
-// at a time from the scene's setting; every run reports each observable with its own error, its
-// change to the knob's finest setting and its deviation from the reference (the most precise
-// particle run), with its wall time. The error budget at each level's default takes the error
-// apart (compare/accuracy_budget.hpp). Figures: error against wall time, log-log, one curve per
-// knob and level, one figure per observable.
+// at a time from the scene's setting, with the settings the knob holds; every run reports each
+// observable with its own error, its change to the knob's finest setting and its deviation from the
+// reference (the most precise particle run), with its wall time. The error budget at each level's
+// default takes the error apart (compare/accuracy_budget.hpp). Figures: error against wall time,
+// log-log, one curve per knob and level, one figure per observable.
 #include <fmt/core.h>
 
 #include <cmath>
@@ -35,6 +35,16 @@ struct LevelSweep {
 };
 
 std::string pct(double x) { return std::isfinite(x) ? fmt::format("{:.2g}%", 100 * x) : "–"; }
+
+// The knob's settings held along its ladder, for the table, the CSV and the figure's key: "" when none.
+std::string held_text(const Knob& k, const char* separator) {
+  std::string out;
+  for (auto& h : k.held) out += (out.empty() ? "" : separator) + h;
+  return out;
+}
+
+// The knob as a reader sees it: its key and, when it holds other settings, which.
+std::string knob_title(const Knob& k) { return k.held.empty() ? k.key : fmt::format("{} ({} held)", k.key, held_text(k, ", ")); }
 
 // The level's own error of one run for the figure: its statistical error and its change to the
 // knob's finest setting, in quadrature (the finest run: its own error only).
@@ -96,6 +106,7 @@ int run_accuracy(const AccuracyOptions& o) {
             runs.push_back({v, defaults.at(level)});
           } else {
             std::vector<std::string> overrides = o.scene.overrides;
+            overrides.insert(overrides.end(), knob.held.begin(), knob.held.end());
             overrides.push_back(knob.key + "=" + (knob.key == "hydro.model" ? "\"" + v + "\"" : v));
             const Scene s = parse_scene(o.scene.source_text, o.scene.source_file, overrides, scene_sections());
             Progress quiet;
@@ -103,7 +114,7 @@ int run_accuracy(const AccuracyOptions& o) {
             if (is_default) defaults[level] = runs.back().result;
           }
         } catch (const std::exception& e) {
-          progress.message(fmt::format("{} {}={} failed: {}", level, knob.key, v, e.what()));
+          progress.message(fmt::format("{} {}={} failed: {}", level, knob_title(knob), v, e.what()));
         }
         progress.add(1);
       }
@@ -121,7 +132,7 @@ int run_accuracy(const AccuracyOptions& o) {
     for (auto& [knob, runs] : sweep.knobs)
       if (is_exact(sweep.level) && knob.key == "run.cycles" && !runs.empty()) ref = &runs.back().result;
 
-  std::vector<std::string> header{"level", "knob", "kind", "value", "scene_default", "wall_s"};
+  std::vector<std::string> header{"level", "knob", "kind", "value", "held", "scene_default", "wall_s"};
   for (auto& ob : o.observables)
     for (auto col : {"value", "own_relative_error", "change_to_finest", "change_to_finest_sigma", "deviation_from_reference"})
       header.push_back(ob + "_" + col);
@@ -129,7 +140,8 @@ int run_accuracy(const AccuracyOptions& o) {
   std::string md = fmt::format("# What accuracy costs on {}\n\nReference: the particle run with the most cycles{}.\n"
                                "Relative errors: own = the run's standard error; to finest = the change to the knob's finest "
                                "setting (± its standard error); to reference = the deviation from the reference. "
-                               "profile = the distance of n(z) (docs/compare.md).\n",
+                               "profile = the distance of n(z) (docs/compare.md). A knob shown with \"(key=value held)\" "
+                               "runs every rung with that setting, so another setting does not follow it.\n",
                                o.scene.source_file, ref ? fmt::format(" (P = {:.5g} ± {:.2g} N/m)", ref->get(obs::pressure).value, ref->get(obs::pressure).stderr_) : " (none: particles not run)");
   std::map<std::string, std::string> data;  // per observable: gnuplot blocks
   std::map<std::string, std::string> plots;
@@ -143,11 +155,11 @@ int run_accuracy(const AccuracyOptions& o) {
     for (auto& [knob, runs] : sweep.knobs) {
       if (runs.empty()) continue;
       const Result& finest = runs.back().result;
-      for (auto& ob : o.observables) data[ob] += fmt::format("# {} {}: wall_s error value\n", sweep.level, knob.key);
+      for (auto& ob : o.observables) data[ob] += fmt::format("# {} {}: wall_s error value\n", sweep.level, knob_title(knob));
       for (auto& run : runs) {
-        std::vector<std::string> row{sweep.level, knob.key, kind_name(knob.kind), run.value, run.value == knob.scene_value ? "1" : "0",
-                                     CsvTable::num(run.result.cost.wall_s)};
-        md += fmt::format("| {} | {} | {}{} | {:.3g} |", knob.key, kind_name(knob.kind), run.value,
+        std::vector<std::string> row{sweep.level, knob.key, kind_name(knob.kind), run.value, held_text(knob, ";"),
+                                     run.value == knob.scene_value ? "1" : "0", CsvTable::num(run.result.cost.wall_s)};
+        md += fmt::format("| {} | {} | {}{} | {:.3g} |", knob_title(knob), kind_name(knob.kind), run.value,
                           run.value == knob.scene_value ? " (default)" : "", run.result.cost.wall_s);
         for (auto& ob : o.observables) {
           const RungError e = rung_error(run.result, finest, ref, ob);
@@ -166,7 +178,7 @@ int run_accuracy(const AccuracyOptions& o) {
       for (auto& ob : o.observables) {
         data[ob] += "\n\n";
         plots[ob] += fmt::format("{}{} index {} using 1:2 with linespoints title '{} {}'", plots[ob].empty() ? "plot " : ", ",
-                                 gp_quote(o.out_dir + "/accuracy_" + ob + ".dat"), block, sweep.level, knob.key);
+                                 gp_quote(o.out_dir + "/accuracy_" + ob + ".dat"), block, sweep.level, knob_title(knob));
         plots[ob] += " noenhanced";
       }
       ++block;

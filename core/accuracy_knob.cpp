@@ -24,7 +24,7 @@ Knob ladder(std::string key, double value, std::vector<double> factors, bool fin
   std::sort(v.begin(), v.end());
   v.erase(std::unique(v.begin(), v.end()), v.end());
   if (!finer_is_larger) std::reverse(v.begin(), v.end());
-  Knob k{std::move(key), {}, num(value), kind, order};
+  Knob k{std::move(key), {}, num(value), kind, order, {}};
   for (double x : v) k.values.push_back(num(x));
   return k;
 }

@@ -6,8 +6,8 @@
 //  - statistical: more of it only shrinks the noise (particle and DSMC cycles, DSMC simulated
 //    disks per disk);
 //  - transient: a systematic error of a state not yet steady (particle and DSMC transient cycles);
-//  - discretisation: the level's approximation of its own equations (DSMC cell size and time step,
-//    hydro cells and tolerances), with the order of the method where it is known;
+//  - discretisation: the level's approximation of its own equations (DSMC cell size, cell columns
+//    and time step, hydro cells and tolerances), with the order of the method where it is known;
 //  - model: a choice between models of one level (hydro steady against cycle-resolved).
 #include <optional>
 #include <string>
@@ -25,6 +25,10 @@ struct Knob {
   KnobKind kind = KnobKind::discretisation;
   // Error ~ h^order with h the knob's value (as a number) where the method's order is known.
   std::optional<double> order;
+  // Scene settings "key=value" applied with every rung, so the ladder turns this knob alone where
+  // another setting would otherwise follow it (the DSMC cell columns follow min_per_cell). They must
+  // leave the scene's own rung as the scene is: its run is the level's default run, shared by all knobs.
+  std::vector<std::string> held;
 };
 
 // The scene's value times each factor, as scene text, coarse to fine (`finer_is_larger`: cycles,

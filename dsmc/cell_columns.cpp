@@ -17,6 +17,10 @@ int most_columns(const Settings& knobs, int real_disks) {
   return std::max(1, simulated_disks(knobs, real_disks) / (8 * knobs.min_per_cell));
 }
 
+bool leaves_enough_rows(const Settings& knobs, int real_disks, int columns) {
+  return columns <= most_columns(knobs, real_disks);
+}
+
 CellColumns cell_columns(const Scene& s) {
   const Settings& knobs = settings(s);
   if (knobs.cells_x > 0) return {knobs.cells_x, fmt::format("{} columns (dsmc.cells_x)", knobs.cells_x)};
@@ -32,8 +36,8 @@ CellColumns cell_columns(const Scene& s) {
 
 void refuse_too_few_rows(const Scene& s) {
   const Settings& knobs = settings(s);
+  if (leaves_enough_rows(knobs, s.disk_count(), knobs.cells_x)) return;
   const int most = most_columns(knobs, s.disk_count());
-  if (knobs.cells_x <= most) return;
   throw_scene_error(s, "dsmc.cells_x",
                     fmt::format("{} columns leave fewer than 8 rows of min_per_cell = {} simulated disks per column "
                                 "({} simulated disks); allowed: 0 <= cells_x <= N_sim / (8 min_per_cell) = {}, or "

@@ -1,7 +1,8 @@
 #pragma once
 // The columns of the DSMC cells and why (docs/dsmc.md, "2D cells"; docs/accuracy.md, "The DSMC cell
 // geometry"): one rule shared by the level (dsmc/vibrated_box.cpp), its refusal of an explicit count
-// that leaves too few rows (before a run and in `vgas check`), and `vgas check`'s description.
+// that leaves too few rows (before a run and in `vgas check`), `vgas check`'s description, and the
+// ladders of `vgas accuracy` (dsmc/level.cpp).
 #include <string>
 
 #include "core/scene.hpp"
@@ -16,6 +17,10 @@ int simulated_disks(const Settings& knobs, int real_disks);
 // disks per column, so N_sim / (8 min_per_cell), at least 1. Beyond it the rows smear the bed's
 // density over the box: 20 columns at the default scene's 800 simulated disks put P 75% high.
 int most_columns(const Settings& knobs, int real_disks);
+
+// Whether `columns` columns leave those 8 rows (columns <= most_columns): the rule of
+// refuse_too_few_rows, which `vgas accuracy`'s DSMC ladders keep to (dsmc/level.cpp).
+bool leaves_enough_rows(const Settings& knobs, int real_disks, int columns);
 
 struct CellColumns {
   int count = 1;

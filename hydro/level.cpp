@@ -11,7 +11,7 @@ namespace {
 std::vector<Knob> knobs(const Scene& s) {
   // The model is a knob too: the steady (time-averaged) against the cycle-resolved model.
   const Knob models{"hydro.model", {"steady", "cycle"}, resolves_cycle(s) ? "cycle" : "steady", KnobKind::model,
-                    std::nullopt};
+                    std::nullopt, {}};
   // Grid order (tests/physics/hydro_grid_order.cpp): steady 2 (trapezoid collocation), cycle-resolved
   // 1 (the shock the piston drives each cycle, spread by artificial viscosity).
   const double grid_order = resolves_cycle(s) ? 1.0 : 2.0;
