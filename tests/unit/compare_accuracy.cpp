@@ -69,8 +69,8 @@ TEST_CASE("accuracy knobs: every level's ladder runs coarse to fine through the 
 }
 
 TEST_CASE("accuracy knobs: the DSMC min_per_cell ladder holds the scene's cell columns and keeps 8 rows", "[compare][unit]") {
-  // Default scene: 5 automatic columns, held; min_per_cell 80 and 40 would leave 1 and 2 columns'
-  // worth of 8 rows (N_sim / (8 min_per_cell)), so 5 columns there are dropped.
+  // Default scene: 5 automatic columns, held; min_per_cell 80 and 40 allow at most 1 and 2 columns
+  // of 8 rows (N_sim / (8 min_per_cell)), so with 5 columns held those rungs are dropped.
   const Knob automatic = dsmc_knob(scene({}), "dsmc.min_per_cell");
   CHECK(automatic.held == Values{"dsmc.cells_x=5"});
   CHECK(automatic.values == Values{"20", "10"});
@@ -84,7 +84,7 @@ TEST_CASE("accuracy knobs: the DSMC min_per_cell ladder holds the scene's cell c
   CHECK(ten.values == Values{"10", "5"});
   const Knob three = dsmc_knob(scene({"dsmc.cells_x=3"}), "dsmc.min_per_cell");
   CHECK(three.held == Values{"dsmc.cells_x=3"});
-  CHECK(three.values == Values{"20", "10"});  // 40 leaves 2 columns' worth
+  CHECK(three.values == Values{"20", "10"});  // 40 allows at most 2 columns
   const Knob dense = dsmc_knob(scene({"dsmc.sim_per_real=16"}), "dsmc.min_per_cell");  // 3200 simulated disks, 20 columns
   CHECK(dense.held == Values{"dsmc.cells_x=20"});
   CHECK(dense.values == Values{"20", "10"});
@@ -130,7 +130,7 @@ TEST_CASE("accuracy knobs: every DSMC rung, with the settings its knob holds, ke
       {"dsmc.min_per_cell=2"},
       {"dsmc.sim_per_real=1"},
       {"dsmc.sim_per_real=64"},
-      {"dsmc.cells_x=3"},  // explicit: the sim_per_real rungs 1 and 2 would leave 1 and 2 columns' worth
+      {"dsmc.cells_x=3"},  // explicit: the sim_per_real rungs 1 and 2 allow at most 1 and 2 columns
       {"dsmc.cells_x=5", "measure.clustering=false"},
       {"measure.clustering=false"},
       {"grains.layers=6"}};
