@@ -35,11 +35,11 @@ CellColumns cell_columns(const Scene& scene);
 // a run, not when a scene is read: a result file holding such a scene stays readable.
 void refuse_too_few_rows(const Scene& scene);
 
-// One column while measure.clustering (docs/accuracy.md, "The contrast at the DSMC level"): partners
-// are drawn across the whole width and a row's collision rate is its mean density's, so no
-// horizontal structure forms and a density mode relaxes only by the disks' diffusion, over tens of
-// cycles (the clustering contrast's stated error is then low at short runs). What the result says
-// ("" when the scene has columns or does not measure clustering).
+// One column while measure.clustering (docs/accuracy.md, "The clustering contrast: where its slow
+// correlations come from"): partners are drawn across the whole width and a row's collision rate is
+// its mean density's, so no horizontal structure forms and a density mode relaxes only by the
+// disks' diffusion, over tens of cycles (the clustering contrast's stated error is then low at short
+// runs). What the result says ("" when the scene has columns or does not measure clustering).
 std::string one_column_contrast_warning(const Scene& scene);
 
 }  // namespace vgas::dsmc

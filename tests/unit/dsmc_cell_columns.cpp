@@ -75,8 +75,8 @@ TEST_CASE("dsmc: the dynamics follows the cell geometry, not the clustering flag
   CHECK(P({"measure.clustering=false"}) != automatic);                             // 1D rows: other dynamics
 }
 
-// On one column the contrast is that of diffusing disks (docs/accuracy.md, "The clustering contrast
-// at the DSMC level"): the result says so.
+// On one column the contrast is that of diffusing disks (docs/accuracy.md, "The clustering contrast:
+// where its slow correlations come from"): the result says so.
 TEST_CASE("dsmc: one cell column under measure.clustering is said in the result", "[dsmc][unit]") {
   const std::vector<std::string> one_column = {"dsmc.sim_per_real=1"};  // 200 / (8 * 20) = 1 column
   REQUIRE(dsmc::cell_columns(scene(one_column)).count == 1);

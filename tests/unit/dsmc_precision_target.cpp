@@ -1,5 +1,5 @@
 // The DSMC level refuses a precision target on the clustering contrast (dsmc/precision_target.hpp;
-// the measurement behind it: docs/accuracy.md, "The clustering contrast as a precision target").
+// the measurement behind it: docs/accuracy.md, "The clustering contrast: where its slow correlations come from").
 #include <catch2/catch.hpp>
 
 #include "core/errors.hpp"
