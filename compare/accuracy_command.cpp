@@ -146,7 +146,12 @@ int run_accuracy(const AccuracyOptions& o) {
   std::map<std::string, std::string> data;  // per observable: gnuplot blocks
   std::map<std::string, std::string> plots;
   int block = 0;
+  // A curve's colour is its knob's place in its level, its dash its level's: the 14 curves of three
+  // levels stay distinct with gnuplot's 8 colours.
+  int level_index = 0;
   for (auto& sweep : sweeps) {
+    ++level_index;
+    int knob_index = 0;
     md += fmt::format("\n## {}\n\n| knob | kind | value | wall (s) |", sweep.level);
     for (auto& ob : o.observables) md += fmt::format(" {} own | {} to finest | {} to reference |", ob, ob, ob);
     md += "\n|---|---|---|---|";
@@ -177,11 +182,13 @@ int run_accuracy(const AccuracyOptions& o) {
       }
       for (auto& ob : o.observables) {
         data[ob] += "\n\n";
-        plots[ob] += fmt::format("{}{} index {} using 1:2 with linespoints title '{} {}'", plots[ob].empty() ? "plot " : ", ",
-                                 gp_quote(o.out_dir + "/accuracy_" + ob + ".dat"), block, sweep.level, knob_title(knob));
+        plots[ob] += fmt::format("{}{} index {} using 1:2 with linespoints lc {} dt {} title '{} {}'",
+                                 plots[ob].empty() ? "plot " : ", ", gp_quote(o.out_dir + "/accuracy_" + ob + ".dat"), block,
+                                 knob_index + 1, level_index, sweep.level, knob_title(knob));
         plots[ob] += " noenhanced";
       }
       ++block;
+      ++knob_index;
       for (auto& ob : o.observables) {
         const Convergence c = convergence(knob, runs, ob);
         if (c.observed_order)
