@@ -21,11 +21,18 @@ bool leaves_enough_rows(const Settings& knobs, int real_disks, int columns) {
   return columns <= most_columns(knobs, real_disks);
 }
 
+namespace {
+
+// The automatic columns' width bound: about 5 d each [choice], at least 1.
+int columns_by_width(const Scene& s) { return std::max(1, static_cast<int>(s.box.width / (5.0 * s.grains.diameter))); }
+
+}  // namespace
+
 CellColumns cell_columns(const Scene& s) {
   const Settings& knobs = settings(s);
   if (knobs.cells_x > 0) return {knobs.cells_x, fmt::format("{} column{} (dsmc.cells_x)", knobs.cells_x, knobs.cells_x == 1 ? "" : "s")};
   if (!s.measure.clustering) return {1, "rows over the whole width (1D; dsmc.cells_x = 0, clustering off)"};
-  const int by_width = std::max(1, static_cast<int>(s.box.width / (5.0 * s.grains.diameter)));
+  const int by_width = columns_by_width(s);
   const int most = most_columns(knobs, s.disk_count());
   const int count = std::min(by_width, most);
   // Measuring clustering changes the dynamics: it needs partners drawn near each other across x.
@@ -61,9 +68,11 @@ std::string one_column_contrast_warning(const Scene& s) {
   const std::string cause = pinned ? "dsmc.cells_x = 1"
                                    : fmt::format("N_sim / (8 min_per_cell) = {} / {} < 2",
                                                  simulated_disks(knobs, s.disk_count()), 8 * knobs.min_per_cell);
-  const std::string remedy = pinned ? "set dsmc.cells_x = 0 (automatic) or above 1"
-                                    : fmt::format("raise dsmc.sim_per_real to >= {:.3g} or lower dsmc.min_per_cell",
-                                                  sim_per_real_for_two_columns(s));
+  const std::string remedy =
+      pinned                     ? "set dsmc.cells_x = 0 (automatic) or above 1"
+      : columns_by_width(s) < 2  ? "pin dsmc.cells_x >= 2 within N_sim / (8 min_per_cell) (the box is narrower than two 5 d wide columns)"
+                                 : fmt::format("raise dsmc.sim_per_real to >= {:.3g} or lower dsmc.min_per_cell",
+                                               sim_per_real_for_two_columns(s));
   return fmt::format("one DSMC cell column ({}): no horizontal structure can form, so the clustering contrast is that "
                      "of diffusing disks, correlated over tens of cycles; for columns {}",
                      cause, remedy);

@@ -84,7 +84,10 @@ TEST_CASE("dsmc: one cell column under measure.clustering is said in the result"
              Contains("one DSMC cell column") && Contains("dsmc.sim_per_real to >= 1.6"));
   CHECK(dsmc::one_column_contrast_warning(scene({})).empty());  // 5 columns
   CHECK(dsmc::one_column_contrast_warning(scene({"measure.clustering=false"})).empty());
-  CHECK_FALSE(dsmc::one_column_contrast_warning(scene({"dsmc.cells_x=1"})).empty());
+  CHECK_THAT(dsmc::one_column_contrast_warning(scene({"dsmc.cells_x=1"})), Contains("set dsmc.cells_x = 0"));
+  // A box narrower than two 5 d columns (L = 8 d): more simulated disks would not give columns.
+  CHECK_THAT(dsmc::one_column_contrast_warning(scene({"box.width=0.016", "grains.layers=1"})),
+             Contains("pin dsmc.cells_x >= 2") && Contains("narrower"));
   Progress quiet;
   const Result r = dsmc::solve(scene({"dsmc.sim_per_real=1", "run.cycles=4", "run.batches=2", "run.transient=1"}),
                                RunControl{}, quiet);
