@@ -9,12 +9,19 @@
 
 namespace vgas::dsmc {
 
+namespace {
+
+// Fewer rows than this smear the bed's density over the box (dsmc/cell_columns.hpp) [choice].
+constexpr int fewest_rows = 8;
+
+}  // namespace
+
 int simulated_disks(const Settings& knobs, int real_disks) {
   return std::max(1, static_cast<int>(std::min(std::round(knobs.sim_per_real * real_disks), 2e9)));
 }
 
 int most_columns(const Settings& knobs, int real_disks) {
-  return std::max(1, simulated_disks(knobs, real_disks) / (8 * knobs.min_per_cell));
+  return std::max(1, simulated_disks(knobs, real_disks) / (fewest_rows * knobs.min_per_cell));
 }
 
 bool leaves_enough_rows(const Settings& knobs, int real_disks, int columns) {
@@ -57,7 +64,9 @@ namespace {
 bool one_column_clustering(const Scene& s) { return s.measure.clustering && cell_columns(s).count == 1; }
 
 // The sim_per_real that gives two columns at the scene's min_per_cell (most_columns >= 2).
-double sim_per_real_for_two_columns(const Scene& s) { return 16.0 * settings(s).min_per_cell / s.disk_count(); }
+double sim_per_real_for_two_columns(const Scene& s) {
+  return 2.0 * fewest_rows * settings(s).min_per_cell / s.disk_count();
+}
 
 }  // namespace
 
@@ -67,7 +76,7 @@ std::string one_column_contrast_warning(const Scene& s) {
   const bool pinned = knobs.cells_x > 0;
   const std::string cause = pinned ? "dsmc.cells_x = 1"
                                    : fmt::format("N_sim / (8 min_per_cell) = {} / {} < 2",
-                                                 simulated_disks(knobs, s.disk_count()), 8 * knobs.min_per_cell);
+                                                 simulated_disks(knobs, s.disk_count()), fewest_rows * knobs.min_per_cell);
   const std::string remedy =
       pinned                     ? "set dsmc.cells_x = 0 (automatic) or above 1"
       : columns_by_width(s) < 2  ? "pin dsmc.cells_x >= 2 within N_sim / (8 min_per_cell) (the box is narrower than two 5 d wide columns)"

@@ -103,7 +103,7 @@ void Samplers::finish(Result& out, bool measured) {
     if (user_profiles_) out.profiles = profiles_->result();
   }
   if (cluster_contrast_.size() > 0) {
-    out.observables[obs::clustering_contrast] = cluster_contrast_.mean();
+    out.observables[obs::clustering_contrast] = clustering_contrast();
     out.observables["densest_quarter_fraction"] = cluster_quarter_.mean();
   }
   out.snapshots = std::move(snapshots_);

@@ -24,7 +24,8 @@ TEST_CASE("dsmc: a precision target on the clustering contrast is refused", "[ds
   } catch (const InputError& e) {
     CHECK(e.key() == "run.rel_error_of");
     CHECK(e.file() == "--set");
-    CHECK_THAT(e.what(), Contains("allowed at the DSMC level") && Contains("particle level"));
+    CHECK_THAT(e.what(), Contains("allowed at the DSMC level: P, N_c, dI, T_total, piston_force, T_bed (") &&
+                             Contains("particle level"));
   }
   Progress quiet;
   CHECK_THROWS_AS(dsmc::solve(scene(target), RunControl{}, quiet), InputError);
