@@ -147,7 +147,10 @@ ClaimSpec contrast_3() {
                       cb.value > 2 * ca.value && ca.value < 3 ? Verdict::agrees : Verdict::disagrees));
     return rows;
   };
-  c.likely_cause["dsmc"] = "at quick resolution (20 transient cycles) the r = 0.7 cluster has not formed yet (issue 13)";
+  c.likely_cause["dsmc"] =
+      "cells wider than the measure's 5 d columns (7 of 14 d at sim_per_real = 4) smear the r = 0.7 cluster: contrast 1.3 "
+      "against 2.6 on 20 columns at sim_per_real = 12 (docs/accuracy.md, \"Cells as narrow as the measure's columns\"); "
+      "at quick resolution the 20 transient cycles also leave it forming";
   return c;
 }
 
@@ -177,6 +180,9 @@ ClaimSpec cluster_3c() {
                     top.above > 0.5 && tight && half.phi_below < 0.05 ? Verdict::agrees : Verdict::disagrees));
     return rows;
   };
+  c.likely_cause["dsmc"] =
+      "cells wider than the measure's 5 d columns smear the cluster: densest quarter 0.32 on the 7 columns of sim_per_real = 4 "
+      "against 0.48 on 20 (particles 0.45; docs/accuracy.md, \"Cells as narrow as the measure's columns\")";
   return c;
 }
 

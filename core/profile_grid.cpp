@@ -148,6 +148,16 @@ Estimate ProfileAccumulator::bed_temperature() const {
   return correlated_ratio(energy, weight).mean;
 }
 
+double real_disk_contrast(double simulated_contrast, double simulated_disks, double real_disks) {
+  if (simulated_disks <= 1) return simulated_contrast;
+  const double scale = (real_disks - 1) / (simulated_disks - 1);
+  return std::sqrt(std::max(0.0, 1 + scale * (simulated_contrast * simulated_contrast - 1)));
+}
+
+int clustering_columns(double width, double diameter) {
+  return std::max(4, static_cast<int>(width / (5.0 * diameter)));
+}
+
 Clustering clustering_measure(const std::vector<double>& x, double width, int columns) {
   Clustering c;
   const std::size_t N = x.size();

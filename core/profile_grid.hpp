@@ -86,4 +86,16 @@ struct Clustering {
 };
 Clustering clustering_measure(const std::vector<double>& x, double width, int columns);
 
+// The contrast a measure on N_sim simulated disks implies for the N real ones (DSMC). For counts
+// with column probabilities p_j, E[contrast^2] = 1 + (N - 1) c / (c - 1) sum_j (p_j - 1/c)^2: the
+// density field's variation weighs N - 1 times, so on N_sim disks a cluster of the same shape reads
+// far from 1 (Fig. 3b at sim_per_real = 12: 8.5 against the particles' 2.3). Hence
+// 1 + (N - 1) / (N_sim - 1) (contrast^2 - 1), exact in expectation, at least 0 (N_sim < N).
+double real_disk_contrast(double simulated_contrast, double simulated_disks, double real_disks);
+
+// The measure's columns: about five diameters wide, at least 4 [choice, docs/particles.md]; both
+// stochastic levels measure with it, and the DSMC cells must be as narrow to resolve it
+// (dsmc/cell_columns.hpp).
+int clustering_columns(double width, double diameter);
+
 }  // namespace vgas

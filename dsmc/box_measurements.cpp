@@ -45,6 +45,8 @@ LedgerBox BoxMeasurements::ledger_box() const {
 
 Estimate BoxMeasurements::observable(const std::string& name) const {
   if (name == obs::T_bed) return profiles_.bed_temperature();  // the closed blocks of cycles so far
+  // Taken as a target only on cells that resolve it (dsmc/precision_target.hpp).
+  if (name == obs::clustering_contrast) return cluster_contrast_.size() ? cluster_contrast_.mean() : Estimate{};
   return ledger_.observable(name, ledger_box());
 }
 
@@ -55,11 +57,12 @@ void BoxMeasurements::sample_profiles(const ParticleArrays& p, double phase, dou
 }
 
 void BoxMeasurements::sample_clustering(const ParticleArrays& p) {
-  // Columns about five diameters wide, as at the particle level [choice, docs/dsmc.md].
-  const double L = scene_.box.width, d = scene_.grains.diameter;
-  const int columns = std::max(4, static_cast<int>(L / (5.0 * d)));
-  const Clustering c = clustering_measure(p.x, L, columns);
-  cluster_contrast_.add(c.contrast);
+  const double L = scene_.box.width;
+  const Clustering c = clustering_measure(p.x, L, clustering_columns(L, scene_.grains.diameter));
+  // The real bed's contrast, not the simulated disks'. The densest quarter's fraction is the
+  // simulated disks': its noise is N_sim's (docs/dsmc.md).
+  const double simulated = double(p.size());
+  cluster_contrast_.add(real_disk_contrast(c.contrast, simulated, weight_ * simulated));
   cluster_quarter_.add(c.densest_quarter_fraction);
 }
 

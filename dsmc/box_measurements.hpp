@@ -32,8 +32,8 @@ class BoxMeasurements {
 
   void add_cycle(const SimulatedCycleTotals& c);
   std::size_t cycles() const { return ledger_.cycles(); }
-  // An observable of the cycle ledger, or T_bed, so far, for the stopping rule's precision target
-  // (the clustering contrast is refused as a DSMC target, dsmc/precision_target.hpp).
+  // An observable of the cycle ledger, T_bed or the clustering contrast so far, for the stopping
+  // rule's precision target.
   Estimate observable(const std::string& name) const;
 
   // A sampling instant for profiles / T_bed standing for `weight_time` seconds.

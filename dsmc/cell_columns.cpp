@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/profile_grid.hpp"
 #include "core/scene_io.hpp"
 
 namespace vgas::dsmc {
@@ -61,30 +62,51 @@ void refuse_too_few_rows(const Scene& s) {
 
 namespace {
 
-bool one_column_clustering(const Scene& s) { return s.measure.clustering && cell_columns(s).count == 1; }
+// The sim_per_real that gives `columns` columns at the scene's min_per_cell (most_columns >= columns).
+double sim_per_real_for(const Scene& s, int columns) {
+  return double(columns) * fewest_rows * settings(s).min_per_cell / s.disk_count();
+}
 
-// The sim_per_real that gives two columns at the scene's min_per_cell (most_columns >= 2).
-double sim_per_real_for_two_columns(const Scene& s) {
-  return 2.0 * fewest_rows * settings(s).min_per_cell / s.disk_count();
+// What resolves `needed` columns: more simulated disks (or fewer per cell) when the rows would not
+// allow them, and a pinned count when the scene pins fewer or the width rule gives fewer.
+std::string resolving_settings(const Scene& s, int needed) {
+  const Settings& knobs = settings(s);
+  std::string out;
+  if (!leaves_enough_rows(knobs, s.disk_count(), needed)) {
+    out = fmt::format("raise dsmc.sim_per_real to >= {:.3g}", sim_per_real_for(s, needed));
+    // dsmc.min_per_cell allows 2 and more (dsmc/settings.cpp).
+    if (const int fewer = simulated_disks(knobs, s.disk_count()) / (fewest_rows * needed); fewer >= 2)
+      out += fmt::format(" or lower dsmc.min_per_cell to <= {}", fewer);
+  }
+  const bool automatic_reaches = columns_by_width(s) >= needed;
+  if (knobs.cells_x > 0 || !automatic_reaches)
+    out += fmt::format("{}{} dsmc.cells_x = {}{}", out.empty() ? "" : ", and ", knobs.cells_x > 0 ? "set" : "pin", needed,
+                       knobs.cells_x > 0 && automatic_reaches ? " (or 0, automatic)" : "");
+  return out;
 }
 
 }  // namespace
 
-std::string one_column_contrast_warning(const Scene& s) {
-  if (!one_column_clustering(s)) return "";
+std::string unresolved_contrast_warning(const Scene& s) {
+  if (!s.measure.clustering) return "";
+  const int measure = clustering_columns(s.box.width, s.grains.diameter);
+  const CellColumns cells = cell_columns(s);
+  if (cells.count >= measure) return "";
   const Settings& knobs = settings(s);
-  const bool pinned = knobs.cells_x > 0;
-  const std::string cause = pinned ? "dsmc.cells_x = 1"
-                                   : fmt::format("N_sim / (8 min_per_cell) = {} / {} < 2",
-                                                 simulated_disks(knobs, s.disk_count()), fewest_rows * knobs.min_per_cell);
-  const std::string remedy =
-      pinned                     ? "set dsmc.cells_x = 0 (automatic) or above 1"
-      : columns_by_width(s) < 2  ? "pin dsmc.cells_x >= 2 within N_sim / (8 min_per_cell) (the box is narrower than two 5 d wide columns)"
-                                 : fmt::format("raise dsmc.sim_per_real to >= {:.3g} or lower dsmc.min_per_cell",
-                                               sim_per_real_for_two_columns(s));
-  return fmt::format("one DSMC cell column ({}): no horizontal structure can form, so the clustering contrast is that "
-                     "of diffusing disks, correlated over tens of cycles; for columns {}",
-                     cause, remedy);
+  const std::string cause =
+      knobs.cells_x > 0 ? fmt::format("dsmc.cells_x = {}", knobs.cells_x)
+                        : fmt::format("N_sim / (8 min_per_cell) = {} / {}", simulated_disks(knobs, s.disk_count()),
+                                      fewest_rows * knobs.min_per_cell);
+  const double d = s.grains.diameter;
+  const std::string effect =
+      cells.count == 1 ? "no horizontal structure can form, so the clustering contrast is that of diffusing disks, "
+                         "correlated over tens of cycles"
+                       : "density inside a cell has no restoring force and no cluster can be narrower than a cell, so "
+                         "the clustering contrast is biased (either way) and its stated error low";
+  return fmt::format("{} DSMC cell column{} ({}), {:.3g} d wide, against the clustering measure's {} columns of {:.3g} d: {}; "
+                     "to resolve the measure {}",
+                     cells.count, cells.count == 1 ? "" : "s", cause, s.box.width / cells.count / d, measure,
+                     s.box.width / measure / d, effect, resolving_settings(s, measure));
 }
 
 }  // namespace vgas::dsmc

@@ -35,11 +35,15 @@ CellColumns cell_columns(const Scene& scene);
 // a run, not when a scene is read: a result file holding such a scene stays readable.
 void refuse_too_few_rows(const Scene& scene);
 
-// One column while measure.clustering (docs/accuracy.md, "The clustering contrast: where its slow
-// correlations come from"): partners are drawn across the whole width and a row's collision rate is
-// its mean density's, so no horizontal structure forms and a density mode relaxes only by the
-// disks' diffusion, over tens of cycles (the clustering contrast's stated error is then low at short
-// runs). What the result says ("" when the scene has columns or does not measure clustering).
-std::string one_column_contrast_warning(const Scene& scene);
+// Cells wider than the clustering measure's columns (core/profile_grid.hpp, about 5 d) while
+// measure.clustering (docs/accuracy.md, "Cells as narrow as the measure's columns"). Partners are
+// drawn uniformly in a cell and its collision rate is its mean density's, so density structure
+// inside a cell has no restoring force and a cluster cannot be narrower than a cell. Measured (the
+// contrast of the real bed): default scene, 5 columns against the measure's 20, 1.017 against 1.001
+// and spread / stated error 1.18 against 1.05 over 96 seeds; Fig. 3b, 7 columns against 20, 1.31
+// against 2.64 (particles 2.30) with P 13% low against 1% high. On one column no horizontal
+// structure forms at all. What the result says ("" when the cells resolve the measure or the scene
+// does not measure clustering), with the settings that resolve it.
+std::string unresolved_contrast_warning(const Scene& scene);
 
 }  // namespace vgas::dsmc

@@ -9,20 +9,23 @@
 #include "core/result.hpp"
 #include "core/scene_io.hpp"
 #include "core/stopping_rule.hpp"
+#include "dsmc/cell_columns.hpp"
 
 namespace vgas::dsmc {
 
 void refuse_untrusted_targets(const Scene& s) {
   const auto& targets = s.run.rel_error_of;
   if (!s.run.rel_error || std::find(targets.begin(), targets.end(), obs::clustering_contrast) == targets.end()) return;
+  const std::string unresolved = unresolved_contrast_warning(s);
+  if (unresolved.empty()) return;
   std::vector<std::string> allowed;
   for (const std::string& name : precision_target_observables())
     if (name != obs::clustering_contrast) allowed.push_back(name);
   throw_scene_error(s, "run.rel_error_of",
-                    fmt::format("clustering_contrast cannot be a DSMC precision target: runs stopped on it state errors "
-                                "1.6 x below their seed-to-seed spread (docs/accuracy.md); allowed at the DSMC level: {} "
-                                "(the particle level takes clustering_contrast), or fixed run.cycles",
-                                fmt::join(allowed, ", ")));
+                    fmt::format("clustering_contrast is a DSMC precision target only on cells that resolve the clustering "
+                                "measure; stopped on these cells, runs state errors 1.5 x below their seed-to-seed spread "
+                                "(docs/accuracy.md): {}; allowed on these cells: {}, or fixed run.cycles",
+                                unresolved, fmt::join(allowed, ", ")));
 }
 
 }  // namespace vgas::dsmc

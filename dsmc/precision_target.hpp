@@ -1,16 +1,16 @@
 #pragma once
-// What a DSMC run may not be stopped on (run.rel_error_of), and why: the clustering contrast. Its
-// stated error at the lengths a target stops at is too low, measured over 96 seeds of the default
-// physics (docs/accuracy.md, "The clustering contrast: where its slow correlations come from"):
-// runs stopped at 2% on it scatter 1.58 x their stated errors, fixed 40-cycle runs 1.17 x (5 cell
-// columns) and 1.32 x (one column, where the contrast is that of diffusing disks). The particle
-// level takes the target.
+// What a DSMC run may not be stopped on (run.rel_error_of), and why: the clustering contrast on cells
+// wider than the clustering measure's columns (dsmc/cell_columns.hpp). Measured over 96 seeds of the
+// default physics (docs/accuracy.md, "Cells as narrow as the measure's columns"): runs stopped on it
+// at the default 5 columns scatter 1.46 x their stated errors; on 20 columns (sim_per_real = 16, as
+// narrow as the measure's) 1.10, inside the band the particle level's 1.18 is held to.
 #include "core/scene.hpp"
 
 namespace vgas::dsmc {
 
 // InputError naming run.rel_error_of (and the file or --set) when run.rel_error targets the
-// clustering contrast; before a run and in `vgas check`.
+// clustering contrast on such cells, with the settings that resolve them; before a run and in
+// `vgas check`.
 void refuse_untrusted_targets(const Scene& scene);
 
 }  // namespace vgas::dsmc

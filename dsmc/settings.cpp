@@ -30,7 +30,7 @@ SceneSection settings_section() {
   return {section, [](TableReader& t, const Scene&) { return std::any(read(t)); },
           [](const Scene& s) {
             std::vector<SceneLine> lines{{"DSMC cells", cell_columns(s).why}};
-            if (const std::string w = one_column_contrast_warning(s); !w.empty()) lines.push_back({"DSMC clustering", w});
+            if (const std::string w = unresolved_contrast_warning(s); !w.empty()) lines.push_back({"DSMC clustering", w});
             return lines;
           }};
 }

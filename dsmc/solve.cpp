@@ -21,7 +21,7 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
   VibratedBox box(scene, control, progress);
   Result r = box.run();
   flag_if_no_steady_state(scene, r);
-  if (const std::string w = one_column_contrast_warning(scene); !w.empty()) r.messages["clustering"] = w;
+  if (const std::string w = unresolved_contrast_warning(scene); !w.empty()) r.messages["clustering"] = w;
   return r;
 }
 

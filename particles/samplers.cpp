@@ -72,9 +72,7 @@ void Samplers::sample_phase(const DisksAt& at, double piston_z, int measured) {
       snapshots_.push_back(snapshot(at, scene_.measure.snapshots->phase, piston_z));
   }
   if (scene_.measure.clustering) {
-    // Columns about five diameters wide [choice, docs/particles.md].
-    const int columns = std::max(4, static_cast<int>(c_.L / (5.0 * c_.d)));
-    const Clustering c = clustering_measure(at.x, c_.L, columns);
+    const Clustering c = clustering_measure(at.x, c_.L, clustering_columns(c_.L, c_.d));
     cluster_contrast_cycle_.push_back(c.contrast);
     cluster_quarter_cycle_.push_back(c.densest_quarter_fraction);
   }

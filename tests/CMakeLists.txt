@@ -8,18 +8,22 @@ target_link_libraries(vgas_catch_main PUBLIC Catch2::Catch2)
 # fast tests (`make test-asan`); the kind is the name's prefix (`ctest -R '^unit\.'`). A group with
 # [slow] tests is registered twice, once per side of the tag: names and count stay those of one
 # registration. (One label each: catch_discover_tests splits a list-valued property.)
+# Every registered test runs with `--warn NoTests`: a name ctest cannot pass through whole (a ';'
+# splits it) then fails instead of passing with "No test cases matched".
 function(vgas_discover_tests exe has_slow prefix spec)
+  cmake_parse_arguments(V "" "" "EXTRA_ARGS" ${ARGN})
+  set(args EXTRA_ARGS --warn NoTests ${V_EXTRA_ARGS})
   if(has_slow)
     catch_discover_tests(${exe} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${prefix}"
-                         TEST_SPEC "${spec}[slow]" ${ARGN} PROPERTIES LABELS slow ${VGAS_TEST_ENV})
+                         TEST_SPEC "${spec}[slow]" ${args} PROPERTIES LABELS slow ${VGAS_TEST_ENV})
     set(spec "${spec}~[slow]")
   endif()
   if(spec STREQUAL "")
     catch_discover_tests(${exe} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${prefix}"
-                         ${ARGN} PROPERTIES LABELS fast ${VGAS_TEST_ENV})
+                         ${args} PROPERTIES LABELS fast ${VGAS_TEST_ENV})
   else()
     catch_discover_tests(${exe} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${prefix}"
-                         TEST_SPEC "${spec}" ${ARGN} PROPERTIES LABELS fast ${VGAS_TEST_ENV})
+                         TEST_SPEC "${spec}" ${args} PROPERTIES LABELS fast ${VGAS_TEST_ENV})
   endif()
 endfunction()
 

@@ -92,15 +92,14 @@ TEST_CASE("dsmc: stated errors of P, T_bed and N_c match the spread over 24 seed
 // a per-seed offset of T no estimator inside a run can see. With it removed (as at the particle
 // level) T_bed reads 0.93 (24 seeds), 0.99 (96), 1.04 (48 seeds at 400 cycles).
 //
-// [known failure, issue 13] the clustering contrast at 40 measured cycles, at the level's own
-// sim_per_real = 4 (5 cell columns). At sim_per_real = 1 the cells are one column: no horizontal
-// structure forms, the contrast is that of diffusing disks with correlations over tens of cycles
-// (the result says so, dsmc/cell_columns.hpp), and spread / stated error read 1.32 over 96 seeds.
-// With 5 columns that slow tail is gone (rho(10) = 0.009 against 0.06 over 10^4 cycles), but the
-// faster correlations are not all inside the window at 40 cycles: 1.64 on these 24 seeds, 1.17 over
-// 96 (seeds 1001-1096; 99% band 0.82-1.19). Kept visible, not loosened (docs/accuracy.md).
-TEST_CASE("dsmc: the clustering contrast's stated error matches the spread over 24 seeds", "[levels][slow][!mayfail]") {
-  check_level("dsmc", bed(40, 20), {"clustering_contrast"});
+// The clustering contrast at 40 measured cycles, on cells as narrow as the measure's 20 columns of 5 d
+// (sim_per_real = 16: 3200 / (8 * 20) = 20 columns): 1.05 over 96 seeds (1001-1096), 0.85 on these
+// 24. On wider cells the contrast is biased and its stated error low, and the result says so
+// (dsmc/cell_columns.hpp): at the level's own sim_per_real = 4 (5 columns) 1.18 over 96 seeds (1.62
+// on these 24), at sim_per_real = 16 with cells_x = 5 pinned 1.37, at sim_per_real = 1 (one column)
+// 1.33 (docs/accuracy.md, "Cells as narrow as the measure's columns").
+TEST_CASE("dsmc: the clustering contrast's stated error matches the spread over 24 seeds", "[levels][slow]") {
+  check_level("dsmc", bed(40, 20) + "[dsmc]\nsim_per_real = 16\n", {"clustering_contrast"});
 }
 
 namespace {
@@ -206,10 +205,18 @@ TEST_CASE("dsmc: a run targeted on T_bed stops within its target with an honest 
 // Targeted on the clustering contrast (the samplers' per-cycle series), at the particle level: 1.25
 // on these 24 seeds, 1.18 over 96 (2001-2096; 99% band 0.82-1.19), while fixed 60-cycle runs read
 // 0.87: stopping at the first look whose error is within the target selects low error estimates.
-// The DSMC level refuses this target (dsmc/precision_target.hpp: 1.58 over 96 seeds).
 TEST_CASE("particles: a run targeted on the clustering contrast stops within its target with an honest error",
           "[levels][slow]") {
   check_precision_target("particles", bed(60, 30), 0.02, {"clustering_contrast"});
+}
+
+// At the DSMC level on cells as narrow as the measure's columns (sim_per_real = 16, 20 columns): 0.84
+// on these 24 seeds, 1.10 over 96 (2001-2096), median 108 cycles at 0.15% (its contrast of the real
+// bed, ~1.00, is near the random value, so its errors are small). On the default 5 columns the level
+// refuses the target (dsmc/precision_target.hpp: 1.46 over 96 seeds at 0.6%).
+TEST_CASE("dsmc: a run targeted on the clustering contrast on resolving cells stops within its target, honestly",
+          "[levels][slow]") {
+  check_precision_target("dsmc", bed(40, 20) + "[dsmc]\nsim_per_real = 16\n", 0.0015, {"clustering_contrast"});
 }
 
 // Targeted on several observables at once (vgas scan --theta-error on every ledger exponent): the

@@ -50,7 +50,7 @@ TEST_CASE("theta precision: the allocated point errors give theta its target on 
   CHECK_THROWS(relative_errors_for_theta(V, 0.0));
 }
 
-TEST_CASE("theta precision: --theta-of names every exponent observable, T_bed included; others are refused",
+TEST_CASE("theta precision: --theta-of names every exponent observable, T_bed included, and refuses others",
           "[compare][unit]") {
   CHECK(targetable_theta_observables() == std::vector<std::string>{"T_total", "T_bed", "N_c", "dI", "P"});
   CHECK(parse_theta_observables("P") == std::vector<std::string>{"P"});

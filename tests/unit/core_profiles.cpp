@@ -198,3 +198,46 @@ TEST_CASE("clustering: ~1 for uniform random positions, >> 1 for a cluster", "[p
   // Degenerate input.
   CHECK(clustering_measure({}, width, columns).contrast == 0.0);
 }
+
+// A DSMC measure on N_sim = 16 N simulated disks, rescaled to the N real ones, must read what a
+// measure on N disks of the same density field reads (core/profile_grid.hpp, real_disk_contrast):
+// E[contrast^2] of a field with a dense third and a dilute rest, over many draws each.
+TEST_CASE("clustering: the contrast of simulated disks rescaled to the real count matches the real count's", "[profiles]") {
+  std::mt19937_64 rng(77);
+  const int N = 200, per_real = 16, columns = 20, draws = 3000;
+  // Density 3x higher on x < width / 3: a disk lands there with probability 3/5.
+  std::bernoulli_distribution dense(0.6);
+  std::uniform_real_distribution<double> in_dense(0.0, width / 3), in_dilute(width / 3, width);
+  auto mean_square = [&](int disks, int real) {
+    double s2 = 0, s4 = 0;
+    for (int i = 0; i < draws; ++i) {
+      std::vector<double> x(disks);
+      for (double& xi : x) xi = dense(rng) ? in_dense(rng) : in_dilute(rng);
+      const double c = real_disk_contrast(clustering_measure(x, width, columns).contrast, disks, real);
+      s2 += c * c;
+      s4 += c * c * c * c;
+    }
+    const double m = s2 / draws;
+    return std::pair{m, std::sqrt((s4 / draws - m * m) / draws)};
+  };
+  // Exactly, for multinomial counts with column probabilities p_j: E[contrast^2] =
+  // c / (N (c - 1)) sum_j [N p_j (1 - p_j) + N^2 (p_j - 1/c)^2] (1 for uniform p_j = 1/c).
+  double expected = 0;
+  for (int j = 0; j < columns; ++j) {
+    const double a = double(j) / columns, b = double(j + 1) / columns;  // in units of the width
+    const double in_dense_part = std::max(0.0, std::min(b, 1.0 / 3) - a), in_dilute_part = (b - a) - in_dense_part;
+    const double p = 0.6 * in_dense_part * 3 + 0.4 * in_dilute_part * 1.5;
+    expected += N * p * (1 - p) + double(N) * N * (p - 1.0 / columns) * (p - 1.0 / columns);
+  }
+  expected *= double(columns) / (double(N) * (columns - 1));  // 4.2
+  const auto [real, real_err] = mean_square(N, N);
+  const auto [rescaled, rescaled_err] = mean_square(per_real * N, N);
+  const auto [raw, raw_err] = mean_square(per_real * N, per_real * N);
+  INFO("E[contrast^2]: expected " << expected << "; N disks " << real << " +- " << real_err << ", 16 N rescaled "
+                                  << rescaled << " +- " << rescaled_err << ", 16 N raw " << raw << " +- " << raw_err);
+  CHECK(std::abs(real - expected) < 4 * real_err);
+  CHECK(std::abs(rescaled - expected) < 4 * rescaled_err);
+  CHECK(raw > 5 * expected);  // unrescaled, the field's variation counts 16 x: about 52
+  CHECK(real_disk_contrast(1.7, 300, 300) == Approx(1.7));
+  CHECK(real_disk_contrast(0.1, 100, 400) == 0.0);  // fewer simulated than real: cannot go below 0
+}

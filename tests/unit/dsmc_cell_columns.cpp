@@ -75,24 +75,33 @@ TEST_CASE("dsmc: the dynamics follows the cell geometry, not the clustering flag
   CHECK(P({"measure.clustering=false"}) != automatic);                             // 1D rows: other dynamics
 }
 
-// On one column the contrast is that of diffusing disks (docs/accuracy.md, "The clustering contrast:
-// where its slow correlations come from"): the result says so.
-TEST_CASE("dsmc: one cell column under measure.clustering is said in the result", "[dsmc][unit]") {
+// Cells wider than the clustering measure's columns (docs/accuracy.md, "The clustering contrast: where
+// its slow correlations come from"): the result says so, with the settings that resolve the measure.
+// Default scene: N = 200, L = 100 d, the measure's 20 columns of 5 d.
+TEST_CASE("dsmc: cells wider than the clustering measure's columns are said in the result", "[dsmc][unit]") {
   const std::vector<std::string> one_column = {"dsmc.sim_per_real=1"};  // 200 / (8 * 20) = 1 column
   REQUIRE(dsmc::cell_columns(scene(one_column)).count == 1);
-  CHECK_THAT(dsmc::one_column_contrast_warning(scene(one_column)),
-             Contains("one DSMC cell column") && Contains("dsmc.sim_per_real to >= 1.6"));
-  CHECK(dsmc::one_column_contrast_warning(scene({})).empty());  // 5 columns
-  CHECK(dsmc::one_column_contrast_warning(scene({"measure.clustering=false"})).empty());
-  CHECK_THAT(dsmc::one_column_contrast_warning(scene({"dsmc.cells_x=1"})), Contains("set dsmc.cells_x = 0"));
-  // A box narrower than two 5 d columns (L = 8 d): more simulated disks would not give columns.
-  CHECK_THAT(dsmc::one_column_contrast_warning(scene({"box.width=0.016", "grains.layers=1"})),
-             Contains("pin dsmc.cells_x >= 2") && Contains("narrower"));
+  const std::string one = dsmc::unresolved_contrast_warning(scene(one_column));
+  CHECK_THAT(one, Contains("1 DSMC cell column (") && Contains("diffusing disks") &&
+                      Contains("dsmc.sim_per_real to >= 16"));  // 20 * 8 * 20 / 200
+  CHECK_THAT(one, !Contains("min_per_cell to"));                // 200 / (8 * 20) < 2, below its range
+  const std::string five = dsmc::unresolved_contrast_warning(scene({}));  // 800 / (8 * 20) = 5 columns
+  CHECK_THAT(five, Contains("5 DSMC cell columns") && Contains("20 d wide") && Contains("20 columns of 5 d") &&
+                       Contains("no restoring force") && Contains("biased") && Contains("dsmc.sim_per_real to >= 16") &&
+                       Contains("dsmc.min_per_cell to <= 5"));
+  CHECK(dsmc::unresolved_contrast_warning(scene({"dsmc.sim_per_real=16"})).empty());  // 20 columns
+  CHECK(dsmc::unresolved_contrast_warning(scene({"measure.clustering=false"})).empty());
+  const std::string pinned = dsmc::unresolved_contrast_warning(scene({"dsmc.sim_per_real=16", "dsmc.cells_x=1"}));
+  CHECK_THAT(pinned, Contains("dsmc.cells_x = 1") && Contains("set dsmc.cells_x = 20 (or 0, automatic)"));
+  CHECK_THAT(pinned, !Contains("sim_per_real"));
+  // A box of 8 d: the measure's 4 columns are 2 d wide, narrower than the automatic cells' 5 d.
+  CHECK_THAT(dsmc::unresolved_contrast_warning(scene({"box.width=0.016", "grains.layers=1"})),
+             Contains("4 columns of 2 d") && Contains("and pin dsmc.cells_x = 4"));
   Progress quiet;
   const Result r = dsmc::solve(scene({"dsmc.sim_per_real=1", "run.cycles=4", "run.batches=2", "run.transient=1"}),
                                RunControl{}, quiet);
   REQUIRE(r.messages.count("clustering"));
   CHECK_THAT(r.messages.at("clustering"), Contains("diffusing disks"));
-  CHECK_FALSE(dsmc::solve(scene({"run.cycles=4", "run.batches=2", "run.transient=1"}), RunControl{}, quiet)
+  CHECK_FALSE(dsmc::solve(scene({"dsmc.sim_per_real=16", "run.cycles=4", "run.batches=2", "run.transient=1"}), RunControl{}, quiet)
                   .messages.count("clustering"));
 }

@@ -74,7 +74,7 @@ neighbours = "lists"
   CHECK(particles::settings(s).neighbours == particles::Settings::Neighbours::lists);
 }
 
-TEST_CASE("levels' sections: absent, the defaults; set through the accessor", "[scene][unit]") {
+TEST_CASE("levels' sections: absent, the defaults, and set through the accessor", "[scene][unit]") {
   Scene s = registered("");
   CHECK(s.level_sections.has("dsmc"));
   CHECK(dsmc::settings(std::as_const(s)).sim_per_real == 4.0);
@@ -120,7 +120,7 @@ TEST_CASE("levels' sections: a bad value names the file, the line, the key and t
   CHECK_THAT(e.problem(), Contains("0.5 is out of range; allowed: sim_per_real >= 1"));
 }
 
-TEST_CASE("levels' sections: a misspelt section names the known ones; without the levels, theirs are unknown",
+TEST_CASE("levels' sections: a misspelt section names the known ones, and without the levels theirs are unknown",
           "[scene][unit]") {
   const InputError e = rejection("[dsm]\nsim_per_real = 2\n");
   CHECK(e.key() == "dsm");
