@@ -26,6 +26,12 @@
 namespace vgas::compare {
 namespace {
 
+// "N disks", or "N_sim simulated disks for N" where a snapshot holds DSMC's simulated disks.
+std::string drawn_disks(const Snapshot& shot, const Scene& scene) {
+  const std::size_t real = static_cast<std::size_t>(scene.disk_count());
+  return shot.x.size() == real ? fmt::format("{} disks", real) : fmt::format("{} simulated disks for {}", shot.x.size(), real);
+}
+
 namespace fs = std::filesystem;
 
 // Fig. 1: r(v) of Eq. (1) with r0 = 0.95, v0 = 0.3 m/s, and the constant laws for reference.
@@ -98,8 +104,8 @@ int run_paper(const PaperOptions& o) {
         for (std::size_t j = 0; j < r.snapshots.size() && j < 1; ++j) {
           const std::string stem = fmt::format("{}/{}_{}_snapshot", fig_dir, s.id, r.level);
           draw_snapshot(r.snapshots[j], r.scene, stem,
-                        fmt::format("Fig. 3{}: {} level, n = 3, f = 30 Hz, {}, piston lowest", s.id.back(), r.level,
-                                    s.id == "fig3a" ? "r(v)" : "r = 0.7"));
+                        fmt::format("Fig. 3{}: {} level, {}, n = 3, f = 30 Hz, {}, piston lowest", s.id.back(), r.level,
+                                    drawn_disks(r.snapshots[j], r.scene), s.id == "fig3a" ? "r(v)" : "r = 0.7"));
           figure_files["3"].push_back(stem + ".png");
         }
     } else if (!s.is_check_scan()) {
