@@ -49,6 +49,9 @@ CorrelatedMean gamma_method(const std::vector<double>& x, double mean) {
   const double c0 = C(0.0);
   const double c = C(c0 / double(n));  // each Gamma(t) is biased low by Var(mean) ~ C / n
   out.mean.stderr_ = std::sqrt(std::abs(c) / double(n));
+  // Wolff Eq. (42) (Madras-Sokal): delta(tau_int) = tau_int sqrt(2 (2W + 1) / n); the error goes as
+  // sqrt(tau_int), so its relative error is half that.
+  out.mean.stderr_uncertainty = std::sqrt((2.0 * double(W) + 1) / (2.0 * double(n)));
   out.tau_int = 0.5 * c / (G[0] + c0 / double(n));
   out.window = static_cast<int>(W);
   return out;

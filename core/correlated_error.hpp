@@ -6,6 +6,8 @@
 // per-cycle (or per-block) values is summed over a window W chosen automatically where the
 // truncation error exp(-W/tau) and the statistical error sqrt(W/n) of the sum balance (S = 1.5),
 // and the bias of Gamma from the subtracted mean is corrected (factor 1 + (2W + 1)/n).
+// The error's own relative error, sqrt((2W + 1) / (2n)) (Wolff Eq. 42), goes with it
+// (Estimate::stderr_uncertainty).
 // A ratio of means (a rate: impulse / time; a bin temperature: moment / weight) is first
 // linearised (delta method): the series num_i - R den_i carries the ratio's fluctuations.
 #include <vector>

@@ -14,6 +14,9 @@ namespace vgas {
 struct Estimate {
   double value = std::numeric_limits<double>::quiet_NaN();
   double stderr_ = std::numeric_limits<double>::quiet_NaN();  // one standard error
+  // The relative standard error of stderr_ itself where the Gamma method estimated it
+  // (core/correlated_error.hpp), else 0; the stopping rule reads it (core/stopping_rule.hpp).
+  double stderr_uncertainty = 0;
   bool known() const { return std::isfinite(value); }
   double relative_error() const { return stderr_ / std::abs(value); }
 };

@@ -35,8 +35,25 @@ std::optional<std::string> StoppingRule::interruption() const {
   return std::nullopt;
 }
 
-bool StoppingRule::precise_enough(const Estimate& X, double rel_error) {
-  return X.known() && std::isfinite(X.stderr_) && X.stderr_ <= rel_error * std::abs(X.value);
+double StoppingRule::stated_error(const Estimate& X, int measured) const {
+  return measured > min_cycles_for_error_ ? X.stderr_ * (1 + X.stderr_uncertainty) : X.stderr_;
+}
+
+bool StoppingRule::within_target(const Estimate& X, int measured) const {
+  return X.known() && std::isfinite(X.stderr_) && stated_error(X, measured) <= *rel_error_ * std::abs(X.value);
+}
+
+void StoppingRule::state_targeted_errors(Result& out) const {
+  if (!rel_error_ || !out.complete || out.messages.count("cap")) return;
+  const auto measured = out.diagnostics.find("measured_cycles");
+  if (measured == out.diagnostics.end()) return;
+  for (const std::string& name : targets_) {
+    const auto it = out.observables.find(name);
+    if (it == out.observables.end()) continue;
+    const double stated = stated_error(it->second, static_cast<int>(measured->second));
+    if (it->second.stderr_ > 0) out.diagnostics[name + "_stderr_upper_factor"] = stated / it->second.stderr_;
+    it->second.stderr_ = stated;
+  }
 }
 
 bool StoppingRule::cycles_done(int measured, const Observable& observable, Result& out) const {
@@ -44,7 +61,7 @@ bool StoppingRule::cycles_done(int measured, const Observable& observable, Resul
     if (rel_error_) {
       std::string missed;  // the targets not reached (all of them when nothing was measured)
       for (const std::string& name : targets_)
-        if (!precise_enough(observable(name), *rel_error_)) missed += (missed.empty() ? "" : ", ") + name;
+        if (!within_target(observable(name), measured)) missed += (missed.empty() ? "" : ", ") + name;
       if (missed.empty()) return true;  // reached exactly at the cap
       out.messages["cap"] = targets_.size() == 1
                                 ? fmt::format("run.max_cycles = {} reached before stderr({})/{} < {:g}", max_cycles_,
@@ -61,7 +78,7 @@ bool StoppingRule::cycles_done(int measured, const Observable& observable, Resul
   const bool test_now = measured % std::max(1, measured / 100) == 0;
   if (!rel_error_ || measured < min_cycles_for_error_ || !test_now) return false;
   return std::all_of(targets_.begin(), targets_.end(),
-                     [&](const std::string& name) { return precise_enough(observable(name), *rel_error_); });
+                     [&](const std::string& name) { return within_target(observable(name), measured); });
 }
 
 }  // namespace vgas

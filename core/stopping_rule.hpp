@@ -7,7 +7,12 @@
 //   ledger; tested from 2 x run.batches measured cycles on, every cycle up to 200 and every
 //   measured/100 cycles beyond, since the correlated error costs O(cycles x window)), at most
 //   run.max_cycles measured cycles, when a "cap" message and the rel_error_cap_hit diagnostic say
-//   the target was not reached.
+//   the target was not reached. Past its first test a run is stopped on, and states, the upper
+//   bound stderr (1 + delta) of a targeted error, delta that error's own relative error (Wolff Eq.
+//   42, Estimate::stderr_uncertainty): stopping at the first test that a noisy error estimate
+//   passes selects the runs where it is low (the clustering contrast at 2%: spread / stated error
+//   1.18 over 96 seeds; docs/accuracy.md, "A stopping rule on a noisy error"). At the first test
+//   every run is tested alike and states its error as estimated.
 // A level polls interruption() now and then (it costs a clock read) and asks cycles_done() at each
 // cycle end; a level without cycles (the steady continuum) uses interruption() alone.
 #include <chrono>
@@ -47,10 +52,18 @@ class StoppingRule {
   // (for each targeted name, until one is not yet precise) only when the precision target is
   // tested. Writes the cap message into `out`.
   bool cycles_done(int measured, const Observable& observable, Result& out) const;
-  // stderr(X) <= rel_error |X| for a known X with a finite error.
-  static bool precise_enough(const Estimate& X, double rel_error);
+  // After the level has filled `out` (its measured_cycles diagnostic included): a complete run that
+  // reached its target past the first test states the upper bound for each targeted observable,
+  // with the factor as the diagnostic X_stderr_upper_factor.
+  void state_targeted_errors(Result& out) const;
 
  private:
+  // The error the target is tested on after `measured` cycles: the estimate at the first test, its
+  // upper bound later.
+  double stated_error(const Estimate& X, int measured) const;
+  // stated_error(X) <= rel_error |X| for a known X with a finite error.
+  bool within_target(const Estimate& X, int measured) const;
+
   std::function<bool()> cancelled_;  // a copy: callers pass temporary RunControls (issue 14)
   Clock::time_point start_;
   std::optional<double> wall_limit_;

@@ -310,6 +310,7 @@ Result VibratedBox::run_with(const Law& law) {
   result_.diagnostics["cycles_completed"] = cycle;
   result_.diagnostics["measured_cycles"] = std::max(0, cycle - transient);
   finish(result_);
+  rule.state_targeted_errors(result_);
   return result_;
 }
 

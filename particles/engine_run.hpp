@@ -97,7 +97,9 @@ Result Engine<E>::run() {
   }
   result_.diagnostics["cycles_completed"] = cycle;
   result_.diagnostics["measured_cycles"] = std::max(0, cycle - transient);
-  return finish();
+  Result r = finish();
+  rule.state_targeted_errors(r);
+  return r;
 }
 
 template <class E>

@@ -73,6 +73,30 @@ TEST_CASE("Gamma method: tau_int of an AR(1) series and the edge cases", "[stati
   CHECK_FALSE(correlated_ratio({1, 1}, {0, 0}).mean.known());
 }
 
+// The error's own relative error (Estimate::stderr_uncertainty, Wolff Eq. 42), which the stopping
+// rule adds to a targeted error: it must match how much the stated error scatters over replicas.
+// (A NumPy port of the method read 0.22-0.38 stated against 0.25-0.41 actual at n = 40 and within
+// 3% of it at n = 400.)
+TEST_CASE("Gamma method: the stated uncertainty of the error matches its scatter over replicas", "[statistics]") {
+  gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, 23);
+  for (double phi : {0.0, 0.6, 0.85})
+    for (int n : {40, 100, 400}) {
+      const int reps = 2000;
+      double s1 = 0, s2 = 0, u = 0;
+      for (int r = 0; r < reps; ++r) {
+        const Estimate e = correlated_mean(ar1(rng, phi, n)).mean;
+        s1 += e.stderr_;
+        s2 += e.stderr_ * e.stderr_;
+        u += e.stderr_uncertainty / reps;
+      }
+      const double mean = s1 / reps, actual = std::sqrt(s2 / reps - mean * mean) / mean;
+      INFO("phi " << phi << ", n " << n << ": stated relative error of the error " << u << ", actual " << actual);
+      CHECK(u == Approx(actual).epsilon(0.2));
+    }
+  gsl_rng_free(rng);
+}
+
 TEST_CASE("Gamma method: a ratio's error is the delta method's for independent pairs", "[statistics]") {
   // y ~ N(10, 1), x = 0.5 y + e, e ~ N(0, 0.3^2): stderr(R) = 0.3 / (sqrt(n) 10) to first order.
   gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);

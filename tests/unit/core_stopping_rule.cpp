@@ -79,6 +79,42 @@ TEST_CASE("stopping rule: a precision target on several observables needs all of
   CHECK_FALSE(reached.diagnostics.count("rel_error_cap_hit"));
 }
 
+// Past its first test a run is stopped on, and states, the upper bound stderr (1 + delta) of a
+// targeted error (core/stopping_rule.hpp): here 0.009 with delta = 0.2 against a target of 0.01.
+TEST_CASE("stopping rule: past the first test the target holds for the error's upper bound, which the run states",
+          "[core][unit]") {
+  const Scene s = scene_with("cycles = 50\nbatches = 5\nrel_error = 0.01\nmax_cycles = 300\n");
+  const StoppingRule rule(s, RunControl{});
+  Estimate noisy{1.0, 0.009};
+  noisy.stderr_uncertainty = 0.2;
+  const auto P = [&](const std::string&) { return noisy; };
+  Result r;
+  CHECK(rule.cycles_done(10, P, r));        // the first test (2 x batches): the estimate, 0.009
+  CHECK_FALSE(rule.cycles_done(11, P, r));  // later: 0.009 x 1.2 = 0.0108 > 0.01
+  auto finished = [&](int measured, bool complete, bool cap) {
+    Result out;
+    out.complete = complete;
+    out.observables["P"] = noisy;
+    out.observables["N_c"] = noisy;  // not targeted
+    out.diagnostics["measured_cycles"] = measured;
+    if (cap) out.messages["cap"] = "reached";
+    rule.state_targeted_errors(out);
+    return out;
+  };
+  const Result later = finished(40, true, false);
+  CHECK(later.get("P").stderr_ == Approx(0.0108));
+  CHECK(later.diagnostics.at("P_stderr_upper_factor") == Approx(1.2));
+  CHECK(later.get("N_c").stderr_ == 0.009);
+  CHECK(finished(10, true, false).get("P").stderr_ == 0.009);   // stopped at the first test
+  CHECK(finished(300, true, true).get("P").stderr_ == 0.009);   // capped: not stopped on its error
+  CHECK(finished(40, false, false).get("P").stderr_ == 0.009);  // interrupted
+  Result fixed_length;  // without a target nothing changes
+  fixed_length.observables["P"] = noisy;
+  fixed_length.diagnostics["measured_cycles"] = 40;
+  StoppingRule(scene_with("cycles = 50\n"), RunControl{}).state_targeted_errors(fixed_length);
+  CHECK(fixed_length.get("P").stderr_ == 0.009);
+}
+
 TEST_CASE("stopping rule: wall time (control over scene) and cancel interrupt a run", "[core][unit]") {
   const auto long_ago = StoppingRule::Clock::now() - std::chrono::seconds(10);
   const Scene s = scene_with("wall_time = 5\n");
