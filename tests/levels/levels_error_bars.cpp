@@ -202,17 +202,19 @@ TEST_CASE("dsmc: a run targeted on T_bed stops within its target with an honest 
   check_precision_target("dsmc", bed(40, 20) + "[dsmc]\nsim_per_real = 1\n", 0.02, {"T_bed"});
 }
 
-// Targeted on the clustering contrast (the samplers' per-cycle series), at the particle level: 1.25
-// on these 24 seeds, 1.18 over 96 (2001-2096; 99% band 0.82-1.19), while fixed 60-cycle runs read
-// 0.87: stopping at the first look whose error is within the target selects low error estimates.
+// Targeted on the clustering contrast (the samplers' per-cycle series), at the particle level: 1.15
+// on these 24 seeds, 1.01 over 96 (2001-2096; 99% band 0.82-1.19). Before the rule stated the
+// error's upper bound past its first test (core/stopping_rule.hpp) 1.25 and 1.18: stopping at the
+// first look whose error is within the target selects low error estimates.
 TEST_CASE("particles: a run targeted on the clustering contrast stops within its target with an honest error",
           "[levels][slow]") {
   check_precision_target("particles", bed(60, 30), 0.02, {"clustering_contrast"});
 }
 
-// At the DSMC level on cells as narrow as the measure's columns (sim_per_real = 16, 20 columns): 0.84
-// on these 24 seeds, 1.10 over 96 (2001-2096), median 108 cycles at 0.15% (its contrast of the real
-// bed, ~1.00, is near the random value, so its errors are small). On the default 5 columns the level
+// At the DSMC level on cells as narrow as the measure's columns (sim_per_real = 16, 20 columns): 1.02
+// on these 24 seeds, 1.09 over 96 (2001-2096), median 168 cycles at 0.15% (its contrast of the real
+// bed, ~1.00, is near the random value, so its errors are small; before the upper-bound rule 0.84,
+// 1.10 and 108 cycles). On the default 5 columns the level
 // refuses the target (dsmc/precision_target.hpp: 1.46 over 96 seeds at 0.6%).
 TEST_CASE("dsmc: a run targeted on the clustering contrast on resolving cells stops within its target, honestly",
           "[levels][slow]") {
@@ -221,7 +223,9 @@ TEST_CASE("dsmc: a run targeted on the clustering contrast on resolving cells st
 
 // Targeted on several observables at once (vgas scan --theta-error on every ledger exponent): the
 // run goes on until the last of them is precise, so each ends within the target; stopping on the
-// slowest one must not make any of the stated errors dishonest.
+// slowest one must not make any of the stated errors dishonest. Each states its upper bound, so those
+// that did not decide the stop read conservative: 0.87, 0.90, 0.89 over 96 seeds (2001-2096), 0.78,
+// 0.80, 0.73 on these 24 (before the upper-bound rule 1.12, 1.03, 1.10).
 TEST_CASE("particles: a run targeted on P, N_c and T_total at once ends with all three within it, honestly",
           "[levels][slow]") {
   check_precision_target("particles", bed(60, 30), 0.01, {"P", "N_c", "T_total"});
