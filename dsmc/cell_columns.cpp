@@ -29,23 +29,17 @@ bool leaves_enough_rows(const Settings& knobs, int real_disks, int columns) {
   return columns <= most_columns(knobs, real_disks);
 }
 
-namespace {
-
-// The automatic columns' width bound: about 5 d each [choice], at least 1.
-int columns_by_width(const Scene& s) { return std::max(1, static_cast<int>(s.box.width / (5.0 * s.grains.diameter))); }
-
-}  // namespace
-
 CellColumns cell_columns(const Scene& s) {
   const Settings& knobs = settings(s);
   if (knobs.cells_x > 0) return {knobs.cells_x, fmt::format("{} column{} (dsmc.cells_x)", knobs.cells_x, knobs.cells_x == 1 ? "" : "s")};
   if (!s.measure.clustering) return {1, "rows over the whole width (1D; dsmc.cells_x = 0, clustering off)"};
-  const int by_width = columns_by_width(s);
   const int most = most_columns(knobs, s.disk_count());
-  const int count = std::min(by_width, most);
-  // Measuring clustering changes the dynamics: it needs partners drawn near each other across x.
+  // Measuring clustering changes the dynamics: it needs partners drawn near each other across x, in
+  // cells as narrow as the measure's columns (core clustering_columns) where the rows allow it.
+  const int count = std::min(clustering_columns(s.box.width, s.grains.diameter), most);
   return {count, fmt::format("{} column{}, chosen because measure.clustering asks for horizontal structure "
-                             "(~5 d wide, at most N_sim / (8 min_per_cell) = {}); pin with dsmc.cells_x",
+                             "(the clustering measure's ~5 d columns, at most N_sim / (8 min_per_cell) = {}); pin with "
+                             "dsmc.cells_x",
                              count, count == 1 ? "" : "s", most)};
 }
 
@@ -68,20 +62,17 @@ double sim_per_real_for(const Scene& s, int columns) {
 }
 
 // What resolves `needed` columns: more simulated disks (or fewer per cell) when the rows would not
-// allow them, and a pinned count when the scene pins fewer or the width rule gives fewer.
+// allow them, and the count itself (or the automatic one) when the scene pins fewer.
 std::string resolving_settings(const Scene& s, int needed) {
   const Settings& knobs = settings(s);
   std::string out;
   if (!leaves_enough_rows(knobs, s.disk_count(), needed)) {
     out = fmt::format("raise dsmc.sim_per_real to >= {:.3g}", sim_per_real_for(s, needed));
-    // dsmc.min_per_cell allows 2 and more (dsmc/settings.cpp).
-    if (const int fewer = simulated_disks(knobs, s.disk_count()) / (fewest_rows * needed); fewer >= 2)
+    if (const int fewer = simulated_disks(knobs, s.disk_count()) / (fewest_rows * needed); fewer >= fewest_per_cell)
       out += fmt::format(" or lower dsmc.min_per_cell to <= {}", fewer);
   }
-  const bool automatic_reaches = columns_by_width(s) >= needed;
-  if (knobs.cells_x > 0 || !automatic_reaches)
-    out += fmt::format("{}{} dsmc.cells_x = {}{}", out.empty() ? "" : ", and ", knobs.cells_x > 0 ? "set" : "pin", needed,
-                       knobs.cells_x > 0 && automatic_reaches ? " (or 0, automatic)" : "");
+  if (knobs.cells_x > 0)
+    out += fmt::format("{}set dsmc.cells_x = {} (or 0, automatic)", out.empty() ? "" : ", and ", needed);
   return out;
 }
 

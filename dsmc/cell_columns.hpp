@@ -28,7 +28,8 @@ struct CellColumns {
 };
 
 // dsmc.cells_x when given; else, when the scene asks for horizontal structure (measure.clustering),
-// columns about 5 d wide, at most most_columns [choice]; else 1 (rows over the whole width).
+// the clustering measure's columns (core clustering_columns, about 5 d), at most most_columns
+// [choice]; else 1 (rows over the whole width).
 CellColumns cell_columns(const Scene& scene);
 
 // InputError naming dsmc.cells_x (and the file or --set) when it exceeds most_columns. Refused before

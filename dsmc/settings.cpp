@@ -15,7 +15,7 @@ Settings read(TableReader& t) {
   d.cell_per_mfp = t.number("cell_per_mfp", d.cell_per_mfp, 0, 100, true, false, "0 < cell_per_mfp <= 100");
   d.dt_per_collision = t.number("dt_per_collision", d.dt_per_collision, 0, 10, true, false, "0 < dt_per_collision <= 10");
   d.steps_per_period = t.integer("steps_per_period", d.steps_per_period, 10, 10000000);
-  d.min_per_cell = t.integer("min_per_cell", d.min_per_cell, 2, 1000000);
+  d.min_per_cell = t.integer("min_per_cell", d.min_per_cell, fewest_per_cell, 1000000);
   d.cells_x = t.integer("cells_x", d.cells_x, 0, 100000);
   t.reject_unknown({"sim_per_real", "cell_per_mfp", "dt_per_collision", "steps_per_period", "min_per_cell", "cells_x"});
   return d;

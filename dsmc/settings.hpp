@@ -6,12 +6,15 @@
 
 namespace vgas::dsmc {
 
+// The fewest simulated disks per cell dsmc.min_per_cell allows.
+inline constexpr int fewest_per_cell = 2;
+
 struct Settings {
   double sim_per_real = 4.0;        // N_sim / N (>= 1)
   double cell_per_mfp = 0.33;       // cell size / local mean free path where dense
   double dt_per_collision = 0.2;    // time step / local mean collision time
   int steps_per_period = 200;       // time step <= period / this
-  int min_per_cell = 20;            // simulated disks per occupied cell
+  int min_per_cell = 20;            // simulated disks per occupied cell, at least fewest_per_cell
   int cells_x = 0;                  // 0: 1D cells spanning the width; k > 0: k cells along x
 };
 

@@ -94,9 +94,11 @@ TEST_CASE("dsmc: cells wider than the clustering measure's columns are said in t
   const std::string pinned = dsmc::unresolved_contrast_warning(scene({"dsmc.sim_per_real=16", "dsmc.cells_x=1"}));
   CHECK_THAT(pinned, Contains("dsmc.cells_x = 1") && Contains("set dsmc.cells_x = 20 (or 0, automatic)"));
   CHECK_THAT(pinned, !Contains("sim_per_real"));
-  // A box of 8 d: the measure's 4 columns are 2 d wide, narrower than the automatic cells' 5 d.
+  // A box of 8 d: the measure's 4 columns are 2 d wide; the automatic cells follow them where the
+  // rows allow (8 disks, 32 simulated: one column), so more simulated disks resolve it.
   CHECK_THAT(dsmc::unresolved_contrast_warning(scene({"box.width=0.016", "grains.layers=1"})),
-             Contains("4 columns of 2 d") && Contains("and pin dsmc.cells_x = 4"));
+             Contains("4 columns of 2 d") && Contains("dsmc.sim_per_real to >= 80") && !Contains("cells_x ="));
+  CHECK(dsmc::cell_columns(scene({"box.width=0.016", "grains.layers=1", "dsmc.sim_per_real=80"})).count == 4);
   Progress quiet;
   const Result r = dsmc::solve(scene({"dsmc.sim_per_real=1", "run.cycles=4", "run.batches=2", "run.transient=1"}),
                                RunControl{}, quiet);
