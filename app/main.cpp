@@ -198,6 +198,17 @@ int run_vgas(int argc, char** argv) {
   compare->add_option("--levels", compare_levels, "comma-separated levels")->capture_default_str();
   compare->add_option("--out,-o", compare_out, "output folder")->capture_default_str();
 
+  SceneArgs closure_args;
+  std::string closure_levels = "particles", closure_out = "results/closure";
+  int closure_phase_bins = 16;
+  auto* closure = app.add_subcommand("closure", "every continuum closure tested against the fields the particles measure (docs/closure.md)");
+  closure_args.add_to(closure, false);
+  closure->add_option("--levels", closure_levels, "comma-separated counting levels whose fields are measured")->capture_default_str();
+  closure->add_option("--phase-bins", closure_phase_bins, "windows of the piston phase (unless the scene sets measure.closure)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  closure->add_option("--out,-o", closure_out, "output folder")->capture_default_str();
+
   bool paper_quick = false, paper_full = false, paper_claims = false;
   std::vector<std::string> paper_figures;
   std::string paper_levels = joined_level_names(",", ","), paper_out = "results/paper";
@@ -322,6 +333,16 @@ int run_vgas(int argc, char** argv) {
       check_output_path(compare_out + "/compare.h5", "--out");  // the folder, before the runs
       o.out_dir = compare_out;
       return compare::run_compare(o);
+    }
+    if (*closure) {
+      compare::ClosureOptions o;
+      o.common = common;
+      o.scene = closure_args.load();
+      o.levels = compare::parse_level_list(closure_levels);
+      o.phase_bins = closure_phase_bins;
+      check_output_path(closure_out + "/closure.h5", "--out");
+      o.out_dir = closure_out;
+      return compare::run_closure(o);
     }
     if (*paper) {
       if (paper_claims) {

@@ -38,6 +38,15 @@ struct CompareOptions {
 };
 int run_compare(const CompareOptions& options);
 
+struct ClosureOptions {
+  CommonOptions common;
+  Scene scene;
+  std::vector<std::string> levels{"particles"};  // the counting levels measured
+  int phase_bins = 16;  // windows of the piston phase, unless the scene's [measure] closure sets them
+  std::string out_dir = "results/closure";
+};
+int run_closure(const ClosureOptions& options);  // docs/closure.md
+
 struct PaperOptions {
   CommonOptions common;
   enum class Resolution { quick, full } resolution = Resolution::quick;

@@ -30,6 +30,12 @@ const LevelDescriptor& level_named(const std::string& name, const LevelRegistry&
   throw InputError("--level", "level", "\"" + name + "\" is not a level; allowed: " + level_names_text(levels));
 }
 
+const LevelDescriptor* closure_level(const LevelRegistry& levels) {
+  for (const auto& d : levels)
+    if (d.continuum_closures) return &d;
+  return nullptr;
+}
+
 std::vector<std::string> level_names(const LevelRegistry& levels) {
   std::vector<std::string> names;
   for (const auto& l : levels) names.push_back(l.name);

@@ -22,6 +22,9 @@ const LevelDescriptor* find_level(const std::string& name, const LevelRegistry& 
 // The level named `name`; InputError naming --level with the allowed names otherwise.
 const LevelDescriptor& level_named(const std::string& name, const LevelRegistry& levels = registered_levels());
 
+// The first level that declares continuum closures (the closure test's relations), or null.
+const LevelDescriptor* closure_level(const LevelRegistry& levels = registered_levels());
+
 std::vector<std::string> level_names(const LevelRegistry& levels = registered_levels());
 // "particles, dsmc, hydro": the allowed names in an error message.
 std::string level_names_text(const LevelRegistry& levels = registered_levels());

@@ -4,13 +4,14 @@
 #include <cmath>
 #include <gsl/gsl_statistics_double.h>
 #include <limits>
+#include <stdexcept>
 
 namespace vgas {
 
 namespace {
 
 // Error of the mean of `x` about `mean` (Wolff 2004, Sec. 3.3, the UWerr algorithm).
-CorrelatedMean gamma_method(const std::vector<double>& x, double mean) {
+CorrelatedMean gamma_method(const std::vector<double>& x, double mean, bool at_least_independent = false) {
   CorrelatedMean out;
   out.mean.value = mean;
   const std::size_t n = x.size();
@@ -47,7 +48,8 @@ CorrelatedMean gamma_method(const std::vector<double>& x, double mean) {
     return c;
   };
   const double c0 = C(0.0);
-  const double c = C(c0 / double(n));  // each Gamma(t) is biased low by Var(mean) ~ C / n
+  double c = C(c0 / double(n));  // each Gamma(t) is biased low by Var(mean) ~ C / n
+  if (at_least_independent) c = std::max(c, G[0] * (1 + 1.0 / double(n)));
   out.mean.stderr_ = std::sqrt(std::abs(c) / double(n));
   // Wolff Eq. (42) (Madras-Sokal): delta(tau_int) = tau_int sqrt(2 (2W + 1) / n); the error goes as
   // sqrt(tau_int), so its relative error is half that.
@@ -59,9 +61,9 @@ CorrelatedMean gamma_method(const std::vector<double>& x, double mean) {
 
 }  // namespace
 
-CorrelatedMean correlated_mean(const std::vector<double>& x) {
+CorrelatedMean correlated_mean(const std::vector<double>& x, bool at_least_independent) {
   if (x.empty()) return {};
-  return gamma_method(x, gsl_stats_mean(x.data(), 1, x.size()));
+  return gamma_method(x, gsl_stats_mean(x.data(), 1, x.size()), at_least_independent);
 }
 
 CorrelatedMean correlated_ratio(const std::vector<double>& num, const std::vector<double>& den) {
@@ -75,6 +77,54 @@ CorrelatedMean correlated_ratio(const std::vector<double>& num, const std::vecto
   CorrelatedMean out = gamma_method(resid, 0.0);
   out.mean.value = R;
   out.mean.stderr_ /= std::abs(b);
+  return out;
+}
+
+std::vector<Estimate> correlated_function(const std::vector<std::vector<double>>& series, const MeansFunction& f) {
+  const std::size_t inputs = series.size();
+  const std::size_t n = inputs ? series[0].size() : 0;
+  std::vector<double> mean(inputs, 0.0), step(inputs, 0.0);
+  for (std::size_t a = 0; a < inputs; ++a) {
+    if (series[a].size() != n) throw std::invalid_argument("correlated_function: series of unequal length");
+    if (n == 0) continue;
+    mean[a] = gsl_stats_mean(series[a].data(), 1, n);
+    const double sd = n > 1 ? gsl_stats_sd_m(series[a].data(), 1, n, mean[a]) : 0.0;
+    step[a] = 1e-3 * sd / std::sqrt(double(n));
+  }
+  const std::vector<double> value = f(mean);
+  std::vector<Estimate> out(value.size());
+  for (std::size_t k = 0; k < value.size(); ++k) out[k].value = value[k];
+  if (n < 2) return out;
+  // d f_k / d A_a for every a with a fluctuation (a constant series adds nothing to any error).
+  std::vector<std::vector<double>> grad(inputs);
+  std::vector<double> shifted = mean;
+  for (std::size_t a = 0; a < inputs; ++a) {
+    if (!(step[a] > 0)) continue;
+    shifted[a] = mean[a] + step[a];
+    const std::vector<double> up = f(shifted);
+    shifted[a] = mean[a] - step[a];
+    const std::vector<double> down = f(shifted);
+    shifted[a] = mean[a];
+    grad[a].resize(value.size());
+    for (std::size_t k = 0; k < value.size(); ++k) grad[a][k] = (up[k] - down[k]) / (2 * step[a]);
+  }
+  std::vector<double> projected(n);
+  for (std::size_t k = 0; k < value.size(); ++k) {
+    if (!std::isfinite(value[k])) continue;
+    std::fill(projected.begin(), projected.end(), 0.0);
+    bool defined = true;
+    for (std::size_t a = 0; a < inputs && defined; ++a) {
+      if (grad[a].empty()) continue;
+      const double d = grad[a][k];
+      if (!std::isfinite(d)) defined = false;
+      else if (d != 0)
+        for (std::size_t i = 0; i < n; ++i) projected[i] += d * (series[a][i] - mean[a]);
+    }
+    if (!defined) continue;
+    const CorrelatedMean c = gamma_method(projected, 0.0, true);
+    out[k].stderr_ = c.mean.stderr_;
+    out[k].stderr_uncertainty = c.mean.stderr_uncertainty;
+  }
   return out;
 }
 

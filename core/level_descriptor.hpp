@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/accuracy_knob.hpp"
+#include "core/continuum_closures.hpp"
 #include "core/memory_estimate.hpp"
 #include "core/result.hpp"
 #include "core/scene.hpp"
@@ -52,6 +53,9 @@ struct LevelDescriptor {
   // Disk-disk collisions per second of simulated time, in real disks, from a Result's diagnostics
   // (0 when the run has none); empty when the level counts no collisions.
   std::function<double(const Result&)> pair_collision_rate;
+  // A continuum level's constitutive relations for the scene, evaluated at measured fields by the
+  // closure test (`vgas closure`); empty for a level that has none.
+  std::function<ContinuumClosures(const Scene&)> continuum_closures;
 };
 
 }  // namespace vgas

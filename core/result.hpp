@@ -55,6 +55,29 @@ struct ProfileSet {
   double phase_lo = 0, phase_hi = 1;  // piston-phase window of this set ([0,1) = time average)
 };
 
+// The closure test's raw sums (core/closure_sampler.hpp), kept per block of cycles so that any
+// field derived from them carries its error (core/closure_fields.hpp). One set per window of the
+// piston phase, [0] the whole cycle. Each named sum is block-major: sums[name][block * len + k].
+struct ClosureSet {
+  double phase_lo = 0, phase_hi = 1;
+  std::vector<double> time;  // seconds of the window covered by each block (all its cycles)
+  std::map<std::string, std::vector<double>> sums;
+  int blocks() const { return static_cast<int>(time.size()); }
+  int length(const std::string& name) const {
+    auto it = sums.find(name);
+    return it == sums.end() || time.empty() ? 0 : static_cast<int>(it->second.size() / time.size());
+  }
+};
+struct ClosureData {
+  double z_lo = 0, z_hi = 0;  // the z grid: bins of equal width, nodes at the bin edges
+  int bins = 0;
+  double width = 0, mass = 0, diameter = 0, g = 0;
+  double near_piston_width = 0;          // the piston-frame grid's bin width (= the z grid's)
+  std::vector<double> impact_speed_edges;  // m/s, the wall impact spectrum's bins
+  std::vector<ClosureSet> sets;
+  bool empty() const { return sets.empty(); }
+};
+
 struct Snapshot {
   double time = 0, phase = 0, piston_z = 0;
   std::vector<double> x, z;
@@ -77,6 +100,7 @@ struct Result {
   std::map<std::string, Estimate> observables;
   std::map<std::string, Estimate> power;
   std::vector<ProfileSet> profiles;  // [0]: time average; then phase bins if asked
+  ClosureData closure;               // [measure] closure only
   std::vector<Snapshot> snapshots;
   std::vector<Snapshot> movie;  // [measure] movie_frames: one cycle, in phase order from phase 0
   TimeSeries time_series;

@@ -88,6 +88,60 @@ std::vector<Snapshot> read_snapshots(hid_t parent, const std::string& name) {
   return list;
 }
 
+// The closure test's raw sums as /closure (grid attributes, impact_speed_edges) with one group per
+// set /closure/<k> (phase_lo, phase_hi; time per block; each sum block-major, docs/hdf5-layout.md).
+void write_closure(hid_t parent, const ClosureData& c) {
+  auto g = h5::create_group(parent, "closure");
+  attr_double(g.id(), "z_lo", c.z_lo);
+  attr_double(g.id(), "z_hi", c.z_hi);
+  attr_double(g.id(), "bins", c.bins);
+  attr_double(g.id(), "width", c.width);
+  attr_double(g.id(), "mass", c.mass);
+  attr_double(g.id(), "diameter", c.diameter);
+  attr_double(g.id(), "g", c.g);
+  attr_double(g.id(), "near_piston_width", c.near_piston_width);
+  write_vector(g.id(), "impact_speed_edges", c.impact_speed_edges);
+  for (std::size_t i = 0; i < c.sets.size(); ++i) {
+    const ClosureSet& s = c.sets[i];
+    auto sg = h5::create_group(g.id(), std::to_string(i));
+    attr_double(sg.id(), "phase_lo", s.phase_lo);
+    attr_double(sg.id(), "phase_hi", s.phase_hi);
+    write_vector(sg.id(), "time", s.time);
+    for (auto& [k, v] : s.sums) write_vector(sg.id(), k, v);
+  }
+}
+ClosureData read_closure(hid_t parent) {
+  ClosureData c;
+  auto g = h5::open_group(parent, "closure");
+  c.z_lo = read_attr_double(g.id(), "z_lo");
+  c.z_hi = read_attr_double(g.id(), "z_hi");
+  c.bins = static_cast<int>(read_attr_double(g.id(), "bins"));
+  c.width = read_attr_double(g.id(), "width");
+  c.mass = read_attr_double(g.id(), "mass");
+  c.diameter = read_attr_double(g.id(), "diameter");
+  c.g = read_attr_double(g.id(), "g");
+  c.near_piston_width = read_attr_double(g.id(), "near_piston_width");
+  c.impact_speed_edges = read_vector(g.id(), "impact_speed_edges");
+  std::size_t sets = 0;
+  for (auto& name : children(g.id()))
+    if (name != "impact_speed_edges") ++sets;
+  c.sets.resize(sets);
+  for (auto& name : children(g.id())) {
+    if (name == "impact_speed_edges") continue;
+    const std::size_t i = std::stoul(name);
+    if (i >= c.sets.size()) continue;
+    auto sg = h5::open_group(g.id(), name);
+    ClosureSet& s = c.sets[i];
+    s.phase_lo = read_attr_double(sg.id(), "phase_lo");
+    s.phase_hi = read_attr_double(sg.id(), "phase_hi");
+    for (auto& f : children(sg.id())) {
+      if (f == "time") s.time = read_vector(sg.id(), f);
+      else s.sums[f] = read_vector(sg.id(), f);
+    }
+  }
+  return c;
+}
+
 }  // namespace
 
 void write_result(hid_t group, const Result& r) {
@@ -131,6 +185,7 @@ void write_result(hid_t group, const Result& r) {
       for (auto& [k, v] : p.field_stderr) write_vector(pg.id(), k + "_stderr", v);
     }
   }
+  if (!r.closure.empty()) write_closure(group, r.closure);
   write_snapshots(group, "snapshots", r.snapshots);
   write_snapshots(group, "movie", r.movie);
   if (!r.time_series.t.empty()) {
@@ -190,6 +245,7 @@ Result read_result(hid_t group, const SceneSections& levels) {
       }
     }
   }
+  if (has_link(group, "closure")) r.closure = read_closure(group);
   r.snapshots = read_snapshots(group, "snapshots");
   r.movie = read_snapshots(group, "movie");
   if (has_link(group, "time_series")) {

@@ -72,8 +72,18 @@ struct SnapshotSpec {
 struct TimeSeriesSpec {
   double interval = 1e-3;  // s between samples of T_total, T_x, T_z, E
 };
+// The coarse-grained fields of the closure test (docs/closure.md): kinetic moments sampled at random
+// offsets within each window of the piston phase, collisional transfer and dissipation from every
+// collision, wall impacts; on a z grid of its own (the profiles' bins by default).
+struct ClosureSpec {
+  int bins = 60;              // z bins from the piston's lowest position to the lid
+  int phase_bins = 16;        // windows of the piston phase per cycle (1: the cycle as a whole)
+  int samples = 4;            // kinetic samples per window and cycle
+  int near_piston_bins = 8;   // bins of the piston-frame grid above the piston (same width)
+};
 struct MeasureSpec {
   std::optional<ProfileSpec> profiles;
+  std::optional<ClosureSpec> closure;
   std::optional<SnapshotSpec> snapshots;
   std::optional<TimeSeriesSpec> time_series;
   bool clustering = false;

@@ -221,9 +221,18 @@ void read_measure(TableReader& t, Scene& s) {
     p->reject_unknown({"interval"});
     s.measure.time_series = ts;
   }
+  if (auto p = t.sub("closure")) {
+    ClosureSpec cs;
+    cs.bins = p->integer("bins", s.measure.profiles ? s.measure.profiles->bins : cs.bins, 2, 100000);
+    cs.phase_bins = p->integer("phase_bins", cs.phase_bins, 1, 1000);
+    cs.samples = p->integer("samples", cs.samples, 1, 1000);
+    cs.near_piston_bins = p->integer("near_piston_bins", cs.near_piston_bins, 1, 1000);
+    p->reject_unknown({"bins", "phase_bins", "samples", "near_piston_bins"});
+    s.measure.closure = cs;
+  }
   s.measure.clustering = t.boolean("clustering", false);
   s.measure.movie_frames = t.integer("movie_frames", 0, 0, MeasureSpec::max_movie_frames);
-  t.reject_unknown({"profiles", "snapshots", "time_series", "clustering", "movie_frames"});
+  t.reject_unknown({"profiles", "closure", "snapshots", "time_series", "clustering", "movie_frames"});
 }
 
 // Cross-checks between sections: the disks must be countable, the bed must fit, the drive be physical.
@@ -257,6 +266,11 @@ void check_scene(const Scene& s, const std::string& source) {
                                  s.piston_speed(), s.piston.stroke, s.piston.frequency));
   if (s.box.width < 3 * d)
     throw InputError(source, "box.width", fmt::format("{} m is narrower than 3 diameters; allowed: width >= 3 d", s.box.width));
+  // The continuum level has no spin: the closure test's energy balance and fluxes are translational.
+  if (s.measure.closure && s.rotation)
+    throw InputError(source, "measure.closure",
+                     "measures the fields of smooth disks (the continuum level has no spin); allowed: no [rotation] section, "
+                     "or no measure.closure");
   const auto& targets = s.run.rel_error_of;
   if (!s.measure.clustering && std::find(targets.begin(), targets.end(), obs::clustering_contrast) != targets.end())
     throw InputError(source, "run.rel_error_of",
@@ -392,6 +406,9 @@ nlohmann::json scene_to_json(const Scene& s) {
   if (s.run.rel_error) j["run"]["rel_error"] = *s.run.rel_error, j["run"]["rel_error_of"] = s.run.rel_error_of;
   json m = json::object();
   if (s.measure.profiles) m["profiles"] = {{"bins", s.measure.profiles->bins}, {"phase_bins", s.measure.profiles->phase_bins}};
+  if (s.measure.closure)
+    m["closure"] = {{"bins", s.measure.closure->bins}, {"phase_bins", s.measure.closure->phase_bins},
+                    {"samples", s.measure.closure->samples}, {"near_piston_bins", s.measure.closure->near_piston_bins}};
   if (s.measure.snapshots) m["snapshots"] = {{"phase", s.measure.snapshots->phase}, {"count", s.measure.snapshots->count}};
   if (s.measure.time_series) m["time_series"] = {{"interval", s.measure.time_series->interval}};
   m["clustering"] = s.measure.clustering;
@@ -430,6 +447,8 @@ std::string describe_scene(const Scene& s, const SceneSections& levels) {
   line("TC model", s.tc ? fmt::format("on, t_c = {:g} s", s.tc->time) : "off");
   line("profiles", s.measure.profiles ? fmt::format("{} bins, {} phase bins", s.measure.profiles->bins,
                                                     s.measure.profiles->phase_bins) : "off");
+  line("closure fields", s.measure.closure ? fmt::format("{} bins, {} phase windows, {} samples per window", s.measure.closure->bins,
+                                                         s.measure.closure->phase_bins, s.measure.closure->samples) : "off");
   line("snapshots", s.measure.snapshots ? fmt::format("{} at phase {:g}", s.measure.snapshots->count,
                                                       s.measure.snapshots->phase) : "off");
   line("time series", s.measure.time_series ? fmt::format("every {:g} s", s.measure.time_series->interval) : "off");

@@ -103,7 +103,7 @@ LocalTransport GranularGas::transport(double n, double T) const {
   return t;
 }
 
-double GranularGas::normal_viscosity(const LocalTransport& at, double T) const {
+GranularGas::Viscosities GranularGas::viscosities(const LocalTransport& at, double T) const {
   const double e = at.e, ope = 1.0 + e, nuchi = at.nu * at.chi;
   const double eta0 = std::sqrt(mass_ * T / std::numbers::pi) / (2.0 * diameter_);
   const double nu_eta_star = 0.125 * at.chi * (7.0 - 3.0 * e) * ope;
@@ -113,7 +113,7 @@ double GranularGas::normal_viscosity(const LocalTransport& at, double T) const {
   const double eta_k_star = std::max(0.0, 1.0 - 0.25 * ope * (1.0 - 3.0 * e) * nuchi) / (nu_eta_star - 0.5 * zeta_star);
   const double gamma_star = 8.0 / std::numbers::pi * at.nu * nuchi * ope;
   const double eta = eta0 * (eta_k_star * (1.0 + 0.5 * ope * nuchi) + 0.5 * gamma_star);
-  return eta + eta0 * gamma_star;
+  return {eta, eta0 * gamma_star};
 }
 
 }  // namespace vgas::hydro

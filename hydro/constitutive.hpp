@@ -41,9 +41,17 @@ class GranularGas {
   // The inverse of the equation of state: the unique n with pressure(n, T) = p; nu < nu_c always.
   double number_density(double p, double T) const;
   LocalTransport transport(double n, double T) const;
-  // eta + gamma (shear plus bulk viscosity, kg/s), the coefficient of the 1D normal viscous stress
-  // in 2D (PHYSICS.md §4, "viscosity"; cycle-resolved model only), from a transport() at (n, T).
-  double normal_viscosity(const LocalTransport& at, double T) const;
+  // The shear and bulk viscosities eta and gamma (kg/s) from a transport() at (n, T) (PHYSICS.md §4,
+  // "viscosity"): in 2D with u = u_z(z) e_z, P_zz = p - (eta + gamma) du/dz and P_xx = p + (eta - gamma) du/dz.
+  struct Viscosities {
+    double eta, gamma;
+  };
+  Viscosities viscosities(const LocalTransport& at, double T) const;
+  // eta + gamma, the coefficient of the 1D normal viscous stress (cycle-resolved model only).
+  double normal_viscosity(const LocalTransport& at, double T) const {
+    const Viscosities v = viscosities(at, T);
+    return v.eta + v.gamma;
+  }
   // Local mean free path l = 1 / (sqrt(8) n d chi).
   double mean_free_path(double n) const;
 

@@ -1,5 +1,6 @@
 #include "hydro/level.hpp"
 
+#include "hydro/closure_terms.hpp"
 #include "hydro/memory_estimate.hpp"
 #include "hydro/settings.hpp"
 #include "hydro/solve.hpp"
@@ -37,6 +38,7 @@ LevelDescriptor describe() {
   d.stochastic = false;
   d.exact_dynamics = false;
   d.plot_style = "lc rgb '#c0392b' lw 2 pt 9 ps 0.8 dt 4";
+  d.continuum_closures = continuum_closures;
   return d;
 }
 

@@ -153,6 +153,9 @@ class Engine {
   double total_z_momentum() const;
   // The profile sample feeds the accumulator disk by disk (a warm path: samplers.hpp).
   void sample_profiles(double t);
+  // The closure test's window boundaries and samples (core/closure_sampler.hpp), disk by disk.
+  void sample_closure_boundary(double t, bool measuring);
+  void sample_closure(double t);
   // ---- the way out to the cold paths (samplers, checks, Result assembly) ----
   const DisksAt& disks_at(double t);  // every disk brought to t, into a reused buffer
   EngineConstants constants() const;
@@ -206,6 +209,7 @@ class Engine {
   Result result_;
   RunClock clock_;
   bool stopped_ = false;
+  ClosureSampler* closure_ = nullptr;  // [measure] closure only (owned by samplers_)
   DisksAt at_;  // the buffer of disks_at
 };
 
@@ -510,6 +514,8 @@ void Engine<E>::collide_pair(int i, int j) {
   if (elastic) ++counts_.tc_activations;
   const double r = elastic ? 1.0 : disk_law_(-gn);
   collide_disks<kRough>(ma, mb, nx, nz, gn, r, rough_, !elastic);
+  if (closure_) [[unlikely]]
+    closure_->pair(a.z, b.z, rx, rz, a.vx, a.vz, b.vx, b.vz, ma.vx, ma.vz, mb.vx, mb.vz, -gn);
   a.vx = ma.vx, a.vz = ma.vz, b.vx = mb.vx, b.vz = mb.vz;
   const double after = 0.5 * (a.vx * a.vx + a.vz * a.vz + b.vx * b.vx + b.vz * b.vz);
   double loss = mass_ * (before - after);
@@ -558,6 +564,7 @@ void Engine<E>::collide_with(int i, const Wall& wall) {
     gain += 0.5 * mass_ * inertia * (ma.spin * ma.spin - spin_[i] * spin_[i]);
     spin_[i] = ma.spin;
   }
+  if (closure_) [[unlikely]] closure_->wall(Wall::normal < 0, a.z, impact, impulse, gain, u);
   a.vx = ma.vx, a.vz = ma.vz;
   wall.record(book_.cycle, impulse, gain, u);
   count_collision(i, true);

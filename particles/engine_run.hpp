@@ -41,6 +41,7 @@ Result Engine<E>::run() {
   book_.start_momentum = total_z_momentum();
 
   // The measurement operations from [measure] were created with the engine (samplers_).
+  closure_ = samplers_.closure();
   const int transient = scene_.run.transient;
   const StoppingRule rule(scene_, control_, clock_.wall_start);
   progress_.set_total(transient + rule.target_cycles(), "cycles");
@@ -93,6 +94,10 @@ Result Engine<E>::run() {
         if (measuring) samplers_.sample_phase(disks_at(now_), piston_z(now_), cycle - transient);
         break;
       case Trigger::movie_frame: samplers_.take_movie_frame(disks_at(now_), piston_z(now_)); break;
+      case Trigger::closure_boundary: sample_closure_boundary(now_, measuring); break;
+      case Trigger::closure_sample:
+        if (measuring) sample_closure(now_);
+        break;
     }
   }
   result_.diagnostics["cycles_completed"] = cycle;
@@ -107,6 +112,23 @@ void Engine<E>::sample_profiles(double t) {
   auto sample = samplers_.profile_sample(t);
   for (const Disk& a : disk_) sample.add(z_at(a, t), a.vx, vz_at(a, t));
   sample.close();
+}
+
+template <class E>
+void Engine<E>::sample_closure_boundary(double t, bool measuring) {
+  const int windows = scene_.measure.closure->phase_bins;
+  const int window = static_cast<int>(std::lround(scene_.piston_phase(t) * windows)) % windows;
+  closure_->begin_boundary(window, measuring);
+  if (closure_->boundary_wanted())
+    for (const Disk& a : disk_) closure_->boundary_disk(z_at(a, t), a.vx, vz_at(a, t));
+  closure_->end_boundary();
+}
+
+template <class E>
+void Engine<E>::sample_closure(double t) {
+  if (!closure_->open()) return;
+  closure_->begin_sample(schedule_.closure_sample_weight(), piston_z(t), piston_.velocity(t));
+  for (const Disk& a : disk_) closure_->sample_disk(z_at(a, t), a.vx, vz_at(a, t));
 }
 
 template <class E>

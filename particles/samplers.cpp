@@ -18,6 +18,16 @@ Samplers::Samplers(const Scene& scene, const EngineConstants& constants) : scene
     profiles_.emplace(z_lo, c_.z_lid, 30, c_.L, c_.mass, 0);
   }
   snapshot_count_ = scene.measure.snapshots ? scene.measure.snapshots->count : 0;
+  if (const auto& cs = scene.measure.closure)
+    closure_.emplace(ClosureGrid{.z_lo = z_lo,
+                                 .z_hi = c_.z_lid,
+                                 .bins = cs->bins,
+                                 .phase_windows = cs->phase_bins,
+                                 .near_piston_bins = cs->near_piston_bins,
+                                 .width = c_.L,
+                                 .mass = c_.mass,
+                                 .diameter = c_.d,
+                                 .g = c_.g});
 }
 
 Samplers::ProfileSample Samplers::profile_sample(double t) {
@@ -104,6 +114,7 @@ void Samplers::finish(Result& out, bool measured) {
     out.observables[obs::clustering_contrast] = clustering_contrast();
     out.observables["densest_quarter_fraction"] = cluster_quarter_.mean();
   }
+  if (closure_) closure_->finish(out.closure);
   out.snapshots = std::move(snapshots_);
   out.movie = std::move(movie_);
   out.time_series = std::move(series_);

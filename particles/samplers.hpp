@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/batch_means.hpp"
+#include "core/closure_sampler.hpp"
 #include "core/profile_grid.hpp"
 #include "core/result.hpp"
 #include "core/scene.hpp"
@@ -38,6 +39,9 @@ class Samplers {
   void sample_phase(const DisksAt& at, double piston_z, int measured);
   // Trigger::movie_frame: frame k at phase k / frames, as scheduled (exact times).
   void take_movie_frame(const DisksAt& at, double piston_z);
+  // The closure test's fields (core/closure_sampler.hpp), when [measure] closure asks for them; the
+  // engine feeds it at its triggers and at every collision.
+  ClosureSampler* closure() { return closure_ ? &*closure_ : nullptr; }
   // At each cycle end, after the ledger took the cycle.
   void end_cycle(bool measuring);
   // T_bed over the measured cycles so far (closed blocks), for a precision target on it.
@@ -54,6 +58,7 @@ class Samplers {
   const Scene& scene_;
   EngineConstants c_;
   std::optional<ProfileAccumulator> profiles_;  // asked-for profiles, or the internal T_bed grid
+  std::optional<ClosureSampler> closure_;
   bool user_profiles_ = false;
   int snapshot_count_ = 0;
   CycleSeries cluster_contrast_, cluster_quarter_;
