@@ -1,4 +1,4 @@
-// The `vgas` command line: thin, no physics (DESIGN.md). Exit codes: 0 success, 2 bad input,
+// The `vgas` command line: thin, no physics (docs/architecture.md). Exit codes: 0 success, 2 bad input,
 // 1 runtime failure.
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>

@@ -1,5 +1,5 @@
 #pragma once
-// `vgas bench LEVEL`: benchmarks that print figures and never fail a build (DESIGN.md).
+// `vgas bench LEVEL`: benchmarks that print figures and never fail a build (docs/architecture.md).
 #include <optional>
 #include <string>
 #include <vector>

@@ -36,7 +36,7 @@ struct Row {
   long long events = 0, collisions = 0, pairs = 0;
 };
 
-// The paper's box (PHYSICS.md §1) with the given effects; `cycles` measured after `transient`.
+// The paper's box (docs/physics.md §1) with the given effects; `cycles` measured after `transient`.
 std::string scene_text(double layers, double width, bool gravity, bool rv, bool rotation, bool profiles, int cycles,
                        int transient, double r = 0.95) {
   std::string t = fmt::format("[box]\nwidth = {}\ngap = 0.015\n[grains]\nlayers = {}\n[piston]\nfrequency = 20\n", width, layers);

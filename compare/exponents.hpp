@@ -1,5 +1,5 @@
 #pragma once
-// Exponents theta(n) from a frequency scan at fixed n (PHYSICS.md §3): ln X = theta ln V + c over
+// Exponents theta(n) from a frequency scan at fixed n (docs/physics.md §3): ln X = theta ln V + c over
 // the frequencies, for X in {T_total, T_bed, N_c, dI, P}; "no power law" by the 0.25 rule.
 #include <map>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Figures through gnuplot (DESIGN.md): data files and a script beside every figure, so anyone can
+// Figures through gnuplot (docs/architecture.md): data files and a script beside every figure, so anyone can
 // restyle them; rendered to PNG (pngcairo) and SVG.
 #include <string>
 

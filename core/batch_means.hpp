@@ -1,5 +1,5 @@
 #pragma once
-// Time averages over whole cycles (PHYSICS.md §3). A solver records one total per cycle (e.g. lid
+// Time averages over whole cycles (docs/physics.md §3). A solver records one total per cycle (e.g. lid
 // impulse, time integral of E_kin); the error of a mean comes from the autocorrelation of the
 // cycles (core/correlated_error.hpp, issue 13); batch means remain for tests and summaries.
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// The collision maps of PHYSICS.md §2, written once for every level: smooth or rough disks,
+// The collision maps of docs/physics.md §2, written once for every level: smooth or rough disks,
 // disk-disk and disk-wall (infinite mass), with any normal restitution law. Velocities are
 // per-unit-mass changes (all disks have the same mass). `Rough` is a template parameter so that
 // smooth runs carry no spin arithmetic.
@@ -14,7 +14,7 @@ struct Motion {
   double spin;  // omega (rad/s); ignored for smooth disks
 };
 
-// Tangential parameters (PHYSICS.md §2, rough disks): r_t, q (I = q m a^2) and the radius a.
+// Tangential parameters (docs/physics.md §2, rough disks): r_t, q (I = q m a^2) and the radius a.
 struct RoughParams {
   double rt = -1.0, q = 0.5, radius = 0.001;
 };

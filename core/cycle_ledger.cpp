@@ -60,7 +60,7 @@ void CycleLedger::fill(Result& out, const LedgerBox& box, int batches) const {
   const auto& dt = duration_.values();
 
   // P = sum of lid impulses / (time L); N_c = lid hits / time; dI = impulse / hits (left out
-  // without hits); T_total; the piston's force per length (PHYSICS.md §3).
+  // without hits); T_total; the piston's force per length (docs/physics.md §3).
   for (const std::string& name : target_observables()) {
     const Estimate e = observable(name, box);
     if (e.known() || name != obs::lid_impulse) out.observables[name] = e;
@@ -76,7 +76,7 @@ void CycleLedger::fill(Result& out, const LedgerBox& box, int batches) const {
   out.power[power::piston] = rate(loss_piston_);
   out.power[power::dissipated] = dissipated;
 
-  // Balances (PHYSICS.md §3): F_piston = P + N m g / L and injected = dissipated, within errors
+  // Balances (docs/physics.md §3): F_piston = P + N m g / L and injected = dissipated, within errors
   // (statistical: the stored energy and momentum change little over the measured cycles).
   CycleSeries momentum_per_length, energy;
   for (std::size_t i = 0; i < n; ++i) {

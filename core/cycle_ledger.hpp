@@ -1,5 +1,5 @@
 #pragma once
-// The cycle ledger (PHYSICS.md §3), one for every level that counts wall collisions cycle by cycle
+// The cycle ledger (docs/physics.md §3), one for every level that counts wall collisions cycle by cycle
 // (particles, dsmc): per-cycle totals -> observables (P, N_c, dI, T_total, F_piston), power per
 // channel, the momentum and energy balances and the exact bookkeeping identities, with their
 // scales. Every total is over one whole cycle, in real-disk units (a level with weighted disks

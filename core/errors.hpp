@@ -1,5 +1,5 @@
 #pragma once
-// The two kinds of failure vgas reports (DESIGN.md, "Errors"):
+// The two kinds of failure vgas reports (docs/architecture.md, "Errors"):
 //  - InputError: bad input; names the file, the key and the allowed range; the CLI exits 2.
 //  - RuntimeFailure: a run that could not finish (no convergence, a broken invariant); exit 1.
 #include <stdexcept>

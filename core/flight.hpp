@@ -1,5 +1,5 @@
 #pragma once
-// Ballistic flight under gravity and its exact contacts with the piston and the lid (PHYSICS.md §1).
+// Ballistic flight under gravity and its exact contacts with the piston and the lid (docs/physics.md §1).
 // A disk's centre follows z(tau) = z + v tau - g tau^2 / 2; it touches a wall when its centre is at
 // d/2 from the wall's surface. Contacts are returned as absolute times; "none" is +infinity.
 //

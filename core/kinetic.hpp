@@ -1,5 +1,5 @@
 #pragma once
-// Small kinetic-theory pieces shared by the levels (PHYSICS.md §4), written once: the pair
+// Small kinetic-theory pieces shared by the levels (docs/physics.md §4), written once: the pair
 // correlation chi at contact, its cap for estimated densities, the Enskog equation of state and
 // the mean free path. Levels call these; none re-derives them.
 #include <algorithm>
@@ -39,7 +39,7 @@ inline double area_fraction_of(double number_density, double diameter) {
   return std::numbers::pi * number_density * diameter * diameter / 4.0;
 }
 
-// The Enskog equation of state for disks, p = n T Z with Z = 1 + (1 + e) nu chi(nu) (PHYSICS.md §4).
+// The Enskog equation of state for disks, p = n T Z with Z = 1 + (1 + e) nu chi(nu) (docs/physics.md §4).
 // `pressure_factor` is 1 + e: 2 for elastic disks; the continuum level passes an effective 1 + e(T).
 inline double enskog_compressibility(double nu, double pressure_factor) {
   return 1.0 + pressure_factor * nu * pair_correlation(nu);
@@ -48,7 +48,7 @@ inline double enskog_pressure(double n, double T, double nu, double pressure_fac
   return n * T * enskog_compressibility(nu, pressure_factor);
 }
 
-// The Enskog mean free path of disks, 1 / (sqrt(8) n d chi) (PHYSICS.md §4).
+// The Enskog mean free path of disks, 1 / (sqrt(8) n d chi) (docs/physics.md §4).
 inline double enskog_mean_free_path(double n, double diameter, double chi) {
   return 1.0 / (std::sqrt(8.0) * n * diameter * chi);
 }

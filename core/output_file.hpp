@@ -1,5 +1,5 @@
 #pragma once
-// Output files that can never be lost or half-written (DESIGN.md "Results and files", issue 14).
+// Output files that can never be lost or half-written (docs/architecture.md, "Results and files", issue 14).
 // The content goes to a fresh temporary file in the target's folder (a rename is atomic only
 // within one file system), is synced to disk, and only then renamed over the target; any failure
 // before the rename leaves the old file untouched and removes the temporary.

@@ -1,5 +1,5 @@
 #pragma once
-// Piston waveforms (PHYSICS.md §1): one file per waveform (core/piston_<name>.hpp), each carrying
+// Piston waveforms (docs/physics.md §1): one file per waveform (core/piston_<name>.hpp), each carrying
 // its scene key, position, velocity, acceleration, maximum speed and acceleration, the times where
 // its acceleration jumps (`next_switch`) and its phase convention (`lowest_phase`: the fraction of a
 // period after t = 0 at which the piston is lowest, phase 0 of every measurement). This is the one

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's piston (PHYSICS.md §1): two parabolas joined, so the velocity is a triangle wave and
+// The paper's piston (docs/physics.md §1): two parabolas joined, so the velocity is a triangle wave and
 // the acceleration is piecewise constant; its switches are what make the particle engine exact.
 #include <cmath>
 
@@ -8,7 +8,7 @@ namespace vgas {
 // Two parabolas joined: the piston velocity is a triangle wave, |a_p| = 16 A f^2, max|v_p| = 4 A f.
 struct ParabolicPiston {
   static constexpr const char* key = "parabolic";
-  // Phase convention (PHYSICS.md §1): phase 0 = piston lowest, here at t = 0 (mod the period).
+  // Phase convention (docs/physics.md §1): phase 0 = piston lowest, here at t = 0 (mod the period).
   static constexpr double lowest_phase = 0.0;
 
   double stroke = 0.025;    // A, peak to peak (m)

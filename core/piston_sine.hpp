@@ -1,5 +1,5 @@
 #pragma once
-// A sine piston, z_p = (A/2) sin(2 pi f t) (PHYSICS.md §1), for comparing with other codes.
+// A sine piston, z_p = (A/2) sin(2 pi f t) (docs/physics.md §1), for comparing with other codes.
 #include <cmath>
 #include <limits>
 #include <numbers>

@@ -1,5 +1,5 @@
 #pragma once
-// Least-squares power law ln X = theta ln V + c (PHYSICS.md §3, "Exponents"), with theta's standard
+// Least-squares power law ln X = theta ln V + c (docs/physics.md §3.7), with theta's standard
 // error and the paper's rule: no power law when |ln X_obs - ln X_fit| >= max_log_residual anywhere.
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Profiles on a fixed z grid (PHYSICS.md §3), accumulated from samples of disk states, with
+// Profiles on a fixed z grid (docs/physics.md §3), accumulated from samples of disk states, with
 // standard errors from batch means. Shared by the particle and DSMC levels.
 //
 // Usage: for each sampling instant, call add() once per disk with the weight (time) the sample
@@ -35,7 +35,7 @@ class ProfileAccumulator {
 
   // [0]: time average; then one set per phase bin. Fields n, T, T_x, T_z, u_z with stderr.
   std::vector<ProfileSet> result() const;
-  // T_bed = sum n T / sum n (PHYSICS.md §3), with its error from the correlated block series.
+  // T_bed = sum n T / sum n (docs/physics.md §3), with its error from the correlated block series.
   Estimate bed_temperature() const;
 
   int bins() const { return bins_; }
@@ -76,7 +76,7 @@ class ProfileAccumulator {
   std::vector<Set> sets_;
 };
 
-// Horizontal clustering (PHYSICS.md §3): the coefficient of variation of disk counts in `columns`
+// Horizontal clustering (docs/physics.md §3): the coefficient of variation of disk counts in `columns`
 // equal columns over x, divided by its value for independent uniform positions
 // (sqrt(columns / N)), so 1 means "as uniform as random" and >> 1 a cluster; and the fraction
 // of disks in the densest quarter of the columns (contiguous, periodic).

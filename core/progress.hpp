@@ -1,5 +1,5 @@
 #pragma once
-// Progress on stderr (DESIGN.md): a bar with rate and ETA on a terminal, plain periodic lines when
+// Progress on stderr (docs/architecture.md): a bar with rate and ETA on a terminal, plain periodic lines when
 // not a terminal, nothing when quiet. Thread-safe; a scan shares one Progress among its threads.
 #include <chrono>
 #include <mutex>

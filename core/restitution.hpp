@@ -1,5 +1,5 @@
 #pragma once
-// Normal restitution laws (PHYSICS.md §2): the concept and holder (core/restitution_law.hpp), one
+// Normal restitution laws (docs/physics.md §2): the concept and holder (core/restitution_law.hpp), one
 // file per law, and the list the levels compile for (core/restitution_laws.hpp).
 #include "core/restitution_law.hpp"
 #include "core/restitution_laws.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Constant normal restitution r (PHYSICS.md §2): the classical inelastic hard disk. Its Maxwellian
+// Constant normal restitution r (docs/physics.md §2): the classical inelastic hard disk. Its Maxwellian
 // averages are exact (eps = 1 - r^2, 1 + e_p = 1 + r), so no level tabulates anything for it.
 #include <array>
 #include <string>

@@ -1,9 +1,9 @@
 #pragma once
-// What a restitution law is (PHYSICS.md §2) and the value that holds any one of them.
+// What a restitution law is (docs/physics.md §2) and the value that holds any one of them.
 //
 // A law is a small value type in its own file (core/restitution_<name>.hpp) that carries what every
 // level needs from it: r(v); the impact speeds where r is not smooth (`kinks`, where quadratures
-// split); closed forms of the Maxwellian averages of PHYSICS.md §4 where they exist (hydro falls
+// split); closed forms of the Maxwellian averages of docs/physics.md §4 where they exist (hydro falls
 // back to GSL quadrature otherwise); its scene key and parameters; a one-line description.
 // The laws the levels compile for are listed once, in core/restitution_laws.hpp.
 //
@@ -58,7 +58,7 @@ class RestitutionLaw {
   std::string_view key() const { return model_->key(); }
   std::vector<double> kinks() const { return model_->kinks(); }  // m/s, where r(v) is not smooth
   bool constant() const { return model_->constant(); }
-  // Closed forms of the Maxwellian averages (PHYSICS.md §4), or nothing: then quadrature.
+  // Closed forms of the Maxwellian averages (docs/physics.md §4), or nothing: then quadrature.
   std::optional<double> rayleigh_inelasticity(double speed) const { return model_->inelasticity(speed); }
   std::optional<double> rayleigh_pressure_factor(double speed) const { return model_->pressure_factor(speed); }
   std::string describe() const { return model_->describe(); }

@@ -1,5 +1,5 @@
 #pragma once
-// The Result every level returns (DESIGN.md, "The one idea"): observables with standard errors,
+// The Result every level returns (docs/architecture.md, "The one idea"): observables with standard errors,
 // power balance, profiles, snapshots, time series, diagnostics and cost.
 #include <cmath>
 #include <limits>
@@ -21,7 +21,7 @@ struct Estimate {
   double relative_error() const { return stderr_ / std::abs(value); }
 };
 
-// Names of the common observables (PHYSICS.md §3). Levels fill what they can.
+// Names of the common observables (docs/physics.md §3). Levels fill what they can.
 namespace obs {
 inline constexpr const char* pressure = "P";              // N/m, on the lid
 inline constexpr const char* lid_rate = "N_c";            // lid collisions per second

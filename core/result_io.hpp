@@ -1,5 +1,5 @@
 #pragma once
-// Results on disk (DESIGN.md, "Results and files"; layout in docs/hdf5-layout.md):
+// Results on disk (docs/architecture.md, "Results and files"; layout in docs/hdf5-layout.md):
 // HDF5 (one Result per group; a file holds one run, a scan holds one group per point) and a JSON
 // summary for scripts. Files are written to a temporary beside the target, checked, synced and
 // renamed when complete (core/output_file.hpp): a failure leaves the old file untouched.

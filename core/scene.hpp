@@ -1,5 +1,5 @@
 #pragma once
-// A Scene: one physical setup and what to measure (DESIGN.md, "Scenes"). Every level takes the same
+// A Scene: one physical setup and what to measure (docs/architecture.md, "Scenes: simulate only what is asked for"). Every level takes the same
 // Scene. An absent optional section means the effect is off and costs nothing.
 #include <cstdint>
 #include <optional>
@@ -103,7 +103,7 @@ struct Scene {
   std::string source_text;  // the TOML text as read
   std::vector<std::string> overrides;  // the --set KEY=VALUE applied on top of it
 
-  // --- derived quantities (PHYSICS.md §1) ---
+  // --- derived quantities (docs/physics.md §1) ---
   int disk_count() const;            // N = round(n L / d)
   double bed_height() const;         // h0 = n d  [choice]
   double lid_gap() const;            // h, from the piston's highest position

@@ -1,5 +1,5 @@
 #pragma once
-// Reading a Scene from TOML (toml++) with validation, and describing it (DESIGN.md, "Scenes").
+// Reading a Scene from TOML (toml++) with validation, and describing it (docs/architecture.md, "Scenes: simulate only what is asked for").
 // Every rejection is an InputError naming the file, the line, the key and the allowed range.
 #include <nlohmann/json.hpp>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// The contract every level implements (DESIGN.md):
+// The contract every level implements (docs/architecture.md):
 //   Result <level>::solve(const Scene&, const RunControl&, Progress&);
 #include <functional>
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// The stopping rule every level applies, written once (DESIGN.md "Written once"):
+// The stopping rule every level applies, written once (docs/architecture.md, "Written once"):
 // - interrupted (the run ends flagged incomplete): the wall-time limit, RunControl::wall_time
 //   overriding the scene's run.wall_time, or a cancel through RunControl::cancelled;
 // - complete: after run.cycles measured cycles, or with run.rel_error once stderr(X) <= rel_error |X|

@@ -1,5 +1,5 @@
 #pragma once
-// What a DSMC run of the vibrated box measures (PHYSICS.md §3), in REAL-disk units: every simulated
+// What a DSMC run of the vibrated box measures (docs/physics.md §3), in REAL-disk units: every simulated
 // total is multiplied by the weight W = N / N_sim. Per-cycle totals go to core's CycleLedger (lid
 // rate, impulse, pressure, piston force, powers, T_total, the balances, as at the particle level); profiles,
 // snapshots, time series and clustering are kept only when the scene's [measure] lists them

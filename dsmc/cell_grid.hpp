@@ -1,10 +1,10 @@
 #pragma once
-// The collision cells of the DSMC level (PHYSICS.md §6): rows along z with arbitrary (graded) edges,
+// The collision cells of the DSMC level (docs/physics.md §6): rows along z with arbitrary (graded) edges,
 // each row split into `columns` equal columns over the periodic width (columns = 1: cells spanning
 // the full width). x is always periodic; z is periodic only for the homogeneous test box.
 //
 // Each cell knows its "reach": the cells that can hold the partner of a disk in it, i.e. every cell
-// within one diameter (the Enskog partner sits at distance d, PHYSICS.md §6). The majorants of the
+// within one diameter (the Enskog partner sits at distance d, docs/physics.md §6). The majorants of the
 // collision rate are maxima over the reach.
 //
 // Each row also knows its partner bands: the rows in reach as height intervals in unwrapped

@@ -1,5 +1,5 @@
 #pragma once
-// Where the cell rows go (PHYSICS.md §6, "Cell size <~ l/3 of the local mean free path where the gas
+// Where the cell rows go (docs/physics.md §6.3, "Cell size <~ l/3 of the local mean free path where the gas
 // is dense, >= 20 simulated disks per occupied cell"): a fine histogram of the time-averaged density
 // and kinetic energy over z, and the planner that turns it into graded row edges. The grid is
 // rebuilt from it as the profile settles (every cycle early in the transient, then now and then).

@@ -1,5 +1,5 @@
 #pragma once
-// Sorting the disks by cell each step (PHYSICS.md §6: collision partners are drawn per cell): a
+// Sorting the disks by cell each step (docs/physics.md §6: collision partners are drawn per cell): a
 // counting sort into a second set of arrays, then a swap, so that the disks of a cell are contiguous
 // and the collision loop reads memory in order. Allocates only when the disk or cell count grows.
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
 // The unit vector at the angle 2 pi (b + 1/2) / 2^32 of 32 random bits b, branch-free and without a
-// rejection loop or a division (the collision loop's direction s, PHYSICS.md §6): a table of 256
+// rejection loop or a division (the collision loop's direction s, docs/physics.md §6): a table of 256
 // directions at the centres of equal arcs, rotated by the remaining angle |delta| <= pi/256 whose
 // cosine and sine come from their Taylor series (truncation below 1e-19, far below rounding).
 #include <array>

@@ -1,5 +1,5 @@
 #pragma once
-// The Enskog DSMC collision step (PHYSICS.md §6; Montanero & Santos, PRE 54, 438, 1996; Frezzotti,
+// The Enskog DSMC collision step (docs/physics.md §6; Montanero & Santos, PRE 54, 438, 1996; Frezzotti,
 // Phys. Fluids 9, 1329, 1997). A disk i in cell c collides with a partner at x_i + d s at the rate
 //   1/2 d chi(nu at x_i + d s / 2) n(x_i + d s) Theta(G) G ds,  G = (v_i - v_j).s,
 // j uniform in the partner's cell, n the REAL number density (weight * simulated count / area).

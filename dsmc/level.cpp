@@ -82,7 +82,7 @@ std::vector<Knob> knobs(const Scene& s) {
       // h = period/25 ... period/400 (tests/physics/dsmc_time_step_order.cpp, docs/accuracy.md).
       ladder("dsmc.dt_per_collision", settings(s).dt_per_collision, {4.0, 2.0, 0.5}, false, KnobKind::discretisation, 1e-3, 10,
              false, 1.5),
-      // The step is also at most a period / dsmc.steps_per_period (PHYSICS.md §6: <= tau / 200).
+      // The step is also at most a period / dsmc.steps_per_period (docs/physics.md §6: <= tau / 200).
       ladder("dsmc.steps_per_period", settings(s).steps_per_period, {0.25, 0.5, 2.0}, true, KnobKind::discretisation, 10, 1e7, true),
       ladder("run.cycles", cycles, {0.25, 0.5, 2.0}, true, KnobKind::statistical, s.run.batches, 1e6, true),
       ladder("run.transient", transient, {0.0, 0.4, 2.0}, true, KnobKind::transient, 0, 1e6, true)};

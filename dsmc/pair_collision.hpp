@@ -1,5 +1,5 @@
 #pragma once
-// The binary collision maps of PHYSICS.md §2 (core/collision_maps.hpp) at the DSMC collision step's
+// The binary collision maps of docs/physics.md §2 (core/collision_maps.hpp) at the DSMC collision step's
 // call site, which draws the partner j at x_i + d s (s a unit vector) with G = (v_i - v_j).s > 0 the
 // approaching normal speed: in core's convention n = (x_i - x_j)/d = -s and g_n = -G.
 // Each map returns the kinetic energy lost (J, per simulated pair).
@@ -19,7 +19,7 @@ inline double collide_smooth(const Law& law, double mass, double sx, double sz, 
   return 0.25 * mass * (1.0 - r * r) * G * G;
 }
 
-// Rough disks (PHYSICS.md §2, "Rough disks"), spins w_i, w_j; `rough` holds r_t, q and the radius.
+// Rough disks (docs/physics.md §2.5), spins w_i, w_j; `rough` holds r_t, q and the radius.
 template <class Law>
 inline double collide_rough(const Law& law, const RoughParams& rough, double mass, double sx, double sz, double G,
                             double& vxi, double& vzi, double& wi, double& vxj, double& vzj, double& wj) {

@@ -1,5 +1,5 @@
 #pragma once
-// The simulated disks as a structure of arrays (PHYSICS.md §6): positions (x, z), velocities and,
+// The simulated disks as a structure of arrays (docs/physics.md §6): positions (x, z), velocities and,
 // only when the scene has rotation, the spin. Each simulated disk stands for `weight` real disks.
 #include <cstddef>
 #include <vector>

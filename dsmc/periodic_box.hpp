@@ -1,6 +1,6 @@
 #pragma once
 // A homogeneous DSMC gas in a doubly periodic box (no walls, no gravity): the test bed for the
-// collision step (homogeneous cooling, PHYSICS.md §6 "Checks") and the DSMC benchmark case that is
+// collision step (homogeneous cooling, docs/physics.md §7) and the DSMC benchmark case that is
 // comparable with other codes. The same cells, sort and Enskog collision step as the vibrated box.
 #include <cstdint>
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// The random numbers of one DSMC run (DESIGN.md, "Randomness"): one std::mt19937_64 stream seeded
+// The random numbers of one DSMC run (docs/architecture.md, "Conventions"): one std::mt19937_64 stream seeded
 // from the scene's seed, so the same seed gives the same run. Thin helpers turn its 64-bit words
 // into the few variates the method needs without the overhead of <random>'s distributions.
 #include <cstdint>

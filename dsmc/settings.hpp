@@ -1,5 +1,5 @@
 #pragma once
-// The [dsmc] section of a scene: the DSMC level's accuracy knobs (PHYSICS.md §6, docs/dsmc.md).
+// The [dsmc] section of a scene: the DSMC level's accuracy knobs (docs/physics.md §6, docs/dsmc.md).
 // Read and range-checked in dsmc/settings.cpp, declared through the level's descriptor (dsmc/level.cpp).
 #include "core/scene.hpp"
 #include "core/scene_section.hpp"

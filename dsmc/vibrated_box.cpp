@@ -16,7 +16,7 @@ namespace vgas::dsmc {
 namespace {
 
 // At most this many times steps_per_period steps per cycle: a gas collapsing to T -> 0 onto a wall
-// (point disks have no hard core, PHYSICS.md §6) drives the Enskog collision frequency up without
+// (point disks have no hard core, docs/physics.md §6) drives the Enskog collision frequency up without
 // bound; beyond the cap the run goes on with a message instead of stalling [choice].
 constexpr int max_steps_factor = 100;
 constexpr int rebuild_every_cycle_until = 10;  // cycles; then every `rebuild_interval` cycles
@@ -112,7 +112,7 @@ void VibratedBox::plan_grid() {
 }
 
 int VibratedBox::steps_for(double time, double rate) {
-  // Time step (PHYSICS.md §6): <= dt_per_collision x the shortest local collision time and
+  // Time step (docs/physics.md §6): <= dt_per_collision x the shortest local collision time and
   // <= period / steps_per_period.
   double k = std::ceil(time / period_ * settings_.steps_per_period - 1e-9);
   if (rate > 0) k = std::max(k, std::ceil(time * rate / settings_.dt_per_collision));
@@ -379,7 +379,7 @@ void VibratedBox::finish(Result& out) {
     out.messages["time_step"] = fmt::format("steps per cycle capped at {} x steps_per_period {} times: dt exceeded "
                                             "dsmc.dt_per_collision x the shortest local collision time (a collapsing, "
                                             "overpacked layer?)", max_steps_factor, steps_cap_hits_);
-  // Invariant (DESIGN.md): nobody outside the box.
+  // Invariant (docs/architecture.md, "Errors"): nobody outside the box.
   const double low = streamer_.lowest_centre(t_) - 1e-9 * diameter_, high = streamer_.highest_centre() + 1e-9 * diameter_;
   for (std::size_t i = 0; i < p_.size(); ++i)
     if (p_.z[i] < low || p_.z[i] > high || p_.x[i] < 0 || p_.x[i] >= width_)

@@ -1,5 +1,5 @@
 #pragma once
-// The DSMC simulation of the vibrated box (PHYSICS.md §6): simulated disks of weight W = N / N_sim
+// The DSMC simulation of the vibrated box (docs/physics.md §6): simulated disks of weight W = N / N_sim
 // between the piston and the lid, periodic in x. One time step = exact streaming with wall bounces
 // (WallStreamer), a counting sort into cells (CellSorter), the Enskog collision step
 // (EnskogCollider), then the measurements. The grid is re-planned from the time-averaged profile

@@ -1,5 +1,5 @@
 #pragma once
-// A disk bouncing off the piston or the lid (PHYSICS.md §2, "Wall"): core's collide_wall
+// A disk bouncing off the piston or the lid (docs/physics.md §2.4): core's collide_wall
 // (v_n' = u - r(|v_n - u|)(v_n - u); for rough disks the wall version of the rough map) with the
 // impulse, work and loss DSMC's tallies need. The wall normal n points from the wall into the gas:
 // +z for the piston, -z for the lid.

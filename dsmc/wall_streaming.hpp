@@ -1,5 +1,5 @@
 #pragma once
-// The streaming step of the vibrated box (PHYSICS.md §6, "Streaming"): every disk flies exactly
+// The streaming step of the vibrated box (docs/physics.md §6.2): every disk flies exactly
 // (ballistic under gravity, straight without it) for one time step and bounces off the piston and
 // the lid, possibly several times, at the exact contact times given by core's intersection code
 // (next_piston_contact, next_lid_contact). Disks far from both walls over the whole step take a

@@ -17,7 +17,7 @@ struct WallPower {
 
 // A wall of the steady model, seen from the gas at its edge node (density n, temperature T):
 //   power_into_gas(n, T)  the energy flux into the gas at the wall's face: the boundary term of the
-//                         edge's energy row (PHYSICS.md §4, "Wall fluxes");
+//                         edge's energy row (docs/physics.md §4.5);
 //   power_split(n, T)     the same as work and loss, for the budget;
 //   fixed_temperature()   a temperature when the wall imposes it: the wall then owns the edge's
 //                         energy row (T = T_w, algebraic in the pseudo-transient DAE) and its face
@@ -30,7 +30,7 @@ concept SteadyWall = requires(const W& w, double n, double T) {
 };
 
 // A wall that can close the box from above also gives the lid observable: the mean impulse per
-// collision Delta I of a gas at T (disk mass m) on it (PHYSICS.md §4, "lid observables").
+// collision Delta I of a gas at T (disk mass m) on it (docs/physics.md §4.5).
 template <class W>
 concept SteadyLid = SteadyWall<W> && requires(const W& w, double T, double m) {
   { w.mean_impulse(T, m) } -> std::same_as<double>;

@@ -1,5 +1,5 @@
 #pragma once
-// Constitutive relations of a 2D gas of inelastic disks (PHYSICS.md §4): Garzó–Dufty (1999) at
+// Constitutive relations of a 2D gas of inelastic disks (docs/physics.md §4): Garzó–Dufty (1999) at
 // d = 2 with the Sonine a2 dropped (or kept in the cooling rate when [hydro] sonine = true), the
 // Enskog chi of core/kinetic.hpp (Henderson, diverging at random close packing), and r(v) through
 // e -> e_eff(T) and, in the pressure, (1 + e) -> 1 + e_p(T).
@@ -24,7 +24,7 @@ struct GarzoDuftyStar {
   double mu_ratio;     // mu / (T kappa0 / n)
 };
 GarzoDuftyStar garzo_dufty_2d(double nu, double chi, double e);
-// van Noije & Ernst's 2D Sonine coefficient (PHYSICS.md §6).
+// van Noije & Ernst's 2D Sonine coefficient (docs/physics.md §6).
 double sonine_a2_2d(double e);
 
 class GranularGas {
@@ -42,7 +42,7 @@ class GranularGas {
   double number_density(double p, double T) const;
   LocalTransport transport(double n, double T) const;
   // eta + gamma (shear plus bulk viscosity, kg/s), the coefficient of the 1D normal viscous stress
-  // in 2D (PHYSICS.md §4, "viscosity"; cycle-resolved model only), from a transport() at (n, T).
+  // in 2D (docs/physics.md §4.4; cycle-resolved model only), from a transport() at (n, T).
   double normal_viscosity(const LocalTransport& at, double T) const;
   // Local mean free path l = 1 / (sqrt(8) n d chi).
   double mean_free_path(double n) const;

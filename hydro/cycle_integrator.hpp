@@ -1,5 +1,5 @@
 #pragma once
-// Time integration of the cycle-resolved model (PHYSICS.md §5b) by CVODES: BDF with a banded
+// Time integration of the cycle-resolved model (docs/physics.md §5b) by CVODES: BDF with a banded
 // difference-quotient Jacobian (stiff conduction and viscosity in dense cells), the time averages
 // as error-controlled quadratures, and root functions for the walls' switches: a wall in contact
 // lets go where its reaction would pull, a free edge meets its wall where the gap closes. The

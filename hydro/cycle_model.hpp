@@ -1,5 +1,5 @@
 #pragma once
-// The cycle-resolved continuum problem (PHYSICS.md §5b) as a semi-discrete ODE system, apart from
+// The cycle-resolved continuum problem (docs/physics.md §5b) as a semi-discrete ODE system, apart from
 // any integrator (the steady model's habit: physics in a residual, the solver elsewhere).
 //
 // Lagrangian mass coordinate, compatible staggered scheme: nodes i = 0..K carry z_i and u_i (mass
@@ -32,7 +32,7 @@ struct WallContact {
 };
 
 // von Neumann–Richtmyer artificial viscosity, in compressions only: Q = m n (c2 du^2 + c1 c |du|)
-// with du < 0 the velocity jump across a cell and c = sqrt(2 p / (m n)) (PHYSICS.md §5b).
+// with du < 0 the velocity jump across a cell and c = sqrt(2 p / (m n)) (docs/physics.md §5b).
 struct ArtificialViscosity {
   double quadratic = 1.0;
   double linear = 0.2;

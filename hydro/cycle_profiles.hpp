@@ -1,5 +1,5 @@
 #pragma once
-// Profiles of the cycle-resolved model on the common z grid (PHYSICS.md §3), time-averaged and per
+// Profiles of the cycle-resolved model on the common z grid (docs/physics.md §3), time-averaged and per
 // bin of the piston phase, from states sampled at regular times over the periodic cycle. Each
 // Lagrangian cell spreads its disks uniformly over [z_j, z_{j+1}], so a bin's n is exact for the
 // discrete state; T is the thermal (local-mean-velocity) temperature, n-weighted; u_z is the

@@ -1,5 +1,5 @@
 #pragma once
-// The cycle-resolved continuum model's driver (PHYSICS.md §5b): from a starting state (the steady
+// The cycle-resolved continuum model's driver (docs/physics.md §5b): from a starting state (the steady
 // solution's heights and temperatures, interpolated onto the model's mass grid), the periodic state of the one-cycle
 // map, then one more cycle sampled for the time averages, the phase-resolved profiles and z_cm.
 #include <chrono>

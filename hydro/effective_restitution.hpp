@@ -1,5 +1,5 @@
 #pragma once
-// r(v) averaged over a Maxwellian (PHYSICS.md §4):
+// r(v) averaged over a Maxwellian (docs/physics.md §4):
 //   eps(T)      = 1 - e_eff^2 = 1/2 int_0^inf x^3 e^{-x^2/2} (1 - r(s x)^2) dx
 //   1 + e_p(T)  = sqrt(2/pi) int_0^inf x^2 e^{-x^2/2} (1 + r(s x)) dx
 // with s the speed scale of the impacts: s^2 = 2T/m for disk pairs (relative speed, Rayleigh with
@@ -21,7 +21,7 @@ enum class ImpactScale { pair, wall };  // s^2 = 2T/m or T/m
 // Direct quadrature (no table), for tests and for building the table. `speed` is s (m/s).
 double rayleigh_inelasticity(const RestitutionLaw& law, double speed, double rel_tol = 1e-11);    // eps
 double rayleigh_pressure_factor(const RestitutionLaw& law, double speed, double rel_tol = 1e-11);  // 1 + e_p
-// The viscoelastic limit eps ~ 2.2432 (1 - r0) (s/v0)^(1/5) (s << v0), PHYSICS.md §4.
+// The viscoelastic limit eps ~ 2.2432 (1 - r0) (s/v0)^(1/5) (s << v0), docs/physics.md §4.
 double viscoelastic_inelasticity(const VelocityDependentRestitution& law, double speed);
 
 // eps and 1 + e_p tabulated in ln(s^2) for one law that depends on v: shared by the disk pairs (s^2 = 2T/m)

@@ -1,5 +1,5 @@
 #pragma once
-// The steady continuum problem in the mass coordinate (PHYSICS.md §5), as a residual apart from any
+// The steady continuum problem in the mass coordinate (docs/physics.md §5), as a residual apart from any
 // solver (Cantera's `eval(x, r, rdt)` habit): the same residual serves Newton (KINSOL) and, with a
 // time-derivative term on the energy rows, pseudo-transient continuation (IDA).
 //

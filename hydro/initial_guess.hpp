@@ -1,5 +1,5 @@
 #pragma once
-// Initial states for Newton (PHYSICS.md §5): the dilute isothermal guess, whose temperature closes
+// Initial states for Newton (docs/physics.md §5): the dilute isothermal guess, whose temperature closes
 // the global energy budget <Pi>(nbar, T) = D(nbar, T) + zeta(nbar, T) T M_total at the mean density,
 // with the exact isothermal (barometric) profile for that T; or the profile of a previous Result
 // (continuation in a scan), mapped onto this grid in the normalised mass coordinate.

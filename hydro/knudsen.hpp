@@ -1,5 +1,5 @@
 #pragma once
-// Local Knudsen number (PHYSICS.md §4): Kn = l / min(T/|T'|, n/|n'|, T/(m g)), l = 1/(sqrt(8) n d chi).
+// Local Knudsen number (docs/physics.md §4): Kn = l / min(T/|T'|, n/|n'|, T/(m g)), l = 1/(sqrt(8) n d chi).
 // Hydrodynamics is not valid where Kn > 0.1; the solver reports where that happens.
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// The lid at rest (PHYSICS.md §4, "Wall fluxes"): loss D = (m/2) int_0^inf w^3 f(w)(1 - r(w)^2) dw
+// The lid at rest (docs/physics.md §4.5): loss D = (m/2) int_0^inf w^3 f(w)(1 - r(w)^2) dw
 // = n T sqrt(T/(2 pi m)) eps_wall(T), and the mean impulse per collision
 // Delta I = m sigma sqrt(pi/2) (1 + e_p,wall(T)). The cycle-resolved model uses it for both walls,
 // each in its own frame (hydro/cycle_model.hpp).

@@ -1,5 +1,5 @@
 #pragma once
-// A smooth function of the temperature tabulated in ln T (PHYSICS.md §4: "tabulate in ln T for
+// A smooth function of the temperature tabulated in ln T (docs/physics.md §4: "tabulate in ln T for
 // speed"): cubic spline through values computed once by quadrature. Queries outside the table are
 // clamped to its ends and counted, so a wild Newton iterate cannot produce NaN.
 #include <cstddef>

@@ -1,5 +1,5 @@
 #pragma once
-// The last rung of the solver ladder (PHYSICS.md §5, "continue in V or N from a dilute isothermal
+// The last rung of the solver ladder (docs/physics.md §5, "continue in V or N from a dilute isothermal
 // guess"): continuation in the number of disks. Start from a fraction of N, where the bed is dilute
 // and Newton converges from the isothermal guess, and step N up to the scene's value, each step
 // starting from the last solution on the same normalised mass grid; halve the step on failure.

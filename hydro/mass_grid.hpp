@@ -1,5 +1,5 @@
 #pragma once
-// The grid in the normalised mass coordinate s = M / M_total in [0, 1] (PHYSICS.md §5). Graded
+// The grid in the normalised mass coordinate s = M / M_total in [0, 1] (docs/physics.md §5). Graded
 // symmetrically towards both walls (the hot dilute layer at the piston, the cold dense layer under
 // the lid) by a tanh map whose largest-to-smallest cell ratio is `grading` (1 = uniform).
 #include <vector>

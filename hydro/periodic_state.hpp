@@ -1,5 +1,5 @@
 #pragma once
-// The periodic state of the cycle-resolved model (PHYSICS.md §5b): the fixed point S = Phi(S) of
+// The periodic state of the cycle-resolved model (docs/physics.md §5b): the fixed point S = Phi(S) of
 // the one-cycle map at piston phase 0. Plain cycles first: dissipation makes the map strongly
 // contracting (measured ~0.1 per cycle at n = 2, 20 Hz; docs/hydro.md). Where it contracts slowly
 // (ratio of successive residuals above 1/2) KINSOL's Anderson-accelerated fixed point takes over

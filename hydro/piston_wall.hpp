@@ -1,6 +1,5 @@
 #pragma once
-// The vibrating bottom wall of the steady model, time averaged over the drive (PHYSICS.md §4, "Wall
-// fluxes"). The gas at the wall is a Maxwellian of density n_w and temperature T_w [choice: the
+// The vibrating bottom wall of the steady model, time averaged over the drive (docs/physics.md §4.5). The gas at the wall is a Maxwellian of density n_w and temperature T_w [choice: the
 // contact value chi n_w is not used]; the wall's restitution law is the scene's wall_law().
 #include <optional>
 
@@ -16,7 +15,7 @@ namespace vgas::hydro {
 // Per unit density (n_w = 1): the piston's cycle-averaged work on the gas and its inelastic loss,
 //   work = (m/2) int_0^inf 2 w^2 (1 + r(w)) A1(w) dw,  loss = (m/2) int_0^inf w^3 (1 - r(w)^2) A0(w) dw,
 // with A_k(w) = < u^k f(u - w) > over the piston velocity u (triangle wave: uniform on [-V, V];
-// sine wave: arcsine on [-V, V]). <Pi> = work - loss is PHYSICS.md's (1/2V) int Pi(u) du.
+// sine wave: arcsine on [-V, V]). <Pi> = work - loss is the (1/2V) int Pi(u) du of docs/physics.md §4.5.
 struct PistonPowerPerDensity {
   double work = 0, loss = 0;
   double net() const { return work - loss; }

@@ -1,6 +1,6 @@
 #pragma once
-// Adaptive GSL quadrature behind one throwing helper (DESIGN.md, "SUNDIALS examples" habit applied
-// to GSL): the r(v) averages and wall fluxes of PHYSICS.md §4 are all one-dimensional integrals of
+// Adaptive GSL quadrature behind one throwing helper (docs/architecture.md, "Examples to learn from": the "SUNDIALS examples" habit applied
+// to GSL): the r(v) averages and wall fluxes of docs/physics.md §4 are all one-dimensional integrals of
 // smooth pieces, split by the caller at the kinks (v0, the piston speed V).
 #include <functional>
 #include <vector>

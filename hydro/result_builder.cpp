@@ -75,7 +75,7 @@ Result build_result(const Scene& scene, const HydroModel& model, const std::vect
   const double L = scene.box.width, m = gas.mass();
   const int K = model.nodes() - 1;
 
-  // --- observables (PHYSICS.md §4, "lid observables at the continuum level") ---
+  // --- observables (docs/physics.md §5.4) ---
   const double P = f.p_lid;
   const double impulse = model.top().mean_impulse(f.T[K], m);
   double T_bed = 0;

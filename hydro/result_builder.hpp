@@ -1,5 +1,5 @@
 #pragma once
-// From a steady continuum solution to the Result every level returns (PHYSICS.md §3–4):
+// From a steady continuum solution to the Result every level returns (docs/physics.md §3–4):
 // observables with stderr 0 (deterministic), the power budget per channel, profiles on the scene's
 // z bins when [measure] asks for them, and the solver's diagnostics.
 #include "core/result.hpp"

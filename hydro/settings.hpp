@@ -1,5 +1,5 @@
 #pragma once
-// The [hydro] section of a scene: the continuum level's knobs (PHYSICS.md §5, §5b; docs/hydro.md).
+// The [hydro] section of a scene: the continuum level's knobs (docs/physics.md §5, §5b; docs/hydro.md).
 // Read and range-checked in hydro/settings.cpp, declared through the level's descriptor (hydro/level.cpp).
 #include "core/scene.hpp"
 #include "core/scene_section.hpp"

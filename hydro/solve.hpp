@@ -1,5 +1,5 @@
 #pragma once
-// The hydro level's entry point (DESIGN.md, "The one idea").
+// The hydro level's entry point (docs/architecture.md, "The one idea").
 #include "core/solver.hpp"
 
 namespace vgas::hydro {

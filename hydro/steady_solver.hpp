@@ -1,5 +1,5 @@
 #pragma once
-// The steady solver (PHYSICS.md §5; Cantera's fallback ladder): Newton with a banded
+// The steady solver (docs/physics.md §5; Cantera's fallback ladder): Newton with a banded
 // difference-quotient Jacobian (KINSOL), full steps first, then with line search; when Newton
 // fails, pseudo-transient continuation of the energy equation, dT/dt = -(dq/dM + zeta T),
 // integrated by IDA (the z and p rows stay algebraic), with Newton again after each stage of

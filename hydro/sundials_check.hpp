@@ -1,5 +1,5 @@
 #pragma once
-// One throwing helper around every SUNDIALS call (DESIGN.md, "SUNDIALS examples"): a negative flag
+// One throwing helper around every SUNDIALS call (docs/architecture.md, "Examples to learn from"): a negative flag
 // or a null handle becomes a RuntimeFailure naming the call, instead of flag checks everywhere.
 #include <string>
 

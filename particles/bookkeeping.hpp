@@ -1,5 +1,5 @@
 #pragma once
-// The engine's energy and momentum bookkeeping (PHYSICS.md §3): the totals of the current cycle
+// The engine's energy and momentum bookkeeping (docs/physics.md §3): the totals of the current cycle
 // (filled by the collision handlers), the running translational kinetic energy and sum of v_z
 // (integrated exactly between collisions by Engine<E>::advance_sums, which knows the flight), the
 // stored energy and momentum at the start of the cycle, and the ledger of measured cycles.

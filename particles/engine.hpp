@@ -1,5 +1,5 @@
 #pragma once
-// The event-driven hard-disk engine (PHYSICS.md §1-3; design in docs/particles.md).
+// The event-driven hard-disk engine (docs/physics.md §1-3; design in docs/particles.md).
 //
 // One template instantiation per combination of effects (flight policy, smooth/rough, TC on/off,
 // disk and wall restitution laws), chosen once per run in engine_dispatch.cpp: the hot loop never
@@ -568,7 +568,7 @@ void Engine<E>::collide_with(int i, const Wall& wall) {
 template <class E>
 void Engine<E>::advance_sums(double t) {
   // Between collisions every v_z falls at rate g, so E_kin(t) is a quadratic in t; integrate it
-  // exactly (T_total is a uniform time average, PHYSICS.md §3).
+  // exactly (T_total is a uniform time average, docs/physics.md §3).
   const double dt = t - book_.sums_t;
   if (dt <= 0) return;
   if constexpr (Flight::has_gravity) {

@@ -1,7 +1,7 @@
 #pragma once
-// How a disk moves between events (PHYSICS.md §1): a straight line, or an exact parabola under
+// How a disk moves between events (docs/physics.md §1): a straight line, or an exact parabola under
 // gravity. The engine is instantiated once per policy, so a scene without [gravity] never
-// evaluates a gravity term (DESIGN.md, "simulate only what is asked for").
+// evaluates a gravity term (docs/architecture.md, "Scenes: simulate only what is asked for").
 //
 // Relative motion of two disks is a straight line in both cases (the same g acts on both), so
 // pair contacts never depend on the policy; only heights, vertical speeds and row crossings do.

@@ -1,6 +1,6 @@
 #pragma once
 // The lid at rest as the particle engine sees it: when a disk in free flight meets it, what a
-// contact does to the disk, and what the cycle's totals record (the lid observables, PHYSICS.md §3).
+// contact does to the disk, and what the cycle's totals record (the lid observables, docs/physics.md §3).
 // Held by value in the engine and called through its type: no virtual call in the hot loop.
 #include <limits>
 

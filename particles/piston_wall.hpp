@@ -1,5 +1,5 @@
 #pragma once
-// The piston as the particle engine sees it (PHYSICS.md §1-2): where and how fast it moves, when a
+// The piston as the particle engine sees it (docs/physics.md §1-2): where and how fast it moves, when a
 // disk in free flight meets it, what a contact does to the disk, and what the cycle's totals record.
 // Held by value in the engine and called through its type: no virtual call in the hot loop.
 #include <algorithm>

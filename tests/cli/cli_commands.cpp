@@ -1,4 +1,4 @@
-// The `vgas` command line (DESIGN.md "Errors"): exit 0 on success, 2 on bad input with a message
+// The `vgas` command line (docs/architecture.md, "Errors"): exit 0 on success, 2 on bad input with a message
 // naming the key. Runs the built executable (VGAS_EXE) from the repository root.
 #include <catch2/catch.hpp>
 

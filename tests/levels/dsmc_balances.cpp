@@ -30,7 +30,7 @@ void check_balances(const Result& r) {
   INFO("momentum imbalance " << dg.at("momentum_imbalance") << " +- " << dg.at("momentum_imbalance_stderr")
                              << ", energy imbalance " << dg.at("energy_imbalance") << " +- "
                              << dg.at("energy_imbalance_stderr"));
-  // Statistical balances (PHYSICS.md §3): F_piston = P + N m g / L, injected = dissipated. The
+  // Statistical balances (docs/physics.md §3): F_piston = P + N m g / L, injected = dissipated. The
   // stored energy and momentum change between the first and the last measured cycle enter at 1/cycles.
   CHECK(std::abs(dg.at("momentum_imbalance")) < 4 * dg.at("momentum_imbalance_stderr") + 1e-3 * r.get(obs::piston_force).value);
   CHECK(std::abs(dg.at("energy_imbalance")) < 4 * dg.at("energy_imbalance_stderr") + 1e-3 * r.power.at(power::injected).value);

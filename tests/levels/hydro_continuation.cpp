@@ -1,4 +1,4 @@
-// The scan contract (DESIGN.md; compare/scan.cpp): a point solved from its neighbour's Result
+// The scan contract (docs/architecture.md, "Results and files"; compare/scan.cpp): a point solved from its neighbour's Result
 // (RunControl::previous) is the same solution as one solved from scratch, with fewer iterations,
 // whether or not the neighbour carries profiles.
 #include <catch2/catch.hpp>

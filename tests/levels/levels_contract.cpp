@@ -1,5 +1,5 @@
 // One test body run against every level (OpenMM style): the common observables exist, are
-// physical, and obey the balance laws of PHYSICS.md §3 within each level's own error.
+// physical, and obey the balance laws of docs/physics.md §3 within each level's own error.
 #include <catch2/catch.hpp>
 
 #include <cmath>

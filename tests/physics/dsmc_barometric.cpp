@@ -1,4 +1,4 @@
-// Elastic disks under gravity over a piston at rest (PHYSICS.md §3 "Exact checks", §6 "Checks"):
+// Elastic disks under gravity over a piston at rest (docs/physics.md §7):
 // equilibrium, with the Enskog barometric profile dp/dz = -m g n, p = n T (1 + 2 nu chi), a uniform
 // temperature shared equally by x and z, and Maxwellian velocities.
 #include <catch2/catch.hpp>

@@ -1,5 +1,5 @@
 // g = 0 and constant r: V is the only velocity scale, so P ~ V^2, T ~ V^2, N_c ~ V, dI ~ V
-// exactly (PHYSICS.md §3, "Exact checks"): a time rescaling of the whole run. The DSMC's cells and
+// exactly (docs/physics.md §7): a time rescaling of the whole run. The DSMC's cells and
 // time step follow the same rescaling (cell sizes from densities, dt from collision times and the
 // period), so its exponents must be the classical ones within the statistical errors.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// Homogeneous cooling of the Enskog DSMC gas (PHYSICS.md §6, "Checks").
+// Homogeneous cooling of the Enskog DSMC gas (docs/physics.md §7).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -15,7 +15,7 @@ using namespace vgas::dsmc;
 
 namespace {
 
-// van Noije & Ernst, 2D (PHYSICS.md §6).
+// van Noije & Ernst, 2D (docs/physics.md §6).
 double a2_van_noije_ernst(double r) {
   return 16.0 * (1.0 - r) * (1.0 - 2.0 * r * r) / (57.0 - 25.0 * r + 30.0 * r * r * (1.0 - r));
 }
@@ -120,7 +120,7 @@ TEST_CASE("homogeneous cooling, constant r: Haff's law and the van Noije-Ernst a
     CHECK(std::abs(slope / slope_theory - 1) < 0.01);
     CHECK(std::abs(slope - slope_theory) < 4 * slope_err + 1e-3 * slope_theory);
     // van Noije-Ernst is the first Sonine approximation: within about 0.006 of the exact a2 for
-    // r >= 0.6 (PHYSICS.md §6), plus 3 measured standard errors. (Measured: the DSMC a2 lies
+    // r >= 0.6 (docs/physics.md §6), plus 3 measured standard errors. (Measured: the DSMC a2 lies
     // 0.002 ... 0.008 below it, see docs/dsmc.md.)
     CHECK(std::abs(a2 - a2_theory) < 0.006 + 3 * a2_err);
     CHECK(a2_err < 0.002);
@@ -128,7 +128,7 @@ TEST_CASE("homogeneous cooling, constant r: Haff's law and the van Noije-Ernst a
 }
 
 namespace {
-// eps_eff(T) = 1/2 int_0^inf x^3 exp(-x^2/2) (1 - r(s x)^2) dx, s^2 = 2T/m (PHYSICS.md §4), by GSL.
+// eps_eff(T) = 1/2 int_0^inf x^3 exp(-x^2/2) (1 - r(s x)^2) dx, s^2 = 2T/m (docs/physics.md §4), by GSL.
 double effective_inelasticity(const VelocityDependentRestitution& law, double T_over_m) {
   struct P {
     VelocityDependentRestitution law;
@@ -149,7 +149,7 @@ double effective_inelasticity(const VelocityDependentRestitution& law, double T_
 }  // namespace
 
 TEST_CASE("homogeneous cooling, viscoelastic r(v): the T^(8/5) cooling law", "[dsmc][physics]") {
-  // All impacts far below v0: 1 - r = delta w^(1/5) with delta = (1 - r0) v0^(-1/5) (PHYSICS.md §6).
+  // All impacts far below v0: 1 - r = delta w^(1/5) with delta = (1 - r0) v0^(-1/5) (docs/physics.md §6).
   const VelocityDependentRestitution law{0.9, 100.0};
   const double d = 0.002, m = 3e-5;
   std::vector<double> ratios;

@@ -1,6 +1,6 @@
 // The order of the DSMC level's time-step error (issue 13, "Tests": refining a knob never increases
 // its discretisation error beyond noise and reaches the order the method has). The step is the
-// splitting of exact streaming (walls, gravity) and collisions (PHYSICS.md §6): first order for a
+// splitting of exact streaming (walls, gravity) and collisions (docs/physics.md §6): first order for a
 // Lie splitting in general, second order in the DSMC literature for transport coefficients. The
 // criterion, written before the ladder was run: the lid pressure's error P(h) - P(0) follows a
 // power law c h^p over h = period/25 ... period/400 (chi^2 within 3 standard deviations of its

@@ -1,4 +1,4 @@
-// Conservation in the steady continuum solution (PHYSICS.md §3, §5): mass exact, energy balance
+// Conservation in the steady continuum solution (docs/physics.md §3, §5): mass exact, energy balance
 // <Pi> = int Gamma dz + D to the solver's tolerance, injected = dissipated per box, and the
 // pressure linear in the mass coordinate with slope m g (momentum balance, piston force).
 #include <catch2/catch.hpp>
@@ -39,7 +39,7 @@ TEST_CASE("Mass, energy and momentum balance of the steady solution", "[hydro][p
     const double in = r.power.at("injected").value, out = r.power.at("dissipated").value;
     CHECK(in > 0);
     CHECK(std::abs(in - out) / in < 1e4 * tol);
-    // Piston force = lid pressure + weight per length (PHYSICS.md §3).
+    // Piston force = lid pressure + weight per length (docs/physics.md §3).
     const Scene& s = r.scene;
     CHECK(r.get("piston_force").value - r.get("P").value ==
           Approx(s.disk_count() * s.grains.mass * s.gravity_g() / s.box.width).epsilon(1e-12));

@@ -1,5 +1,5 @@
 // Elastic gas between two isothermal walls under gravity: the steady state is the Enskog barometric
-// profile dp/dz = -m g n with p = n T (1 + 2 nu chi) at uniform T (PHYSICS.md §3 "equilibrium"; §5).
+// profile dp/dz = -m g n with p = n T (1 + 2 nu chi) at uniform T (docs/physics.md §7; §5).
 // The reference is computed independently of the grid: z(M) = (1/(m g)) int_{p(M)}^{p(0)} dp / n(p),
 // with p_lid fixed by the lid height, by adaptive quadrature and bisection.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// Exact checks of the cycle-resolved continuum model (PHYSICS.md §5b), on the model and its
+// Exact checks of the cycle-resolved continuum model (docs/physics.md §5b), on the model and its
 // integrator directly: an elastic gas with the piston at rest relaxes to the Enskog barometric
 // profile (energy conserved); a homogeneous bed cools by Haff's law (constant r) and as t^(-5/3)
 // (the viscoelastic branch of r(v)).

@@ -1,4 +1,4 @@
-// The cycle-resolved continuum model's periodic state (PHYSICS.md §5b) through hydro::solve: the
+// The cycle-resolved continuum model's periodic state (docs/physics.md §5b) through hydro::solve: the
 // balance laws over the periodic cycle, the exact V^2 scaling without gravity and the similarity
 // under gravity, grid convergence of P, and the phase-resolved profiles (mass in every phase bin,
 // z_cm(phase)).
@@ -44,7 +44,7 @@ TEST_CASE("Cycle model: momentum and energy balance over the periodic cycle", "[
 }
 
 TEST_CASE("Cycle model: without gravity and with constant r, P scales exactly as V^2", "[hydro][physics]") {
-  // g = 0, constant r: time scales with 1/V and every force with V^2 (PHYSICS.md §3); theta_P = 2
+  // g = 0, constant r: time scales with 1/V and every force with V^2 (docs/physics.md §3); theta_P = 2
   // up to the periodic state's tolerance.
   auto P_at = [](double f) {
     const Result r = run({"gravity.g=0", "restitution.law=constant", "restitution.r=0.9", "hydro.cells=60",

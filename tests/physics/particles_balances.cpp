@@ -1,4 +1,4 @@
-// Momentum and energy balances in steady vibrated runs with gravity (PHYSICS.md §3): the mean
+// Momentum and energy balances in steady vibrated runs with gravity (docs/physics.md §3): the mean
 // piston force per length equals P + N m g / L, and the power injected by the piston equals the
 // power dissipated, within the runs' standard errors. Also the exact bookkeeping identities.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// Homogeneous cooling (PHYSICS.md §3 and §6): no gravity, piston at rest, elastic walls, disks
+// Homogeneous cooling (docs/physics.md §3 and §6): no gravity, piston at rest, elastic walls, disks
 // spread over the box. Constant r: Haff's law T = T0 / (1 + t / t_H)^2 with t_H = 2 / zeta0(T0),
 // zeta0 = sqrt(pi) (1 - r^2) chi n d sqrt(T/m) (1 + 3 a2 / 16). Viscoelastic branch of r(v):
 // T = T0 (1 + (3/5) B T0^(3/5) t)^(-5/3), B = 4.261 delta n d chi m^(-3/5); the whole expression

@@ -1,4 +1,4 @@
-// r = 1 everywhere, piston at rest, with gravity (PHYSICS.md §3, "Exact checks"): energy conserved
+// r = 1 everywhere, piston at rest, with gravity (docs/physics.md §7): energy conserved
 // to round-off over more than 10^6 events, equipartition T_x = T_z, and the dilute barometric
 // profile n(z) ~ exp(-m g z / T).
 #include <catch2/catch.hpp>

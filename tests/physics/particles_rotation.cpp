@@ -1,4 +1,4 @@
-// Rough disks (PHYSICS.md §2): r_t = -1 is the smooth limit (no tangential impulse), so it must
+// Rough disks (docs/physics.md §2): r_t = -1 is the smooth limit (no tangential impulse), so it must
 // reproduce the smooth statistics; r_t = +1 with r = 1 is elastic, so total (translational plus
 // rotational) energy is conserved to round-off, and spin takes its share of the energy.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// g = 0 and constant r (PHYSICS.md §3, "Exact checks"): V is the only velocity scale, so
+// g = 0 and constant r (docs/physics.md §7): V is the only velocity scale, so
 // P ~ V^2, T ~ V^2, N_c ~ V and dI ~ V; the fitted exponents must agree within 3 standard errors.
 #include <catch2/catch.hpp>
 

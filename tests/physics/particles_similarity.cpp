@@ -1,4 +1,4 @@
-// Similarity with gravity (PHYSICS.md §3): with a constant r the only scales are g, the stroke A and
+// Similarity with gravity (docs/physics.md §3): with a constant r the only scales are g, the stroke A and
 // the period. g -> k^2 g with f -> k f at fixed A keeps every length and makes every speed k times
 // and every time 1/k times larger, so P -> k^2 P, T -> k^2 T, N_c -> k N_c and dI -> k dI exactly
 // (in distribution; the runs differ by round-off amplified by the chaos). The paper's resonance

@@ -1,6 +1,6 @@
 #pragma once
 // The test fixture most physics tests start from: the paper's box at n = 2 layers, f = 20 Hz, with
-// gravity (PHYSICS.md §1 defaults otherwise). Tests add their law, run length and effects as more
+// gravity (docs/physics.md §1 defaults otherwise). Tests add their law, run length and effects as more
 // TOML sections or as --set overrides.
 #include <string>
 

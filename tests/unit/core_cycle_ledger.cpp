@@ -1,5 +1,5 @@
 // The one cycle ledger (core/cycle_ledger.hpp) on totals made by hand: the observables are the
-// ratios of PHYSICS.md §3, and the three conventions that had drifted between two copies hold.
+// ratios of docs/physics.md §3, and the three conventions that had drifted between two copies hold.
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Pair correlation at contact and area fraction (PHYSICS.md §4), and the scene's Knudsen estimate.
+// Pair correlation at contact and area fraction (docs/physics.md §4), and the scene's Knudsen estimate.
 #include <catch2/catch.hpp>
 
 #include <cmath>

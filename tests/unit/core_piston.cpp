@@ -1,4 +1,4 @@
-// Piston waveforms (PHYSICS.md §1): stroke, mean position, maximum speed, a triangle-wave velocity,
+// Piston waveforms (docs/physics.md §1): stroke, mean position, maximum speed, a triangle-wave velocity,
 // continuity at the switches, |a| = 16 A f^2, next_switch; the sine waveform likewise.
 #include <catch2/catch.hpp>
 #include <gsl/gsl_integration.h>

@@ -1,5 +1,5 @@
 // ProfileAccumulator (n, T_x, T_z, u_z, T, T_bed with batch errors) and the clustering measure
-// (PHYSICS.md §3) on synthetic samples with known answers.
+// (docs/physics.md §3) on synthetic samples with known answers.
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The restitution laws (PHYSICS.md §2, McNamara & Falcon Eq. 1).
+// The restitution laws (docs/physics.md §2, McNamara & Falcon Eq. 1).
 #include <catch2/catch.hpp>
 
 #include <cmath>

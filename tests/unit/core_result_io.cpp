@@ -1,4 +1,4 @@
-// HDF5 and JSON round trips of a Result (DESIGN.md "Results and files"; core/result_io.hpp).
+// HDF5 and JSON round trips of a Result (docs/architecture.md, "Results and files"; core/result_io.hpp).
 #include "tests/support/temp_dir.hpp"
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-// Scene parsing, defaults, derived quantities and every rejection (PHYSICS.md §1, DESIGN.md "Scenes").
+// Scene parsing, defaults, derived quantities and every rejection (docs/physics.md §1, docs/architecture.md, "Scenes: simulate only what is asked for").
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -60,7 +60,7 @@ TEST_CASE("the embedded default scene equals data/scenes/default.toml", "[scene]
   CHECK(scene_to_json(embedded) == scene_to_json(from_file));
 }
 
-TEST_CASE("defaults are the paper's scene (PHYSICS.md §1)", "[scene]") {
+TEST_CASE("defaults are the paper's scene (docs/physics.md §1)", "[scene]") {
   const Scene s = parse_scene("", "empty.toml");
   CHECK(s.grains.diameter == 0.002);
   CHECK(s.grains.mass == 3e-5);
@@ -195,7 +195,7 @@ clustering = true
   CHECK(parse_scene("[piston]\nfrequency = 25\n", "i.toml").piston.frequency == 25.0);
 }
 
-TEST_CASE("derived quantities (PHYSICS.md §1)", "[scene]") {
+TEST_CASE("derived quantities (docs/physics.md §1)", "[scene]") {
   const double d = 0.002, A = 0.025, gap = 0.015, g = 9.8;
   SECTION("parabolic piston") {
     for (double n = 0.25; n <= 6.0; n += 0.25) {

@@ -1,4 +1,4 @@
-// Batch means, the ratio estimator, the power-law fit and its 0.25 rule (PHYSICS.md §3), and value
+// Batch means, the ratio estimator, the power-law fit and its 0.25 rule (docs/physics.md §3), and value
 // ranges for scans, on synthetic data whose mean, variance and exponent are known.
 #include <catch2/catch.hpp>
 
@@ -136,7 +136,7 @@ TEST_CASE("ratio of means: value and delta-method standard error", "[statistics]
 }
 
 TEST_CASE("power-law fit: theta recovered within its standard error", "[statistics]") {
-  // X = C V^theta exp(eps), eps ~ N(0, s^2), V = 4 A f for f = 10, 12, ..., 30 Hz (PHYSICS.md §3).
+  // X = C V^theta exp(eps), eps ~ N(0, s^2), V = 4 A f for f = 10, 12, ..., 30 Hz (docs/physics.md §3).
   std::vector<double> V;
   for (double f = 10; f <= 30; f += 2) V.push_back(4 * 0.025 * f);
   REQUIRE(V.size() == 11);

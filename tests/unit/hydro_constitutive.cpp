@@ -1,4 +1,4 @@
-// Garzó–Dufty at d = 2 and the Enskog equation of state (PHYSICS.md §4).
+// Garzó–Dufty at d = 2 and the Enskog equation of state (docs/physics.md §4).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>

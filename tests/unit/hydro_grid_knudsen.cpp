@@ -1,4 +1,4 @@
-// The mass grids (graded, adaptive) and the local Knudsen number (PHYSICS.md §4).
+// The mass grids (graded, adaptive) and the local Knudsen number (docs/physics.md §4).
 #include <catch2/catch.hpp>
 #include <cmath>
 

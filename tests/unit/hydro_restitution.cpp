@@ -1,4 +1,4 @@
-// r(v) averaged over a Maxwellian (PHYSICS.md §4): the check values, the viscoelastic limit, the
+// r(v) averaged over a Maxwellian (docs/physics.md §4): the check values, the viscoelastic limit, the
 // constant-r special case, and the ln T table against direct quadrature.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -13,7 +13,7 @@ const VelocityDependentRestitution paper{0.95, 0.3};
 double pair_speed(double T_over_m) { return std::sqrt(2.0 * T_over_m); }
 }  // namespace
 
-TEST_CASE("eps_eff reproduces the check values of PHYSICS.md §4", "[hydro][restitution]") {
+TEST_CASE("eps_eff reproduces the check values of docs/physics.md §4.3", "[hydro][restitution]") {
   // T/m (m^2/s^2) -> eps_eff, given to three digits: |difference| <= half a unit of the last digit.
   const std::vector<std::pair<double, double>> checks{{1e-6, 0.038}, {1e-4, 0.060}, {1e-3, 0.075}, {1e-2, 0.122},
                                                       {0.045, 0.315}, {0.1, 0.432}, {1.0, 0.679}};

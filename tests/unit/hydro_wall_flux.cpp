@@ -1,4 +1,4 @@
-// Kinetic-theory wall fluxes (PHYSICS.md §4): the piston's averaged power against its limits and
+// Kinetic-theory wall fluxes (docs/physics.md §4): the piston's averaged power against its limits and
 // against the formula's own double integral, the lid's loss and impulse.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -14,7 +14,7 @@ using namespace vgas::hydro;
 namespace {
 constexpr double m = 3e-5;
 
-// PHYSICS.md's Pi(u) for a unit-density Maxwellian, by direct quadrature.
+// Pi(u) of docs/physics.md §4.5 for a unit-density Maxwellian, by direct quadrature.
 double power_at(const RestitutionLaw& law, double u, double T) {
   const double sigma = std::sqrt(T / m);
   Quadrature q(1e-11);
@@ -72,7 +72,7 @@ TEST_CASE("Elastic piston, V >> sqrt(T/m): <Pi> -> m n (V^3/4 + (T/m) V/2)", "[h
   }
 }
 
-TEST_CASE("The triangle-wave reduction equals (1/2V) int Pi(u) du of PHYSICS.md", "[hydro][walls]") {
+TEST_CASE("The triangle-wave reduction equals (1/2V) int Pi(u) du of docs/physics.md §4.5", "[hydro][walls]") {
   const RestitutionLaw law = VelocityDependentRestitution{0.95, 0.3};
   Quadrature outer(1e-9);
   for (double T_over_m : {0.02, 0.5, 4.0}) {

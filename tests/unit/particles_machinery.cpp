@@ -78,7 +78,7 @@ TEST_CASE("cell size: one diameter in dense boxes, larger in dilute ones, never 
   CHECK(grid.cell_height() >= cell_size_for(d, 0.014));
 }
 
-TEST_CASE("collision rules: momentum, restitution and energy (PHYSICS.md §2)", "[particles][unit]") {
+TEST_CASE("collision rules: momentum, restitution and energy (docs/physics.md §2)", "[particles][unit]") {
   std::mt19937_64 rng(5);
   std::normal_distribution<double> g(0, 1);
   for (int k = 0; k < 200; ++k) {
