@@ -35,6 +35,11 @@ RestitutionLaw read_law(TableReader& t, const LawCatalog& laws) {
   std::vector<double> values;
   for (const auto& p : law.parameters)
     values.push_back(t.number(p.key, p.fallback, p.range.lo, p.range.hi, p.range.lo_open, p.range.hi_open, p.range.text));
+  // Listing the keys (scene_keys): every law's parameters, not only the default law's.
+  if (t.listing())
+    for (const auto& other : laws.laws)
+      for (const auto& p : other.parameters)
+        t.number(p.key, p.fallback, p.range.lo, p.range.hi, p.range.lo_open, p.range.hi_open, p.range.text);
   for (const auto& other : laws.laws) {
     if (other.key == law.key) continue;
     std::vector<std::string> foreign;
@@ -129,7 +134,7 @@ void read_box(TableReader& t, Scene& s) {
   s.box.width = t.number("width", s.box.width, 0, inf, true, false, "width > 0 (m)");
   if (t.has("height") && t.has("gap")) t.fail("height", nullptr, "give either gap or height, not both");
   s.box.gap = t.number("gap", s.box.gap, 0, inf, true, false, "gap > 0 (m)");
-  if (t.has("height")) s.box.height = t.number("height", 0, 0, inf, true, false, "height > 0 (m)");
+  s.box.height = t.optional_number("height", 0, inf, true, false, "height > 0 (m)");
   t.reject_unknown({"width", "gap", "height"});
 }
 
@@ -176,7 +181,7 @@ void read_tc(TableReader& t, Scene& s) {
 void read_initial(TableReader& t, Scene& s) {
   s.initial.region = t.word("region", "bed", {"bed", "box"}) == "box" ? InitialSpec::Region::box
                                                                       : InitialSpec::Region::bed;
-  if (t.has("speed")) s.initial.speed = t.number("speed", 0, 0, inf, true, false, "speed > 0 (m/s)");
+  s.initial.speed = t.optional_number("speed", 0, inf, true, false, "speed > 0 (m/s)");
   t.reject_unknown({"region", "speed"});
 }
 
@@ -186,13 +191,13 @@ void read_run(TableReader& t, Scene& s) {
   r.cycles = t.integer("cycles", r.cycles, 1, 100000000);
   r.transient = t.integer("transient", r.transient, 0, 100000000);
   r.seed = static_cast<std::uint64_t>(t.integer("seed", static_cast<int>(r.seed), 0, 2147483647));
-  if (t.has("rel_error")) r.rel_error = t.number("rel_error", 0, 0, 1, true, true, "0 < rel_error < 1");
+  r.rel_error = t.optional_number("rel_error", 0, 1, true, true, "0 < rel_error < 1");
   r.rel_error_of = t.words("rel_error_of", r.rel_error_of, precision_target_observables());
   r.max_cycles = t.integer("max_cycles", r.max_cycles, 1, 100000000);
   r.batches = t.integer("batches", r.batches, 2, 10000);
   r.max_events_per_disk_cycle =
       t.number("max_events_per_disk_cycle", r.max_events_per_disk_cycle, 0, inf, true, false, "> 0");
-  if (t.has("wall_time")) r.wall_time = t.number("wall_time", 0, 0, inf, true, false, "wall_time > 0 (s)");
+  r.wall_time = t.optional_number("wall_time", 0, inf, true, false, "wall_time > 0 (s)");
   t.reject_unknown({"cycles", "transient", "seed", "rel_error", "rel_error_of", "max_cycles", "batches",
                      "max_events_per_disk_cycle", "wall_time"});
   if (r.cycles < r.batches && !r.rel_error)
@@ -266,6 +271,8 @@ void check_scene(const Scene& s, const std::string& source) {
 
 }  // namespace
 
+static void read_sections(TableReader& top, Scene& s, const SceneSections& levels, const LawCatalog& laws);
+
 static Scene read_scene(const std::string& text, const std::string& source, const std::vector<std::string>& overrides,
                         const SceneSections& levels, const LawCatalog& laws) {
   toml::table root;
@@ -282,6 +289,14 @@ static Scene read_scene(const std::string& text, const std::string& source, cons
   s.overrides = overrides;
 
   TableReader top(&root, "", source);
+  read_sections(top, s, levels, laws);
+  check_scene(s, source);
+  return s;
+}
+
+// Every section of a scene through its reader, in the order of reading; unknown sections refused.
+static void read_sections(TableReader& top, Scene& s, const SceneSections& levels, const LawCatalog& laws) {
+  const std::string& source = s.source_file;
   if (auto t = top.sub("box")) read_box(*t, s);
   if (auto t = top.sub("grains")) read_grains(*t, s);
   if (auto t = top.sub("piston")) read_piston(*t, s);
@@ -307,9 +322,15 @@ static Scene read_scene(const std::string& text, const std::string& source, cons
     s.level_sections.set(level.name, level.read(table, s));
   }
   top.reject_unknown(known);
+}
 
-  check_scene(s, source);
-  return s;
+std::vector<SceneKey> scene_keys(const SceneSections& levels, const LawCatalog& laws) {
+  KeyListing listing;
+  Scene s;
+  s.source_file = "<scene keys>";
+  TableReader top(listing, "", s.source_file);
+  read_sections(top, s, levels, laws);
+  return listing.keys;
 }
 
 // Whether `key` ("section.key", or a table such as "measure.profiles") was given a value, or one of

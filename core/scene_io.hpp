@@ -7,6 +7,7 @@
 
 #include "core/scene.hpp"
 #include "core/scene_section.hpp"
+#include "core/scene_key.hpp"
 
 namespace vgas {
 
@@ -24,6 +25,11 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name,
 // An InputError about a value of a loaded scene found after loading (e.g. a level's memory
 // estimate): blamed on --set when an override gave `key` its value, else on the scene's file.
 [[noreturn]] void throw_scene_error(const Scene& scene, const std::string& key, const std::string& problem);
+
+// Every key a scene may hold with the given levels' sections and laws (each law's parameters under
+// [restitution] and [wall_restitution]), with its default and allowed range as the loader reads
+// them: the readers run on no table in listing mode. docs/scenes.md's key table is tested against it.
+std::vector<SceneKey> scene_keys(const SceneSections& levels = {}, const LawCatalog& laws = builtin_law_catalog());
 
 // The default demo scene (data/scenes/default.toml, embedded at build time).
 Scene default_scene(const std::vector<std::string>& overrides = {}, const SceneSections& levels = {});

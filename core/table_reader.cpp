@@ -10,8 +10,27 @@
 
 namespace vgas {
 
+namespace {
+std::string quoted_list(const std::vector<std::string>& words) {
+  std::string list;
+  for (auto& a : words) list += (list.empty() ? "\"" : ", \"") + a + "\"";
+  return list;
+}
+}  // namespace
+
+void KeyListing::note(SceneKey key) {
+  for (const SceneKey& k : keys)
+    if (k.key == key.key) return;
+  keys.push_back(std::move(key));
+}
+
+void TableReader::note(const std::string& key, const char* kind, std::string fallback, std::string allowed) {
+  if (listing_) listing_->note({child(key), kind, std::move(fallback), std::move(allowed)});
+}
+
 double TableReader::number(const std::string& key, double fallback, double lo, double hi, bool lo_open, bool hi_open,
                            const std::string& range_text) {
+  note(key, "number", fmt::format("{:g}", fallback), range_text);
   const toml::node* node = take(key);
   if (!node) return fallback;
   double v;
@@ -23,22 +42,33 @@ double TableReader::number(const std::string& key, double fallback, double lo, d
   return v;
 }
 
+std::optional<double> TableReader::optional_number(const std::string& key, double lo, double hi, bool lo_open,
+                                                  bool hi_open, const std::string& range_text) {
+  note(key, "number", "", range_text);
+  if (!has(key)) {
+    used_.insert(key);
+    return std::nullopt;
+  }
+  return number(key, 0.0, lo, hi, lo_open, hi_open, range_text);
+}
+
 int TableReader::integer(const std::string& key, int fallback, long long lo, long long hi) {
+  const std::string range = fmt::format("an integer in [{}, {}]", lo, hi);
+  note(key, "integer", std::to_string(fallback), range);
   const toml::node* node = take(key);
   if (!node) return fallback;
   auto i = node->as_integer();
-  const std::string range = fmt::format("an integer in [{}, {}]", lo, hi);
   if (!i) fail(key, node, "must be an integer; allowed: " + range);
   if (i->get() < lo || i->get() > hi) fail(key, node, fmt::format("{} is out of range; allowed: {}", i->get(), range));
   return static_cast<int>(i->get());
 }
 
 std::string TableReader::word(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed) {
+  const std::string list = quoted_list(allowed);
+  note(key, "word", fallback, list);
   const toml::node* node = take(key);
   if (!node) return fallback;
   auto s = node->as_string();
-  std::string list;
-  for (auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
   if (!s) fail(key, node, "must be a string; allowed: " + list);
   for (auto& a : allowed)
     if (s->get() == a) return a;
@@ -47,10 +77,10 @@ std::string TableReader::word(const std::string& key, const std::string& fallbac
 
 std::vector<std::string> TableReader::words(const std::string& key, const std::vector<std::string>& fallback,
                                             const std::vector<std::string>& allowed) {
+  const std::string list = quoted_list(allowed);
+  note(key, "words", fmt::format("{}", fmt::join(fallback, ", ")), list + ", or an array of them");
   const toml::node* node = take(key);
   if (!node) return fallback;
-  std::string list;
-  for (auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
   std::vector<const toml::node*> items;
   if (auto arr = node->as_array())
     for (auto& item : *arr) items.push_back(&item);
@@ -71,6 +101,7 @@ std::vector<std::string> TableReader::words(const std::string& key, const std::v
 }
 
 bool TableReader::boolean(const std::string& key, bool fallback) {
+  note(key, "boolean", fallback ? "true" : "false", "true or false");
   const toml::node* node = take(key);
   if (!node) return fallback;
   auto b = node->as_boolean();
@@ -79,6 +110,11 @@ bool TableReader::boolean(const std::string& key, bool fallback) {
 }
 
 std::optional<TableReader> TableReader::sub(const std::string& key) {
+  if (listing_) {
+    note(key, "table", "", "a table, or true for its defaults");
+    used_.insert(key);
+    return TableReader(*listing_, child(key), file_);
+  }
   const toml::node* node = take(key);
   if (!node) return std::nullopt;
   if (auto b = node->as_boolean()) {
@@ -91,6 +127,8 @@ std::optional<TableReader> TableReader::sub(const std::string& key) {
 }
 
 void TableReader::reject_unknown(const std::vector<std::string>& known_for_message) {
+  // Listing mode: a key the reader accepts without a call above (none today) still gets its row.
+  for (const auto& k : known_for_message) note(k, "", "", "");
   if (!table_) return;
   for (auto&& [k, node] : *table_) {
     const std::string key(k.str());

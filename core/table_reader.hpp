@@ -8,6 +8,8 @@
 #include <toml++/toml.h>
 #include <vector>
 
+#include "core/scene_key.hpp"
+
 namespace vgas {
 
 // Remembers which keys were read, so that unknown keys can be refused naming the known ones.
@@ -17,12 +19,20 @@ class TableReader {
   // the top level); `file` names the source in errors and must outlive the reader.
   TableReader(const toml::table* table, std::string path, const std::string& file)
       : table_(table), path_(std::move(path)), file_(file) {}
+  // Listing mode: no table; every reader call notes its key, default and range in `listing` and
+  // returns the default, and every sub-table is entered (scene_keys()).
+  TableReader(KeyListing& listing, std::string path, const std::string& file)
+      : table_(nullptr), path_(std::move(path)), file_(file), listing_(&listing) {}
+  bool listing() const { return listing_ != nullptr; }
 
   bool has(const std::string& key) const { return table_ && table_->contains(key); }
 
   // A number in the range lo..hi (open or closed at each end), `range_text` its wording in errors.
   double number(const std::string& key, double fallback, double lo, double hi, bool lo_open, bool hi_open,
                 const std::string& range_text);
+  // The same for a key without a default: nothing when absent.
+  std::optional<double> optional_number(const std::string& key, double lo, double hi, bool lo_open, bool hi_open,
+                                        const std::string& range_text);
   int integer(const std::string& key, int fallback, long long lo, long long hi);
   // One of the `allowed` words.
   std::string word(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed);
@@ -41,10 +51,12 @@ class TableReader {
 
  private:
   const toml::node* take(const std::string& key);
+  void note(const std::string& key, const char* kind, std::string fallback, std::string allowed);
   const toml::table* table_;
   std::string path_;
   const std::string& file_;
   std::set<std::string> used_;
+  KeyListing* listing_ = nullptr;
 };
 
 }  // namespace vgas
