@@ -31,12 +31,17 @@ void add_measurement_terms(const Scene& s, double frame_disks, double series_sam
   constexpr double written = 2;
   // Profiles: per set (the time average, then one per phase bin) up to max_blocks closed blocks and
   // the open one, each 4 doubles per bin; the Result's set has z and 5 fields with their errors.
-  // DSMC keeps 30 bins when [measure] asks for none.
-  const double bins = me.profiles ? me.profiles->bins : 30;
-  const double sets = 1.0 + (me.profiles ? me.profiles->phase_bins : 0);
+  // Both counting levels always keep the T_bed grid (bed_grid), which the Result does not hold.
   const double blocks = std::min(cycles, double(ProfileAccumulator::max_blocks)) + 1;
-  m.add("measure.profiles", fmt::format("profiles of {:.3g} bins x {:.3g} phase sets", bins, sets),
-        sets * bins * sizeof(double) * (4 * blocks + 11 * written));
+  const double bed_sets = 1.0 + bed_grid::phase_bins;
+  // Its blocks grow with the measured cycles, up to max_blocks: run.cycles is the key that sizes it.
+  m.add("run.cycles", fmt::format("the T_bed grid of {} bins x {:.3g} phase sets", bed_grid::z_bins, bed_sets),
+        bed_sets * bed_grid::z_bins * sizeof(double) * 4 * blocks);
+  if (me.profiles) {
+    const double bins = me.profiles->bins, sets = 1.0 + me.profiles->phase_bins;
+    m.add("measure.profiles", fmt::format("profiles of {:.3g} bins x {:.3g} phase sets", bins, sets),
+          sets * bins * sizeof(double) * (4 * blocks + 11 * written));
+  }
   // Snapshots (at most one per measured cycle) and movie frames: x and z per disk.
   const double frames = (me.snapshots ? std::min<double>(me.snapshots->count, cycles) : 0) + me.movie_frames;
   if (frames > 0)

@@ -37,16 +37,17 @@ void ProfileAccumulator::add_time(double weight, double phase) {
 void ProfileAccumulator::next_batch() {
   if (++cycles_in_block_ < cycles_per_block_) return;
   cycles_in_block_ = 0;
-  bool full = false;
+  // Every set closes its block together, an empty phase set with an empty block, so block k is the
+  // same cycles in every set (T_bed sums the phase sets block by block). Nothing is closed when no
+  // sample fell in the block at all (a run's last, already closed block).
+  if (sets_[0].current_time <= 0) return;
   for (auto& s : sets_) {
-    if (s.current_time <= 0) continue;
     s.batches.push_back(s.current);
     s.time.push_back(s.current_time);
     s.current = empty_sums();
     s.current_time = 0;
-    full = full || s.batches.size() >= std::size_t(max_blocks);
   }
-  if (!full) return;
+  if (sets_[0].batches.size() < std::size_t(max_blocks)) return;
   for (auto& s : sets_) merge_neighbours(s);
   cycles_per_block_ *= 2;
 }
@@ -61,7 +62,8 @@ void ProfileAccumulator::merge_neighbours(Set& s) {
     if (k > 0) s.batches[k] = std::move(a);
     s.time[k] = s.time[2 * k] + s.time[2 * k + 1];
   }
-  // An odd block out (a set that skipped a cycle) stays, as the last.
+  // An odd block out stays, as the last (every set closes its blocks together since 2026-12-23, so
+  // all hold max_blocks here; kept for safety).
   if (s.batches.size() % 2 == 1 && half > 0) {
     s.batches[half] = std::move(s.batches.back());
     s.time[half] = s.time.back();
@@ -124,28 +126,37 @@ std::vector<ProfileSet> ProfileAccumulator::result() const {
 }
 
 Estimate ProfileAccumulator::bed_temperature() const {
-  // T_bed = sum_b W_b T_b / sum_b W_b with T_b from the bin's pooled moments (n_b ~ W_b, equal bin
-  // widths). Per block k its linearisation about the pooled mean flow u_b: the thermal energy
-  // sum_b m/2 (vx2 + vz2 - 2 u_b vz + u_b^2 w)_bk over the weight sum_b w_bk, a ratio of block sums
-  // whose totals give T_bed exactly.
-  const Set& s = sets_[0];
-  const std::size_t nb = s.batches.size();
+  // T_bed = sum W T / sum W over the (z, phase) bins, T of each bin about that bin's own mean
+  // velocity u (docs/physics.md §3.4): the kinetic energy minus the mean flow's, so the bed's
+  // coherent oscillation with the piston is not counted. Over the phase sets when there are
+  // any (the time average's u(z) ~ 0 would keep the oscillation in), else over the time average.
+  // Per block k its linearisation about the pooled u of each bin: the thermal energy
+  // sum m/2 (vx2 + vz2 - 2 u vz + u^2 w)_k over the weight sum w_k, a ratio of block sums whose
+  // totals give T_bed exactly (the blocks are the same cycles in every set: next_batch).
+  const std::size_t first = phase_bins_ > 0 ? 1 : 0;
+  const std::size_t nb = sets_[first].batches.size();
   if (nb == 0) return {};
-  std::vector<double> u(bins_, 0.0);
-  for (int b = 0; b < bins_; ++b) {
-    double W = 0, Z = 0;
-    for (auto& bs : s.batches) W += bs.w[b], Z += bs.vz[b];
-    if (W > 0) u[b] = Z / W;
-  }
-  std::vector<double> energy(nb, 0.0), weight(nb, 0.0);
-  for (std::size_t k = 0; k < nb; ++k) {
-    const Sums& bs = s.batches[k];
+  std::vector<double> energy(nb, 0.0), weight(nb, 0.0), u(bins_);
+  for (std::size_t j = first; j < sets_.size(); ++j) {
+    const Set& s = sets_[j];
     for (int b = 0; b < bins_; ++b) {
-      energy[k] += 0.5 * mass_ * (bs.vx2[b] + bs.vz2[b] - 2 * u[b] * bs.vz[b] + u[b] * u[b] * bs.w[b]);
-      weight[k] += bs.w[b];
+      double W = 0, Z = 0;
+      for (auto& bs : s.batches) W += bs.w[b], Z += bs.vz[b];
+      u[b] = W > 0 ? Z / W : 0.0;
+    }
+    for (std::size_t k = 0; k < nb; ++k) {
+      const Sums& bs = s.batches[k];
+      for (int b = 0; b < bins_; ++b) {
+        energy[k] += 0.5 * mass_ * (bs.vx2[b] + bs.vz2[b] - 2 * u[b] * bs.vz[b] + u[b] * u[b] * bs.w[b]);
+        weight[k] += bs.w[b];
+      }
     }
   }
   return correlated_ratio(energy, weight).mean;
+}
+
+ProfileAccumulator bed_temperature_grid(double z_lo, double z_hi, double width, double mass) {
+  return ProfileAccumulator(z_lo, z_hi, bed_grid::z_bins, width, mass, bed_grid::phase_bins);
 }
 
 double real_disk_contrast(double simulated_contrast, double simulated_disks, double real_disks) {

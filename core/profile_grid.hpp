@@ -35,7 +35,9 @@ class ProfileAccumulator {
 
   // [0]: time average; then one set per phase bin. Fields n, T, T_x, T_z, u_z with stderr.
   std::vector<ProfileSet> result() const;
-  // T_bed = sum n T / sum n (docs/physics.md §3), with its error from the correlated block series.
+  // T_bed = sum n T / sum n over the (z, phase) bins, T of each about that bin's own mean velocity
+  // (docs/physics.md §3.4: the thermal part, the coherent oscillation with the piston removed);
+  // with no phase bins, over the time-averaged z bins. Its error from the correlated block series.
   Estimate bed_temperature() const;
 
   int bins() const { return bins_; }
@@ -75,6 +77,16 @@ class ProfileAccumulator {
   int cycles_per_block_ = 1, cycles_in_block_ = 0;
   std::vector<Set> sets_;
 };
+
+// The grid T_bed is measured on at the particle and DSMC levels, whatever profiles the scene asks
+// for, so that T_bed is one observable [choice, docs/physics.md §3.4]: 60 z bins from the piston's
+// lowest position to the lid, and phase bins of the piston enough that T_bed no longer changes
+// (docs/validation/2026-12-23-tbed-phase-bins.md).
+namespace bed_grid {
+inline constexpr int z_bins = 60;
+inline constexpr int phase_bins = 16;
+}  // namespace bed_grid
+ProfileAccumulator bed_temperature_grid(double z_lo, double z_hi, double width, double mass);
 
 // Horizontal clustering (docs/physics.md §3): the coefficient of variation of disk counts in `columns`
 // equal columns over x, divided by its value for independent uniform positions

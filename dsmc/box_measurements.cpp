@@ -6,20 +6,17 @@
 namespace vgas::dsmc {
 
 namespace {
-ProfileAccumulator make_profiles(const Scene& s) {
-  const double z_lo = -0.5 * s.piston.stroke;
-  // T_bed needs a z grid even when no profiles are asked: a coarse internal one [choice, docs/dsmc.md].
-  if (s.measure.profiles)
-    return ProfileAccumulator(z_lo, s.lid_height(), s.measure.profiles->bins, s.box.width, s.grains.mass,
-                              s.measure.profiles->phase_bins);
-  return ProfileAccumulator(z_lo, s.lid_height(), 30, s.box.width, s.grains.mass, 0);
+std::optional<ProfileAccumulator> make_profiles(const Scene& s) {
+  if (!s.measure.profiles) return std::nullopt;
+  return ProfileAccumulator(-0.5 * s.piston.stroke, s.lid_height(), s.measure.profiles->bins, s.box.width,
+                            s.grains.mass, s.measure.profiles->phase_bins);
 }
 }  // namespace
 
 BoxMeasurements::BoxMeasurements(const Scene& scene, double weight)
     : scene_(scene),
       weight_(weight),
-      user_profiles_(scene.measure.profiles.has_value()),
+      bed_(bed_temperature_grid(-0.5 * scene.piston.stroke, scene.lid_height(), scene.box.width, scene.grains.mass)),
       profiles_(make_profiles(scene)) {}
 
 void BoxMeasurements::add_cycle(const SimulatedCycleTotals& c) {
@@ -44,7 +41,7 @@ LedgerBox BoxMeasurements::ledger_box() const {
 }
 
 Estimate BoxMeasurements::observable(const std::string& name) const {
-  if (name == obs::T_bed) return profiles_.bed_temperature();  // the closed blocks of cycles so far
+  if (name == obs::T_bed) return bed_.bed_temperature();  // the closed blocks of cycles so far
   // Taken as a target only on cells that resolve it (dsmc/precision_target.hpp).
   if (name == obs::clustering_contrast) return cluster_contrast_.size() ? cluster_contrast_.mean() : Estimate{};
   return ledger_.observable(name, ledger_box());
@@ -52,8 +49,11 @@ Estimate BoxMeasurements::observable(const std::string& name) const {
 
 void BoxMeasurements::sample_profiles(const ParticleArrays& p, double phase, double weight_time) {
   const double w = weight_ * weight_time;
-  for (std::size_t i = 0; i < p.size(); ++i) profiles_.add(p.z[i], p.vx[i], p.vz[i], w, phase);
-  profiles_.add_time(weight_time, phase);
+  for (std::size_t i = 0; i < p.size(); ++i) bed_.add(p.z[i], p.vx[i], p.vz[i], w, phase);
+  bed_.add_time(weight_time, phase);
+  if (!profiles_) return;
+  for (std::size_t i = 0; i < p.size(); ++i) profiles_->add(p.z[i], p.vx[i], p.vz[i], w, phase);
+  profiles_->add_time(weight_time, phase);
 }
 
 void BoxMeasurements::sample_clustering(const ParticleArrays& p) {
@@ -70,8 +70,8 @@ void BoxMeasurements::fill(Result& out) const {
   if (cycles() == 0) return;
   const int b = scene_.run.batches;
   ledger_.fill(out, ledger_box(), b);
-  out.observables[obs::T_bed] = profiles_.bed_temperature();
-  if (user_profiles_) out.profiles = profiles_.result();
+  out.observables[obs::T_bed] = bed_.bed_temperature();
+  if (profiles_) out.profiles = profiles_->result();
   if (cluster_contrast_.size() > 0) {
     out.observables[obs::clustering_contrast] = cluster_contrast_.mean();
     out.observables["densest_quarter_fraction"] = cluster_quarter_.mean();

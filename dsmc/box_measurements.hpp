@@ -3,7 +3,7 @@
 // total is multiplied by the weight W = N / N_sim. Per-cycle totals go to core's CycleLedger (lid
 // rate, impulse, pressure, piston force, powers, T_total, the balances, as at the particle level); profiles,
 // snapshots, time series and clustering are kept only when the scene's [measure] lists them
-// (profiles are always accumulated on a coarse internal grid for T_bed).
+// (T_bed is always measured on core's internal grid of z and phase bins, bed_grid).
 #include <optional>
 #include <vector>
 
@@ -38,7 +38,10 @@ class BoxMeasurements {
 
   // A sampling instant for profiles / T_bed standing for `weight_time` seconds.
   void sample_profiles(const ParticleArrays& p, double phase, double weight_time);
-  void next_profile_batch() { profiles_.next_batch(); }
+  void next_profile_batch() {
+    bed_.next_batch();
+    if (profiles_) profiles_->next_batch();
+  }
   void sample_clustering(const ParticleArrays& p);
 
   // Observables, power, balances and the optional measurements into `out`.
@@ -49,8 +52,8 @@ class BoxMeasurements {
 
   const Scene& scene_;
   double weight_;
-  bool user_profiles_;
-  ProfileAccumulator profiles_;
+  ProfileAccumulator bed_;  // the internal T_bed grid (core/profile_grid.hpp: bed_grid), always
+  std::optional<ProfileAccumulator> profiles_;  // the asked-for profiles
   CycleLedger ledger_;
   CycleSeries cluster_contrast_, cluster_quarter_;
 };

@@ -8,15 +8,11 @@
 
 namespace vgas::particles {
 
-Samplers::Samplers(const Scene& scene, const EngineConstants& constants) : scene_(scene), c_(constants) {
+Samplers::Samplers(const Scene& scene, const EngineConstants& constants)
+    : scene_(scene), c_(constants), bed_(bed_temperature_grid(-0.5 * scene.piston.stroke, c_.z_lid, c_.L, c_.mass)) {
   const double z_lo = -0.5 * scene.piston.stroke;
-  if (scene.measure.profiles) {
-    user_profiles_ = true;
+  if (scene.measure.profiles)
     profiles_.emplace(z_lo, c_.z_lid, scene.measure.profiles->bins, c_.L, c_.mass, scene.measure.profiles->phase_bins);
-  } else {
-    // T_bed needs a z grid even when no profiles are asked: a coarse internal one [choice].
-    profiles_.emplace(z_lo, c_.z_lid, 30, c_.L, c_.mass, 0);
-  }
   snapshot_count_ = scene.measure.snapshots ? scene.measure.snapshots->count : 0;
   if (const auto& cs = scene.measure.closure)
     closure_.emplace(ClosureGrid{.z_lo = z_lo,
@@ -31,9 +27,17 @@ Samplers::Samplers(const Scene& scene, const EngineConstants& constants) : scene
 }
 
 Samplers::ProfileSample Samplers::profile_sample(double t) {
-  const double weight = c_.period / (user_profiles_ ? RunSchedule::profile_samples_per_cycle
-                                                    : RunSchedule::bed_samples_per_cycle);
-  return ProfileSample{*profiles_, weight, scene_.piston_phase(t)};
+  // T_bed's phase bins each hold one sampling phase, the same every cycle, so that each (z, phase)
+  // bin's mean velocity is the mean flow at that phase, not an average over the bin's width (which
+  // keeps part of the coherent oscillation: docs/validation/2026-12-23-tbed-phase-bins.md). Of the
+  // profiles' 64 samples per cycle the grid takes every 4th.
+  static_assert(bed_grid::phase_bins == RunSchedule::bed_samples_per_cycle);
+  const int per_cycle = profiles_ ? RunSchedule::profile_samples_per_cycle : RunSchedule::bed_samples_per_cycle;
+  const int stride = per_cycle / RunSchedule::bed_samples_per_cycle;
+  const double weight = c_.period / per_cycle;
+  const long long index = std::llround(t / weight - 0.5);  // the schedule's times are (index + 1/2) weight
+  return ProfileSample{index % stride == 0 ? &bed_ : nullptr, profiles_ ? &*profiles_ : nullptr, weight,
+                       stride * weight, scene_.piston_phase(t)};
 }
 
 void Samplers::sample_series(const DisksAt& at, const std::vector<double>& spin) {
@@ -98,7 +102,8 @@ void Samplers::end_cycle(bool measuring) {
       cluster_contrast_.add(cluster_contrast_cycle_[k]);
       cluster_quarter_.add(cluster_quarter_cycle_[k]);
     }
-    profiles_->next_batch();
+    bed_.next_batch();
+    if (profiles_) profiles_->next_batch();
   }
   cluster_contrast_cycle_.clear();
   cluster_quarter_cycle_.clear();
@@ -106,9 +111,10 @@ void Samplers::end_cycle(bool measuring) {
 
 void Samplers::finish(Result& out, bool measured) {
   if (measured) {
-    profiles_->next_batch();  // a run that stopped within a block of cycles keeps its last samples
-    out.observables[obs::T_bed] = profiles_->bed_temperature();
-    if (user_profiles_) out.profiles = profiles_->result();
+    // A run that stopped within a block of cycles keeps its last samples.
+    bed_.next_batch();
+    out.observables[obs::T_bed] = bed_.bed_temperature();
+    if (profiles_) profiles_->next_batch(), out.profiles = profiles_->result();
   }
   if (cluster_contrast_.size() > 0) {
     out.observables[obs::clustering_contrast] = clustering_contrast();

@@ -1,6 +1,6 @@
 #pragma once
 // The engine's measurement operations (HOOMD-style: created from the scene's [measure], called by
-// the run loop when their trigger in RunSchedule is due): the profiles (or the internal T_bed grid),
+// the run loop when their trigger in RunSchedule is due): the T_bed grid and the profiles,
 // the time series, the snapshots and the clustering measure at the snapshot phase, and the movie
 // frames. They read every disk brought to the sample time (DisksAt, filled by the engine), so they
 // are compiled once rather than once per instantiation of Engine<E>.
@@ -25,11 +25,21 @@ class Samplers {
   // disk (16 or 64 samples of every disk per cycle: as many as the events of a cycle at n = 3, too
   // many to copy the disks into a DisksAt first, which cost 1% of the instructions):
   //   auto s = samplers.profile_sample(t);  for each disk: s.add(z, vx, vz);  s.close();
+  // A sample feeds the T_bed grid (core/profile_grid.hpp: bed_grid) when it is one of the grid's 16
+  // per cycle, and the profiles when the scene asks for them: T_bed is the same observable whatever
+  // profiles are asked.
   struct ProfileSample {
-    ProfileAccumulator& grid;
-    double weight, phase;
-    void add(double z, double vx, double vz) { grid.add(z, vx, vz, weight, phase); }
-    void close() { grid.add_time(weight, phase); }
+    ProfileAccumulator* bed;
+    ProfileAccumulator* profiles;
+    double weight, bed_weight, phase;
+    void add(double z, double vx, double vz) {
+      if (bed) bed->add(z, vx, vz, bed_weight, phase);
+      if (profiles) profiles->add(z, vx, vz, weight, phase);
+    }
+    void close() {
+      if (bed) bed->add_time(bed_weight, phase);
+      if (profiles) profiles->add_time(weight, phase);
+    }
   };
   ProfileSample profile_sample(double t);
   // Trigger::series_sample (all cycles); `spin` is empty for smooth disks.
@@ -45,7 +55,7 @@ class Samplers {
   // At each cycle end, after the ledger took the cycle.
   void end_cycle(bool measuring);
   // T_bed over the measured cycles so far (closed blocks), for a precision target on it.
-  Estimate bed_temperature() const { return profiles_ ? profiles_->bed_temperature() : Estimate{}; }
+  Estimate bed_temperature() const { return bed_.bed_temperature(); }
   // The clustering contrast over the measured cycles so far, for a precision target on it.
   Estimate clustering_contrast() const { return cluster_contrast_.size() ? cluster_contrast_.mean() : Estimate{}; }
   // T_bed, the profiles, the clustering means, snapshots, movie and time series into `out`;
@@ -57,9 +67,9 @@ class Samplers {
 
   const Scene& scene_;
   EngineConstants c_;
-  std::optional<ProfileAccumulator> profiles_;  // asked-for profiles, or the internal T_bed grid
+  ProfileAccumulator bed_;  // the internal T_bed grid, always
+  std::optional<ProfileAccumulator> profiles_;  // the asked-for profiles
   std::optional<ClosureSampler> closure_;
-  bool user_profiles_ = false;
   int snapshot_count_ = 0;
   CycleSeries cluster_contrast_, cluster_quarter_;
   std::vector<double> cluster_contrast_cycle_, cluster_quarter_cycle_;

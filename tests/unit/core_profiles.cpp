@@ -241,3 +241,99 @@ TEST_CASE("clustering: the contrast of simulated disks rescaled to the real coun
   CHECK(real_disk_contrast(1.7, 300, 300) == Approx(1.7));
   CHECK(real_disk_contrast(0.1, 100, 400) == 0.0);  // fewer simulated than real: cannot go below 0
 }
+
+namespace {
+// A bed oscillating coherently with the piston: at sampling phase (j + 1/2)/16 every disk of bin b
+// moves with u(j, b) = U sin(2 pi (j + 1/2)/16 + 0.3 b), plus thermal velocities +-a (x), +-c (z)
+// in symmetric pairs, so the thermal energy per disk is m (a^2 + c^2) / 2 = T exactly.
+constexpr int nodes = 16;
+constexpr double U = 0.8, a_th = 0.15, c_th = 0.25;
+double phase_of(int j) { return (j + 0.5) / nodes; }
+double coherent_u(int j, int b) { return U * std::sin(2 * M_PI * phase_of(j) + 0.3 * b); }
+void feed_oscillating_bed(ProfileAccumulator& acc, int cycles) {
+  const double dt = 1e-3;
+  for (int c = 0; c < cycles; ++c) {
+    for (int j = 0; j < nodes; ++j) {
+      for (int b = 2; b < 7; ++b)
+        for (int k = 0; k < count_in(b); ++k)
+          for (double sx : {-1.0, 1.0})
+            for (double sz : {-1.0, 1.0}) acc.add(centre(b), sx * a_th, coherent_u(j, b) + sz * c_th, dt, phase_of(j));
+      acc.add_time(dt, phase_of(j));
+    }
+    acc.next_batch();
+  }
+}
+}  // namespace
+
+TEST_CASE("profiles: T_bed is the thermal part, a coherent oscillation u(phase) is not counted", "[profiles]") {
+  const double T = 0.5 * mass * (a_th * a_th + c_th * c_th);
+  // The mean flow's energy per disk, (m/2) <u^2> over the disks and the sampling phases.
+  double flow = 0, disks = 0, within = 0;
+  for (int b = 2; b < 7; ++b)
+    for (int j = 0; j < nodes; ++j) {
+      flow += count_in(b) * 0.5 * mass * coherent_u(j, b) * coherent_u(j, b);
+      disks += count_in(b);
+      // Two sampling phases per bin of 8: the energy of u about the bin's mean, ((u1 - u2) / 2)^2.
+      if (j % 2 == 0) within += 2 * count_in(b) * 0.5 * mass * std::pow(0.5 * (coherent_u(j, b) - coherent_u(j + 1, b)), 2);
+    }
+  flow /= disks, within /= disks;
+  REQUIRE(flow > 0.5 * T);  // a strong oscillation: the old definition would be far off
+
+  ProfileAccumulator resolved(z_lo, z_hi, bins, width, mass, nodes);
+  feed_oscillating_bed(resolved, 12);
+  const Estimate Tbed = resolved.bed_temperature();
+  CHECK(Tbed.value == Approx(T).epsilon(1e-12));
+  CHECK(Tbed.stderr_ == Approx(0.0).margin(1e-9 * T));  // identical cycles: no scatter
+
+  // The time-averaged mean flow u(z) (no phase bins): T + (m/2) <u^2>, the old definition.
+  ProfileAccumulator averaged(z_lo, z_hi, bins, width, mass, 0);
+  feed_oscillating_bed(averaged, 12);
+  double mean_u2 = 0;  // the time average's own mean flow is not exactly zero per bin: subtract it
+  for (int b = 2; b < 7; ++b) {
+    double u = 0;
+    for (int j = 0; j < nodes; ++j) u += coherent_u(j, b) / nodes;
+    mean_u2 += count_in(b) * nodes * 0.5 * mass * u * u;
+  }
+  mean_u2 /= disks;
+  CHECK(averaged.bed_temperature().value == Approx(T + flow - mean_u2).epsilon(1e-12));
+  CHECK(averaged.bed_temperature().value > T + 0.5 * T);
+
+  // Coarser phase bins (8: two sampling phases each) keep u's variation within each bin.
+  ProfileAccumulator coarse(z_lo, z_hi, bins, width, mass, nodes / 2);
+  feed_oscillating_bed(coarse, 12);
+  CHECK(coarse.bed_temperature().value == Approx(T + within).epsilon(1e-12));
+}
+
+TEST_CASE("profiles: the phase-resolved T_bed's error matches its scatter", "[profiles][slow]") {
+  // Gaussian thermal velocities (T/m = 0.04 per direction) about a coherent u(phase); Poisson
+  // numbers of disks per bin. Over repetitions the stated error must match the scatter.
+  std::mt19937_64 rng(321);
+  std::normal_distribution<double> gauss(0.0, 0.2);
+  const int repetitions = 300, phase_bins = 8;
+  double sum = 0, sum2 = 0, stated = 0;
+  for (int r = 0; r < repetitions; ++r) {
+    ProfileAccumulator acc(z_lo, z_hi, bins, width, mass, phase_bins);
+    for (int cycle = 0; cycle < 20; ++cycle) {
+      for (int j = 0; j < phase_bins; ++j) {
+        const double phase = (j + 0.5) / phase_bins;
+        for (int b = 0; b < bins; ++b) {
+          const int k = std::poisson_distribution<int>(2.0 + b)(rng);
+          const double u = U * std::sin(2 * M_PI * phase + 0.3 * b);
+          for (int i = 0; i < k; ++i) acc.add(centre(b), gauss(rng), u + gauss(rng), 1.0, phase);
+        }
+        acc.add_time(1.0, phase);
+      }
+      acc.next_batch();
+    }
+    const Estimate T = acc.bed_temperature();
+    sum += T.value, sum2 += T.value * T.value, stated += T.stderr_ * T.stderr_;
+  }
+  const double mean = sum / repetitions, var = sum2 / repetitions - mean * mean;
+  // Each (z, phase) bin's spread of v_z about its own sample mean is low by one sample's worth,
+  // (n - 1) sigma^2 of n samples: T_z is low by 80 bins / 10400 samples expected, T by half that.
+  const double samples = 20.0 * phase_bins * (2.0 * bins + bins * (bins - 1) / 2.0);
+  const double T_expected = mass * 0.04 * (1 - 0.5 * bins * phase_bins / samples);
+  CHECK(std::abs(mean - T_expected) < 4 * std::sqrt(var / repetitions));
+  // A variance ratio over 300 repetitions has the relative error sqrt(2/300) = 8%.
+  CHECK(stated / repetitions / var == Approx(1.0).margin(4 * std::sqrt(2.0 / repetitions)));
+}
