@@ -23,7 +23,7 @@ const MemoryTerm& MemoryEstimate::largest() const {
 
 int longest_measurement(const Scene& s) { return s.run.rel_error ? s.run.max_cycles : s.run.cycles; }
 
-void add_measurement_terms(const Scene& s, double frame_disks, double series_samples, MemoryEstimate& m) {
+void add_measurement_terms(const Scene& s, double frame_disks, double series_samples, const BedGrid& bed, MemoryEstimate& m) {
   const double cycles = longest_measurement(s);
   const auto& me = s.measure;
   // What a Result holds is held twice when it is written: the Result and its HDF5 image, built in
@@ -31,12 +31,12 @@ void add_measurement_terms(const Scene& s, double frame_disks, double series_sam
   constexpr double written = 2;
   // Profiles: per set (the time average, then one per phase bin) up to max_blocks closed blocks and
   // the open one, each 4 doubles per bin; the Result's set has z and 5 fields with their errors.
-  // Both counting levels always keep the T_bed grid (bed_grid), which the Result does not hold.
+  // Both counting levels always keep their T_bed grid (`bed`), which the Result does not hold.
   const double blocks = std::min(cycles, double(ProfileAccumulator::max_blocks)) + 1;
-  const double bed_sets = 1.0 + bed_grid::phase_bins;
+  const double bed_sets = 1.0 + bed.phase_bins;
   // Its blocks grow with the measured cycles, up to max_blocks: run.cycles is the key that sizes it.
-  m.add("run.cycles", fmt::format("the T_bed grid of {} bins x {:.3g} phase sets", bed_grid::z_bins, bed_sets),
-        bed_sets * bed_grid::z_bins * sizeof(double) * 4 * blocks);
+  m.add("run.cycles", fmt::format("the T_bed grid of {} bins x {:.3g} phase sets", bed.z_bins, bed_sets),
+        bed_sets * bed.z_bins * sizeof(double) * 4 * blocks);
   if (me.profiles) {
     const double bins = me.profiles->bins, sets = 1.0 + me.profiles->phase_bins;
     m.add("measure.profiles", fmt::format("profiles of {:.3g} bins x {:.3g} phase sets", bins, sets),

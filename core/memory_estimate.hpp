@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/profile_grid.hpp"
 #include "core/scene.hpp"
 
 namespace vgas {
@@ -30,7 +31,7 @@ int longest_measurement(const Scene& scene);
 // [measure]'s storage at the particle and DSMC levels: the z profiles (per phase bin, per block of
 // cycles: core/profile_grid.hpp), the snapshots and movie frames (x and z of `frame_disks` disks),
 // and the time series (`series_samples` samples).
-void add_measurement_terms(const Scene& scene, double frame_disks, double series_samples, MemoryEstimate& m);
+void add_measurement_terms(const Scene& scene, double frame_disks, double series_samples, const BedGrid& bed, MemoryEstimate& m);
 
 // The machine's physical memory in bytes (0 if unknown).
 double physical_memory_bytes();

@@ -130,33 +130,66 @@ Estimate ProfileAccumulator::bed_temperature() const {
   // velocity u (docs/physics.md §3.4): the kinetic energy minus the mean flow's, so the bed's
   // coherent oscillation with the piston is not counted. Over the phase sets when there are
   // any (the time average's u(z) ~ 0 would keep the oscillation in), else over the time average.
-  // Per block k its linearisation about the pooled u of each bin: the thermal energy
-  // sum m/2 (vx2 + vz2 - 2 u vz + u^2 w)_k over the weight sum w_k, a ratio of block sums whose
-  // totals give T_bed exactly (the blocks are the same cycles in every set: next_batch).
+  // Each set j counts by its rates per sampled second, E_j / t_j and W_j / t_j (E its thermal
+  // energy about its pooled u, W its weight, t its sampled time): a time-uniform average even where
+  // the phase bins got unequal sampling time (DSMC's drifting sample phases), T_bed = A / B with
+  // A = sum_j E_j / t_j, B = sum_j W_j / t_j.
+  // Error (delta method): block k moves A by sum_j (e_kj - (E_j / t_j) t_kj) / t_j and B alike, its
+  // own energy about each bin's pooled u linearised in u; a block that sampled a set for less time
+  // moves both by its deviation from the set's own rates, not by the missing time (which would
+  // read a phase-bin coverage as a temperature change). The blocks are the same cycles in every
+  // set (next_batch).
   const std::size_t first = phase_bins_ > 0 ? 1 : 0;
   const std::size_t nb = sets_[first].batches.size();
   if (nb == 0) return {};
-  std::vector<double> energy(nb, 0.0), weight(nb, 0.0), u(bins_);
+  struct SetSums {
+    std::vector<double> e, w;  // per block: thermal energy about the pooled u of each bin, weight
+    const std::vector<double>* time = nullptr;  // per block: the set's sampled time
+    double E = 0, W = 0, t = 0;
+  };
+  std::vector<SetSums> per_set;
+  std::vector<double> u(bins_);
+  double A = 0, B = 0;
   for (std::size_t j = first; j < sets_.size(); ++j) {
     const Set& s = sets_[j];
+    SetSums ss;
+    ss.time = &s.time;
+    for (double dt : s.time) ss.t += dt;
+    if (!(ss.t > 0)) continue;
     for (int b = 0; b < bins_; ++b) {
       double W = 0, Z = 0;
       for (auto& bs : s.batches) W += bs.w[b], Z += bs.vz[b];
       u[b] = W > 0 ? Z / W : 0.0;
     }
+    ss.e.assign(nb, 0.0), ss.w.assign(nb, 0.0);
     for (std::size_t k = 0; k < nb; ++k) {
       const Sums& bs = s.batches[k];
       for (int b = 0; b < bins_; ++b) {
-        energy[k] += 0.5 * mass_ * (bs.vx2[b] + bs.vz2[b] - 2 * u[b] * bs.vz[b] + u[b] * u[b] * bs.w[b]);
-        weight[k] += bs.w[b];
+        ss.e[k] += 0.5 * mass_ * (bs.vx2[b] + bs.vz2[b] - 2 * u[b] * bs.vz[b] + u[b] * u[b] * bs.w[b]);
+        ss.w[k] += bs.w[b];
       }
+      ss.E += ss.e[k], ss.W += ss.w[k];
+    }
+    A += ss.E / ss.t, B += ss.W / ss.t;
+    per_set.push_back(std::move(ss));
+  }
+  if (!(B > 0)) return {};
+  const double R = A / B;
+  // correlated_ratio(num, den) with den = B / nb every block and num = R den + the block's
+  // linearised move of A - R B: its residual series is that move, its value R.
+  std::vector<double> num(nb, R * B / nb), den(nb, B / nb);
+  for (const SetSums& ss : per_set) {
+    const double eps = ss.E / ss.t, omega = ss.W / ss.t;
+    for (std::size_t k = 0; k < nb; ++k) {
+      const double t_k = (*ss.time)[k];
+      num[k] += ((ss.e[k] - eps * t_k) - R * (ss.w[k] - omega * t_k)) / ss.t;
     }
   }
-  return correlated_ratio(energy, weight).mean;
+  return correlated_ratio(num, den).mean;
 }
 
-ProfileAccumulator bed_temperature_grid(double z_lo, double z_hi, double width, double mass) {
-  return ProfileAccumulator(z_lo, z_hi, bed_grid::z_bins, width, mass, bed_grid::phase_bins);
+ProfileAccumulator bed_temperature_grid(const BedGrid& grid, double z_lo, double z_hi, double width, double mass) {
+  return ProfileAccumulator(z_lo, z_hi, grid.z_bins, width, mass, grid.phase_bins);
 }
 
 double real_disk_contrast(double simulated_contrast, double simulated_disks, double real_disks) {

@@ -79,14 +79,19 @@ class ProfileAccumulator {
 };
 
 // The grid T_bed is measured on at the particle and DSMC levels, whatever profiles the scene asks
-// for, so that T_bed is one observable [choice, docs/physics.md §3.4]: 60 z bins from the piston's
-// lowest position to the lid, and phase bins of the piston enough that T_bed no longer changes
-// (docs/validation/2026-12-23-tbed-phase-bins.md).
-namespace bed_grid {
-inline constexpr int z_bins = 60;
-inline constexpr int phase_bins = 16;
-}  // namespace bed_grid
-ProfileAccumulator bed_temperature_grid(double z_lo, double z_hi, double width, double mass);
+// for, so that T_bed is one observable [choice, docs/physics.md §3.4]: z bins from the piston's
+// lowest position to the lid, phase bins of the piston narrow enough that each bin's mean velocity
+// is the mean flow at one phase (docs/validation/2026-12-23-tbed-phase-bins.md).
+struct BedGrid {
+  int z_bins, phase_bins;
+};
+// The particle level samples it 16 times per cycle at the same phases (particles/run_schedule.hpp):
+// one sampling phase per phase bin, exact.
+inline constexpr BedGrid particle_bed_grid{60, 16};
+// DSMC samples at step ends, at phases that drift from cycle to cycle: each bin averages u over its
+// width, so the bins are narrow (at 16 bins T_bed keeps 3.4% of coherent energy, at 64 ~0.3%).
+inline constexpr BedGrid dsmc_bed_grid{30, 64};
+ProfileAccumulator bed_temperature_grid(const BedGrid& grid, double z_lo, double z_hi, double width, double mass);
 
 // Horizontal clustering (docs/physics.md §3): the coefficient of variation of disk counts in `columns`
 // equal columns over x, divided by its value for independent uniform positions

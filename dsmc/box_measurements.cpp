@@ -16,7 +16,7 @@ std::optional<ProfileAccumulator> make_profiles(const Scene& s) {
 BoxMeasurements::BoxMeasurements(const Scene& scene, double weight)
     : scene_(scene),
       weight_(weight),
-      bed_(bed_temperature_grid(-0.5 * scene.piston.stroke, scene.lid_height(), scene.box.width, scene.grains.mass)),
+      bed_(bed_temperature_grid(dsmc_bed_grid, -0.5 * scene.piston.stroke, scene.lid_height(), scene.box.width, scene.grains.mass)),
       profiles_(make_profiles(scene)) {}
 
 void BoxMeasurements::add_cycle(const SimulatedCycleTotals& c) {

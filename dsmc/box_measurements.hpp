@@ -3,7 +3,7 @@
 // total is multiplied by the weight W = N / N_sim. Per-cycle totals go to core's CycleLedger (lid
 // rate, impulse, pressure, piston force, powers, T_total, the balances, as at the particle level); profiles,
 // snapshots, time series and clustering are kept only when the scene's [measure] lists them
-// (T_bed is always measured on core's internal grid of z and phase bins, bed_grid).
+// (T_bed is always measured on core's internal grid of z and phase bins, dsmc_bed_grid).
 #include <optional>
 #include <vector>
 
@@ -52,7 +52,7 @@ class BoxMeasurements {
 
   const Scene& scene_;
   double weight_;
-  ProfileAccumulator bed_;  // the internal T_bed grid (core/profile_grid.hpp: bed_grid), always
+  ProfileAccumulator bed_;  // the internal T_bed grid (core/profile_grid.hpp: dsmc_bed_grid), always
   std::optional<ProfileAccumulator> profiles_;  // the asked-for profiles
   CycleLedger ledger_;
   CycleSeries cluster_contrast_, cluster_quarter_;

@@ -31,7 +31,7 @@ MemoryEstimate estimate_memory(const Scene& s) {
   double samples = 0;
   if (s.measure.time_series)
     samples = std::min(cycles * s.period() / s.measure.time_series->interval, cycles * 100.0 * settings(s).steps_per_period);
-  add_measurement_terms(s, sims, samples, m);
+  add_measurement_terms(s, sims, samples, dsmc_bed_grid, m);
   return m;
 }
 

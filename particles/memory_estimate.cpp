@@ -34,7 +34,7 @@ MemoryEstimate estimate_memory(const Scene& s) {
   // Lists add anchors, marks and one block of slots per disk (222-275 B per disk measured in total).
   m.add("grains.layers", fmt::format("{:.3g} disks", disks), (use_neighbour_lists(s) ? 384.0 : 256.0) * disks);
   const double run_time = (s.run.transient + longest_measurement(s)) * s.period();
-  add_measurement_terms(s, disks, s.measure.time_series ? run_time / s.measure.time_series->interval : 0, m);
+  add_measurement_terms(s, disks, s.measure.time_series ? run_time / s.measure.time_series->interval : 0, particle_bed_grid, m);
   return m;
 }
 

@@ -9,7 +9,7 @@
 namespace vgas::particles {
 
 Samplers::Samplers(const Scene& scene, const EngineConstants& constants)
-    : scene_(scene), c_(constants), bed_(bed_temperature_grid(-0.5 * scene.piston.stroke, c_.z_lid, c_.L, c_.mass)) {
+    : scene_(scene), c_(constants), bed_(bed_temperature_grid(particle_bed_grid, -0.5 * scene.piston.stroke, c_.z_lid, c_.L, c_.mass)) {
   const double z_lo = -0.5 * scene.piston.stroke;
   if (scene.measure.profiles)
     profiles_.emplace(z_lo, c_.z_lid, scene.measure.profiles->bins, c_.L, c_.mass, scene.measure.profiles->phase_bins);
@@ -31,7 +31,7 @@ Samplers::ProfileSample Samplers::profile_sample(double t) {
   // bin's mean velocity is the mean flow at that phase, not an average over the bin's width (which
   // keeps part of the coherent oscillation: docs/validation/2026-12-23-tbed-phase-bins.md). Of the
   // profiles' 64 samples per cycle the grid takes every 4th.
-  static_assert(bed_grid::phase_bins == RunSchedule::bed_samples_per_cycle);
+  static_assert(particle_bed_grid.phase_bins == RunSchedule::bed_samples_per_cycle);
   const int per_cycle = profiles_ ? RunSchedule::profile_samples_per_cycle : RunSchedule::bed_samples_per_cycle;
   const int stride = per_cycle / RunSchedule::bed_samples_per_cycle;
   const double weight = c_.period / per_cycle;

@@ -25,7 +25,7 @@ class Samplers {
   // disk (16 or 64 samples of every disk per cycle: as many as the events of a cycle at n = 3, too
   // many to copy the disks into a DisksAt first, which cost 1% of the instructions):
   //   auto s = samplers.profile_sample(t);  for each disk: s.add(z, vx, vz);  s.close();
-  // A sample feeds the T_bed grid (core/profile_grid.hpp: bed_grid) when it is one of the grid's 16
+  // A sample feeds the T_bed grid (core/profile_grid.hpp: particle_bed_grid) when it is one of the grid's 16
   // per cycle, and the profiles when the scene asks for them: T_bed is the same observable whatever
   // profiles are asked.
   struct ProfileSample {
