@@ -2,17 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/correlated_error.hpp"
 
 namespace vgas {
 
-ProfileAccumulator::ProfileAccumulator(double z_lo, double z_hi, int bins, double width, double mass, int phase_bins)
+ProfileAccumulator::ProfileAccumulator(double z_lo, double z_hi, int bins, double width, double mass, int phase_bins,
+                                       bool time_average)
     : z_lo_(z_lo), z_hi_(z_hi), inv_dz_(bins / (z_hi - z_lo)), width_(width), mass_(mass), bins_(bins),
-      phase_bins_(phase_bins) {
+      phase_bins_(phase_bins), time_average_(time_average || phase_bins <= 0) {
   sets_.resize(1 + std::max(phase_bins, 0));
   for (std::size_t k = 0; k < sets_.size(); ++k) {
     sets_[k].current = empty_sums();
+    sets_[k].batches.reserve(max_blocks + 1);
     if (k > 0) {
       sets_[k].phase_lo = double(k - 1) / phase_bins;
       sets_[k].phase_hi = double(k) / phase_bins;
@@ -22,10 +25,7 @@ ProfileAccumulator::ProfileAccumulator(double z_lo, double z_hi, int bins, doubl
 
 ProfileAccumulator::Sums ProfileAccumulator::empty_sums() const {
   Sums s;
-  s.w.assign(bins_, 0.0);
-  s.vx2.assign(bins_, 0.0);
-  s.vz.assign(bins_, 0.0);
-  s.vz2.assign(bins_, 0.0);
+  s.data.assign(4 * std::size_t(bins_), 0.0);
   return s;
 }
 
@@ -42,7 +42,7 @@ void ProfileAccumulator::next_batch() {
   // sample fell in the block at all (a run's last, already closed block).
   if (sets_[0].current_time <= 0) return;
   for (auto& s : sets_) {
-    s.batches.push_back(s.current);
+    s.batches.push_back(std::move(s.current));
     s.time.push_back(s.current_time);
     s.current = empty_sums();
     s.current_time = 0;
@@ -57,8 +57,7 @@ void ProfileAccumulator::merge_neighbours(Set& s) {
   for (std::size_t k = 0; k < half; ++k) {
     Sums& a = s.batches[2 * k];
     const Sums& b = s.batches[2 * k + 1];
-    for (std::size_t i = 0; i < a.w.size(); ++i)
-      a.w[i] += b.w[i], a.vx2[i] += b.vx2[i], a.vz[i] += b.vz[i], a.vz2[i] += b.vz2[i];
+    for (std::size_t i = 0; i < a.data.size(); ++i) a.data[i] += b.data[i];
     if (k > 0) s.batches[k] = std::move(a);
     s.time[k] = s.time[2 * k] + s.time[2 * k + 1];
   }
@@ -95,9 +94,9 @@ ProfileSet ProfileAccumulator::finish(const Set& s) const {
     // Pooled values over all blocks; errors from the correlated block series of each bin, a
     // temperature or a mean velocity as a ratio to the bin's weight (delta method).
     double W = 0, X2 = 0, Z = 0, Z2 = 0;
-    for (auto& bs : s.batches) W += bs.w[b], X2 += bs.vx2[b], Z += bs.vz[b], Z2 += bs.vz2[b];
+    for (auto& bs : s.batches) W += bs.w(b), X2 += bs.vx2(b), Z += bs.vz(b), Z2 += bs.vz2(b);
     n[b] = W / total_time / (width_ * dz);
-    for (std::size_t k = 0; k < nb; ++k) w[k] = s.batches[k].w[b];
+    for (std::size_t k = 0; k < nb; ++k) w[k] = s.batches[k].w(b);
     p.field_stderr["n"][b] = correlated_ratio(w, s.time).mean.stderr_ / (width_ * dz);
     if (!(W > 0)) continue;
     uz[b] = Z / W;
@@ -106,9 +105,9 @@ ProfileSet ProfileAccumulator::finish(const Set& s) const {
     T[b] = 0.5 * (Tx[b] + Tz[b]);
     for (std::size_t k = 0; k < nb; ++k) {
       const Sums& bs = s.batches[k];
-      vx2[k] = bs.vx2[b], vz[k] = bs.vz[b];
+      vx2[k] = bs.vx2(b), vz[k] = bs.vz(b);
       // Second moment about the pooled mean flow: its ratio to w is T_z / m, linearised in u_z.
-      centred[k] = bs.vz2[b] - 2 * uz[b] * bs.vz[b] + uz[b] * uz[b] * bs.w[b];
+      centred[k] = bs.vz2(b) - 2 * uz[b] * bs.vz(b) + uz[b] * uz[b] * bs.w(b);
       kinetic[k] = 0.5 * (vx2[k] + centred[k]);
     }
     p.field_stderr["u_z"][b] = correlated_ratio(vz, w).mean.stderr_;
@@ -158,15 +157,15 @@ Estimate ProfileAccumulator::bed_temperature() const {
     if (!(ss.t > 0)) continue;
     for (int b = 0; b < bins_; ++b) {
       double W = 0, Z = 0;
-      for (auto& bs : s.batches) W += bs.w[b], Z += bs.vz[b];
+      for (auto& bs : s.batches) W += bs.w(b), Z += bs.vz(b);
       u[b] = W > 0 ? Z / W : 0.0;
     }
     ss.e.assign(nb, 0.0), ss.w.assign(nb, 0.0);
     for (std::size_t k = 0; k < nb; ++k) {
       const Sums& bs = s.batches[k];
       for (int b = 0; b < bins_; ++b) {
-        ss.e[k] += 0.5 * mass_ * (bs.vx2[b] + bs.vz2[b] - 2 * u[b] * bs.vz[b] + u[b] * u[b] * bs.w[b]);
-        ss.w[k] += bs.w[b];
+        ss.e[k] += 0.5 * mass_ * (bs.vx2(b) + bs.vz2(b) - 2 * u[b] * bs.vz(b) + u[b] * u[b] * bs.w(b));
+        ss.w[k] += bs.w(b);
       }
       ss.E += ss.e[k], ss.W += ss.w[k];
     }
@@ -189,7 +188,7 @@ Estimate ProfileAccumulator::bed_temperature() const {
 }
 
 ProfileAccumulator bed_temperature_grid(const BedGrid& grid, double z_lo, double z_hi, double width, double mass) {
-  return ProfileAccumulator(z_lo, z_hi, grid.z_bins, width, mass, grid.phase_bins);
+  return ProfileAccumulator(z_lo, z_hi, grid.z_bins, width, mass, grid.phase_bins, false);
 }
 
 double real_disk_contrast(double simulated_contrast, double simulated_disks, double real_disks) {

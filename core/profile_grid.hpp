@@ -20,12 +20,15 @@ class ProfileAccumulator {
  public:
   // z grid of `bins` bins over [z_lo, z_hi]; `width` = L (for a number density per m^2); `mass` for
   // temperatures; `phase_bins` > 0 also keeps profiles per bin of the piston phase (0 = lowest).
-  ProfileAccumulator(double z_lo, double z_hi, int bins, double width, double mass, int phase_bins = 0);
+  // `time_average` false (with phase bins): the time average's moments are not accumulated (T_bed's
+  // grid needs the phase sets only; result()'s set 0 is then empty).
+  ProfileAccumulator(double z_lo, double z_hi, int bins, double width, double mass, int phase_bins = 0,
+                     bool time_average = true);
 
   void add(double z, double vx, double vz, double weight, double phase = 0.0) {
     const int b = bin_of(z);
     if (b < 0) return;
-    accumulate(sets_[0], b, vx, vz, weight);
+    if (time_average_) accumulate(sets_[0], b, vx, vz, weight);
     if (phase_bins_ > 0) accumulate(sets_[1 + phase_bin(phase)], b, vx, vz, weight);
   }
   void add_time(double weight, double phase = 0.0);
@@ -48,8 +51,17 @@ class ProfileAccumulator {
   }
 
  private:
-  struct Sums {  // per batch, per bin: weight-summed moments
-    std::vector<double> w, vx2, vz, vz2;
+  struct Sums {  // per batch, per bin: weight-summed moments, in one allocation per block
+    std::vector<double> data;  // w, vx2, vz, vz2, each over the bins
+    std::size_t n() const { return data.size() / 4; }
+    double& w(std::size_t b) { return data[b]; }
+    double& vx2(std::size_t b) { return data[n() + b]; }
+    double& vz(std::size_t b) { return data[2 * n() + b]; }
+    double& vz2(std::size_t b) { return data[3 * n() + b]; }
+    double w(std::size_t b) const { return data[b]; }
+    double vx2(std::size_t b) const { return data[n() + b]; }
+    double vz(std::size_t b) const { return data[2 * n() + b]; }
+    double vz2(std::size_t b) const { return data[3 * n() + b]; }
   };
   struct Set {
     std::vector<Sums> batches;   // closed blocks of cycles_per_block_ cycles
@@ -60,10 +72,10 @@ class ProfileAccumulator {
   };
   static void merge_neighbours(Set& s);
   static void accumulate(Set& s, int b, double vx, double vz, double w) {
-    s.current.w[b] += w;
-    s.current.vx2[b] += w * vx * vx;
-    s.current.vz[b] += w * vz;
-    s.current.vz2[b] += w * vz * vz;
+    s.current.w(b) += w;
+    s.current.vx2(b) += w * vx * vx;
+    s.current.vz(b) += w * vz;
+    s.current.vz2(b) += w * vz * vz;
   }
   int phase_bin(double phase) const {
     int k = static_cast<int>(phase * phase_bins_);
@@ -74,6 +86,7 @@ class ProfileAccumulator {
 
   double z_lo_, z_hi_, inv_dz_, width_, mass_;
   int bins_, phase_bins_;
+  bool time_average_;
   int cycles_per_block_ = 1, cycles_in_block_ = 0;
   std::vector<Set> sets_;
 };
@@ -89,7 +102,7 @@ struct BedGrid {
 // one sampling phase per phase bin, exact.
 inline constexpr BedGrid particle_bed_grid{60, 16};
 // DSMC samples at step ends, at phases that drift from cycle to cycle: each bin averages u over its
-// width, so the bins are narrow (at 16 bins T_bed keeps 3.4% of coherent energy, at 64 ~0.3%).
+// width, so the bins are narrow (at 16 bins T_bed keeps 3.4% of coherent energy, at 64 ~0.4%).
 inline constexpr BedGrid dsmc_bed_grid{30, 64};
 ProfileAccumulator bed_temperature_grid(const BedGrid& grid, double z_lo, double z_hi, double width, double mass);
 
