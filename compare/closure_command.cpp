@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <filesystem>
+#include <functional>
 #include <mutex>
 #include <thread>
 
@@ -56,15 +57,36 @@ int run_closure(const ClosureOptions& o) {
       failures[level] = e.what();
     }
   };
+  // The continuum model itself too, for its P against the counting levels'.
+  std::map<std::string, Result> model;
+  auto run_model = [&] {
+    try {
+      Progress progress = Progress::for_stderr(o.common.quiet, continuum->name);
+      RunControl control;
+      control.cancelled = interrupt.flag();
+      Result r = continuum->solve(scene, control, progress);
+      progress.finish();
+      std::lock_guard lock(m);
+      model[continuum->name] = std::move(r);
+    } catch (const std::exception& e) {
+      std::lock_guard lock(m);
+      failures[continuum->name] = e.what();
+    }
+  };
+  std::vector<std::function<void()>> jobs;
+  for (const auto& level : o.levels) jobs.emplace_back([&, level] { run_one(level); });
+  jobs.emplace_back(run_model);
   std::size_t next = 0;
-  while (next < o.levels.size()) {
+  while (next < jobs.size()) {
     std::vector<std::thread> pool;
-    for (int t = 0; t < std::max(1, o.common.threads) && next < o.levels.size(); ++t) pool.emplace_back(run_one, o.levels[next++]);
+    for (int t = 0; t < std::max(1, o.common.threads) && next < jobs.size(); ++t) pool.emplace_back(jobs[next++]);
     for (auto& t : pool) t.join();
   }
 
   ClosureTests tests;
   for (const auto& [level, r] : results) tests[level] = closure_test(r, closures);
+  std::map<std::string, Result> all = results;
+  for (auto& [level, r] : model) all[level] = r;
   const std::string stem = (std::filesystem::path(o.out_dir) / "closure").string();
   h5::write_file_atomic(stem + ".h5", [&](hid_t file) {
     h5::write_attr(file, "kind", std::string("closure"));
@@ -74,8 +96,8 @@ int run_closure(const ClosureOptions& o) {
     }
     write_closure_terms(file, tests);
   });
-  write_json_file(stem + ".json", closure_json(scene, tests));
-  const std::string md = closure_markdown(scene, tests);
+  write_json_file(stem + ".json", closure_json(scene, tests, all));
+  const std::string md = closure_markdown(scene, tests, all);
   write_text_file_atomic(stem + ".md", md);
   const bool drawn = draw_closure_figures(scene, tests, stem);
   fmt::print("{}", md);

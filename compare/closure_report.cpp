@@ -16,6 +16,15 @@ std::string estimate_text(const Estimate& e) {
   return std::isfinite(e.stderr_) ? fmt::format("{:.3g} ± {:.2g}", e.value, e.stderr_) : fmt::format("{:.3g}", e.value);
 }
 
+// P over the bed's weight per length, N m g / L: the lid's share of the weight.
+Estimate lid_share(const Result& r) {
+  const Scene& s = r.scene;
+  const double weight = s.disk_count() * s.grains.mass * s.gravity_g() / s.box.width;
+  const Estimate P = r.get(obs::pressure);
+  if (!(weight > 0)) return {};
+  return Estimate{P.value / weight, P.stderr_ / weight};
+}
+
 std::string window_text(double lo, double hi) { return fmt::format("[{:.3g}, {:.3g})", lo, hi); }
 
 const TermInfo& info_of(const std::string& name) {
@@ -43,12 +52,19 @@ void markdown_balances(std::string& md, const ClosureTest& t) {
 }
 
 void markdown_terms(std::string& md, const ClosureTest& t) {
-  md += "| term | measured | closure | mean ratio | worst ratio | where: z (mm), phase |\n|---|---|---|---|---|---|\n";
+  md += "| term | measured | closure | integrated ratio | bins' ratio: 10% / median / 90% | farthest bin | where: z (mm) "
+        "or h above the piston's contact, phase |\n|---|---|---|---|---|---|---|\n";
   for (const auto& v : term_verdicts(t)) {
     const TermInfo& info = info_of(v.term);
-    md += fmt::format("| {}{} | {} | {} | {:.3f} | {} | {:.1f}, {} |\n", v.term, info.signed_term ? " (vs scale)" : "",
-                      info.measured, info.closure, v.mean_ratio, estimate_text(v.worst), 1e3 * v.worst_z,
-                      window_text(v.worst_phase_lo, v.worst_phase_hi));
+    const std::string name = std::string(v.piston_frame ? "piston layer: " : "") + v.term;
+    if (info.signed_term) {
+      md += fmt::format("| {} | {} | {} | rms difference / rms measured: {:.3g} | — | — | — |\n", name, info.measured,
+                        info.closure, v.integrated.value);
+      continue;
+    }
+    md += fmt::format("| {} | {} | {} | {} | {:.3g} / {:.3g} / {:.3g} | {} | {}{:.1f}, {} |\n", name, info.measured,
+                      info.closure, estimate_text(v.integrated), v.p10, v.median, v.p90, estimate_text(v.worst),
+                      v.piston_frame ? "h = " : "", 1e3 * v.worst_z, window_text(v.worst_phase_lo, v.worst_phase_hi));
   }
   md += "\n";
 }
@@ -83,8 +99,10 @@ void write_estimates(hid_t group, const std::string& name, const std::vector<Est
   h5::write_vector(group, name + "_stderr", err);
 }
 
-// Per-window profiles of one term: the measured term with its errors and its closure, each level.
-bool draw_term(const Scene& scene, const ClosureTests& tests, const TermInfo& info, const std::string& stem) {
+// Per-window profiles of one term: the measured term with its errors and its closure, each level; on
+// the lab grid (z) or the grid that moves with the piston (height above its contact height).
+bool draw_term(const Scene& scene, const ClosureTests& tests, const TermInfo& info, bool piston_frame,
+               const std::string& stem) {
   std::string data;
   const ClosureTest& first = tests.begin()->second;
   const auto sets = shown_sets(first);
@@ -94,10 +112,12 @@ bool draw_term(const Scene& scene, const ClosureTests& tests, const TermInfo& in
     first_block[level] = block;
     for (std::size_t k : sets) {
       const ClosureSetTest& s = t.sets.at(k);
-      const TermProfile& p = s.terms.at(info.name);
-      data += fmt::format("# {} phase {}: z measured stderr closure\n", level, window_text(s.phase_lo, s.phase_hi));
-      for (std::size_t b = 0; b < s.z.size(); ++b)
-        data += fmt::format("{} {} {} {}\n", CsvTable::num(s.z[b]), CsvTable::num(p.measured[b].value),
+      const TermProfile& p = (piston_frame ? s.piston_terms : s.terms).at(info.name);
+      const std::vector<double>& position = piston_frame ? s.height : s.z;
+      data += fmt::format("# {} phase {}: {} measured stderr closure\n", level, window_text(s.phase_lo, s.phase_hi),
+                          piston_frame ? "height" : "z");
+      for (std::size_t b = 0; b < position.size(); ++b)
+        data += fmt::format("{} {} {} {}\n", CsvTable::num(position[b]), CsvTable::num(p.measured[b].value),
                             CsvTable::num(p.measured[b].stderr_), CsvTable::num(p.closure[b].value));
       data += "\n\n";
       ++block;
@@ -107,21 +127,24 @@ bool draw_term(const Scene& scene, const ClosureTests& tests, const TermInfo& in
   const std::string file = gp_quote(stem + ".dat");
   const int panels = static_cast<int>(sets.size());
   std::string cmds = fmt::format(
-      "set multiplot layout 1,{} title '{}: measured (points) and its closure (line); n = {:g}, f = {:g} Hz'\n"
-      "set grid\nset key bottom right\nset ylabel 'z (m)'\nset xlabel '{}'\n",
-      panels, info.name, scene.grains.layers, scene.piston.frequency, info.measured);
+      "set termoption noenhanced\n"
+      "set multiplot layout 1,{} title {}\nset grid\nset key bottom right\nset ylabel {}\nset xlabel {}\n", panels,
+      gp_quote(fmt::format("{}{}: measured (points) and its closure (line); n = {:g}, f = {:g} Hz",
+                           piston_frame ? "piston layer, " : "", info.name, scene.grains.layers, scene.piston.frequency)),
+      gp_quote(piston_frame ? "height above the piston's contact height (m)" : "z (m)"), gp_quote(info.measured));
   const char* colours[] = {"#1f77b4", "#2ca02c", "#d62728", "#9467bd"};
   for (int k = 0; k < panels; ++k) {
     const ClosureSetTest& s = first.sets.at(sets[k]);
-    cmds += fmt::format("set title '{}'\nplot ", sets[k] == 0 ? std::string("cycle average")
-                                                               : "phase " + window_text(s.phase_lo, s.phase_hi));
+    cmds += fmt::format("set title {}\nplot ", gp_quote(sets[k] == 0 ? std::string("cycle average")
+                                                                        : "phase " + window_text(s.phase_lo, s.phase_hi)));
     int l = 0;
     for (const auto& [level, t] : tests) {
       const int index = first_block[level] + k;
       const char* colour = colours[l % 4];
-      cmds += fmt::format("{}{} index {} using 2:1:3 with xerrorbars pt 7 ps 0.5 lc rgb '{}' title '{} measured', "
-                          "{} index {} using 4:1 with lines lw 2 lc rgb '{}' title '{} closure'",
-                          l ? ", " : "", file, index, colour, level, file, index, colour, level);
+      cmds += fmt::format("{}{} index {} using 2:1:3 with xerrorbars pt 7 ps 0.5 lc rgb '{}' title {}, "
+                          "{} index {} using 4:1 with lines lw 2 lc rgb '{}' title {}",
+                          l ? ", " : "", file, index, colour, gp_quote(level + " measured"), file, index, colour,
+                          gp_quote(level + " closure"));
       ++l;
     }
     cmds += "\n";
@@ -139,7 +162,7 @@ bool draw_term_map(const ClosureTests& tests, const TermInfo& info, const std::s
     const TermProfile& p = s.terms.at(info.name);
     for (std::size_t b = 0; b < s.z.size(); ++b) {
       double r = p.ratio[b].value;
-      if (info.signed_term || !(r > 0) || !(p.ratio[b].stderr_ < 0.5 * r)) r = std::nan("");
+      if (info.signed_term || s.swept[b] || !(r > 0) || !(p.ratio[b].stderr_ < 0.5 * r)) r = std::nan("");
       data += fmt::format("{} {} {}\n", CsvTable::num(0.5 * (s.phase_lo + s.phase_hi)), CsvTable::num(s.z[b]),
                           CsvTable::num(r));
     }
@@ -147,11 +170,14 @@ bool draw_term_map(const ClosureTests& tests, const TermInfo& info, const std::s
   }
   write_text_file_atomic(stem + ".dat", data);
   const std::string cmds = fmt::format(
-      "set title '{}: measured / closure ({}); white: no disks or error over 50%'\n"
+      "set termoption noenhanced\n"
+      "set title {}\n"
       "set xlabel 'piston phase (0 = lowest)'\nset ylabel 'z (m)'\nset logscale cb\nset cbrange [0.25:4]\n"
       "set palette defined (0 '#2166ac', 0.5 '#f7f7f7', 1 '#b2182b')\nset cbtics (0.25, 0.5, 1, 2, 4)\n"
       "plot {} using 1:2:3 with image notitle\n",
-      info.name, level, gp_quote(stem + ".dat"));
+      gp_quote(fmt::format("{}: measured / closure ({}); white: no disks, the piston's sweep, or error over 50%",
+                           info.name, level)),
+      gp_quote(stem + ".dat"));
   return render_figure(stem, cmds, 800, 600);
 }
 
@@ -174,19 +200,21 @@ bool draw_walls(const ClosureTests& tests, const std::string& stem) {
   }
   write_text_file_atomic(stem + ".dat", data);
   const std::string file = gp_quote(stem + ".dat");
-  std::string cmds = "set multiplot layout 2,2 title 'walls through the cycle: measured (points) and closure (line)'\n"
+  std::string cmds = "set termoption noenhanced\n"
+                     "set multiplot layout 2,2 title 'walls through the cycle: measured (points) and closure (line)'\n"
                      "set grid\nset key top right\nset xlabel 'piston phase (0 = lowest)'\n";
   const char* colours[] = {"#1f77b4", "#2ca02c", "#d62728", "#9467bd"};
   for (std::size_t w = 0; w < wall_terms().size(); ++w) {
     const TermInfo& info = wall_terms()[w];
-    cmds += fmt::format("set title '{}'\nset ylabel '{}'\nplot ", info.name,
-                        std::string(info.name).find("loss") != std::string::npos ? "W/m" : "1/(m s)");
+    cmds += fmt::format("set title {}\nset ylabel {}\nplot ", gp_quote(info.name),
+                        gp_quote(std::string(info.name).find("loss") != std::string::npos ? "W/m" : "1/(m s)"));
     int l = 0;
     for (const auto& [level, t] : tests) {
       const int index = first_block[level] + static_cast<int>(w);
-      cmds += fmt::format("{}{} index {} using 1:2:3 with yerrorbars pt 7 ps 0.6 lc rgb '{}' title '{} measured', "
-                          "{} index {} using 1:4 with lines lw 2 lc rgb '{}' title '{} closure'",
-                          l ? ", " : "", file, index, colours[l % 4], level, file, index, colours[l % 4], level);
+      cmds += fmt::format("{}{} index {} using 1:2:3 with yerrorbars pt 7 ps 0.6 lc rgb '{}' title {}, "
+                          "{} index {} using 1:4 with lines lw 2 lc rgb '{}' title {}",
+                          l ? ", " : "", file, index, colours[l % 4], gp_quote(level + " measured"), file, index,
+                          colours[l % 4], gp_quote(level + " closure"));
       ++l;
     }
     cmds += "\n";
@@ -196,41 +224,56 @@ bool draw_walls(const ClosureTests& tests, const std::string& stem) {
 
 }  // namespace
 
-std::string closure_markdown(const Scene& scene, const ClosureTests& tests) {
+std::string closure_markdown(const Scene& scene, const ClosureTests& tests, const std::map<std::string, Result>& results) {
   std::string md = fmt::format("# Closure test on {}\n\n", scene.source_file);
   md += fmt::format("N = {}, n = {:g}, f = {:g} Hz, V = {:.3g} m/s, restitution {}. Each term is measured at the "
                     "counting level and its closure evaluated at the measured fields (docs/closure.md).\n\n",
                     scene.disk_count(), scene.grains.layers, scene.piston.frequency, scene.piston_speed(),
                     scene.restitution.describe());
+  md += "| level | P (N/m) | lid's share of the weight | T_bed (J) | piston force (N/m) |\n|---|---|---|---|---|\n";
+  for (const auto& [level, r] : results)
+    md += fmt::format("| {} | {} | {} | {} | {} |\n", level, estimate_text(r.get(obs::pressure)),
+                      estimate_text(lid_share(r)), estimate_text(r.get(obs::T_bed)), estimate_text(r.get(obs::piston_force)));
+  md += "\n";
   for (const auto& [level, t] : tests) {
     md += fmt::format("## {} against the continuum model `{}` ({} windows of the piston phase)\n\n", level, t.model,
                       t.sets.size() > 1 ? t.sets.size() - 1 : 1);
     md += "Balances at the grid's nodes over every window (1 when the measured fields obey them):\n\n";
     markdown_balances(md, t);
-    md += "Bulk terms over the heights holding 90% of the disks in each window: the mass-weighted mean of measured / "
-          "closure and the bin farthest from 1 (measured to 25%). A term that crosses zero (vs scale) is read as "
-          "1 + (closure - measured) / (rms of the measured term).\n\n";
+    md += "Bulk terms over every window, on the lab grid in the heights holding 90% of the disks outside the piston's "
+          "sweep, and on the grid that moves with the piston (its layer): the integrated ratio (sum of measured / sum "
+          "of closure), the mass-weighted quantiles of the bins' ratio, and the bin farthest from 1 (measured to 25%). "
+          "A term that crosses zero is read as rms(closure - measured) / rms(measured).\n\n";
     markdown_terms(md, t);
+    md += fmt::format("Anisotropy sum n T_z / sum n T_x: {:.3g} in the central bins, {:.3g} in the piston layer (a "
+                      "Navier–Stokes model carries T = (T_x + T_z)/2 only).\n\n",
+                      t.bulk_anisotropy, t.layer_anisotropy);
     markdown_walls(md, t);
   }
   return md;
 }
 
-nlohmann::json closure_json(const Scene& scene, const ClosureTests& tests) {
+nlohmann::json closure_json(const Scene& scene, const ClosureTests& tests, const std::map<std::string, Result>& results) {
   nlohmann::json j;
+  for (const auto& [level, r] : results)
+    j["observables"][level] = {{"P", estimate_json(r.get(obs::pressure))}, {"lid_share", estimate_json(lid_share(r))},
+                               {"T_bed", estimate_json(r.get(obs::T_bed))}, {"piston_force", estimate_json(r.get(obs::piston_force))},
+                               {"complete", r.complete}};
   j["scene"] = {{"source", scene.source_file}, {"N", scene.disk_count()}, {"layers", scene.grains.layers},
                 {"frequency", scene.piston.frequency}, {"V", scene.piston_speed()},
                 {"restitution", scene.restitution.describe()}};
   for (const auto& [level, t] : tests) {
     nlohmann::json l;
     l["model"] = t.model;
+    l["anisotropy"] = {{"bulk", t.bulk_anisotropy}, {"piston_layer", t.layer_anisotropy}};
     for (auto [name, b] : {std::pair{"mass", &t.mass}, std::pair{"momentum", &t.momentum}, std::pair{"energy", &t.energy}})
       l["balances"][name] = {{"tests", b->tests}, {"mean_square", b->mean_square}, {"largest", b->largest}};
+    auto number = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
     for (const auto& v : term_verdicts(t))
-      l["terms"][v.term] = {{"mean_ratio", std::isfinite(v.mean_ratio) ? nlohmann::json(v.mean_ratio) : nlohmann::json(nullptr)},
-                            {"worst", estimate_json(v.worst)},
-                            {"worst_z", v.worst_z},
-                            {"worst_phase", {v.worst_phase_lo, v.worst_phase_hi}}};
+      l[v.piston_frame ? "piston_layer_terms" : "terms"][v.term] = {
+          {"integrated", estimate_json(v.integrated)}, {"p10", number(v.p10)},     {"median", number(v.median)},
+          {"p90", number(v.p90)},                      {"worst", estimate_json(v.worst)}, {"worst_z", v.worst_z},
+          {"worst_phase", {v.worst_phase_lo, v.worst_phase_hi}}};
     for (std::size_t k = 0; k < t.sets.size(); ++k)
       for (const auto& [name, w] : t.sets[k].walls)
         l["walls"][name].push_back({{"phase", {t.sets[k].phase_lo, t.sets[k].phase_hi}},
@@ -273,7 +316,8 @@ bool draw_closure_figures(const Scene& scene, const ClosureTests& tests, const s
   if (tests.empty()) return true;
   bool ok = true;
   for (const auto& info : closure_terms()) {
-    ok = draw_term(scene, tests, info, stem + "_" + info.name) && ok;
+    ok = draw_term(scene, tests, info, false, stem + "_" + info.name) && ok;
+    ok = draw_term(scene, tests, info, true, stem + "_" + info.name + "_piston") && ok;
     ok = draw_term_map(tests, info, stem + "_" + info.name + "_map") && ok;
   }
   return draw_walls(tests, stem + "_walls") && ok;

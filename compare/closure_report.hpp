@@ -14,8 +14,9 @@ namespace vgas::compare {
 
 using ClosureTests = std::map<std::string, ClosureTest>;  // by counting level
 
-std::string closure_markdown(const Scene& scene, const ClosureTests& tests);
-nlohmann::json closure_json(const Scene& scene, const ClosureTests& tests);
+// `results`: every level run (the counting levels and the continuum model), for the observables.
+std::string closure_markdown(const Scene& scene, const ClosureTests& tests, const std::map<std::string, Result>& results);
+nlohmann::json closure_json(const Scene& scene, const ClosureTests& tests, const std::map<std::string, Result>& results);
 // /terms/<level>/<set>/<term>/{measured, closure, ratio} (+ _stderr), /walls likewise.
 void write_closure_terms(hid_t file, const ClosureTests& tests);
 // STEM_<term>.png/.svg for every term and STEM_walls.png; false if gnuplot failed on any.

@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include "core/closure_fields.hpp"
+#include "core/closure_sampler.hpp"
+#include "core/piston.hpp"
 #include "core/correlated_error.hpp"
 
 namespace vgas::compare {
@@ -40,19 +42,24 @@ std::vector<std::pair<double, double>> bin_terms(const BinFields& here, const Bi
   };
 }
 
-void test_bins(const ClosureData& data, int set, const ContinuumClosures& closures, ClosureSetTest& out) {
+// The bin terms of one grid ("" lab, else the piston frame) of one set; bins where `skip` holds stay NaN.
+std::map<std::string, TermProfile> test_bins(const ClosureData& data, int set, const std::string& grid, int B,
+                                             const std::vector<bool>& skip, const ContinuumClosures& closures) {
   const ClosureSet& s = data.sets[set];
-  const int B = data.bins;
-  const double dz = (data.z_hi - data.z_lo) / B;
+  const double dz = (data.z_hi - data.z_lo) / data.bins;
   const auto& terms = closure_terms();
+  std::map<std::string, TermProfile> out;
   for (auto& t : terms) {
-    TermProfile& p = out.terms[t.name];
+    TermProfile& p = out[t.name];
     p.measured.assign(B, Estimate{}), p.closure.assign(B, Estimate{}), p.ratio.assign(B, Estimate{});
   }
   for (int b = 0; b < B; ++b) {
-    const int lo = std::max(0, b - 1), hi = std::min(B - 1, b + 1);
+    if (skip[b]) continue;
+    // The gradients by central differences over the neighbours that are not skipped.
+    const int lo = (b > 0 && !skip[b - 1]) ? b - 1 : b, hi = (b + 1 < B && !skip[b + 1]) ? b + 1 : b;
+    if (lo == hi) continue;
     std::vector<std::vector<double>> series;
-    for (int k = lo; k <= hi; ++k) append_bin_series(s, k, series);
+    for (int k = lo; k <= hi; ++k) append_bin_series(s, k, series, grid);
     const auto values = correlated_function(series, [&](const std::vector<double>& m) {
       std::vector<BinFields> f;
       for (int k = lo; k <= hi; ++k) f.push_back(bin_fields(bin_sums_from(m.data() + (k - lo) * bin_sum_count), data));
@@ -62,10 +69,25 @@ void test_bins(const ClosureData& data, int set, const ContinuumClosures& closur
       return v;
     });
     for (std::size_t k = 0; k < terms.size(); ++k) {
-      TermProfile& p = out.terms[terms[k].name];
+      TermProfile& p = out[terms[k].name];
       p.measured[b] = values[3 * k], p.closure[b] = values[3 * k + 1], p.ratio[b] = values[3 * k + 2];
     }
   }
+  return out;
+}
+
+// The lab grid's bins the piston's contact height reaches during the window [phase_lo, phase_hi).
+std::vector<bool> swept_bins(const ClosureData& data, const Scene& scene, double phase_lo, double phase_hi) {
+  const PistonMotion motion = scene.piston_motion();
+  const double tau = scene.period(), t0 = piston_lowest_phase(motion) * tau;
+  double top = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k <= 400; ++k)
+    top = std::max(top, piston_position(motion, t0 + (phase_lo + (phase_hi - phase_lo) * k / 400.0) * tau));
+  top += 0.5 * data.diameter;  // the lowest centre then
+  const double dz = (data.z_hi - data.z_lo) / data.bins;
+  std::vector<bool> swept(data.bins);
+  for (int b = 0; b < data.bins; ++b) swept[b] = data.z_lo + b * dz < top;
+  return swept;
 }
 
 // A wall's loss and contact rate against D(n, T) and the kinetic rate at the fields beside it.
@@ -75,23 +97,14 @@ void test_wall(const ClosureData& data, int set, const std::string& wall, const 
   std::vector<std::vector<double>> series;
   append_wall_series(s, wall, series);
   const bool lid = wall == "lid";
-  // Beside the lid: the bin of the centres that touch it (the lid is at rest; bins above are empty
-  // when narrower than a radius); beside the piston: the piston frame's first bin.
-  const double dz = (data.z_hi - data.z_lo) / data.bins, touching = data.z_hi - 0.5 * data.diameter;
-  const int lid_bin = std::clamp(static_cast<int>((touching - data.z_lo) / dz - 1e-9), 0, data.bins - 1);
-  if (lid) append_bin_series(s, lid_bin, series);
-  else append_piston_frame_series(s, 0, series);
+  // Beside the lid: the top bin (the grid ends at the height of the centres touching the lid, which
+  // is at rest); beside the piston: the first bin of the grid that moves with it.
+  append_bin_series(s, lid ? data.bins - 1 : 0, series, lid ? "" : ClosureSampler::piston_frame);
   const auto values = correlated_function(series, [&](const std::vector<double>& m) {
     const std::vector<double> wall_means(m.begin(), m.begin() + 7), side(m.begin() + 7, m.end());
     const WallFields w = wall_fields(wall_means, data);
-    double n, T;
-    if (lid) {
-      const BinFields f = bin_fields(bin_sums_from(side.data()), data);
-      n = f.n, T = f.T;
-    } else {
-      const NearWallFields f = piston_frame_fields(side, data);
-      n = f.n, T = f.T;
-    }
+    const BinFields beside = bin_fields(bin_sums_from(side.data()), data);
+    const double n = beside.n, T = beside.T;
     const WallValues c = (n > 0 && T > 0) ? (lid ? closures.lid(n, T) : closures.piston(n, T)) : WallValues{nan, nan};
     return std::vector<double>{w.loss, c.loss, w.loss / c.loss, w.rate, c.rate, w.rate / c.rate};
   });
@@ -133,7 +146,7 @@ const std::vector<TermInfo>& wall_terms() {
   static const std::vector<TermInfo> t{
       {"piston_loss", "loss at the piston (its frame)", "D(n_w, T_w), piston-frame bin beside it", false},
       {"piston_rate", "contacts with the piston", "n_w sqrt(T_w / m) / sqrt(2 pi)", false},
-      {"lid_loss", "loss at the lid", "D(n_w, T_w), the bin of the centres touching the lid", false},
+      {"lid_loss", "loss at the lid", "D(n_w, T_w), the top bin (ending at the lid's contact height)", false},
       {"lid_rate", "contacts with the lid", "n_w sqrt(T_w / m) / sqrt(2 pi)", false},
   };
   return t;
@@ -146,28 +159,45 @@ ClosureTest closure_test(const Result& counting, const ContinuumClosures& closur
   t.level = counting.level;
   t.model = closures.model;
   const double dz = (data.z_hi - data.z_lo) / data.bins;
+  double bulk_z = 0, bulk_x = 0, layer_z = 0, layer_x = 0;
   for (int set = 0; set < static_cast<int>(data.sets.size()); ++set) {
     ClosureSetTest s;
     s.phase_lo = data.sets[set].phase_lo, s.phase_hi = data.sets[set].phase_hi;
+    s.swept = swept_bins(data, counting.scene, s.phase_lo, s.phase_hi);
     const auto fields = measured_fields(data, set);
     double total = 0;
     for (int b = 0; b < data.bins; ++b) {
       s.z.push_back(data.z_lo + (b + 0.5) * dz);
       s.n.push_back(fields.at("n")[b].value);
-      total += s.n.back();
+      if (!s.swept[b]) total += s.n.back();
     }
-    // The central 90% of the disks: from the bin where 5% lie below to the one where 95% do.
+    // The central 90% of the disks outside the sweep: from the bin where 5% lie below to where 95% do.
     double below = 0;
     s.mass_lo = -1;
     for (int b = 0; b < data.bins; ++b) {
+      if (s.swept[b]) continue;
       below += s.n[b];
       if (s.mass_lo < 0 && below > 0.05 * total) s.mass_lo = b;
       if (s.mass_hi < 0 && below >= 0.95 * total) s.mass_hi = b;
     }
     if (s.mass_lo < 0) s.mass_lo = 0;
-    test_bins(data, set, closures, s);
+    s.terms = test_bins(data, set, "", data.bins, s.swept, closures);
+    const auto piston_fields = measured_fields(data, set, ClosureSampler::piston_frame);
+    for (int b = 0; b < data.near_piston_bins; ++b) {
+      s.height.push_back((b + 0.5) * data.near_piston_width);
+      s.piston_n.push_back(piston_fields.at("n")[b].value);
+    }
+    s.piston_terms = test_bins(data, set, ClosureSampler::piston_frame, data.near_piston_bins,
+                               std::vector<bool>(data.near_piston_bins, false), closures);
     test_wall(data, set, "piston", closures, s);
     test_wall(data, set, "lid", closures, s);
+    if (set > 0 || data.sets.size() == 1) {
+      for (int b = s.mass_lo; b <= s.mass_hi && b >= 0; ++b)
+        if (!s.swept[b] && s.n[b] > 0) bulk_z += s.n[b] * fields.at("T_z")[b].value, bulk_x += s.n[b] * fields.at("T_x")[b].value;
+      for (int b = 0; b < data.near_piston_bins; ++b)
+        if (s.piston_n[b] > 0)
+          layer_z += s.piston_n[b] * piston_fields.at("T_z")[b].value, layer_x += s.piston_n[b] * piston_fields.at("T_x")[b].value;
+    }
     t.sets.push_back(std::move(s));
     if (set > 0 || data.sets.size() == 1) {
       const auto nodes = node_balances(data, set);
@@ -178,44 +208,79 @@ ClosureTest closure_test(const Result& counting, const ContinuumClosures& closur
   }
   for (BalanceSummary* b : {&t.mass, &t.momentum, &t.energy})
     if (b->tests > 0) b->mean_square /= b->tests;
+  t.bulk_anisotropy = bulk_z / bulk_x;
+  t.layer_anisotropy = layer_z / layer_x;
   return t;
 }
 
-std::vector<TermVerdict> term_verdicts(const ClosureTest& t) {
-  std::vector<TermVerdict> out;
+namespace {
+
+// One term over the sets' bins: the mass-weighted mean ratio and the bin farthest from 1. `grid`
+// picks the bins (profile, densities and the range of bins) of a set.
+struct GridView {
+  const std::map<std::string, TermProfile>* terms;
+  const std::vector<double>* n;
+  const std::vector<double>* position;
+  int lo, hi;
+};
+
+TermVerdict verdict(const TermInfo& info, const ClosureTest& t, bool piston_frame) {
+  TermVerdict v;
+  v.term = info.name;
+  v.piston_frame = piston_frame;
   const std::size_t first = t.sets.size() > 1 ? 1 : 0;
-  for (const auto& info : closure_terms()) {
-    TermVerdict v;
-    v.term = info.name;
-    double weight = 0, sum = 0, worst_distance = -1;
-    for (std::size_t k = first; k < t.sets.size(); ++k) {
-      const ClosureSetTest& s = t.sets[k];
-      const TermProfile& p = s.terms.at(info.name);
-      // A term that crosses zero is read against its scale: the mass-weighted rms of the measured term.
-      double scale = 0, mass = 0;
-      for (int b = s.mass_lo; b <= s.mass_hi; ++b)
-        if (std::isfinite(p.measured[b].value)) scale += s.n[b] * p.measured[b].value * p.measured[b].value, mass += s.n[b];
-      scale = mass > 0 ? std::sqrt(scale / mass) : nan;
-      for (int b = s.mass_lo; b <= s.mass_hi; ++b) {
-        Estimate r = p.ratio[b];
-        if (info.signed_term) {
-          r.value = 1 + (p.closure[b].value - p.measured[b].value) / scale;
-          r.stderr_ = p.measured[b].stderr_ / scale;
-        }
-        if (!std::isfinite(r.value) || !(r.value > 0)) continue;
-        sum += s.n[b] * r.value, weight += s.n[b];
-        if (!(r.stderr_ < 0.25 * std::abs(r.value))) continue;
-        const double distance = std::abs(std::log(r.value));
-        if (distance > worst_distance) {
-          worst_distance = distance;
-          v.worst_ratio = r.value, v.worst = r, v.worst_set = static_cast<int>(k);
-          v.worst_z = s.z[b], v.worst_phase_lo = s.phase_lo, v.worst_phase_hi = s.phase_hi;
-        }
+  double sum_m = 0, sum_c = 0, var_m = 0, var_c = 0, sum_d2 = 0, sum_m2 = 0, worst_distance = -1;
+  std::vector<std::pair<double, double>> ratios;  // (ratio, disks) of every bin
+  for (std::size_t k = first; k < t.sets.size(); ++k) {
+    const ClosureSetTest& s = t.sets[k];
+    const GridView g = piston_frame ? GridView{&s.piston_terms, &s.piston_n, &s.height, 0, static_cast<int>(s.height.size()) - 1}
+                                    : GridView{&s.terms, &s.n, &s.z, s.mass_lo, s.mass_hi};
+    const TermProfile& p = g.terms->at(info.name);
+    const auto& n = *g.n;
+    for (int b = g.lo; b <= g.hi; ++b) {
+      const Estimate &m = p.measured[b], &c = p.closure[b], &r = p.ratio[b];
+      if (!std::isfinite(m.value) || !std::isfinite(c.value) || !(n[b] > 0)) continue;
+      sum_m += m.value, sum_c += c.value;
+      var_m += std::isfinite(m.stderr_) ? m.stderr_ * m.stderr_ : 0.0;
+      var_c += std::isfinite(c.stderr_) ? c.stderr_ * c.stderr_ : 0.0;
+      sum_d2 += n[b] * (c.value - m.value) * (c.value - m.value), sum_m2 += n[b] * m.value * m.value;
+      if (info.signed_term || !(r.value > 0)) continue;
+      ratios.emplace_back(r.value, n[b]);
+      if (!(r.stderr_ < 0.25 * r.value)) continue;
+      const double distance = std::abs(std::log(r.value));
+      if (distance > worst_distance) {
+        worst_distance = distance;
+        v.worst = r, v.worst_set = static_cast<int>(k);
+        v.worst_z = (*g.position)[b], v.worst_phase_lo = s.phase_lo, v.worst_phase_hi = s.phase_hi;
       }
     }
-    v.mean_ratio = weight > 0 ? sum / weight : nan;
-    out.push_back(v);
   }
+  if (info.signed_term) {
+    v.integrated.value = sum_m2 > 0 ? std::sqrt(sum_d2 / sum_m2) : nan;
+    return v;
+  }
+  v.integrated.value = sum_m / sum_c;
+  v.integrated.stderr_ = std::abs(v.integrated.value) * std::sqrt(var_m / (sum_m * sum_m) + var_c / (sum_c * sum_c));
+  std::sort(ratios.begin(), ratios.end());
+  double total = 0;
+  for (auto& [r, w] : ratios) total += w;
+  double below = 0;
+  v.p10 = v.median = v.p90 = nan;
+  for (auto& [r, w] : ratios) {
+    below += w;
+    if (std::isnan(v.p10) && below >= 0.1 * total) v.p10 = r;
+    if (std::isnan(v.median) && below >= 0.5 * total) v.median = r;
+    if (std::isnan(v.p90) && below >= 0.9 * total) v.p90 = r;
+  }
+  return v;
+}
+
+}  // namespace
+
+std::vector<TermVerdict> term_verdicts(const ClosureTest& t) {
+  std::vector<TermVerdict> out;
+  for (bool piston_frame : {false, true})
+    for (const auto& info : closure_terms()) out.push_back(verdict(info, t, piston_frame));
   return out;
 }
 

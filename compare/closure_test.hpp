@@ -24,10 +24,16 @@ struct WallTerm {
 
 struct ClosureSetTest {
   double phase_lo = 0, phase_hi = 1;
-  std::vector<double> z;
-  std::vector<double> n;          // the measured density (1/m^2), for the mass weights
-  int mass_lo = 0, mass_hi = -1;  // the bins holding the central 90% of the set's disks
+  // The lab grid: bin centres, the measured density (1/m^2, for the mass weights), and the bins the
+  // piston enters during the window (their fields average over the time the piston fills them: left
+  // out, NaN).
+  std::vector<double> z, n;
+  std::vector<bool> swept;
+  int mass_lo = 0, mass_hi = -1;  // the bins holding the central 90% of the window's disks outside the piston's sweep
   std::map<std::string, TermProfile> terms;
+  // The grid that moves with the piston: heights of the bin centres above its contact height.
+  std::vector<double> height, piston_n;
+  std::map<std::string, TermProfile> piston_terms;
   std::map<std::string, WallTerm> walls;
 };
 
@@ -42,6 +48,9 @@ struct ClosureTest {
   std::string level, model;
   std::vector<ClosureSetTest> sets;  // [0] the cycle average, then the windows
   BalanceSummary mass, momentum, energy;
+  // The anisotropy the isotropic T of a Navier–Stokes model leaves out: sum n T_z / sum n T_x over
+  // the windows' central bins, and over the piston layer.
+  double bulk_anisotropy = 0, layer_anisotropy = 0;
 };
 
 // The terms, in report order, with what they compare (docs/closure.md, "The terms").
@@ -56,16 +65,20 @@ const std::vector<TermInfo>& wall_terms();
 
 ClosureTest closure_test(const Result& counting, const ContinuumClosures& closures);
 
-// The worst of each term over the sets, in the heights holding 90% of the mass: where it sits and
-// how far it is. For a term that crosses zero, `ratio` is 1 + (closure - measured) / scale.
+// A term over every window's bins in the heights holding 90% of the mass (or the whole piston layer):
+// how far the closure is overall, how its ratio spreads, and the bin farthest from 1.
 struct TermVerdict {
   std::string term;
-  double mean_ratio = 0;       // mass-weighted over every set's central bins
-  double worst_ratio = 1;      // the bin farthest from 1 (among bins measured to 25%)
-  Estimate worst;              // its ratio with error
+  bool piston_frame = false;  // over the grid that moves with the piston
+  // Sum of measured / sum of closure over the bins and windows (space-time integral); for a term
+  // that crosses zero, rms(closure - measured) / rms(measured) instead.
+  Estimate integrated;
+  double p10 = 0, median = 0, p90 = 0;  // mass-weighted quantiles of the bins' ratio (positive terms)
+  Estimate worst;                       // the ratio farthest from 1 among bins measured to 25%
   int worst_set = 0;
   double worst_z = 0, worst_phase_lo = 0, worst_phase_hi = 1;
 };
+// The lab grid's terms, then the piston layer's (the piston-frame grid, every bin weighted by its disks).
 std::vector<TermVerdict> term_verdicts(const ClosureTest& t);
 
 }  // namespace vgas::compare

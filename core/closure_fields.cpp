@@ -39,9 +39,9 @@ BinSums bin_sums_from(const double* v) {
   return BinSums{v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11], v[12], v[13], v[14]};
 }
 
-void append_bin_series(const ClosureSet& set, int bin, std::vector<std::vector<double>>& series) {
+void append_bin_series(const ClosureSet& set, int bin, std::vector<std::vector<double>>& series, const std::string& grid) {
   series.push_back(set.time);
-  for (const char* name : bin_sum_names) series.push_back(series_of(set, name, bin));
+  for (const char* name : bin_sum_names) series.push_back(series_of(set, grid + name, bin));
 }
 
 BinFields bin_fields(const BinSums& s, const ClosureData& c) {
@@ -103,14 +103,15 @@ const std::vector<FieldName>& bin_field_names() {
   return names;
 }
 
-std::map<std::string, std::vector<Estimate>> measured_fields(const ClosureData& c, int set) {
+std::map<std::string, std::vector<Estimate>> measured_fields(const ClosureData& c, int set, const std::string& grid) {
   const ClosureSet& s = c.sets.at(set);
   const auto& names = bin_field_names();
+  const int bins = grid.empty() ? c.bins : c.near_piston_bins;
   std::map<std::string, std::vector<Estimate>> out;
-  for (auto& f : names) out[f.name].resize(c.bins);
-  for (int b = 0; b < c.bins; ++b) {
+  for (auto& f : names) out[f.name].resize(bins);
+  for (int b = 0; b < bins; ++b) {
     std::vector<std::vector<double>> series;
-    append_bin_series(s, b, series);
+    append_bin_series(s, b, series, grid);
     const auto values = correlated_function(series, [&](const std::vector<double>& m) {
       const BinFields f = bin_fields(bin_sums_from(m.data()), c);
       std::vector<double> v;
@@ -120,27 +121,6 @@ std::map<std::string, std::vector<Estimate>> measured_fields(const ClosureData& 
     for (std::size_t k = 0; k < names.size(); ++k) out[names[k].name][b] = values[k];
   }
   return out;
-}
-
-void append_piston_frame_series(const ClosureSet& set, int bin, std::vector<std::vector<double>>& series) {
-  series.push_back(set.time);
-  for (const char* name : {"piston_frame_w", "piston_frame_w_vz", "piston_frame_w_vz2", "piston_frame_w_vx2"})
-    series.push_back(series_of(set, name, bin));
-}
-
-NearWallFields piston_frame_fields(const std::vector<double>& m, const ClosureData& c) {
-  NearWallFields f{};
-  const double time = m[0], w = m[1];
-  f.n = w / (time * c.width * c.near_piston_width);
-  if (!(w > 0)) {
-    f.u_rel = f.T_x = f.T_z = f.T = nan;
-    return f;
-  }
-  f.u_rel = m[2] / w;
-  f.T_z = c.mass * (m[3] / w - f.u_rel * f.u_rel);
-  f.T_x = c.mass * m[4] / w;
-  f.T = 0.5 * (f.T_x + f.T_z);
-  return f;
 }
 
 void append_wall_series(const ClosureSet& set, const std::string& wall, std::vector<std::vector<double>>& series) {

@@ -19,8 +19,10 @@ struct BinSums {
 };
 inline constexpr int bin_sum_count = 15;
 BinSums bin_sums_from(const double* values);  // bin_sum_count values in BinSums' order
-// Appends the bin's bin_sum_count block series (in BinSums' order) to `series`.
-void append_bin_series(const ClosureSet& set, int bin, std::vector<std::vector<double>>& series);
+// Appends the bin's bin_sum_count block series (in BinSums' order) to `series`; `grid` is "" for
+// the lab grid, ClosureSampler::piston_frame for the grid that moves with the piston.
+void append_bin_series(const ClosureSet& set, int bin, std::vector<std::vector<double>>& series,
+                       const std::string& grid = "");
 
 // The measured fields of a bin (per unit area; T in J; u in m/s; stresses in N/m; heat fluxes in
 // W/m, upwards, in the frame of the bin's mean flow; dissipation in W/m^2).
@@ -40,16 +42,9 @@ struct FieldName {
 };
 const std::vector<FieldName>& bin_field_names();
 
-// Every field of every bin of set `set`, with errors.
-std::map<std::string, std::vector<Estimate>> measured_fields(const ClosureData& c, int set);
-
-// The piston-frame grid's first bins: density, mean velocity relative to the piston, temperatures.
-struct NearWallFields {
-  double n, u_rel, T_x, T_z, T;
-};
-// From the means of a piston-frame bin's series (time, w, w_vz, w_vz2, w_vx2).
-NearWallFields piston_frame_fields(const std::vector<double>& means, const ClosureData& c);
-void append_piston_frame_series(const ClosureSet& set, int bin, std::vector<std::vector<double>>& series);
+// Every field of every bin of set `set` on a grid ("" or ClosureSampler::piston_frame), with errors.
+// On the piston-frame grid u_z is the velocity relative to the piston.
+std::map<std::string, std::vector<Estimate>> measured_fields(const ClosureData& c, int set, const std::string& grid = "");
 
 // A wall's contacts in a set, per unit length of wall and time: rate (1/(m s)), mean impact speed
 // (m/s), mean square speed, power given to the gas (W/m), loss in the wall's frame (W/m), force on

@@ -6,50 +6,33 @@
 namespace vgas {
 namespace {
 
-enum class Kind { bins, nodes, near_piston, scalar, speeds };
-
-// Every raw sum of a window (docs/closure.md, "What is measured"). The order is the flat layout.
-enum Field : int {
-  // per bin: kinetic samples (weight s x velocity powers), collisional transfer, pairs at contact
+// The sums of a bin, on either grid (docs/closure.md, "What is measured"): kinetic samples (weight in
+// s times velocity powers), the collisional transfer spread along the line of centres, and the
+// pairs at their contact point.
+enum BinField : int {
   k_w, k_vz, k_vx2, k_vz2, k_vz3, k_vx2vz,
   c_zz, c_xx, c_q,
   p_count, p_g, p_g2, p_g3, p_loss,
-  // per node: hat-weighted samples, dissipation at the contact point, wall impulse and gain, and the
-  // change of the hat-weighted number, v_z and kinetic energy per mass over the window
-  n_w, n_vz, n_loss, n_impulse, n_gain, n_dn, n_dvz, n_de,
-  // per bin of the piston-frame grid: samples of the velocity relative to the piston
-  q_w, q_vz, q_vz2, q_vx2,
-  // per wall: contacts, impact speed and its square, energy gain and loss (wall frame), impulse
-  wp_hits, wp_speed, wp_speed2, wp_gain, wp_loss, wp_impulse,
-  wl_hits, wl_speed, wl_speed2, wl_gain, wl_loss, wl_impulse,
-  // per wall and bin of impact speed: contacts, energy brought in the wall frame, energy lost
-  sp_hits, sp_brought, sp_lost, sl_hits, sl_brought, sl_lost,
-  field_count
+  bin_field_count
 };
+constexpr const char* bin_names[bin_field_count] = {
+    "w", "w_vz", "w_vx2", "w_vz2", "w_vz3", "w_vx2vz", "collisional_zz", "collisional_xx", "collisional_energy",
+    "pairs", "pair_g", "pair_g2", "pair_g3", "pair_loss"};
 
-struct FieldInfo {
-  const char* name;
-  Kind kind;
-};
-constexpr std::array<FieldInfo, field_count> fields{{
-    {"w", Kind::bins}, {"w_vz", Kind::bins}, {"w_vx2", Kind::bins}, {"w_vz2", Kind::bins}, {"w_vz3", Kind::bins},
-    {"w_vx2vz", Kind::bins},
-    {"collisional_zz", Kind::bins}, {"collisional_xx", Kind::bins}, {"collisional_energy", Kind::bins},
-    {"pairs", Kind::bins}, {"pair_g", Kind::bins}, {"pair_g2", Kind::bins}, {"pair_g3", Kind::bins},
-    {"pair_loss", Kind::bins},
-    {"node_w", Kind::nodes}, {"node_w_vz", Kind::nodes}, {"node_pair_loss", Kind::nodes},
-    {"node_wall_impulse", Kind::nodes}, {"node_wall_gain", Kind::nodes}, {"node_change_n", Kind::nodes},
-    {"node_change_vz", Kind::nodes}, {"node_change_e", Kind::nodes},
-    {"piston_frame_w", Kind::near_piston}, {"piston_frame_w_vz", Kind::near_piston},
-    {"piston_frame_w_vz2", Kind::near_piston}, {"piston_frame_w_vx2", Kind::near_piston},
-    {"piston_hits", Kind::scalar}, {"piston_speed", Kind::scalar}, {"piston_speed2", Kind::scalar},
-    {"piston_gain", Kind::scalar}, {"piston_loss", Kind::scalar}, {"piston_impulse", Kind::scalar},
-    {"lid_hits", Kind::scalar}, {"lid_speed", Kind::scalar}, {"lid_speed2", Kind::scalar},
-    {"lid_gain", Kind::scalar}, {"lid_loss", Kind::scalar}, {"lid_impulse", Kind::scalar},
-    {"piston_spectrum_hits", Kind::speeds}, {"piston_spectrum_brought", Kind::speeds},
-    {"piston_spectrum_lost", Kind::speeds}, {"lid_spectrum_hits", Kind::speeds},
-    {"lid_spectrum_brought", Kind::speeds}, {"lid_spectrum_lost", Kind::speeds},
-}};
+// The sums of a node of the lab grid: hat-weighted samples, the dissipation at the contact point, the
+// walls' impulse and gain, and the change of the hat-weighted number, v_z and kinetic energy per mass
+// over the window.
+enum NodeField : int { n_w, n_vz, n_loss, n_impulse, n_gain, n_dn, n_dvz, n_de, node_field_count };
+constexpr const char* node_names[node_field_count] = {"node_w",         "node_w_vz",        "node_pair_loss",
+                                                      "node_wall_impulse", "node_wall_gain", "node_change_n",
+                                                      "node_change_vz", "node_change_e"};
+
+// Per wall: contacts, impact speed and its square, energy gain and loss (wall frame), impulse; and
+// per bin of impact speed: contacts, energy brought in the wall's frame, energy lost.
+enum WallField : int { w_hits, w_speed, w_speed2, w_gain, w_loss, w_impulse, wall_field_count };
+constexpr const char* wall_names[wall_field_count] = {"_hits", "_speed", "_speed2", "_gain", "_loss", "_impulse"};
+enum SpectrumField : int { s_hits, s_brought, s_lost, spectrum_field_count };
+constexpr const char* spectrum_names[spectrum_field_count] = {"_spectrum_hits", "_spectrum_brought", "_spectrum_lost"};
 
 // [choice] The impact spectrum: 10 bins per decade from 1e-4 to 1e2 m/s (the floor speed of a
 // piston contact to far above any piston speed); speeds outside go to the end bins.
@@ -59,9 +42,36 @@ constexpr int spectrum_bins = spectrum_decades * spectrum_per_decade;
 
 }  // namespace
 
+// The flat layout of a window's sums: lab bins, lab nodes, piston-frame bins, walls, spectra.
+struct ClosureSampler::Layout {
+  struct Entry {
+    std::string name;
+    int offset, length;
+  };
+  std::vector<Entry> entries;
+  int node_base = 0, wall_base = 0, spectrum_base = 0, size = 0;
+
+  Layout(int B, int K) {
+    auto add = [&](const std::string& name, int length) {
+      entries.push_back({name, size, length});
+      size += length;
+    };
+    for (const char* n : bin_names) add(n, B);
+    node_base = size;
+    for (const char* n : node_names) add(n, B + 1);
+    for (const char* n : bin_names) add(std::string(piston_frame) + n, K);
+    wall_base = size;
+    for (const char* wall : {"piston", "lid"})
+      for (const char* n : wall_names) add(std::string(wall) + n, 1);
+    spectrum_base = size;
+    for (const char* wall : {"piston", "lid"})
+      for (const char* n : spectrum_names) add(std::string(wall) + n, spectrum_bins);
+  }
+};
+
 std::vector<std::string> ClosureSampler::field_names() {
   std::vector<std::string> names;
-  for (const auto& f : fields) names.emplace_back(f.name);
+  for (const auto& e : Layout(1, 1).entries) names.push_back(e.name);
   return names;
 }
 
@@ -72,21 +82,15 @@ std::vector<double> ClosureSampler::impact_speed_edges() {
 }
 
 ClosureSampler::ClosureSampler(const ClosureGrid& grid) : grid_(grid) {
-  if (grid.bins < 1 || grid.phase_windows < 1 || !(grid.z_hi > grid.z_lo))
+  if (grid.bins < 1 || grid.phase_windows < 1 || grid.near_piston_bins < 1 || !(grid.z_hi > grid.z_lo))
     throw std::invalid_argument("ClosureSampler: an empty grid");
   dz_ = (grid.z_hi - grid.z_lo) / grid.bins;
   inv_dz_ = grid.bins / (grid.z_hi - grid.z_lo);
-  offset_.resize(field_count);
-  for (int f = 0; f < field_count; ++f) {
-    offset_[f] = stride_;
-    switch (fields[f].kind) {
-      case Kind::bins: stride_ += grid.bins; break;
-      case Kind::nodes: stride_ += grid.bins + 1; break;
-      case Kind::near_piston: stride_ += grid.near_piston_bins; break;
-      case Kind::scalar: stride_ += 1; break;
-      case Kind::speeds: stride_ += spectrum_bins; break;
-    }
-  }
+  const Layout layout(grid.bins, grid.near_piston_bins);
+  stride_ = layout.size;
+  node_base_ = layout.node_base, wall_base_ = layout.wall_base, spectrum_base_ = layout.spectrum_base;
+  lab_ = BinGrid{grid.bins, 0};
+  piston_ = BinGrid{grid.near_piston_bins, layout.node_base + node_field_count * (grid.bins + 1)};
   window_.assign(stride_, 0.0);
   boundary_.assign(3 * (grid.bins + 1), 0.0);
   sets_.resize(grid.phase_windows);
@@ -104,12 +108,13 @@ void ClosureSampler::begin_boundary(int window, bool measuring) {
 void ClosureSampler::end_boundary() {
   const int F = grid_.bins + 1;
   const int P = grid_.phase_windows;
+  double* node = window_.data() + node_base_;
   if (open_window_ >= 0) {
     if (boundary_wanted_ && boundary_window_ == (open_window_ + 1) % P) {
       for (int f = 0; f < F; ++f) {
-        window_[offset_[n_dn] + f] += boundary_[f];
-        window_[offset_[n_dvz] + f] += boundary_[F + f];
-        window_[offset_[n_de] + f] += boundary_[2 * F + f];
+        node[n_dn * F + f] += boundary_[f];
+        node[n_dvz * F + f] += boundary_[F + f];
+        node[n_de * F + f] += boundary_[2 * F + f];
       }
       close_window();
     } else {
@@ -124,9 +129,9 @@ void ClosureSampler::end_boundary() {
     if (boundary_window_ == 0)  // a new cycle of windows: nothing of a broken one is kept
       for (auto& t : sets_) std::fill(t.cycle.begin(), t.cycle.end(), 0.0), t.cycle_time = 0;
     for (int f = 0; f < F; ++f) {
-      window_[offset_[n_dn] + f] -= boundary_[f];
-      window_[offset_[n_dvz] + f] -= boundary_[F + f];
-      window_[offset_[n_de] + f] -= boundary_[2 * F + f];
+      node[n_dn * F + f] -= boundary_[f];
+      node[n_dvz * F + f] -= boundary_[F + f];
+      node[n_de * F + f] -= boundary_[2 * F + f];
     }
     open_window_ = boundary_window_;
   }
@@ -174,76 +179,88 @@ void ClosureSampler::close_window() {
   cycles_per_block_ *= 2;
 }
 
-void ClosureSampler::sample_disk(double z, double vx, double vz) {
-  const double w = sample_weight_;
-  double* o = window_.data();
-  const Hat h = hat(z);
-  if (h.bin >= 0) {
-    const int b = h.bin;
-    const double vx2 = vx * vx, vz2 = vz * vz;
-    o[offset_[k_w] + b] += w;
-    o[offset_[k_vz] + b] += w * vz;
-    o[offset_[k_vx2] + b] += w * vx2;
-    o[offset_[k_vz2] + b] += w * vz2;
-    o[offset_[k_vz3] + b] += w * vz2 * vz;
-    o[offset_[k_vx2vz] + b] += w * vx2 * vz;
-    o[offset_[n_w] + b] += w * (1 - h.s), o[offset_[n_w] + b + 1] += w * h.s;
-    o[offset_[n_vz] + b] += w * vz * (1 - h.s), o[offset_[n_vz] + b + 1] += w * vz * h.s;
-  }
-  const double above = z - piston_z_ - 0.5 * grid_.diameter;
-  if (above >= 0) {
-    const double u = above * inv_dz_;
-    if (u < grid_.near_piston_bins) {
-      const int k = static_cast<int>(u);
-      const double rel = vz - piston_v_;
-      o[offset_[q_w] + k] += w;
-      o[offset_[q_vz] + k] += w * rel;
-      o[offset_[q_vz2] + k] += w * rel * rel;
-      o[offset_[q_vx2] + k] += w * vx * vx;
-    }
-  }
+void ClosureSampler::sample_bins(const BinGrid& g, double u, double vx, double vz) {
+  const int b = g.bin_of(u);
+  if (b < 0) return;
+  double* o = window_.data() + g.base + b;
+  const int n = g.bins;
+  const double w = sample_weight_, vx2 = vx * vx, vz2 = vz * vz;
+  o[k_w * n] += w;
+  o[k_vz * n] += w * vz;
+  o[k_vx2 * n] += w * vx2;
+  o[k_vz2 * n] += w * vz2;
+  o[k_vz3 * n] += w * vz2 * vz;
+  o[k_vx2vz * n] += w * vx2 * vz;
 }
 
-void ClosureSampler::spread(int f, double a, double b, double length, double value) {
-  double* o = window_.data() + offset_[f];
+void ClosureSampler::sample_disk(double z, double vx, double vz) {
+  const Hat h = hat(z);
+  if (h.bin >= 0) {
+    sample_bins(lab_, lab_u(z), vx, vz);
+    double* node = window_.data() + node_base_;
+    const int F = grid_.bins + 1;
+    const double w = sample_weight_;
+    node[n_w * F + h.bin] += w * (1 - h.s), node[n_w * F + h.bin + 1] += w * h.s;
+    node[n_vz * F + h.bin] += w * vz * (1 - h.s), node[n_vz * F + h.bin + 1] += w * vz * h.s;
+  }
+  sample_bins(piston_, (z - piston_z_ - 0.5 * grid_.diameter) * inv_dz_, vx, vz - piston_v_);
+}
+
+void ClosureSampler::spread(const BinGrid& g, int f, double a, double b, double length, double value) {
+  double* o = window_.data() + g.base + f * g.bins;
   const double lo = std::min(a, b), hi = std::max(a, b);
-  const int first = bin_of(lo), last = bin_of(hi);
-  if (first < 0 || last < 0) return;  // a centre outside the grid: cannot happen in the box
+  const int first = g.bin_of(lo), last = g.bin_of(hi);
+  if (first < 0 && last < 0) return;
   if (first == last) {
     // A horizontal pair (length 0) puts its whole transfer at its height.
     o[first] += value * (length > 0 ? (hi - lo) / length : 1.0);
     return;
   }
-  for (int k = first; k <= last; ++k) {
-    const double edge_lo = grid_.z_lo + k * dz_, edge_hi = edge_lo + dz_;
-    const double overlap = std::min(hi, edge_hi) - std::max(lo, edge_lo);
+  // On the piston-frame grid a segment may run past its top: the part inside is kept.
+  for (int k = std::max(first, 0); k <= (last < 0 ? g.bins - 1 : last); ++k) {
+    const double overlap = std::min(hi, k + 1.0) - std::max(lo, double(k));
     if (overlap > 0) o[k] += value * overlap / length;
   }
 }
 
-void ClosureSampler::pair(double z1, double z2, double rx, double rz, double v1x, double v1z, double v2x, double v2z,
-                          double v1nx, double v1nz, double v2nx, double v2nz, double g_n) {
-  if (open_window_ < 0) return;
+void ClosureSampler::pair_on(const BinGrid& g, double origin, double frame_v, const Pair& p) {
   const double m = grid_.mass;
-  const double Jx = m * (v1nx - v1x), Jz = m * (v1nz - v1z);  // the impulse on disk 1
-  // Energy carried from disk 2 to the contact point, and from there to disk 1 (J . mean velocity).
-  const double from_2 = 0.5 * (Jx * (v2x + v2nx) + Jz * (v2z + v2nz));
-  const double to_1 = 0.5 * (Jx * (v1x + v1nx) + Jz * (v1z + v1nz));
-  const double loss = from_2 - to_1;
-  const double zc = 0.5 * (z1 + z2), length = std::abs(rz);
-  spread(c_zz, z2, z1, length, Jz * rz);
-  spread(c_xx, z2, z1, length, Jx * rx);
-  spread(c_q, z2, zc, length, rz * from_2);
-  spread(c_q, zc, z1, length, rz * to_1);
-  const Hat h = hat(zc);
+  const double Jx = m * (p.v1nx - p.v1x), Jz = m * (p.v1nz - p.v1z);  // the impulse on disk 1
+  // Energy carried from disk 2 to the contact point, and from there to disk 1: J . (mean velocity
+  // in the grid's frame).
+  const double from_2 = 0.5 * (Jx * (p.v2x + p.v2nx) + Jz * (p.v2z + p.v2nz)) - Jz * frame_v;
+  const double to_1 = 0.5 * (Jx * (p.v1x + p.v1nx) + Jz * (p.v1z + p.v1nz)) - Jz * frame_v;
+  // Heights in the grid's bin units.
+  const bool lab = &g == &lab_;
+  const double u1 = lab ? lab_u(p.z1) : (p.z1 - origin) * inv_dz_, u2 = lab ? lab_u(p.z2) : (p.z2 - origin) * inv_dz_;
+  const double uc = 0.5 * (u1 + u2);
+  const double length = std::abs(u1 - u2);
+  spread(g, c_zz, u2, u1, length, Jz * p.rz);
+  spread(g, c_xx, u2, u1, length, Jx * p.rx);
+  spread(g, c_q, u2, uc, length, p.rz * from_2);
+  spread(g, c_q, uc, u1, length, p.rz * to_1);
+  const int b = g.bin_of(uc);
+  if (b < 0) return;
+  double* o = window_.data() + g.base + b;
+  const int n = g.bins;
+  o[p_count * n] += 1;
+  o[p_g * n] += p.g_n;
+  o[p_g2 * n] += p.g_n * p.g_n;
+  o[p_g3 * n] += p.g_n * p.g_n * p.g_n;
+  o[p_loss * n] += from_2 - to_1;
+}
+
+void ClosureSampler::pair(const Pair& p) {
+  if (open_window_ < 0) return;
+  pair_on(lab_, grid_.z_lo, 0.0, p);
+  pair_on(piston_, p.piston_z + 0.5 * grid_.diameter, p.piston_v, p);
+  const Hat h = hat(0.5 * (p.z1 + p.z2));
   if (h.bin < 0) return;
-  double* o = window_.data();
-  o[offset_[p_count] + h.bin] += 1;
-  o[offset_[p_g] + h.bin] += g_n;
-  o[offset_[p_g2] + h.bin] += g_n * g_n;
-  o[offset_[p_g3] + h.bin] += g_n * g_n * g_n;
-  o[offset_[p_loss] + h.bin] += loss;
-  o[offset_[n_loss] + h.bin] += loss * (1 - h.s), o[offset_[n_loss] + h.bin + 1] += loss * h.s;
+  const double m = grid_.mass;
+  const double loss = 0.5 * m * (p.v1x * p.v1x + p.v1z * p.v1z + p.v2x * p.v2x + p.v2z * p.v2z - p.v1nx * p.v1nx -
+                                 p.v1nz * p.v1nz - p.v2nx * p.v2nx - p.v2nz * p.v2nz);
+  double* node = window_.data() + node_base_ + n_loss * (grid_.bins + 1);
+  node[h.bin] += loss * (1 - h.s), node[h.bin + 1] += loss * h.s;
 }
 
 int ClosureSampler::speed_bin(double w) const {
@@ -256,21 +273,24 @@ void ClosureSampler::wall(bool lid, double z, double impact_speed, double impuls
   if (open_window_ < 0) return;
   double* o = window_.data();
   const double loss = impulse * u - gain;  // the energy lost in the wall's frame
-  const int base = lid ? wl_hits : wp_hits;
-  o[offset_[base]] += 1;
-  o[offset_[base + 1]] += impact_speed;
-  o[offset_[base + 2]] += impact_speed * impact_speed;
-  o[offset_[base + 3]] += gain;
-  o[offset_[base + 4]] += loss;
-  o[offset_[base + 5]] += impulse;
-  const int spectrum = lid ? sl_hits : sp_hits, k = speed_bin(impact_speed);
-  o[offset_[spectrum] + k] += 1;
-  o[offset_[spectrum + 1] + k] += 0.5 * grid_.mass * impact_speed * impact_speed;
-  o[offset_[spectrum + 2] + k] += loss;
+  double* wall = o + wall_base_ + (lid ? wall_field_count : 0);
+  wall[w_hits] += 1;
+  wall[w_speed] += impact_speed;
+  wall[w_speed2] += impact_speed * impact_speed;
+  wall[w_gain] += gain;
+  wall[w_loss] += loss;
+  wall[w_impulse] += impulse;
+  double* spectrum = o + spectrum_base_ + (lid ? spectrum_field_count * spectrum_bins : 0);
+  const int k = speed_bin(impact_speed);
+  spectrum[s_hits * spectrum_bins + k] += 1;
+  spectrum[s_brought * spectrum_bins + k] += 0.5 * grid_.mass * impact_speed * impact_speed;
+  spectrum[s_lost * spectrum_bins + k] += loss;
   const Hat h = hat(z);
   if (h.bin < 0) return;
-  o[offset_[n_impulse] + h.bin] += impulse * (1 - h.s), o[offset_[n_impulse] + h.bin + 1] += impulse * h.s;
-  o[offset_[n_gain] + h.bin] += gain * (1 - h.s), o[offset_[n_gain] + h.bin + 1] += gain * h.s;
+  double* node = o + node_base_;
+  const int F = grid_.bins + 1;
+  node[n_impulse * F + h.bin] += impulse * (1 - h.s), node[n_impulse * F + h.bin + 1] += impulse * h.s;
+  node[n_gain * F + h.bin] += gain * (1 - h.s), node[n_gain * F + h.bin + 1] += gain * h.s;
 }
 
 void ClosureSampler::finish(ClosureData& out) const {
@@ -278,9 +298,10 @@ void ClosureSampler::finish(ClosureData& out) const {
   out.z_lo = grid_.z_lo, out.z_hi = grid_.z_hi, out.bins = grid_.bins;
   out.width = grid_.width, out.mass = grid_.mass, out.diameter = grid_.diameter, out.g = grid_.g;
   out.near_piston_width = dz_;
+  out.near_piston_bins = grid_.near_piston_bins;
   out.impact_speed_edges = impact_speed_edges();
   const int P = grid_.phase_windows;
-  std::vector<std::vector<std::vector<double>>> blocks(P);  // [set][block][flat]
+  std::vector<std::vector<std::vector<double>>> blocks(P);  // [window][block][flat]
   std::vector<std::vector<double>> times(P);
   for (int k = 0; k < P; ++k) {
     blocks[k] = sets_[k].blocks;
@@ -289,22 +310,23 @@ void ClosureSampler::finish(ClosureData& out) const {
   }
   const std::size_t nb = times[0].size();
   if (nb == 0) return;
+  const Layout layout(grid_.bins, grid_.near_piston_bins);
   out.sets.resize(P + 1);
   for (int k = 0; k <= P; ++k) {
     ClosureSet& s = out.sets[k];
     s.phase_lo = k == 0 ? 0.0 : double(k - 1) / P;
     s.phase_hi = k == 0 ? 1.0 : double(k) / P;
+    const int first = k == 0 ? 0 : k - 1, last = k == 0 ? P : k;  // the windows summed
     s.time.assign(nb, 0.0);
-    for (int f = 0; f < field_count; ++f) {
-      const int len = (f + 1 < field_count ? offset_[f + 1] : stride_) - offset_[f];
-      auto& v = s.sums[fields[f].name];
-      v.assign(nb * len, 0.0);
-      for (std::size_t b = 0; b < nb; ++b)
-        for (int j = (k == 0 ? 0 : k - 1); j < (k == 0 ? P : k); ++j)
-          for (int i = 0; i < len; ++i) v[b * len + i] += grid_.weight * blocks[j][b][offset_[f] + i];
-    }
     for (std::size_t b = 0; b < nb; ++b)
-      for (int j = (k == 0 ? 0 : k - 1); j < (k == 0 ? P : k); ++j) s.time[b] += times[j][b];
+      for (int j = first; j < last; ++j) s.time[b] += times[j][b];
+    for (const auto& e : layout.entries) {
+      auto& v = s.sums[e.name];
+      v.assign(nb * e.length, 0.0);
+      for (std::size_t b = 0; b < nb; ++b)
+        for (int j = first; j < last; ++j)
+          for (int i = 0; i < e.length; ++i) v[b * e.length + i] += grid_.weight * blocks[j][b][e.offset + i];
+    }
   }
 }
 

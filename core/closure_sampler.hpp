@@ -12,6 +12,10 @@
 // two bins beside node f: the bin sums of the kinetic and collisional stress are exactly what enters
 // the momentum balance of the node. The same holds for mass and energy.
 //
+// The same bin sums are also kept on a second grid that moves with the piston (heights above its
+// contact height, velocities relative to it): the layer the piston drives, unsmeared by the piston's
+// motion within a window, where the lab grid's bins are inside the piston for part of the window.
+//
 // Time integrals over a window of the piston phase are sampled at `samples` times per window and
 // cycle, offset by a random fraction of the spacing each cycle (the run's schedule draws it), so
 // they are unbiased for any ensemble-mean function of the phase; the node sums at the window's
@@ -33,7 +37,7 @@ struct ClosureGrid {
   double z_lo = 0, z_hi = 0;  // the z grid, bins of equal width
   int bins = 60;
   int phase_windows = 16;     // windows per cycle, from phase 0 (piston lowest)
-  int near_piston_bins = 8;   // the piston-frame grid above the piston's contact height
+  int near_piston_bins = 16;  // the piston-frame grid above the piston's contact height (same width)
   double width = 0;           // L, for densities per unit area
   double mass = 0, diameter = 0, g = 0;
   double weight = 1;          // real disks per counted disk (DSMC's W), applied in finish()
@@ -71,9 +75,15 @@ class ClosureSampler {
 
   // ---- events ----
   // A pair collision: disk 1 at height z1, disk 2 at z2, separation (rx, rz) = r1 - r2 (periodic
-  // image), velocities before (v1, v2) and after (v1n, v2n), normal approach speed g_n > 0.
-  void pair(double z1, double z2, double rx, double rz, double v1x, double v1z, double v2x, double v2z, double v1nx,
-            double v1nz, double v2nx, double v2nz, double g_n);
+  // image), velocities before (v1, v2) and after (v1n, v2n), normal approach speed g_n > 0; the
+  // piston's height and velocity then.
+  struct Pair {
+    double z1, z2, rx, rz;
+    double v1x, v1z, v2x, v2z, v1nx, v1nz, v2nx, v2nz;
+    double g_n;
+    double piston_z, piston_v;
+  };
+  void pair(const Pair& p);
   // A wall contact of a disk at height z: the disk's impulse (N s) and energy gain (J), the wall's
   // velocity u and the normal impact speed relative to the wall.
   void wall(bool lid, double z, double impact_speed, double impulse, double gain, double u);
@@ -82,8 +92,10 @@ class ClosureSampler {
   // of the windows.
   void finish(ClosureData& out) const;
 
-  // The named sums and their lengths (B bins, B + 1 nodes, K near-piston bins, S speed bins, 1).
+  // The named sums (B bins, B + 1 nodes, K piston-frame bins, S speed bins, or 1).
   static std::vector<std::string> field_names();
+  // The piston-frame grid's sums are named with this prefix before the lab grid's bin names.
+  static constexpr const char* piston_frame = "piston_frame_";
   static constexpr int max_blocks = 64;  // [choice] ~1 MB per window; the errors' own error ~10%
   static std::vector<double> impact_speed_edges();
 
@@ -92,26 +104,40 @@ class ClosureSampler {
     int bin;   // -1 outside the grid
     double s;  // position within the bin, 0..1
   };
-  Hat hat(double z) const {
+  // The lab grid's position of a height in bin units. The grid spans exactly the heights a centre
+  // reaches, so a disk touching a wall sits on its edge, up to round-off: those are kept inside.
+  double lab_u(double z) const {
     const double u = (z - grid_.z_lo) * inv_dz_;
+    if (u < 0 && u > -1e-6) return 0.0;
+    if (u >= grid_.bins && u < grid_.bins + 1e-6) return grid_.bins * (1 - 1e-15);
+    return u;
+  }
+  Hat hat(double z) const {
+    const double u = lab_u(z);
     if (!(u >= 0 && u < grid_.bins)) return {-1, 0};
     const int b = static_cast<int>(u);
     return {b, u - b};
   }
-  int bin_of(double z) const {
-    const double u = (z - grid_.z_lo) * inv_dz_;
-    return (u >= 0 && u < grid_.bins) ? static_cast<int>(u) : -1;
-  }
-  // Adds value * (overlap of [a, b] with each bin) / length to field `f` (a segment of the line of
-  // centres); a segment of zero height goes whole into the bin of a.
-  void spread(int f, double a, double b, double length, double value);
+  // One of the two grids of bin sums: the lab's (origin z_lo) or the piston's (origin its contact
+  // height, moving).
+  struct BinGrid {
+    int bins = 0;
+    int base = 0;  // offset of its first bin field in a window's sums
+    int bin_of(double u) const { return (u >= 0 && u < bins) ? static_cast<int>(u) : -1; }
+  };
+  // Adds value * (overlap of [a, b] with each bin) / length to the grid's bin field `f`, a and b in
+  // bin units of the grid (a segment of the line of centres); a horizontal one goes whole into its bin.
+  void spread(const BinGrid& g, int f, double a, double b, double length, double value);
+  void sample_bins(const BinGrid& g, double u, double vx, double vz);
+  void pair_on(const BinGrid& g, double origin, double frame_v, const Pair& p);
   int speed_bin(double w) const;
   void close_window();
 
   ClosureGrid grid_;
   double dz_, inv_dz_;
-  std::vector<int> offset_;  // of each field in a window's flat sums
-  int stride_ = 0;
+  struct Layout;  // the flat layout of a window's sums (closure_sampler.cpp)
+  int stride_ = 0, node_base_ = 0, wall_base_ = 0, spectrum_base_ = 0;
+  BinGrid lab_, piston_;
   std::vector<double> window_;    // the open window's sums
   std::vector<double> boundary_;  // the node sums at the current boundary (n, v_z, e)
   bool boundary_wanted_ = false;

@@ -73,6 +73,7 @@ struct ClosureData {
   int bins = 0;
   double width = 0, mass = 0, diameter = 0, g = 0;
   double near_piston_width = 0;          // the piston-frame grid's bin width (= the z grid's)
+  int near_piston_bins = 0;
   std::vector<double> impact_speed_edges;  // m/s, the wall impact spectrum's bins
   std::vector<ClosureSet> sets;
   bool empty() const { return sets.empty(); }

@@ -100,6 +100,7 @@ void write_closure(hid_t parent, const ClosureData& c) {
   attr_double(g.id(), "diameter", c.diameter);
   attr_double(g.id(), "g", c.g);
   attr_double(g.id(), "near_piston_width", c.near_piston_width);
+  attr_double(g.id(), "near_piston_bins", c.near_piston_bins);
   write_vector(g.id(), "impact_speed_edges", c.impact_speed_edges);
   for (std::size_t i = 0; i < c.sets.size(); ++i) {
     const ClosureSet& s = c.sets[i];
@@ -121,6 +122,7 @@ ClosureData read_closure(hid_t parent) {
   c.diameter = read_attr_double(g.id(), "diameter");
   c.g = read_attr_double(g.id(), "g");
   c.near_piston_width = read_attr_double(g.id(), "near_piston_width");
+  c.near_piston_bins = static_cast<int>(read_attr_double(g.id(), "near_piston_bins"));
   c.impact_speed_edges = read_vector(g.id(), "impact_speed_edges");
   std::size_t sets = 0;
   for (auto& name : children(g.id()))

@@ -76,10 +76,10 @@ struct TimeSeriesSpec {
 // offsets within each window of the piston phase, collisional transfer and dissipation from every
 // collision, wall impacts; on a z grid of its own (the profiles' bins by default).
 struct ClosureSpec {
-  int bins = 60;              // z bins from the piston's lowest position to the lid
+  int bins = 60;              // z bins over the heights a centre reaches: A/2 + d/2 below to d/2 under the lid
   int phase_bins = 16;        // windows of the piston phase per cycle (1: the cycle as a whole)
   int samples = 4;            // kinetic samples per window and cycle
-  int near_piston_bins = 8;   // bins of the piston-frame grid above the piston (same width)
+  int near_piston_bins = 16;  // bins of the piston-frame grid above the piston (same width)
 };
 struct MeasureSpec {
   std::optional<ProfileSpec> profiles;

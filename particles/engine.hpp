@@ -515,7 +515,7 @@ void Engine<E>::collide_pair(int i, int j) {
   const double r = elastic ? 1.0 : disk_law_(-gn);
   collide_disks<kRough>(ma, mb, nx, nz, gn, r, rough_, !elastic);
   if (closure_) [[unlikely]]
-    closure_->pair(a.z, b.z, rx, rz, a.vx, a.vz, b.vx, b.vz, ma.vx, ma.vz, mb.vx, mb.vz, -gn);
+    closure_->pair({a.z, b.z, rx, rz, a.vx, a.vz, b.vx, b.vz, ma.vx, ma.vz, mb.vx, mb.vz, -gn, piston_z(now_), piston_.velocity(now_)});
   a.vx = ma.vx, a.vz = ma.vz, b.vx = mb.vx, b.vz = mb.vz;
   const double after = 0.5 * (a.vx * a.vx + a.vz * a.vz + b.vx * b.vx + b.vz * b.vz);
   double loss = mass_ * (before - after);

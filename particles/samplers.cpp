@@ -18,9 +18,11 @@ Samplers::Samplers(const Scene& scene, const EngineConstants& constants) : scene
     profiles_.emplace(z_lo, c_.z_lid, 30, c_.L, c_.mass, 0);
   }
   snapshot_count_ = scene.measure.snapshots ? scene.measure.snapshots->count : 0;
+  // The closure grid spans the heights a centre can reach, so that no bin is partly inaccessible
+  // (a bin astride the contact height would read the density at the wall too low).
   if (const auto& cs = scene.measure.closure)
-    closure_.emplace(ClosureGrid{.z_lo = z_lo,
-                                 .z_hi = c_.z_lid,
+    closure_.emplace(ClosureGrid{.z_lo = z_lo + c_.radius,
+                                 .z_hi = c_.z_lid - c_.radius,
                                  .bins = cs->bins,
                                  .phase_windows = cs->phase_bins,
                                  .near_piston_bins = cs->near_piston_bins,

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <numeric>
 #include <string>
+#include <tuple>
 
 #include "compare/closure_test.hpp"
 #include "compare/levels.hpp"
@@ -66,25 +67,38 @@ TEST_CASE("closure fields: mass, momentum and energy balance at every node and w
   // The default scene's physics: n = 2, 20 Hz, r(v), gravity.
   const std::string bed =
       "[grains]\nlayers = 2\n[piston]\nfrequency = 20\n[gravity]\ng = 9.8\n"
-      "[run]\ncycles = 80\ntransient = 20\nseed = 3\n[measure]\nclosure = { bins = 30, phase_bins = 8 }\n";
+      "[run]\ncycles = 1500\ntransient = 20\nseed = 3\n[measure]\nclosure = { bins = 40, phase_bins = 8, samples = 16 }\n";
   const Result r = run("particles", bed);
   for (auto [name, which] : {std::pair{"mass", &NodeBalance::mass}, std::pair{"momentum", &NodeBalance::momentum},
                              std::pair{"energy", &NodeBalance::energy}}) {
     const Check c = balance(r.closure, which);
-    INFO(name << ": " << c.tests << " residuals, mean square of residual / error " << c.mean_square << ", largest "
+    INFO(name << ": " << c.tests << " residuals, mean square of residual / error " << c.mean_square << ", largest |residual| / error "
               << c.largest);
     CHECK(c.tests > 200);
     CHECK(c.mean_square >= 0.6);
     CHECK(c.mean_square <= 1.5);
     CHECK(c.largest <= 5.5);
   }
-  // The power of the momentum check: at the bed's nodes a 5% error of the largest term is 3 errors.
+  // The power of the momentum check: at the bed's nodes (those holding the central 90% of each
+  // window's disks) a 5% error of the largest term is 3 errors.
   std::vector<double> power;
-  for (int set = 1; set < static_cast<int>(r.closure.sets.size()); ++set)
-    for (const auto& n : node_balances(r.closure, set))
-      if (n.momentum.stderr_ > 0) power.push_back(n.momentum_scale / n.momentum.stderr_);
+  for (int set = 1; set < static_cast<int>(r.closure.sets.size()); ++set) {
+    const auto nodes = node_balances(r.closure, set);
+    const auto& w = r.closure.sets[set].sums.at("node_w");  // block-major; summed over blocks below
+    const int F = r.closure.bins + 1, nb = r.closure.sets[set].blocks();
+    std::vector<double> mass(F, 0.0);
+    for (int b = 0; b < nb; ++b)
+      for (int f = 0; f < F; ++f) mass[f] += w[static_cast<std::size_t>(b) * F + f];
+    const double total = std::accumulate(mass.begin(), mass.end(), 0.0);
+    double below = 0;
+    for (int f = 0; f < F; ++f) {
+      below += mass[f];
+      if (below > 0.05 * total && below - mass[f] < 0.95 * total && nodes[f].momentum.stderr_ > 0)
+        power.push_back(nodes[f].momentum_scale / nodes[f].momentum.stderr_);
+    }
+  }
   std::sort(power.begin(), power.end());
-  INFO("median of momentum scale / error over nodes and windows: " << power[power.size() / 2]);
+  INFO("median of momentum scale / error over the bed's nodes and the windows: " << power[power.size() / 2]);
   CHECK(power[power.size() / 2] > 60);
   // Without the collisional transfer the momentum balance fails.
   ClosureData kinetic_only = r.closure;
@@ -105,7 +119,7 @@ TEST_CASE("closure fields: in an elastic column at rest P_zz = P_xx = the Enskog
   const ClosureData& c = r.closure;
   const auto f = measured_fields(c, 0);
   const double dz = (c.z_hi - c.z_lo) / c.bins;
-  double weight = 0, sum_zz = 0, sum_xx = 0;
+  double weight_zz = 0, weight_xx = 0, sum_zz = 0, sum_xx = 0;
   int bulk = 0;
   for (int b = 0; b < c.bins; ++b) {
     const double z = c.z_lo + (b + 0.5) * dz;
@@ -113,23 +127,25 @@ TEST_CASE("closure fields: in an elastic column at rest P_zz = P_xx = the Enskog
     const double nu = area_fraction_of(n, c.diameter);
     if (z - c.z_lo < 3 * c.diameter || c.z_hi - z < 3 * c.diameter || !(nu > 0.02)) continue;
     const double p = enskog_pressure(n, T, nu, 2.0);
-    for (auto [name, sum] : {std::pair{"P_zz", &sum_zz}, std::pair{"P_xx", &sum_xx}}) {
+    for (auto [name, sum, weight] : {std::tuple{"P_zz", &sum_zz, &weight_zz}, std::tuple{"P_xx", &sum_xx, &weight_xx}}) {
       const Estimate P = f.at(name)[b];
       // The error of P / p: P's and p's errors are correlated through n; P's own error is the larger.
       const double ratio = P.value / p, err = P.stderr_ / p;
       INFO("z = " << z << " m, nu = " << nu << ", " << name << " / p = " << ratio << " +- " << err);
       CHECK(std::abs(ratio - 1) < 4 * err);
       *sum += ratio / (err * err);
-      if (std::string(name) == "P_zz") weight += 1 / (err * err);
+      *weight += 1 / (err * err);
     }
     ++bulk;
   }
   REQUIRE(bulk >= 8);
-  const double mean_err = 1 / std::sqrt(weight);
-  INFO("error-weighted mean P_zz / p = " << sum_zz / weight << ", P_xx / p = " << sum_xx / weight << " +- " << mean_err);
-  CHECK(std::abs(sum_zz / weight - 1) < 3 * mean_err);
-  CHECK(std::abs(sum_xx / weight - 1) < 3 * mean_err);
-  CHECK(mean_err < 0.01);  // sharp enough to see the collisional pressure's chi (18% at nu = 0.1)
+  const double err_zz = 1 / std::sqrt(weight_zz), err_xx = 1 / std::sqrt(weight_xx);
+  INFO("error-weighted mean P_zz / p = " << sum_zz / weight_zz << " +- " << err_zz << ", P_xx / p = " << sum_xx / weight_xx
+                                         << " +- " << err_xx);
+  CHECK(std::abs(sum_zz / weight_zz - 1) < 3 * err_zz);
+  CHECK(std::abs(sum_xx / weight_xx - 1) < 3 * err_xx);
+  // Sharp enough to see the collisional pressure's chi (chi - 1 = 0.18 at nu = 0.1, 0.6 at 0.25).
+  CHECK(std::max(err_zz, err_xx) < 0.01);
 }
 
 TEST_CASE("closure fields: a homogeneous cooling gas dissipates zeta n T", "[levels][closure][slow]") {

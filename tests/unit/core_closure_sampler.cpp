@@ -52,7 +52,7 @@ TEST_CASE("closure sampler: a pair's transfer is spread along its line of centre
   // Head-on along z with restitution 0.5: v1 = -1, v2 = +1 -> v1' = +0.5, v2' = -0.5 (equal masses).
   cycle(s, 1, [&](int) {
     s.begin_sample(1.0, -1.0, 0.0);  // a window must have time; no disk sampled
-    s.pair(z1, z2, rx, rz, 0, -1, 0, 1, 0, 0.5, 0, -0.5, 2.0);
+    s.pair({z1, z2, rx, rz, 0, -1, 0, 1, 0, 0.5, 0, -0.5, 2.0, -1.0, 0.0});
   });
   close_last(s);
   ClosureData d;
@@ -87,7 +87,7 @@ TEST_CASE("closure sampler: a horizontal pair puts its whole transfer in its bin
   ClosureSampler s(grid(1));
   cycle(s, 1, [&](int) {
     s.begin_sample(1.0, -1.0, 0.0);
-    s.pair(0.0055, 0.0055, 0.002, 0.0, -1, 0, 1, 0, 0.5, 0, -0.5, 0, 2.0);
+    s.pair({0.0055, 0.0055, 0.002, 0.0, -1, 0, 1, 0, 0.5, 0, -0.5, 0, 2.0, -1.0, 0.0});
   });
   close_last(s);
   ClosureData d;
@@ -103,7 +103,7 @@ TEST_CASE("closure sampler: windows chain from window 0; a partial cycle is left
   s.begin_boundary(1, true);
   s.end_boundary();
   CHECK_FALSE(s.open());
-  s.pair(0.0045, 0.0025, 0, 0.002, 0, -1, 0, 1, 0, 0.5, 0, -0.5, 2.0);
+  s.pair({0.0045, 0.0025, 0, 0.002, 0, -1, 0, 1, 0, 0.5, 0, -0.5, 2.0, -1.0, 0.0});
   // Two whole cycles, a wall contact in window 1 of each; then a cycle broken after window 0.
   for (int c = 0; c < 2; ++c)
     cycle(s, 2, [&](int k) {
@@ -128,6 +128,32 @@ TEST_CASE("closure sampler: windows chain from window 0; a partial cycle is left
   CHECK(d.sets[2].sums.at("lid_loss")[0] == 0.5);
   const auto impulse = d.sets[2].sums.at("node_wall_impulse");
   CHECK_THAT(impulse[9] + impulse[10], WithinRel(-2.0, 1e-12));
+}
+
+TEST_CASE("closure sampler: the piston-frame grid keeps the same sums relative to the piston", "[unit][closure]") {
+  ClosureSampler s(grid(1));
+  // The piston's surface at z = 1 mm moving up at 2 m/s: its contact height is 2 mm; a disk at
+  // 2.5 mm moving at 3 m/s is in the piston frame's bin 0 with 1 m/s relative.
+  cycle(s, 1, [&](int) {
+    s.begin_sample(0.5, 0.001, 2.0);
+    s.sample_disk(0.0025, 0.0, 3.0);
+    // A pair 1 mm and 2 mm above the contact height: its transfer in bins 1 of the piston frame.
+    s.pair({0.0040, 0.0030, 0, 0.001, 0, 1, 0, 3, 0, 3, 0, 1, 2.0, 0.001, 2.0});
+  });
+  close_last(s);
+  ClosureData d;
+  s.finish(d);
+  const std::string pf = ClosureSampler::piston_frame;
+  CHECK(d.sets[0].sums.at(pf + "w")[0] == 0.5);
+  CHECK(d.sets[0].sums.at(pf + "w_vz")[0] == Approx(0.5 * 1.0));
+  CHECK(d.sets[0].sums.at("w")[2] == 0.5);  // the lab grid: bin 2 of 1 mm bins
+  CHECK(d.sets[0].sums.at("w_vz")[2] == Approx(0.5 * 3.0));
+  // The impulse on disk 1 is m (3 - 1) = 4 N s upwards over 1 mm: J_z r_z = 4e-3 in piston-frame bin 1.
+  CHECK(d.sets[0].sums.at(pf + "collisional_zz")[1] == Approx(4e-3));
+  CHECK(d.sets[0].sums.at(pf + "pairs")[1] == 1);
+  // Its energy flux in the piston's frame: J . (mean velocity - piston velocity), an elastic exchange.
+  const double from_2 = 0.5 * 4 * (3 + 1) - 4 * 2.0, to_1 = 0.5 * 4 * (1 + 3) - 4 * 2.0;
+  CHECK(d.sets[0].sums.at(pf + "collisional_energy")[1] == Approx(1e-3 * 0.5 * (from_2 + to_1)));
 }
 
 TEST_CASE("delta method: a ratio's error by correlated_function equals correlated_ratio's", "[unit][closure]") {
