@@ -181,18 +181,24 @@ bool draw_term_map(const ClosureTests& tests, const TermInfo& info, const std::s
   return render_figure(stem, cmds, 800, 600);
 }
 
+// The walls' loss and contacts through the cycle: measured, the closure at rest relative to the wall
+// (line) and the drifting candidate (dashed).
 bool draw_walls(const ClosureTests& tests, const std::string& stem) {
+  const std::vector<std::string> panels{"piston_loss", "piston_rate", "lid_loss", "lid_rate"};
   std::string data;
   int block = 0;
   std::map<std::string, int> first_block;
   for (const auto& [level, t] : tests) {
     first_block[level] = block;
-    for (const auto& info : wall_terms()) {
-      data += fmt::format("# {} {}: phase measured stderr closure\n", level, info.name);
+    for (const auto& name : panels) {
+      data += fmt::format("# {} {}: phase measured stderr closure drifting\n", level, name);
       for (std::size_t k = 1; k < t.sets.size(); ++k) {
-        const WallTerm& w = t.sets[k].walls.at(info.name);
-        data += fmt::format("{} {} {} {}\n", CsvTable::num(0.5 * (t.sets[k].phase_lo + t.sets[k].phase_hi)),
-                            CsvTable::num(w.measured.value), CsvTable::num(w.measured.stderr_), CsvTable::num(w.closure.value));
+        const WallTerm& w = t.sets[k].walls.at(name);
+        const WallTerm& d = t.sets[k].walls.at(name.substr(0, name.find('_')) + (name.find("loss") != std::string::npos
+                                                                                      ? "_loss_drifting" : "_rate_drifting"));
+        data += fmt::format("{} {} {} {} {}\n", CsvTable::num(0.5 * (t.sets[k].phase_lo + t.sets[k].phase_hi)),
+                            CsvTable::num(w.measured.value), CsvTable::num(w.measured.stderr_), CsvTable::num(w.closure.value),
+                            CsvTable::num(d.closure.value));
       }
       data += "\n\n";
       ++block;
@@ -201,25 +207,27 @@ bool draw_walls(const ClosureTests& tests, const std::string& stem) {
   write_text_file_atomic(stem + ".dat", data);
   const std::string file = gp_quote(stem + ".dat");
   std::string cmds = "set termoption noenhanced\n"
-                     "set multiplot layout 2,2 title 'walls through the cycle: measured (points) and closure (line)'\n"
+                     "set multiplot layout 2,2 title 'walls through the cycle: measured (points), the closure at rest "
+                     "(line) and drifting toward the wall (dashed)'\n"
                      "set grid\nset key top right\nset xlabel 'piston phase (0 = lowest)'\n";
   const char* colours[] = {"#1f77b4", "#2ca02c", "#d62728", "#9467bd"};
-  for (std::size_t w = 0; w < wall_terms().size(); ++w) {
-    const TermInfo& info = wall_terms()[w];
-    cmds += fmt::format("set title {}\nset ylabel {}\nplot ", gp_quote(info.name),
-                        gp_quote(std::string(info.name).find("loss") != std::string::npos ? "W/m" : "1/(m s)"));
+  for (std::size_t w = 0; w < panels.size(); ++w) {
+    cmds += fmt::format("set title {}\nset ylabel {}\nplot ", gp_quote(panels[w]),
+                        gp_quote(panels[w].find("loss") != std::string::npos ? "W/m" : "1/(m s)"));
     int l = 0;
     for (const auto& [level, t] : tests) {
       const int index = first_block[level] + static_cast<int>(w);
       cmds += fmt::format("{}{} index {} using 1:2:3 with yerrorbars pt 7 ps 0.6 lc rgb '{}' title {}, "
-                          "{} index {} using 1:4 with lines lw 2 lc rgb '{}' title {}",
+                          "{} index {} using 1:4 with lines lw 2 lc rgb '{}' title {}, "
+                          "{} index {} using 1:5 with lines lw 2 dt 2 lc rgb '{}' title {}",
                           l ? ", " : "", file, index, colours[l % 4], gp_quote(level + " measured"), file, index,
-                          colours[l % 4], gp_quote(level + " closure"));
+                          colours[l % 4], gp_quote(level + " at rest"), file, index, colours[l % 4],
+                          gp_quote(level + " drifting"));
       ++l;
     }
     cmds += "\n";
   }
-  return render_figure(stem, cmds, 1000, 750);
+  return render_figure(stem, cmds, 1100, 750);
 }
 
 }  // namespace

@@ -105,11 +105,26 @@ void test_wall(const ClosureData& data, int set, const std::string& wall, const 
     const WallFields w = wall_fields(wall_means, data);
     const BinFields beside = bin_fields(bin_sums_from(side.data()), data);
     const double n = beside.n, T = beside.T;
-    const WallValues c = (n > 0 && T > 0) ? (lid ? closures.lid(n, T) : closures.piston(n, T)) : WallValues{nan, nan};
-    return std::vector<double>{w.loss, c.loss, w.loss / c.loss, w.rate, c.rate, w.rate / c.rate};
+    // The gas's mean velocity toward the wall in its frame: up at the lid, down relative to the piston.
+    const double toward = lid ? beside.u_z : -beside.u_z;
+    const bool gas = n > 0 && T > 0;
+    const WallValues c = gas ? (lid ? closures.lid(n, T) : closures.piston(n, T)) : WallValues{nan, nan};
+    const WallValues d = gas ? (lid ? closures.lid_drifting(n, T, toward) : closures.piston_drifting(n, T, toward))
+                             : WallValues{nan, nan};
+    // The normal velocity's own spread T_z (an anisotropic model's wall), drifting as well.
+    const double Tz = beside.T_z;
+    const WallValues a = gas && Tz > 0 ? (lid ? closures.lid_drifting(n, Tz, toward) : closures.piston_drifting(n, Tz, toward))
+                                       : WallValues{nan, nan};
+    return std::vector<double>{w.loss, c.loss, w.loss / c.loss, w.rate, c.rate, w.rate / c.rate,
+                               d.loss, w.loss / d.loss, d.rate, w.rate / d.rate,
+                               a.loss, w.loss / a.loss, a.rate, w.rate / a.rate};
   });
   out.walls[wall + "_loss"] = WallTerm{values[0], values[1], values[2]};
   out.walls[wall + "_rate"] = WallTerm{values[3], values[4], values[5]};
+  out.walls[wall + "_loss_drifting"] = WallTerm{values[0], values[6], values[7]};
+  out.walls[wall + "_rate_drifting"] = WallTerm{values[3], values[8], values[9]};
+  out.walls[wall + "_loss_normal"] = WallTerm{values[0], values[10], values[11]};
+  out.walls[wall + "_rate_normal"] = WallTerm{values[3], values[12], values[13]};
 }
 
 void summarise(const std::vector<NodeBalance>& nodes, Estimate NodeBalance::*which, BalanceSummary& sum) {
@@ -148,6 +163,14 @@ const std::vector<TermInfo>& wall_terms() {
       {"piston_rate", "contacts with the piston", "n_w sqrt(T_w / m) / sqrt(2 pi)", false},
       {"lid_loss", "loss at the lid", "D(n_w, T_w), the top bin (ending at the lid's contact height)", false},
       {"lid_rate", "contacts with the lid", "n_w sqrt(T_w / m) / sqrt(2 pi)", false},
+      {"piston_loss_drifting", "loss at the piston (its frame)", "the same gas drifting toward the piston at its mean velocity", false},
+      {"piston_rate_drifting", "contacts with the piston", "the same gas drifting toward the piston", false},
+      {"lid_loss_drifting", "loss at the lid", "the same gas drifting toward the lid at its mean velocity", false},
+      {"lid_rate_drifting", "contacts with the lid", "the same gas drifting toward the lid", false},
+      {"piston_loss_normal", "loss at the piston (its frame)", "drifting, with the normal velocity's spread T_z for T", false},
+      {"piston_rate_normal", "contacts with the piston", "drifting, with T_z for T", false},
+      {"lid_loss_normal", "loss at the lid", "drifting, with the normal velocity's spread T_z for T", false},
+      {"lid_rate_normal", "contacts with the lid", "drifting, with T_z for T", false},
   };
   return t;
 }

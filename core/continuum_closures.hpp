@@ -38,6 +38,8 @@ struct ContinuumClosures {
   std::string model;  // the model whose relations these are (e.g. "cycle")
   std::function<ClosureValues(const LocalState&)> bulk;
   std::function<WallValues(double n, double T)> piston, lid;
+  // A candidate wall condition: the flux of the gas drifting toward the wall at u (m/s) in its frame.
+  std::function<WallValues(double n, double T, double u)> piston_drifting, lid_drifting;
   // The mean loss of a colliding pair if the pairs' normal speeds were Rayleigh at temperature T:
   // read at the T that the measured <g_n^2> implies, it separates the speed distribution's shape
   // from its scale.

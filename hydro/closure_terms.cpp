@@ -6,6 +6,7 @@
 
 #include "core/kinetic.hpp"
 #include "hydro/constitutive.hpp"
+#include "hydro/drifting_wall.hpp"
 #include "hydro/lid_wall.hpp"
 #include "hydro/settings.hpp"
 
@@ -53,6 +54,14 @@ ContinuumClosures continuum_closures(const Scene& scene) {
   c.bulk = [model](const LocalState& at) { return bulk(*model, at); };
   c.piston = [model](double n, double T) { return WallValues{model->piston.loss(n, T), model->piston.collision_rate(n, T)}; };
   c.lid = [model](double n, double T) { return WallValues{model->lid.loss(n, T), model->lid.collision_rate(n, T)}; };
+  const RestitutionLaw wall_law = scene.wall_law();
+  const double m = scene.grains.mass;
+  auto drifting = [wall_law, m](double n, double T, double u) {
+    const DriftingWallFlux f = drifting_wall_flux(wall_law, m, n, T, u);
+    return WallValues{f.loss, f.rate};
+  };
+  c.piston_drifting = drifting;
+  c.lid_drifting = drifting;
   c.loss_per_pair_at = [model](double T) {
     // zeta n T / rate = eps(T) T for any density (the chi and n cancel); the Sonine factor stays.
     LocalState at;

@@ -9,7 +9,8 @@
 namespace vgas::hydro {
 
 CycleModel::CycleModel(const GranularGas& gas, PistonMotion piston, LidWall piston_wall, LidWall lid_wall,
-                       MassGrid grid, double mass_per_width, double z_lid, double g, ArtificialViscosity viscosity)
+                       MassGrid grid, double mass_per_width, double z_lid, double g, ArtificialViscosity viscosity,
+                       Settings::ClosureScale scale)
     : gas_(gas),
       piston_(piston),
       piston_wall_(std::move(piston_wall)),
@@ -18,7 +19,8 @@ CycleModel::CycleModel(const GranularGas& gas, PistonMotion piston, LidWall pist
       M_total_(mass_per_width),
       z_lid_(z_lid),
       g_(g),
-      av_(viscosity) {
+      av_(viscosity),
+      scale_(scale) {
   dM_.resize(K_);
   Mn_.assign(K_ + 1, 0.0);
   for (int j = 0; j < K_; ++j) {
@@ -75,24 +77,24 @@ bool CycleModel::evaluate_cell(const double* y, int j, CellState& c) const {
   LocalTransport tr;
   if (c.n > n_cap_) {
     const double p_cap = gas_.pressure(n_cap_, c.T), slope = (p_cap - gas_.pressure(n_cap_ * (1 - 1e-7), c.T)) / (n_cap_ * 1e-7);
-    c.p = p_cap + slope * (c.n - n_cap_);
+    c.p = scale_.pressure * (p_cap + slope * (c.n - n_cap_));
     tr = gas_.transport(n_cap_, c.T);
     ++capped_;
   } else {
-    c.p = gas_.pressure(c.n, c.T);
+    c.p = scale_.pressure * gas_.pressure(c.n, c.T);
     tr = gas_.transport(c.n, c.T);
   }
   const double du = y[u_index(j + 1)] - y[u_index(j)];
   // Pi = p - (eta + gamma) n du/dM, with n / dM = 1 / dz.
   const double dz = dM_[j] / c.n;
-  c.stress = c.p - gas_.normal_viscosity(tr, c.T) * du / dz;
+  c.stress = c.p - scale_.viscosity * gas_.normal_viscosity(tr, c.T) * du / dz;
   if (du < 0) {
     const double sound = std::sqrt(2.0 * c.p / (m * c.n));
     c.stress += m * c.n * (av_.quadratic * du * du - av_.linear * sound * du);
   }
-  c.zeta = tr.zeta;
-  c.conductance = tr.kappa * c.n;
-  c.mu_n = tr.mu * c.n;
+  c.zeta = scale_.cooling * tr.zeta;
+  c.conductance = scale_.heat_flux * tr.kappa * c.n;
+  c.mu_n = scale_.heat_flux * tr.mu * c.n;
   return std::isfinite(c.stress);
 }
 
@@ -117,8 +119,8 @@ bool CycleModel::rhs(double t, const double* y, double* ydot, WallContact contac
   if (!evaluate_cells(y)) return false;
   const double m = gas_.mass();
   // The walls' heat fluxes: the inelastic loss of the gas at the wall, in the wall's frame.
-  q_[0] = contact.piston ? -piston_wall_.loss(cell_[0].n, cell_[0].T) : 0.0;
-  q_[K_] = contact.lid ? lid_wall_.loss(cell_[K_ - 1].n, cell_[K_ - 1].T) : 0.0;
+  q_[0] = contact.piston ? -scale_.piston_loss * piston_wall_.loss(cell_[0].n, cell_[0].T) : 0.0;
+  q_[K_] = contact.lid ? scale_.lid_loss * lid_wall_.loss(cell_[K_ - 1].n, cell_[K_ - 1].T) : 0.0;
   ydot[0] = y[u_index(0)];
   for (int i = 0; i <= K_; ++i) {
     const double below = i == 0 ? 0.0 : cell_[i - 1].stress;
@@ -162,13 +164,13 @@ bool CycleModel::rates(double t, const double* y, WallContact contact, Rates& ou
     const double R = cell_[0].stress + m * Mn_[0] * (piston_acceleration(piston_, t) + g_);
     out[rate::piston_force] = R;
     out[rate::piston_work] = R * piston_velocity(piston_, t);
-    out[rate::piston_loss] = piston_wall_.loss(cell_[0].n, cell_[0].T);
+    out[rate::piston_loss] = scale_.piston_loss * piston_wall_.loss(cell_[0].n, cell_[0].T);
     out[rate::piston_contact] = 1.0;
   }
   if (contact.lid) {
     const CellState& c = cell_[K_ - 1];
     out[rate::lid_force] = c.stress - m * g_ * Mn_[K_];
-    out[rate::lid_loss] = lid_wall_.loss(c.n, c.T);
+    out[rate::lid_loss] = scale_.lid_loss * lid_wall_.loss(c.n, c.T);
     out[rate::lid_collisions] = lid_wall_.collision_rate(c.n, c.T);
     out[rate::lid_contact] = 1.0;
   }

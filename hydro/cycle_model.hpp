@@ -24,6 +24,7 @@
 #include "hydro/constitutive.hpp"
 #include "hydro/mass_grid.hpp"
 #include "hydro/lid_wall.hpp"
+#include "hydro/settings.hpp"
 
 namespace vgas::hydro {
 
@@ -60,8 +61,10 @@ using Rates = std::array<double, rate::count>;
 
 class CycleModel {
  public:
+  // `scale`: each closure times a constant ([hydro] closure_scale, hydro/settings.hpp); all 1 by default.
   CycleModel(const GranularGas& gas, PistonMotion piston, LidWall piston_wall, LidWall lid_wall, MassGrid grid,
-             double mass_per_width, double z_lid, double g, ArtificialViscosity viscosity = {});
+             double mass_per_width, double z_lid, double g, ArtificialViscosity viscosity = {},
+             Settings::ClosureScale scale = {});
 
   int cells() const { return K_; }
   int size() const { return 3 * K_ + 2; }
@@ -130,6 +133,7 @@ class CycleModel {
   int K_;
   double M_total_, z_lid_, g_;
   ArtificialViscosity av_;
+  Settings::ClosureScale scale_;
   std::vector<double> dM_, Mn_;
   mutable std::vector<CellState> cell_;  // scratch of the last evaluation; one model per thread
   mutable std::vector<double> q_;        // heat flux at the K + 1 nodes (positive upwards)

@@ -23,8 +23,16 @@ Settings read(TableReader& t) {
   h.time_tolerance = t.number("time_tolerance", h.time_tolerance, 0, 1e-2, true, false, "0 < time_tolerance <= 1e-2");
   h.periodic_tolerance =
       t.number("periodic_tolerance", h.periodic_tolerance, 0, 1e-1, true, false, "0 < periodic_tolerance <= 0.1");
+  if (auto c = t.sub("closure_scale")) {
+    Settings::ClosureScale& k = h.closure_scale;
+    for (auto [key, value] : {std::pair{"pressure", &k.pressure}, std::pair{"viscosity", &k.viscosity},
+                              std::pair{"heat_flux", &k.heat_flux}, std::pair{"cooling", &k.cooling},
+                              std::pair{"piston_loss", &k.piston_loss}, std::pair{"lid_loss", &k.lid_loss}})
+      *value = c->number(key, 1.0, 0, 100, true, false, "0 < factor <= 100");
+    c->reject_unknown({"pressure", "viscosity", "heat_flux", "cooling", "piston_loss", "lid_loss"});
+  }
   t.reject_unknown({"cells", "grading", "tolerance", "sonine", "bottom", "model", "time_tolerance",
-                     "periodic_tolerance"});
+                     "periodic_tolerance", "closure_scale"});
   return h;
 }
 

@@ -31,6 +31,13 @@ void reject_unsupported(const Scene& scene) {
   if (scene.rotation)
     throw InputError(file, "rotation", "the continuum level models smooth disks only; allowed: no [rotation] section "
                                        "(use --level particles or dsmc for rough disks)");
+  const Settings::ClosureScale& k = settings(scene).closure_scale;
+  const bool scaled = k.pressure != 1 || k.viscosity != 1 || k.heat_flux != 1 || k.cooling != 1 || k.piston_loss != 1 ||
+                      k.lid_loss != 1;
+  if (scaled && !resolves_cycle(scene))
+    throw InputError(file, "hydro.closure_scale",
+                     "scales the cycle-resolved model's closures; this scene runs the steady model; allowed: "
+                     "hydro.model = \"cycle\", or no closure_scale");
 }
 
 double bottom_height(const Scene& scene) {

@@ -97,7 +97,7 @@ TEST_CASE("closure sampler: a horizontal pair puts its whole transfer in its bin
   CHECK(std::accumulate(xx.begin(), xx.end(), 0.0) == Approx(2.0 * 1.5 * 0.002));
 }
 
-TEST_CASE("closure sampler: windows chain from window 0; a partial cycle is left out", "[unit][closure]") {
+TEST_CASE("closure sampler: windows chain from window 0, and a partial cycle is left out", "[unit][closure]") {
   ClosureSampler s(grid(2));
   // A boundary of window 1 before any window 0: nothing opens, the pair is not counted.
   s.begin_boundary(1, true);
