@@ -13,7 +13,9 @@
 
 #include "bench/bench.hpp"
 #include "bench/lammps/lammps_input.hpp"
+#include "compare/interrupt.hpp"
 #include "compare/levels.hpp"
+#include "core/child_process.hpp"
 #include "core/errors.hpp"
 #include "core/result_io.hpp"
 #include "core/scene_io.hpp"
@@ -25,7 +27,8 @@ namespace fs = std::filesystem;
 
 // $VGAS_LAMMPS, else the first of lmp, lmp_serial, lmp_mpi on PATH; empty when none.
 std::string find_lammps() {
-  if (const char* e = std::getenv("VGAS_LAMMPS"); e && *e) return e;
+  // LAMMPS runs in its output folder: a relative path is taken from here first.
+  if (const char* e = std::getenv("VGAS_LAMMPS"); e && *e) return std::string(e).find('/') == std::string::npos ? e : fs::absolute(e).string();
   const char* path = std::getenv("PATH");
   std::stringstream dirs(path ? path : "");
   std::vector<std::string> folders;
@@ -37,12 +40,6 @@ std::string find_lammps() {
       if (fs::is_regular_file(p, ec)) return p.string();
     }
   return {};
-}
-
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
 }
 
 // Mean and standard error of the per-cycle means LAMMPS wrote (fix ave/time: "step value" lines).
@@ -70,10 +67,9 @@ Estimate read_blocks(const std::string& path, int& count) {
 // Runs `input` (written to dir/name.in) with LAMMPS; RuntimeFailure naming the log on failure.
 void run_lammps_input(const std::string& lmp, const std::string& dir, const std::string& name, const std::string& input) {
   write_text_file_atomic(dir + "/" + name + ".in", input);
-  const std::string command = "cd " + quoted(dir) + " && " + quoted(lmp) + " -in " + name + ".in -log " + name +
-                              ".log -screen none > /dev/null 2>&1";
-  const int status = std::system(command.c_str());
-  if (status != 0) throw RuntimeFailure("LAMMPS failed (status " + std::to_string(status) + "); see " + dir + "/" + name + ".log");
+  const ChildOutcome run = run_child({lmp, "-in", name + ".in", "-log", name + ".log", "-screen", "none"}, "/dev/null",
+                                     compare::interrupt_requested, dir);
+  if (!run.succeeded()) throw RuntimeFailure("LAMMPS failed (" + run.describe() + "); see " + dir + "/" + name + ".log");
 }
 
 // The restitution LAMMPS gives two disks for a `damping tsuji` input.
@@ -130,13 +126,13 @@ int run_lammps(const BenchOptions& o) {
 
   // LAMMPS first: its standard error sets the target of the vgas run.
   fs::remove(dir + "/" + c.blocks_file);
-  const std::string command = "cd " + quoted(dir) + " && " + quoted(lmp) + " -in in.vgas -log log.lammps -screen none";
   fmt::print("running LAMMPS ({}) ...\n", lmp);
   std::fflush(stdout);
   const auto t0 = std::chrono::steady_clock::now();
-  const int status = std::system(command.c_str());
+  const ChildOutcome run = run_child({lmp, "-in", "in.vgas", "-log", "log.lammps", "-screen", "none"}, "/dev/null",
+                                     compare::interrupt_requested, dir);
   const double lammps_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (status != 0) throw RuntimeFailure("LAMMPS failed (status " + std::to_string(status) + "); see " + dir + "/log.lammps");
+  if (!run.succeeded()) throw RuntimeFailure("LAMMPS failed (" + run.describe() + "); see " + dir + "/log.lammps");
   int cycles = 0;
   const Estimate p_lammps = read_blocks(dir + "/" + c.blocks_file, cycles);
 

@@ -3,25 +3,19 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 #include "compare/gnuplot.hpp"
+#include "compare/interrupt.hpp"
 #include "compare/snapshot_figure.hpp"
+#include "core/child_process.hpp"
 #include "core/errors.hpp"
 #include "core/output_file.hpp"
 #include "core/result_io.hpp"
 
 namespace vgas::compare {
 namespace {
-
-// A word for /bin/sh, whatever it holds.
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
 
 // gnuplot's gif terminal flushes the file at `set output`; a GIF whose last byte is not the
 // trailer (0x3B) was cut short (a full disk), which gnuplot does not report.
@@ -57,9 +51,9 @@ void write_movie(const Result& r, const std::string& stem, const std::string& so
   const auto [width, height] = snapshot_picture_size(r.scene, 1400);
   std::string script = fmt::format(
       "# vgas movie: {} frames of one vibration cycle; run `gnuplot {}.gp` to redraw\n"
-      "if (!exists('movie_output')) movie_output = {}\n"
+      "movie_output = {}\nif (ARGC >= 1) {{ movie_output = ARG1 }}\n"
       "set terminal gif animate delay {} loop 0 optimize size {},{}\nset output movie_output\n",
-      frames, p.filename().string(), gp_quote(stem + ".gif"), movie_frame_delay(frames), width, height);
+      frames, gp_comment(p.filename().string()), gp_quote(stem + ".gif"), movie_frame_delay(frames), width, height);
   for (int k = 0; k < frames; ++k) {
     const Snapshot& s = r.movie[k];
     // The disk count, because DSMC frames hold its simulated disks (dsmc.sim_per_real times N).
@@ -73,10 +67,14 @@ void write_movie(const Result& r, const std::string& stem, const std::string& so
 
   AtomicOutput gif(stem + ".gif");
   const std::string log = stem + ".gnuplot.log";
-  const std::string cmd = fmt::format("gnuplot -e {} {} > {} 2>&1", shell_quote("movie_output = " + gp_quote(gif.temp_path())),
-                                      shell_quote(stem + ".gp"), shell_quote(log));
-  if (std::system(cmd.c_str()) != 0 || !complete_gif(gif.temp_path()))
-    throw RuntimeFailure(fmt::format("gnuplot failed to draw the movie {}.gif; its script, data and log ({}) are beside it", stem, log));
+  // Without a shell, the temporary as ARG1 (compare/gnuplot.hpp); an interrupt stops gnuplot.
+  const ChildOutcome run = run_child({"gnuplot", "-c", argument_path(stem + ".gp"), argument_path(gif.temp_path())}, log,
+                                     interrupt_requested);
+  if (run.interrupted)
+    throw RuntimeFailure(fmt::format("interrupted while gnuplot drew the movie {}.gif; nothing was written under that name", stem));
+  if (!run.succeeded() || !complete_gif(gif.temp_path()))
+    throw RuntimeFailure(fmt::format("gnuplot failed to draw the movie {}.gif ({}); its script, data and log ({}) are beside it",
+                                     stem, run.succeeded() ? "an incomplete GIF: a full disk?" : "gnuplot " + run.describe(), log));
   gif.commit();
   std::filesystem::remove(log);
 }

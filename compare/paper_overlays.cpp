@@ -36,12 +36,12 @@ std::vector<std::string> scan_levels(const ScanData& s) {
 std::string layout(std::size_t panels) {
   const std::size_t cols = panels <= 1 ? 1 : panels <= 4 ? 2 : panels <= 9 ? 3 : 4;
   const std::size_t rows = (panels + cols - 1) / cols;
-  return fmt::format("set multiplot layout {},{} title '{{title}}' noenhanced\n", rows, cols);  // scan ids hold '_' 
+  return fmt::format("set multiplot layout {},{} title {{title}} noenhanced\n", rows, cols);  // scan ids hold '_' 
 }
 
 // Renders a multiplot; the title replaces {title} in `head`.
 bool render_panels(const std::string& stem, std::string head, const std::string& title, const std::string& body, std::size_t panels) {
-  head.replace(head.find("{title}"), 7, title);
+  head.replace(head.find("{title}"), 7, gp_quote(title));
   const int w = panels <= 1 ? 900 : 1400, h = panels <= 2 ? 650 : panels <= 6 ? 900 : 1200;
   return render_figure(stem, head + body + "unset multiplot\n", w, h);
 }
@@ -64,8 +64,8 @@ std::string draw_pressure_overlay(const ScanData& scan, const std::string& stem,
       for (auto& [n, p] : layer_curve(scan, levels[i], f))
         data += fmt::format("{} {} {}\n", CsvTable::num(n), CsvTable::num(p.value), CsvTable::num(error_or_zero(p)));
       data += "nan nan nan\n\n\n";  // keeps a level without this f from stopping gnuplot
-      body += fmt::format("{}{} index {} using 1:2:3 with yerrorlines {} title '{}'", i ? ", " : "", gp_quote(stem + "_levels_P.dat"),
-                          block++, level_style(levels[i]), levels[i]);
+      body += fmt::format("{}{} index {} using 1:2:3 with yerrorlines {} title {}", i ? ", " : "", gp_quote(stem + "_levels_P.dat"),
+                          block++, level_style(levels[i]), gp_quote(levels[i]));
     }
     body += "\n";
   }
@@ -84,7 +84,7 @@ std::string draw_exponent_overlay(const ScanData& scan, const std::string& stem,
   std::string data, body;
   int block = 0;
   for (auto& [obs, label] : observables) {
-    body += fmt::format("set title '{}'\nset xlabel 'layers n'\nset ylabel '{}'\nset grid\nset key top right\nplot ", label, label);
+    body += fmt::format("set title {0}\nset xlabel 'layers n'\nset ylabel {0}\nset grid\nset key top right\nplot ", gp_quote(label));
     for (std::size_t i = 0; i < levels.size(); ++i) {
       data += fmt::format("# {}, {}: n theta theta_stderr (power-law fits only)\n", obs, levels[i]);
       for (double n : fitted_layers(scan, levels[i]))
@@ -92,8 +92,8 @@ std::string draw_exponent_overlay(const ScanData& scan, const std::string& stem,
           data += fmt::format("{} {} {}\n", CsvTable::num(n), CsvTable::num(f->fit.theta), CsvTable::num(f->fit.theta_stderr));
       // A block with no points would stop gnuplot; a NaN row keeps the block and draws nothing.
       data += "nan nan nan\n\n\n";
-      body += fmt::format("{}{} index {} using 1:2:3 with yerrorlines {} title '{}'", i ? ", " : "",
-                          gp_quote(stem + "_levels_theta.dat"), block++, level_style(levels[i]), levels[i]);
+      body += fmt::format("{}{} index {} using 1:2:3 with yerrorlines {} title {}", i ? ", " : "",
+                          gp_quote(stem + "_levels_theta.dat"), block++, level_style(levels[i]), gp_quote(levels[i]));
     }
     body += "\n";
   }
@@ -127,14 +127,14 @@ std::string draw_profile_overlay(const PaperScans& scans, const std::string& dir
         for (std::size_t i = 0; i < p->z.size() && i < it->second.size(); ++i)
           data += fmt::format("{} {}\n", CsvTable::num(p->z[i]), std::isfinite(it->second[i]) ? CsvTable::num(it->second[i]) : "nan");
         data += "\n\n";
-        plots += fmt::format("{}{} index {} using ($2*{:g}):1 with linespoints {} title '{}'", plots.empty() ? "plot " : ", ",
-                             gp_quote(stem + ".dat"), block++, scale, level_style(level), level);
+        plots += fmt::format("{}{} index {} using ($2*{:g}):1 with linespoints {} title {}", plots.empty() ? "plot " : ", ",
+                             gp_quote(stem + ".dat"), block++, scale, level_style(level), gp_quote(level));
       }
       if (plots.empty()) continue;
       ++drawn;
       // The density peaks under the lid (top right): the key goes below it.
-      body += fmt::format("set title 'Fig. 3{}: {}, {}'\nset xlabel '{}'\nset ylabel 'z (m)'\nset grid\nset key {} right\n{}\n",
-                          std::string(id) == "fig3a" ? "a" : "c", law, field, label,
+      body += fmt::format("set title {}\nset xlabel {}\nset ylabel 'z (m)'\nset grid\nset key {} right\n{}\n",
+                          gp_quote(fmt::format("Fig. 3{}: {}, {}", std::string(id) == "fig3a" ? "a" : "c", law, field)), gp_quote(label),
                           std::string(field) == "n" ? "bottom" : "top", plots);
     }
   }

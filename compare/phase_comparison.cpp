@@ -128,15 +128,15 @@ bool draw_phase_profiles(const PhaseComparison& p, const LevelComparison& c, con
   for (std::size_t k = 0; k < phases; ++k) {
     cmds += fmt::format("set title 'phase {:.3f}'\nplot ", p.phase[k]);
     for (std::size_t l = 0; l < levels.size(); ++l)
-      cmds += fmt::format("{}{} index {} using 2:1 with lines lw 2 title '{}'", l ? ", " : "", file, l * phases + k,
-                          levels[l]);
+      cmds += fmt::format("{}{} index {} using 2:1 with lines lw 2 title {}", l ? ", " : "", file, l * phases + k,
+                          gp_quote(levels[l]));
     cmds += "\n";
   }
   cmds += "set title 'centre of mass'\nset format x '%g'\nset key top left\nset xlabel 'piston phase'\n"
           "set ylabel 'z_{cm} (m)'\nplot ";
   for (std::size_t l = 0; l < levels.size(); ++l)
-    cmds += fmt::format("{}{} index {} using 1:2 with linespoints title '{}'", l ? ", " : "", file, zcm_block + l,
-                        levels[l]);
+    cmds += fmt::format("{}{} index {} using 1:2 with linespoints title {}", l ? ", " : "", file, zcm_block + l,
+                        gp_quote(levels[l]));
   cmds += "\nunset multiplot\n";
   return render_figure(stem, cmds, 400 * columns, 330 * rows);
 }

@@ -66,15 +66,15 @@ ScanFigures draw_scan_figures(const std::map<std::string, Result>& results, cons
                             CsvTable::num(p.stderr_), r->complete ? 1 : 0);
       }
       data += "\n\n";
-      plots += fmt::format("{}{} index {} using 1:2:3 with yerrorlines title '{:g} Hz'", block ? ", " : "plot ",
-                           gp_quote(stem + "_" + level + "_P.dat"), block, f);
+      plots += fmt::format("{}{} index {} using 1:2:3 with yerrorlines title {}", block ? ", " : "plot ",
+                           gp_quote(stem + "_" + level + "_P.dat"), block, gp_quote(fmt::format("{:g} Hz", f)));
       ++block;
     }
     if (block > 0) {
       write_text_file_atomic(stem + "_" + level + "_P.dat", data);
       const std::string cmds = fmt::format(
-          "set title '{} ({})'\nset xlabel 'layers n'\nset ylabel 'P (N/m)'\nset key outside right\nset grid\n{}\n", title,
-          level, plots);
+          "set title {} noenhanced\nset xlabel 'layers n'\nset ylabel 'P (N/m)'\nset key outside right\nset grid\n{}\n",
+          gp_quote(title + " (" + level + ")"), plots);
       out.rendered &= render_figure(stem + "_" + level + "_P", cmds);
       out.files.push_back(stem + "_" + level + "_P.png");
     }
@@ -92,8 +92,8 @@ ScanFigures draw_scan_figures(const std::map<std::string, Result>& results, cons
       theta_rows += rows;
       if (rows == 0) tdata += "NaN NaN NaN\n";
       tdata += "\n\n";
-      tplots += fmt::format("{}{} index {} using 1:2:3 with yerrorlines title '{}'", tb ? ", " : "plot ",
-                            gp_quote(stem + "_" + level + "_theta.dat"), tb, label);
+      tplots += fmt::format("{}{} index {} using 1:2:3 with yerrorlines title {}", tb ? ", " : "plot ",
+                            gp_quote(stem + "_" + level + "_theta.dat"), tb, gp_quote(label));
       ++tb;
     }
     write_text_file_atomic(stem + "_" + level + "_theta.dat", tdata);
@@ -101,8 +101,8 @@ ScanFigures draw_scan_figures(const std::map<std::string, Result>& results, cons
     // gnuplot would fail on the empty range (a one-n scan left an empty PNG).
     if (theta_rows == 0) continue;
     const std::string tcmds = fmt::format(
-        "set title 'θ(n): X ∝ V^θ, {} ({})'\nset xlabel 'layers n'\nset ylabel 'θ'\nset yrange [-0.5:3]\nset grid\n"
-        "set key outside right\n{}\n", title, level, tplots);
+        "set title {} noenhanced\nset xlabel 'layers n'\nset ylabel 'θ'\nset yrange [-0.5:3]\nset grid\n"
+        "set key outside right\n{}\n", gp_quote("θ(n): X ∝ V^θ, " + title + " (" + level + ")"), tplots);
     out.rendered &= render_figure(stem + "_" + level + "_theta", tcmds);
     out.files.push_back(stem + "_" + level + "_theta.png");
   }

@@ -34,14 +34,14 @@ std::string snapshot_commands(const Snapshot& s, const Scene& scene, const std::
   const double bottom = picture_bottom(scene);
   const std::string source = gp_quote(data_file) + (block >= 0 ? fmt::format(" index {}", block) : "");
   return fmt::format(
-      "set title '{}'\nset size ratio -1\nset xrange [0:{}]\nset yrange [{}:{}]\nset xlabel 'x (m)'\nset ylabel 'z (m)'\n"
+      "set title {} noenhanced\nset size ratio -1\nset xrange [0:{}]\nset yrange [{}:{}]\nset xlabel 'x (m)'\nset ylabel 'z (m)'\n"
       "unset key\n"
       "set object 1 rect from 0,{} to {},{} fc rgb '#888888' fs solid 0.6 noborder\n"  // piston
       "set arrow 1 from 0,{} to {},{} nohead lw 3 lc rgb 'black'\n"                    // lid
       "set arrow 2 from 0,{} to 0,{} nohead dt 2 lc rgb 'gray40'\n"                    // periodic edges
       "set arrow 3 from {},{} to {},{} nohead dt 2 lc rgb 'gray40'\n"
       "plot {} using 1:2:3 with circles fs solid 0.8 lc rgb '#1f5fa8' notitle\n",
-      title, L, bottom, lid + r, bottom, L, s.piston_z, lid, L, lid, bottom, lid, L, bottom, L, lid, source);
+      gp_quote(title), L, bottom, lid + r, bottom, L, s.piston_z, lid, L, lid, bottom, lid, L, bottom, L, lid, source);
 }
 
 bool draw_snapshot(const Snapshot& s, const Scene& scene, const std::string& stem, const std::string& title) {
@@ -68,11 +68,11 @@ bool draw_profiles(const Result& result, const std::string& stem) {
   write_text_file_atomic(stem + ".dat", data);
   const std::string file = gp_quote(stem + ".dat");
   const std::string cmds = fmt::format(
-      "set multiplot layout 1,2 title '{} level: time-averaged profiles'\n"
+      "set multiplot layout 1,2 title {}\n"
       "set xlabel 'n(z) (1/m^2)'\nset ylabel 'z (m)'\nset grid\nplot {} index 0 using 2:1 with linespoints title 'n'\n"
       "set xlabel 'T(z) (J)'\nplot {} index 0 using 3:1 with linespoints title 'T', '' index 0 using 4:1 with lines "
       "title 'T_x', '' index 0 using 5:1 with lines title 'T_z'\nunset multiplot\n",
-      result.level, file, file);
+      gp_quote(result.level + " level: time-averaged profiles"), file, file);
   return render_figure(stem, cmds, 1200, 600);
 }
 
