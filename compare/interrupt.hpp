@@ -1,6 +1,9 @@
 #pragma once
-// Ctrl-C during a scan: finish nothing more, keep what is stored, say how to resume. While a guard
-// lives, SIGINT/SIGTERM set a flag instead of killing the process (a second signal kills).
+// Ctrl-C or SIGTERM during a computing command (issue 29): finish nothing more, keep what is
+// finished, say so, stop the children. While a guard lives, SIGINT/SIGTERM set a flag instead of
+// killing the process. Signals within one second of the first count as that one (GNU `timeout`
+// sends SIGTERM twice, and an impatient Ctrl-C often comes twice); a signal later than that kills
+// as usual, for a user who really wants out. Guards nest: the outermost one installs the handler.
 #include <functional>
 
 namespace vgas::compare {
@@ -14,5 +17,11 @@ class InterruptGuard {
   bool fired() const;
   std::function<bool()> flag() const;
 };
+
+// Whether a signal arrived while a guard lived (false without a guard): for code far from the
+// command's guard, e.g. the wait for gnuplot.
+bool interrupt_requested();
+// The name of the first signal ("SIGINT", "SIGTERM"), or "" when none came.
+const char* interrupt_signal_name();
 
 }  // namespace vgas::compare
