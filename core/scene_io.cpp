@@ -75,7 +75,26 @@ toml::table parse_override_value(const std::string& key, const std::string& valu
   }
 }
 
+// A control character in an override (a newline, a NUL) is refused before TOML sees it: "v = 1\nx = 2"
+// parsed as two keys and the second was dropped silently, and a NUL cut the error message short.
+// The message shows the text with the character escaped.
+void refuse_control_characters(const std::string& assignment) {
+  std::string shown;
+  bool bad = false;
+  for (unsigned char c : assignment) {
+    if ((c < 0x20 && c != '\t') || c == 0x7f) {
+      shown += c == '\n' ? "\\n" : c == '\r' ? "\\r" : fmt::format("\\x{:02x}", c);
+      bad = true;
+    } else {
+      shown += static_cast<char>(c);
+    }
+  }
+  if (bad)
+    throw InputError("--set", shown, "holds a newline, NUL or other control character; allowed: one line KEY=VALUE");
+}
+
 void apply_override(toml::table& root, const std::string& assignment, const LawCatalog& laws) {
+  refuse_control_characters(assignment);
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError("--set", assignment, "expected KEY=VALUE, e.g. piston.frequency=20");
@@ -135,8 +154,11 @@ void read_box(TableReader& t, Scene& s) {
 
 // [grains]: the disks' diameter, mass and the number of layers n (N = n L / d).
 void read_grains(TableReader& t, Scene& s) {
-  s.grains.diameter = t.number("diameter", s.grains.diameter, 0, inf, true, false, "diameter > 0 (m)");
-  s.grains.mass = t.number("mass", s.grains.mass, 0, inf, true, false, "mass > 0 (kg)");
+  // Bounds far outside any granular gas, so that an absurd value is refused naming its own key
+  // (issue 29: diameter = 1e-300 was refused as a box.width problem, mass = 1e300 made every error
+  // NaN) [choice].
+  s.grains.diameter = t.number("diameter", s.grains.diameter, 1e-9, 10, false, false, "1e-9 <= diameter <= 10 (m)");
+  s.grains.mass = t.number("mass", s.grains.mass, 1e-20, 1e6, false, false, "1e-20 <= mass <= 1e6 (kg)");
   s.grains.layers = t.number("layers", s.grains.layers, 0, inf, true, false, "layers > 0");
   t.reject_unknown({"diameter", "mass", "layers"});
 }
@@ -145,7 +167,8 @@ void read_grains(TableReader& t, Scene& s) {
 void read_piston(TableReader& t, Scene& s) {
   s.piston.stroke = t.number("stroke", s.piston.stroke, 0, inf, false, false, "stroke >= 0 (m; 0 = at rest)");
   // Up to ultrasound; beyond, a level's cycle counts and time steps lose their meaning [choice].
-  s.piston.frequency = t.number("frequency", s.piston.frequency, 0, 1e6, true, false, "frequency > 0 and <= 1e6 (Hz)");
+  // Down to one cycle in 1000 s (f = 4.9e-324 gave a lid "room for -210453397406" layers).
+  s.piston.frequency = t.number("frequency", s.piston.frequency, 1e-3, 1e6, false, false, "1e-3 <= frequency <= 1e6 (Hz)");
   const std::string waveform = t.word("waveform", ParabolicPiston::key, waveform_keys());
   s.piston.waveform = waveform_key(make_piston(waveform, s.piston.stroke, s.piston.frequency));
   t.reject_unknown({"stroke", "frequency", "waveform"});
@@ -176,7 +199,8 @@ void read_tc(TableReader& t, Scene& s) {
 void read_initial(TableReader& t, Scene& s) {
   s.initial.region = t.word("region", "bed", {"bed", "box"}) == "box" ? InitialSpec::Region::box
                                                                       : InitialSpec::Region::bed;
-  if (t.has("speed")) s.initial.speed = t.number("speed", 0, 0, inf, true, false, "speed > 0 (m/s)");
+  // Well above the piston's bound V <= 1000 m/s (1e300 broke an engine invariant) [choice].
+  if (t.has("speed")) s.initial.speed = t.number("speed", 0, 0, 1e5, true, false, "0 < speed <= 1e5 (m/s)");
   t.reject_unknown({"region", "speed"});
 }
 

@@ -28,7 +28,22 @@ int TableReader::integer(const std::string& key, int fallback, long long lo, lon
   if (!node) return fallback;
   auto i = node->as_integer();
   const std::string range = fmt::format("an integer in [{}, {}]", lo, hi);
-  if (!i) fail(key, node, "must be an integer; allowed: " + range);
+  if (!i) {
+    // A whole number too large for TOML's integers (1e20, or 99999999999999999999 read as a word)
+    // is out of range, not "not an integer" (issue 29).
+    double v = std::nan("");
+    if (auto f = node->as_floating_point()) v = f->get();
+    if (auto s = node->as_string()) try {
+        std::size_t used = 0;
+        v = std::stod(s->get(), &used);
+        if (used != s->get().size() || s->get().find_first_not_of("+-0123456789") != std::string::npos) v = std::nan("");
+      } catch (const std::exception&) {
+        v = s->get().find_first_not_of("+-0123456789") == std::string::npos && !s->get().empty() ? HUGE_VAL : std::nan("");
+      }
+    if (std::isinf(v) || (std::isfinite(v) && v == std::floor(v) && (v < double(lo) || v > double(hi))))
+      fail(key, node, fmt::format("{} is out of range; allowed: {}", v, range));
+    fail(key, node, "must be an integer; allowed: " + range);
+  }
   if (i->get() < lo || i->get() > hi) fail(key, node, fmt::format("{} is out of range; allowed: {}", i->get(), range));
   return static_cast<int>(i->get());
 }

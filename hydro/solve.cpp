@@ -10,6 +10,7 @@
 
 #include "core/errors.hpp"
 #include "core/kinetic.hpp"
+#include "core/scene_io.hpp"
 #include "core/steady_state.hpp"
 #include "core/stopping_rule.hpp"
 #include "hydro/constitutive.hpp"
@@ -108,10 +109,20 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
   }
   if (y.empty()) {
     const auto T = dilute_balance_temperature(model);
+    // Elastic everywhere: no balance exists. Otherwise the balance lies outside the temperatures
+    // the model covers (T/m up to 2e4 m^2/s^2): issue 29, r0 = 0.95 at a 10 m stroke was refused
+    // as "nothing dissipates energy". Either way the key is named where it came from (--set or file).
+    if (!T && !scene_dissipates(scene))
+      throw_scene_error(scene, "restitution.r",
+                        "nothing dissipates energy (elastic disks and elastic walls): no steady state exists; "
+                        "allowed: r < 1 for the disks or the walls");
     if (!T)
-      throw InputError(scene.source_file, "restitution",
-                       "nothing dissipates energy (elastic disks and elastic walls): no steady state exists; "
-                       "allowed: r < 1 for the disks or the walls");
+      throw_scene_error(scene, scene.piston.stroke > 0 ? "piston.stroke" : "grains.layers",
+                        fmt::format("the dilute energy balance (piston input = collisional loss) has no root for T/m in "
+                                    "[1e-14, 2e4] m^2/s^2 at V = {:.4g} m/s, n = {:g}: the drive is outside what the "
+                                    "continuum level covers; allowed: a gentler drive (smaller piston.stroke or "
+                                    "piston.frequency)",
+                                    scene.piston_speed(), scene.grains.layers));
     y = isothermal_state(model, *T);
   }
 

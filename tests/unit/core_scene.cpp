@@ -272,7 +272,7 @@ TEST_CASE("rejections name the key, the line and the allowed range", "[scene]") 
       {"unknown key in an inline table", "[measure]\nprofiles = { bins = 40, bogus = 1 }\n", "measure.profiles.bogus",
        2, "bins"},
       {"wrong type: string for a number", "[piston]\nstroke = 0.025\nfrequency = \"fast\"\n", "piston.frequency", 3,
-       "frequency > 0"},
+       "1e-3 <= frequency <= 1e6"},
       {"wrong type: float for an integer", "[run]\ncycles = 40.5\n", "run.cycles", 2, "integer"},
       {"wrong type: number for a word", "[restitution]\nlaw = 3\n", "restitution.law", 2, "constant"},
       {"wrong type: number for a boolean", "[measure]\nclustering = 1\n", "measure.clustering", 2, "true or false"},
@@ -280,13 +280,13 @@ TEST_CASE("rejections name the key, the line and the allowed range", "[scene]") 
       {"unknown word", "[piston]\nwaveform = \"square\"\n", "piston.waveform", 2, "sine"},
       {"negative width", "[box]\nwidth = -0.2\n", "box.width", 2, "width > 0"},
       {"zero width", "[box]\nwidth = 0\n", "box.width", 2, "width > 0"},
-      {"zero diameter", "[grains]\ndiameter = 0\n", "grains.diameter", 2, "diameter > 0"},
-      {"negative mass", "[grains]\nmass = -3e-5\n", "grains.mass", 2, "mass > 0"},
+      {"zero diameter", "[grains]\ndiameter = 0\n", "grains.diameter", 2, "1e-9 <= diameter <= 10"},
+      {"negative mass", "[grains]\nmass = -3e-5\n", "grains.mass", 2, "1e-20 <= mass <= 1e6"},
       {"zero layers", "[grains]\nlayers = 0\n", "grains.layers", 2, "layers > 0"},
       {"negative layers", "[grains]\nlayers = -2\n", "grains.layers", 2, "layers > 0"},
       {"negative stroke", "[piston]\nstroke = -0.01\n", "piston.stroke", 2, "stroke >= 0"},
-      {"zero frequency", "[piston]\nfrequency = 0\n", "piston.frequency", 2, "frequency > 0"},
-      {"negative frequency", "[piston]\nfrequency = -20\n", "piston.frequency", 2, "frequency > 0"},
+      {"zero frequency", "[piston]\nfrequency = 0\n", "piston.frequency", 2, "1e-3 <= frequency <= 1e6"},
+      {"negative frequency", "[piston]\nfrequency = -20\n", "piston.frequency", 2, "1e-3 <= frequency <= 1e6"},
       {"zero gap", "[box]\ngap = 0\n", "box.gap", 2, "gap > 0"},
       {"negative height", "[box]\nheight = -0.01\n", "box.height", 2, "height > 0"},
       {"negative gravity", "[gravity]\ng = -9.8\n", "gravity.g", 2, "g >= 0"},
@@ -410,7 +410,7 @@ TEST_CASE("scene overrides (--set KEY=VALUE)", "[scene]") {
   SECTION("an invalid value") {
     const InputError e = rejection("", {"piston.frequency=-3"});
     CHECK(e.key() == "piston.frequency");
-    CHECK_THAT(std::string(e.what()), Contains("frequency > 0"));
+    CHECK_THAT(std::string(e.what()), Contains("1e-3 <= frequency <= 1e6"));
     CHECK(rejection("", {"piston.frequency=fast"}).key() == "piston.frequency");
     CHECK(rejection("", {"restitution.r0=1.2"}).key() == "restitution.r0");
     CHECK(rejection("", {"measure.profiles.bins=0"}).key() == "measure.profiles.bins");
