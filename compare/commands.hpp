@@ -6,6 +6,7 @@
 
 #include "compare/levels.hpp"
 #include "compare/theta_precision.hpp"
+#include "core/output_file.hpp"
 #include "core/scene.hpp"
 
 namespace vgas::compare {
@@ -13,6 +14,7 @@ namespace vgas::compare {
 struct CommonOptions {
   int threads = 0;     // 0: the machine's cores
   bool quiet = false;
+  bool dry_run = false;  // --dry-run: every check, then stop before any work; nothing is written
 };
 
 struct ScanOptions {
@@ -27,8 +29,14 @@ struct ScanOptions {
   // (compare/theta_precision.hpp).
   std::optional<double> theta_error;
   std::vector<std::string> theta_of = targetable_theta_observables();  // --theta-of
+  bool keep_incomplete = false;  // --keep-incomplete: a stored incomplete point counts as done
 };
 int run_scan(const ScanOptions& options);
+// Every file `vgas scan` writes, with the option or role that names it: checked before any work.
+std::vector<PlannedOutput> scan_planned_outputs(const ScanOptions& options);
+// The stem of a scan's summaries and figures: the --out path without ".h5" (any other extension
+// is kept, so st.h5 and st.hdf5, or --out x.csv, never share or overwrite a summary).
+std::string scan_output_stem(const std::string& out);
 
 struct CompareOptions {
   CommonOptions common;
@@ -61,6 +69,7 @@ struct PlotOptions {
   std::string input;   // a result or scan HDF5 file
   std::string output;  // PNG (and SVG beside it); empty: next to the input
   bool movie = false;  // the movie frames as one animated GIF (STEM_movie.gif, or --out X.gif)
+  bool dry_run = false;
 };
 int run_plot(const PlotOptions& options);
 

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/non_finite.hpp"
 #include "dsmc/level.hpp"
 #include "hydro/level.hpp"
 #include "particles/level.hpp"
@@ -49,7 +50,15 @@ SceneSections scene_sections(const LevelRegistry& levels) {
   return out;
 }
 
-SolveFunction solver_for(const std::string& level) { return level_named(level).solve; }
+SolveFunction solver_for(const std::string& level) {
+  // Every run the CLI makes goes through here: a non-finite observable or error is flagged once,
+  // whatever the level (core/non_finite.hpp).
+  return [solve = level_named(level).solve](const Scene& scene, const RunControl& control, Progress& progress) {
+    Result r = solve(scene, control, progress);
+    flag_non_finite(r);
+    return r;
+  };
+}
 
 std::vector<std::string> parse_level_list(const std::string& text, const LevelRegistry& levels) {
   std::vector<std::string> out;

@@ -13,6 +13,8 @@
 #include "compare/scan_outputs.hpp"
 #include "compare/theta_precision.hpp"
 #include "core/errors.hpp"
+#include "core/memory_estimate.hpp"
+#include "core/value_range.hpp"
 #include "core/result_io.hpp"
 
 namespace vgas::compare {
@@ -51,17 +53,97 @@ std::vector<ScanTask> scan_tasks(const ScanOptions& o, const std::vector<ScanPoi
   return tasks;
 }
 
+// The text of the settings besides the scene that change a point, stored in the scan file and
+// compared on resume (compare/scan_store.hpp).
+std::string point_settings(const ScanOptions& o) {
+  if (!o.theta_error) return "";
+  return fmt::format("--theta-error {:.17g} --theta-of {}", *o.theta_error, fmt::join(o.theta_of, ","));
+}
+
+// Every point's scene is parsed before any work, and every level's refusals applied to it, so an
+// impossible grid value is refused (exit 2) naming its option, not point by point after hours of
+// others (issue 29: --layers 1e9 failed at run time with exit 1, blaming --set).
+void validate_grid(const ScanOptions& o) {
+  for (const char* scanned : {"grains.layers", "piston.frequency"})
+    for (const std::string& s : o.scene.overrides)
+      if (s.rfind(scanned, 0) == 0 && s.find_first_not_of(" \t", std::string(scanned).size()) == s.find('=', 0))
+        throw InputError("--set", scanned, fmt::format("is what the scan's {} sets at each point; allowed: give the values "
+                                                       "with {}, not --set",
+                                                       std::string(scanned) == "grains.layers" ? "--layers" : "--freq",
+                                                       std::string(scanned) == "grains.layers" ? "--layers" : "--freq"));
+  const std::size_t points = o.layers.size() * o.frequencies.size() * o.levels.size();
+  if (points > max_range_values)
+    throw InputError("command line", "--layers/--freq",
+                     fmt::format("the grid holds {} points ({} n x {} f x {} levels); allowed: at most {}", points,
+                                 o.layers.size(), o.frequencies.size(), o.levels.size(), max_range_values));
+  for (double n : o.layers)
+    for (double f : o.frequencies) {
+      Scene s;
+      try {
+        s = ScanPoint{{}, n, f}.scene(o.scene);
+        for (const std::string& level : o.levels) {
+          const LevelDescriptor& l = *find_level(level);
+          if (l.refuse_unusable_laws) l.refuse_unusable_laws(s);
+          l.refuse_if_too_large(s, physical_memory_bytes());
+        }
+      } catch (const InputError& e) {
+        const bool layers = e.key() == "grains.layers", freq = e.key() == "piston.frequency";
+        if (!layers && !freq) throw;
+        throw InputError("command line", layers ? "--layers" : "--freq",
+                         fmt::format("the point n = {:g}, f = {:g} Hz: {} {}", n, f, e.key(), e.problem()));
+      }
+    }
+}
+
 }  // namespace
+
+std::string scan_output_stem(const std::string& out) {
+  const std::filesystem::path p(out);
+  return p.extension() == ".h5" ? (p.parent_path() / p.stem()).string() : out;
+}
+
+std::vector<PlannedOutput> scan_planned_outputs(const ScanOptions& o) {
+  const std::string stem = scan_output_stem(o.out);
+  std::vector<PlannedOutput> out{{o.out, "--out", OutputFormat::hdf5},
+                                 {o.out + ".lock", "the lock of --out", OutputFormat::any, true},  // checked by ScanLock
+                                 {stem + ".csv", "the CSV summary of --out", OutputFormat::csv},
+                                 {stem + "_fits.csv", "the fits of --out", OutputFormat::csv}};
+  if (o.json) out.push_back({*o.json, "--json", OutputFormat::json});
+  if (o.theta_error) out.push_back({stem + "_theta_precision.md", "the --theta-error report", OutputFormat::text});
+  for (const std::string& level : o.levels)
+    for (const char* figure : {"_P", "_theta"}) {
+      const std::string f = stem + "_" + level + figure;
+      out.push_back({f + ".png", "a figure of --out", OutputFormat::png});
+      out.push_back({f + ".svg", "a figure of --out", OutputFormat::svg});
+      out.push_back({f + ".gp", "a figure's script", OutputFormat::text});
+      out.push_back({f + ".dat", "a figure's data", OutputFormat::text});
+      out.push_back({f + ".gnuplot.log", "a figure's gnuplot log"});
+    }
+  for (const std::string& input : {o.scene.source_file})
+    if (!input.empty() && input.front() != '<') out.push_back({input, "the scene file", OutputFormat::any, true});
+  return out;
+}
 
 int run_scan(const ScanOptions& o) {
   const auto points = scan_grid(o.levels, o.layers, o.frequencies);
   if (o.theta_error && o.frequencies.size() < 2)
     throw InputError("--theta-error", "theta-error", "needs two or more frequencies (--freq) to fit theta");
+  validate_grid(o);
   const std::map<double, Scene> bases = targeted_bases(o);
   InterruptGuard interrupt;
   if (!mpi_world().writer())  // another rank of an MPI job: run what rank 0 hands out, nothing else
     return serve_scan_tasks(scan_tasks(o, points, bases, nullptr), solver_for, o.common.threads, interrupt.flag());
-  ScanStore store(o.out, o.scene);
+  check_planned_outputs(scan_planned_outputs(o), !o.common.dry_run);
+  if (o.common.dry_run) {
+    fmt::print("dry run: {} points on {} level(s) would be computed into {}; nothing was run or written\n", points.size(),
+               o.levels.size(), o.out);
+    return 0;
+  }
+  ScanStore store(o.out, o.scene, point_settings(o), o.keep_incomplete);
+  const int recomputed = o.keep_incomplete ? 0 : store.incomplete_stored();
+  if (recomputed > 0)
+    fmt::print(stderr, "vgas: {} stored point(s) of {} are incomplete and are computed again (--keep-incomplete keeps them)\n",
+               recomputed, o.out);
   Progress progress = Progress::for_stderr(o.common.quiet, "scan");
   const ScanSummary s = bases.empty()
                             ? execute_scan(o.scene, points, store, solver_for, o.common.threads, progress, interrupt.flag())
@@ -71,7 +153,7 @@ int run_scan(const ScanOptions& o) {
   for (auto& [k, r] : store.results()) all.push_back(r);
   const auto fits = fit_exponents(all);
   store.set_fits(fits);
-  const std::string stem = (std::filesystem::path(o.out).parent_path() / std::filesystem::path(o.out).stem()).string();
+  const std::string stem = scan_output_stem(o.out);
   write_points_csv(store.results(), stem + ".csv");
   write_fits_csv(fits, stem + "_fits.csv");
   draw_scan_figures(store.results(), fits, stem, o.scene.source_file);
@@ -89,6 +171,16 @@ int run_scan(const ScanOptions& o) {
   fmt::print("scan {}: {} points requested, {} already done, {} ran ({} incomplete), {} failed\n", o.out, s.requested,
              s.skipped, s.ran, s.incomplete, s.failed);
   for (auto& f : s.failures) fmt::print("  failed: {}\n", f);
+  int incomplete = 0;  // of the points of this grid now in the file
+  const auto stored = store.results();
+  for (const ScanPoint& p : points) {
+    const auto it = stored.find(p.key());
+    if (it == stored.end() || it->second.complete) continue;
+    ++incomplete;
+    std::string why;
+    for (auto& [k, m] : it->second.messages) why += (why.empty() ? "" : "; ") + k + ": " + m;
+    fmt::print("  incomplete: {}{}\n", p.key(), why.empty() ? "" : " (" + why + ")");
+  }
   fmt::print("{:<10} {:>6} {:>8} {:>14} {:>10}\n", "level", "n", "X", "theta", "power law");
   for (auto& f : fits)
     fmt::print("{:<10} {:>6g} {:>8} {:>7.3f}±{:<6.3f} {:>10}\n", f.level, f.layers, f.observable, f.fit.theta,
@@ -103,7 +195,10 @@ int run_scan(const ScanOptions& o) {
     fmt::print("interrupted: finished points are in {}; rerun the same command to resume\n", o.out);
     return 1;
   }
-  return s.failed > 0 ? 1 : 0;
+  if (incomplete > 0 && !o.keep_incomplete)
+    fmt::print("{} point(s) incomplete: rerun the same command to compute them again, or add --keep-incomplete to keep them\n",
+               incomplete);
+  return s.failed > 0 || (incomplete > 0 && !o.keep_incomplete) ? 1 : 0;
 }
 
 }  // namespace vgas::compare

@@ -1,5 +1,8 @@
 #include "compare/scan_store.hpp"
 
+#include <fmt/core.h>
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <sstream>
 
@@ -17,15 +20,26 @@ std::string joined(const std::vector<std::string>& lines) {
   return s;
 }
 
-std::map<std::string, Result> read_points(hid_t file) {
+// The points of a scan file. A point whose datasets fail their Fletcher32 checksum (or cannot be
+// read) goes to `corrupt` with the reason when that is given, else the read throws naming it.
+std::map<std::string, Result> read_points(hid_t file, const std::string& path,
+                                          std::map<std::string, std::string>* corrupt = nullptr) {
   std::map<std::string, Result> out;
   if (!h5::exists(file, "points")) return out;
   auto points = h5::open_group(file, "points");
   for (auto& level : h5::children(points.id())) {
     auto lg = h5::open_group(points.id(), level);
     for (auto& name : h5::children(lg.id())) {
-      auto g = h5::open_group(lg.id(), name);
-      out[level + "/" + name] = read_result(g.id(), scene_sections());
+      const std::string key = level + "/" + name;
+      try {
+        auto g = h5::open_group(lg.id(), name);
+        out[key] = read_result(g.id(), scene_sections());
+      } catch (const InputError&) {
+        throw;
+      } catch (const std::exception& e) {
+        if (!corrupt) throw RuntimeFailure(path + ": point " + key + " cannot be read (" + e.what() + ")");
+        (*corrupt)[key] = e.what();
+      }
     }
   }
   return out;
@@ -49,7 +63,8 @@ std::string canonical_overrides(const std::vector<std::string>& overrides) {
   return s;
 }
 
-ScanStore::ScanStore(std::string path, const Scene& base) : path_(std::move(path)), lock_(path_), base_(base) {
+ScanStore::ScanStore(std::string path, const Scene& base, std::string point_settings, bool keep_incomplete)
+    : path_(std::move(path)), lock_(path_), base_(base), point_settings_(std::move(point_settings)), keep_incomplete_(keep_incomplete) {
   if (!std::filesystem::exists(path_)) return;
   auto file = h5::open_file_readonly(path_);
   if (!h5::has_attr(file.id(), "kind") || h5::read_attr_string(file.id(), "kind") != "scan")
@@ -64,13 +79,33 @@ ScanStore::ScanStore(std::string path, const Scene& base) : path_(std::move(path
     throw InputError(path_, "--out",
                      "holds a scan of a different scene (or different --set values); allowed: the same scene "
                      "and overrides to resume, or another --out path");
-  results_ = read_points(file.id());
+  // Files written before the settings were stored hold "" (no precision target).
+  const std::string settings = h5::has_attr(file.id(), "point_settings") ? h5::read_attr_string(file.id(), "point_settings") : "";
+  auto shown = [](const std::string& s) { return s.empty() ? std::string("none") : s; };
+  if (settings != point_settings_)
+    throw InputError(path_, "--out",
+                     fmt::format("holds points computed with other settings ({}) than this command's ({}); a scan file "
+                                 "holds points of one precision target only: allowed: the same settings to resume, or "
+                                 "another --out path",
+                                 shown(settings), shown(point_settings_)));
+  std::map<std::string, std::string> corrupt;
+  results_ = read_points(file.id(), path_, &corrupt);
+  for (auto& [key, why] : corrupt)
+    fmt::print(stderr, "vgas: {}: point {} fails its checksum or cannot be read ({}); it is computed again\n", path_, key, why);
   loaded_ = static_cast<int>(results_.size());
 }
 
 bool ScanStore::has(const std::string& key) const {
   std::lock_guard lock(mutex_);
-  return results_.count(key) > 0;
+  const auto it = results_.find(key);
+  return it != results_.end() && (it->second.complete || keep_incomplete_);
+}
+
+int ScanStore::incomplete_stored() const {
+  std::lock_guard lock(mutex_);
+  int n = 0;
+  for (auto& [k, r] : results_) n += !r.complete;
+  return n;
 }
 
 void ScanStore::add(const std::string& key, Result result) {
@@ -99,6 +134,7 @@ void ScanStore::write_locked() const {
     h5::write_attr(file, "base_toml", base_.source_text);
     h5::write_attr(file, "base_source", base_.source_file);
     h5::write_attr(file, "base_overrides", joined(base_.overrides));
+    h5::write_attr(file, "point_settings", point_settings_);
     auto points = h5::create_group(file, "points");
     for (auto& [key, r] : results_) {
       auto g = h5::create_group(points.id(), key);  // "<level>/n=..,f=.."
@@ -132,7 +168,7 @@ void ScanStore::write_locked() const {
 std::map<std::string, Result> read_scan_points(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError(path, "", "no such scan file");
   auto file = h5::open_file_readonly(path);
-  return read_points(file.id());
+  return read_points(file.id(), path);
 }
 
 }  // namespace vgas::compare

@@ -16,10 +16,17 @@ namespace vgas::compare {
 class ScanStore {
  public:
   // Locks `path` (InputError if another store holds it) and opens it if it exists: it must be a
-  // scan of the same base scene, with the same --set values in any order (InputError otherwise).
-  ScanStore(std::string path, const Scene& base);
+  // scan of the same base scene, with the same --set values in any order, and the same
+  // `point_settings`: the text of every other setting that changes a point (--theta-error,
+  // --theta-of, a paper resolution; issue 29: points of three precision targets were resumed into
+  // one file and fitted together). InputError otherwise. A point whose data fail their checksum
+  // is dropped, said on stderr, and computed again.
+  ScanStore(std::string path, const Scene& base, std::string point_settings = "", bool keep_incomplete = false);
 
+  // Whether the point is stored and done: complete, or incomplete with keep_incomplete (an
+  // incomplete point is computed again on resume, issue 29).
   bool has(const std::string& key) const;
+  int incomplete_stored() const;  // incomplete points loaded from the file
   void add(const std::string& key, Result result);  // thread-safe; rewrites the file
   void set_fits(std::vector<ExponentFit> fits);      // rewrites the file
   std::map<std::string, Result> results() const;
@@ -31,6 +38,8 @@ class ScanStore {
   std::string path_;
   ScanLock lock_;  // taken before the file is read, held until the store is gone
   Scene base_;
+  std::string point_settings_;
+  bool keep_incomplete_ = false;
   std::map<std::string, Result> results_;
   std::vector<ExponentFit> fits_;
   int loaded_ = 0;

@@ -2,6 +2,8 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
+
 #include "core/errors.hpp"
 #include "core/output_file.hpp"
 
@@ -186,7 +188,16 @@ std::vector<std::string> attr_names(hid_t obj) {
 void write_vector(hid_t group, const std::string& name, const std::vector<double>& v) {
   const hsize_t n = v.size();
   Object space(H5Screate_simple(1, &n, nullptr), H5Sclose, "H5Screate_simple");
-  Object d(H5Dcreate2(group, name.c_str(), H5T_NATIVE_DOUBLE, space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+  // Every dataset carries a Fletcher32 checksum, checked by HDF5 on every read (issue 29: a flipped
+  // bit in a stored P went into the CSV and the fits). The filter needs chunks: one chunk up to
+  // 2^24 values (128 MiB, under HDF5's 4 GiB chunk limit). An empty dataset holds nothing to check.
+  Object dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "H5Pcreate");
+  if (n > 0) {
+    const hsize_t chunk = std::min<hsize_t>(n, hsize_t(1) << 24);
+    checked_status(H5Pset_chunk(dcpl.id(), 1, &chunk), "H5Pset_chunk");
+    checked_status(H5Pset_fletcher32(dcpl.id()), "H5Pset_fletcher32");
+  }
+  Object d(H5Dcreate2(group, name.c_str(), H5T_NATIVE_DOUBLE, space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT), H5Dclose,
            "creating dataset " + name);
   if (n) checked_status(H5Dwrite(d.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "writing " + name);
 }
@@ -196,8 +207,13 @@ std::vector<double> read_vector(hid_t group, const std::string& name) {
   const hssize_t points = H5Sget_simple_extent_npoints(space.id());
   if (points < 0) fail("sizing dataset " + name);
   std::vector<double> v(static_cast<std::size_t>(points));
-  if (!v.empty())
-    checked_status(H5Dread(d.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "reading " + name);
+  if (!v.empty() && H5Dread(d.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0) {
+    Object dcpl(H5Dget_create_plist(d.id()), H5Pclose, "H5Dget_create_plist");
+    unsigned flags = 0;
+    const bool checked = H5Pget_filter_by_id2(dcpl.id(), H5Z_FILTER_FLETCHER32, &flags, nullptr, nullptr, 0, nullptr, nullptr) >= 0;
+    fail("reading dataset " + name +
+         (checked ? ": its Fletcher32 checksum does not match (the stored data are corrupted)" : std::string()));
+  }
   return v;
 }
 
