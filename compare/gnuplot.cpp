@@ -45,15 +45,17 @@ std::string gp_quote(const std::string& text) {
   std::string out;
   bool open = false;  // inside a single-quoted run
   for (unsigned char c : text) {
-    if (c < 0x20 || c == 0x7f) {
+    // gnuplot's '' escape misparses at a string's start and in pairs (''''): a quote, like a
+    // control character, is a double-quoted piece of its own ("'" or "\012").
+    if (c < 0x20 || c == 0x7f || c == '\'') {
       out += open ? "'." : out.empty() ? "" : ".";
-      out += fmt::format("\"\\{:03o}\"", c);
+      out += c == '\'' ? std::string("\"'\"") : fmt::format("\"\\{:03o}\"", c);
       open = false;
       continue;
     }
     if (!open) out += out.empty() ? "'" : ".'";
     open = true;
-    out += c == '\'' ? std::string("''") : std::string(1, static_cast<char>(c));
+    out += static_cast<char>(c);
   }
   if (out.empty()) return "''";
   return open ? out + "'" : out;
@@ -67,6 +69,11 @@ std::string gp_comment(const std::string& text) {
 }
 
 std::string argument_path(const std::string& path) { return !path.empty() && path.front() == '-' ? "./" + path : path; }
+
+std::function<bool()> signal_since_now() {
+  const int at_start = signals_received();
+  return [at_start] { return signals_received() != at_start; };
+}
 
 int failed_figures() { return figures_not_drawn.load(); }
 
@@ -95,7 +102,7 @@ bool render_figure(const std::string& stem, const std::string& commands, int wid
     AtomicOutput png_out(png), svg_out(svg);  // removed unless committed
     const ChildOutcome run = run_child({"gnuplot", "-c", argument_path(stem + ".gp"), argument_path(png_out.temp_path()),
                                         argument_path(svg_out.temp_path())},
-                                       log, interrupt_requested);
+                                       log, signal_since_now());
     if (run.interrupted) why = "interrupted";
     else if (!run.succeeded()) why = "gnuplot " + run.describe();
     else if (!complete_png(png_out.temp_path())) why = "gnuplot wrote an incomplete PNG (a full disk?)";

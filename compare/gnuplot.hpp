@@ -5,6 +5,7 @@
 // No text reaches gnuplot as code (issue 29): every path, title and label goes into a script
 // through gp_quote, and gnuplot runs from an argument vector (core/child_process.hpp), never
 // through a shell.
+#include <functional>
 #include <string>
 
 namespace vgas::compare {
@@ -24,15 +25,20 @@ int failed_figures();
 void report_failed_figure(const std::string& file, const std::string& why);
 
 // A gnuplot string literal holding `text` exactly, whatever it holds (paths, titles, labels):
-// single-quoted, where gnuplot expands neither `backquotes` nor @macros and '' is the only escape;
-// a control character (a newline would end the command and start another) is joined in as a
-// double-quoted octal escape ("\012") that holds nothing else. Usable wherever gnuplot takes a
+// single-quoted, where gnuplot expands neither `backquotes` nor @macros; a quote and a control
+// character (a newline would end the command and start another) are joined in as double-quoted
+// pieces that hold nothing else ("'", "\012"): gnuplot's own '' escape misparses at a string's
+// start and in pairs. Usable wherever gnuplot takes a
 // string expression: set output, set title, plot FILE, title, multiplot title.
 std::string gp_quote(const std::string& text);
 
 // `text` for a "# ..." comment line of a script: a control character shown as '?' (a newline in a
 // file name ended the comment and made the rest of the name a command).
 std::string gp_comment(const std::string& text);
+
+// Whether a SIGINT/SIGTERM came after this call: how a child drawing what an interrupted command
+// kept is stopped by a new signal only (compare/interrupt.hpp).
+std::function<bool()> signal_since_now();
 
 // `path` as a program argument that cannot be taken for an option ("-x.gp" -> "./-x.gp").
 std::string argument_path(const std::string& path);

@@ -12,6 +12,7 @@ namespace {
 // A signal handler can only reach static storage: the one global state of vgas, by necessity.
 std::atomic<int> first_signal{0};
 std::atomic<long long> first_signal_ns{0};
+std::atomic<int> signal_count{0};
 int guard_depth = 0;  // guards are made by the main thread only
 struct sigaction previous_int, previous_term;
 
@@ -25,6 +26,7 @@ void say(const char* text) { (void)!::write(STDERR_FILENO, text, std::strlen(tex
 
 extern "C" void on_signal(int sig) {
   const long long now = monotonic_ns();
+  ++signal_count;
   int none = 0;
   if (first_signal.compare_exchange_strong(none, sig)) {
     first_signal_ns = now;
@@ -62,6 +64,7 @@ std::function<bool()> InterruptGuard::flag() const {
   return [] { return first_signal.load() != 0; };
 }
 bool interrupt_requested() { return first_signal.load() != 0; }
+int signals_received() { return signal_count.load(); }
 const char* interrupt_signal_name() {
   const int s = first_signal.load();
   return s == SIGINT ? "SIGINT" : s == SIGTERM ? "SIGTERM" : "";

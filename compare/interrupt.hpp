@@ -21,6 +21,9 @@ class InterruptGuard {
 // Whether a signal arrived while a guard lived (false without a guard): for code far from the
 // command's guard, e.g. the wait for gnuplot.
 bool interrupt_requested();
+// Every SIGINT/SIGTERM counted, also those taken as the first: a child started after an interrupt
+// (gnuplot drawing what was kept) is stopped only by a signal that comes while it runs.
+int signals_received();
 // The name of the first signal ("SIGINT", "SIGTERM"), or "" when none came.
 const char* interrupt_signal_name();
 

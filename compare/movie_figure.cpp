@@ -69,7 +69,7 @@ void write_movie(const Result& r, const std::string& stem, const std::string& so
   const std::string log = stem + ".gnuplot.log";
   // Without a shell, the temporary as ARG1 (compare/gnuplot.hpp); an interrupt stops gnuplot.
   const ChildOutcome run = run_child({"gnuplot", "-c", argument_path(stem + ".gp"), argument_path(gif.temp_path())}, log,
-                                     interrupt_requested);
+                                     signal_since_now());
   if (run.interrupted)
     throw RuntimeFailure(fmt::format("interrupted while gnuplot drew the movie {}.gif; nothing was written under that name", stem));
   if (!run.succeeded() || !complete_gif(gif.temp_path()))
