@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "core/solver.hpp"
+
 namespace vgas::bench {
 
 struct BenchOptions {
@@ -20,6 +22,11 @@ struct BenchOptions {
   std::string out_dir;                 // where the LAMMPS input, log and data go
   bool input_only = false;             // write the LAMMPS input, run nothing
 };
+
+// Ctrl-C or SIGTERM during a benchmark (issue 29): the row under way stops at its next check and
+// is dropped (a row cut short measures nothing), no more start, the rows finished are printed and
+// written (--json), and the benchmark returns 1. The run control of every row.
+RunControl interruptible_run();
 
 int run_particles(const BenchOptions&);
 int run_dsmc(const BenchOptions&);

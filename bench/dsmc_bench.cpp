@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "bench/bench.hpp"
+#include "compare/interrupt.hpp"
+#include "core/result_io.hpp"
 #include "core/scene_io.hpp"
 #include "dsmc/periodic_box.hpp"
 #include "dsmc/settings.hpp"
@@ -85,7 +87,7 @@ Row vibrated_case(int sims, int cycles) {
                                  "run.transient=1", "run.batches=2"}, own_section());
   Progress quiet;
   const double t0 = cpu_seconds();
-  const Result res = dsmc::solve(s, RunControl{}, quiet);
+  const Result res = dsmc::solve(s, interruptible_run(), quiet);
   const double cpu = cpu_seconds() - t0;
   Row r;
   r.kind = "vibrated";
@@ -115,6 +117,7 @@ int run_dsmc(const BenchOptions& options) {
   fmt::print("vgas bench dsmc: one core, rates per CPU second{}\n", quick ? " (quick)" : "");
   std::vector<Row> rows;
   auto add = [&rows](Row r) {
+    if (compare::interrupt_requested()) return;  // cut short: dropped
     print(r);
     rows.push_back(std::move(r));
   };
@@ -130,7 +133,11 @@ int run_dsmc(const BenchOptions& options) {
                    {"collisions_per_s", r.collisions_per_s}, {"collisions_per_disk_per_step", r.collisions_per_disk_step},
                    {"disks_per_cell", r.disks_per_cell}, {"acceptance", r.acceptance}, {"steps", r.steps},
                    {"cpu_s", r.cpu_s}});
-    std::ofstream(*options.json) << j.dump(2) << "\n";
+    write_json_file(*options.json, j);
+  }
+  if (compare::interrupt_requested()) {
+    fmt::print(stderr, "vgas: interrupted: the {} rows finished are above{}\n", rows.size(), options.json ? " and in --json" : "");
+    return 1;
   }
   return 0;
 }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bench/bench.hpp"
+#include "compare/interrupt.hpp"
 #include "core/power_law_fit.hpp"
 #include "core/result_io.hpp"
 #include "core/scene_io.hpp"
@@ -52,7 +53,7 @@ int run_hydro(const BenchOptions& options) {
   const double cpu0 = cpu_seconds();
   for (int k = 0; k < repeats; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
-    last = hydro::solve(one, RunControl{}, quiet);
+    last = hydro::solve(one, interruptible_run(), quiet);
     ms.push_back(1e3 * seconds_since(t0));
   }
   const double solve_cpu_ms = 1e3 * (cpu_seconds() - cpu0) / repeats;
@@ -85,7 +86,7 @@ int run_hydro(const BenchOptions& options) {
     Result r;
     for (int k = 0; k < (options.quick ? 1 : 3); ++k) {
       const auto t0 = std::chrono::steady_clock::now();
-      r = hydro::solve(cycle, RunControl{}, quiet);
+      r = hydro::solve(cycle, interruptible_run(), quiet);
       s.push_back(seconds_since(t0));
     }
     std::sort(s.begin(), s.end());
@@ -186,7 +187,13 @@ int run_hydro(const BenchOptions& options) {
   scan("steady", "");
   scan("cycle", "cycle_");
   out["quick"] = options.quick;
+  // The figures are not independent rows: interrupted, they are all suspect and the JSON says so.
+  if (compare::interrupt_requested()) out["interrupted"] = true;
   if (options.json) write_json_file(*options.json, out);
+  if (compare::interrupt_requested()) {
+    fmt::print(stderr, "vgas: interrupted: the figures above were cut short{}\n", options.json ? " (--json says \"interrupted\")" : "");
+    return 1;
+  }
   return 0;
 }
 

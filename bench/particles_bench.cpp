@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "bench/bench.hpp"
+#include "compare/interrupt.hpp"
+#include "core/result_io.hpp"
 #include "core/scene_io.hpp"
 #include "particles/settings.hpp"
 #include "particles/solve.hpp"
@@ -66,7 +68,7 @@ std::string neighbours_ = "auto";  // set by run_particles from --neighbours
 Row measure_text(const std::string& group, const std::string& label, double layers, const std::string& text) {
   const Scene s = parse_scene(text + "[particles]\nneighbours = \"" + neighbours_ + "\"\n", "bench", {}, own_section());
   Progress quiet;
-  const Result r = particles::solve(s, RunControl{}, quiet);
+  const Result r = particles::solve(s, interruptible_run(), quiet);
   Row row;
   row.group = group;
   row.label = label;
@@ -124,6 +126,7 @@ int run_particles(const BenchOptions& options) {
   };
   std::vector<Row> rows;
   auto add = [&rows](Row r) {
+    if (compare::interrupt_requested()) return;  // cut short: dropped
     print(r);
     rows.push_back(std::move(r));
   };
@@ -183,9 +186,12 @@ int run_particles(const BenchOptions& options) {
                    {"pair_collisions_per_s", r.pairs_per_s}, {"wall_share", r.wall_share},
                    {"neighbour_lists", r.lists}, {"rebuilds_per_collision", r.rebuilds_per_collision},
                    {"stale_per_collision", r.stale_per_collision}});
-    std::ofstream out(*options.json);
-    out << j.dump(2) << "\n";
+    write_json_file(*options.json, j);
     fmt::print("rows written to {}\n", *options.json);
+  }
+  if (compare::interrupt_requested()) {
+    fmt::print(stderr, "vgas: interrupted: the {} rows finished are above{}\n", rows.size(), options.json ? " and in --json" : "");
+    return 1;
   }
   return 0;
 }

@@ -15,6 +15,7 @@
 #include "compare/commands.hpp"
 #include "compare/csv_table.hpp"
 #include "compare/gnuplot.hpp"
+#include "compare/interrupt.hpp"
 #include "compare/levels.hpp"
 #include "core/result_io.hpp"
 #include "core/scene_io.hpp"
@@ -92,6 +93,10 @@ int run_accuracy(const AccuracyOptions& o) {
   for (auto& level : o.levels)
     for (auto& k : accuracy_knobs(level, base)) total += static_cast<int>(k.values.size());
   progress.set_total(total, "runs");
+  // Ctrl-C or SIGTERM: the run under way is dropped (a run cut short would be taken for a cheap
+  // setting), no more start, and the tables and figures are made of the runs finished (issue 29).
+  InterruptGuard interrupt;
+  int finished = 0;
 
   // The scene's default run of each level is run once and shared by all of its knobs.
   std::map<std::string, Result> defaults;
@@ -100,6 +105,7 @@ int run_accuracy(const AccuracyOptions& o) {
     for (auto& knob : accuracy_knobs(level, base)) {
       std::vector<KnobRun> runs;
       for (auto& v : knob.values) {
+        if (interrupt.fired()) break;
         const bool is_default = v == knob.scene_value;
         try {
           if (is_default && defaults.count(level)) {
@@ -110,9 +116,14 @@ int run_accuracy(const AccuracyOptions& o) {
             overrides.push_back(knob.key + "=" + (knob.key == "hydro.model" ? "\"" + v + "\"" : v));
             const Scene s = parse_scene(o.scene.source_text, o.scene.source_file, overrides, scene_sections());
             Progress quiet;
-            runs.push_back({v, solver_for(level)(s, RunControl{}, quiet)});
+            RunControl control;
+            control.cancelled = interrupt.flag();
+            Result r = solver_for(level)(s, control, quiet);
+            if (interrupt.fired()) break;
+            runs.push_back({v, std::move(r)});
             if (is_default) defaults[level] = runs.back().result;
           }
+          ++finished;
         } catch (const std::exception& e) {
           progress.message(fmt::format("{} {}={} failed: {}", level, knob_title(knob), v, e.what()));
         }
@@ -182,9 +193,9 @@ int run_accuracy(const AccuracyOptions& o) {
       }
       for (auto& ob : o.observables) {
         data[ob] += "\n\n";
-        plots[ob] += fmt::format("{}{} index {} using 1:2 with linespoints lc {} dt {} title '{} {}'",
+        plots[ob] += fmt::format("{}{} index {} using 1:2 with linespoints lc {} dt {} title {}",
                                  plots[ob].empty() ? "plot " : ", ", gp_quote(o.out_dir + "/accuracy_" + ob + ".dat"), block,
-                                 knob_index + 1, level_index, sweep.level, knob_title(knob));
+                                 knob_index + 1, level_index, gp_quote(sweep.level + " " + knob_title(knob)));
         plots[ob] += " noenhanced";
       }
       ++block;
@@ -220,14 +231,23 @@ int run_accuracy(const AccuracyOptions& o) {
     write_text_file_atomic(o.out_dir + "/accuracy_" + ob + ".dat", data[ob]);
     if (plots[ob].empty()) continue;
     render_figure(o.out_dir + "/accuracy_" + ob,
-                  fmt::format("set title 'error of {} against wall time (own error and change to the finest setting)' noenhanced\n"
-                              "set logscale xy\nset xlabel 'wall time (s)'\nset ylabel 'relative error of {}' noenhanced\nset grid\n"
+                  fmt::format("set title {} noenhanced\n"
+                              "set logscale xy\nset xlabel 'wall time (s)'\nset ylabel {} noenhanced\nset grid\n"
                               "set key outside right\n{}\n",
-                              ob, ob, plots[ob]),
+                              gp_quote("error of " + ob + " against wall time (own error and change to the finest setting)"),
+                              gp_quote("relative error of " + ob), plots[ob]),
                   1100, 650);
   }
+  if (interrupt.fired())
+    md = fmt::format("**Interrupted ({}): {} of the {} runs finished; the tables hold only those.**\n\n", interrupt_signal_name(),
+                     finished, total) + md;
   write_text_file_atomic(o.out_dir + "/accuracy.md", md);
   fmt::print("{}\nfiles: {}/accuracy.csv accuracy.md accuracy_<observable>.png\n", md, o.out_dir);
+  if (interrupt.fired()) {
+    fmt::print(stderr, "vgas: interrupted: the {} runs finished of {} are in {}/accuracy.md and accuracy.csv\n", finished, total,
+               o.out_dir);
+    return 1;
+  }
   return 0;
 }
 

@@ -7,6 +7,7 @@
 #include "compare/commands.hpp"
 #include "compare/csv_table.hpp"
 #include "compare/gnuplot.hpp"
+#include "compare/interrupt.hpp"
 #include "compare/knudsen_map.hpp"
 #include "compare/level_comparison.hpp"
 #include "compare/levels.hpp"
@@ -19,7 +20,8 @@ namespace vgas::compare {
 
 int run_compare(const CompareOptions& o) {
   std::filesystem::create_directories(o.out_dir);
-  const LevelComparison c = compare_levels(o.scene, o.levels, o.common.threads, o.common.quiet);
+  InterruptGuard interrupt;  // Ctrl-C: the levels stop, what they measured is written and flagged
+  const LevelComparison c = compare_levels(o.scene, o.levels, o.common.threads, o.common.quiet, interrupt.flag());
   const std::string stem = (std::filesystem::path(o.out_dir) / "compare").string();
   h5::write_file_atomic(stem + ".h5", [&](hid_t file) {
     h5::write_attr(file, "kind", std::string("compare"));
@@ -37,7 +39,15 @@ int run_compare(const CompareOptions& o) {
   fmt::print("{}", md);
   fmt::print("files: {0}.h5 {0}.csv {0}.md {0}_profiles.png{1}\n", stem,
              phases.phase.empty() ? "" : fmt::format(" {}_phases.png", stem));
-  return c.failures.empty() ? 0 : 1;
+  for (auto& [level, why] : c.failures) fmt::print(stderr, "vgas: level {} {}\n", level, why);
+  if (interrupt.fired()) {
+    fmt::print(stderr, "vgas: interrupted ({}): the levels measured until then are in {}.h5 (flagged incomplete)\n",
+               interrupt_signal_name(), stem);
+    return 1;
+  }
+  bool complete = true;
+  for (auto& [level, r] : c.results) complete &= r.complete;
+  return c.failures.empty() && complete ? 0 : 1;
 }
 
 }  // namespace vgas::compare

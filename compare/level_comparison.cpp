@@ -56,15 +56,27 @@ LevelComparison compare_results(const Scene& scene, std::map<std::string, Result
   return c;
 }
 
-LevelComparison compare_levels(const Scene& scene_in, const std::vector<std::string>& levels, int threads, bool quiet) {
+LevelComparison compare_levels(const Scene& scene_in, const std::vector<std::string>& levels, int threads, bool quiet,
+                               const std::function<bool()>& cancelled) {
   const Scene scene = with_profiles(scene_in);
   std::map<std::string, Result> results;
   std::map<std::string, std::string> failures;
   std::mutex m;
   auto run_one = [&](const std::string& level) {
     try {
+      if (cancelled && cancelled()) {
+        std::lock_guard lock(m);
+        failures[level] = "not run: interrupted before it started";
+        return;
+      }
       Progress progress = Progress::for_stderr(quiet, level);
-      Result r = solver_for(level)(scene, RunControl{}, progress);
+      RunControl control;
+      control.cancelled = cancelled;
+      Result r = solver_for(level)(scene, control, progress);
+      if (cancelled && cancelled()) {
+        r.complete = false;
+        r.messages["interrupted"] = "stopped by SIGINT or SIGTERM; what was measured until then is kept";
+      }
       std::lock_guard lock(m);
       results[level] = std::move(r);
     } catch (const std::exception& e) {
@@ -163,9 +175,9 @@ bool draw_comparison_profiles(const LevelComparison& c, const std::string& stem)
     data += "\n\n";
     const std::string sep = block ? ", " : "plot ";
     const std::string file = gp_quote(stem + ".dat");
-    nplot += fmt::format("{}{} index {} using 2:1 with linespoints title '{}'", sep, file, block, level);
-    tplot += fmt::format("{}{} index {} using 3:1 with linespoints title '{}'", sep, file, block, level);
-    kplot += fmt::format("{}{} index {} using 4:1 with linespoints title '{}'", sep, file, block, level);
+    nplot += fmt::format("{}{} index {} using 2:1 with linespoints title {}", sep, file, block, gp_quote(level));
+    tplot += fmt::format("{}{} index {} using 3:1 with linespoints title {}", sep, file, block, gp_quote(level));
+    kplot += fmt::format("{}{} index {} using 4:1 with linespoints title {}", sep, file, block, gp_quote(level));
     ++block;
   }
   if (!block) return true;

@@ -1,6 +1,7 @@
 #pragma once
 // The levels on one scene: observables side by side, relative differences against the reference
 // level (the particle engine when present), profile distances and the Knudsen map.
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -19,7 +20,10 @@ struct LevelComparison {
 };
 
 // Runs the levels (in parallel threads) on the scene with time-averaged profiles switched on.
-LevelComparison compare_levels(const Scene& scene, const std::vector<std::string>& levels, int threads, bool quiet);
+// When `cancelled` says stop, a running level stops at its next check and is kept, flagged
+// incomplete; a level not started yet is listed in `failures` as not run.
+LevelComparison compare_levels(const Scene& scene, const std::vector<std::string>& levels, int threads, bool quiet,
+                               const std::function<bool()>& cancelled = {});
 // Builds the comparison from results already computed.
 LevelComparison compare_results(const Scene& scene, std::map<std::string, Result> results);
 
