@@ -13,6 +13,7 @@
 #include "bench/benches.hpp"
 #include "compare/accuracy_knobs.hpp"
 #include "compare/commands.hpp"
+#include "compare/gnuplot.hpp"
 #include "compare/interrupt.hpp"
 #include "compare/levels.hpp"
 #include "compare/scan_mpi.hpp"
@@ -64,11 +65,45 @@ void print_memory_estimates(const Scene& scene) {
 
 // The outputs of a command, refused before any work (issue 14: an unwritable --out used to be found
 // only after the whole run, and a --json on the same path overwrote the HDF5 file).
-void check_outputs(const std::string& out, const std::string& json) {
-  if (!out.empty()) check_output_path(out, "--out");
-  if (!json.empty()) check_output_path(json, "--json");
-  if (!out.empty() && !json.empty() && same_output_path(out, json))
-    throw InputError(json, "--json", "is the same file as --out; allowed: two different paths");
+void check_outputs(const std::string& out, const std::string& json, const std::string& scene_file, bool probe) {
+  std::vector<PlannedOutput> planned;
+  if (!scene_file.empty()) planned.push_back({scene_file, "the scene file", OutputFormat::any, true});
+  if (!out.empty()) planned.push_back({out, "--out", OutputFormat::hdf5});
+  if (!json.empty()) planned.push_back({json, "--json", OutputFormat::json});
+  check_planned_outputs(planned, probe);
+}
+
+// `--dry-run`: every input and output checked, nothing run or written.
+int dry_run_done(const std::string& command) {
+  fmt::print("dry run: the {} command line, its scene and its outputs are valid; nothing was run or written\n", command);
+  return 0;
+}
+
+// An option given with an empty value (`--out ''`) is refused, not taken for "not given" (issue
+// 29: `run --out ''` wrote nothing with exit 0, `scan --out ''` ran every point, then failed).
+void refuse_empty_values(const CLI::App* command) {
+  for (const CLI::Option* option : command->get_options())
+    if (option->count() > 0 && option->get_expected_min() > 0)
+      for (const std::string& value : option->results())
+        if (value.empty()) throw InputError("command line", option->get_name(), "is empty; allowed: a value");
+}
+
+// `vgas frobnicate`: the word named, with the commands there are (CLI11 said only that a
+// subcommand was required, or that the word was not expected).
+void refuse_unknown_command(const CLI::App& app, int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word.front() == '-') {
+      if (word == "--threads" || word == "-j") ++i;  // the only option before a command that takes a value
+      continue;
+    }
+    std::string known;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      if (sub->get_name() == word) return;
+      known += (known.empty() ? "" : ", ") + sub->get_name();
+    }
+    throw InputError("command line", "command", "'" + word + "' is not a vgas command; allowed: " + known);
+  }
 }
 
 // `vgas run --out` replaces an earlier run result, never a file of another kind (a scan holds
@@ -142,7 +177,13 @@ int run_vgas(int argc, char** argv);
 
 int main(int argc, char** argv) {
   compare::MpiSession mpi;  // MPI only when started by mpirun / srun (compare/scan_mpi.hpp)
-  const int code = run_vgas(argc, argv);
+  int code = run_vgas(argc, argv);
+  // A figure not drawn was said when it failed (compare/gnuplot.hpp); the command did not do all it
+  // was asked, whatever else it did.
+  if (code == 0 && compare::failed_figures() > 0) {
+    fmt::print(stderr, "vgas: {} figure(s) could not be drawn (see above); exit 1\n", compare::failed_figures());
+    code = 1;
+  }
   // A rank that fails or is interrupted alone would leave the others of an MPI job waiting for it
   // (or hang in MPI_Finalize): the job ends with it, with its exit code.
   if (code != 0 && compare::mpi_world().size > 1) compare::mpi_abort(code);
@@ -158,6 +199,8 @@ int run_vgas(int argc, char** argv) {
   int threads = 0;
   app.add_flag("--quiet,-q", quiet, "no progress output");
   app.add_option("--threads,-j", threads, "threads for scans (default: all cores)")->check(CLI::Range(1, 4096));
+  bool dry_run = false;
+  app.add_flag("--dry-run", dry_run, "check the command line, the scene and every output, then stop: nothing is run or written");
 
   SceneArgs check_args;
   auto* check = app.add_subcommand("check", "print a scene's derived quantities and effects, or its error");
@@ -190,6 +233,9 @@ int run_vgas(int argc, char** argv) {
   std::string scan_theta_of = fmt::format("{}", fmt::join(compare::targetable_theta_observables(), ","));
   scan->add_option("--theta-of", scan_theta_of, "comma-separated observables whose theta --theta-error targets")
       ->capture_default_str();
+  bool scan_keep_incomplete = false;
+  scan->add_flag("--keep-incomplete", scan_keep_incomplete,
+                 "count a stored incomplete point as done (by default it is computed again on resume)");
 
   SceneArgs compare_args;
   std::string compare_levels = joined_level_names(",", ","), compare_out = "results/compare";
@@ -252,17 +298,22 @@ int run_vgas(int argc, char** argv) {
       ->excludes("--xyz");
 
   try {
+    refuse_unknown_command(app, argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  } catch (const InputError& e) {
+    fmt::print(stderr, "vgas: error: {}\n", e.what());
+    return 2;
   }
 
   try {
+    refuse_empty_values(app.get_subcommands().front());
     if (compare::mpi_world().size > 1 && !*scan && !*paper)
       throw InputError("mpirun", app.get_subcommands().front()->get_name(),
                        "only `scan` and `paper` spread over MPI ranks; allowed: run it without mpirun");
-    compare::CommonOptions common{threads > 0 ? threads : default_threads(), quiet};
+    compare::CommonOptions common{threads > 0 ? threads : default_threads(), quiet, dry_run};
     if (*check) {
       const Scene scene = check_args.load();
       fmt::print("{}", describe_scene(scene, compare::scene_sections()));
@@ -275,8 +326,9 @@ int run_vgas(int argc, char** argv) {
     if (*run) {
       const Scene scene = run_args.load();
       auto solve = compare::solver_for(run_level);
-      check_outputs(run_out, run_json);
+      check_outputs(run_out, run_json, run_args.path, !dry_run);
       check_run_out_kind(run_out, run_force);
+      if (dry_run) return dry_run_done("run");
       Progress progress = Progress::for_stderr(quiet, run_level);
       // Ctrl-C or SIGTERM stops the run at the level's next check (a cycle end) and keeps what was
       // measured; a second signal kills as usual.
@@ -307,11 +359,11 @@ int run_vgas(int argc, char** argv) {
       o.layers = parse_value_range(scan_layers, "--layers");
       o.frequencies = parse_value_range(scan_freq, "--freq");
       o.levels = compare::parse_level_list(scan_levels);
-      check_outputs(scan_out, scan_json);  // after every input is parsed: the check may create the folder
       o.out = scan_out;
       if (!scan_json.empty()) o.json = scan_json;
       o.theta_error = scan_theta_error;
       o.theta_of = compare::parse_theta_observables(scan_theta_of);
+      o.keep_incomplete = scan_keep_incomplete;  // the outputs are checked by run_scan, after the grid
       return compare::run_scan(o);
     }
     if (*compare) {
@@ -319,8 +371,9 @@ int run_vgas(int argc, char** argv) {
       o.common = common;
       o.scene = compare_args.load();
       o.levels = compare::parse_level_list(compare_levels);
-      check_output_path(compare_out + "/compare.h5", "--out");  // the folder, before the runs
+      check_output_path(compare_out + "/compare.h5", "--out", OutputFormat::hdf5, !dry_run);  // the folder, before the runs
       o.out_dir = compare_out;
+      if (dry_run) return dry_run_done("compare");
       return compare::run_compare(o);
     }
     if (*paper) {
@@ -334,8 +387,9 @@ int run_vgas(int argc, char** argv) {
       o.resolution = paper_full ? compare::PaperOptions::Resolution::full : compare::PaperOptions::Resolution::quick;
       o.figures = paper_figures;
       o.levels = compare::parse_level_list(paper_levels);
-      check_output_path(paper_out + "/REPORT.md", "--out");
+      check_output_path(paper_out + "/REPORT.md", "--out", OutputFormat::text, !dry_run);
       o.out_dir = paper_out;
+      if (dry_run) return dry_run_done("paper");
       return compare::run_paper(o);
     }
     if (*accuracy) {
@@ -344,8 +398,9 @@ int run_vgas(int argc, char** argv) {
       o.scene = accuracy_args.load();
       o.levels = compare::parse_level_list(accuracy_levels);
       o.observables = compare::parse_accuracy_observables(accuracy_observables);
-      check_output_path(accuracy_out + "/accuracy.md", "--out");
+      check_output_path(accuracy_out + "/accuracy.md", "--out", OutputFormat::text, !dry_run);
       o.out_dir = accuracy_out;
+      if (dry_run) return dry_run_done("accuracy");
       return compare::run_accuracy(o);
     }
     if (*bench) {
@@ -353,17 +408,23 @@ int run_vgas(int argc, char** argv) {
       const bench::Benchmark& b = *bench::find_benchmark(bench_opts.level);  // CLI checked the name
       if (!b.takes_scene && (!bench_opts.scene.empty() || !bench_opts.overrides.empty() || !bench_opts.out_dir.empty()))
         throw InputError("bench " + b.name, "scene", "only `bench lammps` takes a scene, --set and --out");
-      if (!bench_opts.out_dir.empty()) check_output_path(bench_opts.out_dir + "/in.vgas", "--out");
+      if (!bench_opts.out_dir.empty()) check_output_path(bench_opts.out_dir + "/in.vgas", "--out", OutputFormat::any, !dry_run);
+      if (!bench_json.empty()) check_output_path(bench_json, "--json", OutputFormat::json, !dry_run);
+      if (dry_run) return dry_run_done("bench");
+      compare::InterruptGuard interrupt;  // the benchmarks stop their rows on it (bench/bench.hpp)
       return b.run(bench_opts);
     }
     if (*plot && !plot_xyz.empty()) {
-      check_output_path(plot_xyz, "--xyz");
+      check_planned_outputs({{plot_opts.input, "the input", OutputFormat::any, true}, {plot_xyz, "--xyz", OutputFormat::xyz}},
+                            !dry_run);
+      if (dry_run) return dry_run_done("plot");
       const Result r = read_result_file(plot_opts.input, compare::scene_sections());
       write_xyz_file(plot_xyz, r);
       fmt::print("{}: {} snapshot(s) of {} disks as extended XYZ\n", plot_xyz, r.snapshots.size(),
                  r.snapshots.front().x.size());
       return 0;
     }
+    plot_opts.dry_run = dry_run;
     if (*plot) return compare::run_plot(plot_opts);
   } catch (const InputError& e) {
     fmt::print(stderr, "vgas: error: {}\n", e.what());
