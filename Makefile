@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 VGAS := $(BUILD)/app/vgas
 
-.PHONY: all deps configure build demo test test-asan fuzz bench clean
+.PHONY: all deps configure build demo test test-asan fuzz fuzz-cli-run bench clean
 
 all: build
 
@@ -40,9 +40,10 @@ test-asan: deps
 	cmake --build $(ASAN_BUILD) -j$(JOBS)
 	cd $(ASAN_BUILD) && $(ASAN_ENV) ctest -L fast --output-on-failure -j$(JOBS) --timeout 1500
 
-# libFuzzer on the scene loader and the --set parser (fuzz/, docs/sanitizers.md), clang from Debian,
-# FUZZ_SECONDS each. Seeds: the shipped scenes and a few overrides, copied into the build folder;
-# what a fuzzer finds is left there as crash-*/timeout-* files.
+# libFuzzer on the scene loader, the --set parser and whole command lines under --dry-run (fuzz/,
+# docs/sanitizers.md), clang from Debian, FUZZ_SECONDS each. Seeds: the shipped scenes, a few
+# overrides and command lines, copied into the build folder; what a fuzzer finds is left there as
+# crash-*/timeout-* files. `make fuzz-cli-run FUZZ_RUNS=1000000` (after `make fuzz`) runs the command-line target alone.
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_FLAGS = -max_total_time=$(FUZZ_SECONDS) -timeout=10 -max_len=8192 -dict=$(CURDIR)/fuzz/scene.dict -print_final_stats=1
@@ -50,12 +51,21 @@ fuzz:
 	bash scripts/install-deps --clang
 	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVGAS_FUZZ=ON -DVGAS_MPI=OFF -DBUILD_TESTING=OFF \
 	      -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
-	cmake --build $(FUZZ_BUILD) -j$(JOBS) --target fuzz_scene_text fuzz_set_override
-	mkdir -p $(FUZZ_BUILD)/corpus/scene $(FUZZ_BUILD)/corpus/set $(FUZZ_BUILD)/findings
+	cmake --build $(FUZZ_BUILD) -j$(JOBS) --target fuzz_scene_text fuzz_set_override fuzz_cli_argv
+	mkdir -p $(FUZZ_BUILD)/corpus/scene $(FUZZ_BUILD)/corpus/set $(FUZZ_BUILD)/corpus/argv $(FUZZ_BUILD)/findings
 	cp data/scenes/*.toml data/scenes/*/*.toml $(FUZZ_BUILD)/corpus/scene/
 	cp fuzz/seeds/set/* $(FUZZ_BUILD)/corpus/set/
+	cp fuzz/seeds/argv/* $(FUZZ_BUILD)/corpus/argv/
 	cd $(FUZZ_BUILD)/findings && ../fuzz/fuzz_scene_text $(FUZZ_FLAGS) ../corpus/scene
 	cd $(FUZZ_BUILD)/findings && ../fuzz/fuzz_set_override $(FUZZ_FLAGS) ../corpus/set
+	$(MAKE) fuzz-cli-run
+
+# The command-line fuzzer changes its folder at start: absolute paths for its corpus and findings.
+FUZZ_RUNS ?= -1
+FUZZ_CLI_FLAGS = -max_total_time=$(FUZZ_SECONDS) -runs=$(FUZZ_RUNS) -timeout=10 -max_len=4096 -close_fd_mask=3 \
+                 -dict=$(CURDIR)/fuzz/argv.dict -artifact_prefix=$(CURDIR)/$(FUZZ_BUILD)/findings/ -print_final_stats=1
+fuzz-cli-run:
+	$(FUZZ_BUILD)/fuzz/fuzz_cli_argv $(FUZZ_CLI_FLAGS) $(CURDIR)/$(FUZZ_BUILD)/corpus/argv < /dev/null
 
 bench: build
 	$(VGAS) bench particles --json results/bench/particles.json

@@ -175,6 +175,7 @@ std::string joined_level_names(const std::string& separator, const std::string& 
 
 int run_vgas(int argc, char** argv);
 
+#ifndef VGAS_NO_MAIN  // fuzz/fuzz_cli_argv.cpp calls run_vgas itself
 int main(int argc, char** argv) {
   compare::MpiSession mpi;  // MPI only when started by mpirun / srun (compare/scan_mpi.hpp)
   int code = run_vgas(argc, argv);
@@ -189,6 +190,7 @@ int main(int argc, char** argv) {
   if (code != 0 && compare::mpi_world().size > 1) compare::mpi_abort(code);
   return code;
 }
+#endif
 
 int run_vgas(int argc, char** argv) {
   CLI::App app{"vgas: strongly vibrated granular gases at three levels (particles, DSMC, hydrodynamics)"};
