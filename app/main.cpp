@@ -65,10 +65,11 @@ void print_memory_estimates(const Scene& scene) {
 
 // The outputs of a command, refused before any work (issue 14: an unwritable --out used to be found
 // only after the whole run, and a --json on the same path overwrote the HDF5 file).
-void check_outputs(const std::string& out, const std::string& json, const std::string& scene_file, bool probe) {
+// `force`: --out may replace a file of any format (run --force).
+void check_outputs(const std::string& out, const std::string& json, const std::string& scene_file, bool probe, bool force) {
   std::vector<PlannedOutput> planned;
   if (!scene_file.empty()) planned.push_back({scene_file, "the scene file", OutputFormat::any, true});
-  if (!out.empty()) planned.push_back({out, "--out", OutputFormat::hdf5});
+  if (!out.empty()) planned.push_back({out, "--out", force ? OutputFormat::any : OutputFormat::hdf5});
   if (!json.empty()) planned.push_back({json, "--json", OutputFormat::json});
   check_planned_outputs(planned, probe);
 }
@@ -328,7 +329,7 @@ int run_vgas(int argc, char** argv) {
     if (*run) {
       const Scene scene = run_args.load();
       auto solve = compare::solver_for(run_level);
-      check_outputs(run_out, run_json, run_args.path, !dry_run);
+      check_outputs(run_out, run_json, run_args.path, !dry_run, run_force);
       check_run_out_kind(run_out, run_force);
       if (dry_run) return dry_run_done("run");
       Progress progress = Progress::for_stderr(quiet, run_level);

@@ -76,7 +76,7 @@ TEST_CASE("compare and paper and accuracy refuse an output folder that cannot be
 
 TEST_CASE("run --out and --json on the same file are refused", "[cli][errors]") {
   TempDir dir;
-  refused(run_vgas("run --out " + dir / "a.h5" + " --json " + dir / "./a.h5" + endless), "is the same file as --out");
+  refused(run_vgas("run --out " + dir / "a.h5" + " --json " + dir / "./a.h5" + endless), "--json: is also --out");
   CHECK_FALSE(fs::exists(dir.raw("a.h5")));
 }
 
