@@ -312,3 +312,14 @@ TEST_CASE("a full disk while gnuplot draws leaves no truncated figure and exits 
     if (fs::exists(dir / f)) CHECK(complete_svg(dir / f));
   for (auto& e : fs::directory_iterator(dir.path)) CHECK(e.path().string().find(".tmp.") == std::string::npos);
 }
+
+TEST_CASE("a dry run checks the command line, the grid and every output, and writes nothing", "[cli][safety][dry-run]") {
+  vgas_test::TempDir dir("cli_dry_run");
+  const std::string scene = sq(fs::absolute("data/scenes/default.toml").string());
+  refused(vgas_in(dir, "--dry-run scan " + scene + " --layers 0.5,1 --freq 10,20 --out sub/s.h5 --json sub/s.json" + quick), 0,
+          "dry run: 4 points on 1 level(s) would be computed into sub/s.h5; nothing was run or written");
+  refused(vgas_in(dir, "--dry-run run --out r.h5 --json r.json" + small), 0, "dry run: the run command line");
+  refused(vgas_in(dir, "--dry-run compare --out c" + small), 0, "nothing was run or written");
+  refused(vgas_in(dir, "--dry-run scan " + scene + " --layers 1e9 --freq 20 --out s.h5" + quick), 2, "--layers: the point n = 1e+09");
+  CHECK(dir.files().empty());
+}
