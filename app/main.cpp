@@ -208,6 +208,12 @@ int run_vgas(int argc, char** argv) {
   paper->add_option("--levels", paper_levels, "comma-separated levels")->capture_default_str();
   paper->add_option("--out,-o", paper_out, "output folder")->capture_default_str();
   paper->add_flag("--claims", paper_claims, "print the claims checked, with their criteria (markdown), and run nothing");
+  bool paper_plan = false;
+  int paper_ranks = 0;
+  paper->add_flag("--plan", paper_plan,
+                  "print the points, their estimated CPU time per level and the wall time on --ranks x -j, and run nothing");
+  paper->add_option("--ranks", paper_ranks, "--plan: MPI ranks to estimate for (default: this job's, 1 without mpirun)")
+      ->check(CLI::Range(1, 100000));
 
   SceneArgs accuracy_args;
   std::string accuracy_levels = joined_level_names(",", ","), accuracy_out = "results/accuracy";
@@ -334,8 +340,9 @@ int run_vgas(int argc, char** argv) {
       o.resolution = paper_full ? compare::PaperOptions::Resolution::full : compare::PaperOptions::Resolution::quick;
       o.figures = paper_figures;
       o.levels = compare::parse_level_list(paper_levels);
-      check_output_path(paper_out + "/REPORT.md", "--out");
+      if (!paper_plan) check_output_path(paper_out + "/REPORT.md", "--out");  // --plan writes nothing
       o.out_dir = paper_out;
+      if (paper_plan) return compare::run_paper_plan(o, paper_ranks > 0 ? paper_ranks : compare::mpi_world().size);
       return compare::run_paper(o);
     }
     if (*accuracy) {

@@ -47,6 +47,9 @@ struct PaperOptions {
 };
 int run_paper(const PaperOptions& options);
 std::string claim_table_markdown();  // `vgas paper --claims`: every claim with its criterion
+// `vgas paper --plan`: the points, their estimated CPU time per level and the wall time on
+// `ranks` x options.common.threads (compare/paper_plan_estimate.hpp); runs nothing.
+int run_paper_plan(const PaperOptions& options, int ranks);
 
 struct AccuracyOptions {
   CommonOptions common;

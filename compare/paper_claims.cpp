@@ -21,6 +21,18 @@ const ClaimSpec* find_claim_spec(const std::string& id) {
 std::vector<Claim> evaluate_claims(const PaperScans& scans, const std::vector<std::string>& levels) {
   std::vector<Claim> rows;
   for (const ClaimSpec& spec : paper_claim_table()) {
+    if (!spec.undecidable.empty()) {
+      Claim c;
+      c.id = spec.id;
+      c.figure = spec.figure;
+      c.level = std::string("-");  // (a plain literal trips GCC 12's false -Wrestrict)
+      c.statement = spec.paper;
+      c.criterion = spec.criterion;
+      c.measured = "not decidable by simulation: " + spec.undecidable;
+      c.verdict = Verdict::not_decidable;
+      rows.push_back(std::move(c));
+      continue;
+    }
     // Level-free claims (Fig. 1) are measured once, under the level "-".
     const bool level_free = spec.scans.empty();
     for (const std::string& level : level_free ? std::vector<std::string>{"-"} : levels)
@@ -39,6 +51,7 @@ std::string verdict_text(Verdict v) {
   switch (v) {
     case Verdict::agrees: return "agrees";
     case Verdict::disagrees: return "DISAGREES";
+    case Verdict::not_decidable: return "not decidable";
     default: return "not measured";
   }
 }

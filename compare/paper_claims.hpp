@@ -13,7 +13,9 @@
 
 namespace vgas::compare {
 
-enum class Verdict { agrees, disagrees, not_measured };
+// not_decidable: no simulation can decide the claim (e.g. it compares with experimental data the
+// paper does not give); the row states why and is never judged.
+enum class Verdict { agrees, disagrees, not_measured, not_decidable };
 
 // One row of the report: a claim measured at one level (a claim may give one row per frequency).
 struct Claim {
@@ -38,8 +40,11 @@ struct ClaimSpec {
   std::string id;         // e.g. "2b.maximum"
   std::string figure;
   std::string paper;      // what the paper says (its words where short)
-  std::string criterion;  // the test, fixed before the numbers were seen
+  std::string criterion;  // the test
   bool judgement = false; // the criterion reads a qualitative word of the paper ("roughly", "much")
+  bool before_numbers = true;  // the criterion was written before its numbers were seen
+  // Non-empty: no simulation can decide the claim, for this reason; one row, never judged, no scans.
+  std::string undecidable;
   std::vector<std::string> scans;  // paper scans it reads (PaperScan ids)
   // Rows for one level; none when its scans are missing or hold no points of that level.
   std::function<std::vector<Claim>(const PaperScans&, const std::string& level)> measure;

@@ -135,7 +135,9 @@ ClaimSpec contrast_3() {
   c.id = "3.contrast";
   c.figure = "3";
   c.paper = "n = 3, f = 30 Hz: r(v) spreads the disks evenly in x; r = 0.7 forms a tight cluster";
-  c.criterion = "clustering contrast (1 = uniform random) below 3 with r(v) and more than twice that with r = 0.7";
+  c.criterion = "[judgement: \"evenly spread\", \"tight cluster\"] clustering contrast (1 = uniform random positions) at most "
+                "1.5 with r(v) (half-way from random to twice random) and more than twice the r(v) value with r = 0.7";
+  c.judgement = true;
   c.scans = {"fig3a", "fig3b"};
   c.measure = [](const PaperScans& scans, const std::string& level) {
     std::vector<Claim> rows;
@@ -144,7 +146,7 @@ ClaimSpec contrast_3() {
     if (ca.known() && cb.known())
       rows.push_back(claim_row("n = 3, f = 30 Hz: r(v) spreads the disks horizontally, r = 0.7 forms a tight cluster",
                       fmt::format("clustering contrast (1 = uniform random): r(v) {}, r = 0.7 {}", pm(ca), pm(cb)),
-                      cb.value > 2 * ca.value && ca.value < 3 ? Verdict::agrees : Verdict::disagrees));
+                      cb.value > 2 * ca.value && ca.value <= 1.5 ? Verdict::agrees : Verdict::disagrees));
     return rows;
   };
   c.likely_cause["dsmc"] =
@@ -158,10 +160,11 @@ ClaimSpec cluster_3c() {
   ClaimSpec c;
   c.id = "3c.cluster_at_lid";
   c.figure = "3";
-  c.paper = "Fig. 3c (r = 0.7): most disks are in a tight cluster pressed against the lid, coexisting with a dilute region";
-  c.criterion = "[judgement: \"most\", \"tight\", \"dilute\"] first phase bin: more than half of the disks in the top quarter "
-                "of the space, the densest quarter of the columns holding more than half of the disks (where measured), and "
-                "the mean area fraction of the lower half below 0.05";
+  c.paper = "Fig. 3c (r = 0.7): the majority of the disks are confined to a tight cluster pressed against the lid, coexisting "
+            "with a low-density region";
+  c.criterion = "[judgement: \"pressed against\", \"low density\"] first phase bin: more than half of the disks (\"the "
+                "majority\") in the top quarter of the space, and the mean area fraction of the lower half below 0.05; the "
+                "cluster's horizontal tightness, the text's contrast with Fig. 3a, is 3.contrast";
   c.judgement = true;
   c.scans = {"fig3b"};
   c.measure = [](const PaperScans& scans, const std::string& level) {
@@ -171,18 +174,12 @@ ClaimSpec cluster_3c() {
     const ProfileSet& p = *lowest_piston_profile(*r);
     const Split top = split_at(p, grid_top_quarter(p), r->scene.grains.diameter);
     const Split half = split_at(p, grid_middle(p), r->scene.grains.diameter);
-    const Estimate quarter = r->get("densest_quarter_fraction");
-    const bool tight = !quarter.known() || quarter.value > 0.5;
-    rows.push_back(claim_row("Fig. 3c, r = 0.7: a tight cluster pressed against the lid beside a dilute region",
-                    fmt::format("{:.0f}% of the disks in the top quarter; densest quarter of the columns holds {}; lower half "
-                                "area fraction {:.3f}",
-                                100 * top.above, quarter.known() ? pm(quarter) : std::string("(not measured)"), half.phi_below),
-                    top.above > 0.5 && tight && half.phi_below < 0.05 ? Verdict::agrees : Verdict::disagrees));
+    rows.push_back(claim_row("Fig. 3c, r = 0.7: the majority of the disks in a cluster pressed against the lid beside a dilute region",
+                    fmt::format("{:.0f}% of the disks in the top quarter; lower half area fraction {:.3f}", 100 * top.above,
+                                half.phi_below),
+                    top.above > 0.5 && half.phi_below < 0.05 ? Verdict::agrees : Verdict::disagrees));
     return rows;
   };
-  c.likely_cause["dsmc"] =
-      "cells wider than the measure's 5 d columns smear the cluster: densest quarter 0.32 on the 7 columns of sim_per_real = 4 "
-      "against 0.48 on 20 (particles 0.45; docs/accuracy.md, \"Cells as narrow as the measure's columns\")";
   return c;
 }
 

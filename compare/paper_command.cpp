@@ -63,15 +63,10 @@ int run_paper(const PaperOptions& o) {
   // One pool over every point of every scan; each scan has its own resumable store.
   // Under MPI only rank 0 opens the stores; the other ranks run the points it hands out.
   const bool writer = mpi_world().writer();
-  std::vector<Scene> bases;
+  const std::vector<Scene> bases = paper_base_scenes(plan);
   std::vector<std::unique_ptr<ScanStore>> stores;
-  bases.reserve(plan.scans.size());
-  for (const PaperScan& s : plan.scans) {
-    std::vector<std::string> overrides = plan.run_overrides;
-    overrides.insert(overrides.end(), s.overrides.begin(), s.overrides.end());
-    bases.push_back(load_scene(scenes_directory() + "/" + s.scene_file, overrides, scene_sections()));
-    stores.push_back(writer ? std::make_unique<ScanStore>(data_dir + "/" + s.id + ".h5", bases.back()) : nullptr);
-  }
+  for (std::size_t i = 0; i < plan.scans.size(); ++i)
+    stores.push_back(writer ? std::make_unique<ScanStore>(data_dir + "/" + plan.scans[i].id + ".h5", bases[i]) : nullptr);
   std::vector<ScanTask> tasks;
   for (std::size_t i = 0; i < plan.scans.size(); ++i)
     for (const ScanPoint& p : scan_grid(plan.scans[i].levels, plan.scans[i].layers, plan.scans[i].frequencies))

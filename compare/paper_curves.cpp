@@ -63,6 +63,18 @@ const ExponentFit* find_fit(const ScanData& s, const std::string& level, double 
   return nullptr;
 }
 
+const ExponentFit* find_power_law_fit(const ScanData& s, const std::string& level, double n, const std::string& observable) {
+  const ExponentFit* f = find_fit(s, level, n, observable);
+  return f && f->fit.is_power_law ? f : nullptr;
+}
+
+std::vector<double> power_law_layers(const ScanData& s, const std::string& level, const std::string& observable) {
+  std::vector<double> out;
+  for (double n : fitted_layers(s, level))
+    if (find_power_law_fit(s, level, n, observable)) out.push_back(n);
+  return out;
+}
+
 std::vector<const Result*> level_points(const ScanData& s, const std::string& level) {
   std::vector<const Result*> out;
   for (auto& [k, r] : s.points)
@@ -96,6 +108,15 @@ bool interior_maximum(const Curve& c) {
   const double x = argmax_x(c);
   return x > c.front().first && x < c.back().first;
 }
+
+bool maximum_near_one_layer(const Curve& c) {
+  const Curve low = below(c, 4);
+  return interior_maximum(low) && argmax_x(low) <= 2;
+}
+
+bool largest_beyond_two_layers(const Curve& c) { return !c.empty() && argmax_x(c) > 2; }
+
+double paper_smallest_gamma() { return 16 * 0.025 * 10 * 10 / 9.8; }
 
 double error_or_zero(const Estimate& e) { return std::isfinite(e.stderr_) ? e.stderr_ : 0.0; }
 

@@ -4,7 +4,9 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "compare/levels.hpp"
 #include "core/errors.hpp"
+#include "core/scene_io.hpp"
 
 namespace vgas::compare {
 
@@ -13,14 +15,24 @@ std::string scenes_directory() {
   return std::string(VGAS_SOURCE_DIR) + "/data/scenes";
 }
 
+std::vector<Scene> paper_base_scenes(const PaperPlan& plan) {
+  std::vector<Scene> bases;
+  for (const PaperScan& s : plan.scans) {
+    std::vector<std::string> overrides = plan.run_overrides;
+    overrides.insert(overrides.end(), s.overrides.begin(), s.overrides.end());
+    bases.push_back(load_scene(scenes_directory() + "/" + s.scene_file, overrides, scene_sections()));
+  }
+  return bases;
+}
+
 PaperPlan paper_plan(const PaperOptions& o) {
   const bool full = o.resolution == PaperOptions::Resolution::full;
   PaperPlan plan;
-  // Quick: 5 frequencies (V = 1 ... 3 m/s) and 5 bed sizes, 40 cycles; full: the paper's grid.
+  // Quick: 5 frequencies (V = 1 ... 3 m/s) and 6 bed sizes, 40 cycles; full: the paper's grid.
   const std::vector<double> f_grid = full ? std::vector<double>{10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30}
                                           : std::vector<double>{10, 15, 20, 25, 30};
   const std::vector<double> n_grid = full ? std::vector<double>{0.25, 0.5, 0.75, 1, 1.5, 2, 2.5, 3, 4, 5, 6}
-                                          : std::vector<double>{0.5, 1, 2, 3, 4};
+                                          : std::vector<double>{0.25, 0.5, 1, 2, 3, 4};  // two beds below n = 1 (3.1.linear)
   const std::vector<double> n_checks = full ? std::vector<double>{0.5, 1, 1.5, 2, 3, 4} : std::vector<double>{0.5, 1, 2, 3};
   plan.run_overrides = full ? std::vector<std::string>{"run.cycles=400", "run.transient=100"}
                             : std::vector<std::string>{"run.cycles=40", "run.transient=20", "run.batches=10"};
@@ -54,6 +66,8 @@ PaperPlan paper_plan(const PaperOptions& o) {
       if (n < 4) below_resonance.push_back(n);
     for (double f : f_grid) f_scaled.push_back(1.5 * f);
     plan.scans.push_back({"gravity_rv_g19.6", "fig2b.toml", {"gravity.g=19.6"}, below_resonance, f_grid, all, {"3.1"}});
+    // The conclusion (r = 0.95 gets no maximum near n = 1) under the same stronger gravity.
+    plan.scans.push_back({"gravity_r095_g19.6", "fig2c.toml", {"gravity.g=19.6"}, below_resonance, f_grid, all, {"3.1"}});
     const std::vector<double> thick = full ? std::vector<double>{4, 5, 6} : std::vector<double>{4, 6};
     const auto lv = levels_if({"particles", "hydro"});
     if (!full) plan.scans.push_back({"resonance_g9.8", "fig2b.toml", {}, thick, f_grid, lv, {"3.1"}});
@@ -68,19 +82,32 @@ PaperPlan paper_plan(const PaperOptions& o) {
   }
   if (want({"checks"})) {
     const auto lv = levels_if(particles_only);
+    // The free height: r(v)'s maximum near n = 1 resolved finely enough to place it between grid
+    // points (3.3.gap_trend); r = 0.95 far enough in n to hold its maximum (3.3.gap_r095).
+    const std::vector<double> n_gap = full ? std::vector<double>{0.25, 0.5, 0.75, 1, 1.25, 1.5, 2, 2.5, 3, 4}
+                                           : std::vector<double>{0.5, 1, 1.5, 2, 3};
+    const std::vector<double> n_gap_r095 = full ? std::vector<double>{0.5, 1, 1.5, 2, 3, 4, 5, 6, 8}
+                                                : std::vector<double>{1, 2, 3, 4, 6};
     for (const char* gap : {"0.005", "0.015", "0.05"})
-      plan.scans.push_back({std::string("check_gap_") + gap, "fig2b.toml", {std::string("box.gap=") + gap}, n_checks, {20}, lv, {"checks"}});
+      plan.scans.push_back({std::string("check_gap_") + gap, "fig2b.toml", {std::string("box.gap=") + gap}, n_gap, {20}, lv, {"checks"}});
     for (const char* gap : {"0.005", "0.015", "0.05"})
-      plan.scans.push_back({std::string("check_gap_r095_") + gap, "fig2c.toml", {std::string("box.gap=") + gap}, n_checks, {20},
+      plan.scans.push_back({std::string("check_gap_r095_") + gap, "fig2c.toml", {std::string("box.gap=") + gap}, n_gap_r095, {20},
                             lv, {"checks"}});
-    for (const char* rt : {"-1", "-0.9", "0", "0.9"})
+    // |r_t| = 0.95: a tangential loss no larger than the normal one at r = 0.95 (3.3.rotation_near_one).
+    for (const char* rt : {"-1", "-0.95", "0", "0.95"})
       plan.scans.push_back({std::string("check_rt_") + rt, "fig2c.toml", {std::string("rotation.tangential=") + rt},
                             n_checks, {20}, lv, {"checks"}});
-    for (const char* width : {"0.1", "0.2", "0.4"})
-      plan.scans.push_back({std::string("check_width_") + width, "fig2b.toml", {std::string("box.width=") + width}, {1, 2},
+    // The box width for both laws: 3.3.width (r(v), n = 1, 2) and conclusion.robust (the shapes).
+    for (const char* width : {"0.1", "0.2", "0.4"}) {
+      plan.scans.push_back({std::string("check_width_") + width, "fig2b.toml", {std::string("box.width=") + width}, n_checks,
                             {20}, lv, {"checks"}});
+      plan.scans.push_back({std::string("check_width_r095_") + width, "fig2c.toml", {std::string("box.width=") + width},
+                            n_checks, {20}, lv, {"checks"}});
+    }
+    // f x 10 from 20 Hz, 25 mm: at the same V (A / 10) and at the same Gamma (A / 100).
     plan.scans.push_back({"check_f20", "fig2b.toml", {}, {1, 2}, {20}, lv, {"checks"}});
     plan.scans.push_back({"check_f200_A2.5mm", "fig2b.toml", {"piston.stroke=0.0025"}, {1, 2}, {200}, lv, {"checks"}});
+    plan.scans.push_back({"check_f200_A0.25mm", "fig2b.toml", {"piston.stroke=0.00025"}, {1, 2}, {200}, lv, {"checks"}});
   }
   for (auto& f : o.figures)
     if (!(f == "1" || f == "2b" || f == "2c" || f == "2d" || f == "3" || f == "3.1" || f == "4a" || f == "4b" || f == "4c" ||

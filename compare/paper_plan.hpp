@@ -33,6 +33,8 @@ struct PaperPlan {
 };
 
 PaperPlan paper_plan(const PaperOptions& options);
+// Each scan's base scene: its scene file with the plan's run overrides, then its own.
+std::vector<Scene> paper_base_scenes(const PaperPlan& plan);
 std::string scenes_directory();  // VGAS_DATA/scenes, or the source tree's data/scenes
 
 }  // namespace vgas::compare

@@ -25,6 +25,7 @@ std::string summary_cell(const std::vector<Claim>& claims, const std::string& id
   int rows = 0, agree = 0, disagree = 0;
   for (const Claim& c : claims)
     if (c.id == id && c.level == level) {
+      if (c.verdict == Verdict::not_decidable) return "not decidable";
       ++rows;
       agree += c.verdict == Verdict::agrees;
       disagree += c.verdict == Verdict::disagrees;
@@ -36,14 +37,18 @@ std::string summary_cell(const std::vector<Claim>& claims, const std::string& id
 }
 
 std::string paper_report(const std::vector<Claim>& claims, const ReportContext& ctx) {
-  int agree = 0, disagree = 0, unmeasured = 0;
-  for (const Claim& c : claims) (c.verdict == Verdict::agrees ? agree : c.verdict == Verdict::disagrees ? disagree : unmeasured)++;
+  int agree = 0, disagree = 0, unmeasured = 0, undecidable = 0;
+  for (const Claim& c : claims)
+    (c.verdict == Verdict::agrees          ? agree
+     : c.verdict == Verdict::disagrees     ? disagree
+     : c.verdict == Verdict::not_decidable ? undecidable
+                                           : unmeasured)++;
 
   std::string md = "# vgas paper report: McNamara & Falcon, Phys. Rev. E 71, 031302 (2005)\n\n" + ctx.heading + "\n\n";
-  md += fmt::format("Rows: {} agree, {} disagree, {} not measured. A criterion marked [judgement] reads a qualitative word of "
+  md += fmt::format("Rows: {} agree, {} disagree, {} not measured, {} not decidable by simulation. A criterion marked [judgement] reads a qualitative word of "
                     "the paper; docs/paper.md gives every criterion's reasoning. At quick resolution the error bars are wide and "
                     "the grid coarse: a verdict there is indicative; `vgas paper --full` uses the paper's grid.\n\n",
-                    agree, disagree, unmeasured);
+                    agree, disagree, unmeasured, undecidable);
 
   // Summary: one row per claim object that produced a row at some level.
   md += "## Summary\n\n| claim | figure | the paper says |";
@@ -55,7 +60,8 @@ std::string paper_report(const std::vector<Claim>& claims, const ReportContext& 
     const bool any = std::any_of(claims.begin(), claims.end(), [&](const Claim& c) { return c.id == spec.id; });
     if (!any) continue;
     md += fmt::format("| {} | {} | {} |", spec.id, spec.figure, cell(spec.paper));
-    for (auto& l : ctx.levels) md += fmt::format(" {} |", summary_cell(claims, spec.id, spec.scans.empty() ? "-" : l));
+    const bool level_free = spec.scans.empty() || !spec.undecidable.empty();
+    for (auto& l : ctx.levels) md += fmt::format(" {} |", summary_cell(claims, spec.id, level_free ? "-" : l));
     md += "\n";
   }
   md += "\nn/a: the claim does not apply at that level or its scans were not run there (docs/paper.md, \"What is run\").\n";
@@ -93,11 +99,15 @@ std::string paper_report(const std::vector<Claim>& claims, const ReportContext& 
 }
 
 std::string claim_table_markdown() {
-  std::string md = "| claim | figure | the paper says | criterion (stated before the numbers) | scans |\n|---|---|---|---|---|\n";
+  std::string md =
+      "| claim | figure | the paper says | criterion | written before its numbers | scans |\n|---|---|---|---|---|---|\n";
   for (const ClaimSpec& c : paper_claim_table()) {
     std::string scans;
     for (auto& s : c.scans) scans += (scans.empty() ? "" : ", ") + s;
-    md += fmt::format("| {} | {} | {} | {} | {} |\n", c.id, c.figure, cell(c.paper), cell(c.criterion), scans.empty() ? "-" : scans);
+    const std::string criterion = c.undecidable.empty() ? c.criterion : "not decidable by simulation: " + c.undecidable;
+    md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", c.id, c.figure, cell(c.paper), cell(criterion),
+                      !c.undecidable.empty() ? "-" : c.before_numbers ? "yes" : "no (docs/paper.md says why)",
+                      scans.empty() ? "-" : scans);
   }
   return md;
 }

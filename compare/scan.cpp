@@ -38,12 +38,17 @@ ScanSummary execute_scan(const Scene& base, const std::vector<ScanPoint>& points
 }
 
 std::vector<std::vector<std::size_t>> plan_chains(const std::vector<ScanTask>& tasks, int& skipped) {
+  return plan_chains(tasks, [](const ScanTask& t) { return t.store->has(t.point.key()); }, skipped);
+}
+
+std::vector<std::vector<std::size_t>> plan_chains(const std::vector<ScanTask>& tasks,
+                                                  const std::function<bool(const ScanTask&)>& is_stored, int& skipped) {
   std::vector<std::vector<std::size_t>> chains;
   std::map<std::tuple<const ScanStore*, std::string, double>, std::size_t> chain_of;
   skipped = 0;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const ScanTask& t = tasks[i];
-    const bool stored = t.store->has(t.point.key());
+    const bool stored = is_stored(t);
     skipped += stored;
     if (uses_continuation(t.point.level)) {
       auto [it, fresh] = chain_of.try_emplace({t.store, t.point.level, t.point.layers}, chains.size());

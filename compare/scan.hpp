@@ -36,6 +36,9 @@ struct ScanTask {
 // point before the last one to run is rerun as a warm-up (its index carries warm_up_flag), so a
 // resumed sweep continues from the same states as an uninterrupted one and gives the same points.
 std::vector<std::vector<std::size_t>> plan_chains(const std::vector<ScanTask>& tasks, int& skipped);
+// The same plan with "already stored" told by `stored` (tasks without a store: `vgas paper --plan`).
+std::vector<std::vector<std::size_t>> plan_chains(const std::vector<ScanTask>& tasks,
+                                                  const std::function<bool(const ScanTask&)>& stored, int& skipped);
 inline constexpr std::size_t warm_up_flag = std::size_t(1) << 63;
 
 // Runs one chain: each point's Result, or its failure, is handed on as soon as it is known (the

@@ -31,7 +31,7 @@ TEST_CASE("vgas paper --quick at the particle level writes every claim and figur
   for (const ClaimSpec& c : paper_claim_table()) {
     INFO(c.id);
     CHECK_THAT(report, Catch::Contains("| " + c.id + " | " + c.figure + " |"));
-    CHECK_THAT(report, Catch::Contains("| " + c.id + " | " + c.figure + " | " + (c.scans.empty() ? "-" : "particles") + " |"));
+    CHECK_THAT(report, Catch::Contains("| " + c.id + " | " + c.figure + " | " + (c.scans.empty() || !c.undecidable.empty() ? "-" : "particles") + " |"));
   }
   // Every figure the report links exists and is not empty.
   const std::regex link(R"(\]\((figures/[^)]+)\))");
