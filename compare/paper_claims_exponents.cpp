@@ -155,6 +155,9 @@ ClaimSpec clustered_4b() {
     }
     return rows;
   };
+  c.likely_cause["particles"] =
+      "the r(v) beds at g = 0 and n > 2 are a dense fluid under the lid (densest one-diameter slab 0.25–0.58 at full "
+      "resolution), not a solid one: the model's clustering is weaker than the low-gravity experiment's motionless state";
   return c;
 }
 
@@ -354,7 +357,11 @@ ClaimSpec no_power_law_4d() {
     }
     return rows;
   };
-  c.likely_cause["particles"] = "the power law fails from n ≈ 4–5 on in the particle model, not yet at n = 3–4";
+  // Measured 2026-12-23 (full, particles; docs/validation/2026-12-23-paper-criteria.md).
+  c.likely_cause["particles"] =
+      "in the particle model all four are still power laws at n = 3 and 4 (largest residuals 0.13 and 0.24), and from n = 5 "
+      "on P, T and N_c fail the rule while ΔI stays within it (0.16, 0.18): the breakdown sits at n ≈ 4–5, not 3, and "
+      "spares the impulse per lid collision";
   c.likely_cause["dsmc"] = c.likely_cause["particles"];
   c.likely_cause["hydro"] = continuum_closure_cause();
   return c;

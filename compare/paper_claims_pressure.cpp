@@ -440,6 +440,10 @@ ClaimSpec rises_with_frequency() {
                 "errors, and no fall between neighbouring frequencies survives Holm–Bonferroni over the row (one-sided, "
                 "family-wise 0.00135)";
   c.scans = {"gravity_rv", "gravity_r095", "gravity_r070"};
+  // Measured 2026-12-23 (full, particles): every fall is at n >= 4.
+  c.likely_cause["particles"] =
+      "the falls are all at n ≥ 4, in the resonance of Sec. 3.1 (P(n) rising again at 14–22 Hz for r(v), 20–24 Hz for "
+      "r = 0.7), which makes P(f) non-monotone there; below n = 4 P rises with f at every n";
   c.measure = [](const PaperScans& scans, const std::string& level) {
     std::vector<Claim> rows;
     for (auto [id, fig] : {std::pair{"gravity_rv", "2b"}, std::pair{"gravity_r095", "2c"}, std::pair{"gravity_r070", "2d"}}) {
