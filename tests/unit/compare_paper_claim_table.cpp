@@ -163,7 +163,7 @@ TEST_CASE("paper claims, Sec. 3.1: r(v) colder and at lower pressure than r = 0.
   CHECK(disagrees("3.1.colder_rv", {{"gravity_rv", scan(2)}, {"gravity_r095", scan(1)}}));
 }
 
-TEST_CASE("paper claims, Fig. 2: r = 0.7 has the experiment's shape, r = 0.95 not; P rises with f", "[compare][paper]") {
+TEST_CASE("paper claims, Fig. 2: r = 0.7 has the experiment's shape, r = 0.95 has not, and P rises with f", "[compare][paper]") {
   CHECK(agrees("2d.experiment_shape", {{"gravity_r070", pressure_scan(quick_n, quick_f, peaked)},
                                        {"gravity_r095", pressure_scan(quick_n, quick_f, rising)}}));
   CHECK(disagrees("2d.experiment_shape", {{"gravity_r070", pressure_scan(quick_n, quick_f, rising)},
@@ -301,7 +301,7 @@ TEST_CASE("paper claims, Fig. 4b: the clustered state without gravity only with 
   CHECK(disagrees("4b.clustered_state", {{"nogravity_rv", scan(2.5e5, 6)}, {"nogravity_r095", scan(2.5e5, 6)}}));
 }
 
-TEST_CASE("paper claims, abstract and Fig. 4/5: exponents decrease with n, 4d like 4b; Fig. 5 not decidable", "[compare][paper]") {
+TEST_CASE("paper claims, abstract and Fig. 4/5: exponents decrease with n, 4d like 4b, Fig. 5 not decidable", "[compare][paper]") {
   const std::vector<double> n{0.25, 1, 2, 4, 6};
   auto falling = [](double x, const std::string&) { return 2 - 0.3 * x; };
   auto bumpy = [](double x, const std::string& obs) { return obs == "N_c" && x == 4 ? 2.0 : 2 - 0.3 * x; };
