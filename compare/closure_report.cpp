@@ -58,8 +58,8 @@ void markdown_terms(std::string& md, const ClosureTest& t) {
     const TermInfo& info = info_of(v.term);
     const std::string name = std::string(v.piston_frame ? "piston layer: " : "") + v.term;
     if (info.signed_term) {
-      md += fmt::format("| {} | {} | {} | rms difference / rms measured: {:.3g} | — | — | — |\n", name, info.measured,
-                        info.closure, v.integrated.value);
+      md += fmt::format("| {} | {} | {} | rms difference / rms measured: {:.3g}; best constant scale of the closure: {:.3g} "
+                        "| — | — | — |\n", name, info.measured, info.closure, v.integrated.value, v.best_scale);
       continue;
     }
     md += fmt::format("| {} | {} | {} | {} | {:.3g} / {:.3g} / {:.3g} | {} | {}{:.1f}, {} |\n", name, info.measured,
@@ -279,7 +279,8 @@ nlohmann::json closure_json(const Scene& scene, const ClosureTests& tests, const
     auto number = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
     for (const auto& v : term_verdicts(t))
       l[v.piston_frame ? "piston_layer_terms" : "terms"][v.term] = {
-          {"integrated", estimate_json(v.integrated)}, {"p10", number(v.p10)},     {"median", number(v.median)},
+          {"integrated", estimate_json(v.integrated)}, {"best_scale", number(v.best_scale)},
+          {"p10", number(v.p10)},     {"median", number(v.median)},
           {"p90", number(v.p90)},                      {"worst", estimate_json(v.worst)}, {"worst_z", v.worst_z},
           {"worst_phase", {v.worst_phase_lo, v.worst_phase_hi}}};
     for (std::size_t k = 0; k < t.sets.size(); ++k)

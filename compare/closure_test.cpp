@@ -252,7 +252,7 @@ TermVerdict verdict(const TermInfo& info, const ClosureTest& t, bool piston_fram
   v.term = info.name;
   v.piston_frame = piston_frame;
   const std::size_t first = t.sets.size() > 1 ? 1 : 0;
-  double sum_m = 0, sum_c = 0, var_m = 0, var_c = 0, sum_d2 = 0, sum_m2 = 0, worst_distance = -1;
+  double sum_m = 0, sum_c = 0, var_m = 0, var_c = 0, sum_d2 = 0, sum_m2 = 0, sum_mc = 0, sum_c2 = 0, worst_distance = -1;
   std::vector<std::pair<double, double>> ratios;  // (ratio, disks) of every bin
   for (std::size_t k = first; k < t.sets.size(); ++k) {
     const ClosureSetTest& s = t.sets[k];
@@ -267,6 +267,7 @@ TermVerdict verdict(const TermInfo& info, const ClosureTest& t, bool piston_fram
       var_m += std::isfinite(m.stderr_) ? m.stderr_ * m.stderr_ : 0.0;
       var_c += std::isfinite(c.stderr_) ? c.stderr_ * c.stderr_ : 0.0;
       sum_d2 += n[b] * (c.value - m.value) * (c.value - m.value), sum_m2 += n[b] * m.value * m.value;
+      sum_mc += n[b] * m.value * c.value, sum_c2 += n[b] * c.value * c.value;
       if (info.signed_term || !(r.value > 0)) continue;
       ratios.emplace_back(r.value, n[b]);
       if (!(r.stderr_ < 0.25 * r.value)) continue;
@@ -280,6 +281,7 @@ TermVerdict verdict(const TermInfo& info, const ClosureTest& t, bool piston_fram
   }
   if (info.signed_term) {
     v.integrated.value = sum_m2 > 0 ? std::sqrt(sum_d2 / sum_m2) : nan;
+    v.best_scale = sum_c2 > 0 ? sum_mc / sum_c2 : nan;
     return v;
   }
   v.integrated.value = sum_m / sum_c;

@@ -73,6 +73,9 @@ struct TermVerdict {
   // Sum of measured / sum of closure over the bins and windows (space-time integral); for a term
   // that crosses zero, rms(closure - measured) / rms(measured) instead.
   Estimate integrated;
+  // For a term that crosses zero: the factor k that brings the closure nearest the measured term,
+  // minimising sum n (k closure - measured)^2 (what a constant scale of the closure can mend).
+  double best_scale = 0;
   double p10 = 0, median = 0, p90 = 0;  // mass-weighted quantiles of the bins' ratio (positive terms)
   Estimate worst;                       // the ratio farthest from 1 among bins measured to 25%
   int worst_set = 0;
