@@ -70,7 +70,10 @@ void markdown_terms(std::string& md, const ClosureTest& t) {
 }
 
 void markdown_walls(std::string& md, const ClosureTest& t) {
-  md += "| wall term | cycle average: measured | closure | ratio | farthest window: ratio | phase |\n|---|---|---|---|---|---|\n";
+  md += "Summed over the windows (each window's closure at its own fields: what the cycle-resolved model sees), "
+        "and at the cycle average's fields (which mixes phases with and without gas at the wall):\n\n"
+        "| wall term | windows summed: measured | closure | ratio | cycle-averaged fields: closure | ratio "
+        "| farthest window: ratio | phase |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& info : wall_terms()) {
     const WallTerm& avg = t.sets[0].walls.at(info.name);
     Estimate worst;
@@ -80,7 +83,9 @@ void markdown_walls(std::string& md, const ClosureTest& t) {
       if (!(r.value > 0) || !(r.stderr_ < 0.25 * r.value)) continue;
       if (!worst.known() || std::abs(std::log(r.value)) > std::abs(std::log(worst.value))) worst = r, where = k;
     }
-    md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", info.name, estimate_text(avg.measured), estimate_text(avg.closure),
+    const WallTerm sum = windows_summed(t, info.name);
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", info.name, estimate_text(sum.measured),
+                      estimate_text(sum.closure), estimate_text(sum.ratio), estimate_text(avg.closure),
                       estimate_text(avg.ratio), estimate_text(worst),
                       where ? window_text(t.sets[where].phase_lo, t.sets[where].phase_hi) : "—");
   }
@@ -283,6 +288,11 @@ nlohmann::json closure_json(const Scene& scene, const ClosureTests& tests, const
           {"p10", number(v.p10)},     {"median", number(v.median)},
           {"p90", number(v.p90)},                      {"worst", estimate_json(v.worst)}, {"worst_z", v.worst_z},
           {"worst_phase", {v.worst_phase_lo, v.worst_phase_hi}}};
+    for (const auto& info : wall_terms()) {
+      const WallTerm sum = windows_summed(t, info.name);
+      l["walls_summed"][info.name] = {{"measured", estimate_json(sum.measured)}, {"closure", estimate_json(sum.closure)},
+                                      {"ratio", estimate_json(sum.ratio)}};
+    }
     for (std::size_t k = 0; k < t.sets.size(); ++k)
       for (const auto& [name, w] : t.sets[k].walls)
         l["walls"][name].push_back({{"phase", {t.sets[k].phase_lo, t.sets[k].phase_hi}},

@@ -175,6 +175,21 @@ const std::vector<TermInfo>& wall_terms() {
   return t;
 }
 
+WallTerm windows_summed(const ClosureTest& t, const std::string& term) {
+  if (t.sets.size() < 2) return t.sets.empty() ? WallTerm{} : t.sets[0].walls.at(term);
+  double m = 0, c = 0, vm = 0, vc = 0;
+  for (std::size_t k = 1; k < t.sets.size(); ++k) {
+    const double share = t.sets[k].phase_hi - t.sets[k].phase_lo;
+    const WallTerm& w = t.sets[k].walls.at(term);
+    if (std::isfinite(w.measured.value)) m += share * w.measured.value;
+    if (std::isfinite(w.measured.stderr_)) vm += share * share * w.measured.stderr_ * w.measured.stderr_;
+    if (std::isfinite(w.closure.value)) c += share * w.closure.value;
+    if (std::isfinite(w.closure.stderr_)) vc += share * share * w.closure.stderr_ * w.closure.stderr_;
+  }
+  const double r = m / c;
+  return WallTerm{{m, std::sqrt(vm)}, {c, std::sqrt(vc)}, {r, std::abs(r) * std::sqrt(vm / (m * m) + vc / (c * c))}};
+}
+
 ClosureTest closure_test(const Result& counting, const ContinuumClosures& closures) {
   const ClosureData& data = counting.closure;
   if (data.empty()) throw std::invalid_argument("closure_test: the result holds no closure fields ([measure] closure)");

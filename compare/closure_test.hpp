@@ -63,6 +63,13 @@ struct TermInfo {
 const std::vector<TermInfo>& closure_terms();
 const std::vector<TermInfo>& wall_terms();
 
+// A wall term over the cycle as the cycle-resolved model sees it: each window's measured value and
+// its closure at that window's fields, weighted by the window's share of the cycle and summed (the
+// cycle average's closure, at cycle-averaged fields, mixes the phases where the gas touches the wall
+// with those where it does not). Windows whose closure has no gas beside the wall add 0 to it.
+// Errors: the windows' in quadrature (separate stretches of every cycle) [choice].
+WallTerm windows_summed(const ClosureTest& t, const std::string& term);
+
 ClosureTest closure_test(const Result& counting, const ContinuumClosures& closures);
 
 // A term over every window's bins in the heights holding 90% of the mass (or the whole piston layer):

@@ -25,7 +25,7 @@ SCALES = [  # (closure_scale key, where its measured factor is in closure.json)
 
 def factor(level, where):
     if where[0] == "walls":
-        v = level["walls"][where[1]][0]["ratio"]["value"]
+        v = level["walls_summed"][where[1]]["ratio"]["value"]  # each window at its own fields
     else:
         v = level[where[0]][where[1]][where[2]]
         v = v["value"] if isinstance(v, dict) else v
