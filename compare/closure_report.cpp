@@ -187,7 +187,7 @@ bool draw_term_map(const ClosureTests& tests, const TermInfo& info, const std::s
 }
 
 // The walls' loss and contacts through the cycle: measured, the closure at rest relative to the wall
-// (line) and the drifting candidate (dashed).
+// (line), drifting toward it (dashed), and at rest with the normal spread T_z for T (dotted).
 bool draw_walls(const ClosureTests& tests, const std::string& stem) {
   const std::vector<std::string> panels{"piston_loss", "piston_rate", "lid_loss", "lid_rate"};
   std::string data;
@@ -196,14 +196,14 @@ bool draw_walls(const ClosureTests& tests, const std::string& stem) {
   for (const auto& [level, t] : tests) {
     first_block[level] = block;
     for (const auto& name : panels) {
-      data += fmt::format("# {} {}: phase measured stderr closure drifting\n", level, name);
+      data += fmt::format("# {} {}: phase measured stderr closure drifting at_rest_with_T_z\n", level, name);
       for (std::size_t k = 1; k < t.sets.size(); ++k) {
         const WallTerm& w = t.sets[k].walls.at(name);
-        const WallTerm& d = t.sets[k].walls.at(name.substr(0, name.find('_')) + (name.find("loss") != std::string::npos
-                                                                                      ? "_loss_drifting" : "_rate_drifting"));
-        data += fmt::format("{} {} {} {} {}\n", CsvTable::num(0.5 * (t.sets[k].phase_lo + t.sets[k].phase_hi)),
+        const WallTerm& d = t.sets[k].walls.at(name + "_drifting");
+        const WallTerm& z = t.sets[k].walls.at(name + "_normal_at_rest");
+        data += fmt::format("{} {} {} {} {} {}\n", CsvTable::num(0.5 * (t.sets[k].phase_lo + t.sets[k].phase_hi)),
                             CsvTable::num(w.measured.value), CsvTable::num(w.measured.stderr_), CsvTable::num(w.closure.value),
-                            CsvTable::num(d.closure.value));
+                            CsvTable::num(d.closure.value), CsvTable::num(z.closure.value));
       }
       data += "\n\n";
       ++block;
@@ -213,7 +213,7 @@ bool draw_walls(const ClosureTests& tests, const std::string& stem) {
   const std::string file = gp_quote(stem + ".dat");
   std::string cmds = "set termoption noenhanced\n"
                      "set multiplot layout 2,2 title 'walls through the cycle: measured (points), the closure at rest "
-                     "(line) and drifting toward the wall (dashed)'\n"
+                     "(line), drifting toward the wall (dashed), at rest with T_z for T (dotted)'\n"
                      "set grid\nset key top right\nset xlabel 'piston phase (0 = lowest)'\n";
   const char* colours[] = {"#1f77b4", "#2ca02c", "#d62728", "#9467bd"};
   for (std::size_t w = 0; w < panels.size(); ++w) {
@@ -224,10 +224,11 @@ bool draw_walls(const ClosureTests& tests, const std::string& stem) {
       const int index = first_block[level] + static_cast<int>(w);
       cmds += fmt::format("{}{} index {} using 1:2:3 with yerrorbars pt 7 ps 0.6 lc rgb '{}' title {}, "
                           "{} index {} using 1:4 with lines lw 2 lc rgb '{}' title {}, "
-                          "{} index {} using 1:5 with lines lw 2 dt 2 lc rgb '{}' title {}",
+                          "{} index {} using 1:5 with lines lw 2 dt 2 lc rgb '{}' title {}, "
+                          "{} index {} using 1:6 with lines lw 2 dt 3 lc rgb '{}' title {}",
                           l ? ", " : "", file, index, colours[l % 4], gp_quote(level + " measured"), file, index,
                           colours[l % 4], gp_quote(level + " at rest"), file, index, colours[l % 4],
-                          gp_quote(level + " drifting"));
+                          gp_quote(level + " drifting"), file, index, colours[l % 4], gp_quote(level + " at rest, T_z"));
       ++l;
     }
     cmds += "\n";

@@ -115,9 +115,12 @@ void test_wall(const ClosureData& data, int set, const std::string& wall, const 
     const double Tz = beside.T_z;
     const WallValues a = gas && Tz > 0 ? (lid ? closures.lid_drifting(n, Tz, toward) : closures.piston_drifting(n, Tz, toward))
                                        : WallValues{nan, nan};
+    // T_z at rest relative to the wall: what a two-temperature model's edge in contact sees.
+    const WallValues z = gas && Tz > 0 ? (lid ? closures.lid(n, Tz) : closures.piston(n, Tz)) : WallValues{nan, nan};
     return std::vector<double>{w.loss, c.loss, w.loss / c.loss, w.rate, c.rate, w.rate / c.rate,
                                d.loss, w.loss / d.loss, d.rate, w.rate / d.rate,
-                               a.loss, w.loss / a.loss, a.rate, w.rate / a.rate};
+                               a.loss, w.loss / a.loss, a.rate, w.rate / a.rate,
+                               z.loss, w.loss / z.loss, z.rate, w.rate / z.rate};
   });
   out.walls[wall + "_loss"] = WallTerm{values[0], values[1], values[2]};
   out.walls[wall + "_rate"] = WallTerm{values[3], values[4], values[5]};
@@ -125,6 +128,8 @@ void test_wall(const ClosureData& data, int set, const std::string& wall, const 
   out.walls[wall + "_rate_drifting"] = WallTerm{values[3], values[8], values[9]};
   out.walls[wall + "_loss_normal"] = WallTerm{values[0], values[10], values[11]};
   out.walls[wall + "_rate_normal"] = WallTerm{values[3], values[12], values[13]};
+  out.walls[wall + "_loss_normal_at_rest"] = WallTerm{values[0], values[14], values[15]};
+  out.walls[wall + "_rate_normal_at_rest"] = WallTerm{values[3], values[16], values[17]};
 }
 
 void summarise(const std::vector<NodeBalance>& nodes, Estimate NodeBalance::*which, BalanceSummary& sum) {
@@ -171,6 +176,10 @@ const std::vector<TermInfo>& wall_terms() {
       {"piston_rate_normal", "contacts with the piston", "drifting, with T_z for T", false},
       {"lid_loss_normal", "loss at the lid", "drifting, with the normal velocity's spread T_z for T", false},
       {"lid_rate_normal", "contacts with the lid", "drifting, with T_z for T", false},
+      {"piston_loss_normal_at_rest", "loss at the piston (its frame)", "at rest relative to the piston, with T_z for T", false},
+      {"piston_rate_normal_at_rest", "contacts with the piston", "at rest, with T_z for T", false},
+      {"lid_loss_normal_at_rest", "loss at the lid", "at rest relative to the lid, with T_z for T", false},
+      {"lid_rate_normal_at_rest", "contacts with the lid", "at rest, with T_z for T", false},
   };
   return t;
 }
