@@ -63,6 +63,13 @@ struct TermInfo {
 const std::vector<TermInfo>& closure_terms();
 const std::vector<TermInfo>& wall_terms();
 
+// A wall term over the cycle as the cycle-resolved model sees it: each window's measured value and
+// its closure at that window's fields, weighted by the window's share of the cycle and summed (the
+// cycle average's closure, at cycle-averaged fields, mixes the phases where the gas touches the wall
+// with those where it does not). Windows whose closure has no gas beside the wall add 0 to it.
+// Errors: the windows' in quadrature (separate stretches of every cycle) [choice].
+WallTerm windows_summed(const ClosureTest& t, const std::string& term);
+
 ClosureTest closure_test(const Result& counting, const ContinuumClosures& closures);
 
 // A term over every window's bins in the heights holding 90% of the mass (or the whole piston layer):
@@ -73,6 +80,9 @@ struct TermVerdict {
   // Sum of measured / sum of closure over the bins and windows (space-time integral); for a term
   // that crosses zero, rms(closure - measured) / rms(measured) instead.
   Estimate integrated;
+  // For a term that crosses zero: the factor k that brings the closure nearest the measured term,
+  // minimising sum n (k closure - measured)^2 (what a constant scale of the closure can mend).
+  double best_scale = 0;
   double p10 = 0, median = 0, p90 = 0;  // mass-weighted quantiles of the bins' ratio (positive terms)
   Estimate worst;                       // the ratio farthest from 1 among bins measured to 25%
   int worst_set = 0;
