@@ -131,6 +131,17 @@ bool draw_term(const Scene& scene, const ClosureTests& tests, const TermInfo& in
   write_text_file_atomic(stem + ".dat", data);
   const std::string file = gp_quote(stem + ".dat");
   const int panels = static_cast<int>(sets.size());
+  // A window where no level measured the term (no gas in the piston layer then) gets an empty panel:
+  // gnuplot refuses to plot a block without a finite point.
+  auto has_data = [&](int k) {
+    for (const auto& [level, t] : tests) {
+      const ClosureSetTest& s = t.sets.at(sets[k]);
+      const TermProfile& p = (piston_frame ? s.piston_terms : s.terms).at(info.name);
+      for (std::size_t b = 0; b < p.measured.size(); ++b)
+        if (std::isfinite(p.measured[b].value) && std::isfinite(p.closure[b].value)) return true;
+    }
+    return false;
+  };
   std::string cmds = fmt::format(
       "set termoption noenhanced\n"
       "set multiplot layout 1,{} title {}\nset grid\nset key bottom right\nset ylabel {}\nset xlabel {}\n", panels,
@@ -142,6 +153,10 @@ bool draw_term(const Scene& scene, const ClosureTests& tests, const TermInfo& in
     const ClosureSetTest& s = first.sets.at(sets[k]);
     cmds += fmt::format("set title {}\nplot ", gp_quote(sets[k] == 0 ? std::string("cycle average")
                                                                         : "phase " + window_text(s.phase_lo, s.phase_hi)));
+    if (!has_data(k)) {
+      cmds += "[0:1][0:1] 1/0 notitle\n";  // explicit ranges: gnuplot accepts an all-undefined function then
+      continue;
+    }
     int l = 0;
     for (const auto& [level, t] : tests) {
       const int index = first_block[level] + k;

@@ -98,10 +98,11 @@ CycleIntegrator::CycleIntegrator(const CycleModel& model, IntegratorOptions opti
   s_->q = sundials_handle(N_VNew_Serial(rate::count, s_->ctx), "N_VNew_Serial");
   double* tol = N_VGetArrayPointer(s_->abstol);
   tol[0] = options.tolerance * options.height_scale;
-  for (int i = 0; i <= model.cells(); ++i) tol[CycleModel::u_index(i)] = options.tolerance * options.speed_scale;
+  for (int i = 0; i <= model.cells(); ++i) tol[model.u_index(i)] = options.tolerance * options.speed_scale;
   for (int j = 0; j < model.cells(); ++j) {
-    tol[CycleModel::theta_index(j)] = options.tolerance;
-    tol[CycleModel::tau_index(j)] = options.tolerance;
+    tol[model.theta_index(j)] = options.tolerance;
+    tol[model.tau_index(j)] = options.tolerance;
+    if (model.anisotropic()) tol[model.anisotropy_index(j)] = options.tolerance;
   }
   N_VConst(0.0, s_->y);
   N_VConst(0.0, s_->q);
@@ -118,7 +119,7 @@ CycleIntegrator::CycleIntegrator(const CycleModel& model, IntegratorOptions opti
   sundials_check(CVodeSetMaxNumSteps(cv, std::min(options.max_steps, options.steps_per_check)), "CVodeSetMaxNumSteps");
   // Dense cells near close packing make Newton fail now and then; the step is cut and retried.
   sundials_check(CVodeSetMaxConvFails(cv, 100), "CVodeSetMaxConvFails");
-  const int bw = CycleModel::bandwidth;
+  const int bw = model.bandwidth();
   s_->matrix = sundials_handle(SUNBandMatrix(n, bw, bw, s_->ctx), "SUNBandMatrix");
   s_->linear = sundials_handle(SUNLinSol_Band(s_->y, s_->matrix, s_->ctx), "SUNLinSol_Band");
   sundials_check(CVodeSetLinearSolver(cv, s_->linear, s_->matrix), "CVodeSetLinearSolver");

@@ -10,12 +10,13 @@ namespace vgas::hydro {
 
 CycleModel::CycleModel(const GranularGas& gas, PistonMotion piston, LidWall piston_wall, LidWall lid_wall,
                        MassGrid grid, double mass_per_width, double z_lid, double g, ArtificialViscosity viscosity,
-                       Settings::ClosureScale scale)
+                       Settings::ClosureScale scale, bool anisotropic)
     : gas_(gas),
       piston_(piston),
       piston_wall_(std::move(piston_wall)),
       lid_wall_(std::move(lid_wall)),
       K_(grid.cells()),
+      stride_(anisotropic ? 4 : 3),
       M_total_(mass_per_width),
       z_lid_(z_lid),
       g_(g),
@@ -41,6 +42,14 @@ double CycleModel::temperature(const double* y, int cell) const {
   return gas_.mass() * std::exp(y[theta_index(cell)]);
 }
 
+std::pair<double, double> CycleModel::temperatures_zx(const double* y, int cell) const {
+  const double T = temperature(y, cell);
+  if (!anisotropic()) return {T, T};
+  // T_z = 2T / (1 + T_x/T_z), T_x = 2T / (1 + T_z/T_x).
+  const double a = y[anisotropy_index(cell)];
+  return {2 * T / (1 + std::exp(-a)), 2 * T / (1 + std::exp(a))};
+}
+
 std::vector<double> CycleModel::heights(const double* y) const {
   std::vector<double> z(K_ + 1);
   z[0] = y[0];
@@ -62,6 +71,7 @@ std::vector<double> CycleModel::state_from(const std::vector<double>& z, const s
   for (int j = 0; j < K_; ++j) {
     y[theta_index(j)] = std::log(T[j] / gas_.mass());
     y[tau_index(j)] = std::log((z[j + 1] - z[j]) / dM_[j]);
+    if (anisotropic()) y[anisotropy_index(j)] = 0.0;
   }
   return y;
 }
@@ -71,6 +81,14 @@ bool CycleModel::evaluate_cell(const double* y, int j, CellState& c) const {
   if (!std::isfinite(theta) || !std::isfinite(lntau) || std::abs(theta) > 600 || std::abs(lntau) > 600) return false;
   c.n = std::exp(-lntau);
   c.T = m * std::exp(theta);
+  c.T_z = c.T_x = c.T;
+  c.isotropisation = 0;
+  if (anisotropic()) {
+    const double a = y[anisotropy_index(j)];
+    if (!std::isfinite(a) || std::abs(a) > 600) return false;
+    c.T_z = 2 * c.T / (1 + std::exp(-a));
+    c.T_x = 2 * c.T / (1 + std::exp(a));
+  }
   // A Newton iterate may try a density at or past close packing, where chi is infinite. Above
   // n_cap the pressure continues as its tangent there (steep, finite, monotone), so the iteration
   // can come back; a solution never stays there (the pressure would be ~1e4 times the cap's).
@@ -87,7 +105,16 @@ bool CycleModel::evaluate_cell(const double* y, int j, CellState& c) const {
   const double du = y[u_index(j + 1)] - y[u_index(j)];
   // Pi = p - (eta + gamma) n du/dM, with n / dM = 1 / dz.
   const double dz = dM_[j] / c.n;
-  c.stress = c.p - scale_.viscosity * gas_.normal_viscosity(tr, c.T) * du / dz;
+  if (anisotropic()) {
+    // The kinetic anisotropy carries the shear stress; the bulk viscosity stays a Newtonian term.
+    const GranularGas::Viscosities v = gas_.viscosities(tr, c.T);
+    const double eta = scale_.viscosity * v.eta;
+    c.stress = c.p + 0.5 * c.n * (c.T_z - c.T_x) - v.gamma * du / dz;
+    // 2 nu + zeta = p / eta (the Navier–Stokes limit). [choice] nu >= 0: a gas never anisotropises itself.
+    c.isotropisation = std::max(0.0, 0.5 * (c.p / eta - scale_.cooling * tr.zeta));
+  } else {
+    c.stress = c.p - scale_.viscosity * gas_.normal_viscosity(tr, c.T) * du / dz;
+  }
   if (du < 0) {
     const double sound = std::sqrt(2.0 * c.p / (m * c.n));
     c.stress += m * c.n * (av_.quadratic * du * du - av_.linear * sound * du);
@@ -118,9 +145,10 @@ bool CycleModel::evaluate_cells(const double* y) const {
 bool CycleModel::rhs(double t, const double* y, double* ydot, WallContact contact) const {
   if (!evaluate_cells(y)) return false;
   const double m = gas_.mass();
-  // The walls' heat fluxes: the inelastic loss of the gas at the wall, in the wall's frame.
-  q_[0] = contact.piston ? -scale_.piston_loss * piston_wall_.loss(cell_[0].n, cell_[0].T) : 0.0;
-  q_[K_] = contact.lid ? scale_.lid_loss * lid_wall_.loss(cell_[K_ - 1].n, cell_[K_ - 1].T) : 0.0;
+  // The walls' heat fluxes: the inelastic loss of the gas at the wall, in the wall's frame, at the
+  // normal velocities' spread (T_z; T in the Navier–Stokes model).
+  q_[0] = contact.piston ? -scale_.piston_loss * piston_wall_.loss(cell_[0].n, cell_[0].T_z) : 0.0;
+  q_[K_] = contact.lid ? scale_.lid_loss * lid_wall_.loss(cell_[K_ - 1].n, cell_[K_ - 1].T_z) : 0.0;
   ydot[0] = y[u_index(0)];
   for (int i = 0; i <= K_; ++i) {
     const double below = i == 0 ? 0.0 : cell_[i - 1].stress;
@@ -138,6 +166,22 @@ bool CycleModel::rhs(double t, const double* y, double* ydot, WallContact contac
     const double dTdt = (-c.stress * du - (q_[j + 1] - q_[j])) / dM_[j] - c.zeta * c.T;
     ydot[theta_index(j)] = dTdt / c.T;
     ydot[tau_index(j)] = du * c.n / dM_[j];  // d ln tau / dt = (du/dM) / tau
+    if (anisotropic()) {
+      // The flux of z-energy: inside, q's share T_z / (2T) of the cell the heat leaves (so a component
+      // near zero is not drained below it: shared equally, T_x -> 0 at the piston, measured); at an
+      // edge, all of the wall's loss.
+      auto z_share = [&](int node) {
+        const CellState& donor = cell_[q_[node] > 0 ? node - 1 : node];
+        return 0.5 * donor.T_z / donor.T;
+      };
+      const double sz_lo = j == 0 ? 1.0 : z_share(j), sz_hi = j + 1 == K_ ? 1.0 : z_share(j + 1);
+      const double qz_lo = sz_lo * q_[j], qz_hi = sz_hi * q_[j + 1];
+      const double qx_lo = (1 - sz_lo) * q_[j], qx_hi = (1 - sz_hi) * q_[j + 1];
+      const double exchange = c.isotropisation * (c.T_z - c.T_x);
+      const double dTz = 2 * (-c.stress * du - (qz_hi - qz_lo)) / dM_[j] - c.zeta * c.T_z - exchange;
+      const double dTx = -2 * (qx_hi - qx_lo) / dM_[j] - c.zeta * c.T_x + exchange;
+      ydot[anisotropy_index(j)] = dTz / c.T_z - dTx / c.T_x;
+    }
   }
   return true;
 }
@@ -164,14 +208,14 @@ bool CycleModel::rates(double t, const double* y, WallContact contact, Rates& ou
     const double R = cell_[0].stress + m * Mn_[0] * (piston_acceleration(piston_, t) + g_);
     out[rate::piston_force] = R;
     out[rate::piston_work] = R * piston_velocity(piston_, t);
-    out[rate::piston_loss] = scale_.piston_loss * piston_wall_.loss(cell_[0].n, cell_[0].T);
+    out[rate::piston_loss] = scale_.piston_loss * piston_wall_.loss(cell_[0].n, cell_[0].T_z);
     out[rate::piston_contact] = 1.0;
   }
   if (contact.lid) {
     const CellState& c = cell_[K_ - 1];
     out[rate::lid_force] = c.stress - m * g_ * Mn_[K_];
-    out[rate::lid_loss] = scale_.lid_loss * lid_wall_.loss(c.n, c.T);
-    out[rate::lid_collisions] = lid_wall_.collision_rate(c.n, c.T);
+    out[rate::lid_loss] = scale_.lid_loss * lid_wall_.loss(c.n, c.T_z);
+    out[rate::lid_collisions] = lid_wall_.collision_rate(c.n, c.T_z);
     out[rate::lid_contact] = 1.0;
   }
   double z = y[0];
@@ -189,11 +233,22 @@ bool CycleModel::rates(double t, const double* y, WallContact contact, Rates& ou
   return true;
 }
 
+void CycleModel::heat_by_impact(double* y, int cell, double dT_over_m) const {
+  // The node's normal motion becomes the cell's heat: all of it into T_z in the anisotropic model.
+  const double theta = y[theta_index(cell)], T_m = std::exp(theta);
+  y[theta_index(cell)] = std::log(T_m + dT_over_m);
+  if (anisotropic()) {
+    const double a = y[anisotropy_index(cell)];
+    const double Tz_m = 2 * T_m / (1 + std::exp(-a)), Tx_m = 2 * T_m / (1 + std::exp(a));
+    y[anisotropy_index(cell)] = std::log((Tz_m + 2 * dT_over_m) / Tx_m);
+  }
+}
+
 double CycleModel::impact_piston(double t, double* y) const {
   // The edge node takes the piston's velocity (perfectly inelastic node impact); the kinetic energy
   // it loses in the piston's frame heats the edge cell, so total energy changes by J v_p.
   const double m = gas_.mass(), v = piston_velocity(piston_, t), du = y[u_index(0)] - v;
-  y[theta_index(0)] = std::log(std::exp(y[theta_index(0)]) + 0.5 * Mn_[0] * du * du / dM_[0]);
+  heat_by_impact(y, 0, 0.5 * Mn_[0] * du * du / dM_[0]);
   y[0] = piston_position(piston_, t);
   y[u_index(0)] = v;
   return -m * Mn_[0] * du;
@@ -201,8 +256,7 @@ double CycleModel::impact_piston(double t, double* y) const {
 
 double CycleModel::impact_lid(double* y) const {
   const double m = gas_.mass(), du = y[u_index(K_)];
-  const int t = theta_index(K_ - 1);
-  y[t] = std::log(std::exp(y[t]) + 0.5 * Mn_[K_] * du * du / dM_[K_ - 1]);
+  heat_by_impact(y, K_ - 1, 0.5 * Mn_[K_] * du * du / dM_[K_ - 1]);
   y[u_index(K_)] = 0.0;
   // The top edge sits on the lid exactly: the slack goes to z_0 (the heights are z_0 + sum dz).
   y[0] += z_lid_ - top_height(y);
@@ -234,11 +288,20 @@ std::string CycleModel::describe(const double* y) const {
     if (y[tau_index(j)] < y[tau_index(dense)]) dense = j;
     if (y[theta_index(j)] < y[theta_index(cold)]) cold = j;
   }
+  std::string anisotropy;
+  if (anisotropic()) {
+    int far = 0;
+    for (int j = 1; j < K_; ++j)
+      if (std::abs(y[anisotropy_index(j)]) > std::abs(y[anisotropy_index(far)])) far = j;
+    anisotropy = fmt::format("; most anisotropic cell {} at z = {:.4g} m, T_z/T_x = {:.3g}; densest cell's T_z/T_x = {:.3g}",
+                             far, 0.5 * (z[far] + z[far + 1]), std::exp(y[anisotropy_index(far)]),
+                             std::exp(y[anisotropy_index(dense)]));
+  }
   return fmt::format("densest cell {} of {} at z = {:.4g} m, area fraction {:.4f}; coldest cell {} at z = {:.4g} m, "
                      "T/m = {:.3g} m^2/s^2; edges at z = {:.4g} and {:.4g} m, u = {:.3g} and {:.3g} m/s",
                      dense, K_, 0.5 * (z[dense] + z[dense + 1]), gas_.area_fraction(number_density(y, dense)), cold,
                      0.5 * (z[cold] + z[cold + 1]), temperature(y, cold) / gas_.mass(), z[0], z[K_],
-                     y[u_index(0)], y[u_index(K_)]);
+                     y[u_index(0)], y[u_index(K_)]) + anisotropy;
 }
 
 double CycleModel::energy(const double* y) const {

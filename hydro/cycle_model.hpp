@@ -15,9 +15,21 @@
 // tolerance means the same thing in a dilute gas and in a cluster at close packing.
 // Walls push but never pull (Shattuck): each wall is in contact (the edge node moves with it, the
 // wall's reaction is an output) or free (zero normal stress on the edge; it flies under gravity).
+//
+// The anisotropic model ([hydro] model = "anisotropic", docs/hydro.md) adds per cell
+//   y[4+4j] = ln(T_z,j / T_x,j)   (the layout's stride becomes 4; y[2+4j] stays ln(T/m), T = (T_z + T_x)/2)
+// and carries the shear stress by the kinetic anisotropy instead of eta du/dz:
+//   P_zz = p(n, T) + n (T_z - T_x)/2 - gamma du/dz,
+//   dT_z/dt = 2 (-P_zz du - dq_z)/dM - zeta T_z - nu (T_z - T_x),  dT_x/dt = -2 dq_x/dM - zeta T_x + nu (T_z - T_x),
+// the compression work going to T_z, the heat flux shared inside as the energy of the cell it leaves
+// (q_z = q T_z / 2T, q_x = q T_x / 2T; equal at isotropy) and the
+// walls' losses taken from T_z alone, at D(n, T_z) (the closure test's wall candidate, docs/closure.md).
+// The relaxation 2 nu + zeta = p / eta makes the quasi-steady anisotropy n (T_z - T_x)/2 = -eta du/dz:
+// the Navier–Stokes stress of the cycle model is its limit.
 #include <array>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/piston.hpp"
@@ -62,17 +74,21 @@ using Rates = std::array<double, rate::count>;
 class CycleModel {
  public:
   // `scale`: each closure times a constant ([hydro] closure_scale, hydro/settings.hpp); all 1 by default.
+  // `anisotropic`: T_z and T_x apart (above); false: the Navier–Stokes cycle model.
   CycleModel(const GranularGas& gas, PistonMotion piston, LidWall piston_wall, LidWall lid_wall, MassGrid grid,
              double mass_per_width, double z_lid, double g, ArtificialViscosity viscosity = {},
-             Settings::ClosureScale scale = {});
+             Settings::ClosureScale scale = {}, bool anisotropic = false);
 
   int cells() const { return K_; }
-  int size() const { return 3 * K_ + 2; }
-  // Widest coupling of the interleaved layout (a cell's energy row reaches its neighbours' tau).
-  static constexpr int bandwidth = 5;
-  static constexpr int u_index(int node) { return 1 + 3 * node; }
-  static constexpr int theta_index(int cell) { return 2 + 3 * cell; }
-  static constexpr int tau_index(int cell) { return 3 + 3 * cell; }
+  int size() const { return stride_ * K_ + 2; }
+  bool anisotropic() const { return stride_ == 4; }
+  // Widest coupling of the interleaved layout (a cell's energy row reaches its neighbours' tau, and
+  // in the anisotropic model their anisotropy).
+  int bandwidth() const { return stride_ + 2; }
+  int u_index(int node) const { return 1 + stride_ * node; }
+  int theta_index(int cell) const { return 2 + stride_ * cell; }
+  int tau_index(int cell) const { return 3 + stride_ * cell; }
+  int anisotropy_index(int cell) const { return 4 + stride_ * cell; }  // anisotropic model only
 
   // dy/dt; false when a value is not finite or a cell has collapsed (the integrator retries).
   bool rhs(double t, const double* y, double* ydot, WallContact contact) const;
@@ -100,6 +116,8 @@ class CycleModel {
   // Field values of a state.
   double number_density(const double* y, int cell) const { return std::exp(-y[tau_index(cell)]); }
   double temperature(const double* y, int cell) const;
+  // T_z and T_x of a cell (both T in the Navier–Stokes model).
+  std::pair<double, double> temperatures_zx(const double* y, int cell) const;
   std::vector<double> heights(const double* y) const;  // z_0 .. z_K
   double top_height(const double* y) const;             // z_K
   // A state from node heights, node velocities and cell temperatures.
@@ -123,14 +141,17 @@ class CycleModel {
  private:
   struct CellState {
     double n, T, p, stress, zeta, conductance, mu_n;
+    double T_z, T_x, isotropisation;  // T_z = T_x = T and nu = 0 in the Navier–Stokes model
   };
   bool evaluate_cell(const double* y, int j, CellState& c) const;
+  // Adds dT/m (per disk, m^2/s^2) to a cell's temperature from an edge node's impact.
+  void heat_by_impact(double* y, int cell, double dT_over_m) const;
   bool evaluate_cells(const double* y) const;
 
   const GranularGas& gas_;
   PistonMotion piston_;
   LidWall piston_wall_, lid_wall_;
-  int K_;
+  int K_, stride_;
   double M_total_, z_lid_, g_;
   ArtificialViscosity av_;
   Settings::ClosureScale scale_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "hydro/knudsen.hpp"
 
@@ -13,6 +14,8 @@ CycleProfiles::CycleProfiles(const CycleModel& model, double z_lo, double z_hi, 
   for (auto& s : sets_) {
     s.n.assign(bins, 0.0);
     s.nT.assign(bins, 0.0);
+    s.nTz.assign(bins, 0.0);
+    s.nTx.assign(bins, 0.0);
     s.nu.assign(bins, 0.0);
     s.nKn.assign(bins, 0.0);
   }
@@ -21,12 +24,13 @@ CycleProfiles::CycleProfiles(const CycleModel& model, double z_lo, double z_hi, 
 void CycleProfiles::add(const double* y, double phase) {
   const int K = model_.cells();
   const auto z = model_.heights(y);
-  std::vector<double> zc(K), n(K), T(K);
+  std::vector<double> zc(K), n(K), T(K), Tz(K), Tx(K);
   double zcm = 0;
   for (int j = 0; j < K; ++j) {
     zc[j] = 0.5 * (z[j] + z[j + 1]);
     n[j] = model_.number_density(y, j);
     T[j] = model_.temperature(y, j);
+    std::tie(Tz[j], Tx[j]) = model_.temperatures_zx(y, j);
     zcm += model_.cell_mass()[j] * zc[j];
   }
   phases_.push_back(phase);
@@ -37,7 +41,7 @@ void CycleProfiles::add(const double* y, double phase) {
     if (!s) continue;
     ++s->samples;
     for (int j = 0; j < K; ++j) {
-      const double u = 0.5 * (y[CycleModel::u_index(j)] + y[CycleModel::u_index(j + 1)]);
+      const double u = 0.5 * (y[model_.u_index(j)] + y[model_.u_index(j + 1)]);
       // The bins the cell overlaps, each getting its share of the cell's disks. An edge past the
       // piston's lowest position or the lid (by the integrator's tolerance) is clamped to the range,
       // so every set holds all the disks.
@@ -53,6 +57,8 @@ void CycleProfiles::add(const double* y, double phase) {
         const double w = per_length * overlap / dz_;
         s->n[b] += w;
         s->nT[b] += w * T[j];
+        s->nTz[b] += w * Tz[j];
+        s->nTx[b] += w * Tx[j];
         s->nu[b] += w * u;
         s->nKn[b] += w * Kn[j];
       }
@@ -67,6 +73,8 @@ ProfileSet CycleProfiles::finish(const Sums& s, double lo, double hi) const {
   auto& n = p.field["n"];
   auto& T = p.field["T"];
   auto& u = p.field["u_z"];
+  auto& Tz = p.field["T_z"];
+  auto& Tx = p.field["T_x"];
   auto& Kn = p.field["Kn"];
   for (int b = 0; b < bins_; ++b) {
     p.z.push_back(z_lo_ + (b + 0.5) * dz_);
@@ -75,12 +83,11 @@ ProfileSet CycleProfiles::finish(const Sums& s, double lo, double hi) const {
     const double none = std::nan("");
     n.push_back(s.samples > 0 ? N / s.samples : 0.0);
     T.push_back(N > 0 ? s.nT[b] / N : none);
+    Tz.push_back(N > 0 ? s.nTz[b] / N : none);
+    Tx.push_back(N > 0 ? s.nTx[b] / N : none);
     u.push_back(N > 0 ? s.nu[b] / N : none);
     Kn.push_back(N > 0 ? s.nKn[b] / N : none);
   }
-  // The model's temperature is isotropic.
-  p.field["T_x"] = T;
-  p.field["T_z"] = T;
   for (const auto& [name, values] : p.field) p.field_stderr[name] = std::vector<double>(values.size(), 0.0);
   return p;
 }

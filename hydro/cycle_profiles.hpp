@@ -22,7 +22,7 @@ class CycleProfiles {
 
  private:
   struct Sums {
-    std::vector<double> n, nT, nu, nKn;
+    std::vector<double> n, nT, nTz, nTx, nu, nKn;
     int samples = 0;
   };
   ProfileSet finish(const Sums& s, double lo, double hi) const;

@@ -75,8 +75,8 @@ std::vector<double> initial_state(const CycleModel& model, const MassGrid& grid,
   if (prev.size() == std::size_t(model.size()) + 1 && prev.back() > 0 && V > 0) {
     const double ratio = V / prev.back(), log_T_shift = 2.0 * std::log(ratio);
     std::vector<double> y(prev.begin(), prev.end() - 1);
-    for (int i = 0; i <= K; ++i) y[CycleModel::u_index(i)] *= ratio;
-    for (int j = 0; j < K; ++j) y[CycleModel::theta_index(j)] += log_T_shift;
+    for (int i = 0; i <= K; ++i) y[model.u_index(i)] *= ratio;
+    for (int j = 0; j < K; ++j) y[model.theta_index(j)] += log_T_shift;
     return y;
   }
   if (start.s.size() < 2 || start.z.size() != start.s.size() || start.T.size() != start.s.size())
@@ -108,7 +108,7 @@ MeasuredPeriod measure_period(const Scene& scene, const CycleModel& model, Cycle
   out.profiles = std::make_unique<CycleProfiles>(model, -0.5 * scene.piston.stroke, scene.lid_height(), bins, phase_bins);
   auto momentum = [&](const std::vector<double>& y) {
     double p = 0;
-    for (int i = 0; i <= model.cells(); ++i) p += m * model.node_mass()[i] * y[CycleModel::u_index(i)];
+    for (int i = 0; i <= model.cells(); ++i) p += m * model.node_mass()[i] * y[model.u_index(i)];
     return p;
   };
   const double energy_start = model.energy(S.data()), momentum_start = momentum(S);
@@ -145,7 +145,7 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   // Both walls at rest in their own frames: the lid's loss and collision rate serve the piston too.
   const CycleModel model(gas, scene.piston_motion(), LidWall::for_scene(scene, gas), LidWall::for_scene(scene, gas),
                          grid, M_total, scene.lid_height(), scene.gravity_g(), ArtificialViscosity{},
-                         settings(scene).closure_scale);
+                         settings(scene).closure_scale, anisotropic(scene));
   const StoppingRule rule(scene, control, run_start);
   IntegratorOptions io;
   io.should_stop = [&rule]() { return rule.interruption(); };
@@ -272,7 +272,9 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   d["max_knudsen"] = max_kn;
   d["capped_density_evaluations"] = double(model.capped_evaluations());
   r.messages["validity"] = knudsen_validity(mean.z, Kn) + " (time-averaged, n-weighted)";
-  r.messages["model"] = "cycle-resolved (moving piston, walls that push but never pull)";
+  r.messages["model"] = model.anisotropic()
+                           ? "cycle-resolved, anisotropic (T_z and T_x apart; moving piston, walls that push but never pull)"
+                           : "cycle-resolved (moving piston, walls that push but never pull)";
   r.messages["solver_path"] = warm_failure + stats.path;
   r.messages["initial_state"] = warm ? "the periodic state of the previous scene (scaled to this piston speed)" : start.from;
   if (stats.period_doubling)

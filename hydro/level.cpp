@@ -10,8 +10,9 @@ namespace vgas::hydro {
 namespace {
 
 std::vector<Knob> knobs(const Scene& s) {
-  // The model is a knob too: the steady (time-averaged) against the cycle-resolved model.
-  const Knob models{"hydro.model", {"steady", "cycle"}, resolves_cycle(s) ? "cycle" : "steady", KnobKind::model,
+  // The model is a knob too: the steady (time-averaged), the cycle-resolved and the anisotropic model.
+  const char* current = !resolves_cycle(s) ? "steady" : anisotropic(s) ? "anisotropic" : "cycle";
+  const Knob models{"hydro.model", {"steady", "cycle", "anisotropic"}, current, KnobKind::model,
                     std::nullopt, {}};
   // Grid order (tests/physics/hydro_grid_order.cpp): steady 2 (trapezoid collocation), cycle-resolved
   // 1 (the shock the piston drives each cycle, spread by artificial viscosity).

@@ -21,7 +21,7 @@ PeriodicSolver::PeriodicSolver(const CycleModel& model, CycleIntegrator& integra
   const double V = std::max(piston_max_speed(model.piston()), 1e-6);
   scale_.assign(model.size(), 1.0);
   scale_[0] = H;
-  for (int i = 0; i <= model.cells(); ++i) scale_[CycleModel::u_index(i)] = V;
+  for (int i = 0; i <= model.cells(); ++i) scale_[model.u_index(i)] = V;
 }
 
 double PeriodicSolver::scaled_distance(const std::vector<double>& a, const std::vector<double>& b) const {

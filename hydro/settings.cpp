@@ -16,10 +16,11 @@ Settings read(TableReader& t) {
   h.sonine = t.boolean("sonine", h.sonine);
   h.bottom = t.word("bottom", "mean", {"mean", "lowest"}) == "lowest" ? Settings::Bottom::lowest
                                                                          : Settings::Bottom::mean;
-  const std::string model = t.word("model", "auto", {"auto", "steady", "cycle"});
-  h.model = model == "steady" ? Settings::Model::steady
-            : model == "cycle" ? Settings::Model::cycle
-                               : Settings::Model::automatic;
+  const std::string model = t.word("model", "auto", {"auto", "steady", "cycle", "anisotropic"});
+  h.model = model == "steady"        ? Settings::Model::steady
+            : model == "cycle"       ? Settings::Model::cycle
+            : model == "anisotropic" ? Settings::Model::anisotropic
+                                     : Settings::Model::automatic;
   h.time_tolerance = t.number("time_tolerance", h.time_tolerance, 0, 1e-2, true, false, "0 < time_tolerance <= 1e-2");
   h.periodic_tolerance =
       t.number("periodic_tolerance", h.periodic_tolerance, 0, 1e-1, true, false, "0 < periodic_tolerance <= 0.1");
@@ -43,15 +44,19 @@ Settings& settings(Scene& scene) { return scene.level_sections.value<Settings>(s
 
 bool resolves_cycle(const Scene& scene) {
   const Settings& h = settings(scene);
-  if (h.model != Settings::Model::automatic) return h.model == Settings::Model::cycle;
+  if (h.model != Settings::Model::automatic) return h.model != Settings::Model::steady;
   return scene.piston.stroke > 0.2 * (scene.lid_gap() - scene.bed_height());
 }
+
+bool anisotropic(const Scene& scene) { return settings(scene).model == Settings::Model::anisotropic; }
 
 SceneSection settings_section() {
   return {section, [](TableReader& t, const Scene&) { return std::any(read(t)); },
           [](const Scene& s) {
             return std::vector<SceneLine>{
-                {"continuum model", resolves_cycle(s) ? "cycle-resolved (moving piston)" : "steady (time-averaged)"}};
+                {"continuum model", !resolves_cycle(s) ? "steady (time-averaged)"
+                                   : anisotropic(s) ? "cycle-resolved, anisotropic (T_z and T_x apart)"
+                                                    : "cycle-resolved (moving piston)"}};
           }};
 }
 

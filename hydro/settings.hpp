@@ -8,8 +8,9 @@ namespace vgas::hydro {
 
 struct Settings {
   // steady: time-averaged (§5); cycle: the moving piston resolved, the periodic state (§5b);
+  // anisotropic: the cycle model with T_z and T_x apart (hydro/cycle_model.hpp, docs/hydro.md);
   // automatic: cycle unless the drive can be averaged (resolves_cycle below).
-  enum class Model { steady, cycle, automatic } model = Model::automatic;
+  enum class Model { steady, cycle, anisotropic, automatic } model = Model::automatic;
   int cells = 200;
   double grading = 1.0;       // ratio of the largest to the smallest mass cell
   double tolerance = 1e-10;   // scaled residual tolerance of Newton
@@ -33,6 +34,8 @@ Settings& settings(Scene& scene);
 // Whether the continuum level resolves the cycle ([hydro] model, "auto": when the stroke is not
 // small against the free space above the bed, A > 0.2 (h - h0) [choice], docs/hydro.md).
 bool resolves_cycle(const Scene& scene);
+// Whether the cycle-resolved model carries T_z and T_x apart ([hydro] model = "anisotropic").
+bool anisotropic(const Scene& scene);
 
 // The section's name, reader and `vgas check` line, for the level's descriptor.
 SceneSection settings_section();

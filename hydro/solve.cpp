@@ -38,7 +38,7 @@ void reject_unsupported(const Scene& scene) {
   if (scaled && !resolves_cycle(scene))
     throw InputError(file, "hydro.closure_scale",
                      "scales the cycle-resolved model's closures; this scene runs the steady model; allowed: "
-                     "hydro.model = \"cycle\", or no closure_scale");
+                     "hydro.model = \"cycle\" or \"anisotropic\", or no closure_scale");
 }
 
 double bottom_height(const Scene& scene) {

@@ -12,6 +12,7 @@ import json
 import os
 import subprocess
 import sys
+import tempfile
 
 SCALES = [  # (closure_scale key, where its measured factor is in closure.json)
     ("pressure", ("terms", "normal_stress", "integrated")),
@@ -32,22 +33,29 @@ def factor(level, where):
     return v if v is not None and 0.01 < v < 100 else None
 
 
-def hydro_P(vgas, args, scales):
-    cmd = [vgas, "run", "--level", "hydro", "--quiet", "--json", "/dev/stdout"] + args
-    for key, value in scales:
-        cmd += ["--set", f"hydro.closure_scale.{key}={value:.6g}"]
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    if r.returncode not in (0, 1):
-        return None
-    try:
-        return json.loads(r.stdout)["observables"]["P"]["value"]
-    except (ValueError, KeyError):
-        return None
+def hydro_P(vgas, args, scales, model="cycle"):
+    """P of the continuum level, or None when it failed or fell back to another model."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "hydro.json")
+        cmd = [vgas, "run", "--level", "hydro", "--quiet", "--json", out, "--set", f"hydro.model={model}"] + args
+        for key, value in scales:
+            cmd += ["--set", f"hydro.closure_scale.{key}={value:.6g}"]
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        if r.returncode not in (0, 1) or not os.path.exists(out):
+            return None
+        try:
+            j = json.load(open(out))
+        except ValueError:
+            return None
+    if "cycle-resolved" not in j.get("messages", {}).get("model", "cycle-resolved"):
+        return None  # the steady model in place of the failed cycle-resolved one
+    return j["observables"]["P"]["value"]
 
 
 def main():
     vgas, out, cases = sys.argv[1], sys.argv[2], sys.argv[3:]
-    head = "| case | P particles | hydro | " + " | ".join(f"× {k}" for k, _ in SCALES) + " | all |"
+    head = ("| case | P particles | hydro | " + " | ".join(f"× {k}" for k, _ in SCALES) +
+            " | all | anisotropic model |")
     print(head)
     print("|" + "---|" * (head.count("|") - 1))
     for c in cases:
@@ -71,6 +79,8 @@ def main():
             cells.append(f"{k:.2f}: {100 * (p / P - 1):+.0f}%" if p else f"{k:.2f}: failed")
         p = hydro_P(vgas, args, chosen)
         cells.append(f"{100 * (p / P - 1):+.0f}%" if p else "failed")
+        a = hydro_P(vgas, args, [], model="anisotropic")
+        cells.append(f"{a:.3g} ({100 * (a / P - 1):+.0f}%)" if a else "failed")
         print(f"| {c} | " + " | ".join(cells) + " |")
 
 

@@ -1,7 +1,9 @@
 // Exact checks of the cycle-resolved continuum model (docs/physics.md §5b), on the model and its
 // integrator directly: an elastic gas with the piston at rest relaxes to the Enskog barometric
 // profile (energy conserved); a homogeneous bed cools by Haff's law (constant r) and as t^(-5/3)
-// (the viscoelastic branch of r(v)).
+// (the viscoelastic branch of r(v)); a shock moves at the Rankine–Hugoniot speed. Each for the
+// Navier–Stokes cycle model and for the anisotropic model (T_z, T_x apart), whose exact limits these
+// are too; and the anisotropic model's own relaxation rate.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -18,10 +20,11 @@ constexpr double m = 3e-5, d = 0.002;
 struct Bed {
   GranularGas gas;
   CycleModel model;
-  Bed(const RestitutionLaw& law, int cells, double mass_per_width, double z_lid, double g)
+  Bed(const RestitutionLaw& law, int cells, double mass_per_width, double z_lid, double g, bool anisotropic)
       : gas(m, d, law, false),
         model(gas, ParabolicPiston{0.0, 20.0}, LidWall(ConstantRestitution{1.0}, m), LidWall(ConstantRestitution{1.0}, m),
-              MassGrid::graded(cells, 1.0), mass_per_width, z_lid, g) {}
+              MassGrid::graded(cells, 1.0), mass_per_width, z_lid, g, ArtificialViscosity{}, Settings::ClosureScale{},
+              anisotropic) {}
   // Cells of equal height over [0, height] at temperature T(s) (s the normalised mass), at rest.
   std::vector<double> uniform(double height, const std::function<double(double)>& T) const {
     const int K = model.cells();
@@ -48,7 +51,8 @@ TEST_CASE("Cycle model: an elastic gas with the piston at rest relaxes to the En
   // uniform column 3x too high and a temperature bump: it falls, sloshes, and viscosity and
   // conduction bring it to rest at one temperature, with total energy conserved.
   const double g = 9.8, M_total = 5.0 / d, T_guess = m * g * 0.01;
-  Bed bed(ConstantRestitution{1.0}, 200, M_total, 1.0, g);
+  const bool anisotropic = GENERATE(false, true);
+  Bed bed(ConstantRestitution{1.0}, 200, M_total, 1.0, g, anisotropic);
   std::vector<double> y = bed.uniform(0.15, [&](double s) { return T_guess * (1.0 + 0.5 * std::sin(M_PI * s)); });
   const double E0 = bed.model.energy(y.data());
   CycleIntegrator integrator(bed.model, tight(1.0));
@@ -63,7 +67,7 @@ TEST_CASE("Cycle model: an elastic gas with the piston at rest relaxes to the En
   double T_mean = 0, u_max = 0, T_spread = 0;
   for (int j = 0; j < K; ++j) T_mean += bed.model.temperature(y.data(), j) / K;
   for (int j = 0; j < K; ++j) T_spread = std::max(T_spread, std::abs(bed.model.temperature(y.data(), j) / T_mean - 1));
-  for (int i = 0; i <= K; ++i) u_max = std::max(u_max, std::abs(y[CycleModel::u_index(i)]));
+  for (int i = 0; i <= K; ++i) u_max = std::max(u_max, std::abs(y[bed.model.u_index(i)]));
   INFO("T_mean/(m g) = " << T_mean / (m * g) << " m, spread " << T_spread << ", u_max " << u_max);
   CHECK(T_spread < 1e-4);
   CHECK(u_max < 1e-4 * std::sqrt(T_mean / m));
@@ -90,7 +94,8 @@ TEST_CASE("Cycle model: a homogeneous bed cools by Haff's law", "[hydro][physics
   // No gravity, both walls at rest and in contact, elastic walls: the bed stays uniform and
   // dT/dt = -zeta T with zeta = zeta0 sqrt(T/T0): T = T0 / (1 + zeta0 t / 2)^2.
   const double r = 0.8, H = 0.05, M_total = 4.0 / d, T0 = m * 0.25;
-  Bed bed(ConstantRestitution{r}, 40, M_total, H, 0.0);
+  const bool anisotropic = GENERATE(false, true);
+  Bed bed(ConstantRestitution{r}, 40, M_total, H, 0.0, anisotropic);
   std::vector<double> y = bed.uniform(H, [&](double) { return T0; });
   const double n0 = M_total / H, zeta0 = bed.gas.transport(n0, T0).zeta;
   CycleIntegrator integrator(bed.model, tight(std::sqrt(T0 / m)));
@@ -112,7 +117,8 @@ TEST_CASE("Cycle model: a homogeneous bed cools by Haff's law", "[hydro][physics
 TEST_CASE("Cycle model: a homogeneous bed with r(v) cools as t^(-5/3) at late times", "[hydro][physics]") {
   // Viscoelastic branch: eps_eff ~ T^(1/10), so zeta ~ T^(3/5) and T ~ t^(-5/3) once T/m << v0^2.
   const double H = 0.05, M_total = 4.0 / d, T0 = m * 1e-4;
-  Bed bed(VelocityDependentRestitution{0.95, 0.3}, 20, M_total, H, 0.0);
+  const bool anisotropic = GENERATE(false, true);
+  Bed bed(VelocityDependentRestitution{0.95, 0.3}, 20, M_total, H, 0.0, anisotropic);
   std::vector<double> y = bed.uniform(H, [&](double) { return T0; });
   const double zeta0 = bed.gas.transport(M_total / H, T0).zeta;
   CycleIntegrator integrator(bed.model, tight(std::sqrt(T0 / m)));
@@ -180,7 +186,9 @@ TEST_CASE("Cycle model: a shock in an elastic Enskog gas moves at the Rankine-Hu
   // the free top (its head at ~1.4 m/s downwards) reaches it.
   const double nu1 = 0.2, n1 = nu1 * 4 / (M_PI * d * d), T1 = m * 0.04, U = 1.0, height = 0.6;
   const int K = 1200;
-  Bed bed(ConstantRestitution{1.0}, K, n1 * height, 10.0, 0.0);
+  const bool anisotropic = GENERATE(false, true);
+  INFO((anisotropic ? "anisotropic" : "Navier-Stokes") << " model");
+  Bed bed(ConstantRestitution{1.0}, K, n1 * height, 10.0, 0.0, anisotropic);
   std::vector<double> z(K + 1), u(K + 1, -U), T(K, T1);
   for (int i = 0; i <= K; ++i) z[i] = height * i / K;
   u[0] = 0.0;  // the bottom edge is on the piston
@@ -209,4 +217,38 @@ TEST_CASE("Cycle model: a shock in an elastic Enskog gas moves at the Rankine-Hu
   CHECK(n2 == Approx(rh.n2).epsilon(0.01));
   CHECK(T2 == Approx(rh.T2).epsilon(0.01));
   CHECK(contact.piston);
+}
+
+TEST_CASE("Anisotropic cycle model: a uniform gas at rest relaxes T_z - T_x at p / eta and cools at zeta",
+          "[hydro][physics]") {
+  // No gradients, no flow, walls apart: dT_z/dt = -zeta T_z - nu (T_z - T_x) and
+  // dT_x/dt = -zeta T_x + nu (T_z - T_x), so d(T_z - T_x)/dt = -(2 nu + zeta)(T_z - T_x) = -(p / eta)(T_z - T_x)
+  // and d((T_z + T_x)/2)/dt = -zeta T: the rates the model's Navier–Stokes limit is built on,
+  // checked from the right-hand side at area fractions 0.05 and 0.4, r = 0.7 and 1.
+  for (double r : {1.0, 0.7})
+    for (double nu : {0.05, 0.4}) {
+      const double n = nu * 4 / (M_PI * d * d), H = 0.02, M_total = n * H, T = m * 0.1;
+      Bed bed(ConstantRestitution{r}, 10, M_total, 1.0, 0.0, true);
+      std::vector<double> y = bed.uniform(H, [&](double) { return T; });
+      const double a = std::log(3.0);  // T_z = 3 T_x
+      for (int j = 0; j < bed.model.cells(); ++j) y[bed.model.anisotropy_index(j)] = a;
+      std::vector<double> ydot(y.size());
+      REQUIRE(bed.model.rhs(0.0, y.data(), ydot.data(), WallContact{false, false}));
+      const int j = 5;  // an interior cell: no edge flux
+      const auto [Tz, Tx] = bed.model.temperatures_zx(y.data(), j);
+      CHECK(Tz == Approx(1.5 * T).epsilon(1e-12));
+      CHECK(Tx == Approx(0.5 * T).epsilon(1e-12));
+      // T_z = 2 T s, T_x = 2 T (1 - s) with s = 1 / (1 + e^-a): the chain rule.
+      const double dT = ydot[bed.model.theta_index(j)] * T, da = ydot[bed.model.anisotropy_index(j)];
+      const double sg = 1 / (1 + std::exp(-a));
+      const double dTz = 2 * dT * sg + 2 * T * sg * (1 - sg) * da, dTx = 2 * dT * (1 - sg) - 2 * T * sg * (1 - sg) * da;
+      const LocalTransport tr = bed.gas.transport(n, T);
+      const double p_over_eta = bed.gas.pressure(n, T) / bed.gas.viscosities(tr, T).eta;
+      INFO("r = " << r << ", area fraction " << nu << ": p/eta = " << p_over_eta << " 1/s, zeta = " << tr.zeta << " 1/s");
+      CHECK((dTz - dTx) / (Tz - Tx) == Approx(-p_over_eta).epsilon(1e-9));
+      CHECK(dT / T == Approx(-tr.zeta).margin(1e-9 * p_over_eta));
+      // The edges' stress: the gas at rest pushes its free edges out at P_zz = p + n (T_z - T_x)/2.
+      const double stress = bed.gas.pressure(n, T) + 0.5 * n * (Tz - Tx);
+      CHECK(ydot[bed.model.u_index(0)] == Approx(-stress / (m * bed.model.node_mass()[0])).epsilon(1e-9));
+    }
 }

@@ -134,7 +134,7 @@ TEST_CASE("docs: the loader lists every key it accepts, with defaults and ranges
   CHECK(by_key["measure.profiles"].kind == "table");
   CHECK(by_key["measure.profiles.bins"].fallback == "60");
   CHECK(by_key["dsmc.sim_per_real"].fallback == "4");
-  CHECK(by_key["hydro.model"].allowed == "\"auto\", \"steady\", \"cycle\"");
+  CHECK(by_key["hydro.model"].allowed == "\"auto\", \"steady\", \"cycle\", \"anisotropic\"");
   CHECK(by_key.count("particles.neighbours"));
   for (const auto& k : keys) {
     INFO(k.key);
