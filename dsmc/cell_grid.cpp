@@ -26,6 +26,22 @@ double max_circle_share(double z0, double z1, double lo, double hi, double d) {
   return best;
 }
 
+// The weighted density's kernel projected on z: a uniform disk of radius R seen from a height offset
+// u R has the cumulative share C(u) = 1/2 + (u sqrt(1 - u^2) + asin(u)) / pi; G is its integral
+// from -1, so that averages of C over a row are differences of G.
+double integrated_disk_share(double u) {
+  if (u <= -1.0) return 0.0;
+  if (u >= 1.0) return u;
+  const double s = std::sqrt(1.0 - u * u);
+  return (u * std::asin(u) + s - s * s * s / 3.0) / std::numbers::pi + 0.5 * u;
+}
+
+// The share of a disk of radius R centred at a height uniform in [a, b] that lies in [lo, hi).
+double mean_disk_share(double a, double b, double lo, double hi, double R) {
+  const auto G = [R](double z) { return integrated_disk_share(z / R); };
+  return R * (G(hi - a) - G(hi - b) - G(lo - a) + G(lo - b)) / (b - a);
+}
+
 }  // namespace
 
 CellGrid::CellGrid(std::vector<double> z_edges, int columns, double width, double reach, bool periodic_z)
@@ -51,24 +67,6 @@ CellGrid::CellGrid(std::vector<double> z_edges, int columns, double width, doubl
     fine_to_row_[f] = k;
   }
 
-  // Rows within `reach` of row k: every row whose span comes closer than `reach` to row k's span.
-  row_reach_.assign(n, {});
-  for (int k = 0; k < n; ++k) {
-    const double lo = edges_[k] - reach, hi = edges_[k + 1] + reach;
-    if (!periodic_z_) {  // a contiguous range: rows j with edges_[j+1] > lo and edges_[j] < hi
-      const int first = static_cast<int>(std::upper_bound(edges_.begin() + 1, edges_.end(), lo) - edges_.begin()) - 1;
-      const int last = static_cast<int>(std::lower_bound(edges_.begin(), edges_.end() - 1, hi) - edges_.begin()) - 1;
-      for (int j = std::max(first, 0); j <= std::min(last, n - 1); ++j) row_reach_[k].push_back(j);
-      continue;
-    }
-    for (int j = 0; j < n; ++j) {
-      bool near = edges_[j + 1] > lo && edges_[j] < hi;
-      if (periodic_z_ && !near)  // images one period up and down
-        near = (edges_[j + 1] + height > lo && edges_[j] + height < hi) ||
-               (edges_[j + 1] - height > lo && edges_[j] - height < hi);
-      if (near) row_reach_[k].push_back(j);
-    }
-  }
   // Partner bands: every row (or image) whose span comes closer than `reach` to row k's span, so a
   // point of row k at distance `reach` from the partner can lie in it.
   if (periodic_z_ && height <= reach)  // the images one period up and down would not suffice
@@ -89,6 +87,22 @@ CellGrid::CellGrid(std::vector<double> z_edges, int columns, double width, doubl
     for (int b = 0; b < static_cast<int>(bands_[k].size()); ++b)
       if (bands_[k][b].row == k && bands_[k][b].lo == edges_[k]) own_band_[k] = b;
   }
+  // The weighted density's rows: those within half a reach, a subset of the bands (images of a
+  // periodic grid summed onto their row).
+  density_weights_.assign(n, {});
+  for (int k = 0; k < n; ++k)
+    for (const PartnerBand& band : bands_[k]) {
+      const double R = 0.5 * reach;
+      if (band.lo >= edges_[k + 1] + R || band.hi <= edges_[k] - R) continue;  // out of the disk's reach
+      const double w = mean_disk_share(edges_[k], edges_[k + 1], band.lo, band.hi, R);
+      if (!(w > 0)) continue;
+      auto& list = density_weights_[k];
+      auto same = std::find_if(list.begin(), list.end(), [&](const DensityWeight& e) { return e.row == band.row; });
+      if (same == list.end())
+        list.push_back({band.row, w});
+      else
+        same->weight += w;
+    }
   column_reach_.assign(columns_, {});
   const int span = static_cast<int>(std::ceil(reach / column_width_));
   for (int c = 0; c < columns_; ++c) {

@@ -4,8 +4,8 @@
 // the full width). x is always periodic; z is periodic only for the homogeneous test box.
 //
 // Each cell knows its "reach": the cells that can hold the partner of a disk in it, i.e. every cell
-// within one diameter (the Enskog partner sits at distance d, PHYSICS.md §6). The majorants of the
-// collision rate are maxima over the reach.
+// within one diameter (the Enskog partner sits at distance d, PHYSICS.md §6): the columns in reach
+// and the partner bands (below). The majorants of the collision rate are maxima over the reach.
 //
 // Each row also knows its partner bands: the rows in reach as height intervals in unwrapped
 // coordinates (a periodic grid lists the images one period up or down separately), each with the
@@ -15,6 +15,12 @@
 #include <vector>
 
 namespace vgas::dsmc {
+
+// One row's share of the weighted density of another (see CellGrid::weighted_density_rows).
+struct DensityWeight {
+  int row;
+  double weight;
+};
 
 struct PartnerBand {
   int row;          // the row holding the partner
@@ -75,12 +81,16 @@ class CellGrid {
     return row_of_clamped(z) * columns_ + column_of(x);
   }
 
-  // Rows and columns within one reach of row k / column c (including themselves).
-  const std::vector<int>& rows_in_reach(int k) const { return row_reach_[k]; }
+  // Columns within one reach of column c (including itself).
   const std::vector<int>& columns_in_reach(int c) const { return column_reach_[c]; }
   // The partner bands of row k, ascending in height; own_band(k) is the index of row k itself.
   const std::vector<PartnerBand>& partner_bands(int k) const { return bands_[k]; }
   int own_band(int k) const { return own_band_[k]; }
+  // The rows whose densities make up row k's weighted density, the density chi is evaluated at
+  // (Fischer & Methfessel, Phys. Rev. A 22, 2836, 1980): the mean density over a disk of diameter
+  // `reach` centred at a point of row k, averaged over row k's height. Rows beyond a wall have
+  // density 0, so next to a wall the weights sum to less than 1.
+  const std::vector<DensityWeight>& weighted_density_rows(int k) const { return density_weights_[k]; }
   double reach() const { return reach_; }
 
  private:
@@ -93,10 +103,11 @@ class CellGrid {
   int fine_bins_ = 1;
   double inv_fine_ = 0;
   std::vector<int> fine_to_row_;
-  std::vector<std::vector<int>> row_reach_, column_reach_;
+  std::vector<std::vector<int>> column_reach_;
   double reach_;
   std::vector<std::vector<PartnerBand>> bands_;
   std::vector<int> own_band_;
+  std::vector<std::vector<DensityWeight>> density_weights_;
 };
 
 }  // namespace vgas::dsmc

@@ -42,9 +42,6 @@ struct CollisionTally {
   long long violations = 0;  // candidates whose acceptance probability exceeded 1
   long long band_cells = 0;  // cell steps drawn by bands (the rest uniformly)
   double dissipated = 0;     // J, in simulated-disk units
-  // The largest local Enskog collision frequency 2 n d chi sqrt(pi T/m) over the cells holding at
-  // least `rate_min_count` disks (T from the cell's own velocity scatter): sets the time step.
-  double peak_rate = 0;
   void clear() { *this = CollisionTally{}; }
 };
 
@@ -57,19 +54,18 @@ class EnskogCollider {
     rough_.radius = 0.5 * diameter;
   }
 
-  // `density` holds the real number density of every cell (1/m^2), `area` its open area (m^2),
-  // `weight` the real disks per simulated disk.
+  // `density` holds the real number density of every cell (1/m^2).
   void collide(ParticleArrays& p, const CellGrid& grid, const CellOccupancy& occ, const std::vector<double>& density,
-               const std::vector<double>& area, double weight, double dt, RandomStream& rng, CollisionTally& tally);
+               double dt, RandomStream& rng, CollisionTally& tally);
 
-  // Per-cell values of the last step (for diagnostics and tests).
+  // Per-cell values of the last step (for diagnostics and tests): chi, and the collisions each
+  // cell's disks took part in (a collision counts once in each partner's cell).
   const std::vector<double>& chi() const { return chi_; }
-  // Cells with fewer disks do not enter CollisionTally::peak_rate (too noisy).
-  void set_rate_min_count(int n) { rate_min_count_ = n; }
+  const std::vector<int>& cell_collisions() const { return cell_collisions_; }
 
  private:
-  double cell_moments(const ParticleArrays& p, const CellGrid& grid, const CellOccupancy& occ,
-                      const std::vector<double>& area, double weight);
+  void cell_moments(const ParticleArrays& p, const CellGrid& grid, const CellOccupancy& occ,
+                    const std::vector<double>& density);
   // The bounds of the uniform draw for one cell (see the top of the file).
   struct UniformBounds {
     double majorant = 0;  // chi_max n_max w_max
@@ -90,58 +86,43 @@ class EnskogCollider {
   double d_, m_;
   Law law_;
   RoughParams rough_;  // r_t, q and the radius (core/collision_maps.hpp)
-  int rate_min_count_ = 10;
   std::vector<double> ux_, uz_, dev_, chi_;
-  std::vector<double> reach_count_, reach_area_;  // sums over the columns in reach, per cell
+  std::vector<int> cell_collisions_;
+  long long sweeps_ = 0;
   static constexpr int chunk = 16;  // candidates prepared at once
   std::array<int, chunk> st_i_{}, st_j_{}, st_cp_{}, st_band_{};
   std::array<double, chunk> st_u_{}, st_share_{}, st_sx_{}, st_sz_{};
   std::vector<double> band_chi_, band_nw_, band_cum_;  // per partner band of the current cell
 };
 
-// chi is evaluated at the density averaged over the cell's reach (the cells within one diameter,
-// weighted by open area): thin rows hold few disks, and chi of a fluctuating count would be biased
-// upwards (chi is convex) and would inflate the majorant [choice, docs/dsmc.md].
+// chi is evaluated at the weighted density of the row holding the midpoint (Fischer & Methfessel,
+// Phys. Rev. A 22, 2836, 1980; dsmc/cell_grid.hpp): the mean density over a disk of diameter d,
+// within the cell's column. Averaged over a wider reach (the choice until 2026-12-23), chi could
+// not answer density waves one diameter long, and the gas at rest layered at area fractions above
+// ~0.5 (P 16-23% below its own Enskog pressure at 0.6; docs/validation/2026-12-23-dsmc-dense.md).
 template <class Law, bool Spin>
-double EnskogCollider<Law, Spin>::cell_moments(const ParticleArrays& p, const CellGrid& grid, const CellOccupancy& occ,
-                                               const std::vector<double>& area, double weight) {
+void EnskogCollider<Law, Spin>::cell_moments(const ParticleArrays& p, const CellGrid& grid, const CellOccupancy& occ,
+                                             const std::vector<double>& density) {
   const int cells = static_cast<int>(occ.count.size());
   const int cols = grid.columns();
-  double peak2 = 0;
   ux_.resize(cells), uz_.resize(cells), dev_.resize(cells), chi_.resize(cells);
-  // Sums over the reach are separable: first over the columns in reach, per row.
-  reach_count_.resize(cells), reach_area_.resize(cells);
-  for (int c = 0; c < cells; ++c) {
-    const int base = c - c % cols;
-    double count = 0, open = 0;
-    for (int q : grid.columns_in_reach(c % cols)) count += occ.count[base + q], open += area[base + q];
-    reach_count_[c] = count, reach_area_[c] = open;
-  }
+  cell_collisions_.assign(cells, 0);
   for (int c = 0; c < cells; ++c) {
     const int a = occ.start[c], n = occ.count[c];
     double sx = 0, sz = 0;
     for (int i = a; i < a + n; ++i) sx += p.vx[i], sz += p.vz[i];
     const double ux = n > 0 ? sx / n : 0.0, uz = n > 0 ? sz / n : 0.0;
-    double dev2 = 0, sum2 = 0;
+    double dev2 = 0;
     for (int i = a; i < a + n; ++i) {
       const double dx = p.vx[i] - ux, dz = p.vz[i] - uz;
-      const double c2 = dx * dx + dz * dz;
-      dev2 = std::max(dev2, c2);
-      sum2 += c2;
+      dev2 = std::max(dev2, dx * dx + dz * dz);
     }
     ux_[c] = ux, uz_[c] = uz, dev_[c] = std::sqrt(dev2);
     const int row = c / cols, col = c % cols;
-    double count = 0, open = 0;
-    for (int k : grid.rows_in_reach(row)) count += reach_count_[k * cols + col], open += reach_area_[k * cols + col];
-    const double smooth = open > 0 ? weight * count / open : 0.0;
-    chi_[c] = capped_pair_correlation(area_fraction_of(smooth, d_));
-    if (n >= rate_min_count_) {  // the square of the rate: one square root at the end, not per cell
-      const double T_over_m = 0.5 * sum2 / (n - 1);  // per degree of freedom
-      const double r = 2.0 * smooth * d_ * chi_[c];
-      peak2 = std::max(peak2, r * r * std::numbers::pi * T_over_m);
-    }
+    double weighted = 0;
+    for (const DensityWeight& e : grid.weighted_density_rows(row)) weighted += e.weight * density[e.row * cols + col];
+    chi_[c] = capped_pair_correlation(area_fraction_of(weighted, d_));
   }
-  return std::sqrt(peak2);
 }
 
 // A candidate of the band draw costs about this many candidates of the uniform draw (measured
@@ -150,12 +131,19 @@ inline constexpr double band_candidate_cost = 2.0;
 
 template <class Law, bool Spin>
 void EnskogCollider<Law, Spin>::collide(ParticleArrays& p, const CellGrid& grid, const CellOccupancy& occ,
-                                        const std::vector<double>& density, const std::vector<double>& area,
-                                        double weight, double dt, RandomStream& rng, CollisionTally& tally) {
-  tally.peak_rate = std::max(tally.peak_rate, cell_moments(p, grid, occ, area, weight));
+                                        const std::vector<double>& density, double dt, RandomStream& rng,
+                                        CollisionTally& tally) {
+  cell_moments(p, grid, occ, density);
   const int cols = grid.columns();
   const double rate_factor = std::numbers::pi * d_ * dt;  // 1/2 * 2 pi d dt
-  for (int c = 0; c < grid.cells(); ++c) {
+  // The cells are swept upward and downward on alternate steps. A collision changes velocities inside
+  // the step, and a disk struck by a partner in a cell swept earlier carries that energy into its own
+  // cell's turn: one sweep direction alone pumps heat along it (an elastic gas at rest at area
+  // fraction 0.6 ran 12% hotter at the lid than at the piston with 0.2 collisions per disk per
+  // step; docs/validation/2026-12-23-dsmc-dense.md). Alternating cancels it at first order in dt.
+  const bool downward = (sweeps_++ & 1) != 0;
+  for (int k = 0; k < grid.cells(); ++k) {
+    const int c = downward ? grid.cells() - 1 - k : k;
     const int nc = occ.count[c];
     if (nc == 0) continue;
     const int row = c / cols, col = c % cols;
@@ -336,6 +324,7 @@ template <class Law, bool Spin>
 void EnskogCollider<Law, Spin>::collide_pair(ParticleArrays& p, int i, int j, int c, int cp, double sx, double sz,
                                              double G, CollisionTally& tally) {
   ++tally.collisions;
+  ++cell_collisions_[c], ++cell_collisions_[cp];
   if constexpr (Spin) {
     tally.dissipated +=
         collide_rough(law_, rough_, m_, sx, sz, G, p.vx[i], p.vz[i], p.spin[i], p.vx[j], p.vz[j], p.spin[j]);

@@ -120,9 +120,8 @@ void PeriodicBox::run(Collider& collider, double dt, int steps) {
     else
       sorter_.sort<spin, false>(p_, grid_, occ_);
     cell_density_.resize(grid_.cells());
-    cell_area_.assign(grid_.cells(), cell_area);
     for (int c = 0; c < grid_.cells(); ++c) cell_density_[c] = weight * occ_.count[c] / cell_area;
-    collider.collide(p_, grid_, occ_, cell_density_, cell_area_, weight, dt, rng_, tally_);
+    collider.collide(p_, grid_, occ_, cell_density_, dt, rng_, tally_);
     time_ += dt;
     ++steps_;
   }

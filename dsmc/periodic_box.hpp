@@ -65,7 +65,7 @@ class PeriodicBox {
   CellGrid grid_;
   CellSorter sorter_;
   CellOccupancy occ_;
-  std::vector<double> cell_density_, cell_area_;
+  std::vector<double> cell_density_;
   RandomStream rng_;
   CollisionTally tally_;
   double time_ = 0;

@@ -21,6 +21,9 @@ namespace {
 constexpr int max_steps_factor = 100;
 constexpr int rebuild_every_cycle_until = 10;  // cycles; then every `rebuild_interval` cycles
 constexpr int rebuild_interval = 10;
+// The realised collision rate is counted over this many windows per cycle (docs/dsmc.md, "Time
+// step"): 20 or more steps each at the 200 steps per cycle of the period's bound.
+constexpr int rate_windows_per_cycle = 10;
 
 int simulated_count(const Scene& s) {
   const double n = std::round(settings(s).sim_per_real * s.disk_count());
@@ -55,7 +58,8 @@ VibratedBox::VibratedBox(const Scene& scene, const RunControl& control, Progress
       rng_(scene.run.seed),
       histogram_(-0.5 * scene.piston.stroke + 0.5 * scene.grains.diameter, scene.lid_height() - 0.5 * scene.grains.diameter,
                  fine_bins(scene.lid_height() + 0.5 * scene.piston.stroke - scene.grains.diameter, scene.grains.diameter)),
-      measurements_(scene_, weight_) {
+      measurements_(scene_, weight_),
+      realised_(settings_.min_per_cell) {
   knobs_.cell_per_mfp = settings_.cell_per_mfp;
   knobs_.min_per_cell = settings_.min_per_cell;
   knobs_.columns = columns_;
@@ -104,7 +108,6 @@ void VibratedBox::sample_histogram() {
 void VibratedBox::plan_grid() {
   grid_.emplace(plan_row_edges(histogram_, knobs_), columns_, width_, diameter_, false);
   cell_density_.assign(grid_->cells(), 0.0);
-  cell_area_.assign(grid_->cells(), 0.0);
   const double tau = shortest_collision_time(histogram_, grid_->edges(), knobs_);
   histogram_rate_ = std::isfinite(tau) && tau > 0 ? 1.0 / tau : 0.0;
   histogram_.clear();
@@ -133,10 +136,10 @@ void VibratedBox::update_cell_density() {
   for (int k = first; k < rows; ++k) {
     const double lo = grid_->row_lo(k), hi = grid_->row_hi(k);
     const double a = (hi - std::max(lo, low)) * cw;
-    for (int c = k * cols; c < (k + 1) * cols; ++c) cell_density_[c] = weight_ * occ_.count[c] / a, cell_area_[c] = a;
+    for (int c = k * cols; c < (k + 1) * cols; ++c) cell_density_[c] = weight_ * occ_.count[c] / a;
   }
   for (int k = 0; k < first; ++k)
-    for (int c = k * cols; c < (k + 1) * cols; ++c) cell_density_[c] = 0.0, cell_area_[c] = 0.0;  // under the piston
+    for (int c = k * cols; c < (k + 1) * cols; ++c) cell_density_[c] = 0.0;  // under the piston
   // A row the piston leaves less than half open is pooled with the row above for its density, so
   // that a sliver does not fake a huge density (and a huge majorant for its neighbours) [choice].
   const double open = grid_->row_hi(first) - std::max(grid_->row_lo(first), low);
@@ -190,14 +193,15 @@ Snapshot VibratedBox::snapshot_now() const {
 }
 
 template <bool Gravity, class Law, bool Spin>
-double VibratedBox::step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals& cycle) {
+void VibratedBox::step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals& cycle) {
   streamer_.stream<Gravity, Spin>(p_, t_, dt_, cycle.walls);
   t_ += dt_;
   const VelocitySums v = sorter_.sort<Spin>(p_, *grid_, occ_);
   cycle.kinetic_integral += 0.5 * mass_ * (v.vx2 + v.vz2) * dt_;
   update_cell_density();
   CollisionTally tally;
-  collider.collide(p_, *grid_, occ_, cell_density_, cell_area_, weight_, dt_, rng_, tally);
+  collider.collide(p_, *grid_, occ_, cell_density_, dt_, rng_, tally);
+  realised_.add_step(occ_.count, collider.cell_collisions(), dt_);
   cycle.disk_loss += tally.dissipated;
   collisions_.candidates += tally.candidates, collisions_.collisions += tally.collisions;
   collisions_.violations += tally.violations;
@@ -205,15 +209,20 @@ double VibratedBox::step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTota
     measured_collisions_.candidates += tally.candidates, measured_collisions_.collisions += tally.collisions;
     measured_collisions_.violations += tally.violations, measured_collisions_.band_cells += tally.band_cells;
     ++measured_steps_;
-    int occupied = 0;
-    for (int c : occ_.count) occupied += c > 0;
+    int occupied = 0, densest = -1;
+    for (int c = 0; c < static_cast<int>(occ_.count.size()); ++c) {
+      occupied += occ_.count[c] > 0;
+      if (occ_.count[c] >= settings_.min_per_cell && (densest < 0 || cell_density_[c] > cell_density_[densest])) densest = c;
+    }
     occupied_cells_sum_ += occupied;
-  }
-  if (measuring_)
+    // The check on the time-step rule (docs/dsmc.md): what the densest cell's disks did this step.
+    if (densest >= 0)
+      densest_cell_collisions_ += collider.cell_collisions()[densest] / static_cast<double>(occ_.count[densest]),
+          ++densest_cell_steps_;
     max_collisions_per_disk_step_ =
         std::max(max_collisions_per_disk_step_, 2.0 * tally.collisions / static_cast<double>(p_.size()));
+  }
   ++steps_;
-  return tally.peak_rate;
 }
 
 template <bool Gravity, class Law, bool Spin>
@@ -221,7 +230,6 @@ Result VibratedBox::run_with(const Law& law) {
   const RoughParams rough{scene_.rotation ? scene_.rotation->tangential : -1.0,
                           scene_.rotation ? scene_.rotation->inertia : 0.5, radius_};
   EnskogCollider<Law, Spin> collider(diameter_, mass_, law, rough);
-  collider.set_rate_min_count(settings_.min_per_cell);
 
   const int transient = scene_.run.transient;
   const StoppingRule rule(scene_, control_, wall_start_);
@@ -245,16 +253,20 @@ Result VibratedBox::run_with(const Law& law) {
     const int samples = scene_.measure.profiles ? 100 : 30;
     const int stride = std::max(1, steps_per_cycle_ / samples);
     int left = steps_per_cycle_, since_sample = 0;
+    const int window = std::max(1, steps_per_cycle_ / rate_windows_per_cycle);
     double time_since_sample = 0, cycle_peak = 0;
     while (left > 0) {
       dt_ = (cycle_end - t_) / left;
-      const double peak = step<Gravity, Law, Spin>(collider, totals);
+      step<Gravity, Law, Spin>(collider, totals);
       --left;
-      cycle_peak = std::max(cycle_peak, peak);
-      // The gas got denser or hotter than the step was planned for: finer steps for the rest of the cycle.
-      if (left > 0 && peak * dt_ > 2.0 * settings_.dt_per_collision) {
-        const int more = steps_for(cycle_end - t_, peak);
-        if (more > left) left = more, ++refinements_;
+      if (realised_.steps() >= window) {
+        const double rate = realised_.close_window();
+        cycle_peak = std::max(cycle_peak, rate);
+        // The gas collides faster than the step was planned for: finer steps for the rest of the cycle.
+        if (left > 0 && rate * dt_ > 2.0 * settings_.dt_per_collision) {
+          const int more = steps_for(cycle_end - t_, rate);
+          if (more > left) left = more, ++refinements_;
+        }
       }
       ++since_sample, time_since_sample += dt_;
       const bool sample = since_sample >= stride;
@@ -301,8 +313,13 @@ Result VibratedBox::run_with(const Law& law) {
     }
     ++cycle;
     progress_.advance_to(cycle);
+    // A window cut short by the cycle's end counts if it holds half a window's steps.
+    if (realised_.steps() >= (window + 1) / 2) cycle_peak = std::max(cycle_peak, realised_.close_window());
+    realised_.close_window();
     if (cycle <= rebuild_every_cycle_until || cycle % rebuild_interval == 0) plan_grid();
-    steps_per_cycle_ = steps_for(period_, std::max(cycle_peak, histogram_rate_));
+    // The next cycle's steps from the rate this one realised (from the profile's estimate while no
+    // cell qualified).
+    steps_per_cycle_ = steps_for(period_, cycle_peak > 0 ? cycle_peak : histogram_rate_);
     peak_rate_ = cycle_peak;
     const auto observable = [&](const std::string& name) { return measurements_.observable(name); };
     if (rule.cycles_done(cycle - transient, observable, result_)) stopped = true;
@@ -340,8 +357,13 @@ void VibratedBox::finish(Result& out) {
   dg["steps"] = static_cast<double>(steps_);
   dg["steps_per_cycle"] = steps_per_cycle_;
   dg["time_step"] = dt_;
-  dg["peak_collision_rate"] = peak_rate_;  // largest local Enskog collision frequency of the last cycle (1/s)
+  // The time-step rule (docs/dsmc.md): the largest realised collision rate per disk of a cell over
+  // the last cycle's windows (1/s), times the step; and, measured apart from the rule, the
+  // collisions per disk per step in each step's densest cell (with at least min_per_cell disks).
+  dg["peak_collision_rate"] = peak_rate_;
   dg["dt_over_collision_time"] = dt_ * peak_rate_;
+  dg["densest_cell_collisions_per_disk_per_step"] =
+      densest_cell_steps_ > 0 ? densest_cell_collisions_ / static_cast<double>(densest_cell_steps_) : 0.0;
   dg["step_refinements"] = static_cast<double>(refinements_);
   dg["steps_cap_hits"] = steps_cap_hits_;
   dg["collisions"] = static_cast<double>(collisions_.collisions);

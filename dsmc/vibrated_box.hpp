@@ -16,6 +16,7 @@
 #include "dsmc/enskog_collider.hpp"
 #include "dsmc/particle_arrays.hpp"
 #include "dsmc/random_stream.hpp"
+#include "dsmc/realised_rate.hpp"
 #include "dsmc/settings.hpp"
 #include "dsmc/wall_streaming.hpp"
 
@@ -37,9 +38,9 @@ class VibratedBox {
  private:
   template <bool Gravity, class Law, bool Spin>
   Result run_with(const Law& law);
-  // One time step of length dt_; returns the peak local collision frequency seen.
+  // One time step of length dt_.
   template <bool Gravity, class Law, bool Spin>
-  double step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals& cycle);
+  void step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals& cycle);
   // Steps for `time` seconds of a gas whose peak local collision frequency is `rate`.
   int steps_for(double time, double rate);
 
@@ -66,7 +67,7 @@ class VibratedBox {
   std::optional<CellGrid> grid_;
   CellSorter sorter_;
   CellOccupancy occ_;
-  std::vector<double> cell_density_, cell_area_;
+  std::vector<double> cell_density_;
   WallStreamer streamer_;
   RandomStream rng_;
   DensityHistogram histogram_;
@@ -86,7 +87,10 @@ class VibratedBox {
   int steps_cap_hits_ = 0;
   double max_collisions_per_disk_step_ = 0;
   double histogram_rate_ = 0;  // collision frequency from the time-averaged profile (1/s)
-  double peak_rate_ = 0;       // peak local collision frequency of the last cycle (1/s)
+  double peak_rate_ = 0;       // the largest realised collision rate of a cell in the last cycle (1/s)
+  RealisedRate realised_;      // sets the steps of the next cycle
+  double densest_cell_collisions_ = 0;  // summed over the measured steps (a check on the rule)
+  long long densest_cell_steps_ = 0;
   long long refinements_ = 0;  // cycles whose steps were refined on the way
   bool measuring_ = false;
   Result result_;

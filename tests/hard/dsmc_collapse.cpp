@@ -27,7 +27,10 @@ void check_bookkeeping(const Result& r) {
 }  // namespace
 
 TEST_CASE("dsmc hard: a bed cooling onto a resting piston (T -> 0)", "[dsmc][hard]") {
-  const Result r = run_hard("near_zero_temperature.toml", {"run.cycles=3", "run.batches=3"});
+  // Eight cycles: the bed reaches the Zeno cascade on the piston from the fifth or so (598 rides in
+  // 6 cycles, 3370 in 10; 2026-12-23). Until then, one sweep direction of the collision step
+  // pumped heat away from the piston and the cascade began in the first cycles.
+  const Result r = run_hard("near_zero_temperature.toml", {"run.cycles=8", "run.batches=4"});
   REQUIRE(r.complete);
   check_bookkeeping(r);
   CHECK(r.diagnostics.at("wall_rides") > 0);  // the Zeno cascade on the piston is ended, and counted

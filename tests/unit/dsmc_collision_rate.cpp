@@ -95,7 +95,7 @@ void check_rate(int columns, bool periodic) {
   for (int k = 0; k < steps; ++k) {
     ParticleArrays copy = s.p;  // frozen: every step starts from the same state
     tally.clear();
-    collider.collide(copy, s.grid, s.occ, s.density, s.area, s.weight, dt, rng, tally);
+    collider.collide(copy, s.grid, s.occ, s.density, dt, rng, tally);
     collisions += tally.collisions, candidates += tally.candidates, violations += tally.violations;
     band_cells += tally.band_cells;
     for (int c : s.occ.count) cell_steps += c > 0;

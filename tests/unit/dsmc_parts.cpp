@@ -7,12 +7,16 @@
 #include <numeric>
 #include <set>
 
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+
 #include "core/restitution.hpp"
 #include "dsmc/cell_grid.hpp"
 #include "dsmc/cell_layout.hpp"
 #include "dsmc/cell_sort.hpp"
 #include "dsmc/pair_collision.hpp"
 #include "dsmc/random_stream.hpp"
+#include "dsmc/realised_rate.hpp"
 #include "dsmc/wall_bounce.hpp"
 
 using namespace vgas;
@@ -105,11 +109,7 @@ TEST_CASE("cell grid: lookup matches the edges and the reach covers one diameter
   CHECK(g.cell_of_point(0.1, -1e-9) == -1);
   CHECK(g.cell_of_point(0.1, 0.02) == -1);
   CHECK(g.cell_of_point(-0.01, 0.0005) == 3);  // x wraps
-  // Row 1 [1, 1.5] mm: rows within 2 mm are 0, 1, 2 ([1.5, 4]) and not 3 ([4, 10]).
-  CHECK(g.rows_in_reach(1) == std::vector<int>{0, 1, 2});
-  CHECK(g.rows_in_reach(4) == std::vector<int>{3, 4});
   const CellGrid periodic({0.0, 0.01, 0.02, 0.03, 0.04}, 1, 0.1, 0.002, true);
-  CHECK(periodic.rows_in_reach(0) == std::vector<int>{0, 1, 3});
   CHECK(periodic.cell_of_point(0.0, 0.041) == 0);
   // Equal rows take the arithmetic lookup: still exact against the edges, also at the edges.
   std::vector<double> equal(38);
@@ -121,6 +121,97 @@ TEST_CASE("cell grid: lookup matches the edges and the reach covers one diameter
     CHECK(z >= u.row_lo(row));
     CHECK(z < u.row_hi(row));
   }
+}
+
+namespace {
+// The share of a disk of radius R centred at height z that lies in [lo, hi), by GSL quadrature of
+// its chord length, and that share averaged over z in [a, b]: an independent check of the grid's
+// analytic weights.
+double quadrature(double (*f)(double, void*), void* data, double lo, double hi) {
+  gsl_integration_workspace* w = gsl_integration_workspace_alloc(500);
+  gsl_function F{f, data};
+  double result = 0, error = 0;
+  const gsl_error_handler_t* old = gsl_set_error_handler_off();
+  const int status = gsl_integration_qags(&F, lo, hi, 1e-14, 1e-10, 500, w, &result, &error);
+  gsl_set_error_handler(old);
+  gsl_integration_workspace_free(w);
+  REQUIRE(error < 1e-8);  // reached or not, the estimate must be good enough for the checks
+  (void)status;
+  return result;
+}
+struct ShareArgs {
+  double z, R, lo, hi;
+};
+double chord(double y, void* data) {
+  const auto* a = static_cast<const ShareArgs*>(data);
+  const double u = (y - a->z) / a->R;
+  return std::abs(u) < 1 ? 2.0 * a->R * std::sqrt(1 - u * u) / (std::numbers::pi * a->R * a->R) : 0.0;
+}
+double share_at(double z, void* data) {
+  ShareArgs a = *static_cast<const ShareArgs*>(data);
+  a.z = z;
+  const double lo = std::max(a.lo, z - a.R), hi = std::min(a.hi, z + a.R);
+  return hi > lo ? quadrature(chord, &a, lo, hi) : 0.0;
+}
+double mean_share(double a, double b, double lo, double hi, double R) {
+  ShareArgs args{0, R, lo, hi};
+  return quadrature(share_at, &args, a, b) / (b - a);
+}
+}  // namespace
+
+TEST_CASE("cell grid: the weighted density's rows are a disk of diameter d averaged over the row", "[dsmc][unit]") {
+  const double d = 0.002;
+  // Graded rows from the wall at 0: thin ones (0.2 d) under thicker ones (up to 1.5 d) and a wall at
+  // the top.
+  const std::vector<double> edges{0.0, 0.0004, 0.0008, 0.0012, 0.002, 0.0035, 0.005, 0.0054, 0.006};
+  const CellGrid g(edges, 1, 0.1, d, false);
+  for (int k = 0; k < g.rows(); ++k) {
+    double sum = 0;
+    for (const DensityWeight& e : g.weighted_density_rows(k)) {
+      INFO("row " << k << ", partner row " << e.row);
+      const double expected = mean_share(edges[k], edges[k + 1], edges[e.row], edges[e.row + 1], 0.5 * d);
+      CHECK(e.weight == Approx(expected).margin(1e-7));
+      sum += e.weight;
+    }
+    // The disk's share inside the box: below 1 within d/2 of a wall, 1 elsewhere.
+    const double inside = mean_share(edges[k], edges[k + 1], 0.0, 0.006, 0.5 * d);
+    CHECK(sum == Approx(inside).margin(1e-7));
+    if (edges[k] >= 0.5 * d && edges[k + 1] <= 0.006 - 0.5 * d) CHECK(sum == Approx(1.0).margin(1e-12));
+  }
+  // Every row within d/2 and none farther: row 0 [0, 0.2 d] reaches up to 0.7 d (rows 0, 1, 2, 3).
+  std::set<int> rows0;
+  for (const DensityWeight& e : g.weighted_density_rows(0)) rows0.insert(e.row);
+  CHECK(rows0 == std::set<int>{0, 1, 2, 3});
+  // A periodic grid folds the images onto their rows: the weights sum to 1 everywhere.
+  const CellGrid periodic({0.0, 0.0007, 0.0014, 0.0021, 0.0028}, 1, 0.1, d, true);
+  for (int k = 0; k < periodic.rows(); ++k) {
+    double sum = 0;
+    for (const DensityWeight& e : periodic.weighted_density_rows(k)) sum += e.weight;
+    CHECK(sum == Approx(1.0).margin(1e-12));
+  }
+}
+
+TEST_CASE("realised rate: collisions per disk per second of the fastest cell with enough disks", "[dsmc][unit]") {
+  RealisedRate rate(10);
+  const double dt = 1e-4;
+  // Three cells over 4 steps: 20 disks with 8 collisions per step (4000/s), 12 disks with 6 per step
+  // (5000/s), 5 disks (too few) with 5 per step (10000/s).
+  for (int k = 0; k < 4; ++k) rate.add_step({20, 12, 5}, {8, 6, 5}, dt);
+  CHECK(rate.steps() == 4);
+  CHECK(rate.close_window() == Approx(6.0 / (12 * dt)));
+  CHECK(rate.steps() == 0);
+  // A new window starts empty; a cell holding min_count on average over the window qualifies.
+  rate.add_step({0, 0, 8}, {0, 0, 2}, dt);
+  rate.add_step({0, 0, 12}, {0, 0, 4}, 2 * dt);
+  CHECK(rate.close_window() == Approx(6.0 / (8 * dt + 12 * 2 * dt)));
+  // No cell qualifies: 0.
+  rate.add_step({3, 3, 3}, {1, 1, 1}, dt);
+  CHECK(rate.close_window() == 0.0);
+  // Another grid (cell count) drops the window.
+  rate.add_step({20, 20}, {2, 2}, dt);
+  rate.add_step({20}, {4}, dt);
+  CHECK(rate.steps() == 1);
+  CHECK(rate.close_window() == Approx(4.0 / (20 * dt)));
 }
 
 TEST_CASE("counting sort: a permutation grouped by cell", "[dsmc][unit]") {
