@@ -20,7 +20,10 @@ BoxMeasurements::BoxMeasurements(const Scene& scene, double weight)
     : scene_(scene),
       weight_(weight),
       user_profiles_(scene.measure.profiles.has_value()),
-      profiles_(make_profiles(scene)) {}
+      profiles_(make_profiles(scene)) {
+  if (user_profiles_)
+    stress_.emplace(-0.5 * scene.piston.stroke, scene.lid_height(), scene.measure.profiles->bins, scene.box.width);
+}
 
 void BoxMeasurements::add_cycle(const SimulatedCycleTotals& c) {
   const double W = weight_;
@@ -37,6 +40,7 @@ void BoxMeasurements::add_cycle(const SimulatedCycleTotals& c) {
   real.energy_change = W * c.energy_change;
   real.duration = c.duration;
   ledger_.add(real);
+  if (stress_) stress_->close_cycle(c.duration, W);
 }
 
 LedgerBox BoxMeasurements::ledger_box() const {
@@ -71,7 +75,10 @@ void BoxMeasurements::fill(Result& out) const {
   const int b = scene_.run.batches;
   ledger_.fill(out, ledger_box(), b);
   out.observables[obs::T_bed] = profiles_.bed_temperature();
-  if (user_profiles_) out.profiles = profiles_.result();
+  if (user_profiles_) {
+    out.profiles = profiles_.result();
+    stress_->fill(out.profiles.front());
+  }
   if (cluster_contrast_.size() > 0) {
     out.observables[obs::clustering_contrast] = cluster_contrast_.mean();
     out.observables["densest_quarter_fraction"] = cluster_quarter_.mean();

@@ -3,7 +3,8 @@
 // total is multiplied by the weight W = N / N_sim. Per-cycle totals go to core's CycleLedger (lid
 // rate, impulse, pressure, piston force, powers, T_total, the balances, as at the particle level); profiles,
 // snapshots, time series and clustering are kept only when the scene's [measure] lists them
-// (profiles are always accumulated on a coarse internal grid for T_bed).
+// (profiles are always accumulated on a coarse internal grid for T_bed); the profiles then carry
+// the collisional stress p_coll too (dsmc/collisional_stress.hpp).
 #include <optional>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "core/cycle_ledger.hpp"
 #include "core/profile_grid.hpp"
 #include "core/result.hpp"
+#include "dsmc/collisional_stress.hpp"
 #include "dsmc/particle_arrays.hpp"
 #include "dsmc/wall_streaming.hpp"
 
@@ -40,6 +42,9 @@ class BoxMeasurements {
   void sample_profiles(const ParticleArrays& p, double phase, double weight_time);
   void next_profile_batch() { profiles_.next_batch(); }
   void sample_clustering(const ParticleArrays& p);
+  // The collisions' share of the stress profile, where the collider books them (nullptr when the
+  // scene measures no profiles).
+  CollisionalStress* collisional_stress() { return stress_ ? &*stress_ : nullptr; }
 
   // Observables, power, balances and the optional measurements into `out`.
   void fill(Result& out) const;
@@ -51,6 +56,7 @@ class BoxMeasurements {
   double weight_;
   bool user_profiles_;
   ProfileAccumulator profiles_;
+  std::optional<CollisionalStress> stress_;
   CycleLedger ledger_;
   CycleSeries cluster_contrast_, cluster_quarter_;
 };

@@ -28,6 +28,7 @@
 #include "core/kinetic.hpp"
 #include "dsmc/cell_grid.hpp"
 #include "dsmc/cell_sort.hpp"
+#include "dsmc/collisional_stress.hpp"
 #include "dsmc/pair_collision.hpp"
 #include "dsmc/particle_arrays.hpp"
 #include "dsmc/random_stream.hpp"
@@ -62,6 +63,8 @@ class EnskogCollider {
   // cell's disks took part in (a collision counts once in each partner's cell).
   const std::vector<double>& chi() const { return chi_; }
   const std::vector<int>& cell_collisions() const { return cell_collisions_; }
+  // Where to book each collision's momentum transfer (nullptr: nowhere, at no cost but a branch).
+  void set_stress(CollisionalStress* stress) { stress_ = stress; }
 
  private:
   void cell_moments(const ParticleArrays& p, const CellGrid& grid, const CellOccupancy& occ,
@@ -88,6 +91,7 @@ class EnskogCollider {
   RoughParams rough_;  // r_t, q and the radius (core/collision_maps.hpp)
   std::vector<double> ux_, uz_, dev_, chi_;
   std::vector<int> cell_collisions_;
+  CollisionalStress* stress_ = nullptr;
   long long sweeps_ = 0;
   static constexpr int chunk = 16;  // candidates prepared at once
   std::array<int, chunk> st_i_{}, st_j_{}, st_cp_{}, st_band_{};
@@ -325,11 +329,16 @@ void EnskogCollider<Law, Spin>::collide_pair(ParticleArrays& p, int i, int j, in
                                              double G, CollisionTally& tally) {
   ++tally.collisions;
   ++cell_collisions_[c], ++cell_collisions_[cp];
+  const double vz_j = p.vz[j];
   if constexpr (Spin) {
     tally.dissipated +=
         collide_rough(law_, rough_, m_, sx, sz, G, p.vx[i], p.vz[i], p.spin[i], p.vx[j], p.vz[j], p.spin[j]);
   } else {
     tally.dissipated += collide_smooth(law_, m_, sx, sz, G, p.vx[i], p.vz[i], p.vx[j], p.vz[j]);
+  }
+  if (stress_) {
+    const double gain_j = m_ * (p.vz[j] - vz_j);  // i gains the opposite
+    stress_->add(p.z[i], p.z[j], p.z[j] > p.z[i] ? gain_j : -gain_j);
   }
   // Keep the bounds of the two cells valid for the cells still to come.
   dev_[c] = std::max(dev_[c], norm(p.vx[i] - ux_[c], p.vz[i] - uz_[c]));

@@ -21,9 +21,8 @@ namespace {
 constexpr int max_steps_factor = 100;
 constexpr int rebuild_every_cycle_until = 10;  // cycles; then every `rebuild_interval` cycles
 constexpr int rebuild_interval = 10;
-// The realised collision rate is counted over this many windows per cycle (docs/dsmc.md, "Time
-// step"): 20 or more steps each at the 200 steps per cycle of the period's bound.
-constexpr int rate_windows_per_cycle = 10;
+// The realised collision rate remembers about this many steps (docs/dsmc.md, "Time step").
+constexpr double rate_memory_steps = 10;
 
 int simulated_count(const Scene& s) {
   const double n = std::round(settings(s).sim_per_real * s.disk_count());
@@ -59,7 +58,7 @@ VibratedBox::VibratedBox(const Scene& scene, const RunControl& control, Progress
       histogram_(-0.5 * scene.piston.stroke + 0.5 * scene.grains.diameter, scene.lid_height() - 0.5 * scene.grains.diameter,
                  fine_bins(scene.lid_height() + 0.5 * scene.piston.stroke - scene.grains.diameter, scene.grains.diameter)),
       measurements_(scene_, weight_),
-      realised_(settings_.min_per_cell) {
+      realised_(settings_.min_per_cell, rate_memory_steps) {
   knobs_.cell_per_mfp = settings_.cell_per_mfp;
   knobs_.min_per_cell = settings_.min_per_cell;
   knobs_.columns = columns_;
@@ -111,17 +110,27 @@ void VibratedBox::plan_grid() {
   const double tau = shortest_collision_time(histogram_, grid_->edges(), knobs_);
   histogram_rate_ = std::isfinite(tau) && tau > 0 ? 1.0 / tau : 0.0;
   histogram_.clear();
+  realised_.reset();  // other cells
   ++rebuilds_;
 }
 
-int VibratedBox::steps_for(double time, double rate) {
-  // Time step (PHYSICS.md §6): <= dt_per_collision x the shortest local collision time and
-  // <= period / steps_per_period.
-  double k = std::ceil(time / period_ * settings_.steps_per_period - 1e-9);
-  if (rate > 0) k = std::max(k, std::ceil(time * rate / settings_.dt_per_collision));
-  const double cap = std::ceil(time / period_ * max_steps_factor * settings_.steps_per_period);
-  if (k > cap) k = cap, ++steps_cap_hits_;
-  return std::max(1, static_cast<int>(k));
+VibratedBox::TimeStep VibratedBox::next_time_step(double remaining) {
+  // Time step (docs/dsmc.md, "Time step"): at most dt_per_collision over the collision rate the
+  // cells realise now (before any is known, the profile's Enskog estimate), at most period /
+  // steps_per_period, and at least 1 / max_steps_factor of that; the rest of the cycle is tiled
+  // with equal steps no longer than this, so that steps end on whole cycles.
+  const double longest = period_ / settings_.steps_per_period;
+  double dt = longest;
+  const double rate = realised_.has_rate() ? realised_.rate() : histogram_rate_;
+  if (rate > 0) dt = std::min(dt, settings_.dt_per_collision / rate);
+  if (dt < longest / max_steps_factor) {
+    dt = longest / max_steps_factor;
+    if (measuring_) ++steps_cap_hits_;
+  }
+  const double left = std::ceil(remaining / dt - 1e-9);
+  if (measuring_) rule_collisions_ += rate * remaining / std::max(left, 1.0), ++rule_steps_;
+  if (left <= 1) return {remaining, true};
+  return {remaining / left, false};
 }
 
 void VibratedBox::update_cell_density() {
@@ -202,6 +211,7 @@ void VibratedBox::step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals
   CollisionTally tally;
   collider.collide(p_, *grid_, occ_, cell_density_, dt_, rng_, tally);
   realised_.add_step(occ_.count, collider.cell_collisions(), dt_);
+  if (measuring_) shortest_step_ = std::min(shortest_step_, dt_), longest_step_ = std::max(longest_step_, dt_);
   cycle.disk_loss += tally.dissipated;
   collisions_.candidates += tally.candidates, collisions_.collisions += tally.collisions;
   collisions_.violations += tally.violations;
@@ -243,6 +253,7 @@ Result VibratedBox::run_with(const Law& law) {
   bool stopped = false;
   while (!stopped) {
     measuring_ = cycle >= transient;
+    collider.set_stress(measuring_ ? measurements_.collisional_stress() : nullptr);
     const int measured = cycle - transient;
     const bool snapshot_cycle = measuring_ && snapshot_count > 0 && measured % snapshot_spacing == snapshot_spacing / 2 &&
                                 static_cast<int>(result_.snapshots.size()) < snapshot_count;
@@ -251,29 +262,18 @@ Result VibratedBox::run_with(const Law& law) {
     const double e0 = stored_energy(), p0 = momentum_z();
     const double cycle_end = (cycle + 1) * period_;
     const int samples = scene_.measure.profiles ? 100 : 30;
-    const int stride = std::max(1, steps_per_cycle_ / samples);
-    int left = steps_per_cycle_, since_sample = 0;
-    const int window = std::max(1, steps_per_cycle_ / rate_windows_per_cycle);
-    double time_since_sample = 0, cycle_peak = 0;
-    while (left > 0) {
-      dt_ = (cycle_end - t_) / left;
+    const double sample_every = period_ / samples;
+    double time_since_sample = 0;
+    for (bool last = false; !last;) {
+      const TimeStep next = next_time_step(cycle_end - t_);
+      dt_ = next.dt, last = next.last;
       step<Gravity, Law, Spin>(collider, totals);
-      --left;
-      if (realised_.steps() >= window) {
-        const double rate = realised_.close_window();
-        cycle_peak = std::max(cycle_peak, rate);
-        // The gas collides faster than the step was planned for: finer steps for the rest of the cycle.
-        if (left > 0 && rate * dt_ > 2.0 * settings_.dt_per_collision) {
-          const int more = steps_for(cycle_end - t_, rate);
-          if (more > left) left = more, ++refinements_;
-        }
-      }
-      ++since_sample, time_since_sample += dt_;
-      const bool sample = since_sample >= stride;
-      if (sample) {
+      if (last) t_ = cycle_end;  // remove the round-off of the summed steps
+      time_since_sample += dt_;
+      if (time_since_sample >= (1.0 - 1e-9) * sample_every || last) {
         sample_histogram();
         if (measuring_) measurements_.sample_profiles(p_, scene_.piston_phase(t_), time_since_sample);
-        since_sample = 0, time_since_sample = 0;
+        time_since_sample = 0;
       }
       if (scene_.measure.time_series && t_ >= next_series_) {
         record_time_series();
@@ -300,27 +300,20 @@ Result VibratedBox::run_with(const Law& law) {
       result_.complete = false;
       break;
     }
-    t_ = cycle_end;  // remove the round-off of the summed steps
     totals.energy_change = stored_energy() - e0;
     totals.momentum_change = momentum_z() - p0;
     totals.duration = period_;
     sticks_ += totals.walls.sticks;
     outside_ = std::max(outside_, totals.walls.outside);
     if (measuring_) {
+      ++cycles_measured_;
       measurements_.add_cycle(totals);
       if (scene_.measure.clustering) measurements_.sample_clustering(p_);
       measurements_.next_profile_batch();  // a whole cycle ended (the accumulator groups them)
     }
     ++cycle;
     progress_.advance_to(cycle);
-    // A window cut short by the cycle's end counts if it holds half a window's steps.
-    if (realised_.steps() >= (window + 1) / 2) cycle_peak = std::max(cycle_peak, realised_.close_window());
-    realised_.close_window();
     if (cycle <= rebuild_every_cycle_until || cycle % rebuild_interval == 0) plan_grid();
-    // The next cycle's steps from the rate this one realised (from the profile's estimate while no
-    // cell qualified).
-    steps_per_cycle_ = steps_for(period_, cycle_peak > 0 ? cycle_peak : histogram_rate_);
-    peak_rate_ = cycle_peak;
     const auto observable = [&](const std::string& name) { return measurements_.observable(name); };
     if (rule.cycles_done(cycle - transient, observable, result_)) stopped = true;
   }
@@ -338,7 +331,6 @@ Result VibratedBox::run() {
   place_initial_disks();
   sample_histogram();
   plan_grid();
-  steps_per_cycle_ = steps_for(period_, histogram_rate_);
   const bool spin = scene_.rotation.has_value();
   const bool gravity = g_ > 0;
   auto go = [&](const auto& law) -> Result {
@@ -355,16 +347,19 @@ void VibratedBox::finish(Result& out) {
   auto& dg = out.diagnostics;
   const double ms = static_cast<double>(std::max<long long>(measured_steps_, 1));
   dg["steps"] = static_cast<double>(steps_);
-  dg["steps_per_cycle"] = steps_per_cycle_;
+  const double measured_cycles = std::max(1, cycles_measured_);
+  dg["steps_per_cycle"] = measured_steps_ / measured_cycles;  // mean over the measured cycles
   dg["time_step"] = dt_;
-  // The time-step rule (docs/dsmc.md): the largest realised collision rate per disk of a cell over
-  // the last cycle's windows (1/s), times the step; and, measured apart from the rule, the
-  // collisions per disk per step in each step's densest cell (with at least min_per_cell disks).
-  dg["peak_collision_rate"] = peak_rate_;
-  dg["dt_over_collision_time"] = dt_ * peak_rate_;
+  dg["time_step_min"] = measured_steps_ > 0 ? shortest_step_ : dt_;
+  dg["time_step_max"] = measured_steps_ > 0 ? longest_step_ : dt_;
+  // The time-step rule (docs/dsmc.md): the realised collision rate it follows (the largest of a
+  // cell, 1/s) at the end, its mean times the step over the measured steps, and, measured apart
+  // from the rule, the collisions per disk per step in each step's densest cell (with at least
+  // min_per_cell disks).
+  dg["peak_collision_rate"] = realised_.has_rate() ? realised_.rate() : histogram_rate_;
+  dg["dt_over_collision_time"] = rule_steps_ > 0 ? rule_collisions_ / static_cast<double>(rule_steps_) : 0.0;
   dg["densest_cell_collisions_per_disk_per_step"] =
       densest_cell_steps_ > 0 ? densest_cell_collisions_ / static_cast<double>(densest_cell_steps_) : 0.0;
-  dg["step_refinements"] = static_cast<double>(refinements_);
   dg["steps_cap_hits"] = steps_cap_hits_;
   dg["collisions"] = static_cast<double>(collisions_.collisions);
   dg["candidates"] = static_cast<double>(collisions_.candidates);
@@ -398,9 +393,9 @@ void VibratedBox::finish(Result& out) {
   dg["particle_steps_per_wall_s"] = wall > 0 ? steps_ * static_cast<double>(p_.size()) / wall : 0.0;
   dg["collisions_per_wall_s"] = wall > 0 ? collisions_.collisions / wall : 0.0;
   if (steps_cap_hits_ > 0)
-    out.messages["time_step"] = fmt::format("steps per cycle capped at {} x steps_per_period {} times: dt exceeded "
-                                            "dsmc.dt_per_collision x the shortest local collision time (a collapsing, "
-                                            "overpacked layer?)", max_steps_factor, steps_cap_hits_);
+    out.messages["time_step"] = fmt::format("{} measured steps at the shortest allowed, period / ({} x steps_per_period): "
+                                            "dsmc.dt_per_collision over the realised collision rate was shorter (a "
+                                            "collapsing, overpacked layer?)", steps_cap_hits_, max_steps_factor);
   // Invariant (DESIGN.md): nobody outside the box.
   const double low = streamer_.lowest_centre(t_) - 1e-9 * diameter_, high = streamer_.highest_centre() + 1e-9 * diameter_;
   for (std::size_t i = 0; i < p_.size(); ++i)

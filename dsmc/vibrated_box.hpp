@@ -41,8 +41,12 @@ class VibratedBox {
   // One time step of length dt_.
   template <bool Gravity, class Law, bool Spin>
   void step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals& cycle);
-  // Steps for `time` seconds of a gas whose peak local collision frequency is `rate`.
-  int steps_for(double time, double rate);
+  // The next step's length with `remaining` seconds left in the cycle, and whether it ends it.
+  struct TimeStep {
+    double dt;
+    bool last;
+  };
+  TimeStep next_time_step(double remaining);
 
   void place_initial_disks();
   void sample_histogram();
@@ -74,7 +78,6 @@ class VibratedBox {
   LayoutKnobs knobs_;
   BoxMeasurements measurements_;
 
-  int steps_per_cycle_ = 200;
   double dt_ = 0, t_ = 0;
   long long steps_ = 0;
   double next_series_ = 0;
@@ -84,14 +87,16 @@ class VibratedBox {
   long long rebuilds_ = 0;
   long long sticks_ = 0;
   double outside_ = 0;
-  int steps_cap_hits_ = 0;
+  long long steps_cap_hits_ = 0;  // measured steps at the shortest allowed
   double max_collisions_per_disk_step_ = 0;
   double histogram_rate_ = 0;  // collision frequency from the time-averaged profile (1/s)
-  double peak_rate_ = 0;       // the largest realised collision rate of a cell in the last cycle (1/s)
-  RealisedRate realised_;      // sets the steps of the next cycle
+  RealisedRate realised_;      // sets the time step
+  double rule_collisions_ = 0;  // the rule's rate times the step, summed over the measured steps
+  long long rule_steps_ = 0;
+  double shortest_step_ = 1e300, longest_step_ = 0;  // over the measured steps
+  int cycles_measured_ = 0;
   double densest_cell_collisions_ = 0;  // summed over the measured steps (a check on the rule)
   long long densest_cell_steps_ = 0;
-  long long refinements_ = 0;  // cycles whose steps were refined on the way
   bool measuring_ = false;
   Result result_;
   std::chrono::steady_clock::time_point wall_start_;

@@ -70,7 +70,7 @@ TEST_CASE("dsmc: the time-step error of the lid pressure falls as a power of the
                     quiet);
     REQUIRE(r.complete);
     REQUIRE(r.diagnostics.at("steps_per_cycle") == steps);  // uniform steps: the ladder is what it says
-    REQUIRE(r.diagnostics.at("step_refinements") == 0);
+    REQUIRE(r.diagnostics.at("time_step_min") == Approx(r.diagnostics.at("time_step_max")).epsilon(1e-9));
     h.push_back(1.0 / steps);
     P.push_back(r.get(obs::pressure).value);
     err.push_back(r.get(obs::pressure).stderr_);
