@@ -3,7 +3,9 @@
 //  - "standard": the case comparable with other DSMC codes: elastic, gravity-free, ~10 simulated
 //    disks per cell, ~0.07 collisions per disk per step, a periodic box (streaming, sort, collide);
 //  - "vibrated": the default scene (n = 2, f = 20 Hz, r(v), gravity) with dsmc.sim_per_real set to
-//    reach the simulated disk count (full run: walls, graded cells, measurements).
+//    reach the simulated disk count (full run: walls, graded cells, measurements);
+//  - "dense": the paper's bed at n = 6, 20 Hz (data/scenes/fig2b.toml) with the default knobs, its
+//    CPU seconds per cycle against the particle level's on the same scene (issue 33).
 // Prints figures, never fails a build.
 #include <fmt/core.h>
 
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "bench/bench.hpp"
+#include "compare/levels.hpp"
 #include "core/scene_io.hpp"
 #include "dsmc/periodic_box.hpp"
 #include "dsmc/settings.hpp"
@@ -41,6 +44,8 @@ struct Row {
   double particle_steps_per_s = 0, collisions_per_s = 0, collisions_per_disk_step = 0, disks_per_cell = 0;
   double acceptance = 0, cpu_s = 0;
   long long steps = 0;
+  // "dense" only: CPU seconds per cycle of both levels (transient included).
+  double cpu_s_per_cycle = 0, particles_cpu_s_per_cycle = 0;
 };
 
 Row standard_case(int sims, double particle_steps_budget) {
@@ -100,11 +105,40 @@ Row vibrated_case(int sims, int cycles) {
   return r;
 }
 
+Row dense_case(int transient, int cycles) {
+  const std::vector<std::string> knobs{"grains.layers=6", "piston.frequency=20", fmt::format("run.cycles={}", cycles),
+                                       fmt::format("run.transient={}", transient), "run.batches=2"};
+  const Scene s = load_scene(std::string(VGAS_SOURCE_DIR) + "/data/scenes/fig2b.toml", knobs, compare::scene_sections());
+  Progress quiet;
+  double t0 = cpu_seconds();
+  const Result dsmc = dsmc::solve(s, RunControl{}, quiet);
+  const double cpu = cpu_seconds() - t0;
+  t0 = cpu_seconds();
+  compare::solver_for("particles")(s, RunControl{}, quiet);
+  const double particles_cpu = cpu_seconds() - t0;
+  Row r;
+  r.kind = "dense";
+  r.sim_disks = static_cast<long long>(dsmc.diagnostics.at("sim_disks"));
+  r.steps = dsmc.cost.steps;
+  r.cpu_s = cpu;
+  r.particle_steps_per_s = double(dsmc.cost.steps) * dsmc.diagnostics.at("sim_disks") / cpu;
+  r.collisions_per_s = dsmc.diagnostics.at("collisions") / cpu;
+  r.collisions_per_disk_step = dsmc.diagnostics.at("collisions_per_disk_per_step");
+  r.disks_per_cell = dsmc.diagnostics.at("sim_disks") / std::max(1.0, dsmc.diagnostics.at("mean_cells"));
+  r.acceptance = dsmc.diagnostics.at("acceptance");
+  r.cpu_s_per_cycle = cpu / (transient + cycles);
+  r.particles_cpu_s_per_cycle = particles_cpu / (transient + cycles);
+  return r;
+}
+
 void print(const Row& r) {
   fmt::print("  {:<9} {:>8d} sim disks {:>10.3g} particle-steps/s {:>10.3g} collisions/s  {:>6.3f} coll/disk/step "
              "{:>6.1f} disks/cell  acceptance {:>5.3f}  ({} steps, {:.2f} CPU s)\n",
              r.kind, r.sim_disks, r.particle_steps_per_s, r.collisions_per_s, r.collisions_per_disk_step,
              r.disks_per_cell, r.acceptance, r.steps, r.cpu_s);
+  if (r.kind == "dense")
+    fmt::print("  {:<9} {:.4f} CPU s per cycle, particles {:.5f}: {:.1f} x\n", "", r.cpu_s_per_cycle,
+               r.particles_cpu_s_per_cycle, r.cpu_s_per_cycle / r.particles_cpu_s_per_cycle);
   std::fflush(stdout);
 }
 
@@ -123,13 +157,16 @@ int run_dsmc(const BenchOptions& options) {
   for (int n : sizes) add(standard_case(n, quick ? 5e6 : 1e8));
   fmt::print("vibrated box: default scene (n = 2, f = 20 Hz, r(v), gravity), dsmc.sim_per_real scaled\n");
   for (int n : sizes) add(vibrated_case(n, quick ? 2 : (n >= 1000000 ? 2 : 10)));
+  fmt::print("dense bed: fig2b.toml at n = 6, 20 Hz, default knobs, against the particle level (transient included)\n");
+  add(quick ? dense_case(5, 10) : dense_case(20, 40));
   if (options.json) {
     nlohmann::json j = nlohmann::json::array();
     for (const Row& r : rows)
       j.push_back({{"case", r.kind}, {"sim_disks", r.sim_disks}, {"particle_steps_per_s", r.particle_steps_per_s},
                    {"collisions_per_s", r.collisions_per_s}, {"collisions_per_disk_per_step", r.collisions_per_disk_step},
                    {"disks_per_cell", r.disks_per_cell}, {"acceptance", r.acceptance}, {"steps", r.steps},
-                   {"cpu_s", r.cpu_s}});
+                   {"cpu_s", r.cpu_s}, {"cpu_s_per_cycle", r.cpu_s_per_cycle},
+                   {"particles_cpu_s_per_cycle", r.particles_cpu_s_per_cycle}});
     std::ofstream(*options.json) << j.dump(2) << "\n";
   }
   return 0;

@@ -26,6 +26,18 @@ double max_circle_share(double z0, double z1, double lo, double hi, double d) {
   return best;
 }
 
+// A band's share of the circle around height z and the mean and mean square of sin(phi) over the
+// directions into it: phi is uniform on [asin(y_lo), asin(y_hi)] (and its mirror in x).
+PartnerBand with_centre_moments(PartnerBand b, double z, double d) {
+  const double lo = std::asin(std::clamp((b.lo - z) / d, -1.0, 1.0)), hi = std::asin(std::clamp((b.hi - z) / d, -1.0, 1.0));
+  b.centre_share = (hi - lo) / std::numbers::pi;
+  if (hi > lo) {
+    b.centre_sz = (std::cos(lo) - std::cos(hi)) / (hi - lo);
+    b.centre_sz2 = 0.5 - (std::sin(2 * hi) - std::sin(2 * lo)) / (4 * (hi - lo));
+  }
+  return b;
+}
+
 // The weighted density's kernel projected on z: a uniform disk of radius R seen from a height offset
 // u R has the cumulative share C(u) = 1/2 + (u sqrt(1 - u^2) + asin(u)) / pi; G is its integral
 // from -1, so that averages of C over a row are differences of G.
@@ -81,7 +93,7 @@ CellGrid::CellGrid(std::vector<double> z_edges, int columns, double width, doubl
         if (!(b_hi > lo && b_lo < hi)) continue;
         // A hair more than the exact maximum: the rounding of the shares must not exceed it.
         const double share = (1.0 + 1e-12) * max_circle_share(edges_[k], edges_[k + 1], b_lo, b_hi, reach);
-        if (share > 0) bands_[k].push_back({j, b_lo, b_hi, share});
+        if (share > 0) bands_[k].push_back(with_centre_moments({j, b_lo, b_hi, share, 0, 0, 0}, 0.5 * (edges_[k] + edges_[k + 1]), reach));
       }
     std::sort(bands_[k].begin(), bands_[k].end(), [](const PartnerBand& a, const PartnerBand& b) { return a.lo < b.lo; });
     for (int b = 0; b < static_cast<int>(bands_[k].size()); ++b)

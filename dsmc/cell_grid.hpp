@@ -26,6 +26,9 @@ struct PartnerBand {
   int row;          // the row holding the partner
   double lo, hi;    // its height interval, unwrapped (an image of the row for a periodic grid)
   double max_share; // the largest share of the circle around a point of the own row inside [lo, hi)
+  // Around the own row's centre (for the collision rate's estimate): that share, and the mean and
+  // mean square of the height component s_z of a direction into the band.
+  double centre_share, centre_sz, centre_sz2;
 };
 
 class CellGrid {

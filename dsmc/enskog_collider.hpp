@@ -43,6 +43,9 @@ struct CollisionTally {
   long long violations = 0;  // candidates whose acceptance probability exceeded 1
   long long band_cells = 0;  // cell steps drawn by bands (the rest uniformly)
   double dissipated = 0;     // J, in simulated-disk units
+  // The largest collision rate per disk (1/s) a cell with at least `rate_min_count` disks expects
+  // this step: the collision kernel in the mean over Maxwellian partners (sets the time step).
+  double expected_peak_rate = 0;
   void clear() { *this = CollisionTally{}; }
 };
 
@@ -62,7 +65,13 @@ class EnskogCollider {
   // Per-cell values of the last step (for diagnostics and tests): chi, and the collisions each
   // cell's disks took part in (a collision counts once in each partner's cell).
   const std::vector<double>& chi() const { return chi_; }
+  const std::vector<double>& weighted_density() const { return weighted_; }  // what chi is evaluated at (1/m^2)
+  // The collision rate per disk each cell holding at least `rate_min_count` disks expected (1/s;
+  // 0 for the others and empty cells): CollisionTally::expected_peak_rate is their largest.
+  const std::vector<double>& expected_rate() const { return expected_; }
   const std::vector<int>& cell_collisions() const { return cell_collisions_; }
+  // Cells with fewer disks do not enter CollisionTally::expected_peak_rate (too noisy).
+  void set_rate_min_count(int n) { rate_min_count_ = n; }
   // Where to book each collision's momentum transfer (nullptr: nowhere, at no cost but a branch).
   void set_stress(CollisionalStress* stress) { stress_ = stress; }
 
@@ -82,6 +91,17 @@ class EnskogCollider {
   void collide_by_bands(ParticleArrays& p, const CellGrid& grid, const CellOccupancy& occ,
                         const std::vector<double>& density, int c, long long m, RandomStream& rng,
                         CollisionTally& tally);
+  // E[G+] for a disk of cell c and a partner of cell cc in band b, G = (v_i - v_j).s: G is taken
+  // normal with mean (u_c - u_cc).<s> (the two streams approach or recede) and variance from both
+  // cells' velocity spreads and the drift across the band's directions; E[(mu + sigma Z)+] is
+  // (mu + sqrt(mu^2 + 2 sigma^2 / pi)) / 2, exact for mu = 0 and for |mu| >> sigma when the streams
+  // approach, a few % high in between and high when they recede (the rate errs on the fast side).
+  double mean_approach(const PartnerBand& b, int c, int cc) const {
+    const double dux = ux_[c] - ux_[cc], duz = uz_[c] - uz_[cc];
+    const double mu = duz * b.centre_sz;
+    const double var = var_[c] + var_[cc] + dux * dux * (1.0 - b.centre_sz2) + duz * duz * (b.centre_sz2 - b.centre_sz * b.centre_sz);
+    return 0.5 * (mu + std::sqrt(mu * mu + 2.0 * var / std::numbers::pi));
+  }
   // The post-collision map for an accepted pair, and the bounds of the two cells kept valid.
   void collide_pair(ParticleArrays& p, int i, int j, int c, int cp, double sx, double sz, double G,
                     CollisionTally& tally);
@@ -89,8 +109,9 @@ class EnskogCollider {
   double d_, m_;
   Law law_;
   RoughParams rough_;  // r_t, q and the radius (core/collision_maps.hpp)
-  std::vector<double> ux_, uz_, dev_, chi_;
+  std::vector<double> ux_, uz_, dev_, chi_, var_, weighted_, expected_;
   std::vector<int> cell_collisions_;
+  int rate_min_count_ = 10;
   CollisionalStress* stress_ = nullptr;
   long long sweeps_ = 0;
   static constexpr int chunk = 16;  // candidates prepared at once
@@ -109,22 +130,27 @@ void EnskogCollider<Law, Spin>::cell_moments(const ParticleArrays& p, const Cell
                                              const std::vector<double>& density) {
   const int cells = static_cast<int>(occ.count.size());
   const int cols = grid.columns();
-  ux_.resize(cells), uz_.resize(cells), dev_.resize(cells), chi_.resize(cells);
+  ux_.resize(cells), uz_.resize(cells), dev_.resize(cells), chi_.resize(cells), var_.resize(cells), weighted_.resize(cells);
   cell_collisions_.assign(cells, 0);
+  expected_.assign(cells, 0.0);
   for (int c = 0; c < cells; ++c) {
     const int a = occ.start[c], n = occ.count[c];
     double sx = 0, sz = 0;
     for (int i = a; i < a + n; ++i) sx += p.vx[i], sz += p.vz[i];
     const double ux = n > 0 ? sx / n : 0.0, uz = n > 0 ? sz / n : 0.0;
-    double dev2 = 0;
+    double dev2 = 0, sum2 = 0;
     for (int i = a; i < a + n; ++i) {
       const double dx = p.vx[i] - ux, dz = p.vz[i] - uz;
-      dev2 = std::max(dev2, dx * dx + dz * dz);
+      const double c2 = dx * dx + dz * dz;
+      dev2 = std::max(dev2, c2);
+      sum2 += c2;
     }
     ux_[c] = ux, uz_[c] = uz, dev_[c] = std::sqrt(dev2);
+    var_[c] = n > 1 ? 0.5 * sum2 / (n - 1) : 0.0;  // per velocity component
     const int row = c / cols, col = c % cols;
     double weighted = 0;
     for (const DensityWeight& e : grid.weighted_density_rows(row)) weighted += e.weight * density[e.row * cols + col];
+    weighted_[c] = weighted;
     chi_[c] = capped_pair_correlation(area_fraction_of(weighted, d_));
   }
 }
@@ -159,7 +185,8 @@ void EnskogCollider<Law, Spin>::collide(ParticleArrays& p, const CellGrid& grid,
     // |v_i - v_j| for a partner in c'. For the uniform draw: chi_max and n_max over the occupied
     // cells, and the farthest reach of a partner's velocity (a periodic image seen twice is harmless).
     UniformBounds u;
-    double n_max = 0, chi_max = 0;
+    double n_max = 0, chi_max = 0, expected_rate = 0;
+    const double column_share = 1.0 / static_cast<double>(grid.columns_in_reach(col).size());
     for (int b = 0; b < nb; ++b) {
       const int k = bands[b].row;
       double chi = 0, nw = 0;
@@ -167,6 +194,8 @@ void EnskogCollider<Law, Spin>::collide(ParticleArrays& p, const CellGrid& grid,
         const int cc = k * cols + q;
         chi = std::max(chi, chi_[cc]);
         if (occ.count[cc] == 0) continue;
+        if (nc >= rate_min_count_) expected_rate += bands[b].centre_share * column_share * 0.5 * (chi_[c] + chi_[cc]) *
+                                                    density[cc] * mean_approach(bands[b], c, cc);
         const double reach = norm(ux_[c] - ux_[cc], uz_[c] - uz_[cc]) + dev_[cc];
         nw = std::max(nw, density[cc] * (dev_[c] + reach));
         u.far = std::max(u.far, reach);
@@ -176,6 +205,10 @@ void EnskogCollider<Law, Spin>::collide(ParticleArrays& p, const CellGrid& grid,
       band_chi_[b] = chi, band_nw_[b] = nw;
       u.chi_all = std::max(u.chi_all, chi);
     }
+    // Per disk: d times the integral over the circle of chi n E[G+] (the shares of the circle sum to
+    // 1 inside the box).
+    expected_[c] = d_ * 2.0 * std::numbers::pi * expected_rate;
+    if (nc >= rate_min_count_) tally.expected_peak_rate = std::max(tally.expected_peak_rate, expected_[c]);
     u.chi_n = chi_max * n_max;
     u.majorant = u.chi_n * (dev_[c] + u.far);
     // The midpoint lies between the own band and the partner's: chi there is bounded by the running

@@ -21,8 +21,6 @@ namespace {
 constexpr int max_steps_factor = 100;
 constexpr int rebuild_every_cycle_until = 10;  // cycles; then every `rebuild_interval` cycles
 constexpr int rebuild_interval = 10;
-// The realised collision rate remembers about this many steps (docs/dsmc.md, "Time step").
-constexpr double rate_memory_steps = 10;
 
 int simulated_count(const Scene& s) {
   const double n = std::round(settings(s).sim_per_real * s.disk_count());
@@ -57,8 +55,7 @@ VibratedBox::VibratedBox(const Scene& scene, const RunControl& control, Progress
       rng_(scene.run.seed),
       histogram_(-0.5 * scene.piston.stroke + 0.5 * scene.grains.diameter, scene.lid_height() - 0.5 * scene.grains.diameter,
                  fine_bins(scene.lid_height() + 0.5 * scene.piston.stroke - scene.grains.diameter, scene.grains.diameter)),
-      measurements_(scene_, weight_),
-      realised_(settings_.min_per_cell, rate_memory_steps) {
+      measurements_(scene_, weight_) {
   knobs_.cell_per_mfp = settings_.cell_per_mfp;
   knobs_.min_per_cell = settings_.min_per_cell;
   knobs_.columns = columns_;
@@ -110,18 +107,18 @@ void VibratedBox::plan_grid() {
   const double tau = shortest_collision_time(histogram_, grid_->edges(), knobs_);
   histogram_rate_ = std::isfinite(tau) && tau > 0 ? 1.0 / tau : 0.0;
   histogram_.clear();
-  realised_.reset();  // other cells
   ++rebuilds_;
 }
 
 VibratedBox::TimeStep VibratedBox::next_time_step(double remaining) {
-  // Time step (docs/dsmc.md, "Time step"): at most dt_per_collision over the collision rate the
-  // cells realise now (before any is known, the profile's Enskog estimate), at most period /
-  // steps_per_period, and at least 1 / max_steps_factor of that; the rest of the cycle is tiled
-  // with equal steps no longer than this, so that steps end on whole cycles.
+  // Time step (docs/dsmc.md, "Time step"): at most dt_per_collision over the collision rate per disk
+  // the fastest cell expects from the last step's state (before the first step, the profile's
+  // Enskog estimate), at most period / steps_per_period, and at least 1 / max_steps_factor of that;
+  // the rest of the cycle is tiled with equal steps no longer than this, so that steps end on whole
+  // cycles.
   const double longest = period_ / settings_.steps_per_period;
   double dt = longest;
-  const double rate = realised_.has_rate() ? realised_.rate() : histogram_rate_;
+  const double rate = expected_rate_ > 0 ? expected_rate_ : histogram_rate_;
   if (rate > 0) dt = std::min(dt, settings_.dt_per_collision / rate);
   if (dt < longest / max_steps_factor) {
     dt = longest / max_steps_factor;
@@ -210,7 +207,7 @@ void VibratedBox::step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals
   update_cell_density();
   CollisionTally tally;
   collider.collide(p_, *grid_, occ_, cell_density_, dt_, rng_, tally);
-  realised_.add_step(occ_.count, collider.cell_collisions(), dt_);
+  expected_rate_ = tally.expected_peak_rate;
   if (measuring_) shortest_step_ = std::min(shortest_step_, dt_), longest_step_ = std::max(longest_step_, dt_);
   cycle.disk_loss += tally.dissipated;
   collisions_.candidates += tally.candidates, collisions_.collisions += tally.collisions;
@@ -222,10 +219,12 @@ void VibratedBox::step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals
     int occupied = 0, densest = -1;
     for (int c = 0; c < static_cast<int>(occ_.count.size()); ++c) {
       occupied += occ_.count[c] > 0;
-      if (occ_.count[c] >= settings_.min_per_cell && (densest < 0 || cell_density_[c] > cell_density_[densest])) densest = c;
+      const auto& weighted = collider.weighted_density();
+      if (occ_.count[c] >= settings_.min_per_cell && (densest < 0 || weighted[c] > weighted[densest])) densest = c;
     }
     occupied_cells_sum_ += occupied;
-    // The check on the time-step rule (docs/dsmc.md): what the densest cell's disks did this step.
+    // The check on the time-step rule (docs/dsmc.md): what the disks of the densest cell (by the
+    // weighted density chi sees, not the contact layer a wall collects) did this step.
     if (densest >= 0)
       densest_cell_collisions_ += collider.cell_collisions()[densest] / static_cast<double>(occ_.count[densest]),
           ++densest_cell_steps_;
@@ -240,6 +239,7 @@ Result VibratedBox::run_with(const Law& law) {
   const RoughParams rough{scene_.rotation ? scene_.rotation->tangential : -1.0,
                           scene_.rotation ? scene_.rotation->inertia : 0.5, radius_};
   EnskogCollider<Law, Spin> collider(diameter_, mass_, law, rough);
+  collider.set_rate_min_count(settings_.min_per_cell);
 
   const int transient = scene_.run.transient;
   const StoppingRule rule(scene_, control_, wall_start_);
@@ -352,11 +352,11 @@ void VibratedBox::finish(Result& out) {
   dg["time_step"] = dt_;
   dg["time_step_min"] = measured_steps_ > 0 ? shortest_step_ : dt_;
   dg["time_step_max"] = measured_steps_ > 0 ? longest_step_ : dt_;
-  // The time-step rule (docs/dsmc.md): the realised collision rate it follows (the largest of a
-  // cell, 1/s) at the end, its mean times the step over the measured steps, and, measured apart
+  // The time-step rule (docs/dsmc.md): the expected collision rate per disk of the fastest cell it
+  // follows (1/s) at the end, that rate times the step over the measured steps, and, counted apart
   // from the rule, the collisions per disk per step in each step's densest cell (with at least
   // min_per_cell disks).
-  dg["peak_collision_rate"] = realised_.has_rate() ? realised_.rate() : histogram_rate_;
+  dg["peak_collision_rate"] = expected_rate_ > 0 ? expected_rate_ : histogram_rate_;
   dg["dt_over_collision_time"] = rule_steps_ > 0 ? rule_collisions_ / static_cast<double>(rule_steps_) : 0.0;
   dg["densest_cell_collisions_per_disk_per_step"] =
       densest_cell_steps_ > 0 ? densest_cell_collisions_ / static_cast<double>(densest_cell_steps_) : 0.0;

@@ -16,7 +16,6 @@
 #include "dsmc/enskog_collider.hpp"
 #include "dsmc/particle_arrays.hpp"
 #include "dsmc/random_stream.hpp"
-#include "dsmc/realised_rate.hpp"
 #include "dsmc/settings.hpp"
 #include "dsmc/wall_streaming.hpp"
 
@@ -90,7 +89,7 @@ class VibratedBox {
   long long steps_cap_hits_ = 0;  // measured steps at the shortest allowed
   double max_collisions_per_disk_step_ = 0;
   double histogram_rate_ = 0;  // collision frequency from the time-averaged profile (1/s)
-  RealisedRate realised_;      // sets the time step
+  double expected_rate_ = 0;   // of the fastest cell in the last step: sets the time step (1/s)
   double rule_collisions_ = 0;  // the rule's rate times the step, summed over the measured steps
   long long rule_steps_ = 0;
   double shortest_step_ = 1e300, longest_step_ = 0;  // over the measured steps

@@ -11,7 +11,10 @@
 // 0.2-0.6, and within 0.02% of the virial series at 0.2). Each ratio's standard error must stay
 // below 0.5%, so that a 1.5% departure would show at 3 of them. At DSMC also the momentum balance
 // that tells the bulk from the walls: the whole normal stress n T_z + p_coll of the middle third
-// equals the lid pressure within 4 standard errors + 0.2%, so its virial Z is the bulk's own.
+// equals the lid pressure within 4 standard errors + 0.2%, so its virial Z is the bulk's own; and at
+// 0.6 no layering: on bins of 0.44 d the middle third's density varies by less than 3% rms about
+// its mean (with chi at the density averaged over the reach, the choice until 2026-12-23, density
+// waves 1.4 d long filled the box: 31% rms on bins of 0.12 d).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -42,14 +45,14 @@ struct Box {
 // first settles for 2 s (at 0.6 the particles' bulk takes that long to reach its wall layers).
 const Box boxes[] = {{0.2, 2, 150, 600}, {0.4, 2, 40, 150}, {0.5, 20, 300, 800}, {0.6, 20, 200, 400}};
 
-std::string scene(const Box& b, int cycles) {
+std::string scene(const Box& b, int cycles, int bins = 3) {
   const double d = 0.002, L = 30 * d, N = 450;
   const double height = N * std::numbers::pi * d * d / 4 / (b.nominal * L);
   return "[box]\nwidth = 0.06\nheight = " + std::to_string(height) +
          "\n[grains]\ndiameter = 0.002\nmass = 3e-5\nlayers = 15\n[piston]\nstroke = 0\nfrequency = " +
          std::to_string(b.frequency) + "\n[restitution]\nlaw = \"constant\"\nr = 1\n[initial]\nregion = \"box\"\n" +
          "[run]\ncycles = " + std::to_string(cycles) + "\ntransient = " + std::to_string(int(std::lround(2.0 * b.frequency))) +
-         "\nbatches = 10\n[measure]\nprofiles = { bins = 3 }\n";
+         "\nbatches = 10\n[measure]\nprofiles = { bins = " + std::to_string(bins) + " }\n";
 }
 
 struct Bulk {
@@ -94,6 +97,16 @@ TEST_CASE("dsmc: an elastic gas at rest has its Enskog equation of state up to a
     CHECK(std::abs(x.Z / enskog - 1.0) < 0.015);
     CHECK(std::abs(x.stress - x.P) < 4.0 * std::hypot(x.stress_err, x.P_err) + 0.002 * x.P);
   }
+  Progress quiet;
+  const Box& dense = boxes[3];
+  const Result r = compare::solver_for("dsmc")(
+      parse_scene(scene(dense, 100, 45), "elastic box", {}, compare::scene_sections()), RunControl{}, quiet);
+  const auto& n = r.profiles.at(0).field.at("n");
+  double mean = 0, square = 0;
+  for (int b = 15; b < 30; ++b) mean += n[b] / 15;
+  for (int b = 15; b < 30; ++b) square += (n[b] - mean) * (n[b] - mean) / 15;
+  INFO("middle third at nominal 0.6: density rms / mean " << std::sqrt(square) / mean);
+  CHECK(std::sqrt(square) / mean < 0.03);
 }
 
 TEST_CASE("particles: an elastic gas at rest has the hard-disk equation of state up to area fraction 0.6",

@@ -85,6 +85,7 @@ double enskog_rate(const LayeredState& s, const std::vector<double>& chi) {
 void check_rate(int columns, bool periodic) {
   LayeredState s = layered_state(columns, periodic);
   EnskogCollider<ConstantRestitution, false> collider(d, mass, ConstantRestitution{1.0});
+  collider.set_rate_min_count(10);
   RandomStream rng(5);
   CollisionTally tally;
   // About 0.25 collisions per step: the velocity updates inside a step (a cold disk struck by a hot
@@ -92,6 +93,7 @@ void check_rate(int columns, bool periodic) {
   const double dt = 1e-5;
   const int steps = 200000;
   long long collisions = 0, candidates = 0, violations = 0, band_cells = 0, cell_steps = 0;
+  std::vector<double> per_cell(s.grid.cells(), 0.0);
   for (int k = 0; k < steps; ++k) {
     ParticleArrays copy = s.p;  // frozen: every step starts from the same state
     tally.clear();
@@ -99,7 +101,23 @@ void check_rate(int columns, bool periodic) {
     collisions += tally.collisions, candidates += tally.candidates, violations += tally.violations;
     band_cells += tally.band_cells;
     for (int c : s.occ.count) cell_steps += c > 0;
+    for (int c = 0; c < s.grid.cells(); ++c) per_cell[c] += collider.cell_collisions()[c];
   }
+  // The rate the time step follows (the kernel in the mean over Maxwellian partners, per cell with
+  // at least 10 disks) against the collisions each cell's disks made. Criterion, written before
+  // the comparison was run: within -25% ... +50% in every such cell (approximations: the row
+  // centre's shares of the circle, chi between the two cells, a drift folded into the spread).
+  int compared = 0;
+  for (int c = 0; c < s.grid.cells(); ++c) {
+    if (s.occ.count[c] < 10) continue;
+    const double realised = per_cell[c] / (double(s.occ.count[c]) * dt * steps);
+    INFO("cell " << c << " (" << s.occ.count[c] << " disks): expected " << collider.expected_rate()[c] << "/s, realised "
+                 << realised << "/s");
+    CHECK(collider.expected_rate()[c] >= 0.75 * realised);
+    CHECK(collider.expected_rate()[c] <= 1.5 * realised);
+    ++compared;
+  }
+  CHECK(compared >= 4);  // not vacuous: the four-column grid has 4 such cells, the others 27
   CHECK(violations <= 1e-4 * candidates);
   // Both draws of the collider take part: bands in the cluster's thin rows, uniform in the gas.
   CHECK(band_cells > 0);

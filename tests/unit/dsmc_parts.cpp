@@ -16,7 +16,6 @@
 #include "dsmc/cell_sort.hpp"
 #include "dsmc/pair_collision.hpp"
 #include "dsmc/random_stream.hpp"
-#include "dsmc/realised_rate.hpp"
 #include "dsmc/wall_bounce.hpp"
 
 using namespace vgas;
@@ -188,43 +187,6 @@ TEST_CASE("cell grid: the weighted density's rows are a disk of diameter d avera
     double sum = 0;
     for (const DensityWeight& e : periodic.weighted_density_rows(k)) sum += e.weight;
     CHECK(sum == Approx(1.0).margin(1e-12));
-  }
-}
-
-TEST_CASE("realised rate: collisions per disk per second of the fastest cell with enough disks", "[dsmc][unit]") {
-  const double dt = 1e-4;
-  {
-    // A memory of one step: each step's own rate. Three cells: 20 disks with 8 collisions
-    // (4000/s), 12 disks with 6 (5000/s), 5 disks (fewer than 10) with 5 (10000/s, not counted).
-    RealisedRate rate(10, 1);
-    CHECK(!rate.has_rate());
-    rate.add_step({20, 12, 5}, {8, 6, 5}, dt);
-    REQUIRE(rate.has_rate());
-    CHECK(rate.rate() == Approx(6.0 / (12 * dt)));
-    // No cell qualifies: the last estimate stands; the qualifying cells' rate may be 0.
-    rate.add_step({3, 3, 3}, {1, 1, 1}, dt);
-    CHECK(rate.rate() == Approx(6.0 / (12 * dt)));
-    rate.add_step({30, 3, 3}, {0, 1, 1}, dt);
-    CHECK(rate.rate() == 0.0);
-  }
-  {
-    // A memory of 4 steps: sums decay by 3/4 per step; the estimate waits for half the memory (a
-    // weight of 2: 1, 1.75, 2.3125 after three steps).
-    RealisedRate rate(10, 4);
-    rate.add_step({20}, {8}, dt);
-    rate.add_step({10}, {6}, 2 * dt);
-    CHECK(!rate.has_rate());
-    rate.add_step({10}, {6}, 2 * dt);
-    REQUIRE(rate.has_rate());
-    const double collisions = 0.5625 * 8 + 0.75 * 6 + 6, disk_time = (0.5625 * 20 + 0.75 * 20 + 20) * dt;
-    CHECK(rate.rate() == Approx(collisions / disk_time));
-    // A new grid (reset): the estimate stands until the new cells are remembered long enough.
-    rate.reset();
-    rate.add_step({40, 40}, {40, 0}, dt);
-    rate.add_step({40, 40}, {40, 0}, dt);
-    CHECK(rate.rate() == Approx(collisions / disk_time));
-    rate.add_step({40, 40}, {40, 0}, dt);
-    CHECK(rate.rate() == Approx(1.0 / dt));
   }
 }
 
