@@ -83,17 +83,10 @@ Row standard_case(int sims, double particle_steps_budget) {
   return r;
 }
 
-Row vibrated_case(int sims, int cycles) {
-  const Scene base = default_scene({}, own_section());
-  const double spr = double(sims) / base.disk_count();
-  const Scene s = default_scene({fmt::format("dsmc.sim_per_real={}", spr), fmt::format("run.cycles={}", cycles),
-                                 "run.transient=1", "run.batches=2"}, own_section());
-  Progress quiet;
-  const double t0 = cpu_seconds();
-  const Result res = dsmc::solve(s, RunControl{}, quiet);
-  const double cpu = cpu_seconds() - t0;
+// A row from a whole vibrated-box run and its CPU seconds.
+Row whole_run_row(const char* kind, const Result& res, double cpu) {
   Row r;
-  r.kind = "vibrated";
+  r.kind = kind;
   r.sim_disks = static_cast<long long>(res.diagnostics.at("sim_disks"));
   r.steps = res.cost.steps;
   r.cpu_s = cpu;
@@ -103,6 +96,18 @@ Row vibrated_case(int sims, int cycles) {
   r.disks_per_cell = res.diagnostics.at("sim_disks") / std::max(1.0, res.diagnostics.at("mean_cells"));
   r.acceptance = res.diagnostics.at("acceptance");
   return r;
+}
+
+Row vibrated_case(int sims, int cycles) {
+  const Scene base = default_scene({}, own_section());
+  const double spr = double(sims) / base.disk_count();
+  const Scene s = default_scene({fmt::format("dsmc.sim_per_real={}", spr), fmt::format("run.cycles={}", cycles),
+                                 "run.transient=1", "run.batches=2"}, own_section());
+  Progress quiet;
+  const double t0 = cpu_seconds();
+  const Result res = dsmc::solve(s, RunControl{}, quiet);
+  const double cpu = cpu_seconds() - t0;
+  return whole_run_row("vibrated", res, cpu);
 }
 
 Row dense_case(int transient, int cycles) {
@@ -116,16 +121,7 @@ Row dense_case(int transient, int cycles) {
   t0 = cpu_seconds();
   compare::solver_for("particles")(s, RunControl{}, quiet);
   const double particles_cpu = cpu_seconds() - t0;
-  Row r;
-  r.kind = "dense";
-  r.sim_disks = static_cast<long long>(dsmc.diagnostics.at("sim_disks"));
-  r.steps = dsmc.cost.steps;
-  r.cpu_s = cpu;
-  r.particle_steps_per_s = double(dsmc.cost.steps) * dsmc.diagnostics.at("sim_disks") / cpu;
-  r.collisions_per_s = dsmc.diagnostics.at("collisions") / cpu;
-  r.collisions_per_disk_step = dsmc.diagnostics.at("collisions_per_disk_per_step");
-  r.disks_per_cell = dsmc.diagnostics.at("sim_disks") / std::max(1.0, dsmc.diagnostics.at("mean_cells"));
-  r.acceptance = dsmc.diagnostics.at("acceptance");
+  Row r = whole_run_row("dense", dsmc, cpu);
   r.cpu_s_per_cycle = cpu / (transient + cycles);
   r.particles_cpu_s_per_cycle = particles_cpu / (transient + cycles);
   return r;
