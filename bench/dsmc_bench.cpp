@@ -18,7 +18,9 @@
 #include <vector>
 
 #include "bench/bench.hpp"
+#include "compare/interrupt.hpp"
 #include "compare/levels.hpp"
+#include "core/result_io.hpp"
 #include "core/scene_io.hpp"
 #include "dsmc/periodic_box.hpp"
 #include "dsmc/settings.hpp"
@@ -105,7 +107,7 @@ Row vibrated_case(int sims, int cycles) {
                                  "run.transient=1", "run.batches=2"}, own_section());
   Progress quiet;
   const double t0 = cpu_seconds();
-  const Result res = dsmc::solve(s, RunControl{}, quiet);
+  const Result res = dsmc::solve(s, interruptible_run(), quiet);
   const double cpu = cpu_seconds() - t0;
   return whole_run_row("vibrated", res, cpu);
 }
@@ -116,10 +118,10 @@ Row dense_case(int transient, int cycles) {
   const Scene s = load_scene(std::string(VGAS_SOURCE_DIR) + "/data/scenes/fig2b.toml", knobs, compare::scene_sections());
   Progress quiet;
   double t0 = cpu_seconds();
-  const Result dsmc = dsmc::solve(s, RunControl{}, quiet);
+  const Result dsmc = dsmc::solve(s, interruptible_run(), quiet);
   const double cpu = cpu_seconds() - t0;
   t0 = cpu_seconds();
-  compare::solver_for("particles")(s, RunControl{}, quiet);
+  compare::solver_for("particles")(s, interruptible_run(), quiet);
   const double particles_cpu = cpu_seconds() - t0;
   Row r = whole_run_row("dense", dsmc, cpu);
   r.cpu_s_per_cycle = cpu / (transient + cycles);
@@ -145,6 +147,7 @@ int run_dsmc(const BenchOptions& options) {
   fmt::print("vgas bench dsmc: one core, rates per CPU second{}\n", quick ? " (quick)" : "");
   std::vector<Row> rows;
   auto add = [&rows](Row r) {
+    if (compare::interrupt_requested()) return;  // cut short: dropped
     print(r);
     rows.push_back(std::move(r));
   };
@@ -163,7 +166,11 @@ int run_dsmc(const BenchOptions& options) {
                    {"disks_per_cell", r.disks_per_cell}, {"acceptance", r.acceptance}, {"steps", r.steps},
                    {"cpu_s", r.cpu_s}, {"cpu_s_per_cycle", r.cpu_s_per_cycle},
                    {"particles_cpu_s_per_cycle", r.particles_cpu_s_per_cycle}});
-    std::ofstream(*options.json) << j.dump(2) << "\n";
+    write_json_file(*options.json, j);
+  }
+  if (compare::interrupt_requested()) {
+    fmt::print(stderr, "vgas: interrupted: the {} rows finished are above{}\n", rows.size(), options.json ? " and in --json" : "");
+    return 1;
   }
   return 0;
 }

@@ -35,6 +35,11 @@ RestitutionLaw read_law(TableReader& t, const LawCatalog& laws) {
   std::vector<double> values;
   for (const auto& p : law.parameters)
     values.push_back(t.number(p.key, p.fallback, p.range.lo, p.range.hi, p.range.lo_open, p.range.hi_open, p.range.text));
+  // Listing the keys (scene_keys): every law's parameters, not only the default law's.
+  if (t.listing())
+    for (const auto& other : laws.laws)
+      for (const auto& p : other.parameters)
+        t.number(p.key, p.fallback, p.range.lo, p.range.hi, p.range.lo_open, p.range.hi_open, p.range.text);
   for (const auto& other : laws.laws) {
     if (other.key == law.key) continue;
     std::vector<std::string> foreign;
@@ -75,7 +80,26 @@ toml::table parse_override_value(const std::string& key, const std::string& valu
   }
 }
 
+// A control character in an override (a newline, a NUL) is refused before TOML sees it: "v = 1\nx = 2"
+// parsed as two keys and the second was dropped silently, and a NUL cut the error message short.
+// The message shows the text with the character escaped.
+void refuse_control_characters(const std::string& assignment) {
+  std::string shown;
+  bool bad = false;
+  for (unsigned char c : assignment) {
+    if ((c < 0x20 && c != '\t') || c == 0x7f) {
+      shown += c == '\n' ? "\\n" : c == '\r' ? "\\r" : fmt::format("\\x{:02x}", c);
+      bad = true;
+    } else {
+      shown += static_cast<char>(c);
+    }
+  }
+  if (bad)
+    throw InputError("--set", shown, "holds a newline, NUL or other control character; allowed: one line KEY=VALUE");
+}
+
 void apply_override(toml::table& root, const std::string& assignment, const LawCatalog& laws) {
+  refuse_control_characters(assignment);
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError("--set", assignment, "expected KEY=VALUE, e.g. piston.frequency=20");
@@ -129,14 +153,17 @@ void read_box(TableReader& t, Scene& s) {
   s.box.width = t.number("width", s.box.width, 0, inf, true, false, "width > 0 (m)");
   if (t.has("height") && t.has("gap")) t.fail("height", nullptr, "give either gap or height, not both");
   s.box.gap = t.number("gap", s.box.gap, 0, inf, true, false, "gap > 0 (m)");
-  if (t.has("height")) s.box.height = t.number("height", 0, 0, inf, true, false, "height > 0 (m)");
+  s.box.height = t.optional_number("height", 0, inf, true, false, "height > 0 (m)");
   t.reject_unknown({"width", "gap", "height"});
 }
 
 // [grains]: the disks' diameter, mass and the number of layers n (N = n L / d).
 void read_grains(TableReader& t, Scene& s) {
-  s.grains.diameter = t.number("diameter", s.grains.diameter, 0, inf, true, false, "diameter > 0 (m)");
-  s.grains.mass = t.number("mass", s.grains.mass, 0, inf, true, false, "mass > 0 (kg)");
+  // Bounds far outside any granular gas, so that an absurd value is refused naming its own key
+  // (issue 29: diameter = 1e-300 was refused as a box.width problem, mass = 1e300 made every error
+  // NaN) [choice].
+  s.grains.diameter = t.number("diameter", s.grains.diameter, 1e-9, 10, false, false, "1e-9 <= diameter <= 10 (m)");
+  s.grains.mass = t.number("mass", s.grains.mass, 1e-20, 1e6, false, false, "1e-20 <= mass <= 1e6 (kg)");
   s.grains.layers = t.number("layers", s.grains.layers, 0, inf, true, false, "layers > 0");
   t.reject_unknown({"diameter", "mass", "layers"});
 }
@@ -145,7 +172,8 @@ void read_grains(TableReader& t, Scene& s) {
 void read_piston(TableReader& t, Scene& s) {
   s.piston.stroke = t.number("stroke", s.piston.stroke, 0, inf, false, false, "stroke >= 0 (m; 0 = at rest)");
   // Up to ultrasound; beyond, a level's cycle counts and time steps lose their meaning [choice].
-  s.piston.frequency = t.number("frequency", s.piston.frequency, 0, 1e6, true, false, "frequency > 0 and <= 1e6 (Hz)");
+  // Down to one cycle in 1000 s (f = 4.9e-324 gave a lid "room for -210453397406" layers).
+  s.piston.frequency = t.number("frequency", s.piston.frequency, 1e-3, 1e6, false, false, "1e-3 <= frequency <= 1e6 (Hz)");
   const std::string waveform = t.word("waveform", ParabolicPiston::key, waveform_keys());
   s.piston.waveform = waveform_key(make_piston(waveform, s.piston.stroke, s.piston.frequency));
   t.reject_unknown({"stroke", "frequency", "waveform"});
@@ -176,7 +204,8 @@ void read_tc(TableReader& t, Scene& s) {
 void read_initial(TableReader& t, Scene& s) {
   s.initial.region = t.word("region", "bed", {"bed", "box"}) == "box" ? InitialSpec::Region::box
                                                                       : InitialSpec::Region::bed;
-  if (t.has("speed")) s.initial.speed = t.number("speed", 0, 0, inf, true, false, "speed > 0 (m/s)");
+  // Well above the piston's bound V <= 1000 m/s (1e300 broke an engine invariant) [choice].
+  s.initial.speed = t.optional_number("speed", 0, 1e5, true, false, "0 < speed <= 1e5 (m/s)");
   t.reject_unknown({"region", "speed"});
 }
 
@@ -186,13 +215,13 @@ void read_run(TableReader& t, Scene& s) {
   r.cycles = t.integer("cycles", r.cycles, 1, 100000000);
   r.transient = t.integer("transient", r.transient, 0, 100000000);
   r.seed = static_cast<std::uint64_t>(t.integer("seed", static_cast<int>(r.seed), 0, 2147483647));
-  if (t.has("rel_error")) r.rel_error = t.number("rel_error", 0, 0, 1, true, true, "0 < rel_error < 1");
+  r.rel_error = t.optional_number("rel_error", 0, 1, true, true, "0 < rel_error < 1");
   r.rel_error_of = t.words("rel_error_of", r.rel_error_of, precision_target_observables());
   r.max_cycles = t.integer("max_cycles", r.max_cycles, 1, 100000000);
   r.batches = t.integer("batches", r.batches, 2, 10000);
   r.max_events_per_disk_cycle =
       t.number("max_events_per_disk_cycle", r.max_events_per_disk_cycle, 0, inf, true, false, "> 0");
-  if (t.has("wall_time")) r.wall_time = t.number("wall_time", 0, 0, inf, true, false, "wall_time > 0 (s)");
+  r.wall_time = t.optional_number("wall_time", 0, inf, true, false, "wall_time > 0 (s)");
   t.reject_unknown({"cycles", "transient", "seed", "rel_error", "rel_error_of", "max_cycles", "batches",
                      "max_events_per_disk_cycle", "wall_time"});
   if (r.cycles < r.batches && !r.rel_error)
@@ -221,9 +250,18 @@ void read_measure(TableReader& t, Scene& s) {
     p->reject_unknown({"interval"});
     s.measure.time_series = ts;
   }
+  if (auto p = t.sub("closure")) {
+    ClosureSpec cs;
+    cs.bins = p->integer("bins", s.measure.profiles ? s.measure.profiles->bins : cs.bins, 2, 100000);
+    cs.phase_bins = p->integer("phase_bins", cs.phase_bins, 1, 1000);
+    cs.samples = p->integer("samples", cs.samples, 1, 1000);
+    cs.near_piston_bins = p->integer("near_piston_bins", cs.near_piston_bins, 1, 1000);
+    p->reject_unknown({"bins", "phase_bins", "samples", "near_piston_bins"});
+    s.measure.closure = cs;
+  }
   s.measure.clustering = t.boolean("clustering", false);
   s.measure.movie_frames = t.integer("movie_frames", 0, 0, MeasureSpec::max_movie_frames);
-  t.reject_unknown({"profiles", "snapshots", "time_series", "clustering", "movie_frames"});
+  t.reject_unknown({"profiles", "closure", "snapshots", "time_series", "clustering", "movie_frames"});
 }
 
 // Cross-checks between sections: the disks must be countable, the bed must fit, the drive be physical.
@@ -257,6 +295,11 @@ void check_scene(const Scene& s, const std::string& source) {
                                  s.piston_speed(), s.piston.stroke, s.piston.frequency));
   if (s.box.width < 3 * d)
     throw InputError(source, "box.width", fmt::format("{} m is narrower than 3 diameters; allowed: width >= 3 d", s.box.width));
+  // The continuum level has no spin: the closure test's energy balance and fluxes are translational.
+  if (s.measure.closure && s.rotation)
+    throw InputError(source, "measure.closure",
+                     "measures the fields of smooth disks (the continuum level has no spin); allowed: no [rotation] section, "
+                     "or no measure.closure");
   const auto& targets = s.run.rel_error_of;
   if (!s.measure.clustering && std::find(targets.begin(), targets.end(), obs::clustering_contrast) != targets.end())
     throw InputError(source, "run.rel_error_of",
@@ -265,6 +308,8 @@ void check_scene(const Scene& s, const std::string& source) {
 }
 
 }  // namespace
+
+static void read_sections(TableReader& top, Scene& s, const SceneSections& levels, const LawCatalog& laws);
 
 static Scene read_scene(const std::string& text, const std::string& source, const std::vector<std::string>& overrides,
                         const SceneSections& levels, const LawCatalog& laws) {
@@ -282,6 +327,14 @@ static Scene read_scene(const std::string& text, const std::string& source, cons
   s.overrides = overrides;
 
   TableReader top(&root, "", source);
+  read_sections(top, s, levels, laws);
+  check_scene(s, source);
+  return s;
+}
+
+// Every section of a scene through its reader, in the order of reading; unknown sections refused.
+static void read_sections(TableReader& top, Scene& s, const SceneSections& levels, const LawCatalog& laws) {
+  const std::string& source = s.source_file;
   if (auto t = top.sub("box")) read_box(*t, s);
   if (auto t = top.sub("grains")) read_grains(*t, s);
   if (auto t = top.sub("piston")) read_piston(*t, s);
@@ -307,9 +360,15 @@ static Scene read_scene(const std::string& text, const std::string& source, cons
     s.level_sections.set(level.name, level.read(table, s));
   }
   top.reject_unknown(known);
+}
 
-  check_scene(s, source);
-  return s;
+std::vector<SceneKey> scene_keys(const SceneSections& levels, const LawCatalog& laws) {
+  KeyListing listing;
+  Scene s;
+  s.source_file = "<scene keys>";
+  TableReader top(listing, "", s.source_file);
+  read_sections(top, s, levels, laws);
+  return listing.keys;
 }
 
 // Whether `key` ("section.key", or a table such as "measure.profiles") was given a value, or one of
@@ -392,6 +451,9 @@ nlohmann::json scene_to_json(const Scene& s) {
   if (s.run.rel_error) j["run"]["rel_error"] = *s.run.rel_error, j["run"]["rel_error_of"] = s.run.rel_error_of;
   json m = json::object();
   if (s.measure.profiles) m["profiles"] = {{"bins", s.measure.profiles->bins}, {"phase_bins", s.measure.profiles->phase_bins}};
+  if (s.measure.closure)
+    m["closure"] = {{"bins", s.measure.closure->bins}, {"phase_bins", s.measure.closure->phase_bins},
+                    {"samples", s.measure.closure->samples}, {"near_piston_bins", s.measure.closure->near_piston_bins}};
   if (s.measure.snapshots) m["snapshots"] = {{"phase", s.measure.snapshots->phase}, {"count", s.measure.snapshots->count}};
   if (s.measure.time_series) m["time_series"] = {{"interval", s.measure.time_series->interval}};
   m["clustering"] = s.measure.clustering;
@@ -430,6 +492,8 @@ std::string describe_scene(const Scene& s, const SceneSections& levels) {
   line("TC model", s.tc ? fmt::format("on, t_c = {:g} s", s.tc->time) : "off");
   line("profiles", s.measure.profiles ? fmt::format("{} bins, {} phase bins", s.measure.profiles->bins,
                                                     s.measure.profiles->phase_bins) : "off");
+  line("closure fields", s.measure.closure ? fmt::format("{} bins, {} phase windows, {} samples per window", s.measure.closure->bins,
+                                                         s.measure.closure->phase_bins, s.measure.closure->samples) : "off");
   line("snapshots", s.measure.snapshots ? fmt::format("{} at phase {:g}", s.measure.snapshots->count,
                                                       s.measure.snapshots->phase) : "off");
   line("time series", s.measure.time_series ? fmt::format("every {:g} s", s.measure.time_series->interval) : "off");

@@ -16,7 +16,7 @@ namespace vgas::dsmc {
 namespace {
 
 // At most this many times steps_per_period steps per cycle: a gas collapsing to T -> 0 onto a wall
-// (point disks have no hard core, PHYSICS.md §6) drives the Enskog collision frequency up without
+// (point disks have no hard core, docs/physics.md §6) drives the Enskog collision frequency up without
 // bound; beyond the cap the run goes on with a message instead of stalling [choice].
 constexpr int max_steps_factor = 100;
 constexpr int rebuild_every_cycle_until = 10;  // cycles; then every `rebuild_interval` cycles
@@ -394,9 +394,9 @@ void VibratedBox::finish(Result& out) {
   dg["collisions_per_wall_s"] = wall > 0 ? collisions_.collisions / wall : 0.0;
   if (steps_cap_hits_ > 0)
     out.messages["time_step"] = fmt::format("{} measured steps at the shortest allowed, period / ({} x steps_per_period): "
-                                            "dsmc.dt_per_collision over the realised collision rate was shorter (a "
+                                            "dsmc.dt_per_collision over the fastest cell's expected collision rate was shorter (a "
                                             "collapsing, overpacked layer?)", steps_cap_hits_, max_steps_factor);
-  // Invariant (DESIGN.md): nobody outside the box.
+  // Invariant (docs/architecture.md, "Errors"): nobody outside the box.
   const double low = streamer_.lowest_centre(t_) - 1e-9 * diameter_, high = streamer_.highest_centre() + 1e-9 * diameter_;
   for (std::size_t i = 0; i < p_.size(); ++i)
     if (p_.z[i] < low || p_.z[i] > high || p_.x[i] < 0 || p_.x[i] >= width_)

@@ -1,5 +1,5 @@
 #pragma once
-// The cycle-resolved continuum problem (PHYSICS.md §5b) as a semi-discrete ODE system, apart from
+// The cycle-resolved continuum problem (docs/physics.md §5b) as a semi-discrete ODE system, apart from
 // any integrator (the steady model's habit: physics in a residual, the solver elsewhere).
 //
 // Lagrangian mass coordinate, compatible staggered scheme: nodes i = 0..K carry z_i and u_i (mass
@@ -24,6 +24,7 @@
 #include "hydro/constitutive.hpp"
 #include "hydro/mass_grid.hpp"
 #include "hydro/lid_wall.hpp"
+#include "hydro/settings.hpp"
 
 namespace vgas::hydro {
 
@@ -32,7 +33,7 @@ struct WallContact {
 };
 
 // von Neumann–Richtmyer artificial viscosity, in compressions only: Q = m n (c2 du^2 + c1 c |du|)
-// with du < 0 the velocity jump across a cell and c = sqrt(2 p / (m n)) (PHYSICS.md §5b).
+// with du < 0 the velocity jump across a cell and c = sqrt(2 p / (m n)) (docs/physics.md §5b).
 struct ArtificialViscosity {
   double quadratic = 1.0;
   double linear = 0.2;
@@ -60,8 +61,10 @@ using Rates = std::array<double, rate::count>;
 
 class CycleModel {
  public:
+  // `scale`: each closure times a constant ([hydro] closure_scale, hydro/settings.hpp); all 1 by default.
   CycleModel(const GranularGas& gas, PistonMotion piston, LidWall piston_wall, LidWall lid_wall, MassGrid grid,
-             double mass_per_width, double z_lid, double g, ArtificialViscosity viscosity = {});
+             double mass_per_width, double z_lid, double g, ArtificialViscosity viscosity = {},
+             Settings::ClosureScale scale = {});
 
   int cells() const { return K_; }
   int size() const { return 3 * K_ + 2; }
@@ -130,6 +133,7 @@ class CycleModel {
   int K_;
   double M_total_, z_lid_, g_;
   ArtificialViscosity av_;
+  Settings::ClosureScale scale_;
   std::vector<double> dM_, Mn_;
   mutable std::vector<CellState> cell_;  // scratch of the last evaluation; one model per thread
   mutable std::vector<double> q_;        // heat flux at the K + 1 nodes (positive upwards)

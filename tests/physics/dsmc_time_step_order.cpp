@@ -1,7 +1,7 @@
 // The order of the DSMC level's time-step error (issue 13, "Tests": refining a knob never increases
 // its discretisation error beyond noise and reaches the order the method has; issue 33: the error
 // of the default step known). The step is the splitting of exact streaming (walls, gravity) and
-// collisions (PHYSICS.md §6). Until 2026-12-23 the cells were swept in one direction and the error
+// collisions (docs/physics.md §6). Until 2026-12-23 the cells were swept in one direction and the error
 // followed h^1.5; swept upward and downward on alternate steps it is a small first-order term plus
 // a second-order one (docs/accuracy.md, "The DSMC time step": over three seeds P = P0 + a h + b h^2
 // with a = 0.029(7), b = 0.175(8) N/m in units of period/25, chi^2 4.7 for 3 degrees of freedom,
