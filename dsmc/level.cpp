@@ -78,10 +78,12 @@ std::vector<Knob> knobs(const Scene& s) {
       // scene that bound, not cell_per_mfp <= 0.66, sets them (docs/accuracy.md).
       per_cell_knob(s),
       columns_knob(s),
-      // The time step's order is measured, not the literature's 2: P - P(0) ~ h^1.5 over
-      // h = period/25 ... period/400 (tests/physics/dsmc_time_step_order.cpp, docs/accuracy.md).
+      // The time step's order is measured: with the cells swept both ways on alternate steps a
+      // single power law P - P(0) ~ h^p fits p = 1.80 (1.76 ... 1.85) over h = period/25 ...
+      // period/800, a first-order plus a larger second-order term (docs/accuracy.md, "The DSMC time
+      // step"; tests/physics/dsmc_time_step_order.cpp).
       ladder("dsmc.dt_per_collision", settings(s).dt_per_collision, {4.0, 2.0, 0.5}, false, KnobKind::discretisation, 1e-3, 10,
-             false, 1.5),
+             false, 1.8),
       // The step is also at most a period / dsmc.steps_per_period (docs/physics.md §6: <= tau / 200).
       ladder("dsmc.steps_per_period", settings(s).steps_per_period, {0.25, 0.5, 2.0}, true, KnobKind::discretisation, 10, 1e7, true),
       ladder("run.cycles", cycles, {0.25, 0.5, 2.0}, true, KnobKind::statistical, s.run.batches, 1e6, true),

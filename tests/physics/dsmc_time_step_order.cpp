@@ -4,8 +4,8 @@
 // collisions (docs/physics.md §6). Until 2026-12-23 the cells were swept in one direction and the error
 // followed h^1.5; swept upward and downward on alternate steps it is a small first-order term plus
 // a second-order one (docs/accuracy.md, "The DSMC time step": over three seeds P = P0 + a h + b h^2
-// with a = 0.029(7), b = 0.175(8) N/m in units of period/25, chi^2 4.7 for 3 degrees of freedom,
-// where a single power law gave p = 1.83 with chi^2 6.8). The criteria, written before this test's
+// with a = 0.033(8), b = 0.176(7) N/m in units of period/25, chi^2 3.6 for 3 degrees of freedom,
+// where a single power law gave p = 1.80 with chi^2 5.1). The criteria, written before this test's
 // seed (4) was run: that form fits (chi^2 within 3 standard deviations of its degrees of freedom),
 // the error shrinks at every refinement within noise, and at the default dt_per_collision the
 // fitted error is below 0.3% of P (3 standard errors of the fit included).

@@ -63,7 +63,7 @@ TEST_CASE("accuracy knobs: every level's ladder runs coarse to fine through the 
   CHECK(particles[0].values.back() == "400");
   const Knob dt = dsmc_knob(s, "dsmc.dt_per_collision");
   CHECK(std::stod(dt.values.front()) > std::stod(dt.values.back()));
-  CHECK(dt.order == 1.5);  // measured: tests/physics/dsmc_time_step_order.cpp
+  CHECK(dt.order == 1.8);  // measured: docs/accuracy.md, "The DSMC time step"
   CHECK(dt.held.empty());
   CHECK_THROWS_AS(accuracy_knobs("nonsense", s), InputError);
 }
