@@ -1,7 +1,9 @@
 // `vgas closure SCENE`: the continuum level's constitutive relations tested a priori against the
 // fields a counting level measures (compare/closure_test.hpp, docs/closure.md).
 #include <fmt/core.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <mutex>
@@ -32,6 +34,14 @@ Scene with_closure_fields(const Scene& s, int phase_bins) {
 int run_closure(const ClosureOptions& o) {
   const LevelDescriptor* continuum = closure_level();
   if (!continuum) throw InputError("closure", "--levels", "no registered level declares continuum closures");
+  std::vector<std::string> measuring;
+  for (const LevelDescriptor& d : registered_levels())
+    if (d.measures_closure_fields) measuring.push_back(d.name);
+  for (const auto& level : o.levels)
+    if (std::find(measuring.begin(), measuring.end(), level) == measuring.end())
+      throw InputError("closure", "--levels",
+                       fmt::format("{} does not measure the closure fields (the DSMC level's are not built yet, "
+                                   "docs/closure.md); allowed: {}", level, fmt::join(measuring, ", ")));
   const Scene scene = with_closure_fields(o.scene, o.phase_bins);
   const ContinuumClosures closures = continuum->continuum_closures(scene);
   std::filesystem::create_directories(o.out_dir);

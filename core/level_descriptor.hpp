@@ -56,6 +56,8 @@ struct LevelDescriptor {
   // A continuum level's constitutive relations for the scene, evaluated at measured fields by the
   // closure test (`vgas closure`); empty for a level that has none.
   std::function<ContinuumClosures(const Scene&)> continuum_closures;
+  // It measures the closure test's coarse-grained fields when a scene asks ([measure] closure).
+  bool measures_closure_fields = false;
 };
 
 }  // namespace vgas

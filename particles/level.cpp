@@ -28,6 +28,7 @@ LevelDescriptor describe() {
   d.continues_along_scan = false;
   d.stochastic = true;
   d.exact_dynamics = true;
+  d.measures_closure_fields = true;
   d.plot_style = "lc rgb '#000000' lw 2 pt 7 ps 0.8 dt 1";
   d.pair_collision_rate = [](const Result& r) {
     const double t = diagnostic_or_zero(r, "simulated_time");

@@ -95,7 +95,7 @@ def main(argv):
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         r = case_rows(f"{out}/{figure[0]}/closure.h5")
-        fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
+        fig, axes = plt.subplots(1, 2, figsize=(10, 4))
         for ax, wall in zip(axes, ("piston", "lid")):
             d = r[wall]
             per_decade = 10.0  # the spectrum's bins per decade
@@ -103,11 +103,15 @@ def main(argv):
             ax.step(d["centres"], d["pred"] * per_decade, where="mid", label="Gaussian with the bin's n, u_z, T_z")
             ax.set_xscale("log")
             ax.set_yscale("log")
-            ax.set_ylim(max(d["meas"].max(), d["pred"].max()) * per_decade * 1e-4, None)
+            top = max(d["meas"].max(), d["pred"].max()) * per_decade
+            ax.set_ylim(top * 1e-4, top * 3)
+            shown = d["centres"][(d["meas"] + d["pred"]) * per_decade > top * 1e-4]
+            ax.set_xlim(shown.min() / 2, shown.max() * 2)
             ax.set_xlabel("impact speed relative to the wall (m/s)")
             ax.set_title(f"{wall}: energy brought per decade of impact speed")
             ax.legend(fontsize=8)
-        axes[0].set_ylabel("W/m per decade")
+        for ax in axes:
+            ax.set_ylabel("W/m per decade")
         fig.suptitle(f"closure study, case {figure[0]} (cycle average of 16 windows)")
         fig.tight_layout()
         fig.savefig(figure[1], dpi=110)

@@ -1,5 +1,5 @@
-// `vgas accuracy --observables`: a bad name exits 2 before any run, naming the option and the
-// allowed observables (issue 13).
+// Options refused before any run (exit 2), naming the option and what is allowed: `vgas accuracy
+// --observables`, `scan --theta-error/--theta-of`, `closure --levels`.
 #include <catch2/catch.hpp>
 
 #include "tests/support/cli_run.hpp"
@@ -31,4 +31,12 @@ TEST_CASE("scan --theta-of refuses what no level can target, naming --theta-of a
   CHECK(o.output.find("--theta-of") != std::string::npos);
   CHECK(o.output.find("cannot be targeted") != std::string::npos);
   CHECK(o.output.find("allowed: T_total, T_bed, N_c, dI, P") != std::string::npos);
+}
+
+TEST_CASE("closure refuses a level that measures no closure fields, before any run", "[cli][errors]") {
+  const Outcome o = run_vgas("closure --levels dsmc --out /tmp/vgas-cli-closure-never --quiet");
+  CHECK(o.status == 2);
+  CHECK(o.output.find("--levels") != std::string::npos);
+  CHECK(o.output.find("dsmc does not measure the closure fields") != std::string::npos);
+  CHECK(o.output.find("allowed: particles") != std::string::npos);
 }
