@@ -1,4 +1,6 @@
 #include "hydro/cycle_solve.hpp"
+
+#include "hydro/model_error.hpp"
 #include "hydro/level.hpp"
 
 #include <algorithm>
@@ -275,6 +277,7 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   r.messages["model"] = model.anisotropic()
                            ? "cycle-resolved, anisotropic (T_z and T_x apart; moving piston, walls that push but never pull)"
                            : "cycle-resolved (moving piston, walls that push but never pull)";
+  r.messages["model_error"] = measured_model_error(scene);
   r.messages["solver_path"] = warm_failure + stats.path;
   r.messages["initial_state"] = warm ? "the periodic state of the previous scene (scaled to this piston speed)" : start.from;
   if (stats.period_doubling)

@@ -1,6 +1,7 @@
 #include "hydro/settings.hpp"
 
 #include "core/table_reader.hpp"
+#include "hydro/model_error.hpp"
 
 namespace vgas::hydro {
 
@@ -56,7 +57,8 @@ SceneSection settings_section() {
             return std::vector<SceneLine>{
                 {"continuum model", !resolves_cycle(s) ? "steady (time-averaged)"
                                    : anisotropic(s) ? "cycle-resolved, anisotropic (T_z and T_x apart)"
-                                                    : "cycle-resolved (moving piston)"}};
+                                                    : "cycle-resolved (moving piston)"},
+                {"continuum model error", resolves_cycle(s) ? measured_model_error(s) : "not measured against the particles"}};
           }};
 }
 
