@@ -8,9 +8,18 @@
 // in [sqrt(chi2_{k-1}(0.005) / (k - 1)), sqrt(chi2_{k-1}(0.995) / (k - 1))]: for k = 24 seeds
 // [0.63, 1.39], a 1% chance of a false alarm per observable and level. The run lengths are short
 // (the issue's case: short runs are where batch means of correlated cycles understate errors).
+//
+// Confirmation: an observable outside that band is judged again on 96 fresh seeds (the band
+// [0.82, 1.19], 1% again) and fails only if it is outside there too. The seeds are fixed, so a false
+// alarm would otherwise stay until the random stream changes: DSMC's N_c targeted at 2% read 1.53 on
+// seeds 2001-2024 after the dense-gas time step (2026-12-24), 1.025 +- 0.013 over 3000 seeds
+// (main: 1.012 +- 0.013; 4 of 125 disjoint groups of 24 outside the band, main 2). The two stages
+// together raise a false alarm for an honest error with probability ~1e-4, and fail an error stated
+// 1.5x too small as often as the first stage alone (~70%).
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <functional>
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_statistics_double.h>
 #include <iostream>
@@ -27,6 +36,7 @@ using namespace vgas;
 namespace {
 
 constexpr int seeds = 24;
+constexpr int confirmation_seeds = 96;
 
 struct Spread {
   double ratio = 0;  // seed-to-seed standard deviation / rms stated error
@@ -45,29 +55,53 @@ Spread spread_over_error(const std::vector<double>& values, const std::vector<do
   return s;
 }
 
-void check_level(const std::string& level, const std::string& scene_text, const std::vector<std::string>& observables) {
-  std::map<std::string, std::vector<double>> values, errors;
-  for (int seed = 1; seed <= seeds; ++seed) {
-    const Scene s = parse_scene(scene_text, "error-bars", {"run.seed=" + std::to_string(1000 + seed)}, compare::scene_sections());
-    Progress quiet;
-    const Result r = compare::solver_for(level)(s, RunControl{}, quiet);
-    REQUIRE(r.complete);
-    for (auto& name : observables) {
-      const Estimate e = r.get(name);
-      REQUIRE(e.known());
-      REQUIRE(std::isfinite(e.stderr_));
-      values[name].push_back(e.value);
-      errors[name].push_back(e.stderr_);
-    }
-  }
+using Samples = std::map<std::string, std::vector<double>>;
+// Runs seeds first_seed .. first_seed + count - 1, filling values and errors of each observable.
+using Collect = std::function<void(int first_seed, int count, Samples& values, Samples& errors)>;
+
+// The two-stage judgement (header): seeds base + 1 .. base + 24, then, for the observables outside
+// the band, base + 25 .. base + 120.
+void judge(const std::string& what, int base, const std::vector<std::string>& observables, const Collect& collect) {
+  Samples values, errors;
+  collect(base + 1, seeds, values, errors);
+  std::vector<std::string> alarmed;
   for (auto& name : observables) {
     const Spread s = spread_over_error(values[name], errors[name]);
-    std::cout << level << " " << name << ": spread / stated error = " << s.ratio << " (allowed " << s.lo << " .. " << s.hi
-              << ", " << seeds << " seeds)\n";
-    INFO(level << " " << name << ": seed-to-seed spread / rms stated error = " << s.ratio);
+    const bool inside = s.ratio >= s.lo && s.ratio <= s.hi;
+    std::cout << what << " " << name << ": spread / stated error = " << s.ratio << " (allowed " << s.lo << " .. " << s.hi
+              << ", " << seeds << " seeds" << (inside ? ")\n" : "; confirming on 96 more)\n");
+    if (!inside) alarmed.push_back(name);
+  }
+  if (alarmed.empty()) return;
+  Samples more_values, more_errors;
+  collect(base + seeds + 1, confirmation_seeds, more_values, more_errors);
+  for (auto& name : alarmed) {
+    const Spread s = spread_over_error(more_values[name], more_errors[name]);
+    std::cout << what << " " << name << ": on " << confirmation_seeds << " more seeds " << s.ratio << " (allowed " << s.lo
+              << " .. " << s.hi << ")\n";
+    INFO(what << " " << name << ": seed-to-seed spread / rms stated error = " << s.ratio << " on " << confirmation_seeds
+              << " seeds, after " << seeds << " outside their band");
     CHECK(s.ratio >= s.lo);
     CHECK(s.ratio <= s.hi);
   }
+}
+
+void check_level(const std::string& level, const std::string& scene_text, const std::vector<std::string>& observables) {
+  judge(level, 1000, observables, [&](int first, int count, Samples& values, Samples& errors) {
+    for (int seed = first; seed < first + count; ++seed) {
+      const Scene s = parse_scene(scene_text, "error-bars", {"run.seed=" + std::to_string(seed)}, compare::scene_sections());
+      Progress quiet;
+      const Result r = compare::solver_for(level)(s, RunControl{}, quiet);
+      REQUIRE(r.complete);
+      for (auto& name : observables) {
+        const Estimate e = r.get(name);
+        REQUIRE(e.known());
+        REQUIRE(std::isfinite(e.stderr_));
+        values[name].push_back(e.value);
+        errors[name].push_back(e.stderr_);
+      }
+    }
+  });
 }
 
 // The default scene's physics (n = 2, f = 20 Hz, r(v), gravity) with the clustering measure.
@@ -138,33 +172,27 @@ namespace {
 // happens to be low would show as spread > error).
 void check_precision_target(const std::string& level, const std::string& scene_text, double target,
                             const std::vector<std::string>& observables = {"P"}) {
-  std::map<std::string, std::vector<double>> values, errors;
   std::string names;  // a TOML array
   for (auto& X : observables) names += (names.empty() ? "\"" : ", \"") + X + "\"";
-  for (int seed = 1; seed <= seeds; ++seed) {
-    const Scene s = parse_scene(scene_text, "precision-target",
-                                {"run.seed=" + std::to_string(2000 + seed), "run.rel_error=" + std::to_string(target),
-                                 "run.rel_error_of=[" + names + "]"}, compare::scene_sections());
-    Progress quiet;
-    const Result r = compare::solver_for(level)(s, RunControl{}, quiet);
-    REQUIRE(r.complete);
-    REQUIRE_FALSE(r.messages.count("cap"));
-    for (auto& X : observables) {
-      const Estimate x = r.get(X);
-      INFO(X << " of seed " << 2000 + seed);
-      CHECK(x.stderr_ <= target * std::abs(x.value));
-      values[X].push_back(x.value);
-      errors[X].push_back(x.stderr_);
+  const std::string what = level + " with rel_error = " + std::to_string(target) + " on " + names;
+  judge(what, 2000, observables, [&](int first, int count, Samples& values, Samples& errors) {
+    for (int seed = first; seed < first + count; ++seed) {
+      const Scene s = parse_scene(scene_text, "precision-target",
+                                  {"run.seed=" + std::to_string(seed), "run.rel_error=" + std::to_string(target),
+                                   "run.rel_error_of=[" + names + "]"}, compare::scene_sections());
+      Progress quiet;
+      const Result r = compare::solver_for(level)(s, RunControl{}, quiet);
+      REQUIRE(r.complete);
+      REQUIRE_FALSE(r.messages.count("cap"));
+      for (auto& X : observables) {
+        const Estimate x = r.get(X);
+        INFO(X << " of seed " << seed);
+        CHECK(x.stderr_ <= target * std::abs(x.value));
+        values[X].push_back(x.value);
+        errors[X].push_back(x.stderr_);
+      }
     }
-  }
-  for (auto& X : observables) {
-    const Spread s = spread_over_error(values[X], errors[X]);
-    std::cout << level << " " << X << " with rel_error = " << target << " on " << names << ": spread / stated error = "
-              << s.ratio << " (allowed " << s.lo << " .. " << s.hi << ")\n";
-    INFO(X);
-    CHECK(s.ratio >= s.lo);
-    CHECK(s.ratio <= s.hi);
-  }
+  });
 }
 
 }  // namespace
