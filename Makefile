@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 VGAS := $(BUILD)/app/vgas
 
-.PHONY: all deps configure build demo test test-asan fuzz fuzz-cli-run bench clean
+.PHONY: all deps configure build demo test test-asan fuzz fuzz-cli-run bench docs-tables clean
 
 all: build
 
@@ -27,6 +27,12 @@ demo: build
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS) --timeout 1500
+
+# The tables of measured numbers in docs/ that a script regenerates, stamped with the commit and the
+# machine: docs/accuracy-tables.md (`vgas accuracy` on ten regimes; ~30-60 min on 2 cores).
+# REGIMES=... regenerates only those (scripts/accuracy-tables lists them).
+docs-tables: build
+	VGAS=$(VGAS) sh scripts/accuracy-tables $(REGIMES)
 
 # The fast tests (ctest label `fast`: all but Catch's [slow]) under AddressSanitizer and
 # UndefinedBehaviorSanitizer, gcc from Debian, in a build folder of their own (docs/sanitizers.md).
