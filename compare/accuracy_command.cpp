@@ -232,7 +232,9 @@ int run_accuracy(const AccuracyOptions& o) {
     if (plots[ob].empty()) continue;
     render_figure(o.out_dir + "/accuracy_" + ob,
                   fmt::format("set title {} noenhanced\n"
-                              "set logscale xy\nset xlabel 'wall time (s)'\nset ylabel {} noenhanced\nset grid\n"
+                              // Decades as powers of ten (gnuplot's default '%h' printed "1.000000" on a log axis).
+                              "set logscale xy\nset format x '%g'\nset format y '10^{{%L}}'\n"
+                              "set xlabel 'wall time (s)'\nset ylabel {} noenhanced\nset grid\n"
                               "set key outside right\n{}\n",
                               gp_quote("error of " + ob + " against wall time (own error and change to the finest setting)"),
                               gp_quote("relative error of " + ob), plots[ob]),

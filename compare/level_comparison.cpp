@@ -176,18 +176,27 @@ bool draw_comparison_profiles(const LevelComparison& c, const std::string& stem)
     const std::string sep = block ? ", " : "plot ";
     const std::string file = gp_quote(stem + ".dat");
     nplot += fmt::format("{}{} index {} using 2:1 with linespoints title {}", sep, file, block, gp_quote(level));
-    tplot += fmt::format("{}{} index {} using 3:1 with linespoints title {}", sep, file, block, gp_quote(level));
+    tplot += fmt::format("{}{} index {} using ($3*1e6):1 with linespoints title {}", sep, file, block, gp_quote(level));
     kplot += fmt::format("{}{} index {} using 4:1 with linespoints title {}", sep, file, block, gp_quote(level));
     ++block;
   }
   if (!block) return true;
   write_text_file_atomic(stem + ".dat", data);
+  // The band the piston sweeps (z from -A/2 to A/2): time averages there mix the piston's absence with the
+  // gas, so its thin n and large Kn are no local state of a gas. T in µJ, so that its ticks do not collide.
+  const double half = c.scene.piston.stroke / 2;
+  const std::string swept =
+      half > 0 ? fmt::format("set object 1 rect from graph 0, first {0:g} to graph 1, first {1:g} behind fc rgb '#ececec' fs solid noborder\n",
+                             -half, half)
+               : std::string();
   const std::string cmds = fmt::format(
-      "set multiplot layout 1,3 title 'n = {:g}, f = {:g} Hz: time-averaged profiles of each level'\nset grid\n"
-      "set ylabel 'z (m)'\nset xlabel 'n(z) (1/m^2)'\n{}\nset xlabel 'T(z) (J)'\n{}\n"
-      "set xlabel 'local Knudsen number'\nset logscale x\nset arrow from 0.1, graph 0 to 0.1, graph 1 nohead dt 2\n{}\n"
+      "set multiplot layout 1,3 title 'n = {:g}, f = {:g} Hz: time-averaged profiles of each level (grey: swept by the piston)'\n"
+      "set grid\n{}"
+      "set ylabel 'z (m)'\nset xlabel 'n(z) (1/m^2)'\n{}\nset xlabel 'T(z) (µJ)'\n{}\n"
+      "set xlabel 'local Knudsen number (dashed: Kn = 0.1)'\nset logscale x\nset xrange [0.01:*]\n"
+      "set arrow from 0.1, graph 0 to 0.1, graph 1 nohead dt 2\n{}\n"
       "unset multiplot\n",
-      c.scene.grains.layers, c.scene.piston.frequency, nplot, tplot, kplot);
+      c.scene.grains.layers, c.scene.piston.frequency, swept, nplot, tplot, kplot);
   return render_figure(stem, cmds, 1500, 600);
 }
 
