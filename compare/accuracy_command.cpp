@@ -156,6 +156,7 @@ int run_accuracy(const AccuracyOptions& o) {
                                o.scene.source_file, ref ? fmt::format(" (P = {:.5g} ± {:.2g} N/m)", ref->get(obs::pressure).value, ref->get(obs::pressure).stderr_) : " (none: particles not run)");
   std::map<std::string, std::string> data;  // per observable: gnuplot blocks
   std::map<std::string, std::string> plots;
+  std::map<std::string, int> points;  // per observable: points with a finite error (none: no figure)
   int block = 0;
   // A curve's colour is its knob's place in its level, its dash its level's: the 14 curves of three
   // levels stay distinct with gnuplot's 8 colours.
@@ -185,8 +186,10 @@ int run_accuracy(const AccuracyOptions& o) {
                             std::isfinite(e.to_finest_sigma) && &run.result != &finest ? " ± " + pct(e.to_finest_sigma) : "",
                             pct(e.to_reference));
           const double err = ob == "profile" ? e.to_finest : own_total(e);
-          if (err > 0 && std::isfinite(err))
+          if (err > 0 && std::isfinite(err)) {
             data[ob] += fmt::format("{} {} {}\n", CsvTable::num(run.result.cost.wall_s), CsvTable::num(err), run.value);
+            ++points[ob];
+          }
         }
         md += "\n";
         csv.row(row);
@@ -229,7 +232,12 @@ int run_accuracy(const AccuracyOptions& o) {
   csv.write(o.out_dir + "/accuracy.csv");
   for (auto& ob : o.observables) {
     write_text_file_atomic(o.out_dir + "/accuracy_" + ob + ".dat", data[ob]);
-    if (plots[ob].empty()) continue;
+    // A scene without what the observable needs (e.g. no profiles for "profile") has no point to draw:
+    // gnuplot would fail on a plot of empty blocks, so the table says so instead.
+    if (plots[ob].empty() || !points[ob]) {
+      md += fmt::format("\nNo figure for {}: no run gave it a finite error.\n", ob);
+      continue;
+    }
     render_figure(o.out_dir + "/accuracy_" + ob,
                   fmt::format("set title {} noenhanced\n"
                               // Decades as powers of ten (gnuplot's default '%h' printed "1.000000" on a log axis).

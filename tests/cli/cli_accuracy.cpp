@@ -1,9 +1,14 @@
 // `vgas accuracy --observables`: a bad name exits 2 before any run, naming the option and the
-// allowed observables (issue 13).
+// allowed observables; a scene without what an observable needs still gets its other figures.
 #include <catch2/catch.hpp>
 
-#include "tests/support/cli_run.hpp"
+#include <filesystem>
 
+#include "tests/support/cli_run.hpp"
+#include "tests/support/read_text.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace fs = std::filesystem;
 using namespace cli_test;
 
 TEST_CASE("accuracy refuses an unknown observable, naming --observables and the allowed list", "[cli][errors]") {
@@ -31,4 +36,18 @@ TEST_CASE("scan --theta-of refuses what no level can target, naming --theta-of a
   CHECK(o.output.find("--theta-of") != std::string::npos);
   CHECK(o.output.find("cannot be targeted") != std::string::npos);
   CHECK(o.output.find("allowed: T_total, T_bed, N_c, dI, P") != std::string::npos);
+}
+
+// A scene that measures no profiles (Fig. 3b's) gives "profile" no finite error: its figure is not
+// drawn, the table says so, and the command still succeeds (gnuplot failed on the empty plot, and
+// the command exited 1 after all its runs).
+TEST_CASE("accuracy on a scene without profiles draws P, skips the profile figure and exits 0", "[cli]") {
+  vgas_test::TempDir dir("accuracy_no_profiles");
+  const Outcome o = run_vgas("accuracy data/scenes/fig3b.toml --levels particles --observables P,profile "
+                             "--set grains.layers=0.5 --out '" + dir.path.string() + "' --quiet");
+  INFO(o.output);
+  CHECK(o.status == 0);
+  CHECK(fs::exists(dir / "accuracy_P.png"));
+  CHECK_FALSE(fs::exists(dir / "accuracy_profile.png"));
+  CHECK(vgas_test::read_text(dir / "accuracy.md").find("No figure for profile") != std::string::npos);
 }
