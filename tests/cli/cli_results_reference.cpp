@@ -1,7 +1,7 @@
 // docs/results.md against what the levels report: every level is run (`vgas run --json`) on tiny
 // scenes that exercise the optional measurements, the neighbour lists, a precision target with its
-// cap and its upper bound, the DSMC clustering warning, [tc] where it is ignored, both continuum
-// models; every observable, power channel, diagnostic, message and profile field of their Results
+// cap and its upper bound, the DSMC clustering warning, [tc] where it is ignored, the continuum
+// models (steady, cycle-resolved, anisotropic); every observable, power channel, diagnostic, message and profile field of their Results
 // must have a row with a unit, and every row must name something the sources write (a quoted
 // literal in core/, particles/, dsmc/, hydro/, compare/ or app/; for a row `X_suffix`, a literal ending
 // in "_suffix").
@@ -89,6 +89,7 @@ TEST_CASE("results reference: docs/results.md has a row with a unit for every na
       "-l dsmc" + quick + " --set tc.time=1e-5",
       "-l hydro --set tc.time=1e-5 --set hydro.cells=50",
       "-l hydro --set hydro.model=steady --set measure.profiles.phase_bins=2",
+      "-l hydro --set hydro.model=anisotropic --set hydro.cells=50",
   };
   std::map<std::string, std::string> seen;  // name -> the run it came from
   for (std::size_t i = 0; i < runs.size(); ++i) {
