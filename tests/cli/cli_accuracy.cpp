@@ -1,5 +1,6 @@
-// `vgas accuracy --observables`: a bad name exits 2 before any run, naming the option and the
-// allowed observables; a scene without what an observable needs still gets its other figures.
+// Options refused before any run (exit 2), naming the option and what is allowed: `vgas accuracy
+// --observables`, `scan --theta-error/--theta-of`, `closure --levels`; and `vgas accuracy` on a
+// scene without what an observable needs still gets its other figures.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -36,6 +37,14 @@ TEST_CASE("scan --theta-of refuses what no level can target, naming --theta-of a
   CHECK(o.output.find("--theta-of") != std::string::npos);
   CHECK(o.output.find("cannot be targeted") != std::string::npos);
   CHECK(o.output.find("allowed: T_total, T_bed, N_c, dI, P") != std::string::npos);
+}
+
+TEST_CASE("closure refuses a level that measures no closure fields, before any run", "[cli][errors]") {
+  const Outcome o = run_vgas("closure --levels dsmc --out /tmp/vgas-cli-closure-never --quiet");
+  CHECK(o.status == 2);
+  CHECK(o.output.find("--levels") != std::string::npos);
+  CHECK(o.output.find("dsmc does not measure the closure fields") != std::string::npos);
+  CHECK(o.output.find("allowed: particles") != std::string::npos);
 }
 
 // A scene that measures no profiles (Fig. 3b's) gives "profile" no finite error: its figure is not
