@@ -1,5 +1,5 @@
 #pragma once
-// The flux onto a wall at rest of a Maxwellian gas drifting toward it (docs/closure.md, "Walls"):
+// The flux onto a wall at rest of a Maxwellian gas drifting toward it (docs/closure.md, "The terms"):
 // with f(w) = n sqrt(m / (2 pi T)) exp(-m (w - u)^2 / (2 T)) the distribution of the velocity w
 // toward the wall, the contacts per length and time int_0^inf w f dw and the inelastic loss
 // (m/2) int_0^inf w^3 f (1 - r(w)^2) dw. At u = 0 these are LidWall's collision rate and loss D(n, T);

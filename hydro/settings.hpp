@@ -19,7 +19,7 @@ struct Settings {
   double time_tolerance = 1e-6;      // cycle model: relative tolerance of the time integration
   double periodic_tolerance = 1e-4;  // cycle model: relative change of the cycle observables per cycle
   // Each closure of the cycle-resolved model times a constant, for sensitivity studies: which
-  // term's error moves P how much (docs/closure.md, "How much of the P error each term explains").
+  // term's error moves P how much (docs/closure-tables.md, "How much of the P error each term explains").
   // All 1 by default, and then the model is bit for bit the one without them.
   struct ClosureScale {
     double pressure = 1, viscosity = 1, heat_flux = 1, cooling = 1, piston_loss = 1, lid_loss = 1;

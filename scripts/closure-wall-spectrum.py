@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Where a wall's energy arrives, in impact speed: the measured impact spectra of `vgas closure`
 against a Gaussian of the normal velocity with the moments (n, u_z, T_z) of the bin beside the wall,
-window by window (docs/closure.md, "Study"). Prints a markdown table; with --figure CASE_DIR, also
+window by window (docs/closure.md, "What the test finds"). Prints a markdown table; with --figure CASE_DIR, also
 draws that case's spectra (energy brought per decade of impact speed, measured and Gaussian).
 
 Usage: scripts/closure-wall-spectrum.py OUT CASE [CASE ...] [--figure CASE PNG]

@@ -22,7 +22,6 @@ namespace {
 // by everything else here. Remove a name when its page is rewritten.
 const std::set<std::string> pages_in_progress{
     "docs/python.md",   // the Python reading guide, being rewritten with the h5py/NumPy reader
-    "docs/closure.md",  // the closure test's page, being written with the closure study
 };
 
 std::vector<fs::path> reference_pages() {
