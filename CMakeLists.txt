@@ -55,6 +55,8 @@ else()
   message(STATUS "vgas: building without MPI (scans use threads only)")
 endif()
 
+include(cmake/python.cmake)
+
 # Our own warnings only; system headers are included with -isystem by the imported targets.
 add_library(vgas_warnings INTERFACE)
 target_compile_options(vgas_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -74,4 +76,8 @@ include(CTest)
 if(BUILD_TESTING)
   find_package(Catch2 2 REQUIRED)
   add_subdirectory(tests)
+endif()
+# After CTest: the module's pytest suite is registered with the C++ tests (`make test` runs it).
+if(VGAS_PYTHON_BUILT)
+  add_subdirectory(python)
 endif()

@@ -30,12 +30,13 @@ test: build
 
 # The fast tests (ctest label `fast`: all but Catch's [slow]) under AddressSanitizer and
 # UndefinedBehaviorSanitizer, gcc from Debian, in a build folder of their own (docs/sanitizers.md).
-# Not part of `make test`. Open MPI is left out: its own allocations are not ours to check.
+# Not part of `make test`. Open MPI is left out: its own allocations are not ours to check; so is
+# the Python module (an ASan-built extension needs the sanitizer preloaded into the interpreter).
 ASAN_BUILD ?= build-asan
 ASAN_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=1 \
             UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 test-asan: deps
-	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVGAS_SANITIZE=ON -DVGAS_MPI=OFF \
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVGAS_SANITIZE=ON -DVGAS_MPI=OFF -DVGAS_PYTHON=OFF \
 	      -DCMAKE_C_COMPILER=gcc -DCMAKE_CXX_COMPILER=g++
 	cmake --build $(ASAN_BUILD) -j$(JOBS)
 	cd $(ASAN_BUILD) && $(ASAN_ENV) ctest -L fast --output-on-failure -j$(JOBS) --timeout 1500
@@ -48,7 +49,7 @@ FUZZ_SECONDS ?= 60
 FUZZ_FLAGS = -max_total_time=$(FUZZ_SECONDS) -timeout=10 -max_len=8192 -dict=$(CURDIR)/fuzz/scene.dict -print_final_stats=1
 fuzz:
 	bash scripts/install-deps --clang
-	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVGAS_FUZZ=ON -DVGAS_MPI=OFF -DBUILD_TESTING=OFF \
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVGAS_FUZZ=ON -DVGAS_MPI=OFF -DVGAS_PYTHON=OFF -DBUILD_TESTING=OFF \
 	      -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
 	cmake --build $(FUZZ_BUILD) -j$(JOBS) --target fuzz_scene_text fuzz_set_override
 	mkdir -p $(FUZZ_BUILD)/corpus/scene $(FUZZ_BUILD)/corpus/set $(FUZZ_BUILD)/findings

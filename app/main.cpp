@@ -17,6 +17,7 @@
 #include "compare/levels.hpp"
 #include "compare/scan_mpi.hpp"
 #include "core/errors.hpp"
+#include "core/h5md_trajectory.hpp"
 #include "core/memory_estimate.hpp"
 #include "core/output_file.hpp"
 #include "core/result_io.hpp"
@@ -247,9 +248,14 @@ int run_vgas(int argc, char** argv) {
   plot->add_option("--out,-o", plot_opts.output, "output PNG (default: beside the input)");
   std::string plot_xyz;
   plot->add_option("--xyz", plot_xyz, "write the snapshots as extended XYZ (OVITO, VMD, ASE) to this file instead of drawing");
+  std::string plot_h5md;
+  plot->add_option("--h5md", plot_h5md,
+                   "write the snapshots and movie frames as H5MD 1.1 (MDAnalysis, VMD, OVITO) to this file instead of drawing")
+      ->excludes("--xyz");
   plot->add_flag("--movie", plot_opts.movie,
                  "write the movie frames ([measure] movie_frames) as one animated GIF of a vibration cycle, F_movie.gif or --out X.gif")
-      ->excludes("--xyz");
+      ->excludes("--xyz")
+      ->excludes("--h5md");
 
   try {
     app.parse(argc, argv);
@@ -285,10 +291,7 @@ int run_vgas(int argc, char** argv) {
       control.cancelled = interrupt.flag();
       Result r = solve(scene, control, progress);
       progress.finish();
-      if (interrupt.fired()) {
-        r.complete = false;
-        r.messages["interrupted"] = "stopped by SIGINT or SIGTERM; what was measured until then is kept";
-      }
+      if (interrupt.fired()) compare::flag_interrupted(r);
       print_result(r);  // first: a failed write below must not cost the summary too
       write_run_outputs(r, run_out, run_json);
       if (interrupt.fired()) {
@@ -362,6 +365,13 @@ int run_vgas(int argc, char** argv) {
       write_xyz_file(plot_xyz, r);
       fmt::print("{}: {} snapshot(s) of {} disks as extended XYZ\n", plot_xyz, r.snapshots.size(),
                  r.snapshots.front().x.size());
+      return 0;
+    }
+    if (*plot && !plot_h5md.empty()) {
+      check_output_path(plot_h5md, "--h5md");
+      const Result r = read_result_file(plot_opts.input, compare::scene_sections());
+      write_h5md_file(plot_h5md, r, default_h5md_author());
+      fmt::print("{}: {} snapshot(s) and {} movie frame(s) as H5MD 1.1\n", plot_h5md, r.snapshots.size(), r.movie.size());
       return 0;
     }
     if (*plot) return compare::run_plot(plot_opts);

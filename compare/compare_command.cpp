@@ -21,13 +21,7 @@ int run_compare(const CompareOptions& o) {
   std::filesystem::create_directories(o.out_dir);
   const LevelComparison c = compare_levels(o.scene, o.levels, o.common.threads, o.common.quiet);
   const std::string stem = (std::filesystem::path(o.out_dir) / "compare").string();
-  h5::write_file_atomic(stem + ".h5", [&](hid_t file) {
-    h5::write_attr(file, "kind", std::string("compare"));
-    for (auto& [level, r] : c.results) {
-      auto g = h5::create_group(file, level);
-      write_result(g.id(), r);
-    }
-  });
+  write_comparison_file(c, stem + ".h5");
   write_comparison_table(c, stem + ".csv");
   const PhaseComparison phases = compare_phases(c);
   const std::string md = comparison_markdown(c) + phase_markdown(phases, c);

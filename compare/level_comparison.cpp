@@ -11,6 +11,8 @@
 #include "compare/knudsen_map.hpp"
 #include "compare/levels.hpp"
 #include "compare/profile_distance.hpp"
+#include "core/errors.hpp"
+#include "core/hdf5_util.hpp"
 #include "core/result_io.hpp"
 #include "core/scene_io.hpp"
 #include "core/units.hpp"
@@ -56,7 +58,8 @@ LevelComparison compare_results(const Scene& scene, std::map<std::string, Result
   return c;
 }
 
-LevelComparison compare_levels(const Scene& scene_in, const std::vector<std::string>& levels, int threads, bool quiet) {
+LevelComparison compare_levels(const Scene& scene_in, const std::vector<std::string>& levels, int threads, bool quiet,
+                               const std::function<bool()>& cancelled) {
   const Scene scene = with_profiles(scene_in);
   std::map<std::string, Result> results;
   std::map<std::string, std::string> failures;
@@ -64,7 +67,9 @@ LevelComparison compare_levels(const Scene& scene_in, const std::vector<std::str
   auto run_one = [&](const std::string& level) {
     try {
       Progress progress = Progress::for_stderr(quiet, level);
-      Result r = solver_for(level)(scene, RunControl{}, progress);
+      RunControl control;
+      control.cancelled = cancelled;
+      Result r = solver_for(level)(scene, control, progress);
       std::lock_guard lock(m);
       results[level] = std::move(r);
     } catch (const std::exception& e) {
@@ -74,7 +79,7 @@ LevelComparison compare_levels(const Scene& scene_in, const std::vector<std::str
   };
   std::vector<std::thread> pool;
   std::size_t next = 0;
-  while (next < levels.size()) {
+  while (next < levels.size() && !(cancelled && cancelled())) {
     pool.clear();
     for (int t = 0; t < std::max(1, threads) && next < levels.size(); ++t) pool.emplace_back(run_one, levels[next++]);
     for (auto& t : pool) t.join();
@@ -82,6 +87,29 @@ LevelComparison compare_levels(const Scene& scene_in, const std::vector<std::str
   LevelComparison c = compare_results(scene, std::move(results));
   c.failures = failures;
   return c;
+}
+
+void write_comparison_file(const LevelComparison& c, const std::string& path) {
+  h5::write_file_atomic(path, [&](hid_t file) {
+    h5::write_attr(file, "kind", std::string("compare"));
+    for (auto& [level, r] : c.results) {
+      auto g = h5::create_group(file, level);
+      write_result(g.id(), r);
+    }
+  });
+}
+
+LevelComparison read_comparison_file(const std::string& path) {
+  if (output_file_kind(path) != "compare")
+    throw InputError(path, "", "is not a vgas comparison; allowed: the compare.h5 written by vgas compare");
+  auto file = h5::open_file_readonly(path);
+  std::map<std::string, Result> results;
+  for (const auto& level : h5::children(file.id())) {
+    auto g = h5::open_group(file.id(), level);
+    results[level] = read_result(g.id(), scene_sections());
+  }
+  const Scene scene = results.empty() ? Scene{} : results.begin()->second.scene;
+  return compare_results(scene, std::move(results));
 }
 
 void write_comparison_table(const LevelComparison& c, const std::string& path) {

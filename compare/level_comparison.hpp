@@ -1,6 +1,7 @@
 #pragma once
 // The levels on one scene: observables side by side, relative differences against the reference
 // level (the particle engine when present), profile distances and the Knudsen map.
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -19,9 +20,17 @@ struct LevelComparison {
 };
 
 // Runs the levels (in parallel threads) on the scene with time-averaged profiles switched on.
-LevelComparison compare_levels(const Scene& scene, const std::vector<std::string>& levels, int threads, bool quiet);
+// `cancelled` (Ctrl-C in the Python module) stops the running levels at their next check, each
+// Result flagged incomplete, and starts no other.
+LevelComparison compare_levels(const Scene& scene, const std::vector<std::string>& levels, int threads, bool quiet,
+                               const std::function<bool()>& cancelled = {});
 // Builds the comparison from results already computed.
 LevelComparison compare_results(const Scene& scene, std::map<std::string, Result> results);
+
+// The comparison file (STEM.h5 of `vgas compare`: kind "compare", one run result per level,
+// docs/hdf5-layout.md), atomically; and back (InputError when `path` is not one).
+void write_comparison_file(const LevelComparison& c, const std::string& path);
+LevelComparison read_comparison_file(const std::string& path);
 
 void write_comparison_table(const LevelComparison& c, const std::string& csv_path);
 std::string comparison_markdown(const LevelComparison& c);

@@ -9,6 +9,7 @@
 #include "compare/interrupt.hpp"
 #include "compare/levels.hpp"
 #include "compare/scan.hpp"
+#include "compare/scan_job.hpp"
 #include "compare/scan_mpi.hpp"
 #include "compare/scan_outputs.hpp"
 #include "compare/theta_precision.hpp"
@@ -17,60 +18,17 @@
 
 namespace vgas::compare {
 
-namespace {
-
-// With --theta-error: one base scene per frequency, with the precision target its speed needs
-// (a stochastic level's points only; a deterministic level, the continuum, takes no target).
-std::map<double, Scene> targeted_bases(const ScanOptions& o) {
-  std::map<double, Scene> bases;
-  if (!o.theta_error) return bases;
-  std::vector<double> V;  // a point's scene does not depend on its level
-  for (double f : o.frequencies) V.push_back(ScanPoint{{}, o.layers.front(), f}.scene(o.scene).piston_speed());
-  const auto e = relative_errors_for_theta(V, *o.theta_error);
-  for (std::size_t i = 0; i < o.frequencies.size(); ++i) {
-    Scene s = o.scene;  // a point's scene is parsed again from the base's text and overrides
-    std::string names;  // a TOML array, as the point's scene parses its overrides again
-    for (auto& X : o.theta_of) names += (names.empty() ? "\"" : ", \"") + X + "\"";
-    s.overrides.push_back(fmt::format("run.rel_error={:.6g}", e[i]));
-    s.overrides.push_back(fmt::format("run.rel_error_of=[{}]", names));
-    s.run.rel_error = e[i];
-    s.run.rel_error_of = o.theta_of;
-    bases[o.frequencies[i]] = s;
-  }
-  return bases;
-}
-
-std::vector<ScanTask> scan_tasks(const ScanOptions& o, const std::vector<ScanPoint>& points, const std::map<double, Scene>& bases,
-                                 ScanStore* store) {
-  std::vector<ScanTask> tasks;
-  for (const ScanPoint& p : points) {
-    const LevelDescriptor* level = find_level(p.level);
-    const bool targeted = !bases.empty() && level && level->stochastic;
-    tasks.push_back({targeted ? &bases.at(p.frequency) : &o.scene, store, p});
-  }
-  return tasks;
-}
-
-}  // namespace
-
 int run_scan(const ScanOptions& o) {
   const auto points = scan_grid(o.levels, o.layers, o.frequencies);
-  if (o.theta_error && o.frequencies.size() < 2)
-    throw InputError("--theta-error", "theta-error", "needs two or more frequencies (--freq) to fit theta");
-  const std::map<double, Scene> bases = targeted_bases(o);
+  const std::map<double, Scene> bases = targeted_bases(o);  // refuses a --theta-error it cannot serve
   InterruptGuard interrupt;
   if (!mpi_world().writer())  // another rank of an MPI job: run what rank 0 hands out, nothing else
     return serve_scan_tasks(scan_tasks(o, points, bases, nullptr), solver_for, o.common.threads, interrupt.flag());
   ScanStore store(o.out, o.scene);
   Progress progress = Progress::for_stderr(o.common.quiet, "scan");
-  const ScanSummary s = bases.empty()
-                            ? execute_scan(o.scene, points, store, solver_for, o.common.threads, progress, interrupt.flag())
-                            : execute_tasks(scan_tasks(o, points, bases, &store), solver_for, o.common.threads, progress,
-                                            interrupt.flag());
+  const auto [s, fits] = execute_scan_job(o, store, progress, interrupt.flag());
   std::vector<Result> all;
   for (auto& [k, r] : store.results()) all.push_back(r);
-  const auto fits = fit_exponents(all);
-  store.set_fits(fits);
   const std::string stem = (std::filesystem::path(o.out).parent_path() / std::filesystem::path(o.out).stem()).string();
   write_points_csv(store.results(), stem + ".csv");
   write_fits_csv(fits, stem + "_fits.csv");

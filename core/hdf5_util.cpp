@@ -2,6 +2,9 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <stdexcept>
+
 #include "core/errors.hpp"
 #include "core/output_file.hpp"
 
@@ -199,6 +202,64 @@ std::vector<double> read_vector(hid_t group, const std::string& name) {
   if (!v.empty())
     checked_status(H5Dread(d.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "reading " + name);
   return v;
+}
+
+void write_int_attr(hid_t obj, const std::string& name, const std::vector<int>& values, bool scalar) {
+  if (scalar && values.size() != 1) throw std::logic_error("write_int_attr: a scalar takes one value");
+  const hsize_t n = values.size();
+  Object space(scalar ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr), H5Sclose, "H5Screate");
+  Object a(H5Acreate2(obj, name.c_str(), H5T_NATIVE_INT, space.id(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+           "creating attribute " + name);
+  checked_status(H5Awrite(a.id(), H5T_NATIVE_INT, values.data()), "writing attribute " + name);
+}
+
+void write_string_array_attr(hid_t obj, const std::string& name, const std::vector<std::string>& values) {
+  std::size_t width = 1;
+  for (auto& v : values) width = std::max(width, v.size());
+  std::string packed(width * values.size(), '\0');  // fixed-length, NUL-padded
+  for (std::size_t i = 0; i < values.size(); ++i) packed.replace(i * width, values[i].size(), values[i]);
+  Object type(H5Tcopy(H5T_C_S1), H5Tclose, "H5Tcopy");
+  checked_status(H5Tset_size(type.id(), width), "H5Tset_size");
+  checked_status(H5Tset_strpad(type.id(), H5T_STR_NULLPAD), "H5Tset_strpad");
+  const hsize_t n = values.size();
+  Object space(H5Screate_simple(1, &n, nullptr), H5Sclose, "H5Screate_simple");
+  Object a(H5Acreate2(obj, name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+           "creating attribute " + name);
+  checked_status(H5Awrite(a.id(), type.id(), packed.data()), "writing attribute " + name);
+}
+
+void write_vlen_string_attr(hid_t obj, const std::string& name, const std::string& value) {
+  Object type(H5Tcopy(H5T_C_S1), H5Tclose, "H5Tcopy");
+  checked_status(H5Tset_size(type.id(), H5T_VARIABLE), "H5Tset_size");
+  checked_status(H5Tset_cset(type.id(), H5T_CSET_ASCII), "H5Tset_cset");
+  Object space(H5Screate(H5S_SCALAR), H5Sclose, "H5Screate");
+  Object a(H5Acreate2(obj, name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+           "creating attribute " + name);
+  const char* text = value.c_str();
+  checked_status(H5Awrite(a.id(), type.id(), &text), "writing attribute " + name);
+}
+
+void write_array(hid_t group, const std::string& name, const std::vector<double>& values, const std::vector<hsize_t>& shape) {
+  hsize_t points = 1;
+  for (hsize_t n : shape) points *= n;
+  if (points != values.size()) throw std::logic_error("write_array: " + name + " has a shape of another size");
+  Object space(H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr), H5Sclose, "H5Screate_simple");
+  Object d(H5Dcreate2(group, name.c_str(), H5T_NATIVE_DOUBLE, space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+           "creating dataset " + name);
+  if (points) checked_status(H5Dwrite(d.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "writing " + name);
+}
+
+void write_int64_vector(hid_t group, const std::string& name, const std::vector<long long>& values) {
+  const hsize_t n = values.size();
+  Object space(H5Screate_simple(1, &n, nullptr), H5Sclose, "H5Screate_simple");
+  Object d(H5Dcreate2(group, name.c_str(), H5T_NATIVE_LLONG, space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+           "creating dataset " + name);
+  if (n) checked_status(H5Dwrite(d.id(), H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "writing " + name);
+}
+
+void hard_link(hid_t group, const std::string& target, const std::string& link_name) {
+  checked_status(H5Lcreate_hard(group, target.c_str(), group, link_name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+                 "linking " + link_name + " to " + target);
 }
 
 }  // namespace vgas::h5

@@ -51,4 +51,14 @@ std::vector<std::string> attr_names(hid_t obj);
 void write_vector(hid_t group, const std::string& name, const std::vector<double>& values);
 std::vector<double> read_vector(hid_t group, const std::string& name);
 
+// For layouts of other programs (core/h5md_trajectory.hpp): integer attributes (a scalar or a
+// rank-1 array), a rank-1 array of fixed-length strings, a variable-length ASCII string, a double
+// dataset of any shape (`values` in C order), a 64-bit integer vector, a hard link.
+void write_int_attr(hid_t obj, const std::string& name, const std::vector<int>& values, bool scalar);
+void write_string_array_attr(hid_t obj, const std::string& name, const std::vector<std::string>& values);
+void write_vlen_string_attr(hid_t obj, const std::string& name, const std::string& value);
+void write_array(hid_t group, const std::string& name, const std::vector<double>& values, const std::vector<hsize_t>& shape);
+void write_int64_vector(hid_t group, const std::string& name, const std::vector<long long>& values);
+void hard_link(hid_t group, const std::string& target, const std::string& link_name);
+
 }  // namespace vgas::h5
