@@ -13,3 +13,6 @@ add_custom_target(vgas_build_info
   COMMENT "" VERBATIM)
 add_dependencies(vgas vgas_build_info)
 target_include_directories(vgas PRIVATE ${PROJECT_BINARY_DIR}/generated/app)
+
+# `cmake --install`: the CLI into bin/ (the Python module installs itself: python/CMakeLists.txt).
+install(TARGETS vgas RUNTIME DESTINATION bin)

@@ -39,10 +39,14 @@ if(BUILD_TESTING)
   if(VGAS_PYTEST_MISSING)
     message(WARNING "vgas: ${Python3_EXECUTABLE} lacks pytest, h5py or matplotlib (scripts/install-deps): the Python tests are not registered")
   else()
-    add_test(NAME python.pytest
-             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
-             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(python.pytest PROPERTIES LABELS fast
-                         ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VGAS_EXE=$<TARGET_FILE:vgas>;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+    # One ctest test per file, so that `ctest -j` runs them side by side.
+    file(GLOB VGAS_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
+    foreach(t ${VGAS_PYTHON_TESTS})
+      get_filename_component(name ${t} NAME_WE)
+      add_test(NAME python.${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t}
+               WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+      set_tests_properties(python.${name} PROPERTIES LABELS fast
+                           ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VGAS_EXE=$<TARGET_FILE:vgas>;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+    endforeach()
   endif()
 endif()

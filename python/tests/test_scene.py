@@ -86,7 +86,7 @@ def test_check_returns_the_derived_quantities_and_refuses_as_the_cli(vgas_exe):
     assert set(c["memory_bytes"]) == {l.name for l in vgas.levels()}
     assert all(b > 0 for b in c["memory_bytes"].values())
     # A bed too large for this machine's memory: the same refusal as `vgas check`.
-    huge = ["grains.layers=2e5", "box.gap=1000"]
+    huge = ["grains.layers=20", "dsmc.sim_per_real=1e6"]
     code, _, err = cli(vgas_exe, "check", *sum((["--set", o] for o in huge), []))
     assert code == 2
     with pytest.raises(vgas.InputError) as e:
