@@ -6,7 +6,7 @@ the piston cycle, with two checks of the arrays against what vgas measures itsel
 From the time-averaged profile n(z) (1/m^2, bins of width dz) and the phase-resolved ones:
   N_profile = L sum_b n_b dz          the disks in the box: the scene's N (every disk is always
                                       between the piston's lowest position and the lid);
-  T_bed     = sum_b n_b T_b / sum_b n_b   the definition of vgas's own T_bed (core/profile_grid.cpp);
+  T_bed     = sum_b n_b T_b / sum_b n_b   (over bins a disk reached) the definition of vgas's own T_bed (core/profile_grid.cpp);
   z_cm(k)   = sum_b z_b n_kb / sum_b n_kb in each phase bin k, and its peak-to-peak swing.
 Writes DIR/custom_observable.png.
 """
@@ -32,7 +32,8 @@ def bed_observables(result):
     z_cm = (n * ph.z).sum(axis=1) / n.sum(axis=1)
     return {
         "N_profile": width * p["n"].sum() * dz,
-        "T_bed": (p["n"] * p["T"]).sum() / p["n"].sum(),
+        # T is undefined (NaN) where no disk ever was: those bins carry no weight.
+        "T_bed": (p["n"] * p["T"])[p["n"] > 0].sum() / p["n"].sum(),
         "phase": ph.phase,
         "z_cm": z_cm,
         "z_cm_swing": z_cm.max() - z_cm.min(),

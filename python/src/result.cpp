@@ -69,12 +69,12 @@ py::object python_of(const nlohmann::json& j) {
     case nlohmann::json::value_t::object: {
       py::dict d;
       for (auto it = j.begin(); it != j.end(); ++it) d[py::str(it.key())] = python_of(*it);
-      return std::move(d);
+      return d;
     }
     case nlohmann::json::value_t::array: {
       py::list l;
       for (const auto& v : j) l.append(python_of(v));
-      return std::move(l);
+      return l;
     }
     case nlohmann::json::value_t::string: return py::str(j.get<std::string>());
     case nlohmann::json::value_t::boolean: return py::bool_(j.get<bool>());

@@ -12,7 +12,8 @@ namespace vgas::python {
 
 bool run_interruptibly(const std::function<void(const std::function<bool()>&)>& work) {
   py::module_ threading = py::module_::import("threading");
-  const bool main_thread = threading.attr("main_thread")().attr("ident").equal(threading.attr("get_ident")());
+  const py::object main_ident = threading.attr("main_thread")().attr("ident");
+  const bool main_thread = main_ident.equal(threading.attr("get_ident")());
   std::optional<compare::InterruptGuard> guard;
   if (main_thread) guard.emplace();
   const std::function<bool()> cancelled = guard ? guard->flag() : std::function<bool()>{};

@@ -5,7 +5,6 @@
 #include <toml++/toml.h>
 
 #include <optional>
-#include <type_traits>
 #include <sstream>
 
 #include "compare/levels.hpp"
@@ -20,35 +19,42 @@ namespace {
 // The source name of a scene given as text or as a dict (where a file's path would be).
 constexpr const char* dict_source = "<dict>";
 
-// A Python value as a TOML value handed to `sink` (toml::value<...>, a table or an array); `key`
-// names it in the error (an InputError, as for a bad scene value).
+toml::table table_of(py::handle dict, const std::string& key, const std::string& source);
+toml::array array_of_values(py::handle sequence, const std::string& key, const std::string& source);
+
+// A Python value as a TOML value handed to `sink` (a toml::value's content, a table or an array);
+// `key` names it in the error (an InputError, as for a bad scene value). Tables and arrays recurse
+// through the two functions above, so only a few sinks are ever instantiated.
 template <class Sink>
 void emit_toml(py::handle value, const std::string& key, const std::string& source, Sink&& sink) {
   if (py::isinstance<py::bool_>(value)) return sink(value.cast<bool>());
   if (py::isinstance<py::int_>(value)) return sink(value.cast<int64_t>());
   if (py::isinstance<py::float_>(value)) return sink(value.cast<double>());
   if (py::isinstance<py::str>(value)) return sink(value.cast<std::string>());
-  if (py::isinstance<py::dict>(value)) {
-    toml::table table;
-    for (auto [k, v] : value.cast<py::dict>()) {
-      if (!py::isinstance<py::str>(k))
-        throw InputError(source, key, "has a key that is not a string; allowed: a dict of str keys");
-      const std::string name = k.cast<std::string>();
-      emit_toml(v, key.empty() ? name : key + "." + name, source, [&](auto&& x) { table.insert(name, std::move(x)); });
-    }
-    return sink(std::move(table));
-  }
-  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
-    toml::array array;
-    for (auto item : value) emit_toml(item, key, source, [&](auto&& x) { array.push_back(std::move(x)); });
-    return sink(std::move(array));
-  }
+  if (py::isinstance<py::dict>(value)) return sink(table_of(value, key, source));
+  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) return sink(array_of_values(value, key, source));
   // NumPy scalars and other numbers: an integer stays one, anything else with __float__ is a float.
   if (py::hasattr(value, "__index__")) return sink(value.cast<int64_t>());
   if (py::hasattr(value, "__float__")) return sink(value.cast<double>());
   throw InputError(source, key,
                    "is a " + std::string(py::str(py::type::of(value).attr("__name__"))) +
                        "; allowed: a bool, int, float, str, list or dict (a TOML value)");
+}
+
+toml::table table_of(py::handle dict, const std::string& key, const std::string& source) {
+  toml::table table;
+  for (auto [k, v] : dict.cast<py::dict>()) {
+    if (!py::isinstance<py::str>(k)) throw InputError(source, key, "has a key that is not a string; allowed: a dict of str keys");
+    const std::string name = k.cast<std::string>();
+    emit_toml(v, key.empty() ? name : key + "." + name, source, [&](auto&& x) { table.insert(name, std::move(x)); });
+  }
+  return table;
+}
+
+toml::array array_of_values(py::handle sequence, const std::string& key, const std::string& source) {
+  toml::array array;
+  for (auto item : sequence) emit_toml(item, key, source, [&](auto&& x) { array.push_back(std::move(x)); });
+  return array;
 }
 
 void set_inline(toml::node& node) {
@@ -79,11 +85,7 @@ std::string toml_value_text(py::handle value, const std::string& key) {
 }
 
 Scene from_dict(const py::dict& d, const std::vector<std::string>& overrides) {
-  toml::table root;
-  emit_toml(d, "", dict_source, [&](auto&& x) {
-    if constexpr (std::is_same_v<std::decay_t<decltype(x)>, toml::table>) root = std::move(x);
-  });
-  return parse_scene(toml_text(root), dict_source, overrides, compare::scene_sections());
+  return parse_scene(toml_text(table_of(d, "", dict_source)), dict_source, overrides, compare::scene_sections());
 }
 
 // What `vgas check` prints and refuses, as values: the derived quantities, each level's memory

@@ -10,8 +10,13 @@ import vgas
 from conftest import SHORT, SHORT_CLI, cli
 
 
+# The diagnostics that are the run's speed, not what it measured.
+SPEED = {"cpu_s", "collisions_per_cpu_s", "collisions_per_wall_s", "events_per_cpu_s", "events_per_wall_s",
+         "particle_steps_per_wall_s"}
+
+
 def same_result(a, b):
-    """Every measured number of two results equal bit for bit (not the wall time)."""
+    """Every measured number of two results equal bit for bit (not the wall time and speeds)."""
     assert a.level == b.level and a.complete == b.complete
     assert a.scene.values() == b.scene.values() and a.scene.overrides == b.scene.overrides
     for name in ("observables", "power"):
@@ -20,7 +25,7 @@ def same_result(a, b):
         for k in x:  # NaN == NaN here: the same bits
             assert np.array_equal([x[k].value, x[k].error], [y[k].value, y[k].error], equal_nan=True), (name, k)
     assert a.diagnostics.keys() == b.diagnostics.keys()
-    for k in a.diagnostics:
+    for k in a.diagnostics.keys() - SPEED:
         assert np.array_equal(a.diagnostics[k], b.diagnostics[k], equal_nan=True), k
     assert (a.cost.events, a.cost.steps) == (b.cost.events, b.cost.steps)
     assert len(a.profiles) == len(b.profiles)

@@ -41,7 +41,7 @@ def test_a_scan_resumes_from_its_file_in_python_and_in_the_cli(vgas_exe, tmp_pat
     loaded = vgas.load(out)
     assert isinstance(loaded, vgas.ScanResult) and len(loaded) == 3
     assert np.array_equal(loaded.fits["theta"], wider.fits["theta"], equal_nan=True)
-    code, stdout, err = cli(vgas_exe, "scan", "--layers", "1", "--freq", "15:25:5", "--set", "run.cycles=20", "--set",
+    code, stdout, err = cli(vgas_exe, "scan", "data/scenes/default.toml", "--layers", "1", "--freq", "15:25:5", "--set", "run.cycles=20", "--set",
                             "run.transient=5", "--set", "measure.clustering=false", "--out", str(out))
     assert code == 0, err
     assert "3 points requested, 3 already done, 0 ran" in stdout

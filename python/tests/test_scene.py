@@ -37,7 +37,7 @@ def test_set_is_the_cli_set(vgas_exe):
     s = vgas.Scene().set("piston.frequency", 25).set("measure.profiles", {"bins": 40, "phase_bins": 4})
     s.set("restitution.law", "constant").set("run.rel_error_of", ["P", "T_bed"])
     assert s.overrides == ["piston.frequency=25", "measure.profiles={ bins = 40, phase_bins = 4 }",
-                           'restitution.law="constant"', 'run.rel_error_of=["P", "T_bed"]']
+                           "restitution.law='constant'", "run.rel_error_of=[ 'P', 'T_bed' ]"]
     v = s.values()
     assert v["piston"]["frequency"] == 25 and v["measure"]["profiles"] == {"bins": 40, "phase_bins": 4}
     assert v["restitution"]["law"] == "constant"
