@@ -1,45 +1,78 @@
 #include "compare/interrupt.hpp"
 
+#include <signal.h>
+#include <time.h>
+#include <unistd.h>
+
 #include <atomic>
-#include <csignal>
+#include <cstring>
 
 namespace vgas::compare {
 namespace {
-// A signal handler can only reach static storage: the one global of vgas, by necessity.
-std::atomic<int> signals_seen{0};
-extern "C" void on_signal(int sig) {
-  if (signals_seen.fetch_add(1) > 0) {
-    std::signal(sig, SIG_DFL);
-    std::raise(sig);
-  }
+// A signal handler can only reach static storage: the one global state of vgas, by necessity.
+std::atomic<int> first_signal{0};
+std::atomic<long long> first_signal_ns{0};
+std::atomic<int> signal_count{0};
+int guard_depth = 0;  // guards are made by the main thread only
+struct sigaction previous_int, previous_term;
+
+long long monotonic_ns() {
+  timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);  // async-signal-safe
+  return static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
 }
 
-struct sigaction handler_of(int sig) {
-  struct sigaction old {};
-  sigaction(sig, nullptr, &old);
-  return old;
+void say(const char* text) { (void)!::write(STDERR_FILENO, text, std::strlen(text)); }
+
+extern "C" void on_signal(int sig) {
+  const long long now = monotonic_ns();
+  ++signal_count;
+  int none = 0;
+  if (first_signal.compare_exchange_strong(none, sig)) {
+    first_signal_ns = now;
+    say(sig == SIGINT ? "\nvgas: SIGINT: stopping; what is finished is kept (another signal after 1 s kills)\n"
+                      : "\nvgas: SIGTERM: stopping; what is finished is kept (another signal after 1 s kills)\n");
+    return;
+  }
+  if (now - first_signal_ns.load() < 1000000000LL) return;  // the same interrupt, signalled again
+  struct sigaction dfl {};
+  dfl.sa_handler = SIG_DFL;
+  sigaction(sig, &dfl, nullptr);
+  raise(sig);
 }
 }  // namespace
 
-// The handlers found are put back when the guard goes: SIG_DFL in the CLI, the interpreter's own
-// in the Python module (which must keep turning Ctrl-C into KeyboardInterrupt after a run).
-InterruptGuard::InterruptGuard() : previous_int_(handler_of(SIGINT)), previous_term_(handler_of(SIGTERM)) {
-  signals_seen = 0;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+InterruptGuard::InterruptGuard() {
+  if (guard_depth++ > 0) return;
+  first_signal = 0;
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaddset(&sa.sa_mask, SIGINT);  // one handler at a time: SIGTERM never interrupts the SIGINT one
+  sigaddset(&sa.sa_mask, SIGTERM);
+  sa.sa_flags = SA_RESTART;
+  sigaction(SIGINT, &sa, &previous_int);
+  sigaction(SIGTERM, &sa, &previous_term);
 }
 InterruptGuard::~InterruptGuard() {
-  sigaction(SIGINT, &previous_int_, nullptr);
-  sigaction(SIGTERM, &previous_term_, nullptr);
+  if (--guard_depth > 0) return;
+  sigaction(SIGINT, &previous_int, nullptr);
+  sigaction(SIGTERM, &previous_term, nullptr);
+}
+bool InterruptGuard::fired() const { return interrupt_requested(); }
+std::function<bool()> InterruptGuard::flag() const {
+  return [] { return first_signal.load() != 0; };
 }
 void flag_interrupted(Result& r) {
   r.complete = false;
   r.messages["interrupted"] = "stopped by SIGINT or SIGTERM; what was measured until then is kept";
 }
 
-bool InterruptGuard::fired() const { return signals_seen.load() > 0; }
-std::function<bool()> InterruptGuard::flag() const {
-  return [] { return signals_seen.load() > 0; };
+bool interrupt_requested() { return first_signal.load() != 0; }
+int signals_received() { return signal_count.load(); }
+const char* interrupt_signal_name() {
+  const int s = first_signal.load();
+  return s == SIGINT ? "SIGINT" : s == SIGTERM ? "SIGTERM" : "";
 }
 
 }  // namespace vgas::compare

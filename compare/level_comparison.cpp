@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "compare/csv_table.hpp"
+#include "compare/interrupt.hpp"
 #include "compare/gnuplot.hpp"
 #include "compare/knudsen_map.hpp"
 #include "compare/levels.hpp"
@@ -66,10 +67,16 @@ LevelComparison compare_levels(const Scene& scene_in, const std::vector<std::str
   std::mutex m;
   auto run_one = [&](const std::string& level) {
     try {
+      if (cancelled && cancelled()) {
+        std::lock_guard lock(m);
+        failures[level] = "not run: interrupted before it started";
+        return;
+      }
       Progress progress = Progress::for_stderr(quiet, level);
       RunControl control;
       control.cancelled = cancelled;
       Result r = solver_for(level)(scene, control, progress);
+      if (cancelled && cancelled()) flag_interrupted(r);
       std::lock_guard lock(m);
       results[level] = std::move(r);
     } catch (const std::exception& e) {
@@ -79,7 +86,7 @@ LevelComparison compare_levels(const Scene& scene_in, const std::vector<std::str
   };
   std::vector<std::thread> pool;
   std::size_t next = 0;
-  while (next < levels.size() && !(cancelled && cancelled())) {
+  while (next < levels.size()) {
     pool.clear();
     for (int t = 0; t < std::max(1, threads) && next < levels.size(); ++t) pool.emplace_back(run_one, levels[next++]);
     for (auto& t : pool) t.join();
@@ -191,9 +198,9 @@ bool draw_comparison_profiles(const LevelComparison& c, const std::string& stem)
     data += "\n\n";
     const std::string sep = block ? ", " : "plot ";
     const std::string file = gp_quote(stem + ".dat");
-    nplot += fmt::format("{}{} index {} using 2:1 with linespoints title '{}'", sep, file, block, level);
-    tplot += fmt::format("{}{} index {} using 3:1 with linespoints title '{}'", sep, file, block, level);
-    kplot += fmt::format("{}{} index {} using 4:1 with linespoints title '{}'", sep, file, block, level);
+    nplot += fmt::format("{}{} index {} using 2:1 with linespoints title {}", sep, file, block, gp_quote(level));
+    tplot += fmt::format("{}{} index {} using 3:1 with linespoints title {}", sep, file, block, gp_quote(level));
+    kplot += fmt::format("{}{} index {} using 4:1 with linespoints title {}", sep, file, block, gp_quote(level));
     ++block;
   }
   if (!block) return true;

@@ -20,8 +20,8 @@ struct LevelComparison {
 };
 
 // Runs the levels (in parallel threads) on the scene with time-averaged profiles switched on.
-// `cancelled` (Ctrl-C in the Python module) stops the running levels at their next check, each
-// Result flagged incomplete, and starts no other.
+// When `cancelled` says stop, a running level stops at its next check and is kept, flagged
+// incomplete; a level not started yet is listed in `failures` as not run.
 LevelComparison compare_levels(const Scene& scene, const std::vector<std::string>& levels, int threads, bool quiet,
                                const std::function<bool()>& cancelled = {});
 // Builds the comparison from results already computed.

@@ -10,6 +10,7 @@
 
 #include "core/errors.hpp"
 #include "core/kinetic.hpp"
+#include "core/scene_io.hpp"
 #include "core/steady_state.hpp"
 #include "core/stopping_rule.hpp"
 #include "hydro/constitutive.hpp"
@@ -31,6 +32,13 @@ void reject_unsupported(const Scene& scene) {
   if (scene.rotation)
     throw InputError(file, "rotation", "the continuum level models smooth disks only; allowed: no [rotation] section "
                                        "(use --level particles or dsmc for rough disks)");
+  const Settings::ClosureScale& k = settings(scene).closure_scale;
+  const bool scaled = k.pressure != 1 || k.viscosity != 1 || k.heat_flux != 1 || k.cooling != 1 || k.piston_loss != 1 ||
+                      k.lid_loss != 1;
+  if (scaled && !resolves_cycle(scene))
+    throw InputError(file, "hydro.closure_scale",
+                     "scales the cycle-resolved model's closures; this scene runs the steady model; allowed: "
+                     "hydro.model = \"cycle\", or no closure_scale");
 }
 
 double bottom_height(const Scene& scene) {
@@ -108,10 +116,20 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
   }
   if (y.empty()) {
     const auto T = dilute_balance_temperature(model);
+    // Elastic everywhere: no balance exists. Otherwise the balance lies outside the temperatures
+    // the model covers (T/m up to 2e4 m^2/s^2): issue 29, r0 = 0.95 at a 10 m stroke was refused
+    // as "nothing dissipates energy". Either way the key is named where it came from (--set or file).
+    if (!T && !scene_dissipates(scene))
+      throw_scene_error(scene, "restitution.r",
+                        "nothing dissipates energy (elastic disks and elastic walls): no steady state exists; "
+                        "allowed: r < 1 for the disks or the walls");
     if (!T)
-      throw InputError(scene.source_file, "restitution",
-                       "nothing dissipates energy (elastic disks and elastic walls): no steady state exists; "
-                       "allowed: r < 1 for the disks or the walls");
+      throw_scene_error(scene, scene.piston.stroke > 0 ? "piston.stroke" : "grains.layers",
+                        fmt::format("the dilute energy balance (piston input = collisional loss) has no root for T/m in "
+                                    "[1e-14, 2e4] m^2/s^2 at V = {:.4g} m/s, n = {:g}: the drive is outside what the "
+                                    "continuum level covers; allowed: a gentler drive (smaller piston.stroke or "
+                                    "piston.frequency)",
+                                    scene.piston_speed(), scene.grains.layers));
     y = isothermal_state(model, *T);
   }
 

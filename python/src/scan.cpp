@@ -47,10 +47,10 @@ py::tuple scan(const Scene& scene, const std::string& layers, const std::string&
     throw InputError("vgas.scan", "theta_error", "is outside [1e-06, 10]; allowed: 1e-6 <= theta_error <= 10 or None");
   o.theta_error = theta_error;
   if (!theta_of.empty()) o.theta_of = compare::parse_theta_observables(theta_of);
-  check_output_path(out, "out");
   o.out = out;
-  compare::targeted_bases(o);  // its refusals before the store takes the file
-  compare::ScanStore store(o.out, o.scene);
+  compare::validate_scan(o);  // the CLI's refusals of the grid, before the store takes the file
+  check_output_path(out, "out", OutputFormat::hdf5);
+  compare::ScanStore store(o.out, o.scene, compare::point_settings(o));
   compare::ScanOutcome outcome;
   const bool interrupted = run_interruptibly([&](const std::function<bool()>& cancelled) {
     Progress bar = Progress::for_stderr(!progress, "scan");

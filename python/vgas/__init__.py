@@ -33,7 +33,7 @@ def run(scene=None, level="particles", *, threads=1, wall_time=None, progress=Fa
 
     Ctrl-C (or SIGTERM) stops the level at its next check, as in the CLI, and raises
     vgas.Interrupted, whose .result is the partial Result (complete False, messages["interrupted"]).
-    A second Ctrl-C kills the process, as in the CLI.
+    As in the CLI, a second signal more than a second after the first kills the process.
     """
     native, interrupted = _vgas.run(scene_of(scene)._s, level, threads, wall_time, progress)
     result = Result(native)
