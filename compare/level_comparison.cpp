@@ -7,10 +7,13 @@
 #include <thread>
 
 #include "compare/csv_table.hpp"
+#include "compare/interrupt.hpp"
 #include "compare/gnuplot.hpp"
 #include "compare/knudsen_map.hpp"
 #include "compare/levels.hpp"
 #include "compare/profile_distance.hpp"
+#include "core/errors.hpp"
+#include "core/hdf5_util.hpp"
 #include "core/result_io.hpp"
 #include "core/scene_io.hpp"
 #include "core/units.hpp"
@@ -73,10 +76,7 @@ LevelComparison compare_levels(const Scene& scene_in, const std::vector<std::str
       RunControl control;
       control.cancelled = cancelled;
       Result r = solver_for(level)(scene, control, progress);
-      if (cancelled && cancelled()) {
-        r.complete = false;
-        r.messages["interrupted"] = "stopped by SIGINT or SIGTERM; what was measured until then is kept";
-      }
+      if (cancelled && cancelled()) flag_interrupted(r);
       std::lock_guard lock(m);
       results[level] = std::move(r);
     } catch (const std::exception& e) {
@@ -94,6 +94,29 @@ LevelComparison compare_levels(const Scene& scene_in, const std::vector<std::str
   LevelComparison c = compare_results(scene, std::move(results));
   c.failures = failures;
   return c;
+}
+
+void write_comparison_file(const LevelComparison& c, const std::string& path) {
+  h5::write_file_atomic(path, [&](hid_t file) {
+    h5::write_attr(file, "kind", std::string("compare"));
+    for (auto& [level, r] : c.results) {
+      auto g = h5::create_group(file, level);
+      write_result(g.id(), r);
+    }
+  });
+}
+
+LevelComparison read_comparison_file(const std::string& path) {
+  if (output_file_kind(path) != "compare")
+    throw InputError(path, "", "is not a vgas comparison; allowed: the compare.h5 written by vgas compare");
+  auto file = h5::open_file_readonly(path);
+  std::map<std::string, Result> results;
+  for (const auto& level : h5::children(file.id())) {
+    auto g = h5::open_group(file.id(), level);
+    results[level] = read_result(g.id(), scene_sections());
+  }
+  const Scene scene = results.empty() ? Scene{} : results.begin()->second.scene;
+  return compare_results(scene, std::move(results));
 }
 
 void write_comparison_table(const LevelComparison& c, const std::string& path) {

@@ -27,6 +27,11 @@ LevelComparison compare_levels(const Scene& scene, const std::vector<std::string
 // Builds the comparison from results already computed.
 LevelComparison compare_results(const Scene& scene, std::map<std::string, Result> results);
 
+// The comparison file (STEM.h5 of `vgas compare`: kind "compare", one run result per level,
+// docs/hdf5-layout.md), atomically; and back (InputError when `path` is not one).
+void write_comparison_file(const LevelComparison& c, const std::string& path);
+LevelComparison read_comparison_file(const std::string& path);
+
 void write_comparison_table(const LevelComparison& c, const std::string& csv_path);
 std::string comparison_markdown(const LevelComparison& c);
 bool draw_comparison_profiles(const LevelComparison& c, const std::string& stem);

@@ -21,7 +21,6 @@ namespace {
 // Pages whose rewrite belongs to another change still open; each is named with why, and is checked
 // by everything else here. Remove a name when its page is rewritten.
 const std::set<std::string> pages_in_progress{
-    "docs/python.md",   // the Python reading guide, being rewritten with the h5py/NumPy reader
 };
 
 std::vector<fs::path> reference_pages() {
