@@ -42,7 +42,7 @@ struct Help {
 Help parse_help(const std::string& text) {
   Help h;
   std::string part;
-  const std::regex option(R"(^  (?:-[A-Za-z],)?(--[a-z][a-z-]*)(.*?)(?:\s{2,}|$))");
+  const std::regex option(R"(^  (?:-[A-Za-z],)?(--[a-z][a-z0-9-]*)(.*?)(?:\s{2,}|$))");
   const std::regex positional(R"(^  ([a-z][a-z_]*) ([A-Z]+.*?)(?:\s{2,}|$))");
   const std::regex subcommand(R"(^  ([a-z][a-z-]*)\s{2,})");
   for (const auto& line : lines_of(text)) {
