@@ -63,6 +63,11 @@ bool InterruptGuard::fired() const { return interrupt_requested(); }
 std::function<bool()> InterruptGuard::flag() const {
   return [] { return first_signal.load() != 0; };
 }
+void flag_interrupted(Result& r) {
+  r.complete = false;
+  r.messages["interrupted"] = "stopped by SIGINT or SIGTERM; what was measured until then is kept";
+}
+
 bool interrupt_requested() { return first_signal.load() != 0; }
 int signals_received() { return signal_count.load(); }
 const char* interrupt_signal_name() {

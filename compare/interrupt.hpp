@@ -3,10 +3,16 @@
 // finished, say so, stop the children. While a guard lives, SIGINT/SIGTERM set a flag instead of
 // killing the process. Signals within one second of the first count as that one (GNU `timeout`
 // sends SIGTERM twice, and an impatient Ctrl-C often comes twice); a signal later than that kills
-// as usual, for a user who really wants out. Guards nest: the outermost one installs the handler.
+// as usual, for a user who really wants out. Guards nest: the outermost one installs the handler,
+// and puts back the handlers it found when it goes (the interpreter's own in the Python module).
 #include <functional>
 
+#include "core/result.hpp"
+
 namespace vgas::compare {
+
+// A run stopped by SIGINT or SIGTERM: flagged incomplete, and says so in its messages.
+void flag_interrupted(Result& result);
 
 class InterruptGuard {
  public:
