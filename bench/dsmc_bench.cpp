@@ -3,7 +3,9 @@
 //  - "standard": the case comparable with other DSMC codes: elastic, gravity-free, ~10 simulated
 //    disks per cell, ~0.07 collisions per disk per step, a periodic box (streaming, sort, collide);
 //  - "vibrated": the default scene (n = 2, f = 20 Hz, r(v), gravity) with dsmc.sim_per_real set to
-//    reach the simulated disk count (full run: walls, graded cells, measurements).
+//    reach the simulated disk count (full run: walls, graded cells, measurements);
+//  - "dense": the paper's bed at n = 6, 20 Hz (data/scenes/fig2b.toml) with the default knobs, its
+//    CPU seconds per cycle against the particle level's on the same scene (issue 33).
 // Prints figures, never fails a build.
 #include <fmt/core.h>
 
@@ -17,6 +19,7 @@
 
 #include "bench/bench.hpp"
 #include "compare/interrupt.hpp"
+#include "compare/levels.hpp"
 #include "core/result_io.hpp"
 #include "core/scene_io.hpp"
 #include "dsmc/periodic_box.hpp"
@@ -43,6 +46,8 @@ struct Row {
   double particle_steps_per_s = 0, collisions_per_s = 0, collisions_per_disk_step = 0, disks_per_cell = 0;
   double acceptance = 0, cpu_s = 0;
   long long steps = 0;
+  // "dense" only: CPU seconds per cycle of both levels (transient included).
+  double cpu_s_per_cycle = 0, particles_cpu_s_per_cycle = 0;
 };
 
 Row standard_case(int sims, double particle_steps_budget) {
@@ -80,17 +85,10 @@ Row standard_case(int sims, double particle_steps_budget) {
   return r;
 }
 
-Row vibrated_case(int sims, int cycles) {
-  const Scene base = default_scene({}, own_section());
-  const double spr = double(sims) / base.disk_count();
-  const Scene s = default_scene({fmt::format("dsmc.sim_per_real={}", spr), fmt::format("run.cycles={}", cycles),
-                                 "run.transient=1", "run.batches=2"}, own_section());
-  Progress quiet;
-  const double t0 = cpu_seconds();
-  const Result res = dsmc::solve(s, interruptible_run(), quiet);
-  const double cpu = cpu_seconds() - t0;
+// A row from a whole vibrated-box run and its CPU seconds.
+Row whole_run_row(const char* kind, const Result& res, double cpu) {
   Row r;
-  r.kind = "vibrated";
+  r.kind = kind;
   r.sim_disks = static_cast<long long>(res.diagnostics.at("sim_disks"));
   r.steps = res.cost.steps;
   r.cpu_s = cpu;
@@ -102,11 +100,43 @@ Row vibrated_case(int sims, int cycles) {
   return r;
 }
 
+Row vibrated_case(int sims, int cycles) {
+  const Scene base = default_scene({}, own_section());
+  const double spr = double(sims) / base.disk_count();
+  const Scene s = default_scene({fmt::format("dsmc.sim_per_real={}", spr), fmt::format("run.cycles={}", cycles),
+                                 "run.transient=1", "run.batches=2"}, own_section());
+  Progress quiet;
+  const double t0 = cpu_seconds();
+  const Result res = dsmc::solve(s, interruptible_run(), quiet);
+  const double cpu = cpu_seconds() - t0;
+  return whole_run_row("vibrated", res, cpu);
+}
+
+Row dense_case(int transient, int cycles) {
+  const std::vector<std::string> knobs{"grains.layers=6", "piston.frequency=20", fmt::format("run.cycles={}", cycles),
+                                       fmt::format("run.transient={}", transient), "run.batches=2"};
+  const Scene s = load_scene(std::string(VGAS_SOURCE_DIR) + "/data/scenes/fig2b.toml", knobs, compare::scene_sections());
+  Progress quiet;
+  double t0 = cpu_seconds();
+  const Result dsmc = dsmc::solve(s, interruptible_run(), quiet);
+  const double cpu = cpu_seconds() - t0;
+  t0 = cpu_seconds();
+  compare::solver_for("particles")(s, interruptible_run(), quiet);
+  const double particles_cpu = cpu_seconds() - t0;
+  Row r = whole_run_row("dense", dsmc, cpu);
+  r.cpu_s_per_cycle = cpu / (transient + cycles);
+  r.particles_cpu_s_per_cycle = particles_cpu / (transient + cycles);
+  return r;
+}
+
 void print(const Row& r) {
   fmt::print("  {:<9} {:>8d} sim disks {:>10.3g} particle-steps/s {:>10.3g} collisions/s  {:>6.3f} coll/disk/step "
              "{:>6.1f} disks/cell  acceptance {:>5.3f}  ({} steps, {:.2f} CPU s)\n",
              r.kind, r.sim_disks, r.particle_steps_per_s, r.collisions_per_s, r.collisions_per_disk_step,
              r.disks_per_cell, r.acceptance, r.steps, r.cpu_s);
+  if (r.kind == "dense")
+    fmt::print("  {:<9} {:.4f} CPU s per cycle, particles {:.5f}: {:.1f} x\n", "", r.cpu_s_per_cycle,
+               r.particles_cpu_s_per_cycle, r.cpu_s_per_cycle / r.particles_cpu_s_per_cycle);
   std::fflush(stdout);
 }
 
@@ -126,13 +156,16 @@ int run_dsmc(const BenchOptions& options) {
   for (int n : sizes) add(standard_case(n, quick ? 5e6 : 1e8));
   fmt::print("vibrated box: default scene (n = 2, f = 20 Hz, r(v), gravity), dsmc.sim_per_real scaled\n");
   for (int n : sizes) add(vibrated_case(n, quick ? 2 : (n >= 1000000 ? 2 : 10)));
+  fmt::print("dense bed: fig2b.toml at n = 6, 20 Hz, default knobs, against the particle level (transient included)\n");
+  add(quick ? dense_case(5, 10) : dense_case(20, 40));
   if (options.json) {
     nlohmann::json j = nlohmann::json::array();
     for (const Row& r : rows)
       j.push_back({{"case", r.kind}, {"sim_disks", r.sim_disks}, {"particle_steps_per_s", r.particle_steps_per_s},
                    {"collisions_per_s", r.collisions_per_s}, {"collisions_per_disk_per_step", r.collisions_per_disk_step},
                    {"disks_per_cell", r.disks_per_cell}, {"acceptance", r.acceptance}, {"steps", r.steps},
-                   {"cpu_s", r.cpu_s}});
+                   {"cpu_s", r.cpu_s}, {"cpu_s_per_cycle", r.cpu_s_per_cycle},
+                   {"particles_cpu_s_per_cycle", r.particles_cpu_s_per_cycle}});
     write_json_file(*options.json, j);
   }
   if (compare::interrupt_requested()) {

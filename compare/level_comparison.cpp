@@ -7,10 +7,13 @@
 #include <thread>
 
 #include "compare/csv_table.hpp"
+#include "compare/interrupt.hpp"
 #include "compare/gnuplot.hpp"
 #include "compare/knudsen_map.hpp"
 #include "compare/levels.hpp"
 #include "compare/profile_distance.hpp"
+#include "core/errors.hpp"
+#include "core/hdf5_util.hpp"
 #include "core/result_io.hpp"
 #include "core/scene_io.hpp"
 #include "core/units.hpp"
@@ -73,10 +76,7 @@ LevelComparison compare_levels(const Scene& scene_in, const std::vector<std::str
       RunControl control;
       control.cancelled = cancelled;
       Result r = solver_for(level)(scene, control, progress);
-      if (cancelled && cancelled()) {
-        r.complete = false;
-        r.messages["interrupted"] = "stopped by SIGINT or SIGTERM; what was measured until then is kept";
-      }
+      if (cancelled && cancelled()) flag_interrupted(r);
       std::lock_guard lock(m);
       results[level] = std::move(r);
     } catch (const std::exception& e) {
@@ -94,6 +94,29 @@ LevelComparison compare_levels(const Scene& scene_in, const std::vector<std::str
   LevelComparison c = compare_results(scene, std::move(results));
   c.failures = failures;
   return c;
+}
+
+void write_comparison_file(const LevelComparison& c, const std::string& path) {
+  h5::write_file_atomic(path, [&](hid_t file) {
+    h5::write_attr(file, "kind", std::string("compare"));
+    for (auto& [level, r] : c.results) {
+      auto g = h5::create_group(file, level);
+      write_result(g.id(), r);
+    }
+  });
+}
+
+LevelComparison read_comparison_file(const std::string& path) {
+  if (output_file_kind(path) != "compare")
+    throw InputError(path, "", "is not a vgas comparison; allowed: the compare.h5 written by vgas compare");
+  auto file = h5::open_file_readonly(path);
+  std::map<std::string, Result> results;
+  for (const auto& level : h5::children(file.id())) {
+    auto g = h5::open_group(file.id(), level);
+    results[level] = read_result(g.id(), scene_sections());
+  }
+  const Scene scene = results.empty() ? Scene{} : results.begin()->second.scene;
+  return compare_results(scene, std::move(results));
 }
 
 void write_comparison_table(const LevelComparison& c, const std::string& path) {
@@ -176,18 +199,27 @@ bool draw_comparison_profiles(const LevelComparison& c, const std::string& stem)
     const std::string sep = block ? ", " : "plot ";
     const std::string file = gp_quote(stem + ".dat");
     nplot += fmt::format("{}{} index {} using 2:1 with linespoints title {}", sep, file, block, gp_quote(level));
-    tplot += fmt::format("{}{} index {} using 3:1 with linespoints title {}", sep, file, block, gp_quote(level));
+    tplot += fmt::format("{}{} index {} using ($3*1e6):1 with linespoints title {}", sep, file, block, gp_quote(level));
     kplot += fmt::format("{}{} index {} using 4:1 with linespoints title {}", sep, file, block, gp_quote(level));
     ++block;
   }
   if (!block) return true;
   write_text_file_atomic(stem + ".dat", data);
+  // The band the piston sweeps (z from -A/2 to A/2): time averages there mix the piston's absence with the
+  // gas, so its thin n and large Kn are no local state of a gas. T in µJ, so that its ticks do not collide.
+  const double half = c.scene.piston.stroke / 2;
+  const std::string swept =
+      half > 0 ? fmt::format("set object 1 rect from graph 0, first {0:g} to graph 1, first {1:g} behind fc rgb '#ececec' fs solid noborder\n",
+                             -half, half)
+               : std::string();
   const std::string cmds = fmt::format(
-      "set multiplot layout 1,3 title 'n = {:g}, f = {:g} Hz: time-averaged profiles of each level'\nset grid\n"
-      "set ylabel 'z (m)'\nset xlabel 'n(z) (1/m^2)'\n{}\nset xlabel 'T(z) (J)'\n{}\n"
-      "set xlabel 'local Knudsen number'\nset logscale x\nset arrow from 0.1, graph 0 to 0.1, graph 1 nohead dt 2\n{}\n"
+      "set multiplot layout 1,3 title 'n = {:g}, f = {:g} Hz: time-averaged profiles of each level (grey: swept by the piston)'\n"
+      "set grid\n{}"
+      "set ylabel 'z (m)'\nset xlabel 'n(z) (1/m^2)'\n{}\nset xlabel 'T(z) (µJ)'\n{}\n"
+      "set xlabel 'local Knudsen number (dashed: Kn = 0.1)'\nset logscale x\nset xrange [0.01:*]\n"
+      "set arrow from 0.1, graph 0 to 0.1, graph 1 nohead dt 2\n{}\n"
       "unset multiplot\n",
-      c.scene.grains.layers, c.scene.piston.frequency, nplot, tplot, kplot);
+      c.scene.grains.layers, c.scene.piston.frequency, swept, nplot, tplot, kplot);
   return render_figure(stem, cmds, 1500, 600);
 }
 

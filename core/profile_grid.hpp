@@ -101,9 +101,9 @@ struct BedGrid {
 // The particle level samples it 16 times per cycle at the same phases (particles/run_schedule.hpp):
 // one sampling phase per phase bin, exact.
 inline constexpr BedGrid particle_bed_grid{60, 16};
-// DSMC samples at step ends, at phases that drift from cycle to cycle: each bin averages u over its
-// width, so the bins are narrow (at 16 bins T_bed keeps 3.4% of coherent energy, at 64 ~0.4%).
-inline constexpr BedGrid dsmc_bed_grid{30, 64};
+// DSMC steps onto the 16 phases (dsmc/vibrated_box.cpp), one per phase bin, as the particles sample
+// them. Its z bins are coarser: fewer disks per bin (the bias of a bin's sample mean, §3.4).
+inline constexpr BedGrid dsmc_bed_grid{30, 16};
 ProfileAccumulator bed_temperature_grid(const BedGrid& grid, double z_lo, double z_hi, double width, double mass);
 
 // Horizontal clustering (docs/physics.md §3): the coefficient of variation of disk counts in `columns`

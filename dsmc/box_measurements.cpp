@@ -17,7 +17,10 @@ BoxMeasurements::BoxMeasurements(const Scene& scene, double weight)
     : scene_(scene),
       weight_(weight),
       bed_(bed_temperature_grid(dsmc_bed_grid, -0.5 * scene.piston.stroke, scene.lid_height(), scene.box.width, scene.grains.mass)),
-      profiles_(make_profiles(scene)) {}
+      profiles_(make_profiles(scene)) {
+  if (profiles_)
+    stress_.emplace(-0.5 * scene.piston.stroke, scene.lid_height(), scene.measure.profiles->bins, scene.box.width);
+}
 
 void BoxMeasurements::add_cycle(const SimulatedCycleTotals& c) {
   const double W = weight_;
@@ -34,6 +37,7 @@ void BoxMeasurements::add_cycle(const SimulatedCycleTotals& c) {
   real.energy_change = W * c.energy_change;
   real.duration = c.duration;
   ledger_.add(real);
+  if (stress_) stress_->close_cycle(c.duration, W);
 }
 
 LedgerBox BoxMeasurements::ledger_box() const {
@@ -47,11 +51,15 @@ Estimate BoxMeasurements::observable(const std::string& name) const {
   return ledger_.observable(name, ledger_box());
 }
 
-void BoxMeasurements::sample_profiles(const ParticleArrays& p, double phase, double weight_time) {
+void BoxMeasurements::sample_bed(const ParticleArrays& p, double phase, double weight_time) {
   const double w = weight_ * weight_time;
   for (std::size_t i = 0; i < p.size(); ++i) bed_.add(p.z[i], p.vx[i], p.vz[i], w, phase);
   bed_.add_time(weight_time, phase);
+}
+
+void BoxMeasurements::sample_profiles(const ParticleArrays& p, double phase, double weight_time) {
   if (!profiles_) return;
+  const double w = weight_ * weight_time;
   for (std::size_t i = 0; i < p.size(); ++i) profiles_->add(p.z[i], p.vx[i], p.vz[i], w, phase);
   profiles_->add_time(weight_time, phase);
 }
@@ -71,7 +79,10 @@ void BoxMeasurements::fill(Result& out) const {
   const int b = scene_.run.batches;
   ledger_.fill(out, ledger_box(), b);
   out.observables[obs::T_bed] = bed_.bed_temperature();
-  if (profiles_) out.profiles = profiles_->result();
+  if (profiles_) {
+    out.profiles = profiles_->result();
+    stress_->fill(out.profiles.front());
+  }
   if (cluster_contrast_.size() > 0) {
     out.observables[obs::clustering_contrast] = cluster_contrast_.mean();
     out.observables["densest_quarter_fraction"] = cluster_quarter_.mean();

@@ -7,6 +7,8 @@
 #include <numbers>
 
 #include "core/errors.hpp"
+#include "core/piston.hpp"
+#include "core/profile_grid.hpp"
 #include "core/kinetic.hpp"
 #include "core/stopping_rule.hpp"
 #include "dsmc/cell_columns.hpp"
@@ -65,6 +67,16 @@ VibratedBox::VibratedBox(const Scene& scene, const RunControl& control, Progress
   knobs_.width = width_;
   knobs_.gravity = g_;
   p_.resize(simulated_count(scene), scene.rotation.has_value());
+  // T_bed's phases (core/profile_grid.hpp: dsmc_bed_grid): the centres of its phase bins, as times
+  // after a cycle's start, so that each (z, phase) bin's mean velocity is the mean flow at one phase.
+  const int phases = dsmc_bed_grid.phase_bins;
+  const double lowest = piston_lowest_time(scene.piston_motion());
+  for (int k = 0; k < phases; ++k) {
+    double offset = std::fmod(lowest + (k + 0.5) * period_ / phases, period_);
+    if (offset < 0) offset += period_;
+    bed_sample_offsets_.push_back(offset);
+  }
+  std::sort(bed_sample_offsets_.begin(), bed_sample_offsets_.end());
   if (scene.tc)
     result_.messages["tc"] = "[tc] ignored: the TC model is an event-driven remedy for inelastic collapse, which "
                              "the DSMC collision step cannot produce";
@@ -104,21 +116,30 @@ void VibratedBox::sample_histogram() {
 void VibratedBox::plan_grid() {
   grid_.emplace(plan_row_edges(histogram_, knobs_), columns_, width_, diameter_, false);
   cell_density_.assign(grid_->cells(), 0.0);
-  cell_area_.assign(grid_->cells(), 0.0);
   const double tau = shortest_collision_time(histogram_, grid_->edges(), knobs_);
   histogram_rate_ = std::isfinite(tau) && tau > 0 ? 1.0 / tau : 0.0;
   histogram_.clear();
   ++rebuilds_;
 }
 
-int VibratedBox::steps_for(double time, double rate) {
-  // Time step (docs/physics.md §6): <= dt_per_collision x the shortest local collision time and
-  // <= period / steps_per_period.
-  double k = std::ceil(time / period_ * settings_.steps_per_period - 1e-9);
-  if (rate > 0) k = std::max(k, std::ceil(time * rate / settings_.dt_per_collision));
-  const double cap = std::ceil(time / period_ * max_steps_factor * settings_.steps_per_period);
-  if (k > cap) k = cap, ++steps_cap_hits_;
-  return std::max(1, static_cast<int>(k));
+VibratedBox::TimeStep VibratedBox::next_time_step(double remaining) {
+  // Time step (docs/dsmc.md, "Time step"): at most dt_per_collision over the collision rate per disk
+  // the fastest cell expects from the last step's state (before the first step, the profile's
+  // Enskog estimate), at most period / steps_per_period, and at least 1 / max_steps_factor of that;
+  // the rest of the cycle is tiled with equal steps no longer than this, so that steps end on whole
+  // cycles.
+  const double longest = period_ / settings_.steps_per_period;
+  double dt = longest;
+  const double rate = expected_rate_ > 0 ? expected_rate_ : histogram_rate_;
+  if (rate > 0) dt = std::min(dt, settings_.dt_per_collision / rate);
+  if (dt < longest / max_steps_factor) {
+    dt = longest / max_steps_factor;
+    if (measuring_) ++steps_cap_hits_;
+  }
+  const double left = std::ceil(remaining / dt - 1e-9);
+  if (measuring_) rule_collisions_ += rate * remaining / std::max(left, 1.0), ++rule_steps_;
+  if (left <= 1) return {remaining, true};
+  return {remaining / left, false};
 }
 
 void VibratedBox::update_cell_density() {
@@ -133,10 +154,10 @@ void VibratedBox::update_cell_density() {
   for (int k = first; k < rows; ++k) {
     const double lo = grid_->row_lo(k), hi = grid_->row_hi(k);
     const double a = (hi - std::max(lo, low)) * cw;
-    for (int c = k * cols; c < (k + 1) * cols; ++c) cell_density_[c] = weight_ * occ_.count[c] / a, cell_area_[c] = a;
+    for (int c = k * cols; c < (k + 1) * cols; ++c) cell_density_[c] = weight_ * occ_.count[c] / a;
   }
   for (int k = 0; k < first; ++k)
-    for (int c = k * cols; c < (k + 1) * cols; ++c) cell_density_[c] = 0.0, cell_area_[c] = 0.0;  // under the piston
+    for (int c = k * cols; c < (k + 1) * cols; ++c) cell_density_[c] = 0.0;  // under the piston
   // A row the piston leaves less than half open is pooled with the row above for its density, so
   // that a sliver does not fake a huge density (and a huge majorant for its neighbours) [choice].
   const double open = grid_->row_hi(first) - std::max(grid_->row_lo(first), low);
@@ -190,14 +211,20 @@ Snapshot VibratedBox::snapshot_now() const {
 }
 
 template <bool Gravity, class Law, bool Spin>
-double VibratedBox::step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals& cycle) {
+void VibratedBox::step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals& cycle, bool bed_sample) {
   streamer_.stream<Gravity, Spin>(p_, t_, dt_, cycle.walls);
   t_ += dt_;
   const VelocitySums v = sorter_.sort<Spin>(p_, *grid_, occ_);
   cycle.kinetic_integral += 0.5 * mass_ * (v.vx2 + v.vz2) * dt_;
+  // T_bed from the same state as T_total's integral, so that T_total - T_bed is the mean flow's
+  // energy: after the collisions the bed holds less energy by the step's loss (~2% of T_total at
+  // the default scene; docs/physics.md §3.4).
+  if (bed_sample) measurements_.sample_bed(p_, scene_.piston_phase(t_), period_ / double(bed_sample_offsets_.size()));
   update_cell_density();
   CollisionTally tally;
-  collider.collide(p_, *grid_, occ_, cell_density_, cell_area_, weight_, dt_, rng_, tally);
+  collider.collide(p_, *grid_, occ_, cell_density_, dt_, rng_, tally);
+  expected_rate_ = tally.expected_peak_rate;
+  if (measuring_) shortest_step_ = std::min(shortest_step_, dt_), longest_step_ = std::max(longest_step_, dt_);
   cycle.disk_loss += tally.dissipated;
   collisions_.candidates += tally.candidates, collisions_.collisions += tally.collisions;
   collisions_.violations += tally.violations;
@@ -205,15 +232,22 @@ double VibratedBox::step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTota
     measured_collisions_.candidates += tally.candidates, measured_collisions_.collisions += tally.collisions;
     measured_collisions_.violations += tally.violations, measured_collisions_.band_cells += tally.band_cells;
     ++measured_steps_;
-    int occupied = 0;
-    for (int c : occ_.count) occupied += c > 0;
+    int occupied = 0, densest = -1;
+    for (int c = 0; c < static_cast<int>(occ_.count.size()); ++c) {
+      occupied += occ_.count[c] > 0;
+      const auto& weighted = collider.weighted_density();
+      if (occ_.count[c] >= settings_.min_per_cell && (densest < 0 || weighted[c] > weighted[densest])) densest = c;
+    }
     occupied_cells_sum_ += occupied;
-  }
-  if (measuring_)
+    // The check on the time-step rule (docs/dsmc.md): what the disks of the densest cell (by the
+    // weighted density chi sees, not the contact layer a wall collects) did this step.
+    if (densest >= 0)
+      densest_cell_collisions_ += collider.cell_collisions()[densest] / static_cast<double>(occ_.count[densest]),
+          ++densest_cell_steps_;
     max_collisions_per_disk_step_ =
         std::max(max_collisions_per_disk_step_, 2.0 * tally.collisions / static_cast<double>(p_.size()));
+  }
   ++steps_;
-  return tally.peak_rate;
 }
 
 template <bool Gravity, class Law, bool Spin>
@@ -235,33 +269,41 @@ Result VibratedBox::run_with(const Law& law) {
   bool stopped = false;
   while (!stopped) {
     measuring_ = cycle >= transient;
+    collider.set_stress(measuring_ ? measurements_.collisional_stress() : nullptr);
     const int measured = cycle - transient;
     const bool snapshot_cycle = measuring_ && snapshot_count > 0 && measured % snapshot_spacing == snapshot_spacing / 2 &&
                                 static_cast<int>(result_.snapshots.size()) < snapshot_count;
     bool snapshot_taken = false;
     SimulatedCycleTotals totals;
     const double e0 = stored_energy(), p0 = momentum_z();
-    const double cycle_end = (cycle + 1) * period_;
+    const double cycle_start = cycle * period_, cycle_end = (cycle + 1) * period_;
     const int samples = scene_.measure.profiles ? 100 : 30;
-    const int stride = std::max(1, steps_per_cycle_ / samples);
-    int left = steps_per_cycle_, since_sample = 0;
-    double time_since_sample = 0, cycle_peak = 0;
-    while (left > 0) {
-      dt_ = (cycle_end - t_) / left;
-      const double peak = step<Gravity, Law, Spin>(collider, totals);
-      --left;
-      cycle_peak = std::max(cycle_peak, peak);
-      // The gas got denser or hotter than the step was planned for: finer steps for the rest of the cycle.
-      if (left > 0 && peak * dt_ > 2.0 * settings_.dt_per_collision) {
-        const int more = steps_for(cycle_end - t_, peak);
-        if (more > left) left = more, ++refinements_;
+    const double sample_every = period_ / samples;
+    double time_since_sample = 0;
+    // Steps end on T_bed's fixed phases (bed_sample_offsets_) and on the cycle's end.
+    std::size_t next_bed = 0;
+    for (bool last = false; !last;) {
+      // A phase the cycle starts on (a waveform whose lowest point puts one there) is sampled before
+      // the first step, after the last one's collisions.
+      while (next_bed < bed_sample_offsets_.size() && cycle_start + bed_sample_offsets_[next_bed] <= t_) {
+        if (measuring_) measurements_.sample_bed(p_, scene_.piston_phase(t_), period_ / double(bed_sample_offsets_.size()));
+        ++next_bed;
       }
-      ++since_sample, time_since_sample += dt_;
-      const bool sample = since_sample >= stride;
-      if (sample) {
+      const bool bed_stop = next_bed < bed_sample_offsets_.size();
+      const double stop = bed_stop ? cycle_start + bed_sample_offsets_[next_bed] : cycle_end;
+      const TimeStep next = next_time_step(stop - t_);
+      dt_ = next.dt;
+      last = next.last && !bed_stop;
+      step<Gravity, Law, Spin>(collider, totals, measuring_ && next.last && bed_stop);
+      if (next.last) {
+        t_ = stop;  // remove the round-off of the summed steps
+        if (bed_stop) ++next_bed;
+      }
+      time_since_sample += dt_;
+      if (time_since_sample >= (1.0 - 1e-9) * sample_every || last) {
         sample_histogram();
         if (measuring_) measurements_.sample_profiles(p_, scene_.piston_phase(t_), time_since_sample);
-        since_sample = 0, time_since_sample = 0;
+        time_since_sample = 0;
       }
       if (scene_.measure.time_series && t_ >= next_series_) {
         record_time_series();
@@ -288,13 +330,13 @@ Result VibratedBox::run_with(const Law& law) {
       result_.complete = false;
       break;
     }
-    t_ = cycle_end;  // remove the round-off of the summed steps
     totals.energy_change = stored_energy() - e0;
     totals.momentum_change = momentum_z() - p0;
     totals.duration = period_;
     sticks_ += totals.walls.sticks;
     outside_ = std::max(outside_, totals.walls.outside);
     if (measuring_) {
+      ++cycles_measured_;
       measurements_.add_cycle(totals);
       if (scene_.measure.clustering) measurements_.sample_clustering(p_);
       measurements_.next_profile_batch();  // a whole cycle ended (the accumulator groups them)
@@ -302,8 +344,6 @@ Result VibratedBox::run_with(const Law& law) {
     ++cycle;
     progress_.advance_to(cycle);
     if (cycle <= rebuild_every_cycle_until || cycle % rebuild_interval == 0) plan_grid();
-    steps_per_cycle_ = steps_for(period_, std::max(cycle_peak, histogram_rate_));
-    peak_rate_ = cycle_peak;
     const auto observable = [&](const std::string& name) { return measurements_.observable(name); };
     if (rule.cycles_done(cycle - transient, observable, result_)) stopped = true;
   }
@@ -321,7 +361,6 @@ Result VibratedBox::run() {
   place_initial_disks();
   sample_histogram();
   plan_grid();
-  steps_per_cycle_ = steps_for(period_, histogram_rate_);
   const bool spin = scene_.rotation.has_value();
   const bool gravity = g_ > 0;
   auto go = [&](const auto& law) -> Result {
@@ -338,11 +377,19 @@ void VibratedBox::finish(Result& out) {
   auto& dg = out.diagnostics;
   const double ms = static_cast<double>(std::max<long long>(measured_steps_, 1));
   dg["steps"] = static_cast<double>(steps_);
-  dg["steps_per_cycle"] = steps_per_cycle_;
+  const double measured_cycles = std::max(1, cycles_measured_);
+  dg["steps_per_cycle"] = measured_steps_ / measured_cycles;  // mean over the measured cycles
   dg["time_step"] = dt_;
-  dg["peak_collision_rate"] = peak_rate_;  // largest local Enskog collision frequency of the last cycle (1/s)
-  dg["dt_over_collision_time"] = dt_ * peak_rate_;
-  dg["step_refinements"] = static_cast<double>(refinements_);
+  dg["time_step_min"] = measured_steps_ > 0 ? shortest_step_ : dt_;
+  dg["time_step_max"] = measured_steps_ > 0 ? longest_step_ : dt_;
+  // The time-step rule (docs/dsmc.md): the expected collision rate per disk of the fastest cell it
+  // follows (1/s) at the end, that rate times the step over the measured steps, and, counted apart
+  // from the rule, the collisions per disk per step in each step's densest cell (with at least
+  // min_per_cell disks).
+  dg["peak_collision_rate"] = expected_rate_ > 0 ? expected_rate_ : histogram_rate_;
+  dg["dt_over_collision_time"] = rule_steps_ > 0 ? rule_collisions_ / static_cast<double>(rule_steps_) : 0.0;
+  dg["densest_cell_collisions_per_disk_per_step"] =
+      densest_cell_steps_ > 0 ? densest_cell_collisions_ / static_cast<double>(densest_cell_steps_) : 0.0;
   dg["steps_cap_hits"] = steps_cap_hits_;
   dg["collisions"] = static_cast<double>(collisions_.collisions);
   dg["candidates"] = static_cast<double>(collisions_.candidates);
@@ -376,9 +423,9 @@ void VibratedBox::finish(Result& out) {
   dg["particle_steps_per_wall_s"] = wall > 0 ? steps_ * static_cast<double>(p_.size()) / wall : 0.0;
   dg["collisions_per_wall_s"] = wall > 0 ? collisions_.collisions / wall : 0.0;
   if (steps_cap_hits_ > 0)
-    out.messages["time_step"] = fmt::format("steps per cycle capped at {} x steps_per_period {} times: dt exceeded "
-                                            "dsmc.dt_per_collision x the shortest local collision time (a collapsing, "
-                                            "overpacked layer?)", max_steps_factor, steps_cap_hits_);
+    out.messages["time_step"] = fmt::format("{} measured steps at the shortest allowed, period / ({} x steps_per_period): "
+                                            "dsmc.dt_per_collision over the fastest cell's expected collision rate was shorter (a "
+                                            "collapsing, overpacked layer?)", steps_cap_hits_, max_steps_factor);
   // Invariant (docs/architecture.md, "Errors"): nobody outside the box.
   const double low = streamer_.lowest_centre(t_) - 1e-9 * diameter_, high = streamer_.highest_centre() + 1e-9 * diameter_;
   for (std::size_t i = 0; i < p_.size(); ++i)

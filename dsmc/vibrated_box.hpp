@@ -37,11 +37,17 @@ class VibratedBox {
  private:
   template <bool Gravity, class Law, bool Spin>
   Result run_with(const Law& law);
-  // One time step of length dt_; returns the peak local collision frequency seen.
+  // One time step of length dt_.
   template <bool Gravity, class Law, bool Spin>
-  double step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals& cycle);
-  // Steps for `time` seconds of a gas whose peak local collision frequency is `rate`.
-  int steps_for(double time, double rate);
+  // One step; `bed_sample`: the step ends on one of T_bed's phases, sampled where the cycle's kinetic
+  // energy integral reads the disks (after streaming, before the collisions).
+  void step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals& cycle, bool bed_sample = false);
+  // The next step's length with `remaining` seconds left in the cycle, and whether it ends it.
+  struct TimeStep {
+    double dt;
+    bool last;
+  };
+  TimeStep next_time_step(double remaining);
 
   void place_initial_disks();
   void sample_histogram();
@@ -61,19 +67,19 @@ class VibratedBox {
   Progress& progress_;
   int real_disks_;
   double weight_, diameter_, radius_, mass_, width_, z_lid_, period_, g_;
+  std::vector<double> bed_sample_offsets_;  // T_bed's sampling times within a cycle (s), ascending
   int columns_;
   ParticleArrays p_;
   std::optional<CellGrid> grid_;
   CellSorter sorter_;
   CellOccupancy occ_;
-  std::vector<double> cell_density_, cell_area_;
+  std::vector<double> cell_density_;
   WallStreamer streamer_;
   RandomStream rng_;
   DensityHistogram histogram_;
   LayoutKnobs knobs_;
   BoxMeasurements measurements_;
 
-  int steps_per_cycle_ = 200;
   double dt_ = 0, t_ = 0;
   long long steps_ = 0;
   double next_series_ = 0;
@@ -83,11 +89,16 @@ class VibratedBox {
   long long rebuilds_ = 0;
   long long sticks_ = 0;
   double outside_ = 0;
-  int steps_cap_hits_ = 0;
+  long long steps_cap_hits_ = 0;  // measured steps at the shortest allowed
   double max_collisions_per_disk_step_ = 0;
   double histogram_rate_ = 0;  // collision frequency from the time-averaged profile (1/s)
-  double peak_rate_ = 0;       // peak local collision frequency of the last cycle (1/s)
-  long long refinements_ = 0;  // cycles whose steps were refined on the way
+  double expected_rate_ = 0;   // of the fastest cell in the last step: sets the time step (1/s)
+  double rule_collisions_ = 0;  // the rule's rate times the step, summed over the measured steps
+  long long rule_steps_ = 0;
+  double shortest_step_ = 1e300, longest_step_ = 0;  // over the measured steps
+  int cycles_measured_ = 0;
+  double densest_cell_collisions_ = 0;  // summed over the measured steps (a check on the rule)
+  long long densest_cell_steps_ = 0;
   bool measuring_ = false;
   Result result_;
   std::chrono::steady_clock::time_point wall_start_;
