@@ -10,8 +10,12 @@ namespace vgas {
 
 namespace {
 
+// [choice] The fewest pairs an alternating series is paired into (below, its own error is kept).
+constexpr std::size_t min_paired_samples = 16;
+
 // Error of the mean of `x` about `mean` (Wolff 2004, Sec. 3.3, the UWerr algorithm).
-CorrelatedMean gamma_method(const std::vector<double>& x, double mean, bool at_least_independent = false) {
+CorrelatedMean gamma_method(const std::vector<double>& x, double mean, bool at_least_independent = false,
+                            bool paired_before = false) {
   CorrelatedMean out;
   out.mean.value = mean;
   const std::size_t n = x.size();
@@ -56,6 +60,24 @@ CorrelatedMean gamma_method(const std::vector<double>& x, double mean, bool at_l
   out.mean.stderr_uncertainty = std::sqrt((2.0 * double(W) + 1) / (2.0 * double(n)));
   out.tau_int = 0.5 * c / (G[0] + c0 / double(n));
   out.window = static_cast<int>(W);
+  // A strongly anticorrelated series (tau_int < 1/4: a bed in a period-2 state, lag-1
+  // autocorrelation ~ -1) leaves the window's sum near or below zero, and its magnitude then says
+  // nothing about the mean's variance (a bed hitting the lid every other cycle stated 5x the error
+  // its seeds scatter by). The mean is that of the pairs of consecutive samples, whose series has no
+  // alternation left: its error is taken there. Once paired, pairs still anticorrelated (tau_int
+  // more than one standard error of a lag-1 autocorrelation, 1/sqrt(n), below 1/2) are paired
+  // again: the window stops at the first negative lag and leaves the further negative ones out (an
+  // AR(1) with phi = -0.6 read 1.2x its variance paired once; tests/unit/core_correlated_error.cpp).
+  const double pair_below = paired_before ? 0.5 - 1 / std::sqrt(double(n)) : 0.25;
+  if (!at_least_independent && out.tau_int < pair_below && n >= 2 * min_paired_samples) {
+    std::vector<double> pairs(n / 2);
+    for (std::size_t j = 0; j < pairs.size(); ++j) pairs[j] = 0.5 * (x[2 * j] + x[2 * j + 1]);
+    CorrelatedMean paired = gamma_method(pairs, mean, false, true);
+    paired.mean.value = mean;
+    paired.tau_int = 0.5 * double(n) * paired.mean.stderr_ * paired.mean.stderr_ / G[0];  // in samples of x
+    paired.window = 2 * paired.window + 1;
+    return paired;
+  }
   return out;
 }
 

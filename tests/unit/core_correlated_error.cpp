@@ -57,6 +57,41 @@ TEST_CASE("Gamma method: the stated variance of a correlated mean matches the ac
   gsl_rng_free(rng);
 }
 
+// A bed in a period-2 state (the lid hit hard every other cycle: the particles and DSMC at n = 6,
+// 20 Hz, where P's lag-1 autocorrelation is ~ -1) gives an alternating series. Its autocorrelation
+// sum truncated at the first lag is negative; the error of the mean is that of the pairs of cycles.
+// Also a truly anticorrelated AR(1) (phi = -0.6, tau_int = 0.125). Exact variances: the AR(1)
+// part's (n even, so the alternation cancels in the mean). Same tolerance as above.
+TEST_CASE("Gamma method: the stated variance of alternating and anticorrelated means matches the actual one",
+          "[statistics]") {
+  gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, 17);
+  struct Case {
+    double amplitude, phi;
+  };
+  for (const Case c : {Case{5.0, 0.0}, Case{5.0, 0.6}, Case{0.0, -0.6}})
+    for (int n : {40, 100, 400}) {
+      const int reps = 4000;
+      double stated = 0, stated2 = 0, actual = 0;
+      for (int r = 0; r < reps; ++r) {
+        std::vector<double> x = ar1(rng, c.phi, n);
+        const double sign = gsl_rng_uniform(rng) < 0.5 ? 1.0 : -1.0;
+        for (int i = 0; i < n; ++i) x[i] += c.amplitude * (i % 2 ? sign : -sign);
+        const CorrelatedMean m = correlated_mean(x);
+        stated += m.mean.stderr_ * m.mean.stderr_;
+        stated2 += std::pow(m.mean.stderr_, 4);
+        actual += m.mean.value * m.mean.value;
+      }
+      stated /= reps, actual /= reps;
+      const double sd_of_mean_stated = std::sqrt((stated2 / reps - stated * stated) / reps);
+      const double exact = ar1_variance_of_mean(c.phi, n);
+      INFO("amplitude " << c.amplitude << ", phi " << c.phi << ", n " << n << ": mean stated variance / exact = "
+                        << stated / exact << " (replicas' own variance / exact " << actual / exact << ")");
+      CHECK(std::abs(stated / exact - 1) < 0.15 + 4 * sd_of_mean_stated / exact);
+    }
+  gsl_rng_free(rng);
+}
+
 TEST_CASE("Gamma method: tau_int of an AR(1) series and the edge cases", "[statistics]") {
   gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, 5);
