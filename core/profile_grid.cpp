@@ -2,17 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/correlated_error.hpp"
 
 namespace vgas {
 
-ProfileAccumulator::ProfileAccumulator(double z_lo, double z_hi, int bins, double width, double mass, int phase_bins)
+ProfileAccumulator::ProfileAccumulator(double z_lo, double z_hi, int bins, double width, double mass, int phase_bins,
+                                       bool time_average)
     : z_lo_(z_lo), z_hi_(z_hi), inv_dz_(bins / (z_hi - z_lo)), width_(width), mass_(mass), bins_(bins),
-      phase_bins_(phase_bins) {
+      phase_bins_(phase_bins), time_average_(time_average || phase_bins <= 0) {
   sets_.resize(1 + std::max(phase_bins, 0));
   for (std::size_t k = 0; k < sets_.size(); ++k) {
     sets_[k].current = empty_sums();
+    sets_[k].batches.reserve(max_blocks + 1);
     if (k > 0) {
       sets_[k].phase_lo = double(k - 1) / phase_bins;
       sets_[k].phase_hi = double(k) / phase_bins;
@@ -22,10 +25,7 @@ ProfileAccumulator::ProfileAccumulator(double z_lo, double z_hi, int bins, doubl
 
 ProfileAccumulator::Sums ProfileAccumulator::empty_sums() const {
   Sums s;
-  s.w.assign(bins_, 0.0);
-  s.vx2.assign(bins_, 0.0);
-  s.vz.assign(bins_, 0.0);
-  s.vz2.assign(bins_, 0.0);
+  s.data.assign(4 * std::size_t(bins_), 0.0);
   return s;
 }
 
@@ -37,16 +37,17 @@ void ProfileAccumulator::add_time(double weight, double phase) {
 void ProfileAccumulator::next_batch() {
   if (++cycles_in_block_ < cycles_per_block_) return;
   cycles_in_block_ = 0;
-  bool full = false;
+  // Every set closes its block together, an empty phase set with an empty block, so block k is the
+  // same cycles in every set (T_bed sums the phase sets block by block). Nothing is closed when no
+  // sample fell in the block at all (a run's last, already closed block).
+  if (sets_[0].current_time <= 0) return;
   for (auto& s : sets_) {
-    if (s.current_time <= 0) continue;
-    s.batches.push_back(s.current);
+    s.batches.push_back(std::move(s.current));
     s.time.push_back(s.current_time);
     s.current = empty_sums();
     s.current_time = 0;
-    full = full || s.batches.size() >= std::size_t(max_blocks);
   }
-  if (!full) return;
+  if (sets_[0].batches.size() < std::size_t(max_blocks)) return;
   for (auto& s : sets_) merge_neighbours(s);
   cycles_per_block_ *= 2;
 }
@@ -56,12 +57,12 @@ void ProfileAccumulator::merge_neighbours(Set& s) {
   for (std::size_t k = 0; k < half; ++k) {
     Sums& a = s.batches[2 * k];
     const Sums& b = s.batches[2 * k + 1];
-    for (std::size_t i = 0; i < a.w.size(); ++i)
-      a.w[i] += b.w[i], a.vx2[i] += b.vx2[i], a.vz[i] += b.vz[i], a.vz2[i] += b.vz2[i];
+    for (std::size_t i = 0; i < a.data.size(); ++i) a.data[i] += b.data[i];
     if (k > 0) s.batches[k] = std::move(a);
     s.time[k] = s.time[2 * k] + s.time[2 * k + 1];
   }
-  // An odd block out (a set that skipped a cycle) stays, as the last.
+  // An odd block out stays, as the last (every set closes its blocks together since 2026-12-23, so
+  // all hold max_blocks here; kept for safety).
   if (s.batches.size() % 2 == 1 && half > 0) {
     s.batches[half] = std::move(s.batches.back());
     s.time[half] = s.time.back();
@@ -93,9 +94,9 @@ ProfileSet ProfileAccumulator::finish(const Set& s) const {
     // Pooled values over all blocks; errors from the correlated block series of each bin, a
     // temperature or a mean velocity as a ratio to the bin's weight (delta method).
     double W = 0, X2 = 0, Z = 0, Z2 = 0;
-    for (auto& bs : s.batches) W += bs.w[b], X2 += bs.vx2[b], Z += bs.vz[b], Z2 += bs.vz2[b];
+    for (auto& bs : s.batches) W += bs.w(b), X2 += bs.vx2(b), Z += bs.vz(b), Z2 += bs.vz2(b);
     n[b] = W / total_time / (width_ * dz);
-    for (std::size_t k = 0; k < nb; ++k) w[k] = s.batches[k].w[b];
+    for (std::size_t k = 0; k < nb; ++k) w[k] = s.batches[k].w(b);
     p.field_stderr["n"][b] = correlated_ratio(w, s.time).mean.stderr_ / (width_ * dz);
     if (!(W > 0)) continue;
     uz[b] = Z / W;
@@ -104,9 +105,9 @@ ProfileSet ProfileAccumulator::finish(const Set& s) const {
     T[b] = 0.5 * (Tx[b] + Tz[b]);
     for (std::size_t k = 0; k < nb; ++k) {
       const Sums& bs = s.batches[k];
-      vx2[k] = bs.vx2[b], vz[k] = bs.vz[b];
+      vx2[k] = bs.vx2(b), vz[k] = bs.vz(b);
       // Second moment about the pooled mean flow: its ratio to w is T_z / m, linearised in u_z.
-      centred[k] = bs.vz2[b] - 2 * uz[b] * bs.vz[b] + uz[b] * uz[b] * bs.w[b];
+      centred[k] = bs.vz2(b) - 2 * uz[b] * bs.vz(b) + uz[b] * uz[b] * bs.w(b);
       kinetic[k] = 0.5 * (vx2[k] + centred[k]);
     }
     p.field_stderr["u_z"][b] = correlated_ratio(vz, w).mean.stderr_;
@@ -124,28 +125,70 @@ std::vector<ProfileSet> ProfileAccumulator::result() const {
 }
 
 Estimate ProfileAccumulator::bed_temperature() const {
-  // T_bed = sum_b W_b T_b / sum_b W_b with T_b from the bin's pooled moments (n_b ~ W_b, equal bin
-  // widths). Per block k its linearisation about the pooled mean flow u_b: the thermal energy
-  // sum_b m/2 (vx2 + vz2 - 2 u_b vz + u_b^2 w)_bk over the weight sum_b w_bk, a ratio of block sums
-  // whose totals give T_bed exactly.
-  const Set& s = sets_[0];
-  const std::size_t nb = s.batches.size();
+  // T_bed = sum W T / sum W over the (z, phase) bins, T of each bin about that bin's own mean
+  // velocity u (docs/physics.md §3.4): the kinetic energy minus the mean flow's, so the bed's
+  // coherent oscillation with the piston is not counted. Over the phase sets when there are
+  // any (the time average's u(z) ~ 0 would keep the oscillation in), else over the time average.
+  // Each set j counts by its rates per sampled second, E_j / t_j and W_j / t_j (E its thermal
+  // energy about its pooled u, W its weight, t its sampled time): a time-uniform average even where
+  // the phase bins got unequal sampling time (DSMC's drifting sample phases), T_bed = A / B with
+  // A = sum_j E_j / t_j, B = sum_j W_j / t_j.
+  // Error (delta method): block k moves A by sum_j (e_kj - (E_j / t_j) t_kj) / t_j and B alike, its
+  // own energy about each bin's pooled u linearised in u; a block that sampled a set for less time
+  // moves both by its deviation from the set's own rates, not by the missing time (which would
+  // read a phase-bin coverage as a temperature change). The blocks are the same cycles in every
+  // set (next_batch).
+  const std::size_t first = phase_bins_ > 0 ? 1 : 0;
+  const std::size_t nb = sets_[first].batches.size();
   if (nb == 0) return {};
-  std::vector<double> u(bins_, 0.0);
-  for (int b = 0; b < bins_; ++b) {
-    double W = 0, Z = 0;
-    for (auto& bs : s.batches) W += bs.w[b], Z += bs.vz[b];
-    if (W > 0) u[b] = Z / W;
-  }
-  std::vector<double> energy(nb, 0.0), weight(nb, 0.0);
-  for (std::size_t k = 0; k < nb; ++k) {
-    const Sums& bs = s.batches[k];
+  struct SetSums {
+    std::vector<double> e, w;  // per block: thermal energy about the pooled u of each bin, weight
+    const std::vector<double>* time = nullptr;  // per block: the set's sampled time
+    double E = 0, W = 0, t = 0;
+  };
+  std::vector<SetSums> per_set;
+  std::vector<double> u(bins_);
+  double A = 0, B = 0;
+  for (std::size_t j = first; j < sets_.size(); ++j) {
+    const Set& s = sets_[j];
+    SetSums ss;
+    ss.time = &s.time;
+    for (double dt : s.time) ss.t += dt;
+    if (!(ss.t > 0)) continue;
     for (int b = 0; b < bins_; ++b) {
-      energy[k] += 0.5 * mass_ * (bs.vx2[b] + bs.vz2[b] - 2 * u[b] * bs.vz[b] + u[b] * u[b] * bs.w[b]);
-      weight[k] += bs.w[b];
+      double W = 0, Z = 0;
+      for (auto& bs : s.batches) W += bs.w(b), Z += bs.vz(b);
+      u[b] = W > 0 ? Z / W : 0.0;
+    }
+    ss.e.assign(nb, 0.0), ss.w.assign(nb, 0.0);
+    for (std::size_t k = 0; k < nb; ++k) {
+      const Sums& bs = s.batches[k];
+      for (int b = 0; b < bins_; ++b) {
+        ss.e[k] += 0.5 * mass_ * (bs.vx2(b) + bs.vz2(b) - 2 * u[b] * bs.vz(b) + u[b] * u[b] * bs.w(b));
+        ss.w[k] += bs.w(b);
+      }
+      ss.E += ss.e[k], ss.W += ss.w[k];
+    }
+    A += ss.E / ss.t, B += ss.W / ss.t;
+    per_set.push_back(std::move(ss));
+  }
+  if (!(B > 0)) return {};
+  const double R = A / B;
+  // correlated_ratio(num, den) with den = B / nb every block and num = R den + the block's
+  // linearised move of A - R B: its residual series is that move, its value R.
+  std::vector<double> num(nb, R * B / nb), den(nb, B / nb);
+  for (const SetSums& ss : per_set) {
+    const double eps = ss.E / ss.t, omega = ss.W / ss.t;
+    for (std::size_t k = 0; k < nb; ++k) {
+      const double t_k = (*ss.time)[k];
+      num[k] += ((ss.e[k] - eps * t_k) - R * (ss.w[k] - omega * t_k)) / ss.t;
     }
   }
-  return correlated_ratio(energy, weight).mean;
+  return correlated_ratio(num, den).mean;
+}
+
+ProfileAccumulator bed_temperature_grid(const BedGrid& grid, double z_lo, double z_hi, double width, double mass) {
+  return ProfileAccumulator(z_lo, z_hi, grid.z_bins, width, mass, grid.phase_bins, false);
 }
 
 double real_disk_contrast(double simulated_contrast, double simulated_disks, double real_disks) {

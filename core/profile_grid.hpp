@@ -20,12 +20,15 @@ class ProfileAccumulator {
  public:
   // z grid of `bins` bins over [z_lo, z_hi]; `width` = L (for a number density per m^2); `mass` for
   // temperatures; `phase_bins` > 0 also keeps profiles per bin of the piston phase (0 = lowest).
-  ProfileAccumulator(double z_lo, double z_hi, int bins, double width, double mass, int phase_bins = 0);
+  // `time_average` false (with phase bins): the time average's moments are not accumulated (T_bed's
+  // grid needs the phase sets only; result()'s set 0 is then empty).
+  ProfileAccumulator(double z_lo, double z_hi, int bins, double width, double mass, int phase_bins = 0,
+                     bool time_average = true);
 
   void add(double z, double vx, double vz, double weight, double phase = 0.0) {
     const int b = bin_of(z);
     if (b < 0) return;
-    accumulate(sets_[0], b, vx, vz, weight);
+    if (time_average_) accumulate(sets_[0], b, vx, vz, weight);
     if (phase_bins_ > 0) accumulate(sets_[1 + phase_bin(phase)], b, vx, vz, weight);
   }
   void add_time(double weight, double phase = 0.0);
@@ -35,7 +38,9 @@ class ProfileAccumulator {
 
   // [0]: time average; then one set per phase bin. Fields n, T, T_x, T_z, u_z with stderr.
   std::vector<ProfileSet> result() const;
-  // T_bed = sum n T / sum n (docs/physics.md §3), with its error from the correlated block series.
+  // T_bed = sum n T / sum n over the (z, phase) bins, T of each about that bin's own mean velocity
+  // (docs/physics.md §3.4: the thermal part, the coherent oscillation with the piston removed);
+  // with no phase bins, over the time-averaged z bins. Its error from the correlated block series.
   Estimate bed_temperature() const;
 
   int bins() const { return bins_; }
@@ -46,8 +51,17 @@ class ProfileAccumulator {
   }
 
  private:
-  struct Sums {  // per batch, per bin: weight-summed moments
-    std::vector<double> w, vx2, vz, vz2;
+  struct Sums {  // per batch, per bin: weight-summed moments, in one allocation per block
+    std::vector<double> data;  // w, vx2, vz, vz2, each over the bins
+    std::size_t n() const { return data.size() / 4; }
+    double& w(std::size_t b) { return data[b]; }
+    double& vx2(std::size_t b) { return data[n() + b]; }
+    double& vz(std::size_t b) { return data[2 * n() + b]; }
+    double& vz2(std::size_t b) { return data[3 * n() + b]; }
+    double w(std::size_t b) const { return data[b]; }
+    double vx2(std::size_t b) const { return data[n() + b]; }
+    double vz(std::size_t b) const { return data[2 * n() + b]; }
+    double vz2(std::size_t b) const { return data[3 * n() + b]; }
   };
   struct Set {
     std::vector<Sums> batches;   // closed blocks of cycles_per_block_ cycles
@@ -58,10 +72,10 @@ class ProfileAccumulator {
   };
   static void merge_neighbours(Set& s);
   static void accumulate(Set& s, int b, double vx, double vz, double w) {
-    s.current.w[b] += w;
-    s.current.vx2[b] += w * vx * vx;
-    s.current.vz[b] += w * vz;
-    s.current.vz2[b] += w * vz * vz;
+    s.current.w(b) += w;
+    s.current.vx2(b) += w * vx * vx;
+    s.current.vz(b) += w * vz;
+    s.current.vz2(b) += w * vz * vz;
   }
   int phase_bin(double phase) const {
     int k = static_cast<int>(phase * phase_bins_);
@@ -72,9 +86,25 @@ class ProfileAccumulator {
 
   double z_lo_, z_hi_, inv_dz_, width_, mass_;
   int bins_, phase_bins_;
+  bool time_average_;
   int cycles_per_block_ = 1, cycles_in_block_ = 0;
   std::vector<Set> sets_;
 };
+
+// The grid T_bed is measured on at the particle and DSMC levels, whatever profiles the scene asks
+// for, so that T_bed is one observable [choice, docs/physics.md §3.4]: z bins from the piston's
+// lowest position to the lid, phase bins of the piston narrow enough that each bin's mean velocity
+// is the mean flow at one phase (docs/validation/2026-12-23-tbed-phase-bins.md).
+struct BedGrid {
+  int z_bins, phase_bins;
+};
+// The particle level samples it 16 times per cycle at the same phases (particles/run_schedule.hpp):
+// one sampling phase per phase bin, exact.
+inline constexpr BedGrid particle_bed_grid{60, 16};
+// DSMC steps onto the 16 phases (dsmc/vibrated_box.cpp), one per phase bin, as the particles sample
+// them. Its z bins are coarser: fewer disks per bin (the bias of a bin's sample mean, §3.4).
+inline constexpr BedGrid dsmc_bed_grid{30, 16};
+ProfileAccumulator bed_temperature_grid(const BedGrid& grid, double z_lo, double z_hi, double width, double mass);
 
 // Horizontal clustering (docs/physics.md §3): the coefficient of variation of disk counts in `columns`
 // equal columns over x, divided by its value for independent uniform positions

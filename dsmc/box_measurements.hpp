@@ -3,8 +3,8 @@
 // total is multiplied by the weight W = N / N_sim. Per-cycle totals go to core's CycleLedger (lid
 // rate, impulse, pressure, piston force, powers, T_total, the balances, as at the particle level); profiles,
 // snapshots, time series and clustering are kept only when the scene's [measure] lists them
-// (profiles are always accumulated on a coarse internal grid for T_bed); the profiles then carry
-// the collisional stress p_coll too (dsmc/collisional_stress.hpp).
+// (T_bed is always measured on core's internal grid of z and phase bins, dsmc_bed_grid); the
+// profiles carry the collisional stress p_coll too (dsmc/collisional_stress.hpp).
 #include <optional>
 #include <vector>
 
@@ -38,9 +38,14 @@ class BoxMeasurements {
   // rule's precision target.
   Estimate observable(const std::string& name) const;
 
-  // A sampling instant for profiles / T_bed standing for `weight_time` seconds.
+  // A sampling instant of the asked-for profiles standing for `weight_time` seconds.
   void sample_profiles(const ParticleArrays& p, double phase, double weight_time);
-  void next_profile_batch() { profiles_.next_batch(); }
+  // One of T_bed's fixed phases (the run steps onto them), standing for `weight_time` seconds.
+  void sample_bed(const ParticleArrays& p, double phase, double weight_time);
+  void next_profile_batch() {
+    bed_.next_batch();
+    if (profiles_) profiles_->next_batch();
+  }
   void sample_clustering(const ParticleArrays& p);
   // The collisions' share of the stress profile, where the collider books them (nullptr when the
   // scene measures no profiles).
@@ -54,8 +59,8 @@ class BoxMeasurements {
 
   const Scene& scene_;
   double weight_;
-  bool user_profiles_;
-  ProfileAccumulator profiles_;
+  ProfileAccumulator bed_;  // the internal T_bed grid (core/profile_grid.hpp: dsmc_bed_grid), always
+  std::optional<ProfileAccumulator> profiles_;  // the asked-for profiles
   std::optional<CollisionalStress> stress_;
   CycleLedger ledger_;
   CycleSeries cluster_contrast_, cluster_quarter_;

@@ -7,6 +7,8 @@
 #include <numbers>
 
 #include "core/errors.hpp"
+#include "core/piston.hpp"
+#include "core/profile_grid.hpp"
 #include "core/kinetic.hpp"
 #include "core/stopping_rule.hpp"
 #include "dsmc/cell_columns.hpp"
@@ -65,6 +67,16 @@ VibratedBox::VibratedBox(const Scene& scene, const RunControl& control, Progress
   knobs_.width = width_;
   knobs_.gravity = g_;
   p_.resize(simulated_count(scene), scene.rotation.has_value());
+  // T_bed's phases (core/profile_grid.hpp: dsmc_bed_grid): the centres of its phase bins, as times
+  // after a cycle's start, so that each (z, phase) bin's mean velocity is the mean flow at one phase.
+  const int phases = dsmc_bed_grid.phase_bins;
+  const double lowest = piston_lowest_time(scene.piston_motion());
+  for (int k = 0; k < phases; ++k) {
+    double offset = std::fmod(lowest + (k + 0.5) * period_ / phases, period_);
+    if (offset < 0) offset += period_;
+    bed_sample_offsets_.push_back(offset);
+  }
+  std::sort(bed_sample_offsets_.begin(), bed_sample_offsets_.end());
   if (scene.tc)
     result_.messages["tc"] = "[tc] ignored: the TC model is an event-driven remedy for inelastic collapse, which "
                              "the DSMC collision step cannot produce";
@@ -199,11 +211,15 @@ Snapshot VibratedBox::snapshot_now() const {
 }
 
 template <bool Gravity, class Law, bool Spin>
-void VibratedBox::step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals& cycle) {
+void VibratedBox::step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals& cycle, bool bed_sample) {
   streamer_.stream<Gravity, Spin>(p_, t_, dt_, cycle.walls);
   t_ += dt_;
   const VelocitySums v = sorter_.sort<Spin>(p_, *grid_, occ_);
   cycle.kinetic_integral += 0.5 * mass_ * (v.vx2 + v.vz2) * dt_;
+  // T_bed from the same state as T_total's integral, so that T_total - T_bed is the mean flow's
+  // energy: after the collisions the bed holds less energy by the step's loss (~2% of T_total at
+  // the default scene; docs/physics.md §3.4).
+  if (bed_sample) measurements_.sample_bed(p_, scene_.piston_phase(t_), period_ / double(bed_sample_offsets_.size()));
   update_cell_density();
   CollisionTally tally;
   collider.collide(p_, *grid_, occ_, cell_density_, dt_, rng_, tally);
@@ -260,15 +276,29 @@ Result VibratedBox::run_with(const Law& law) {
     bool snapshot_taken = false;
     SimulatedCycleTotals totals;
     const double e0 = stored_energy(), p0 = momentum_z();
-    const double cycle_end = (cycle + 1) * period_;
+    const double cycle_start = cycle * period_, cycle_end = (cycle + 1) * period_;
     const int samples = scene_.measure.profiles ? 100 : 30;
     const double sample_every = period_ / samples;
     double time_since_sample = 0;
+    // Steps end on T_bed's fixed phases (bed_sample_offsets_) and on the cycle's end.
+    std::size_t next_bed = 0;
     for (bool last = false; !last;) {
-      const TimeStep next = next_time_step(cycle_end - t_);
-      dt_ = next.dt, last = next.last;
-      step<Gravity, Law, Spin>(collider, totals);
-      if (last) t_ = cycle_end;  // remove the round-off of the summed steps
+      // A phase the cycle starts on (a waveform whose lowest point puts one there) is sampled before
+      // the first step, after the last one's collisions.
+      while (next_bed < bed_sample_offsets_.size() && cycle_start + bed_sample_offsets_[next_bed] <= t_) {
+        if (measuring_) measurements_.sample_bed(p_, scene_.piston_phase(t_), period_ / double(bed_sample_offsets_.size()));
+        ++next_bed;
+      }
+      const bool bed_stop = next_bed < bed_sample_offsets_.size();
+      const double stop = bed_stop ? cycle_start + bed_sample_offsets_[next_bed] : cycle_end;
+      const TimeStep next = next_time_step(stop - t_);
+      dt_ = next.dt;
+      last = next.last && !bed_stop;
+      step<Gravity, Law, Spin>(collider, totals, measuring_ && next.last && bed_stop);
+      if (next.last) {
+        t_ = stop;  // remove the round-off of the summed steps
+        if (bed_stop) ++next_bed;
+      }
       time_since_sample += dt_;
       if (time_since_sample >= (1.0 - 1e-9) * sample_every || last) {
         sample_histogram();

@@ -39,7 +39,9 @@ class VibratedBox {
   Result run_with(const Law& law);
   // One time step of length dt_.
   template <bool Gravity, class Law, bool Spin>
-  void step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals& cycle);
+  // One step; `bed_sample`: the step ends on one of T_bed's phases, sampled where the cycle's kinetic
+  // energy integral reads the disks (after streaming, before the collisions).
+  void step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals& cycle, bool bed_sample = false);
   // The next step's length with `remaining` seconds left in the cycle, and whether it ends it.
   struct TimeStep {
     double dt;
@@ -65,6 +67,7 @@ class VibratedBox {
   Progress& progress_;
   int real_disks_;
   double weight_, diameter_, radius_, mass_, width_, z_lid_, period_, g_;
+  std::vector<double> bed_sample_offsets_;  // T_bed's sampling times within a cycle (s), ascending
   int columns_;
   ParticleArrays p_;
   std::optional<CellGrid> grid_;
