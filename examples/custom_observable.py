@@ -6,7 +6,11 @@ the piston cycle, with two checks of the arrays against what vgas measures itsel
 From the time-averaged profile n(z) (1/m^2, bins of width dz) and the phase-resolved ones:
   N_profile = L sum_b n_b dz          the disks in the box: the scene's N (every disk is always
                                       between the piston's lowest position and the lid);
-  T_bed     = sum_b n_b T_b / sum_b n_b   (over bins a disk reached) the definition of vgas's own T_bed (core/profile_grid.cpp);
+  T_mean    = sum_b n_b T_b / sum_b n_b   (over bins a disk reached) the temperature about the
+                                      time-averaged flow, which keeps the bed's coherent oscillation;
+  T_phases  = the same over the phase bins, about each phase bin's own flow: at most T_mean (a finer
+              split of the same samples), and above vgas's T_bed (thermal about the flow at 16 fixed
+              phases; docs/physics.md §3.4) by the flow each of the few phase bins averages over;
   z_cm(k)   = sum_b z_b n_kb / sum_b n_kb in each phase bin k, and its peak-to-peak swing.
 Writes DIR/custom_observable.png.
 """
@@ -33,7 +37,8 @@ def bed_observables(result):
     return {
         "N_profile": width * p["n"].sum() * dz,
         # T is undefined (NaN) where no disk ever was: those bins carry no weight.
-        "T_bed": (p["n"] * p["T"])[p["n"] > 0].sum() / p["n"].sum(),
+        "T_mean": (p["n"] * p["T"])[p["n"] > 0].sum() / p["n"].sum(),
+        "T_phases": (n * ph["T"])[n > 0].sum() / n.sum(),
         "phase": ph.phase,
         "z_cm": z_cm,
         "z_cm_swing": z_cm.max() - z_cm.min(),
@@ -53,7 +58,8 @@ def main(argv=None):
     obs = bed_observables(r)
     N = scene.check()["N"]
     print(f"N from the profile: {obs['N_profile']:.6f} (the scene's N: {N})")
-    print(f"T_bed from the profile: {obs['T_bed']:.6e} J (vgas: {r['T_bed']})")
+    print(f"T about the time-averaged flow: {obs['T_mean']:.6e} J, about each of the {len(obs['phase'])} phase bins' "
+          f"flow: {obs['T_phases']:.6e} J (vgas's T_bed, at 16 fixed phases: {r['T_bed']})")
     print(f"z_cm swings by {obs['z_cm_swing'] * 1000:.2f} mm through the cycle "
           f"(piston stroke {scene.values()['piston']['stroke'] * 1000:g} mm)")
     fig, (left, right) = plt.subplots(1, 2, figsize=(9, 3.8))

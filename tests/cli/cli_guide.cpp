@@ -162,6 +162,7 @@ TEST_CASE("guide: every command of docs/guide.md runs and makes its files", "[cl
   for (const Block& b : blocks) {
     INFO("docs/guide.md:" << b.line << " (" << b.info << " block)");
     const std::string text = shrunk(b.text, b.shrink);
+    bool skipped = false;  // an MPI block on a build without MPI (make test-asan): nothing it makes is checked
     if (b.info == "console") {
       for (std::string c : console_commands(text)) {
         const bool mpi = c.rfind("mpirun", 0) == 0;
@@ -169,6 +170,7 @@ TEST_CASE("guide: every command of docs/guide.md runs and makes its files", "[cl
         INFO("$ " << c);
         if (mpi && !mpi_built()) {
           WARN("MPI not built: not run: " << c);
+          skipped = true;
           continue;
         }
         const auto out = cli_test::shell(env + "timeout 300 " + c);
@@ -194,6 +196,7 @@ TEST_CASE("guide: every command of docs/guide.md runs and makes its files", "[cl
       if (!mpi_built()) {
         WARN("MPI not built: the batch script is only checked for syntax");
         CHECK(cli_test::shell(env + "bash -n guide_job.sh").status == 0);
+        skipped = true;
       } else {
         const auto out = cli_test::shell(env + slurm + "timeout 300 bash guide_job.sh");
         INFO(out.output);
@@ -204,6 +207,7 @@ TEST_CASE("guide: every command of docs/guide.md runs and makes its files", "[cl
     } else {
       continue;
     }
+    if (skipped) continue;
     for (const std::string& f : b.shrink.makes) {
       INFO("the page says the block makes " << f);
       CHECK(fs::exists(dir.path / f));

@@ -15,10 +15,10 @@ TEST_CASE("dsmc: the memory estimate follows the simulated disks and the cell co
   const auto disks = dsmc::estimate_memory(default_scene({"dsmc.sim_per_real=100"}, vgas_test::dsmc_only()));
   REQUIRE(disks.terms.front().key == "dsmc.sim_per_real");
   CHECK(disks.terms.front().bytes == Approx(100 * 200 * 128.0));  // 128 B per simulated disk
-  // The default scene: the T_bed grid (30 z x 65 phase sets x 4 doubles x 201 blocks: 200 cycles, 12.5 MB) and ~1 MB more.
+  // The default scene: the T_bed grid (30 z x 17 phase sets x 4 doubles x 201 blocks: 200 cycles, 3.3 MB) and ~1 MB more.
   const auto plain = dsmc::estimate_memory(default_scene({}, vgas_test::dsmc_only()));
   CHECK(plain.largest().key == "run.cycles");
-  CHECK(plain.largest().bytes == Approx(30 * 65 * 4 * 201 * 8.0));
+  CHECK(plain.largest().bytes == Approx(30 * 17 * 4 * 201 * 8.0));
   CHECK(plain.bytes() < plain.largest().bytes + 1e6);
   const auto columns = dsmc::estimate_memory(default_scene({"box.width=0.0061", "dsmc.cells_x=100000"}, vgas_test::dsmc_only()));
   CHECK(columns.largest().key == "dsmc.cells_x");
