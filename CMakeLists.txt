@@ -34,7 +34,6 @@ if(VGAS_FUZZ)
 endif()
 
 find_package(SUNDIALS REQUIRED COMPONENTS cvodes ida kinsol)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)

@@ -4,7 +4,7 @@ target_include_directories(vgas_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(vgas_core PUBLIC VGAS_VERSION="${PROJECT_VERSION}"
   VGAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(vgas_core
-  PUBLIC fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen GSL::gsl Threads::Threads
+  PUBLIC fmt::fmt nlohmann_json::nlohmann_json GSL::gsl Threads::Threads
   PUBLIC ${HDF5_C_LIBRARIES}
   # public: the levels read their own scene sections with core/table_reader.hpp
   PUBLIC tomlplusplus::tomlplusplus

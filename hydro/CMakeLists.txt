@@ -2,5 +2,4 @@ file(GLOB VGAS_HYDRO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 add_library(vgas_hydro STATIC ${VGAS_HYDRO_SOURCES})
 target_link_libraries(vgas_hydro PUBLIC vgas_core
   PRIVATE vgas_warnings SUNDIALS::kinsol_shared SUNDIALS::cvodes_shared SUNDIALS::ida_shared
-          SUNDIALS::nvecserial_shared SUNDIALS::sunlinsolband_shared SUNDIALS::sunmatrixband_shared
-          SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
+          SUNDIALS::nvecserial_shared SUNDIALS::sunlinsolband_shared SUNDIALS::sunmatrixband_shared)

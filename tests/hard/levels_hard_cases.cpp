@@ -17,7 +17,7 @@ namespace {
 // Every level on every scene: a run ends (complete, or stopped with a message saying why) within
 // its wall-time cap, never hangs, and never reports NaN, negative temperatures or pressures.
 void check_hard_cases(const std::vector<std::string>& scenes) {
-  for (const std::string level : {"particles", "dsmc", "hydro"})
+  for (const std::string& level : compare::level_names())  // every registered level
     for (const std::string& name : scenes) {
       DYNAMIC_SECTION(level << " on " << name) {
         // A wall-time cap turns a hang into a stopped run; the cap itself must be honoured.
@@ -28,9 +28,9 @@ void check_hard_cases(const std::vector<std::string>& scenes) {
         try {
           r = compare::solver_for(level)(s, RunControl{}, quiet);
         } catch (const RuntimeFailure& e) {
-          // A level may refuse a case it cannot do, but must say what failed.
-          INFO(level << " on " << name << " failed: " << e.what());
-          CHECK(std::string(e.what()).size() > 10);
+          // No level fails on these scenes (none did on 2026-12-24): a case a level cannot do ends
+          // as a stopped or flagged Result, so a RuntimeFailure here is a finding.
+          FAIL_CHECK(level << " on " << name << " failed: " << e.what());
           continue;
         }
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -150,9 +150,11 @@ TEST_CASE("particles: every combination of effects and both waveforms run cleanl
 
 TEST_CASE("particles: the shipped hard cases stop or finish cleanly", "[particles][hard]") {
   const std::filesystem::path dir = std::filesystem::path(VGAS_SOURCE_DIR) / "data" / "scenes" / "hard";
-  if (!std::filesystem::exists(dir)) return;
+  REQUIRE(std::filesystem::exists(dir));  // shipped with the source: a missing folder is a failure, not a skip
+  int scenes = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".toml") continue;
+    ++scenes;
     const Scene s = load_scene(entry.path().string(), {"run.wall_time=60"}, vgas_test::particles_only());
     const Result r = run(s);
     INFO(entry.path().filename().string() << ": " << (r.messages.count("stopped") ? r.messages.at("stopped") : "complete"));
@@ -163,9 +165,11 @@ TEST_CASE("particles: the shipped hard cases stop or finish cleanly", "[particle
       if (name.rfind("T_", 0) == 0) CHECK(e.value >= 0);
     }
   }
+  CHECK(scenes >= 10);  // the ten shipped in data/scenes/hard/
   // Inelastic collapse: stopped by the guard without the TC model, run to the end with it.
   const std::string collapse = (dir / "inelastic_collapse.toml").string();
-  if (std::filesystem::exists(collapse)) {
+  REQUIRE(std::filesystem::exists(collapse));
+  {
     const Result a = run(load_scene(collapse, {}, vgas_test::particles_only()));
     CHECK_FALSE(a.complete);
     CHECK(a.messages.at("stopped").find("inelastic collapse") != std::string::npos);

@@ -37,7 +37,7 @@ bool consistent(const Estimate& a, const Estimate& b, double k, double rel_floor
 }  // namespace
 
 TEST_CASE("every level honours the common contract and the balance laws", "[levels][slow]") {
-  for (const std::string level : {"particles", "dsmc", "hydro"}) {
+  for (const std::string& level : compare::level_names()) {  // every registered level
     DYNAMIC_SECTION("level " << level) {
       const Result r = run_level(level);
       CHECK(r.level == level);
@@ -54,7 +54,7 @@ TEST_CASE("every level honours the common contract and the balance laws", "[leve
       CHECK(std::abs(P.value - Nc.value * dI.value / L) <=
             std::max(4 * P.stderr_, 1e-6 * P.value) + 4 * P.value * std::hypot(Nc.relative_error(), dI.relative_error()));
       // Momentum balance: mean piston force = P + N m g / L.
-      const double weight = r.scene.disk_count() * r.scene.grains.mass * 9.8 / L;
+      const double weight = r.scene.disk_count() * r.scene.grains.mass * r.scene.gravity_g() / L;
       Estimate expected = P;
       expected.value += weight;
       INFO("piston force " << r.get("piston_force").value << " +- " << r.get("piston_force").stderr_ << ", P + Nmg/L "

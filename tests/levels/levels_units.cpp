@@ -13,7 +13,7 @@ TEST_CASE("every observable a level fills has a unit", "[levels][units]") {
   const Scene s = parse_scene("[grains]\nlayers = 0.5\n[gravity]\ng = 9.8\n[run]\ncycles = 20\ntransient = 5\n"
                               "[measure]\nclustering = true\nprofiles = true\n",
                               "units", {}, compare::scene_sections());
-  for (const std::string level : {"particles", "dsmc", "hydro"}) {
+  for (const std::string& level : compare::level_names()) {  // every registered level
     INFO(level);
     Progress quiet;
     const Result r = compare::solver_for(level)(s, RunControl{}, quiet);
