@@ -126,8 +126,8 @@ VibratedBox::TimeStep VibratedBox::next_time_step(double remaining) {
   // Time step (docs/dsmc.md, "Time step"): at most dt_per_collision over the collision rate per disk
   // the fastest cell expects from the last step's state (before the first step, the profile's
   // Enskog estimate), at most period / steps_per_period, and at least 1 / max_steps_factor of that;
-  // the rest of the cycle is tiled with equal steps no longer than this, so that steps end on whole
-  // cycles.
+  // `remaining` (the time to the next stop: T_bed's next fixed phase or the cycle's end) is tiled
+  // with equal steps no longer than this, so that steps end on the stops.
   const double longest = period_ / settings_.steps_per_period;
   double dt = longest;
   const double rate = expected_rate_ > 0 ? expected_rate_ : histogram_rate_;
