@@ -229,12 +229,12 @@ ClaimSpec resonance_follows_gravity() {
       std::vector<double> f;
       for (std::size_t i = 0; i < r.f.size(); ++i)
         if (rising(r.rise[i])) f.push_back(r.f[i]);
-      return join_numbers(f);
+      return f.empty() ? std::string("at no frequency") : fmt::format("at f = {} Hz", join_numbers(f));
     };
     rows.push_back(claim_row("r(v): the resonance frequency scales as √g (g × 2.25 moves it by × 1.5)",
                     fmt::format("P(n_max)/P(4) peaks at f = {:g} Hz ({}) with g = 9.8 and at f = {:g} Hz ({}) with g = 22.05; "
                                 "grid index {} → {} (without the √g scaling it would be near index {}, f = {:g} Hz); the "
-                                "ratio rises above 1 at f = {} Hz and at f = {} Hz",
+                                "ratio rises above 1 {} with g = 9.8 and {} with g = 22.05",
                                 a.f[a.peak], pm(a.rise[a.peak]), b.f[b.peak], pm(b.rise[b.peak]), a.peak, b.peak, unscaled,
                                 b.f[unscaled], rising_at(a), rising_at(b)),
                     unscaled == a.peak ? Verdict::not_measured  // the grid cannot tell the two apart

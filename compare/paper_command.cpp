@@ -131,6 +131,7 @@ int run_paper(const PaperOptions& o) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ReportContext ctx;
   ctx.levels = o.levels;
+  ctx.quick = o.resolution != PaperOptions::Resolution::full;
   ctx.failures = summary.failures;
   for (auto& [fig, files] : figure_files)
     for (auto& f : files) ctx.figures[fig].push_back(fs::relative(f, o.out_dir).string());

@@ -81,21 +81,35 @@ std::string draw_exponent_overlay(const ScanData& scan, const std::string& stem,
   if (fitted_levels < 2) return "";
   const std::vector<std::pair<std::string, std::string>> observables{
       {"T_total", "θ_T"}, {"N_c", "θ_{N_c}"}, {"dI", "θ_{ΔI}"}, {"P", "θ_P"}};
+  // Every panel spans every fitted n: a panel with one point, or none (no level's fit of that
+  // observable is a power law), otherwise has an empty x range and stops gnuplot.
+  std::set<double> all_n;
+  for (auto& l : levels)
+    for (double n : fitted_layers(scan, l)) all_n.insert(n);
+  const double pad = all_n.size() > 1 ? 0.05 * (*all_n.rbegin() - *all_n.begin()) : 0.5;
+  const std::string xrange = fmt::format("set xrange [{:g}:{:g}]\n", *all_n.begin() - pad, *all_n.rbegin() + pad);
   std::string data, body;
   int block = 0;
   for (auto& [obs, label] : observables) {
-    body += fmt::format("set title {0}\nset xlabel 'layers n'\nset ylabel {0}\nset grid\nset key top right\nplot ", gp_quote(label));
+    std::string plot;
+    int points = 0;
     for (std::size_t i = 0; i < levels.size(); ++i) {
       data += fmt::format("# {}, {}: n theta theta_stderr (power-law fits only)\n", obs, levels[i]);
       for (double n : fitted_layers(scan, levels[i]))
-        if (const ExponentFit* f = find_fit(scan, levels[i], n, obs); f && f->fit.is_power_law)
+        if (const ExponentFit* f = find_fit(scan, levels[i], n, obs); f && f->fit.is_power_law) {
           data += fmt::format("{} {} {}\n", CsvTable::num(n), CsvTable::num(f->fit.theta), CsvTable::num(f->fit.theta_stderr));
+          ++points;
+        }
       // A block with no points would stop gnuplot; a NaN row keeps the block and draws nothing.
       data += "nan nan nan\n\n\n";
-      body += fmt::format("{}{} index {} using 1:2:3 with yerrorlines {} title {}", i ? ", " : "",
+      plot += fmt::format("{}{} index {} using 1:2:3 with yerrorlines {} title {}", i ? ", " : "",
                           gp_quote(stem + "_levels_theta.dat"), block++, level_style(levels[i]), gp_quote(levels[i]));
     }
-    body += "\n";
+    body += fmt::format("set title {0}\nset xlabel 'layers n'\nset ylabel {0}\nset grid\nset key top right\n{1}", gp_quote(label), xrange);
+    if (points > 0)
+      body += "set yrange [*:*]\nunset label 1\nplot " + plot + "\n";
+    else
+      body += "set yrange [-1:1]\nset label 1 'no power-law fit at any n' at graph 0.5, 0.5 center\nplot NaN notitle\n";
   }
   write_text_file_atomic(stem + "_levels_theta.dat", data);
   if (!render_panels(stem + "_levels_theta", layout(observables.size()), title + ": θ(n), the levels overlaid", body,

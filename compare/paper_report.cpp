@@ -46,9 +46,11 @@ std::string paper_report(const std::vector<Claim>& claims, const ReportContext& 
 
   std::string md = "# vgas paper report: McNamara & Falcon, Phys. Rev. E 71, 031302 (2005)\n\n" + ctx.heading + "\n\n";
   md += fmt::format("Rows: {} agree, {} disagree, {} not measured, {} not decidable by simulation. A criterion marked [judgement] reads a qualitative word of "
-                    "the paper; docs/paper.md gives every criterion's reasoning. At quick resolution the error bars are wide and "
-                    "the grid coarse: a verdict there is indicative; `vgas paper --full` uses the paper's grid.\n\n",
-                    agree, disagree, unmeasured, undecidable);
+                    "the paper; docs/paper.md gives every criterion's reasoning.{}\n\n",
+                    agree, disagree, unmeasured, undecidable,
+                    ctx.quick ? " At quick resolution the error bars are wide and the grid coarse: a verdict there is indicative; "
+                                "`vgas paper --full` uses the paper's grid."
+                              : "");
 
   // Summary: one row per claim object that produced a row at some level.
   md += "## Summary\n\n| claim | figure | the paper says |";

@@ -14,6 +14,7 @@ struct ReportContext {
   std::vector<std::string> levels;     // columns of the summary
   std::map<std::string, std::vector<std::string>> figures;  // figure id -> files (relative paths)
   std::vector<std::string> failures;   // points that failed
+  bool quick = false;                  // quick resolution: the verdicts are indicative
 };
 
 std::string paper_report(const std::vector<Claim>& claims, const ReportContext& context);

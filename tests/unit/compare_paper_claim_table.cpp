@@ -473,6 +473,10 @@ TEST_CASE("paper report: a summary of claims x levels and each disagreement with
   CHECK_THAT(md, Catch::Contains("continuum closure"));
   CHECK_THAT(md, Catch::Contains("| 5.limits | 5 |"));
   CHECK_THAT(md, Catch::Contains("1 not decidable by simulation"));
+  // The quick run's caveat only in a quick run's report.
+  CHECK_THAT(md, !Catch::Contains("At quick resolution"));
+  ctx.quick = true;
+  CHECK_THAT(paper_report(claims, ctx), Catch::Contains("At quick resolution"));
   // --claims says which criteria were written before their numbers.
   const std::string table = claim_table_markdown();
   CHECK_THAT(table, Catch::Contains("written before its numbers"));

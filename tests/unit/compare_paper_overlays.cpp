@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "compare/gnuplot.hpp"
 #include "compare/levels.hpp"
 #include "compare/paper_overlays.hpp"
 #include "core/scene_io.hpp"
@@ -48,6 +49,9 @@ ScanData three_levels() {
   return s;
 }
 
+// Whether gnuplot draws at all here: the overlays are then required to draw.
+bool gnuplot_draws(const fs::path& dir) { return render_figure((dir / "probe").string(), "plot x\n"); }
+
 }  // namespace
 
 TEST_CASE("paper overlays: the three levels in one P(n), θ(n) and profile figure", "[compare][paper][figures]") {
@@ -61,8 +65,11 @@ TEST_CASE("paper overlays: the three levels in one P(n), θ(n) and profile figur
   for (auto level : {"particles", "dsmc", "hydro"}) CHECK_THAT(data, Catch::Contains(fmt::format("f = 20 Hz, {}", level)));
   CHECK_THAT(vgas_test::read_text(dir / "scan_levels_theta.dat"), Catch::Contains("P, hydro"));
   CHECK_THAT(vgas_test::read_text(dir / "fig3_levels_profiles.dat"), Catch::Contains("fig3b dsmc T"));
-  for (const std::string& png : {p, t, q})
-    if (!png.empty()) CHECK(fs::file_size(png) > 0);
+  if (gnuplot_draws(dir.path))
+    for (const std::string& png : {p, t, q}) {
+      REQUIRE_FALSE(png.empty());
+      CHECK(fs::file_size(png) > 0);
+    }
   const std::string script = vgas_test::read_text(dir / "scan_levels_P.gp");
   CHECK_THAT(script, Catch::Contains("multiplot layout"));
 }
@@ -75,4 +82,25 @@ TEST_CASE("paper overlays: one level draws no overlay", "[compare][paper][figure
   CHECK(draw_pressure_overlay(s, dir / "scan", "scan").empty());
   CHECK(draw_exponent_overlay(s, dir / "scan", "scan").empty());
   CHECK_FALSE(fs::exists(dir / "scan_levels_P.dat"));
+}
+
+// The full paper run at quick and full resolution left resonance_g22.05_levels_theta.png undrawn:
+// no level's P fit was a power law at any n (an empty panel), and a panel with one point had an
+// empty x range.
+TEST_CASE("paper overlays: θ(n) is drawn when a panel has one point or none", "[compare][paper][figures]") {
+  vgas_test::TempDir dir("overlay_sparse");
+  ScanData s = three_levels();
+  for (ExponentFit& f : s.fits) {
+    if (f.observable == "P") f.fit.is_power_law = false;                  // no point in the θ_P panel
+    if (f.observable == "dI") f.fit.is_power_law = f.level == "hydro" && f.layers == 1.0;  // one point
+  }
+  const std::string t = draw_exponent_overlay(s, dir / "scan", "scan");
+  const std::string script = vgas_test::read_text(dir / "scan_levels_theta.gp");
+  CHECK_THAT(script, Catch::Contains("no power-law fit at any n"));
+  CHECK_THAT(script, Catch::Contains("set xrange [0.425:2.075]"));
+  if (gnuplot_draws(dir.path)) {
+    REQUIRE_FALSE(t.empty());
+    CHECK(fs::file_size(t) > 0);
+    CHECK(fs::file_size(dir / "scan_levels_theta.svg") > 0);
+  }
 }
