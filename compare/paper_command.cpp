@@ -82,12 +82,18 @@ int run_paper(const PaperOptions& o) {
 
   // Fits, summaries and figures per scan.
   PaperScans scans;
+  std::vector<std::string> ctx_incomplete;
   std::map<std::string, std::vector<std::string>> figure_files;
   figure_files["1"].push_back(draw_restitution_figure(fig_dir));
   for (std::size_t i = 0; i < plan.scans.size(); ++i) {
     const PaperScan& s = plan.scans[i];
     ScanData d;
     d.points = stores[i]->results();
+    for (auto& [k, r] : d.points)
+      if (!r.complete) {
+        auto why = r.messages.find("stopped");
+        ctx_incomplete.push_back(fmt::format("{} {}: {}", s.id, k, why != r.messages.end() ? why->second : "not complete"));
+      }
     std::vector<Result> all;
     for (auto& [k, r] : d.points) all.push_back(r);
     d.fits = fit_exponents(all);
@@ -133,6 +139,7 @@ int run_paper(const PaperOptions& o) {
   ctx.levels = o.levels;
   ctx.quick = o.resolution != PaperOptions::Resolution::full;
   ctx.failures = summary.failures;
+  ctx.incomplete = ctx_incomplete;
   for (auto& [fig, files] : figure_files)
     for (auto& f : files) ctx.figures[fig].push_back(fs::relative(f, o.out_dir).string());
   ctx.heading = fmt::format("Resolution: **{}** ({}); levels: {}; {} points ({} reused from earlier runs, {} failed); "

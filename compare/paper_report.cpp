@@ -45,6 +45,9 @@ std::string paper_report(const std::vector<Claim>& claims, const ReportContext& 
                                            : unmeasured)++;
 
   std::string md = "# vgas paper report: McNamara & Falcon, Phys. Rev. E 71, 031302 (2005)\n\n" + ctx.heading + "\n\n";
+  if (!ctx.incomplete.empty())
+    md += fmt::format("{} {} incomplete (the list at the end).\n\n", ctx.incomplete.size(),
+                      ctx.incomplete.size() == 1 ? "point is" : "points are");
   md += fmt::format("Rows: {} agree, {} disagree, {} not measured, {} not decidable by simulation. A criterion marked [judgement] reads a qualitative word of "
                     "the paper; docs/paper.md gives every criterion's reasoning.{}\n\n",
                     agree, disagree, unmeasured, undecidable,
@@ -93,6 +96,11 @@ std::string paper_report(const std::vector<Claim>& claims, const ReportContext& 
   md += "\nData: `data/<scan>.h5` (HDF5, one group per point; docs/hdf5-layout.md), `data/<scan>.csv` and "
         "`data/<scan>_fits.csv`. Figures: `figures/*.png|svg` with their gnuplot scripts (`.gp`) and data (`.dat`); "
         "`*_levels_*` overlay the levels.\n";
+  if (!ctx.incomplete.empty()) {
+    md += "\n## Incomplete points\n\nThese stopped before their target; the claims read their values as they are, and a "
+          "rerun computes them again.\n\n";
+    for (auto& f : ctx.incomplete) md += "- " + f + "\n";
+  }
   if (!ctx.failures.empty()) {
     md += "\n## Points that failed\n\n";
     for (auto& f : ctx.failures) md += "- " + f + "\n";

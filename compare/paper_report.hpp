@@ -14,6 +14,7 @@ struct ReportContext {
   std::vector<std::string> levels;     // columns of the summary
   std::map<std::string, std::vector<std::string>> figures;  // figure id -> files (relative paths)
   std::vector<std::string> failures;   // points that failed
+  std::vector<std::string> incomplete; // points stored incomplete ("scan level/key: why"); the claims read them
   bool quick = false;                  // quick resolution: the verdicts are indicative
 };
 

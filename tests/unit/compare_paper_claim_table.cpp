@@ -475,6 +475,10 @@ TEST_CASE("paper report: a summary of claims x levels and each disagreement with
   CHECK_THAT(md, Catch::Contains("1 not decidable by simulation"));
   // The quick run's caveat only in a quick run's report.
   CHECK_THAT(md, !Catch::Contains("At quick resolution"));
+  CHECK_THAT(md, !Catch::Contains("Incomplete points"));
+  ctx.incomplete = {"gravity_rv hydro/n=6,f=18: no periodic state after 100 cycles"};
+  CHECK_THAT(paper_report(claims, ctx), Catch::Contains("1 point is incomplete"));
+  CHECK_THAT(paper_report(claims, ctx), Catch::Contains("- gravity_rv hydro/n=6,f=18: no periodic state"));
   ctx.quick = true;
   CHECK_THAT(paper_report(claims, ctx), Catch::Contains("At quick resolution"));
   // --claims says which criteria were written before their numbers.
