@@ -158,6 +158,9 @@ ClaimSpec clustered_4b() {
   c.likely_cause["particles"] =
       "the r(v) beds at g = 0 and n > 2 are a dense fluid under the lid (densest one-diameter slab 0.25–0.58 at full "
       "resolution), not a solid one: the model's clustering is weaker than the low-gravity experiment's motionless state";
+  // Measured 2026-12-24 (full, three levels): the densest slab 0.25–0.56 (DSMC), 0.23–0.63 (continuum).
+  c.likely_cause["dsmc"] = c.likely_cause["particles"];
+  c.likely_cause["hydro"] = c.likely_cause["particles"];
   return c;
 }
 
@@ -411,6 +414,11 @@ ClaimSpec decrease_continuously() {
     }
     return rows;
   };
+  // Measured 2026-12-24 (full, three levels): the particles agree at both rows.
+  c.likely_cause["dsmc"] =
+      "every exponent falls with n by 10σ or more, but θ_Nc falls little (0.91 → 0.86 at g = 0) and one rise of it between "
+      "neighbouring n by 4σ survives Holm–Bonferroni at each row; DSMC's dense-bed error in P (7–11%) is of the size that "
+      "would move it; not established";
   c.likely_cause["hydro"] = continuum_closure_cause();
   return c;
 }

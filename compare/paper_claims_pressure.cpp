@@ -60,6 +60,11 @@ ClaimSpec maximum_2b() {
     const ScanData* s = find_scan(scans, "gravity_rv");
     return s ? maximum_rows(*s, level, "r(v), gravity", resonance_layers) : std::vector<Claim>{};
   };
+  // Measured 2026-12-24 (full, three levels; docs/paper.md, "Full resolution, three levels").
+  for (auto level : {"particles", "dsmc"})
+    c.likely_cause[level] =
+        "only at 10 Hz, the weakest drive of the grid (Γ = 4.08): P(n) is flat within 3% from n = 2 to 3 and its top moves "
+        "to n = 2.5; at 12–30 Hz the maximum is at n ≤ 2; why the flat top moves out at the weakest drive is not established";
   c.likely_cause["hydro"] = continuum_closure_cause();
   return c;
 }
@@ -300,6 +305,10 @@ ClaimSpec decrease_2d() {
   c.likely_cause["particles"] =
       "at 14–20 Hz the same rise at n = 5, 6 as the resonance of Fig. 2b (a dilute hot layer carrying a dense one); the paper "
       "reports the resonance for Fig. 2b only";
+  // Measured 2026-12-24 (full, three levels).
+  c.likely_cause["dsmc"] =
+      "the same rise at n = 5, 6 as the particles' (the resonance of Fig. 2b), at 12 and 16–20 Hz where the particles have it "
+      "at 14–20 Hz: DSMC's dense beds are 7–11% off the particles' P (docs/dsmc.md, \"Against the particle level\")";
   return c;
 }
 
@@ -444,6 +453,7 @@ ClaimSpec rises_with_frequency() {
   c.likely_cause["particles"] =
       "the falls are all at n ≥ 4, in the resonance of Sec. 3.1 (P(n) rising again at 14–22 Hz for r(v), 20–24 Hz for "
       "r = 0.7), which makes P(f) non-monotone there; below n = 4 P rises with f at every n";
+  c.likely_cause["dsmc"] = c.likely_cause["particles"];  // measured 2026-12-24 (full, three levels): every fall at n ≥ 4
   c.measure = [](const PaperScans& scans, const std::string& level) {
     std::vector<Claim> rows;
     for (auto [id, fig] : {std::pair{"gravity_rv", "2b"}, std::pair{"gravity_r095", "2c"}, std::pair{"gravity_r070", "2d"}}) {
