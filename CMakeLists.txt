@@ -33,6 +33,13 @@ if(VGAS_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The particle engine's neighbour-list variants (docs/particles.md, "Neighbour structures"): measured
+# slower than the cells in every scene, so `[particles] neighbours = "auto"` never picks them; they
+# double the engine's instantiations, so they are built only on request:
+#   cmake -S . -B build-lists -DVGAS_NEIGHBOUR_LISTS=ON
+# Without them a scene asking for "lists" is refused naming the key and this option.
+option(VGAS_NEIGHBOUR_LISTS "build the particle engine's neighbour-list variants ([particles] neighbours = \"lists\")" OFF)
+
 find_package(SUNDIALS REQUIRED COMPONENTS cvodes ida kinsol)
 find_package(GSL REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)

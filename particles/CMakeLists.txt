@@ -1,3 +1,9 @@
 file(GLOB VGAS_PARTICLES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT VGAS_NEIGHBOUR_LISTS)
+  # The neighbour-list engines (engine_*_lists.cpp) only with -DVGAS_NEIGHBOUR_LISTS=ON.
+  list(FILTER VGAS_PARTICLES_SOURCES EXCLUDE REGEX "_lists\\.cpp$")
+endif()
 add_library(vgas_particles STATIC ${VGAS_PARTICLES_SOURCES})
 target_link_libraries(vgas_particles PUBLIC vgas_core PRIVATE vgas_warnings)
+# Public: the tests and the benchmarks ask the build whether the lists exist (particles/neighbour_choice.hpp).
+target_compile_definitions(vgas_particles PUBLIC VGAS_NEIGHBOUR_LISTS=$<BOOL:${VGAS_NEIGHBOUR_LISTS}>)

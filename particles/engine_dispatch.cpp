@@ -13,7 +13,14 @@ Result run_selected_engine(const Scene& scene, const RunControl& control, Progre
   // A [gravity] section with g = 0 is a straight flight too: nothing to pay for.
   const Flight flight = scene.gravity_g() > 0 ? Flight(GravityFlight{scene.gravity_g()}) : Flight(StraightFlight{});
   const Switch rough = scene.rotation ? Switch(std::true_type{}) : Switch(std::false_type{});
-  const Switch lists = use_neighbour_lists(scene) ? Switch(std::true_type{}) : Switch(std::false_type{});
+  const bool wants_lists = use_neighbour_lists(scene);  // refuses "lists" in a build without them
+#if VGAS_NEIGHBOUR_LISTS
+  const Switch lists = wants_lists ? Switch(std::true_type{}) : Switch(std::false_type{});
+#else
+  // Without VGAS_NEIGHBOUR_LISTS the list engines are not compiled: the dispatch names only the cells.
+  (void)wants_lists;
+  const std::variant<std::false_type> lists;
+#endif
   // TC and the restitution laws are chosen inside (particles/engine_laws.hpp).
   return std::visit(
       [&](auto f, auto r, auto l) {

@@ -1,6 +1,7 @@
 #include "particles/settings.hpp"
 
 #include "core/table_reader.hpp"
+#include "particles/neighbour_choice.hpp"
 
 namespace vgas::particles {
 
@@ -11,6 +12,7 @@ constexpr const char* section = "particles";
 Settings read(TableReader& t) {
   Settings s;
   const std::string n = t.word("neighbours", "auto", {"auto", "cells", "lists"});
+  if (n == "lists" && !neighbour_lists_built) t.fail("neighbours", nullptr, lists_not_built_message());
   s.neighbours = n == "cells"   ? Settings::Neighbours::cells
                  : n == "lists" ? Settings::Neighbours::lists
                                 : Settings::Neighbours::automatic;

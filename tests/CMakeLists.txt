@@ -10,9 +10,17 @@ target_link_libraries(vgas_catch_main PUBLIC Catch2::Catch2)
 # registration. (One label each: catch_discover_tests splits a list-valued property.)
 # Every registered test runs with `--warn NoTests`: a name ctest cannot pass through whole (a ';'
 # splits it) then fails instead of passing with "No test cases matched".
-function(vgas_discover_tests exe has_slow prefix spec)
+# Test cases tagged [lists] need the neighbour-list engines (VGAS_NEIGHBOUR_LISTS): in a build
+# without them they are registered DISABLED, so ctest lists each as "Not Run (Disabled)" in its
+# summary ("The following tests did not run") instead of passing or vanishing.
+function(vgas_discover_tests exe has_slow has_lists prefix spec)
   cmake_parse_arguments(V "" "" "EXTRA_ARGS" ${ARGN})
   set(args EXTRA_ARGS --warn NoTests ${V_EXTRA_ARGS})
+  if(has_lists AND NOT VGAS_NEIGHBOUR_LISTS)
+    catch_discover_tests(${exe} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${prefix}"
+                         TEST_SPEC "${spec}[lists]" ${args} PROPERTIES DISABLED TRUE LABELS lists)
+    set(spec "${spec}~[lists]")
+  endif()
   if(has_slow)
     catch_discover_tests(${exe} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${prefix}"
                          TEST_SPEC "${spec}[slow]" ${args} PROPERTIES LABELS slow ${VGAS_TEST_ENV})
@@ -54,25 +62,36 @@ foreach(kind unit physics levels hard cli)
       endif()
     endif()
     set(has_slow FALSE)
+    set(has_lists FALSE)
     foreach(f ${files_${kind}_${level}})
       file(STRINGS ${f} slow_tags REGEX "\\[slow\\]")
       if(slow_tags)
         set(has_slow TRUE)
+      endif()
+      file(STRINGS ${f} lists_tags REGEX "\\[lists\\]")
+      if(lists_tags)
+        set(has_lists TRUE)
       endif()
     endforeach()
     if(exe STREQUAL "test_physics_particles")
       # The particle physics on each neighbour structure (tests/physics/particles_support.hpp). The
       # extra (default) argument only tells Catch's two registrations apart.
       set(VGAS_TEST_ENV ENVIRONMENT "VGAS_TEST_NEIGHBOURS=cells")
-      vgas_discover_tests(${exe} ${has_slow} "${kind}.${level}: " "")
+      vgas_discover_tests(${exe} ${has_slow} ${has_lists} "${kind}.${level}: " "")
       # [cells-only]: the barometric equilibrium test, whose 6-seed check failed once on lists at 4.6
       # standard errors while 24 seeds show no difference between the structures (docs/particles.md,
       # "Neighbour structures"); on lists it takes 75 s, and auto never picks lists.
       set(VGAS_TEST_ENV ENVIRONMENT "VGAS_TEST_NEIGHBOURS=lists")
-      vgas_discover_tests(${exe} ${has_slow} "${kind}.${level}.lists: " "~[cells-only]" EXTRA_ARGS --order decl)
+      if(VGAS_NEIGHBOUR_LISTS)
+        vgas_discover_tests(${exe} ${has_slow} ${has_lists} "${kind}.${level}.lists: " "~[cells-only]" EXTRA_ARGS --order decl)
+      else()
+        # Without the list engines the whole set on lists is registered DISABLED (listed, not run).
+        catch_discover_tests(${exe} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TEST_PREFIX "${kind}.${level}.lists: "
+                             TEST_SPEC "~[cells-only]" PROPERTIES DISABLED TRUE LABELS lists)
+      endif()
       unset(VGAS_TEST_ENV)
     else()
-      vgas_discover_tests(${exe} ${has_slow} "${kind}.${level}: " "")
+      vgas_discover_tests(${exe} ${has_slow} ${has_lists} "${kind}.${level}: " "")
     endif()
   endforeach()
 endforeach()

@@ -53,7 +53,7 @@ model = "steady"
 time_tolerance = 1e-7
 periodic_tolerance = 1e-3
 [particles]
-neighbours = "lists"
+neighbours = "cells"
 )");
   const dsmc::Settings& d = dsmc::settings(s);
   CHECK(d.sim_per_real == 2);
@@ -71,7 +71,7 @@ neighbours = "lists"
   CHECK(h.model == hydro::Settings::Model::steady);
   CHECK(h.time_tolerance == 1e-7);
   CHECK(h.periodic_tolerance == 1e-3);
-  CHECK(particles::settings(s).neighbours == particles::Settings::Neighbours::lists);
+  CHECK(particles::settings(s).neighbours == particles::Settings::Neighbours::cells);
 }
 
 TEST_CASE("levels' sections: absent, the defaults, and set through the accessor", "[scene][unit]") {

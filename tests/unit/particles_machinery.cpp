@@ -205,17 +205,16 @@ struct Oracle {
     }
   }
 };
-}  // namespace
 
-TEST_CASE("the engine follows the brute-force oracle disk by disk, with cells and with lists", "[particles][unit]") {
+// The engine with `structure` ("cells" or "lists") against the oracle in four vibrated boxes.
+void follow_oracle_in_beds(const char* structure) {
   // 10 columns; 3 (both periodic images are neighbours); dilute boxes with cells of 1.5 d and 1.9 d,
   // elastic there: with r = 0.8 a sparse bed collapses into a cluster (1216 collisions of 15 disks
   // in two cycles), which the oracle, without the engine's rebound floor, did not finish in minutes.
   const std::tuple<const char*, const char*, double> boxes[] = {
       {"0.02", "2", 0.8}, {"0.007", "2", 0.8}, {"0.06", "0.5", 1.0}, {"0.1", "0.3", 1.0}};
   for (const auto& [width, layers, r_const] : boxes)
-  for (const char* gravity : {"", "[gravity]\ng = 9.8\n"})
-  for (const char* structure : {"cells", "lists"}) {
+  for (const char* gravity : {"", "[gravity]\ng = 9.8\n"}) {
     const std::string text = std::string(R"(
 [box]
 width = )") + width + R"(
@@ -262,8 +261,8 @@ snapshots = { phase = 0.3, count = 1 }
   }
 }
 
-TEST_CASE("the engine follows the oracle in a dilute gas under gravity, where lists are rebuilt at every flight",
-          "[particles][unit]") {
+// The same in a dilute gas under gravity, where lists are rebuilt at every flight.
+void follow_oracle_in_dilute_gas(const char* structure) {
   // The equilibrium test's gas (200 disks, L = 2 m, mean free path ~70 d) for 0.15 s: about one
   // collision per disk, few enough that round-off has not grown beyond 1e-9 m.
   const std::string text = R"(
@@ -290,7 +289,7 @@ batches = 2
 [measure]
 snapshots = { phase = 0.15, count = 2 }  # the first at t = 0.15 s
 )";
-  for (const char* structure : {"cells", "lists"}) {
+  {
     const Scene s = parse_scene(text, "oracle", {std::string("particles.neighbours=") + structure}, vgas_test::particles_only());
     Progress quiet;
     const Result r = particles::solve(s, RunControl{}, quiet);
@@ -312,4 +311,22 @@ snapshots = { phase = 0.15, count = 2 }  # the first at t = 0.15 s
     CHECK(r.diagnostics.at("neighbour_lists") == (std::string(structure) == "lists" ? 1 : 0));
     CHECK(worst < 1e-9);
   }
+}
+}  // namespace
+
+TEST_CASE("the engine follows the brute-force oracle disk by disk", "[particles][unit]") { follow_oracle_in_beds("cells"); }
+
+TEST_CASE("the engine follows the oracle in a dilute gas under gravity", "[particles][unit]") {
+  follow_oracle_in_dilute_gas("cells");
+}
+
+// [lists]: the list engines, built only with VGAS_NEIGHBOUR_LISTS=ON (else listed by ctest as not run).
+TEST_CASE("the engine with neighbour lists follows the brute-force oracle disk by disk", "[particles][unit][lists]") {
+  follow_oracle_in_beds("lists");
+}
+
+TEST_CASE("the engine with neighbour lists follows the oracle in a dilute gas under gravity, where lists are rebuilt "
+          "at every flight",
+          "[particles][unit][lists]") {
+  follow_oracle_in_dilute_gas("lists");
 }

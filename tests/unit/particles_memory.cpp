@@ -11,8 +11,8 @@
 using namespace vgas;
 using Catch::Matchers::Contains;
 
-TEST_CASE("the memory estimate is not below what a run uses", "[particles][unit]") {
-  for (const char* structure : {"particles.neighbours=cells", "particles.neighbours=lists"})
+namespace {
+void check_estimate_covers_runs(const char* structure) {
   for (const char* layers : {"grains.layers=0.5", "grains.layers=2", "grains.layers=8"}) {
     INFO(layers << ", " << structure);
     const Scene s = default_scene({layers, structure, "run.cycles=2", "run.transient=0", "run.batches=2"}, vgas_test::particles_only());
@@ -23,6 +23,16 @@ TEST_CASE("the memory estimate is not below what a run uses", "[particles][unit]
     CHECK(estimated >= used);
     CHECK(estimated <= 4 * used + 1e5);  // an estimate, not a bound too loose to mean anything
   }
+}
+}  // namespace
+
+TEST_CASE("the memory estimate is not below what a run uses", "[particles][unit]") {
+  check_estimate_covers_runs("particles.neighbours=cells");
+}
+
+// [lists]: the list engines, built only with VGAS_NEIGHBOUR_LISTS=ON (else listed by ctest as not run).
+TEST_CASE("the memory estimate is not below what a run with neighbour lists uses", "[particles][unit][lists]") {
+  check_estimate_covers_runs("particles.neighbours=lists");
 }
 
 TEST_CASE("a grid or a bed too large for the machine is refused with the figure", "[particles][unit]") {

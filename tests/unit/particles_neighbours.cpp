@@ -1,6 +1,8 @@
 // The neighbour structures of the particle engine (docs/particles.md, "Neighbour structures"):
 // the [particles] neighbours key, the automatic choice on a dilute and a dense scene, the geometry
-// the lists rely on, and the same scene on both structures agreeing within its errors.
+// the lists rely on, and the same scene on both structures agreeing within its errors. The cases
+// tagged [lists] run the list engines, built only with VGAS_NEIGHBOUR_LISTS=ON: without them ctest
+// lists those cases as not run (tests/CMakeLists.txt), and the refusal of "lists" is tested instead.
 #include <catch2/catch.hpp>
 #include <fmt/core.h>
 
@@ -41,8 +43,42 @@ TEST_CASE("particles.neighbours: auto, cells or lists, anything else refused nam
           "[particles][unit]") {
   const std::string base = gas(0.3, 100, 4);
   CHECK(particles::settings(parse_scene(base, "s.toml", {}, vgas_test::particles_only())).neighbours == particles::Settings::Neighbours::automatic);
-  CHECK(particles::settings(parse_scene(base + "[particles]\nneighbours = \"lists\"\n", "s.toml", {}, vgas_test::particles_only())).neighbours ==
-        particles::Settings::Neighbours::lists);
+  if constexpr (neighbour_lists_built) {
+    CHECK(particles::settings(parse_scene(base + "[particles]\nneighbours = \"lists\"\n", "s.toml", {}, vgas_test::particles_only())).neighbours ==
+          particles::Settings::Neighbours::lists);
+  } else {
+    // A build without the list engines refuses the word, naming the file, the line, the key and the option.
+    try {
+      parse_scene(base + "[particles]\nneighbours = \"lists\"\n", "s.toml", {}, vgas_test::particles_only());
+      FAIL("accepted neighbours = \"lists\" in a build without the list engines");
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      INFO(what);
+      CHECK(e.file() == "s.toml");
+      CHECK(e.key() == "particles.neighbours");
+      CHECK(e.line() > 0);
+      CHECK(what.find("VGAS_NEIGHBOUR_LISTS=ON") != std::string::npos);
+      CHECK(what.find("allowed in this build: \"auto\", \"cells\"") != std::string::npos);
+    }
+    // --set is blamed as such; a Scene switched to lists in code is refused when it runs.
+    try {
+      parse_scene(base, "s.toml", {"particles.neighbours=lists"}, vgas_test::particles_only());
+      FAIL("accepted --set particles.neighbours=lists in a build without the list engines");
+    } catch (const InputError& e) {
+      CHECK(e.file() == "--set");
+      CHECK(e.key() == "particles.neighbours");
+    }
+    Scene in_code = parse_scene(base, "s.toml", {}, vgas_test::particles_only());
+    particles::settings(in_code).neighbours = particles::Settings::Neighbours::lists;
+    Progress quiet;
+    try {
+      particles::solve(in_code, RunControl{}, quiet);
+      FAIL("ran lists in a build without the list engines");
+    } catch (const InputError& e) {
+      CHECK(e.key() == "particles.neighbours");
+      CHECK(std::string(e.what()).find("VGAS_NEIGHBOUR_LISTS=ON") != std::string::npos);
+    }
+  }
   CHECK(particles::settings(parse_scene(base, "s.toml", {"particles.neighbours=cells"}, vgas_test::particles_only())).neighbours ==
         particles::Settings::Neighbours::cells);
   try {
@@ -66,11 +102,14 @@ TEST_CASE("the automatic choice: cells in a dilute gas, a dense gas and a vibrat
   CHECK_FALSE(use_neighbour_lists(dilute));
   CHECK_FALSE(use_neighbour_lists(dense));
   CHECK_FALSE(use_neighbour_lists(bed));
-  // The override wins either way, and the run reports what it used.
-  CHECK(use_neighbour_lists(parse_scene(gas(0.05, 300, 4), "test", {"particles.neighbours=lists"}, vgas_test::particles_only())));
+  // The override wins, and the run reports what it used.
   CHECK_FALSE(use_neighbour_lists(parse_scene(gas(0.7, 300, 4), "test", {"particles.neighbours=cells"}, vgas_test::particles_only())));
   CHECK(run(gas(0.05, 100, 3)).diagnostics.at("neighbour_lists") == 0);
   CHECK(run(gas(0.7, 100, 3)).diagnostics.at("neighbour_lists") == 0);
+}
+
+TEST_CASE("neighbours = lists wins over the automatic choice, and the run reports it", "[particles][unit][lists]") {
+  CHECK(use_neighbour_lists(parse_scene(gas(0.05, 300, 4), "test", {"particles.neighbours=lists"}, vgas_test::particles_only())));
   CHECK(run(gas(0.7, 100, 3), {"particles.neighbours=lists"}).diagnostics.at("neighbour_lists") == 1);
 }
 
@@ -97,7 +136,7 @@ TEST_CASE("neighbour lists: disks in their shells touch only if their anchors co
   CHECK(*(grown.end(2) - 1) == 139);
 }
 
-TEST_CASE("cells and lists: the same scene gives the same statistics within errors", "[particles][unit]") {
+TEST_CASE("cells and lists: the same scene gives the same statistics within errors", "[particles][unit][lists]") {
   // A dense elastic gas and a vibrated bed (gravity, r(v), piston and lid): event order differs
   // between the structures (round-off), so trajectories part; the observables agree within errors.
   const std::string bed = "[grains]\nlayers = 3\n[piston]\nfrequency = 20\n[gravity]\ng = 9.8\n"
