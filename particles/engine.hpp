@@ -2,8 +2,8 @@
 // The event-driven hard-disk engine (docs/physics.md §1-3; design in docs/particles.md).
 //
 // One template instantiation per combination of effects (flight policy, smooth/rough, TC on/off,
-// disk and wall restitution laws), chosen once per run in engine_dispatch.cpp: the hot loop never
-// branches on scene options.
+// the disk restitution law), chosen once per run in engine_dispatch.cpp: the hot loop never
+// branches on scene options. The wall law is the one exception, visited at each wall contact.
 //
 // Machinery: one pending event per disk in a tournament tree; each disk keeps its state at its own
 // last event time (lazy update) and an invalidation counter bumped whenever its trajectory
@@ -34,6 +34,7 @@
 #include "core/cycle_ledger.hpp"
 #include "core/errors.hpp"
 #include "core/flight.hpp"
+#include "core/law_list.hpp"
 #include "core/solver.hpp"
 #include "particles/bookkeeping.hpp"
 #include "particles/cell_grid.hpp"
@@ -60,14 +61,19 @@
 
 namespace vgas::particles {
 
-template <class FlightT, bool Rough, bool Tc, class DiskLaw, class WallLaw, bool Lists = false>
+// The disk law is a compile-time type (r(v) inlined in the pair collision, the hottest path); the
+// wall law is any law of the list `Laws`, held as its std::variant and visited at each wall contact
+// (core/law_list.hpp `restitution`, as DSMC's wall streamer does): one jump per wall collision, and
+// the instantiations grow with the number of laws, not with its square (docs/particles.md,
+// "Compile-time effects", with the measurement).
+template <class FlightT, bool Rough, bool Tc, class DiskLaw, class Laws, bool Lists = false>
 struct Effects {
   using Flight = FlightT;
   static constexpr bool rough = Rough;
   static constexpr bool tc = Tc;
   static constexpr bool lists = Lists;  // neighbour lists with a displacement shell instead of cells
   using disk_law = DiskLaw;
-  using wall_law = WallLaw;
+  using laws = Laws;  // the wall law is one of these, chosen at run time
 };
 
 template <class E>
@@ -178,7 +184,6 @@ class Engine {
   Flight flight_;
   PistonWall piston_;
   typename E::disk_law disk_law_;
-  typename E::wall_law wall_law_;
   RoughParams rough_;
   double tc_time_ = 0;
   double contact_tol2_;  // squared-distance tolerance for "touching"
@@ -211,6 +216,9 @@ class Engine {
   bool stopped_ = false;
   ClosureSampler* closure_ = nullptr;  // [measure] closure only (owned by samplers_)
   DisksAt at_;  // the buffer of disks_at
+  // The wall law (one of E::laws), read once per wall contact: here, after the hot members, so that
+  // they keep their places whatever its size (next to the disk law it cost 2-3% in the N = 10^4 gas).
+  typename E::laws::variant wall_law_;
 };
 
 // ============================================================================================
@@ -230,7 +238,6 @@ Engine<E>::Engine(const Scene& scene, const RunControl& control, Progress& progr
       flight_{scene.gravity_g()},
       piston_(PistonWall::for_scene(scene)),
       disk_law_(*scene.restitution.get_if<typename E::disk_law>()),  // the dispatcher chose E from these
-      wall_law_(*scene.wall_law().get_if<typename E::wall_law>()),
       rough_(rough_params(scene, radius_)),
       contact_tol2_(2.0 * contact_tolerance(d_) * d_),
       half_L_(0.5 * scene.box.width),
@@ -240,7 +247,8 @@ Engine<E>::Engine(const Scene& scene, const RunControl& control, Progress& progr
       tree_(scene.disk_count()),
       schedule_(scene),
       guard_(scene.run.max_events_per_disk_cycle, scene.disk_count()),
-      samplers_(scene, constants()) {
+      samplers_(scene, constants()),
+      wall_law_(E::laws::to_variant(scene.wall_law())) {
   if constexpr (kTc) tc_time_ = scene.tc->time;
   // Rows whose bottom edge lies below the highest centre that can touch the piston (A/2 + d/2).
   const double reach = 0.5 * scene.piston.stroke + radius_ + 1e-9 * d_;
@@ -550,7 +558,7 @@ void Engine<E>::collide_with(int i, const Wall& wall) {
   const bool elastic = elastic_by_tc(i, -1);
   if (elastic) ++counts_.tc_activations;
   const double impact = wall.impact_speed(a.vz, u);
-  const double r = elastic ? 1.0 : wall_law_(impact);
+  const double r = elastic ? 1.0 : restitution(wall_law_, impact);  // one visit, r(v) inlined
   Motion ma{a.vx, a.vz, 0.0};
   if constexpr (kRough) ma.spin = spin_[i];
   wall.template collide<kRough>(ma, u, r, impact, rough_, !elastic, counts_);

@@ -36,8 +36,10 @@ struct PistonWall {
   // The contact of a disk in flight f (its state at f's start, `now`) before horizon, or infinity.
   // Only if the piston can come up to the disk first: it rises at most V (horizon - now) and never
   // above A/2; z_low is the disk's lowest centre over the window (at one of its ends).
-  double predict(const ::vgas::Flight& f, double z_low, double now, double horizon, double radius,
-                 double tolerance) const {
+  // Out of line, as the compiler had kept it: inlined into the engine's prediction it pushed the
+  // piston's position (a visit over the waveforms) out of line instead (+0.2% instructions).
+  [[gnu::noinline]] double predict(const ::vgas::Flight& f, double z_low, double now, double horizon, double radius,
+                                   double tolerance) const {
     const double high = std::min(half_stroke, position(now) + max_speed * (horizon - now));
     if (!(z_low - radius <= high + tolerance)) return std::numeric_limits<double>::infinity();
     return next_piston_contact(f, radius, motion, horizon);
