@@ -2,7 +2,6 @@
 // Which neighbour structure a scene runs with ([particles] neighbours; docs/particles.md,
 // "Neighbour structures"): the scene's word, or for "auto" the structure measured faster there.
 #include "core/scene.hpp"
-#include "core/scene_io.hpp"
 #include "particles/settings.hpp"
 
 namespace vgas::particles {
@@ -21,18 +20,9 @@ inline const char* lists_not_built_message() {
 // (interleaved, pair collisions per CPU second) the lists are 12-17% slower in the elastic gas at
 // area fraction 0.6, within noise at 0.7 (+3% at N = 300, -1% at N = 10^4), slower below 0.6 and
 // 3-4x slower in vibrated beds, whose dilute layers leave their shells at every flight. The
-// switch stays here so that a faster structure can take over where it is measured to be faster.
-// "lists" in a build without them (VGAS_NEIGHBOUR_LISTS off) is refused when the scene is read;
-// a Scene set to lists in code is refused here, naming the key.
-inline bool use_neighbour_lists(const Scene& scene) {
-  switch (settings(scene).neighbours) {
-    case Settings::Neighbours::cells: return false;
-    case Settings::Neighbours::lists:
-      if (!neighbour_lists_built) throw_scene_error(scene, "particles.neighbours", lists_not_built_message());
-      return true;
-    case Settings::Neighbours::automatic: break;
-  }
-  return false;
-}
+// switch stays (particles/neighbour_choice.cpp) so that a faster structure can take over where it
+// is measured to be faster. "lists" in a build without them is refused when the scene is read
+// (particles/settings.cpp); a Scene set to lists in code is refused here, naming the key.
+bool use_neighbour_lists(const Scene& scene);
 
 }  // namespace vgas::particles

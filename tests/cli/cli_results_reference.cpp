@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "particles/neighbour_choice.hpp"
 #include "tests/support/cli_run.hpp"
 #include "tests/support/read_text.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -82,10 +83,12 @@ TEST_CASE("results reference: docs/results.md has a row with a unit for every na
   REQUIRE(rows.size() > 100);
   vgas_test::TempDir dir("results_reference");
   const std::string quick = " --set run.cycles=20 --set run.batches=5 --set run.transient=2 --set measure.clustering=true";
+  // The list engines' names (events_list_rebuild, list_shell_over_d) only where they are built
+  // (VGAS_NEIGHBOUR_LISTS=ON); the default build runs that scene on cells.
+  const std::string lists = vgas::particles::neighbour_lists_built ? " --set particles.neighbours=lists" : "";
   const std::vector<std::string> runs{
       "-l particles" + quick + " --set measure.profiles.phase_bins=2 --set run.rel_error=0.2",
-      "-l particles" + quick + " --set particles.neighbours=lists --set run.rel_error=0.0001 --set run.max_cycles=45"
-                               " --set tc.time=1e-5",
+      "-l particles" + quick + lists + " --set run.rel_error=0.0001 --set run.max_cycles=45 --set tc.time=1e-5",
       "-l dsmc" + quick + " --set tc.time=1e-5",
       "-l hydro --set tc.time=1e-5 --set hydro.cells=50",
       "-l hydro --set hydro.model=steady --set measure.profiles.phase_bins=2",
@@ -101,9 +104,10 @@ TEST_CASE("results reference: docs/results.md has a row with a unit for every na
     for (const auto& n : names_in(r)) seen.emplace(n, runs[i]);
   }
   // The runs reach what they are for.
-  for (const char* n : {"P_stderr_upper_factor", "rel_error_cap_hit", "events_list_rebuild", "clustering", "tc",
-                        "ignored", "profiles", "steady_P", "newton_iterations", "u_z", "Kn"})
+  for (const char* n : {"P_stderr_upper_factor", "rel_error_cap_hit", "clustering", "tc", "ignored", "profiles",
+                        "steady_P", "newton_iterations", "u_z", "Kn"})
     CHECK(seen.count(n));
+  if (vgas::particles::neighbour_lists_built) CHECK(seen.count("events_list_rebuild"));
   std::vector<std::string> problems;
   for (const auto& [name, run] : seen) {
     const Row* row = row_for(rows, name);
