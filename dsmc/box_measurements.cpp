@@ -20,6 +20,34 @@ BoxMeasurements::BoxMeasurements(const Scene& scene, double weight)
       profiles_(make_profiles(scene)) {
   if (profiles_)
     stress_.emplace(-0.5 * scene.piston.stroke, scene.lid_height(), scene.measure.profiles->bins, scene.box.width);
+  // The grid spans the heights a centre can reach, as at the particle level (particles/samplers.cpp);
+  // every sum is in simulated disks until finish() multiplies it by W.
+  if (const auto& cs = scene.measure.closure) {
+    const double radius = 0.5 * scene.grains.diameter;
+    closure_.emplace(ClosureGrid{.z_lo = -0.5 * scene.piston.stroke + radius,
+                                 .z_hi = scene.lid_height() - radius,
+                                 .bins = cs->bins,
+                                 .phase_windows = cs->phase_bins,
+                                 .near_piston_bins = cs->near_piston_bins,
+                                 .width = scene.box.width,
+                                 .mass = scene.grains.mass,
+                                 .diameter = scene.grains.diameter,
+                                 .g = scene.gravity_g(),
+                                 .weight = weight});
+  }
+}
+
+void BoxMeasurements::closure_boundary(const ParticleArrays& p, int window, bool measuring) {
+  closure_->begin_boundary(window, measuring);
+  if (closure_->boundary_wanted())
+    for (std::size_t i = 0; i < p.size(); ++i) closure_->boundary_disk(p.z[i], p.vx[i], p.vz[i]);
+  closure_->end_boundary();
+}
+
+void BoxMeasurements::closure_sample(const ParticleArrays& p, double weight_time, double piston_z, double piston_v) {
+  if (!closure_->open()) return;
+  closure_->begin_sample(weight_time, piston_z, piston_v);
+  for (std::size_t i = 0; i < p.size(); ++i) closure_->sample_disk(p.z[i], p.vx[i], p.vz[i]);
 }
 
 void BoxMeasurements::add_cycle(const SimulatedCycleTotals& c) {
@@ -83,6 +111,7 @@ void BoxMeasurements::fill(Result& out) const {
     out.profiles = profiles_->result();
     stress_->fill(out.profiles.front());
   }
+  if (closure_) closure_->finish(out.closure);
   if (cluster_contrast_.size() > 0) {
     out.observables[obs::clustering_contrast] = cluster_contrast_.mean();
     out.observables["densest_quarter_fraction"] = cluster_quarter_.mean();

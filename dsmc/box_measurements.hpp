@@ -4,11 +4,13 @@
 // rate, impulse, pressure, piston force, powers, T_total, the balances, as at the particle level); profiles,
 // snapshots, time series and clustering are kept only when the scene's [measure] lists them
 // (T_bed is always measured on core's internal grid of z and phase bins, dsmc_bed_grid); the
-// profiles carry the collisional stress p_coll too (dsmc/collisional_stress.hpp).
+// profiles carry the collisional stress p_coll too (dsmc/collisional_stress.hpp); the closure test's
+// fields (core/closure_sampler.hpp) when [measure] closure asks, with the weight W applied at the end.
 #include <optional>
 #include <vector>
 
 #include "core/batch_means.hpp"
+#include "core/closure_sampler.hpp"
 #include "core/cycle_ledger.hpp"
 #include "core/profile_grid.hpp"
 #include "core/result.hpp"
@@ -51,6 +53,14 @@ class BoxMeasurements {
   // scene measures no profiles).
   CollisionalStress* collisional_stress() { return stress_ ? &*stress_ : nullptr; }
 
+  // The closure test's fields (nullptr when the scene does not ask for them): the collider and the
+  // streamer book the collisions and wall contacts; the run calls these at the windows' boundaries
+  // (every disk at phase k / phase_windows) and at the kinetic samples (`weight_time` seconds each,
+  // the piston's surface height and velocity then).
+  ClosureSampler* closure() { return closure_ ? &*closure_ : nullptr; }
+  void closure_boundary(const ParticleArrays& p, int window, bool measuring);
+  void closure_sample(const ParticleArrays& p, double weight_time, double piston_z, double piston_v);
+
   // Observables, power, balances and the optional measurements into `out`.
   void fill(Result& out) const;
 
@@ -62,6 +72,7 @@ class BoxMeasurements {
   ProfileAccumulator bed_;  // the internal T_bed grid (core/profile_grid.hpp: dsmc_bed_grid), always
   std::optional<ProfileAccumulator> profiles_;  // the asked-for profiles
   std::optional<CollisionalStress> stress_;
+  std::optional<ClosureSampler> closure_;
   CycleLedger ledger_;
   CycleSeries cluster_contrast_, cluster_quarter_;
 };

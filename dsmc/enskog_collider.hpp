@@ -25,6 +25,7 @@
 #include <numbers>
 #include <vector>
 
+#include "core/closure_sampler.hpp"
 #include "core/kinetic.hpp"
 #include "dsmc/cell_grid.hpp"
 #include "dsmc/cell_sort.hpp"
@@ -74,6 +75,11 @@ class EnskogCollider {
   void set_rate_min_count(int n) { rate_min_count_ = n; }
   // Where to book each collision's momentum transfer (nullptr: nowhere, at no cost but a branch).
   void set_stress(CollisionalStress* stress) { stress_ = stress; }
+  // Where to book each collision for the closure test's fields (nullptr: nowhere, at no cost but a
+  // branch), with the piston's height and velocity at this step's collisions.
+  void set_closure(ClosureSampler* closure, double piston_z, double piston_v) {
+    closure_ = closure, piston_z_ = piston_z, piston_v_ = piston_v;
+  }
 
  private:
   void cell_moments(const ParticleArrays& p, const CellGrid& grid, const CellOccupancy& occ,
@@ -113,6 +119,8 @@ class EnskogCollider {
   std::vector<int> cell_collisions_;
   int rate_min_count_ = 10;
   CollisionalStress* stress_ = nullptr;
+  ClosureSampler* closure_ = nullptr;
+  double piston_z_ = 0, piston_v_ = 0;
   long long sweeps_ = 0;
   static constexpr int chunk = 16;  // candidates prepared at once
   std::array<int, chunk> st_i_{}, st_j_{}, st_cp_{}, st_band_{};
@@ -363,6 +371,7 @@ void EnskogCollider<Law, Spin>::collide_pair(ParticleArrays& p, int i, int j, in
   ++tally.collisions;
   ++cell_collisions_[c], ++cell_collisions_[cp];
   const double vz_j = p.vz[j];
+  const double vx_i = p.vx[i], vz_i = p.vz[i], vx_j = p.vx[j];  // for the closure fields
   if constexpr (Spin) {
     tally.dissipated +=
         collide_rough(law_, rough_, m_, sx, sz, G, p.vx[i], p.vz[i], p.spin[i], p.vx[j], p.vz[j], p.spin[j]);
@@ -372,6 +381,14 @@ void EnskogCollider<Law, Spin>::collide_pair(ParticleArrays& p, int i, int j, in
   if (stress_) {
     const double gain_j = m_ * (p.vz[j] - vz_j);  // i gains the opposite
     stress_->add(p.z[i], p.z[j], p.z[j] > p.z[i] ? gain_j : -gain_j);
+  }
+  if (closure_) [[unlikely]] {
+    // Both disks' velocities change (the symmetric map); the momentum moves between the two centres
+    // where they are: j is a disk of the cell holding x_i + d s, not at that point, so the heights
+    // are z_i and z_j (which makes the balances at the nodes exact). The horizontal separation is
+    // the contact geometry's, -d s_x: j's x lies anywhere in its cell's column, which may span the box.
+    closure_->pair({p.z[i], p.z[j], -d_ * sx, p.z[i] - p.z[j], vx_i, vz_i, vx_j, vz_j, p.vx[i], p.vz[i], p.vx[j], p.vz[j],
+                    G, piston_z_, piston_v_});
   }
   // Keep the bounds of the two cells valid for the cells still to come.
   dev_[c] = std::max(dev_[c], norm(p.vx[i] - ux_[c], p.vz[i] - uz_[c]));

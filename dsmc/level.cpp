@@ -114,6 +114,8 @@ LevelDescriptor describe() {
     if (!(t > 0)) return 0.0;
     return diagnostic_or_zero(r, "collisions") * diagnostic_or_zero(r, "weight") / t;  // simulated pairs stand for weight real ones
   };
+  // [measure] closure: the coarse-grained fields of the closure test (docs/closure.md, "The DSMC level").
+  d.measures_closure_fields = true;
   return d;
 }
 

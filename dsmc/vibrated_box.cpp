@@ -70,13 +70,32 @@ VibratedBox::VibratedBox(const Scene& scene, const RunControl& control, Progress
   // T_bed's phases (core/profile_grid.hpp: dsmc_bed_grid): the centres of its phase bins, as times
   // after a cycle's start, so that each (z, phase) bin's mean velocity is the mean flow at one phase.
   const int phases = dsmc_bed_grid.phase_bins;
+  bed_phases_ = phases;
   const double lowest = piston_lowest_time(scene.piston_motion());
   for (int k = 0; k < phases; ++k) {
     double offset = std::fmod(lowest + (k + 0.5) * period_ / phases, period_);
     if (offset < 0) offset += period_;
-    bed_sample_offsets_.push_back(offset);
+    stops_.push_back({offset, true, -1});
   }
-  std::sort(bed_sample_offsets_.begin(), bed_sample_offsets_.end());
+  // The closure windows' boundaries (phase k / phase_windows): steps end on them too, so that each
+  // window holds the collisions of whole steps. One that falls on a T_bed phase (within round-off)
+  // shares its stop; one on the cycle's start is taken at the end of the cycle before.
+  if (scene.measure.closure) {
+    closure_times_.emplace(scene, period_);
+    closure_ = measurements_.closure();
+    const double same = 1e-9 * period_;
+    for (int k = 0; k < closure_times_->windows(); ++k) {
+      const double offset = closure_times_->boundary_offset(k);
+      if (offset < same || offset > period_ - same) {
+        end_window_ = k;
+        continue;
+      }
+      auto shared = std::find_if(stops_.begin(), stops_.end(), [&](const Stop& s) { return std::abs(s.offset - offset) < same; });
+      if (shared != stops_.end()) shared->window = k;
+      else stops_.push_back({offset, false, k});
+    }
+  }
+  std::sort(stops_.begin(), stops_.end(), [](const Stop& a, const Stop& b) { return a.offset < b.offset; });
   if (scene.tc)
     result_.messages["tc"] = "[tc] ignored: the TC model is an event-driven remedy for inelastic collapse, which "
                              "the DSMC collision step cannot produce";
@@ -210,17 +229,40 @@ Snapshot VibratedBox::snapshot_now() const {
   return s;
 }
 
+template <bool Gravity, bool Spin>
+void VibratedBox::stream_with_closure_samples(WallTally& walls) {
+  const double end = t_ + dt_;
+  double t = t_;
+  // A sample at a step's start reads the state after that step's collisions; one at its end, the next
+  // step's start.
+  for (; closure_times_->next_sample() < end; closure_times_->advance()) {
+    const double ts = closure_times_->next_sample();
+    if (ts > t) {
+      streamer_.stream<Gravity, Spin>(p_, t, ts - t, walls, closure_);
+      t = ts;
+    }
+    if (measuring_)
+      measurements_.closure_sample(p_, closure_times_->sample_weight(), piston_position(scene_.piston_motion(), ts),
+                                   piston_velocity(scene_.piston_motion(), ts));
+  }
+  if (end > t) streamer_.stream<Gravity, Spin>(p_, t, end - t, walls, closure_);
+}
+
 template <bool Gravity, class Law, bool Spin>
 void VibratedBox::step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals& cycle, bool bed_sample) {
-  streamer_.stream<Gravity, Spin>(p_, t_, dt_, cycle.walls);
+  if (closure_) [[unlikely]] stream_with_closure_samples<Gravity, Spin>(cycle.walls);
+  else streamer_.stream<Gravity, Spin>(p_, t_, dt_, cycle.walls);
   t_ += dt_;
   const VelocitySums v = sorter_.sort<Spin>(p_, *grid_, occ_);
   cycle.kinetic_integral += 0.5 * mass_ * (v.vx2 + v.vz2) * dt_;
   // T_bed from the same state as T_total's integral, so that T_total - T_bed is the mean flow's
   // energy: after the collisions the bed holds less energy by the step's loss (~2% of T_total at
   // the default scene; docs/physics.md §3.4).
-  if (bed_sample) measurements_.sample_bed(p_, scene_.piston_phase(t_), period_ / double(bed_sample_offsets_.size()));
+  if (bed_sample) measurements_.sample_bed(p_, scene_.piston_phase(t_), period_ / double(bed_phases_));
   update_cell_density();
+  if (closure_) [[unlikely]]
+    collider.set_closure(closure_->open() ? closure_ : nullptr, piston_position(scene_.piston_motion(), t_),
+                         piston_velocity(scene_.piston_motion(), t_));
   CollisionTally tally;
   collider.collide(p_, *grid_, occ_, cell_density_, dt_, rng_, tally);
   expected_rate_ = tally.expected_peak_rate;
@@ -280,24 +322,27 @@ Result VibratedBox::run_with(const Law& law) {
     const int samples = scene_.measure.profiles ? 100 : 30;
     const double sample_every = period_ / samples;
     double time_since_sample = 0;
-    // Steps end on T_bed's fixed phases (bed_sample_offsets_) and on the cycle's end.
-    std::size_t next_bed = 0;
+    // Steps end on the stops (T_bed's fixed phases, the closure windows' boundaries) and on the cycle's end.
+    std::size_t next_stop = 0;
     for (bool last = false; !last;) {
       // A phase the cycle starts on (a waveform whose lowest point puts one there) is sampled before
       // the first step, after the last one's collisions.
-      while (next_bed < bed_sample_offsets_.size() && cycle_start + bed_sample_offsets_[next_bed] <= t_) {
-        if (measuring_) measurements_.sample_bed(p_, scene_.piston_phase(t_), period_ / double(bed_sample_offsets_.size()));
-        ++next_bed;
+      while (next_stop < stops_.size() && cycle_start + stops_[next_stop].offset <= t_) {
+        if (measuring_ && stops_[next_stop].bed) measurements_.sample_bed(p_, scene_.piston_phase(t_), period_ / double(bed_phases_));
+        ++next_stop;
       }
-      const bool bed_stop = next_bed < bed_sample_offsets_.size();
-      const double stop = bed_stop ? cycle_start + bed_sample_offsets_[next_bed] : cycle_end;
+      const bool inner = next_stop < stops_.size();
+      const double stop = inner ? cycle_start + stops_[next_stop].offset : cycle_end;
       const TimeStep next = next_time_step(stop - t_);
       dt_ = next.dt;
-      last = next.last && !bed_stop;
-      step<Gravity, Law, Spin>(collider, totals, measuring_ && next.last && bed_stop);
+      last = next.last && !inner;
+      step<Gravity, Law, Spin>(collider, totals, measuring_ && next.last && inner && stops_[next_stop].bed);
       if (next.last) {
         t_ = stop;  // remove the round-off of the summed steps
-        if (bed_stop) ++next_bed;
+        // A window's boundary, after the step's collisions: they belong to the window it closes.
+        const int window = inner ? stops_[next_stop].window : end_window_;
+        if (window >= 0) measurements_.closure_boundary(p_, window, measuring_);
+        if (inner) ++next_stop;
       }
       time_since_sample += dt_;
       if (time_since_sample >= (1.0 - 1e-9) * sample_every || last) {

@@ -13,6 +13,7 @@
 #include "dsmc/cell_grid.hpp"
 #include "dsmc/cell_layout.hpp"
 #include "dsmc/cell_sort.hpp"
+#include "dsmc/closure_times.hpp"
 #include "dsmc/enskog_collider.hpp"
 #include "dsmc/particle_arrays.hpp"
 #include "dsmc/random_stream.hpp"
@@ -42,6 +43,10 @@ class VibratedBox {
   // One step; `bed_sample`: the step ends on one of T_bed's phases, sampled where the cycle's kinetic
   // energy integral reads the disks (after streaming, before the collisions).
   void step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals& cycle, bool bed_sample = false);
+  // The streaming of one step with the closure test's kinetic samples that fall inside it, each at its
+  // exact time: the streaming is split there (exact flights: the same trajectory up to round-off).
+  template <bool Gravity, bool Spin>
+  void stream_with_closure_samples(WallTally& walls);
   // The next step's length with `remaining` seconds left in the cycle, and whether it ends it.
   struct TimeStep {
     double dt;
@@ -67,7 +72,19 @@ class VibratedBox {
   Progress& progress_;
   int real_disks_;
   double weight_, diameter_, radius_, mass_, width_, z_lid_, period_, g_;
-  std::vector<double> bed_sample_offsets_;  // T_bed's sampling times within a cycle (s), ascending
+  // Where the steps of a cycle end (besides its end), as times after the cycle's start, ascending:
+  // T_bed's phases (sampled after streaming, before the collisions) and, when the closure fields are
+  // asked, the windows' boundaries (after the collisions); a boundary on the cycle's end is end_window_.
+  struct Stop {
+    double offset;
+    bool bed;
+    int window;  // the closure window starting here, or -1
+  };
+  std::vector<Stop> stops_;
+  int end_window_ = -1;
+  int bed_phases_ = 0;
+  std::optional<ClosureTimes> closure_times_;  // [measure] closure only
+  ClosureSampler* closure_ = nullptr;          // owned by measurements_
   int columns_;
   ParticleArrays p_;
   std::optional<CellGrid> grid_;

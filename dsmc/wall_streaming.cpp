@@ -1,5 +1,7 @@
 #include "dsmc/wall_streaming.hpp"
 
+#include <cmath>
+
 namespace vgas::dsmc {
 
 namespace {
@@ -9,7 +11,7 @@ constexpr int max_bounces_per_step = 16;
 }  // namespace
 
 void WallStreamer::stream_near_walls(double t, double dt, double& x, double& z, double& vx, double& vz, double* spin,
-                                     WallTally& tally) const {
+                                     WallTally& tally, ClosureSampler* closure) const {
   const double t_end = t + dt;
   double tc = t;
   Flight f{t, z, vz, g_};
@@ -34,13 +36,19 @@ void WallStreamer::stream_near_walls(double t, double dt, double& x, double& z, 
       const double work = J * u_mid;
       if (lid) tally.lid_impulse -= J, tally.lid_loss += work - de;
       else tally.piston_impulse += J, tally.piston_work += work, tally.piston_loss += work - de;
+      // For the closure fields, one contact at the height the ride starts: the wall's whole impulse
+      // and work (de: the gravity over the ride is what the kinetic samples see).
+      if (closure) [[unlikely]]
+        closure->wall(lid, z, std::abs(vz - (lid ? 0.0 : piston_velocity(piston_, tc))), J, de, u_mid);
       x = wrap(x + vx * (t_end - tc));
       z = z_end, vz = u_end;
       ++tally.sticks;
       return;
     }
     const double u = lid ? 0.0 : piston_velocity(piston_, th);
+    const double impact = std::abs(vz - u);  // the normal impact speed relative to the wall
     const WallBounceResult b = bounce_off_wall(law_, rotation_, diameter_, mass_, lid ? -1.0 : 1.0, u, vx, vz, spin);
+    if (closure) [[unlikely]] closure->wall(lid, z, impact, b.impulse_z, b.work - b.loss, u);
     if (lid) {
       tally.lid_hits += 1, tally.lid_impulse -= b.impulse_z, tally.lid_loss += b.loss;
     } else {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <optional>
 
+#include "core/closure_sampler.hpp"
 #include "core/flight.hpp"
 #include "core/piston.hpp"
 #include "core/restitution.hpp"
@@ -40,8 +41,10 @@ class WallStreamer {
         a_max_(std::visit([](const auto& p) { return p.max_acceleration(); }, piston_)),
         moving_(scene.piston.stroke > 0) {}
 
+  // `closure`: where each wall contact is booked for the closure test's fields (nullptr: nowhere,
+  // at no cost but a branch per contact).
   template <bool Gravity, bool Spin>
-  void stream(ParticleArrays& p, double t, double dt, WallTally& tally) const;
+  void stream(ParticleArrays& p, double t, double dt, WallTally& tally, ClosureSampler* closure = nullptr) const;
 
   double lowest_centre(double t) const { return piston_position(piston_, t) + radius_; }
   double highest_centre() const { return z_lid_ - radius_; }
@@ -49,7 +52,7 @@ class WallStreamer {
  private:
   // The exact path for one disk that may touch a wall during [t, t + dt].
   void stream_near_walls(double t, double dt, double& x, double& z, double& vx, double& vz, double* spin,
-                         WallTally& tally) const;
+                         WallTally& tally, ClosureSampler* closure) const;
   double wrap(double x) const {
     if (x < 0 || x >= width_) x -= width_ * std::floor(x / width_);
     return x >= width_ ? 0.0 : x;
@@ -63,7 +66,7 @@ class WallStreamer {
 };
 
 template <bool Gravity, bool Spin>
-void WallStreamer::stream(ParticleArrays& p, double t, double dt, WallTally& tally) const {
+void WallStreamer::stream(ParticleArrays& p, double t, double dt, WallTally& tally, ClosureSampler* closure) const {
   const double g = Gravity ? g_ : 0.0;
   // Highest piston surface during the step: above the chord by at most a_max dt^2 / 8.
   const double zp_hi = std::max(piston_position(piston_, t), piston_position(piston_, t + dt)) +
@@ -88,7 +91,7 @@ void WallStreamer::stream(ParticleArrays& p, double t, double dt, WallTally& tal
     }
     double* spin = nullptr;
     if constexpr (Spin) spin = &p.spin[i];
-    stream_near_walls(t, dt, p.x[i], p.z[i], p.vx[i], p.vz[i], spin, tally);
+    stream_near_walls(t, dt, p.x[i], p.z[i], p.vx[i], p.vz[i], spin, tally, closure);
   }
 }
 
