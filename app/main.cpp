@@ -251,9 +251,9 @@ int run_vgas(int argc, char** argv) {
   SceneArgs closure_args;
   std::string closure_levels = "particles", closure_out = "results/closure";
   int closure_phase_bins = 16;
-  auto* closure = app.add_subcommand("closure", "every continuum closure tested against the fields the particles measure (docs/closure.md)");
+  auto* closure = app.add_subcommand("closure", "every continuum closure tested against the fields the particles (or DSMC) measure (docs/closure.md)");
   closure_args.add_to(closure, false);
-  closure->add_option("--levels", closure_levels, "comma-separated counting levels whose fields are measured")->capture_default_str();
+  closure->add_option("--levels", closure_levels, "comma-separated counting levels whose fields are measured (particles, dsmc)")->capture_default_str();
   closure->add_option("--phase-bins", closure_phase_bins, "windows of the piston phase (unless the scene sets measure.closure)")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();

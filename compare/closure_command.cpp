@@ -40,8 +40,8 @@ int run_closure(const ClosureOptions& o) {
   for (const auto& level : o.levels)
     if (std::find(measuring.begin(), measuring.end(), level) == measuring.end())
       throw InputError("closure", "--levels",
-                       fmt::format("{} does not measure the closure fields (the DSMC level's are not built yet, "
-                                   "docs/closure.md); allowed: {}", level, fmt::join(measuring, ", ")));
+                       fmt::format("{} does not measure the closure fields (docs/closure.md); allowed: {}", level,
+                                   fmt::join(measuring, ", ")));
   const Scene scene = with_closure_fields(o.scene, o.phase_bins);
   const ContinuumClosures closures = continuum->continuum_closures(scene);
   std::filesystem::create_directories(o.out_dir);
@@ -112,7 +112,8 @@ int run_closure(const ClosureOptions& o) {
   const bool drawn = draw_closure_figures(scene, tests, stem);
   fmt::print("{}", md);
   for (const auto& [level, why] : failures) fmt::print(stderr, "vgas: closure: {} failed: {}\n", level, why);
-  fmt::print("files: {0}.h5 {0}.json {0}.md {0}_<term>.png {0}_<term>_map.png {0}_walls.png{1}\n", stem,
+  fmt::print("files: {0}.h5 {0}.json {0}.md {0}_<term>.png {0}_<term>_map.png{1} {0}_walls.png{2}\n", stem,
+             results.size() > 1 ? fmt::format(" {}_<term>_map_<level>.png", stem) : "",
              drawn ? "" : " (some figures failed: see the .gnuplot.log beside them)");
   bool complete = true;
   for (const auto& [level, r] : results) complete = complete && r.complete;

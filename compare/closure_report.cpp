@@ -6,6 +6,7 @@
 
 #include "compare/csv_table.hpp"
 #include "compare/gnuplot.hpp"
+#include "compare/levels.hpp"
 #include "core/result_io.hpp"
 
 namespace vgas::compare {
@@ -172,9 +173,8 @@ bool draw_term(const Scene& scene, const ClosureTests& tests, const TermInfo& in
   return render_figure(stem, cmds, 330 * panels, 520);
 }
 
-// The ratio measured / closure over phase and height, for the first level.
-bool draw_term_map(const ClosureTests& tests, const TermInfo& info, const std::string& stem) {
-  const auto& [level, t] = *tests.begin();
+// The ratio measured / closure over phase and height, for one level.
+bool draw_term_map(const std::string& level, const ClosureTest& t, const TermInfo& info, const std::string& stem) {
   if (t.sets.size() < 3) return true;
   std::string data;
   for (std::size_t k = 1; k < t.sets.size(); ++k) {
@@ -182,7 +182,7 @@ bool draw_term_map(const ClosureTests& tests, const TermInfo& info, const std::s
     const TermProfile& p = s.terms.at(info.name);
     for (std::size_t b = 0; b < s.z.size(); ++b) {
       double r = p.ratio[b].value;
-      if (info.signed_term || s.swept[b] || !(r > 0) || !(p.ratio[b].stderr_ < 0.5 * r)) r = std::nan("");
+      if (s.swept[b] || !(r > 0) || !(p.ratio[b].stderr_ < 0.5 * r)) r = std::nan("");
       data += fmt::format("{} {} {}\n", CsvTable::num(0.5 * (s.phase_lo + s.phase_hi)), CsvTable::num(s.z[b]),
                           CsvTable::num(r));
     }
@@ -349,11 +349,18 @@ void write_closure_terms(hid_t file, const ClosureTests& tests) {
 
 bool draw_closure_figures(const Scene& scene, const ClosureTests& tests, const std::string& stem) {
   if (tests.empty()) return true;
+  // One map per level: <term>_map for the level that solves the exact dynamics (the first level
+  // when none does), <term>_map_<level> for each other.
+  std::string primary = tests.begin()->first;
+  for (const auto& [level, t] : tests)
+    if (const LevelDescriptor* d = find_level(level); d && d->exact_dynamics) primary = level;
   bool ok = true;
   for (const auto& info : closure_terms()) {
     ok = draw_term(scene, tests, info, false, stem + "_" + info.name) && ok;
     ok = draw_term(scene, tests, info, true, stem + "_" + info.name + "_piston") && ok;
-    ok = draw_term_map(tests, info, stem + "_" + info.name + "_map") && ok;
+    if (info.signed_term) continue;  // no ratio to map: a term that crosses zero is read by its difference
+    for (const auto& [level, t] : tests)
+      ok = draw_term_map(level, t, info, stem + "_" + info.name + "_map" + (level == primary ? "" : "_" + level)) && ok;
   }
   return draw_walls(tests, stem + "_walls") && ok;
 }

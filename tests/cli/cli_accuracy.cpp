@@ -40,11 +40,27 @@ TEST_CASE("scan --theta-of refuses what no level can target, naming --theta-of a
 }
 
 TEST_CASE("closure refuses a level that measures no closure fields, before any run", "[cli][errors]") {
-  const Outcome o = run_vgas("closure --levels dsmc --out /tmp/vgas-cli-closure-never --quiet");
+  const Outcome o = run_vgas("closure --levels particles,hydro --out /tmp/vgas-cli-closure-never --quiet");
   CHECK(o.status == 2);
   CHECK(o.output.find("--levels") != std::string::npos);
-  CHECK(o.output.find("dsmc does not measure the closure fields") != std::string::npos);
-  CHECK(o.output.find("allowed: particles") != std::string::npos);
+  CHECK(o.output.find("hydro does not measure the closure fields") != std::string::npos);
+  CHECK(o.output.find("allowed: particles, dsmc") != std::string::npos);
+}
+
+// Both counting levels: each gets its section of the report and its map; the exact level's keeps the
+// plain name.
+TEST_CASE("closure with the particle and DSMC levels reports and maps each", "[cli]") {
+  vgas_test::TempDir dir("closure_two_levels");
+  const Outcome o = run_vgas("closure --levels particles,dsmc --set run.cycles=20 --set run.transient=5 --out '" +
+                             dir.path.string() + "' --quiet");
+  INFO(o.output);
+  CHECK(o.status == 0);
+  const std::string md = vgas_test::read_text(dir / "closure.md");
+  CHECK(md.find("## particles against the continuum model") != std::string::npos);
+  CHECK(md.find("## dsmc against the continuum model") != std::string::npos);
+  CHECK(fs::exists(dir / "closure_stress_zz_map.png"));
+  CHECK(fs::exists(dir / "closure_stress_zz_map_dsmc.png"));
+  CHECK(vgas_test::read_text(dir / "closure_stress_zz_map.gp").find("(particles)") != std::string::npos);
 }
 
 // A scene that measures no profiles (Fig. 3b's) gives "profile" no finite error: its figure is not
