@@ -39,12 +39,8 @@ TEST_CASE("Mass, energy and momentum balance of the steady solution", "[hydro][p
     const double in = r.power.at("injected").value, out = r.power.at("dissipated").value;
     CHECK(in > 0);
     CHECK(std::abs(in - out) / in < 1e4 * tol);
-    // Piston force = lid pressure + weight per length (docs/physics.md §3).
-    const Scene& s = r.scene;
-    CHECK(r.get("piston_force").value - r.get("P").value ==
-          Approx(s.disk_count() * s.grains.mass * s.gravity_g() / s.box.width).epsilon(1e-12));
-    // N_c Delta I / L = P.
-    CHECK(r.get("N_c").value * r.get("dI").value / s.box.width == Approx(r.get("P").value).epsilon(1e-12));
+    // The steady model's piston force and N_c are P + weight and P L / ΔI by construction
+    // (hydro/result_builder.cpp): the test below checks P and the piston force against the solved fields.
   }
 }
 
@@ -73,6 +69,10 @@ TEST_CASE("p(M) recomputed from the solved n and T is linear in M with slope m g
   // Binning averages n and T over each bin, so the recomputed p carries an O(dz^2) error; with 400
   // bins that is far below 1e-3.
   CHECK(slope == Approx(s.grains.mass * s.gravity_g()).epsilon(1e-3));
+  // The line's ends are the reported lid pressure (no mass above) and the piston force (all of it).
+  const double intercept = (sy - slope * sx) / count;
+  CHECK(intercept == Approx(r.get("P").value).epsilon(1e-3));
+  CHECK(intercept + slope * s.disk_count() / s.box.width == Approx(r.get("piston_force").value).epsilon(1e-3));
   CHECK(M_above == Approx(s.disk_count() / s.box.width).epsilon(1e-9));  // mass exact in the bins too
 }
 

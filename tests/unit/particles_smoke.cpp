@@ -29,14 +29,18 @@ TEST_CASE("particles: the default-like scene runs and reports the observables", 
   for (auto name : {obs::pressure, obs::lid_rate, obs::lid_impulse, obs::T_total, obs::T_bed, obs::piston_force})
     CHECK(r.get(name).known());
   CHECK(r.diagnostics.at("max_overlap_over_d") < 1e-9);
-  WARN("events/s " << r.diagnostics.at("events_per_wall_s") << " collisions/s " << r.diagnostics.at("collisions_per_wall_s")
-                   << " P " << r.get(obs::pressure).value << " +- " << r.get(obs::pressure).stderr_ << " F "
-                   << r.get(obs::piston_force).value << " weight " << r.diagnostics.at("weight_per_length")
-                   << " Nc " << r.get(obs::lid_rate).value << " T " << r.get(obs::T_total).value
-                   << " Tbed " << r.get(obs::T_bed).value << " inj " << r.power.at("injected").value
-                   << " diss " << r.power.at("dissipated").value << " mom_id " << r.diagnostics.at("momentum_identity_residual")
-                   << " en_id " << r.diagnostics.at("energy_identity_residual") << " events " << r.cost.events
-                   << " wall " << r.cost.wall_s << " crossings " << r.diagnostics.at("events_cell_crossing")
-                   << " stale " << r.diagnostics.at("events_stale") << " pair " << r.diagnostics.at("events_pair")
-                   << " piston " << r.diagnostics.at("events_piston") << " recheck " << r.diagnostics.at("events_recheck"));
+  // The event counters add up: every event is of one kind, every collision a pair or a wall event.
+  const auto& d = r.diagnostics;
+  INFO("events " << r.cost.events << ": pair " << d.at("events_pair") << ", cell crossings " << d.at("events_cell_crossing")
+                 << ", stale " << d.at("events_stale") << ", piston " << d.at("events_piston") << ", lid " << d.at("events_lid")
+                 << ", recheck " << d.at("events_recheck") << "; collisions " << d.at("collisions"));
+  CHECK(d.at("events_pair") + d.at("events_cell_crossing") + d.at("events_stale") + d.at("events_piston") + d.at("events_lid") +
+            d.at("events_recheck") ==
+        static_cast<double>(r.cost.events));
+  CHECK(d.at("collisions") == d.at("events_pair") + d.at("events_piston") + d.at("events_lid"));
+  CHECK(d.at("events_pair") > 0);
+  CHECK(d.at("events_lid") > 0);
+  // A stated error that is an error: positive and below the value over 20 cycles of a bed near n = 2.
+  CHECK(r.get(obs::pressure).stderr_ > 0);
+  CHECK(r.get(obs::pressure).stderr_ < 0.2 * r.get(obs::pressure).value);
 }
