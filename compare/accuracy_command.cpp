@@ -157,6 +157,9 @@ int run_accuracy(const AccuracyOptions& o) {
   std::map<std::string, std::string> data;  // per observable: gnuplot blocks
   std::map<std::string, std::string> plots;
   std::map<std::string, int> points;  // per observable: points with a finite error (none: no figure)
+  std::map<std::string, int> reference_points;  // per observable: points with a distance to the reference
+  std::map<std::string, std::pair<double, double>> y_range;  // per observable: the errors' range, both panels
+  for (auto& ob : o.observables) y_range[ob] = {INFINITY, 0.0};
   int block = 0;
   // A curve's colour is its knob's place in its level, its dash its level's: the 14 curves of three
   // levels stay distinct with gnuplot's 8 colours.
@@ -172,7 +175,8 @@ int run_accuracy(const AccuracyOptions& o) {
     for (auto& [knob, runs] : sweep.knobs) {
       if (runs.empty()) continue;
       const Result& finest = runs.back().result;
-      for (auto& ob : o.observables) data[ob] += fmt::format("# {} {}: wall_s error value\n", sweep.level, knob_title(knob));
+      for (auto& ob : o.observables)
+        data[ob] += fmt::format("# {} {}: wall_s own_error value error_to_reference\n", sweep.level, knob_title(knob));
       for (auto& run : runs) {
         std::vector<std::string> row{sweep.level, knob.key, kind_name(knob.kind), run.value, held_text(knob, ";"),
                                      run.value == knob.scene_value ? "1" : "0", CsvTable::num(run.result.cost.wall_s)};
@@ -186,9 +190,16 @@ int run_accuracy(const AccuracyOptions& o) {
                             std::isfinite(e.to_finest_sigma) && &run.result != &finest ? " ± " + pct(e.to_finest_sigma) : "",
                             pct(e.to_reference));
           const double err = ob == "profile" ? e.to_finest : own_total(e);
-          if (err > 0 && std::isfinite(err)) {
-            data[ob] += fmt::format("{} {} {}\n", CsvTable::num(run.result.cost.wall_s), CsvTable::num(err), run.value);
-            ++points[ob];
+          // Beside its own convergence, every rung's distance to the reference: a level whose
+          // own error is small can still be far from the exact answer (issue 28).
+          const bool own_ok = err > 0 && std::isfinite(err), ref_ok = e.to_reference > 0 && std::isfinite(e.to_reference);
+          if (own_ok || ref_ok) {
+            data[ob] += fmt::format("{} {} {} {}\n", CsvTable::num(run.result.cost.wall_s), own_ok ? CsvTable::num(err) : "nan",
+                                    run.value, ref_ok ? CsvTable::num(e.to_reference) : "nan");
+            for (double v : {own_ok ? err : NAN, ref_ok ? e.to_reference : NAN})
+              if (std::isfinite(v)) y_range[ob] = {std::min(y_range[ob].first, v), std::max(y_range[ob].second, v)};
+            points[ob] += own_ok;
+            reference_points[ob] += ref_ok;
           }
         }
         md += "\n";
@@ -196,10 +207,10 @@ int run_accuracy(const AccuracyOptions& o) {
       }
       for (auto& ob : o.observables) {
         data[ob] += "\n\n";
-        plots[ob] += fmt::format("{}{} index {} using 1:2 with linespoints lc {} dt {} title {}",
+        // {col} is 2 (own error) in the left panel, 4 (error to the reference) in the right one.
+        plots[ob] += fmt::format("{}{} index {} using 1:{{col}} with linespoints lc {} dt {} title {} noenhanced",
                                  plots[ob].empty() ? "plot " : ", ", gp_quote(o.out_dir + "/accuracy_" + ob + ".dat"), block,
                                  knob_index + 1, level_index, gp_quote(sweep.level + " " + knob_title(knob)));
-        plots[ob] += " noenhanced";
       }
       ++block;
       ++knob_index;
@@ -238,15 +249,30 @@ int run_accuracy(const AccuracyOptions& o) {
       md += fmt::format("\nNo figure for {}: no run gave it a finite error.\n", ob);
       continue;
     }
-    render_figure(o.out_dir + "/accuracy_" + ob,
-                  fmt::format("set title {} noenhanced\n"
-                              // Decades as powers of ten (gnuplot's default '%h' printed "1.000000" on a log axis).
-                              "set logscale xy\nset format x '%g'\nset format y '10^{{%L}}'\n"
-                              "set xlabel 'wall time (s)'\nset ylabel {} noenhanced\nset grid\n"
-                              "set key outside right\n{}\n",
-                              gp_quote("error of " + ob + " against wall time (own error and change to the finest setting)"),
-                              gp_quote("relative error of " + ob), plots[ob]),
-                  1100, 650);
+    auto with_column = [&](const char* col) {
+      std::string p = plots[ob];
+      for (std::size_t at; (at = p.find("{col}")) != std::string::npos;) p.replace(at, 5, col);
+      return p;
+    };
+    // Both panels on the same decades, so that the eye compares them.
+    const double lo = std::pow(10.0, std::floor(std::log10(y_range[ob].first))),
+                 hi = std::max(10 * lo, std::pow(10.0, std::ceil(std::log10(y_range[ob].second))));
+    std::string panels = fmt::format(
+        // Decades as powers of ten (gnuplot's default '%h' printed "1.000000" on a log axis).
+        "set logscale xy\nset format x '10^{{%L}}'\nset format y '10^{{%L}}'\nset yrange [{:g}:{:g}]\n"
+        "set xlabel 'wall time (s)'\nset ylabel {} noenhanced\nset grid\n"
+        "set title 'own error: statistical and the change to the finest setting'\n",
+        lo, hi, gp_quote("relative error of " + ob));
+    // Without a reference run (particles not run) only the own error can be drawn.
+    if (reference_points[ob] > 0)
+      // The right panel is wider by the key's room, so the two plot areas come out alike.
+      panels = fmt::format("set multiplot title {} noenhanced\n{}unset key\nset size 0.4,0.94\nset origin 0,0\n{}\n"
+                           "set title {}\nset key outside right\nset size 0.6,0.94\nset origin 0.4,0\n{}\nunset multiplot\n",
+                           gp_quote("error of " + ob + " against wall time"), panels, with_column("2"),
+                           gp_quote("against the reference: the particle run with the most cycles"), with_column("4"));
+    else
+      panels += "set key outside right\n" + with_column("2") + "\n";
+    render_figure(o.out_dir + "/accuracy_" + ob, panels, reference_points[ob] > 0 ? 1600 : 1100, 650);
   }
   if (interrupt.fired())
     md = fmt::format("**Interrupted ({}): {} of the {} runs finished; the tables hold only those.**\n\n", interrupt_signal_name(),

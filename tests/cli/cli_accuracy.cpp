@@ -59,4 +59,10 @@ TEST_CASE("accuracy on a scene without profiles draws P, skips the profile figur
   CHECK(fs::exists(dir / "accuracy_P.png"));
   CHECK_FALSE(fs::exists(dir / "accuracy_profile.png"));
   CHECK(vgas_test::read_text(dir / "accuracy.md").find("No figure for profile") != std::string::npos);
+  // Beside each rung's own error, its distance to the reference run (issue 28: a precise level
+  // is not an accurate one), on the same decades.
+  const std::string script = vgas_test::read_text(dir / "accuracy_P.gp");
+  CHECK(script.find("against the reference") != std::string::npos);
+  CHECK(script.find("using 1:4") != std::string::npos);
+  CHECK(vgas_test::read_text(dir / "accuracy_P.dat").find("error_to_reference") != std::string::npos);
 }
