@@ -1,5 +1,7 @@
 #include "hydro/settings.hpp"
 
+#include <fmt/format.h>
+
 #include "core/table_reader.hpp"
 #include "hydro/model_error.hpp"
 
@@ -54,10 +56,19 @@ bool anisotropic(const Scene& scene) { return settings(scene).model == Settings:
 SceneSection settings_section() {
   return {section, [](TableReader& t, const Scene&) { return std::any(read(t)); },
           [](const Scene& s) {
+            std::string model = !resolves_cycle(s) ? "steady (time-averaged)"
+                                : anisotropic(s)   ? "cycle-resolved, anisotropic (T_z and T_x apart)"
+                                                   : "cycle-resolved (moving piston)";
+            // Why auto chose it (docs/hydro.md, "Which model"): the stroke against the free space.
+            if (settings(s).model == Settings::Model::automatic)
+              model += fmt::format(", chosen by hydro.model = \"auto\": the stroke A = {:g} m is {} 0.2 (h - h0) = {:g} m{}",
+                                   s.piston.stroke, resolves_cycle(s) ? "above" : "not above",
+                                   0.2 * (s.lid_gap() - s.bed_height()),
+                                   resolves_cycle(s) ? "; the anisotropic model is never chosen (farther from the particles in 22 "
+                                                       "of the 24 studied scenes)"
+                                                     : "");
             return std::vector<SceneLine>{
-                {"continuum model", !resolves_cycle(s) ? "steady (time-averaged)"
-                                   : anisotropic(s) ? "cycle-resolved, anisotropic (T_z and T_x apart)"
-                                                    : "cycle-resolved (moving piston)"},
+                {"continuum model", model},
                 {"continuum model error", resolves_cycle(s) ? measured_model_error(s) : "not measured against the particles"}};
           }};
 }

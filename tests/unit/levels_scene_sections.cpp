@@ -141,6 +141,12 @@ TEST_CASE("levels' sections: vgas check describes the continuum model", "[scene]
   CHECK_THAT(describe_scene(registered("[hydro]\nmodel = \"steady\"\n"), compare::scene_sections()),
              Contains("steady (time-averaged)"));
   CHECK(hydro::resolves_cycle(registered("[hydro]\nmodel = \"cycle\"\n")));
+  // auto says why: the stroke against the free space above the bed.
+  CHECK_THAT(describe_scene(registered(""), compare::scene_sections()),
+             Contains("cycle-resolved (moving piston), chosen by hydro.model = \"auto\": the stroke A = 0.025 m is above"));
+  CHECK_THAT(describe_scene(registered("[piston]\nstroke = 0.0025\n"), compare::scene_sections()),
+             Contains("steady (time-averaged), chosen by hydro.model = \"auto\": the stroke A = 0.0025 m is not above"));
+  CHECK_THAT(describe_scene(registered("[hydro]\nmodel = \"cycle\"\n"), compare::scene_sections()), !Contains("chosen by"));
 }
 
 TEST_CASE("levels' sections: with several errors the first one reported is the one core/ reported before the move",
