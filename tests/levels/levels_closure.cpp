@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <string>
 #include <tuple>
@@ -122,11 +123,58 @@ void check_balances(const Result& r) {
   CHECK(broken.mean_square > 100);
 }
 
+// Relative L1 distance sum |a - b| / sum |b| over bins [lo, hi), with its first-order error (the
+// signs of a - b held fixed; both levels' errors independent).
+Estimate relative_l1(const std::vector<Estimate>& a, const std::vector<Estimate>& b, int lo, int hi) {
+  double distance = 0, scale = 0, variance = 0;
+  for (int k = lo; k < hi; ++k) {
+    distance += std::abs(a[k].value - b[k].value);
+    scale += std::abs(b[k].value);
+    variance += a[k].stderr_ * a[k].stderr_ + b[k].stderr_ * b[k].stderr_;
+  }
+  return {distance / scale, std::sqrt(variance) / scale};
+}
+
+// The DSMC level's n(z) per window and time-averaged T_z(z), P_zz(z) against the particles'.
+void check_against_particles(const Result& particles, const Result& dsmc) {
+  const ClosureData &p = particles.closure, &d = dsmc.closure;
+  REQUIRE(p.bins == d.bins);
+  REQUIRE(p.sets.size() == d.sets.size());
+  for (int set = 1; set < static_cast<int>(p.sets.size()); ++set) {
+    const Estimate D1 = relative_l1(measured_fields(d, set).at("n"), measured_fields(p, set).at("n"), 0, p.bins);
+    INFO("window " << set << " (phase " << p.sets[set].phase_lo << "-" << p.sets[set].phase_hi << "): n(z) D1 = " << D1.value
+                   << " +- " << D1.stderr_);
+    CHECK(D1.value <= 0.04);
+  }
+  // The time average over the bins holding the central 90% of the particles' disks.
+  const auto fp = measured_fields(p, 0), fd = measured_fields(d, 0);
+  const auto& n = fp.at("n");
+  double total = 0;
+  for (const Estimate& e : n) total += e.value;
+  int lo = 0, hi = p.bins;
+  for (double below = 0; lo < p.bins && below + n[lo].value < 0.05 * total; ++lo) below += n[lo].value;
+  for (double above = 0; hi > lo && above + n[hi - 1].value < 0.05 * total; --hi) above += n[hi - 1].value;
+  REQUIRE(hi - lo >= 5);
+  for (const char* field : {"T_z", "P_zz"}) {
+    const Estimate L1 = relative_l1(fd.at(field), fp.at(field), lo, hi);
+    INFO(field << " over bins " << lo << "-" << hi << " of " << p.bins << ": relative L1 " << L1.value << " +- " << L1.stderr_);
+    CHECK(L1.value <= 0.05);
+  }
+}
+
 }  // namespace
 
-TEST_CASE("closure fields: mass, momentum and energy balance at every node and window of a vibrated bed",
+TEST_CASE("closure fields: balances at every node and window of a vibrated bed, and DSMC's fields against the particles'",
           "[levels][closure]") {
-  for (const std::string& level : closure_levels()) check_balances(run(level, vibrated_bed));
+  std::map<std::string, Result> results;
+  for (const std::string& level : closure_levels()) {
+    results[level] = run(level, vibrated_bed);
+    check_balances(results[level]);
+  }
+  // The same runs give the cross-level check.
+  REQUIRE(results.count("particles") == 1);
+  REQUIRE(results.count("dsmc") == 1);
+  check_against_particles(results["particles"], results["dsmc"]);
 }
 
 TEST_CASE("closure fields: in an elastic column at rest P_zz = P_xx = the Enskog pressure", "[levels][closure][slow]") {
@@ -212,49 +260,5 @@ TEST_CASE("closure fields: a homogeneous cooling gas dissipates zeta n T", "[lev
                       << " (the closure includes 1 + 3 a2 / 16 = " << 1 + 3 * a2 / 16 << ")");
     CHECK(std::abs(mean.value - 1) < 3 * mean.stderr_);
     CHECK(mean.stderr_ < 0.02);
-  }
-}
-
-namespace {
-
-// Relative L1 distance sum |a - b| / sum |b| over bins [lo, hi), with its first-order error (the
-// signs of a - b held fixed; both levels' errors independent).
-Estimate relative_l1(const std::vector<Estimate>& a, const std::vector<Estimate>& b, int lo, int hi) {
-  double distance = 0, scale = 0, variance = 0;
-  for (int k = lo; k < hi; ++k) {
-    distance += std::abs(a[k].value - b[k].value);
-    scale += std::abs(b[k].value);
-    variance += a[k].stderr_ * a[k].stderr_ + b[k].stderr_ * b[k].stderr_;
-  }
-  return {distance / scale, std::sqrt(variance) / scale};
-}
-
-}  // namespace
-
-TEST_CASE("closure fields: the DSMC level's n, T_z and P_zz against the particles' on a vibrated bed",
-          "[levels][closure][slow]") {
-  const Result particles = run("particles", vibrated_bed), dsmc = run("dsmc", vibrated_bed);
-  const ClosureData &p = particles.closure, &d = dsmc.closure;
-  REQUIRE(p.bins == d.bins);
-  REQUIRE(p.sets.size() == d.sets.size());
-  for (int set = 1; set < static_cast<int>(p.sets.size()); ++set) {
-    const Estimate D1 = relative_l1(measured_fields(d, set).at("n"), measured_fields(p, set).at("n"), 0, p.bins);
-    INFO("window " << set << " (phase " << p.sets[set].phase_lo << "-" << p.sets[set].phase_hi << "): n(z) D1 = " << D1.value
-                   << " +- " << D1.stderr_);
-    CHECK(D1.value <= 0.04);
-  }
-  // The time average over the bins holding the central 90% of the particles' disks.
-  const auto fp = measured_fields(p, 0), fd = measured_fields(d, 0);
-  const auto& n = fp.at("n");
-  double total = 0;
-  for (const Estimate& e : n) total += e.value;
-  int lo = 0, hi = p.bins;
-  for (double below = 0; lo < p.bins && below + n[lo].value < 0.05 * total; ++lo) below += n[lo].value;
-  for (double above = 0; hi > lo && above + n[hi - 1].value < 0.05 * total; --hi) above += n[hi - 1].value;
-  REQUIRE(hi - lo >= 5);
-  for (const char* field : {"T_z", "P_zz"}) {
-    const Estimate L1 = relative_l1(fd.at(field), fp.at(field), lo, hi);
-    INFO(field << " over bins " << lo << "-" << hi << " of " << p.bins << ": relative L1 " << L1.value << " +- " << L1.stderr_);
-    CHECK(L1.value <= 0.05);
   }
 }
