@@ -1,6 +1,33 @@
 #include "compare/paper_claims.hpp"
 
+#include <stdexcept>
+
+#include "compare/paper_curves.hpp"
+
 namespace vgas::compare {
+
+ClaimScans::ClaimScans(const PaperScans& all, const std::vector<std::string>& declared) : all_(&all) {
+  for (const std::string& id : declared) {
+    if (id == "*") every_ = true;
+    scans_.push_back(id == "*" ? nullptr : find_scan(all, id));
+  }
+}
+
+const ScanData* ClaimScans::operator[](std::size_t i) const {
+  if (i >= scans_.size()) throw std::logic_error("a paper claim read a scan it does not declare");
+  return scans_[i];
+}
+
+const PaperScans& ClaimScans::every() const {
+  if (!every_) throw std::logic_error("a paper claim read every scan without declaring \"*\"");
+  return *all_;
+}
+
+std::vector<std::string> scan_family(const char* prefix, const std::vector<std::string>& values) {
+  std::vector<std::string> ids;
+  for (const std::string& v : values) ids.push_back(prefix + v);
+  return ids;
+}
 
 const std::vector<ClaimSpec>& paper_claim_table() {
   static const std::vector<ClaimSpec> table = [] {
@@ -36,7 +63,7 @@ std::vector<Claim> evaluate_claims(const PaperScans& scans, const std::vector<st
     // Level-free claims (Fig. 1) are measured once, under the level "-".
     const bool level_free = spec.scans.empty();
     for (const std::string& level : level_free ? std::vector<std::string>{"-"} : levels)
-      for (Claim c : spec.measure(scans, level)) {
+      for (Claim c : spec.measure(ClaimScans(scans, spec.scans), level)) {
         c.id = spec.id;
         c.figure = spec.figure;
         c.level = level;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "compare/exponents.hpp"
+#include "compare/paper_scan_ids.hpp"
 #include "core/result.hpp"
 
 namespace vgas::compare {
@@ -36,6 +37,26 @@ struct ScanData {
 
 using PaperScans = std::map<std::string, ScanData>;
 
+// What a claim's measurement sees: the scans its ClaimSpec::scans declares, by position, so that
+// each id is written once (compare/paper_scan_ids.hpp) and no claim reads a scan it does not
+// declare. A claim that declares "*" reads every scan through every().
+class ClaimScans {
+ public:
+  ClaimScans(const PaperScans& all, const std::vector<std::string>& declared);
+  // The i-th declared scan; nullptr when it was not run. Throws std::logic_error past the list.
+  const ScanData* operator[](std::size_t i) const;
+  std::size_t size() const { return scans_.size(); }
+  const PaperScans& every() const;
+
+ private:
+  const PaperScans* all_;
+  bool every_ = false;
+  std::vector<const ScanData*> scans_;
+};
+
+// The ids of a family of scans: prefix + value, in the order given (e.g. check_gap_0.015).
+std::vector<std::string> scan_family(const char* prefix, const std::vector<std::string>& values);
+
 struct ClaimSpec {
   std::string id;         // e.g. "2b.maximum"
   std::string figure;
@@ -47,7 +68,7 @@ struct ClaimSpec {
   std::string undecidable;
   std::vector<std::string> scans;  // paper scans it reads (PaperScan ids)
   // Rows for one level; none when its scans are missing or hold no points of that level.
-  std::function<std::vector<Claim>(const PaperScans&, const std::string& level)> measure;
+  std::function<std::vector<Claim>(const ClaimScans&, const std::string& level)> measure;
   std::map<std::string, std::string> likely_cause;  // by level: why it is known to disagree there
 };
 

@@ -17,7 +17,8 @@ std::vector<ClaimSpec> balance_claims() {
   c.paper = "the mean force on the piston equals P + N m g / L (momentum balance)";
   c.criterion = "at every complete point |F_piston − P − N m g/L| ≤ 4 combined standard errors (or round-off, 1e-9)";
   c.scans = {"*"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.measure = [](const ClaimScans& declared, const std::string& level) {
+    const PaperScans& scans = declared.every();
     int count = 0, bad = 0;
     double worst = 0;
     for (auto& [id, s] : scans)

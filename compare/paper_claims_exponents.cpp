@@ -28,10 +28,10 @@ ClaimSpec classical_4a() {
   c.figure = "4a";
   c.paper = "g = 0, r = 0.95: the classical scaling θ_P = θ_T = 2, θ_Nc = θ_ΔI = 1 at every n";
   c.criterion = "every exponent within max(3 standard errors, 0.02) of its classical value";
-  c.scans = {"nogravity_r095"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::nogravity_r095};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const ScanData* s = find_scan(scans, "nogravity_r095");
+    const ScanData* s = scans[0];
     if (!s) return rows;
     for (double n : fitted_layers(*s, level)) {
       std::string text;
@@ -58,10 +58,10 @@ ClaimSpec three_halves_4b() {
   c.figure = "4b";
   c.paper = "g = 0, r(v), n = 1: P ∝ V^{3/2}, as in the low-gravity experiment";
   c.criterion = "|θ_P(n = 1) − 1.5| ≤ max(0.2, 3 standard errors)";
-  c.scans = {"nogravity_rv"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::nogravity_rv};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const ScanData* s = find_scan(scans, "nogravity_rv");
+    const ScanData* s = scans[0];
     if (const ExponentFit* f = s ? find_power_law_fit(*s, level, 1, obs::pressure) : nullptr)
       rows.push_back(claim_row("g = 0, r(v), n = 1: θ_P ≈ 3/2 (the low-gravity experiment)", "θ_P = " + theta_text(*f),
                       std::abs(f->fit.theta - 1.5) <= std::max(0.2, 3 * f->fit.theta_stderr) ? Verdict::agrees
@@ -78,10 +78,10 @@ ClaimSpec near_one_4b() {
   c.figure = "4b";
   c.paper = "g = 0, r(v), n > 2: θ_P and θ_T near 1";
   c.criterion = "|θ − 1| ≤ max(0.3, 3 standard errors) for P and T_total at every n > 2";
-  c.scans = {"nogravity_rv"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::nogravity_rv};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const ScanData* s = find_scan(scans, "nogravity_rv");
+    const ScanData* s = scans[0];
     if (!s) return rows;
     for (double n : fitted_layers(*s, level)) {
       const ExponentFit* p = find_power_law_fit(*s, level, n, obs::pressure);
@@ -130,11 +130,11 @@ ClaimSpec clustered_4b() {
                 "profile has area fraction ≥ 0.70 (the hard-disk fluid's limit: solid above) at every r(v) point with n > 2, "
                 "and < 0.70 at every r = 0.95 point";
   c.judgement = true;
-  c.scans = {"nogravity_rv", "nogravity_r095"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::nogravity_rv, scan_id::nogravity_r095};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    for (auto [id, law, want_cluster] : {std::tuple{"nogravity_rv", "r(v)", true}, std::tuple{"nogravity_r095", "r = 0.95", false}}) {
-      const ScanData* s = find_scan(scans, id);
+    for (auto [i, law, want_cluster] : {std::tuple{0, "r(v)", true}, std::tuple{1, "r = 0.95", false}}) {
+      const ScanData* s = scans[i];
       if (!s) continue;
       double lo = 1e300, hi = -1;
       int count = 0, ok = 0;
@@ -200,12 +200,12 @@ ClaimSpec power_law_holds() {
             "laws in V";
   c.criterion = "one row per figure: in 4a, 4b, 4c at every fitted n and in 4d at n < 3, every one of P, T_total, N_c and ΔI "
                 "passes the 0.25 rule (|ln X_obs − ln X_fit| < 0.25 at every frequency)";
-  c.scans = {"nogravity_r095", "nogravity_rv", "gravity_r095", "gravity_rv"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::nogravity_r095, scan_id::nogravity_rv, scan_id::gravity_r095, scan_id::gravity_rv};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    for (auto [id, fig, n_below] : {std::tuple{"nogravity_r095", "4a", 1e300}, std::tuple{"nogravity_rv", "4b", 1e300},
-                                    std::tuple{"gravity_r095", "4c", 1e300}, std::tuple{"gravity_rv", "4d", 3.0}}) {
-      const ScanData* s = find_scan(scans, id);
+    for (auto [i, fig, n_below] : {std::tuple{0, "4a", 1e300}, std::tuple{1, "4b", 1e300}, std::tuple{2, "4c", 1e300},
+                                   std::tuple{3, "4d", 3.0}}) {
+      const ScanData* s = scans[i];
       if (!s) continue;
       int fits = 0;
       std::string failures;
@@ -239,11 +239,11 @@ ClaimSpec functions_of_n() {
   c.paper = "in both Fig. 4b (g = 0, r(v)) and Fig. 4c (gravity, r = 0.95), all the exponents become functions of n";
   c.criterion = "one row per figure: for every one of P, T_total, N_c and ΔI (at least 3 power-law fits each), χ² of θ(n) about "
                 "its weighted mean rejects a constant at p < 0.00135";
-  c.scans = {"nogravity_rv", "gravity_r095"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::nogravity_rv, scan_id::gravity_r095};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    for (auto [id, what] : {std::pair{"nogravity_rv", "Fig. 4b (g = 0, r(v))"}, std::pair{"gravity_r095", "Fig. 4c (gravity, r = 0.95)"}}) {
-      const ScanData* s = find_scan(scans, id);
+    for (auto [i, what] : {std::pair{0, "Fig. 4b (g = 0, r(v))"}, std::pair{1, "Fig. 4c (gravity, r = 0.95)"}}) {
+      const ScanData* s = scans[i];
       if (!s) continue;
       std::string text;
       int tested = 0;
@@ -280,11 +280,11 @@ ClaimSpec stronger_4b() {
             "than gravity's (Fig. 4c: gravity, r = 0.95)";
   c.criterion = "[judgement: \"much more\"] the largest |θ − classical| over the power-law fits of 4b is more than twice that of 4c";
   c.judgement = true;
-  c.scans = {"nogravity_rv", "gravity_r095"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::nogravity_rv, scan_id::gravity_r095};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const ScanData* cs = find_scan(scans, "gravity_r095");
-    const ScanData* bs = find_scan(scans, "nogravity_rv");
+    const ScanData* cs = scans[1];
+    const ScanData* bs = scans[0];
     if (!cs || !bs || fitted_layers(*cs, level).empty() || fitted_layers(*bs, level).empty()) return rows;
     double sc = 0, sb = 0;
     const double dc = largest_departure(*cs, level, sc), db = largest_departure(*bs, level, sb);
@@ -304,10 +304,10 @@ ClaimSpec theta_falls_4d() {
   c.paper = "gravity, r(v): the pressure and temperature exponents strongly decrease with n (as in the experiment, Fig. 5)";
   c.criterion = "θ_P and θ_T_total each, from the smallest to the largest n where they are power laws, fall by more than 3 "
                 "combined standard errors";
-  c.scans = {"gravity_rv"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::gravity_rv};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const ScanData* s = find_scan(scans, "gravity_rv");
+    const ScanData* s = scans[0];
     if (!s) return rows;
     std::string text;
     bool ok = true;
@@ -339,10 +339,10 @@ ClaimSpec no_power_law_4d() {
             "(line 329; the caption and the conclusion say n > 3)";
   c.criterion = "one row per fitted n ≥ 3: every one of P, T_total, N_c and ΔI fails the 0.25 rule (|ln X_obs − ln X_fit| ≥ 0.25 "
                 "at some frequency)";
-  c.scans = {"gravity_rv"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::gravity_rv};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const ScanData* s = find_scan(scans, "gravity_rv");
+    const ScanData* s = scans[0];
     if (!s) return rows;
     for (double n : fitted_layers(*s, level)) {
       if (n < 3) continue;
@@ -379,11 +379,11 @@ ClaimSpec decrease_continuously() {
   c.criterion = "for each of the four, over its power-law fits (at least 3): the weighted least-squares slope of θ on n is "
                 "negative by more than 3 of its standard errors, and no rise between neighbouring n survives Holm–Bonferroni "
                 "over the row's four exponents (one-sided, family-wise 0.00135)";
-  c.scans = {"nogravity_rv", "gravity_rv"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::nogravity_rv, scan_id::gravity_rv};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    for (auto [id, what] : {std::pair{"nogravity_rv", "g = 0 (4b)"}, std::pair{"gravity_rv", "gravity (4d)"}}) {
-      const ScanData* s = find_scan(scans, id);
+    for (auto [i, what] : {std::pair{0, "g = 0 (4b)"}, std::pair{1, "gravity (4d)"}}) {
+      const ScanData* s = scans[i];
       if (!s) continue;
       std::string text;
       bool trends = true, any = false;
@@ -445,12 +445,12 @@ ClaimSpec like_4b() {
   c.paper = "Fig. 4d (gravity, r(v)) is similar to Fig. 4b (g = 0, r(v)): the velocity dependence of r matters more than gravity";
   c.criterion = "the rms difference of the exponents (four observables, the n where both are power laws) between 4d and 4b is "
                 "smaller than between 4d and 4c (gravity, r = 0.95)";
-  c.scans = {"gravity_rv", "nogravity_rv", "gravity_r095"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::gravity_rv, scan_id::nogravity_rv, scan_id::gravity_r095};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const ScanData* d = find_scan(scans, "gravity_rv");
-    const ScanData* b = find_scan(scans, "nogravity_rv");
-    const ScanData* cc = find_scan(scans, "gravity_r095");
+    const ScanData* d = scans[0];
+    const ScanData* b = scans[1];
+    const ScanData* cc = scans[2];
     if (!d || !b || !cc) return rows;
     int nb = 0, nc = 0;
     const double db = rms_difference(*d, *b, level, nb), dc = rms_difference(*d, *cc, level, nc);

@@ -55,9 +55,9 @@ ClaimSpec maximum_2b() {
   c.figure = "2b";
   c.paper = "r(v), gravity: at constant driving P passes through a maximum for n roughly one layer";
   c.criterion = "among the beds with n < 4 (below the resonance) the largest P lies strictly inside the n range, at n ≤ 2";
-  c.scans = {"gravity_rv"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
-    const ScanData* s = find_scan(scans, "gravity_rv");
+  c.scans = {scan_id::gravity_rv};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
+    const ScanData* s = scans[0];
     return s ? maximum_rows(*s, level, "r(v), gravity", resonance_layers) : std::vector<Claim>{};
   };
   // Measured 2026-12-24 (full, three levels; docs/paper.md, "Full resolution, three levels").
@@ -76,14 +76,14 @@ ClaimSpec resonance_2b() {
   c.paper = "r(v), gravity: for n ≥ 4 and certain frequencies a resonance appears";
   c.criterion = "P rises by more than 3 combined standard errors between two beds with n ≥ 4 at some but not all frequencies "
                 "(needs two beds with n ≥ 4)";
-  c.scans = {"gravity_rv", "resonance_g9.8"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::gravity_rv, scan_id::resonance_g9_8};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
     std::vector<double> rising;
     int thick = 0;
     // The quick grid stops at n = 4; its thick beds are in the resonance scan of the same scene.
-    for (const char* id : {"gravity_rv", "resonance_g9.8"}) {
-      const ScanData* s = find_scan(scans, id);
+    for (std::size_t i = 0; i < scans.size(); ++i) {
+      const ScanData* s = scans[i];
       if (!s || thick > 0) continue;
       for (double f : frequencies(*s, level)) {
         const Curve all = layer_curve(*s, level, f);
@@ -109,9 +109,9 @@ ClaimSpec maximum_without_gravity() {
   c.figure = "3.1";
   c.paper = "the maximum of P(n) is not due to gravity: it also appears in simulations with g = 0 and r = r(v)";
   c.criterion = "g = 0, r(v), every frequency: the largest P lies strictly inside the n range, at n ≤ 2";
-  c.scans = {"nogravity_rv"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
-    const ScanData* s = find_scan(scans, "nogravity_rv");
+  c.scans = {scan_id::nogravity_rv};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
+    const ScanData* s = scans[0];
     return s ? maximum_rows(*s, level, "r(v), g = 0", 1e300) : std::vector<Claim>{};
   };
   c.likely_cause["hydro"] = continuum_closure_cause();
@@ -125,9 +125,9 @@ ClaimSpec maximum_with_stronger_gravity() {
   c.paper = "the maximum persists when g is increased above 9.8 m/s²";
   c.criterion = "g = 19.6 m/s², r(v), every frequency where Γ = 16 A f²/g ≥ 4.08 (the smallest Γ of the paper's grid, its "
                 "premise Γ ≫ 1): among the beds with n < 4 the largest P lies strictly inside the n range, at n ≤ 2";
-  c.scans = {"gravity_rv_g19.6"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
-    const ScanData* s = find_scan(scans, "gravity_rv_g19.6");
+  c.scans = {scan_id::gravity_rv_g19_6};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
+    const ScanData* s = scans[0];
     return s ? maximum_rows(*s, level, "r(v), g = 19.6 m/s²", resonance_layers, paper_smallest_gamma()) : std::vector<Claim>{};
   };
   return c;
@@ -141,10 +141,10 @@ ClaimSpec proportional_below_one_layer() {
   c.criterion = "[judgement: \"roughly\"] the slope of ln P against ln n over the beds with n < 1 (at least two) lies in "
                 "[0.75, 1.25] at every frequency";
   c.judgement = true;
-  c.scans = {"gravity_rv"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::gravity_rv};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const ScanData* s = find_scan(scans, "gravity_rv");
+    const ScanData* s = scans[0];
     if (!s) return rows;
     for (double f : frequencies(*s, level)) {
       const Curve c = below(layer_curve(*s, level, f), 1 - 1e-9);
@@ -214,12 +214,12 @@ ClaimSpec resonance_follows_gravity() {
                 "by × 1.5: its index on the scaled grid is within one grid step of its index on the original grid and "
                 "closer to it than to the index of the unmoved frequency, and both peaks are a rise (ratio above 1 by 3 "
                 "standard errors)";
-  c.scans = {"resonance_g9.8", "resonance_g22.05"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::resonance_g9_8, scan_id::resonance_g22_05, scan_id::gravity_rv};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const ScanData* base = find_scan(scans, "resonance_g9.8");
-    if (!base) base = find_scan(scans, "gravity_rv");  // the full grid holds n = 4, 5, 6 already
-    const ScanData* strong = find_scan(scans, "resonance_g22.05");
+    const ScanData* base = scans[0];
+    if (!base) base = scans[2];  // the full grid holds n = 4, 5, 6 already
+    const ScanData* strong = scans[1];
     if (!base || !strong) return rows;
     const Resonance a = resonance_of(*base, level), b = resonance_of(*strong, level);
     if (a.f.size() < 3 || b.f.size() < 3) return rows;
@@ -263,10 +263,10 @@ ClaimSpec no_maximum_2c() {
   c.figure = "2c";
   c.paper = "r = 0.95, gravity: P(n) qualitatively different from the experiment (no maximum near n ≈ 1)";
   c.criterion = "the largest P lies at n > 2 at every frequency";
-  c.scans = {"gravity_r095"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::gravity_r095};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const ScanData* s = find_scan(scans, "gravity_r095");
+    const ScanData* s = scans[0];
     if (!s) return rows;
     for (double f : frequencies(*s, level)) {
       const Curve c = layer_curve(*s, level, f);
@@ -287,10 +287,10 @@ ClaimSpec decrease_2d() {
   c.figure = "2d";
   c.paper = "r = 0.7, gravity: P decreases for large n";
   c.criterion = "P at the largest n lies more than 2 standard errors below the largest P of the curve, at every frequency";
-  c.scans = {"gravity_r070"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::gravity_r070};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const ScanData* s = find_scan(scans, "gravity_r070");
+    const ScanData* s = scans[0];
     if (!s) return rows;
     for (double f : frequencies(*s, level)) {
       const Curve c = layer_curve(*s, level, f);
@@ -332,11 +332,11 @@ ClaimSpec dissipation_per_collision() {
   c.criterion = "[judgement: \"much stronger\"] the energy lost per disk–disk collision over T_total is at least twice as large "
                 "with r(v) as with r = 0.95 at every (n, f) of both gravity scans (levels that count collisions)";
   c.judgement = true;
-  c.scans = {"gravity_rv", "gravity_r095"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::gravity_rv, scan_id::gravity_r095};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const ScanData* rv = find_scan(scans, "gravity_rv");
-    const ScanData* r95 = find_scan(scans, "gravity_r095");
+    const ScanData* rv = scans[0];
+    const ScanData* r95 = scans[1];
     if (!rv || !r95) return rows;
     int count = 0, strong = 0;
     double lowest = 1e300, highest = 0;
@@ -369,11 +369,11 @@ ClaimSpec colder_with_rv() {
   c.paper = "stronger dissipation with r(v) than with r = 0.95 leads to lower granular temperatures and thus to lower pressures";
   c.criterion = "at every common (n, f) of Fig. 2b and 2c, T_total and P with r(v) each lower than with r = 0.95 by more than 3 "
                 "combined standard errors";
-  c.scans = {"gravity_rv", "gravity_r095"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::gravity_rv, scan_id::gravity_r095};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const ScanData* rv = find_scan(scans, "gravity_rv");
-    const ScanData* r95 = find_scan(scans, "gravity_r095");
+    const ScanData* rv = scans[0];
+    const ScanData* r95 = scans[1];
     if (!rv || !r95) return rows;
     int count = 0, colder = 0;
     double least = 1e300;
@@ -408,11 +408,11 @@ ClaimSpec experiment_shape_2d() {
             "through a maximum near one layer (Fig. 2a)";
   c.criterion = "at every frequency the r = 0.7 curve has the Fig. 2b maximum (among n < 4 the largest P strictly inside the range, "
                 "at n ≤ 2) and the r = 0.95 curve has not (its largest P at n > 2)";
-  c.scans = {"gravity_r070", "gravity_r095"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::gravity_r070, scan_id::gravity_r095};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const ScanData* r70 = find_scan(scans, "gravity_r070");
-    const ScanData* r95 = find_scan(scans, "gravity_r095");
+    const ScanData* r70 = scans[0];
+    const ScanData* r95 = scans[1];
     if (!r70 || !r95) return rows;
     for (double f : frequencies(*r70, level)) {
       const Curve a = layer_curve(*r70, level, f), b = layer_curve(*r95, level, f);
@@ -448,16 +448,16 @@ ClaimSpec rises_with_frequency() {
   c.criterion = "one row per figure: at every n, P at the highest f above P at the lowest by more than 3 combined standard "
                 "errors, and no fall between neighbouring frequencies survives Holm–Bonferroni over the row (one-sided, "
                 "family-wise 0.00135)";
-  c.scans = {"gravity_rv", "gravity_r095", "gravity_r070"};
+  c.scans = {scan_id::gravity_rv, scan_id::gravity_r095, scan_id::gravity_r070};
   // Measured 2026-12-23 (full, particles): every fall is at n >= 4.
   c.likely_cause["particles"] =
       "the falls are all at n ≥ 4, in the resonance of Sec. 3.1 (P(n) rising again at 14–22 Hz for r(v), 20–24 Hz for "
       "r = 0.7), which makes P(f) non-monotone there; below n = 4 P rises with f at every n";
   c.likely_cause["dsmc"] = c.likely_cause["particles"];  // measured 2026-12-24 (full, three levels): every fall at n ≥ 4
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    for (auto [id, fig] : {std::pair{"gravity_rv", "2b"}, std::pair{"gravity_r095", "2c"}, std::pair{"gravity_r070", "2d"}}) {
-      const ScanData* s = find_scan(scans, id);
+    for (auto [i, fig] : {std::pair{0, "2b"}, std::pair{1, "2c"}, std::pair{2, "2d"}}) {
+      const ScanData* s = scans[i];
       if (!s) continue;
       std::vector<double> ns;
       for (const Result* r : level_points(*s, level)) ns.push_back(r->scene.grains.layers);

@@ -14,7 +14,7 @@ std::vector<ClaimSpec> restitution_claims() {
   c.figure = "1";
   c.paper = "r(v) is continuous at v0 = 0.3 m/s and r(1 m/s) ≈ 0.7";
   c.criterion = "|r(1 m/s) − 0.7| < 0.01 and the jump across v0 below 1e-9";
-  c.measure = [](const PaperScans&, const std::string&) {
+  c.measure = [](const ClaimScans&, const std::string&) {
     const VelocityDependentRestitution r{0.95, 0.3};
     const double r1 = r(1.0), jump = std::abs(r(0.3 * (1 + 1e-12)) - r(0.3 * (1 - 1e-12)));
     Claim row;

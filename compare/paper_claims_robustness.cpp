@@ -15,12 +15,14 @@ namespace {
 
 constexpr double check_frequency = 20;
 
-// P(n) at 20 Hz of the scans <prefix><value>, in the order given; empty when any is missing.
-std::vector<std::pair<std::string, Curve>> check_curves(const PaperScans& scans, const std::string& level, const std::string& prefix,
+// P(n) at 20 Hz of the claim's scans, the family scan_family(prefix, values) it declares, labelled
+// by value in that order; empty when any is missing.
+std::vector<std::pair<std::string, Curve>> check_curves(const ClaimScans& scans, const std::string& level,
                                                         const std::vector<std::string>& values, double f = check_frequency) {
   std::vector<std::pair<std::string, Curve>> out;
-  for (const std::string& v : values) {
-    const ScanData* s = find_scan(scans, prefix + v);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const std::string& v = values[i];
+    const ScanData* s = scans[i];
     if (!s) return {};
     Curve c = layer_curve(*s, level, f);
     if (c.empty()) return {};
@@ -82,10 +84,11 @@ ClaimSpec gap_trend() {
   c.criterion = "f = 20 Hz: the maximum of P(n) (parabola in ln n through the grid maximum and its neighbours, errors propagated) "
                 "lies at smaller n at h − h0 = 50 mm than at 15 mm by more than 3 combined standard errors, and is lower by "
                 "more than 3; not measured when a maximum is at an end of the n range";
-  c.scans = {"check_gap_0.015", "check_gap_0.05"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  const std::vector<std::string> values{"0.015", "0.05"};
+  c.scans = scan_family(scan_id::check_gap, values);
+  c.measure = [values](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const auto gaps = check_curves(scans, level, "check_gap_", {"0.015", "0.05"});
+    const auto gaps = check_curves(scans, level, values);
     if (gaps.size() != 2 || gaps[0].second.size() < 3 || gaps[1].second.size() < 3) return rows;
     const Vertex a = curve_maximum(gaps[0].second), b = curve_maximum(gaps[1].second);
     rows.push_back(claim_row("r(v), f = 20 Hz: a larger h − h0 shifts the maximum of P(n) to smaller n and lowers it",
@@ -101,10 +104,11 @@ ClaimSpec gap_shape() {
   c.figure = "3.3";
   c.paper = "r(v), 5 mm ≤ h − h0 ≤ 50 mm: the shape of P(n) stays the same, except at 5 mm where the maximum disappears";
   c.criterion = "f = 20 Hz: an interior maximum of P(n) at n ≤ 2 for h − h0 = 15 and 50 mm, and none inside the n range at 5 mm";
-  c.scans = {"check_gap_0.005", "check_gap_0.015", "check_gap_0.05"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  const std::vector<std::string> values{"0.005", "0.015", "0.05"};
+  c.scans = scan_family(scan_id::check_gap, values);
+  c.measure = [values](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const auto gaps = check_curves(scans, level, "check_gap_", {"0.005", "0.015", "0.05"});
+    const auto gaps = check_curves(scans, level, values);
     if (gaps.size() != 3 || gaps[0].second.size() < 3) return rows;
     auto has_max = [](const Curve& k) { return interior_maximum(k) && argmax_x(k) <= 2; };
     const bool ok = !interior_maximum(gaps[0].second) && has_max(gaps[1].second) && has_max(gaps[2].second);
@@ -124,10 +128,11 @@ ClaimSpec gap_constant_r() {
   c.criterion = "r = 0.95, f = 20 Hz: at 15 and 50 mm the largest P at n > 2 and inside the n range; from 15 to 50 mm the "
                 "maximum (as in 3.3.gap_trend) at smaller n by 3 combined standard errors and lower by 3; at 5 mm the largest "
                 "P at an end of the range; not measured when the 15 or 50 mm maximum is at an end of the range";
-  c.scans = {"check_gap_r095_0.005", "check_gap_r095_0.015", "check_gap_r095_0.05"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  const std::vector<std::string> values{"0.005", "0.015", "0.05"};
+  c.scans = scan_family(scan_id::check_gap_r095, values);
+  c.measure = [values](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const auto gaps = check_curves(scans, level, "check_gap_r095_", {"0.005", "0.015", "0.05"});
+    const auto gaps = check_curves(scans, level, values);
     if (gaps.size() != 3 || gaps[1].second.size() < 3 || gaps[2].second.size() < 3) return rows;
     const Vertex a = curve_maximum(gaps[1].second), b = curve_maximum(gaps[2].second);
     const bool shape = largest_beyond_two_layers(gaps[1].second) && largest_beyond_two_layers(gaps[2].second);
@@ -154,10 +159,11 @@ ClaimSpec rotation_near_one() {
             "reproduce the experiment)";
   c.criterion = "at r_t = −0.95 and +0.95 (tangential loss 1 − r_t² no larger than the normal loss at r = 0.95) the largest P "
                 "lies at n > 2 (the Fig. 2c shape, no maximum near n ≈ 1), as for smooth disks (r_t = −1)";
-  c.scans = {"check_rt_-1", "check_rt_-0.95", "check_rt_0.95"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  const std::vector<std::string> values{"-1", "-0.95", "0.95"};
+  c.scans = scan_family(scan_id::check_rt, values);
+  c.measure = [values](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const auto rt = check_curves(scans, level, "check_rt_", {"-1", "-0.95", "0.95"});
+    const auto rt = check_curves(scans, level, values);
     if (rt.size() != 3 || rt[0].second.size() < 3) return rows;
     const bool ok = largest_beyond_two_layers(rt[0].second) && largest_beyond_two_layers(rt[1].second) &&
                     largest_beyond_two_layers(rt[2].second);
@@ -180,10 +186,11 @@ ClaimSpec rotation_rough_flat() {
   c.criterion = "[judgement: \"nearly flat\"] r_t = 0: (max − min)/mean of P over the beds with n ≥ 2 (at least two) is below "
                 "0.15, and below the same spread of smooth disks";
   c.judgement = true;
-  c.scans = {"check_rt_0", "check_rt_-1"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  const std::vector<std::string> values{"0", "-1"};
+  c.scans = scan_family(scan_id::check_rt, values);
+  c.measure = [values](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const auto rt = check_curves(scans, level, "check_rt_", {"0", "-1"});
+    const auto rt = check_curves(scans, level, values);
     if (rt.size() != 2) return rows;
     auto spread = [](const Curve& c) {
       double lo = 1e300, hi = -1e300, sum = 0;
@@ -209,10 +216,11 @@ ClaimSpec width() {
   c.paper = "the box width L = 10, 20, 40 cm does not change the results significantly";
   c.criterion = "[judgement: \"significantly\"] P at L = 10 and 40 cm within 15% of L = 20 cm at n = 1 and 2";
   c.judgement = true;
-  c.scans = {"check_width_0.1", "check_width_0.2", "check_width_0.4"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  const std::vector<std::string> values{"0.1", "0.2", "0.4"};
+  c.scans = scan_family(scan_id::check_width, values);
+  c.measure = [values](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    auto widths = check_curves(scans, level, "check_width_", {"0.1", "0.2", "0.4"});
+    auto widths = check_curves(scans, level, values);
     for (auto& [w, curve] : widths)
       std::erase_if(curve, [](auto& p) { return std::abs(p.first - 1) > 1e-9 && std::abs(p.first - 2) > 1e-9; });
     if (widths.size() != 3 || widths[1].second.size() != 2) return rows;
@@ -239,11 +247,11 @@ ClaimSpec same_speed() {
                 "(20% ± 10%; an earlier run measured 31–33% under a 40% bound, which was too wide to test \"about 20%\")";
   c.judgement = true;
   c.before_numbers = false;  // the 10-30% was set after that run
-  c.scans = {"check_f20", "check_f200_A2.5mm"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::check_f20, scan_id::check_f200_A2_5mm};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const ScanData* a = find_scan(scans, "check_f20");
-    const ScanData* b = find_scan(scans, "check_f200_A2.5mm");
+    const ScanData* a = scans[0];
+    const ScanData* b = scans[1];
     if (!a || !b) return rows;
     const Curve pa = layer_curve(*a, level, 20), pb = layer_curve(*b, level, 200);
     if (pa.size() != pb.size() || pa.empty()) return rows;
@@ -269,12 +277,12 @@ ClaimSpec speed_controls() {
   c.criterion = "[judgement: \"controlled by\"] at n = 1 and 2, f × 10 at fixed Γ (A / 100: 200 Hz, 0.25 mm) moves ln P more than "
                 "twice as far as f × 10 at fixed V (A / 10: 200 Hz, 2.5 mm), both from 20 Hz, 25 mm";
   c.judgement = true;
-  c.scans = {"check_f20", "check_f200_A2.5mm", "check_f200_A0.25mm"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::check_f20, scan_id::check_f200_A2_5mm, scan_id::check_f200_A0_25mm};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const ScanData* a = find_scan(scans, "check_f20");
-    const ScanData* v = find_scan(scans, "check_f200_A2.5mm");
-    const ScanData* g = find_scan(scans, "check_f200_A0.25mm");
+    const ScanData* a = scans[0];
+    const ScanData* v = scans[1];
+    const ScanData* g = scans[2];
     if (!a || !v || !g) return rows;
     const Curve pa = layer_curve(*a, level, 20), pv = layer_curve(*v, level, 200), pg = layer_curve(*g, level, 200);
     if (pa.empty() || pa.size() != pv.size() || pa.size() != pg.size()) return rows;
@@ -322,17 +330,16 @@ ClaimSpec conclusion_robust() {
   c.criterion = "one row per change (L = 10 and 40 cm at 20 Hz; g = 0; g = 19.6 m/s² where Γ ≥ 4.08), at every frequency: the r(v) "
                 "curve has the Fig. 2b maximum (among n < 4 the largest P strictly inside the range, at n ≤ 2) and the r = 0.95 "
                 "curve has its largest P at n > 2 (rotation: 3.3.rotation_near_one)";
-  c.scans = {"check_width_0.1", "check_width_r095_0.1", "check_width_0.4", "check_width_r095_0.4", "nogravity_rv",
-             "nogravity_r095", "gravity_rv_g19.6", "gravity_r095_g19.6"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  // Pairs of scans (r(v), r = 0.95), one per change.
+  c.scans = {std::string(scan_id::check_width) + "0.1", std::string(scan_id::check_width_r095) + "0.1",
+             std::string(scan_id::check_width) + "0.4", std::string(scan_id::check_width_r095) + "0.4",
+             scan_id::nogravity_rv, scan_id::nogravity_r095, scan_id::gravity_rv_g19_6, scan_id::gravity_r095_g19_6};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    for (auto [rv_id, r95_id, what, min_gamma] :
-         {std::tuple{"check_width_0.1", "check_width_r095_0.1", "L = 10 cm", 0.0},
-          std::tuple{"check_width_0.4", "check_width_r095_0.4", "L = 40 cm", 0.0},
-          std::tuple{"nogravity_rv", "nogravity_r095", "g = 0", 0.0},
-          std::tuple{"gravity_rv_g19.6", "gravity_r095_g19.6", "g = 19.6 m/s² (Γ ≥ 4.08)", paper_smallest_gamma()}}) {
-      const ScanData* rv = find_scan(scans, rv_id);
-      const ScanData* r95 = find_scan(scans, r95_id);
+    for (auto [pair, what, min_gamma] : {std::tuple{0, "L = 10 cm", 0.0}, std::tuple{1, "L = 40 cm", 0.0}, std::tuple{2, "g = 0", 0.0},
+                                         std::tuple{3, "g = 19.6 m/s² (Γ ≥ 4.08)", paper_smallest_gamma()}}) {
+      const ScanData* rv = scans[2 * pair];
+      const ScanData* r95 = scans[2 * pair + 1];
       if (!rv || !r95) continue;
       const ConclusionCheck k = conclusion_holds(*rv, *r95, level, min_gamma);
       if (k.frequencies == 0) continue;

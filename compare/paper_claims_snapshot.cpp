@@ -12,8 +12,7 @@
 namespace vgas::compare {
 namespace {
 
-const Result* only_point(const PaperScans& scans, const std::string& id, const std::string& level) {
-  const ScanData* s = find_scan(scans, id);
+const Result* only_point(const ScanData* s, const std::string& level) {
   if (!s) return nullptr;
   const auto points = level_points(*s, level);
   return points.empty() ? nullptr : points.front();
@@ -87,10 +86,10 @@ ClaimSpec upper_half_3a() {
   c.criterion = "[judgement: \"concentrated\"] more than 60% of the disks lie above the middle of the space between the "
                 "piston's lowest position and the lid (first phase bin)";
   c.judgement = true;
-  c.scans = {"fig3a"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::fig3a};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const Result* r = only_point(scans, "fig3a", level);
+    const Result* r = only_point(scans[0], level);
     if (!has_profile(r)) return rows;
     const ProfileSet& p = *lowest_piston_profile(*r);
     const Split s = split_at(p, grid_middle(p), r->scene.grains.diameter);
@@ -109,10 +108,10 @@ ClaimSpec gradients_3a() {
   c.paper = "Fig. 3a: hotter and less dense near the piston, colder and denser near the lid";
   c.criterion = "over the lowest and the highest fifth of the disks (first phase bin): T is higher and the mean density lower "
                 "at the bottom, each by more than 3 combined standard errors (a plain inequality where a level states none)";
-  c.scans = {"fig3a"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::fig3a};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const Result* r = only_point(scans, "fig3a", level);
+    const Result* r = only_point(scans[0], level);
     if (!has_profile(r)) return rows;
     const ProfileSet& p = *lowest_piston_profile(*r);
     const Slab lo = slab(p, 0.2, false), hi = slab(p, 0.2, true);
@@ -138,11 +137,11 @@ ClaimSpec contrast_3() {
   c.criterion = "[judgement: \"evenly spread\", \"tight cluster\"] clustering contrast (1 = uniform random positions) at most "
                 "1.5 with r(v) (half-way from random to twice random) and more than twice the r(v) value with r = 0.7";
   c.judgement = true;
-  c.scans = {"fig3a", "fig3b"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::fig3a, scan_id::fig3b};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const Estimate ca = observable_of(only_point(scans, "fig3a", level), "clustering_contrast");
-    const Estimate cb = observable_of(only_point(scans, "fig3b", level), "clustering_contrast");
+    const Estimate ca = observable_of(only_point(scans[0], level), "clustering_contrast");
+    const Estimate cb = observable_of(only_point(scans[1], level), "clustering_contrast");
     if (ca.known() && cb.known())
       rows.push_back(claim_row("n = 3, f = 30 Hz: r(v) spreads the disks horizontally, r = 0.7 forms a tight cluster",
                       fmt::format("clustering contrast (1 = uniform random): r(v) {}, r = 0.7 {}", pm(ca), pm(cb)),
@@ -166,10 +165,10 @@ ClaimSpec cluster_3c() {
                 "majority\") in the top quarter of the space, and the mean area fraction of the lower half below 0.05; the "
                 "cluster's horizontal tightness, the text's contrast with Fig. 3a, is 3.contrast";
   c.judgement = true;
-  c.scans = {"fig3b"};
-  c.measure = [](const PaperScans& scans, const std::string& level) {
+  c.scans = {scan_id::fig3b};
+  c.measure = [](const ClaimScans& scans, const std::string& level) {
     std::vector<Claim> rows;
-    const Result* r = only_point(scans, "fig3b", level);
+    const Result* r = only_point(scans[0], level);
     if (!has_profile(r)) return rows;
     const ProfileSet& p = *lowest_piston_profile(*r);
     const Split top = split_at(p, grid_top_quarter(p), r->scene.grains.diameter);

@@ -106,7 +106,7 @@ int run_paper(const PaperOptions& o) {
           const std::string stem = fmt::format("{}/{}_{}_snapshot", fig_dir, s.id, r.level);
           draw_snapshot(r.snapshots[j], r.scene, stem,
                         fmt::format("Fig. 3{}: {} level, {}, n = 3, f = 30 Hz, {}, piston lowest", s.id.back(), r.level,
-                                    drawn_disks(r.snapshots[j], r.scene), s.id == "fig3a" ? "r(v)" : "r = 0.7"));
+                                    drawn_disks(r.snapshots[j], r.scene), s.id == scan_id::fig3a ? "r(v)" : "r = 0.7"));
           figure_files["3"].push_back(stem + ".png");
         }
     } else if (!s.is_check_scan()) {

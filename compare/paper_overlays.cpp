@@ -122,7 +122,7 @@ std::string draw_profile_overlay(const PaperScans& scans, const std::string& dir
   const std::string stem = dir + "/fig3_levels_profiles";
   std::string data, body;
   int block = 0, drawn = 0;
-  for (auto [id, law] : {std::pair{"fig3a", "r(v)"}, std::pair{"fig3b", "r = 0.7"}}) {
+  for (auto [id, law] : {std::pair{scan_id::fig3a, "r(v)"}, std::pair{scan_id::fig3b, "r = 0.7"}}) {
     const ScanData* s = find_scan(scans, id);
     if (!s) continue;
     // T in µJ keeps the tick labels readable.
@@ -148,7 +148,7 @@ std::string draw_profile_overlay(const PaperScans& scans, const std::string& dir
       ++drawn;
       // The density peaks under the lid (top right): the key goes below it.
       body += fmt::format("set title {}\nset xlabel {}\nset ylabel 'z (m)'\nset grid\nset key {} right\n{}\n",
-                          gp_quote(fmt::format("Fig. 3{}: {}, {}", std::string(id) == "fig3a" ? "a" : "c", law, field)), gp_quote(label),
+                          gp_quote(fmt::format("Fig. 3{}: {}, {}", std::string(id) == scan_id::fig3a ? "a" : "c", law, field)), gp_quote(label),
                           std::string(field) == "n" ? "bottom" : "top", plots);
     }
   }

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "compare/levels.hpp"
+#include "compare/paper_scan_ids.hpp"
 #include "core/errors.hpp"
 #include "core/scene_io.hpp"
 
@@ -50,13 +51,13 @@ PaperPlan paper_plan(const PaperOptions& o) {
       if (std::find(o.levels.begin(), o.levels.end(), l) != o.levels.end()) out.push_back(l);
     return out;
   };
-  if (want({"2b", "4d"})) plan.scans.push_back({"gravity_rv", "fig2b.toml", {}, n_grid, f_grid, all, {"2b", "4d"}});
-  if (want({"2c", "4c"})) plan.scans.push_back({"gravity_r095", "fig2c.toml", {}, n_grid, f_grid, all, {"2c", "4c"}});
-  if (want({"2d"})) plan.scans.push_back({"gravity_r070", "fig2d.toml", {"tc.time=1e-5"}, n_grid, f_grid, all, {"2d"}});
+  if (want({"2b", "4d"})) plan.scans.push_back({scan_id::gravity_rv, "fig2b.toml", {}, n_grid, f_grid, all, {"2b", "4d"}});
+  if (want({"2c", "4c"})) plan.scans.push_back({scan_id::gravity_r095, "fig2c.toml", {}, n_grid, f_grid, all, {"2c", "4c"}});
+  if (want({"2d"})) plan.scans.push_back({scan_id::gravity_r070, "fig2d.toml", {"tc.time=1e-5"}, n_grid, f_grid, all, {"2d"}});
   // Without gravity the claims of Fig. 4b read the density profile (the clustered state).
   const std::vector<std::string> profiles{"measure.profiles=true", "measure.profiles.bins=30"};
-  if (want({"4a"})) plan.scans.push_back({"nogravity_r095", "fig4a.toml", profiles, n_grid, f_grid, all, {"4a"}});
-  if (want({"4b"})) plan.scans.push_back({"nogravity_rv", "fig4b.toml", profiles, n_grid, f_grid, all, {"4b"}});
+  if (want({"4a"})) plan.scans.push_back({scan_id::nogravity_r095, "fig4a.toml", profiles, n_grid, f_grid, all, {"4a"}});
+  if (want({"4b"})) plan.scans.push_back({scan_id::nogravity_rv, "fig4b.toml", profiles, n_grid, f_grid, all, {"4b"}});
   if (want({"3.1"})) {
     // Sec. 3.1: the maximum of P(n) under stronger gravity, and the resonance with g x 2.25 at
     // f x 1.5 (the same sqrt(g/h)/f). The resonance scans stop short of DSMC: at n = 6 a DSMC point
@@ -65,20 +66,20 @@ PaperPlan paper_plan(const PaperOptions& o) {
     for (double n : n_grid)
       if (n < 4) below_resonance.push_back(n);
     for (double f : f_grid) f_scaled.push_back(1.5 * f);
-    plan.scans.push_back({"gravity_rv_g19.6", "fig2b.toml", {"gravity.g=19.6"}, below_resonance, f_grid, all, {"3.1"}});
+    plan.scans.push_back({scan_id::gravity_rv_g19_6, "fig2b.toml", {"gravity.g=19.6"}, below_resonance, f_grid, all, {"3.1"}});
     // The conclusion (r = 0.95 gets no maximum near n = 1) under the same stronger gravity.
-    plan.scans.push_back({"gravity_r095_g19.6", "fig2c.toml", {"gravity.g=19.6"}, below_resonance, f_grid, all, {"3.1"}});
+    plan.scans.push_back({scan_id::gravity_r095_g19_6, "fig2c.toml", {"gravity.g=19.6"}, below_resonance, f_grid, all, {"3.1"}});
     const std::vector<double> thick = full ? std::vector<double>{4, 5, 6} : std::vector<double>{4, 6};
     const auto lv = levels_if({"particles", "hydro"});
-    if (!full) plan.scans.push_back({"resonance_g9.8", "fig2b.toml", {}, thick, f_grid, lv, {"3.1"}});
-    plan.scans.push_back({"resonance_g22.05", "fig2b.toml", {"gravity.g=22.05"}, thick, f_scaled, lv, {"3.1"}});
+    if (!full) plan.scans.push_back({scan_id::resonance_g9_8, "fig2b.toml", {}, thick, f_grid, lv, {"3.1"}});
+    plan.scans.push_back({scan_id::resonance_g22_05, "fig2b.toml", {"gravity.g=22.05"}, thick, f_scaled, lv, {"3.1"}});
   }
   if (want({"3"})) {
     // Fig. 3's profiles at the piston's lowest position: the first of 10 phase bins.
     const std::vector<std::string> phase_profiles{"measure.profiles=true", "measure.profiles.bins=30",
                                                   "measure.profiles.phase_bins=10"};
-    plan.scans.push_back({"fig3a", "fig3a.toml", phase_profiles, {3}, {30}, all, {"3"}});
-    plan.scans.push_back({"fig3b", "fig3b.toml", phase_profiles, {3}, {30}, all, {"3"}});
+    plan.scans.push_back({scan_id::fig3a, "fig3a.toml", phase_profiles, {3}, {30}, all, {"3"}});
+    plan.scans.push_back({scan_id::fig3b, "fig3b.toml", phase_profiles, {3}, {30}, all, {"3"}});
   }
   if (want({"checks"})) {
     const auto lv = levels_if(particles_only);
@@ -89,25 +90,25 @@ PaperPlan paper_plan(const PaperOptions& o) {
     const std::vector<double> n_gap_r095 = full ? std::vector<double>{0.5, 1, 1.5, 2, 3, 4, 5, 6, 8}
                                                 : std::vector<double>{1, 2, 3, 4, 6};
     for (const char* gap : {"0.005", "0.015", "0.05"})
-      plan.scans.push_back({std::string("check_gap_") + gap, "fig2b.toml", {std::string("box.gap=") + gap}, n_gap, {20}, lv, {"checks"}});
+      plan.scans.push_back({std::string(scan_id::check_gap) + gap, "fig2b.toml", {std::string("box.gap=") + gap}, n_gap, {20}, lv, {"checks"}});
     for (const char* gap : {"0.005", "0.015", "0.05"})
-      plan.scans.push_back({std::string("check_gap_r095_") + gap, "fig2c.toml", {std::string("box.gap=") + gap}, n_gap_r095, {20},
+      plan.scans.push_back({std::string(scan_id::check_gap_r095) + gap, "fig2c.toml", {std::string("box.gap=") + gap}, n_gap_r095, {20},
                             lv, {"checks"}});
     // |r_t| = 0.95: a tangential loss no larger than the normal one at r = 0.95 (3.3.rotation_near_one).
     for (const char* rt : {"-1", "-0.95", "0", "0.95"})
-      plan.scans.push_back({std::string("check_rt_") + rt, "fig2c.toml", {std::string("rotation.tangential=") + rt},
+      plan.scans.push_back({std::string(scan_id::check_rt) + rt, "fig2c.toml", {std::string("rotation.tangential=") + rt},
                             n_checks, {20}, lv, {"checks"}});
     // The box width for both laws: 3.3.width (r(v), n = 1, 2) and conclusion.robust (the shapes).
     for (const char* width : {"0.1", "0.2", "0.4"}) {
-      plan.scans.push_back({std::string("check_width_") + width, "fig2b.toml", {std::string("box.width=") + width}, n_checks,
+      plan.scans.push_back({std::string(scan_id::check_width) + width, "fig2b.toml", {std::string("box.width=") + width}, n_checks,
                             {20}, lv, {"checks"}});
-      plan.scans.push_back({std::string("check_width_r095_") + width, "fig2c.toml", {std::string("box.width=") + width},
+      plan.scans.push_back({std::string(scan_id::check_width_r095) + width, "fig2c.toml", {std::string("box.width=") + width},
                             n_checks, {20}, lv, {"checks"}});
     }
     // f x 10 from 20 Hz, 25 mm: at the same V (A / 10) and at the same Gamma (A / 100).
-    plan.scans.push_back({"check_f20", "fig2b.toml", {}, {1, 2}, {20}, lv, {"checks"}});
-    plan.scans.push_back({"check_f200_A2.5mm", "fig2b.toml", {"piston.stroke=0.0025"}, {1, 2}, {200}, lv, {"checks"}});
-    plan.scans.push_back({"check_f200_A0.25mm", "fig2b.toml", {"piston.stroke=0.00025"}, {1, 2}, {200}, lv, {"checks"}});
+    plan.scans.push_back({scan_id::check_f20, "fig2b.toml", {}, {1, 2}, {20}, lv, {"checks"}});
+    plan.scans.push_back({scan_id::check_f200_A2_5mm, "fig2b.toml", {"piston.stroke=0.0025"}, {1, 2}, {200}, lv, {"checks"}});
+    plan.scans.push_back({scan_id::check_f200_A0_25mm, "fig2b.toml", {"piston.stroke=0.00025"}, {1, 2}, {200}, lv, {"checks"}});
   }
   for (auto& f : o.figures)
     if (!(f == "1" || f == "2b" || f == "2c" || f == "2d" || f == "3" || f == "3.1" || f == "4a" || f == "4b" || f == "4c" ||
