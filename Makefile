@@ -68,8 +68,10 @@ fuzz:
 	$(MAKE) fuzz-cli-run
 
 # The command-line fuzzer changes its folder at start: absolute paths for its corpus and findings.
+# Its timeout is 60 s, not 10: a legal grid of up to 10^4 points validates every point's scene
+# (0.45 s for 5192 points in Release, 11 s under ASan and coverage: a timeout at 10 s that is no hang).
 FUZZ_RUNS ?= -1
-FUZZ_CLI_FLAGS = -max_total_time=$(FUZZ_SECONDS) -runs=$(FUZZ_RUNS) -timeout=10 -max_len=4096 -close_fd_mask=3 \
+FUZZ_CLI_FLAGS = -max_total_time=$(FUZZ_SECONDS) -runs=$(FUZZ_RUNS) -timeout=60 -max_len=4096 -close_fd_mask=3 \
                  -dict=$(CURDIR)/fuzz/argv.dict -artifact_prefix=$(CURDIR)/$(FUZZ_BUILD)/findings/ -print_final_stats=1
 fuzz-cli-run:
 	$(FUZZ_BUILD)/fuzz/fuzz_cli_argv $(FUZZ_CLI_FLAGS) $(CURDIR)/$(FUZZ_BUILD)/corpus/argv < /dev/null

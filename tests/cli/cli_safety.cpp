@@ -321,5 +321,9 @@ TEST_CASE("a dry run checks the command line, the grid and every output, and wri
   refused(vgas_in(dir, "--dry-run run --out r.h5 --json r.json" + small), 0, "dry run: the run command line");
   refused(vgas_in(dir, "--dry-run compare --out c" + small), 0, "nothing was run or written");
   refused(vgas_in(dir, "--dry-run scan " + scene + " --layers 1e9 --freq 20 --out s.h5" + quick), 2, "--layers: the point n = 1e+09");
+  // The command-line fuzzer's one timeout (issue 29): a legal grid of 5192 points, each point's
+  // scene checked (0.45 s in Release, 11 s under ASan with coverage): accepted, not a hang.
+  refused(vgas_in(dir, "--dry-run scan " + scene + " --layers 1.:520:.2 --freq 10,20 --out s.h5 --json s.json"), 0,
+          "dry run: 5192 points on 1 level(s)");
   CHECK(dir.files().empty());
 }
