@@ -23,7 +23,7 @@ const PaperScans& ClaimScans::every() const {
   return *all_;
 }
 
-std::vector<std::string> scan_family(const char* prefix, const std::vector<std::string>& values) {
+std::vector<std::string> scan_family(const std::string& prefix, const std::vector<std::string>& values) {
   std::vector<std::string> ids;
   for (const std::string& v : values) ids.push_back(prefix + v);
   return ids;

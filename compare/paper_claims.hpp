@@ -55,7 +55,7 @@ class ClaimScans {
 };
 
 // The ids of a family of scans: prefix + value, in the order given (e.g. check_gap_0.015).
-std::vector<std::string> scan_family(const char* prefix, const std::vector<std::string>& values);
+std::vector<std::string> scan_family(const std::string& prefix, const std::vector<std::string>& values);
 
 struct ClaimSpec {
   std::string id;         // e.g. "2b.maximum"

@@ -81,7 +81,7 @@ double grid_top_quarter(const ProfileSet& p) { return p.z.back() - 0.25 * (p.z.b
 ClaimSpec upper_half_3a() {
   ClaimSpec c;
   c.id = "3a.upper_half";
-  c.figure = "3";
+  c.figure = std::string("3");  // (a plain one-character literal trips GCC 12's false -Wrestrict)
   c.paper = "Fig. 3a (r(v), n = 3, 30 Hz, piston lowest): the disks are concentrated in the upper half of the cell";
   c.criterion = "[judgement: \"concentrated\"] more than 60% of the disks lie above the middle of the space between the "
                 "piston's lowest position and the lid (first phase bin)";
@@ -104,7 +104,7 @@ ClaimSpec upper_half_3a() {
 ClaimSpec gradients_3a() {
   ClaimSpec c;
   c.id = "3a.gradients";
-  c.figure = "3";
+  c.figure = std::string("3");  // (a plain one-character literal trips GCC 12's false -Wrestrict)
   c.paper = "Fig. 3a: hotter and less dense near the piston, colder and denser near the lid";
   c.criterion = "over the lowest and the highest fifth of the disks (first phase bin): T is higher and the mean density lower "
                 "at the bottom, each by more than 3 combined standard errors (a plain inequality where a level states none)";
@@ -132,7 +132,7 @@ Estimate observable_of(const Result* r, const char* name) { return r ? r->get(na
 ClaimSpec contrast_3() {
   ClaimSpec c;
   c.id = "3.contrast";
-  c.figure = "3";
+  c.figure = std::string("3");  // (a plain one-character literal trips GCC 12's false -Wrestrict)
   c.paper = "n = 3, f = 30 Hz: r(v) spreads the disks evenly in x; r = 0.7 forms a tight cluster";
   c.criterion = "[judgement: \"evenly spread\", \"tight cluster\"] clustering contrast (1 = uniform random positions) at most "
                 "1.5 with r(v) (half-way from random to twice random) and more than twice the r(v) value with r = 0.7";
@@ -158,7 +158,7 @@ ClaimSpec contrast_3() {
 ClaimSpec cluster_3c() {
   ClaimSpec c;
   c.id = "3c.cluster_at_lid";
-  c.figure = "3";
+  c.figure = std::string("3");  // (a plain one-character literal trips GCC 12's false -Wrestrict)
   c.paper = "Fig. 3c (r = 0.7): the majority of the disks are confined to a tight cluster pressed against the lid, coexisting "
             "with a low-density region";
   c.criterion = "[judgement: \"pressed against\", \"low density\"] first phase bin: more than half of the disks (\"the "
