@@ -155,7 +155,7 @@ int run_accuracy(const AccuracyOptions& o) {
                                "runs every rung with that setting, so another setting does not follow it.\n",
                                o.scene.source_file, ref ? fmt::format(" (P = {:.5g} ± {:.2g} N/m)", ref->get(obs::pressure).value, ref->get(obs::pressure).stderr_) : " (none: particles not run)");
   std::map<std::string, std::string> data;  // per observable: gnuplot blocks
-  std::map<std::string, std::string> plots;
+  std::map<std::string, std::string> plots, reference_plots;  // per observable: the two panels' plot commands
   std::map<std::string, int> points;  // per observable: points with a finite error (none: no figure)
   std::map<std::string, int> reference_points;  // per observable: points with a distance to the reference
   std::map<std::string, std::pair<double, double>> y_range;  // per observable: the errors' range, both panels
@@ -207,10 +207,11 @@ int run_accuracy(const AccuracyOptions& o) {
       }
       for (auto& ob : o.observables) {
         data[ob] += "\n\n";
-        // {col} is 2 (own error) in the left panel, 4 (error to the reference) in the right one.
-        plots[ob] += fmt::format("{}{} index {} using 1:{{col}} with linespoints lc {} dt {} title {} noenhanced",
-                                 plots[ob].empty() ? "plot " : ", ", gp_quote(o.out_dir + "/accuracy_" + ob + ".dat"), block,
-                                 knob_index + 1, level_index, gp_quote(sweep.level + " " + knob_title(knob)));
+        // Column 2 (own error) in the left panel, 4 (error to the reference) in the right one.
+        for (auto [column, plot] : {std::pair{2, &plots[ob]}, std::pair{4, &reference_plots[ob]}})
+          *plot += fmt::format("{}{} index {} using 1:{} with linespoints lc {} dt {} title {} noenhanced",
+                               plot->empty() ? "plot " : ", ", gp_quote(o.out_dir + "/accuracy_" + ob + ".dat"), block, column,
+                               knob_index + 1, level_index, gp_quote(sweep.level + " " + knob_title(knob)));
       }
       ++block;
       ++knob_index;
@@ -249,11 +250,6 @@ int run_accuracy(const AccuracyOptions& o) {
       md += fmt::format("\nNo figure for {}: no run gave it a finite error.\n", ob);
       continue;
     }
-    auto with_column = [&](const char* col) {
-      std::string p = plots[ob];
-      for (std::size_t at; (at = p.find("{col}")) != std::string::npos;) p.replace(at, 5, col);
-      return p;
-    };
     // Both panels on the same decades, so that the eye compares them.
     const double lo = std::pow(10.0, std::floor(std::log10(y_range[ob].first))),
                  hi = std::max(10 * lo, std::pow(10.0, std::ceil(std::log10(y_range[ob].second))));
@@ -268,10 +264,10 @@ int run_accuracy(const AccuracyOptions& o) {
       // The right panel is wider by the key's room, so the two plot areas come out alike.
       panels = fmt::format("set multiplot title {} noenhanced\n{}unset key\nset size 0.4,0.94\nset origin 0,0\n{}\n"
                            "set title {}\nset key outside right\nset size 0.6,0.94\nset origin 0.4,0\n{}\nunset multiplot\n",
-                           gp_quote("error of " + ob + " against wall time"), panels, with_column("2"),
-                           gp_quote("against the reference: the particle run with the most cycles"), with_column("4"));
+                           gp_quote("error of " + ob + " against wall time"), panels, plots[ob],
+                           gp_quote("against the reference: the particle run with the most cycles"), reference_plots[ob]);
     else
-      panels += "set key outside right\n" + with_column("2") + "\n";
+      panels += "set key outside right\n" + plots[ob] + "\n";
     render_figure(o.out_dir + "/accuracy_" + ob, panels, reference_points[ob] > 0 ? 1600 : 1100, 650);
   }
   if (interrupt.fired())
