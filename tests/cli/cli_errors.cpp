@@ -160,7 +160,8 @@ TEST_CASE("SIGINT or SIGTERM during run keeps the partial result, flagged incomp
   for (const char* signal : {"INT", "TERM"}) {
     INFO("SIG" << signal);
     const std::string out = dir.raw(std::string("partial_") + signal + ".h5");
-    const Outcome o = shell("\"$VGAS\" run" + endless + "--out '" + out + "' --json '" + out + ".json' & pid=$!; sleep 1; kill -" +
+    const Outcome o = shell("\"$VGAS\" run" + endless + "--out '" + out + "' --json '" + out + ".json' & pid=$!; " + cli_test::until_caught(std::string(signal) == "INT" ? 2 : 15) +
+                            "sleep 1; kill -" +  // past the transient: something measured
                             signal + " $pid; wait $pid; echo \"exit=$?\"");
     INFO(o.output);
     CHECK_THAT(o.output, Contains("exit=1"));

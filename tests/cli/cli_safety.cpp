@@ -5,8 +5,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <fmt/format.h>
-
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -22,6 +20,7 @@ namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 using cli_test::Outcome;
 using cli_test::shell;
+using cli_test::until_caught;
 
 namespace {
 
@@ -48,15 +47,6 @@ void refused(const Outcome& o, int status, const std::string& text) {
   INFO(o.output);
   CHECK(o.status == status);
   CHECK_THAT(o.output, Contains(text));
-}
-
-// Shell words that wait (up to 60 s) until the vgas under `timeout` (pid in $pid) catches `signal`,
-// its handler installed: a fixed sleep was too short under the sanitizers on a loaded machine.
-std::string until_caught(int signal) {
-  return fmt::format("for i in $(seq 600); do c=$(grep -l \"^PPid:[[:space:]]*$pid\\$\" /proc/[0-9]*/status 2>/dev/null | head -n 1); "
-                     "m=$(awk '/^SigCgt/{{print $2}}' \"$c\" 2>/dev/null); "
-                     "[ -n \"$m\" ] && [ $(( (0x$m >> {}) & 1 )) = 1 ] && break; sleep 0.1; done; ",
-                     signal - 1);
 }
 
 std::string read_all(const std::string& path) {
@@ -279,7 +269,7 @@ TEST_CASE("a --set value with a newline is refused, a key given twice keeps the 
 TEST_CASE("interrupts keep what is finished: two SIGTERMs count as one, compare and accuracy keep their runs", "[cli][safety][signal]") {
   vgas_test::TempDir dir("cli_signals");
   SECTION("run: two SIGTERMs within a second (GNU timeout) keep the partial result") {
-    const Outcome o = vgas_in(dir, "run" + small_endless + "--out r.h5 & pid=$!; " + until_caught(15) + "kill -TERM $pid; kill -TERM $pid; "
+    const Outcome o = vgas_in(dir, "run" + small_endless + "--out r.h5 & pid=$!; " + until_caught(15, true) + "kill -TERM $pid; kill -TERM $pid; "
                                    "wait $pid; echo \"exit=$?\"");
     INFO(o.output);
     CHECK_THAT(o.output, Contains("exit=1"));
@@ -289,7 +279,7 @@ TEST_CASE("interrupts keep what is finished: two SIGTERMs count as one, compare 
     CHECK(r.messages.count("interrupted") == 1);
   }
   SECTION("compare: the levels measured until the signal are written, flagged") {
-    const Outcome o = vgas_in(dir, "compare --levels particles --out c" + small_endless + "& pid=$!; " + until_caught(2) + "sleep 0.5; kill -INT $pid; "
+    const Outcome o = vgas_in(dir, "compare --levels particles --out c" + small_endless + "& pid=$!; " + until_caught(2, true) + "sleep 0.5; kill -INT $pid; "
                                    "wait $pid; echo \"exit=$?\"");
     INFO(o.output);
     CHECK_THAT(o.output, Contains("exit=1"));
@@ -299,7 +289,7 @@ TEST_CASE("interrupts keep what is finished: two SIGTERMs count as one, compare 
   }
   SECTION("accuracy: the runs finished are kept, the one under way dropped") {
     const Outcome o = vgas_in(dir, "accuracy --levels particles --observables P --out a" + small_endless +
-                                   "& pid=$!; " + until_caught(2) + "sleep 0.5; kill -INT $pid; wait $pid; echo \"exit=$?\"");
+                                   "& pid=$!; " + until_caught(2, true) + "sleep 0.5; kill -INT $pid; wait $pid; echo \"exit=$?\"");
     INFO(o.output);
     CHECK_THAT(o.output, Contains("exit=1"));
     CHECK_THAT(o.output, Contains("vgas: interrupted: the "));

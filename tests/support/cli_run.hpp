@@ -33,4 +33,15 @@ inline Outcome shell(const std::string& command) {
 // Runs `vgas ARGS` (timeout exits 124).
 inline Outcome run_vgas(const std::string& args) { return shell("timeout 120 \"$VGAS\" " + args); }
 
+// Shell words that wait (up to 60 s) until the process $pid — or, with `child`, its child (a vgas
+// started under `timeout`) — catches `signal` (its SigCgt mask in /proc): a signal sent before vgas
+// installs its handler kills it, or is lost (a background job of sh ignores SIGINT), and a fixed
+// sleep was too short for an instrumented binary on a loaded machine.
+inline std::string until_caught(int signal, bool child = false) {
+  const std::string status = child ? "$(grep -l \"^PPid:[[:space:]]*$pid\\$\" /proc/[0-9]*/status 2>/dev/null | head -n 1)"
+                                   : "/proc/$pid/status";
+  return "for i in $(seq 600); do c=" + status + "; m=$(awk '/^SigCgt/{print $2}' \"$c\" 2>/dev/null); [ -n \"$m\" ] && " +
+         "[ $(( (0x$m >> " + std::to_string(signal - 1) + ") & 1 )) = 1 ] && break; sleep 0.1; done; ";
+}
+
 }  // namespace cli_test
