@@ -10,7 +10,7 @@ namespace vgas::hydro {
 
 CycleModel::CycleModel(const GranularGas& gas, PistonMotion piston, LidWall piston_wall, LidWall lid_wall,
                        MassGrid grid, double mass_per_width, double z_lid, double g, ArtificialViscosity viscosity,
-                       Settings::ClosureScale scale, bool anisotropic)
+                       Settings::ClosureScale scale, bool anisotropic, Settings::WallTemperature wall_temperature)
     : gas_(gas),
       piston_(piston),
       piston_wall_(std::move(piston_wall)),
@@ -21,7 +21,8 @@ CycleModel::CycleModel(const GranularGas& gas, PistonMotion piston, LidWall pist
       z_lid_(z_lid),
       g_(g),
       av_(viscosity),
-      scale_(scale) {
+      scale_(scale),
+      wall_temperature_(wall_temperature) {
   dM_.resize(K_);
   Mn_.assign(K_ + 1, 0.0);
   for (int j = 0; j < K_; ++j) {
@@ -112,8 +113,11 @@ bool CycleModel::evaluate_cell(const double* y, int j, CellState& c) const {
     c.stress = c.p + 0.5 * c.n * (c.T_z - c.T_x) - v.gamma * du / dz;
     // 2 nu + zeta = p / eta (the Navier–Stokes limit). [choice] nu >= 0: a gas never anisotropises itself.
     c.isotropisation = std::max(0.0, 0.5 * (c.p / eta - scale_.cooling * tr.zeta));
+    c.wall_T = c.T_z;
   } else {
-    c.stress = c.p - scale_.viscosity * gas_.normal_viscosity(tr, c.T) * du / dz;
+    const GranularGas::Viscosities v = gas_.viscosities(tr, c.T);
+    c.stress = c.p - scale_.viscosity * (v.eta + v.gamma) * du / dz;
+    c.wall_T = wall_temperature(c, scale_.viscosity * v.eta, du / dz);
   }
   if (du < 0) {
     const double sound = std::sqrt(2.0 * c.p / (m * c.n));
@@ -123,6 +127,11 @@ bool CycleModel::evaluate_cell(const double* y, int j, CellState& c) const {
   c.conductance = scale_.heat_flux * tr.kappa * c.n;
   c.mu_n = scale_.heat_flux * tr.mu * c.n;
   return std::isfinite(c.stress);
+}
+
+double CycleModel::wall_temperature(const CellState& c, double eta, double shear) const {
+  if (wall_temperature_ == Settings::WallTemperature::isotropic) return c.T;
+  return c.T * (1.0 + std::tanh(-eta * shear / (c.n * c.T)));
 }
 
 bool CycleModel::evaluate_cells(const double* y) const {
@@ -146,9 +155,9 @@ bool CycleModel::rhs(double t, const double* y, double* ydot, WallContact contac
   if (!evaluate_cells(y)) return false;
   const double m = gas_.mass();
   // The walls' heat fluxes: the inelastic loss of the gas at the wall, in the wall's frame, at the
-  // normal velocities' spread (T_z; T in the Navier–Stokes model).
-  q_[0] = contact.piston ? -scale_.piston_loss * piston_wall_.loss(cell_[0].n, cell_[0].T_z) : 0.0;
-  q_[K_] = contact.lid ? scale_.lid_loss * lid_wall_.loss(cell_[K_ - 1].n, cell_[K_ - 1].T_z) : 0.0;
+  // normal velocities' spread (wall_temperature).
+  q_[0] = contact.piston ? -scale_.piston_loss * piston_wall_.loss(cell_[0].n, cell_[0].wall_T) : 0.0;
+  q_[K_] = contact.lid ? scale_.lid_loss * lid_wall_.loss(cell_[K_ - 1].n, cell_[K_ - 1].wall_T) : 0.0;
   ydot[0] = y[u_index(0)];
   for (int i = 0; i <= K_; ++i) {
     const double below = i == 0 ? 0.0 : cell_[i - 1].stress;
@@ -208,14 +217,14 @@ bool CycleModel::rates(double t, const double* y, WallContact contact, Rates& ou
     const double R = cell_[0].stress + m * Mn_[0] * (piston_acceleration(piston_, t) + g_);
     out[rate::piston_force] = R;
     out[rate::piston_work] = R * piston_velocity(piston_, t);
-    out[rate::piston_loss] = scale_.piston_loss * piston_wall_.loss(cell_[0].n, cell_[0].T_z);
+    out[rate::piston_loss] = scale_.piston_loss * piston_wall_.loss(cell_[0].n, cell_[0].wall_T);
     out[rate::piston_contact] = 1.0;
   }
   if (contact.lid) {
     const CellState& c = cell_[K_ - 1];
     out[rate::lid_force] = c.stress - m * g_ * Mn_[K_];
-    out[rate::lid_loss] = scale_.lid_loss * lid_wall_.loss(c.n, c.T_z);
-    out[rate::lid_collisions] = lid_wall_.collision_rate(c.n, c.T_z);
+    out[rate::lid_loss] = scale_.lid_loss * lid_wall_.loss(c.n, c.wall_T);
+    out[rate::lid_collisions] = lid_wall_.collision_rate(c.n, c.wall_T);
     out[rate::lid_contact] = 1.0;
   }
   double z = y[0];

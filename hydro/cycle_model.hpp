@@ -77,7 +77,8 @@ class CycleModel {
   // `anisotropic`: T_z and T_x apart (above); false: the Navier–Stokes cycle model.
   CycleModel(const GranularGas& gas, PistonMotion piston, LidWall piston_wall, LidWall lid_wall, MassGrid grid,
              double mass_per_width, double z_lid, double g, ArtificialViscosity viscosity = {},
-             Settings::ClosureScale scale = {}, bool anisotropic = false);
+             Settings::ClosureScale scale = {}, bool anisotropic = false,
+             Settings::WallTemperature wall_temperature = Settings::WallTemperature::normal);
 
   int cells() const { return K_; }
   int size() const { return stride_ * K_ + 2; }
@@ -142,8 +143,14 @@ class CycleModel {
   struct CellState {
     double n, T, p, stress, zeta, conductance, mu_n;
     double T_z, T_x, isotropisation;  // T_z = T_x = T and nu = 0 in the Navier–Stokes model
+    double wall_T;                    // the temperature a wall beside the cell sees (wall_temperature below)
   };
   bool evaluate_cell(const double* y, int j, CellState& c) const;
+  // The normal velocities' spread a wall sees: the anisotropic model's T_z; in the Navier–Stokes model
+  // (wall_temperature = normal) the T_z its stress implies, T_z - T = -eta (du/dz) / n, bounded to
+  // (0, 2T) as T (1 + tanh((T_z - T)/T)) [choice: equal to first order; beside the walls Kn ~ 1 and
+  // the linear form reaches T_z < 0]; or T (isotropic).
+  double wall_temperature(const CellState& c, double eta, double shear) const;
   // Adds dT/m (per disk, m^2/s^2) to a cell's temperature from an edge node's impact.
   void heat_by_impact(double* y, int cell, double dT_over_m) const;
   bool evaluate_cells(const double* y) const;
@@ -155,6 +162,7 @@ class CycleModel {
   double M_total_, z_lid_, g_;
   ArtificialViscosity av_;
   Settings::ClosureScale scale_;
+  Settings::WallTemperature wall_temperature_;
   std::vector<double> dM_, Mn_;
   mutable std::vector<CellState> cell_;  // scratch of the last evaluation; one model per thread
   mutable std::vector<double> q_;        // heat flux at the K + 1 nodes (positive upwards)

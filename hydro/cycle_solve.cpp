@@ -147,7 +147,7 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   // Both walls at rest in their own frames: the lid's loss and collision rate serve the piston too.
   const CycleModel model(gas, scene.piston_motion(), LidWall::for_scene(scene, gas), LidWall::for_scene(scene, gas),
                          grid, M_total, scene.lid_height(), scene.gravity_g(), ArtificialViscosity{},
-                         settings(scene).closure_scale, anisotropic(scene));
+                         settings(scene).closure_scale, anisotropic(scene), settings(scene).wall_temperature);
   const StoppingRule rule(scene, control, run_start);
   IntegratorOptions io;
   io.should_stop = [&rule]() { return rule.interruption(); };

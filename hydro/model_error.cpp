@@ -14,36 +14,41 @@ struct Regime {
   const char* law;  // "r0.9", "r0.7" (constant r), "rv" (r(v))
   int layers;
   double frequency;                                // Hz
-  double P_particles, P_particles_stderr, P_cycle, P_anisotropic;  // N/m
+  double P_particles, P_particles_stderr;  // N/m
+  double P_cycle, P_cycle_isotropic_walls, P_anisotropic;  // N/m; NaN: no periodic state
 };
 
-// Generated from docs/closure-tables.md (scripts/closure-study at 3e1a086 and e0f6e63): the
-// particles' P with its error, the cycle and anisotropic models' P at their defaults.
+constexpr double nan_v = std::numeric_limits<double>::quiet_NaN();
+
+// From docs/closure-tables.md (scripts/closure-study at 3e1a086 and e0f6e63: the particles' P with
+// its error, the anisotropic model's P) and docs/validation/2026-12-24-wall-normal-temperature.md
+// (the cycle model's P with the walls at the normal temperature, its default, and at T), each model
+// at its default 200 cells.
 constexpr Regime regimes[] = {
-    {"r0.9", 1, 15, 0.786, 0.004, 0.788, 0.952},
-    {"r0.9", 1, 30, 3.09, 0.01, 3.13, 3.76},
-    {"r0.9", 2, 15, 1.09, 0.003, 1.09, 1.18},
-    {"r0.9", 2, 30, 4.23, 0.01, 4.25, 4.58},
-    {"r0.9", 4, 15, 1.46, 0.003, 1.47, 1.53},
-    {"r0.9", 4, 30, 5.5, 0.01, 5.57, 5.83},
-    {"r0.9", 6, 15, 1.64, 0.003, 1.68, 1.74},
-    {"r0.9", 6, 30, 5.61, 0.02, 5.79, 5.97},
-    {"r0.7", 1, 15, 0.371, 0.002, 0.402, 0.576},
-    {"r0.7", 1, 30, 1.35, 0.008, 1.53, 2.19},
-    {"r0.7", 2, 15, 0.404, 0.003, 0.449, 0.594},
-    {"r0.7", 2, 30, 1.22, 0.01, 1.58, 2.14},
-    {"r0.7", 4, 15, 0.208, 0.008, 0.193, 0.251},
-    {"r0.7", 4, 30, 0.668, 0.01, 0.943, 0.844},
-    {"r0.7", 6, 15, 0.599, 0.04, 0.598, 0.000625},
-    {"r0.7", 6, 30, 0.358, 0.006, 0.622, 0.53},
-    {"rv", 1, 15, 0.323, 0.001, 0.34, 0.523},
-    {"rv", 1, 30, 0.82, 0.008, 1.11, 1.78},
-    {"rv", 2, 15, 0.334, 0.002, 0.368, 0.51},
-    {"rv", 2, 30, 0.62, 0.005, 1.02, 1.48},
-    {"rv", 4, 15, 0.187, 0.0002, 0.219, 0.282},
-    {"rv", 4, 30, 0.388, 0.002, 0.684, 0.823},
-    {"rv", 6, 15, 0.384, 0.02, 0.00281, 0.166},
-    {"rv", 6, 30, 0.2, 0.003, 0.457, 0.6},
+    {"r0.9", 1, 15, 0.786, 0.004, 0.774, 0.788, 0.952},
+    {"r0.9", 1, 30, 3.09, 0.01, 3.08, 3.13, 3.76},
+    {"r0.9", 2, 15, 1.09, 0.003, 1.08, 1.09, 1.18},
+    {"r0.9", 2, 30, 4.23, 0.01, 4.24, 4.25, 4.58},
+    {"r0.9", 4, 15, 1.46, 0.003, 1.46, 1.47, 1.53},
+    {"r0.9", 4, 30, 5.5, 0.01, 5.57, 5.57, 5.83},
+    {"r0.9", 6, 15, 1.64, 0.003, 1.67, 1.68, 1.74},
+    {"r0.9", 6, 30, 5.61, 0.02, 5.76, 5.79, 5.97},
+    {"r0.7", 1, 15, 0.371, 0.002, 0.385, 0.402, 0.576},
+    {"r0.7", 1, 30, 1.35, 0.008, 1.48, 1.53, 2.19},
+    {"r0.7", 2, 15, 0.404, 0.003, 0.426, 0.449, 0.594},
+    {"r0.7", 2, 30, 1.22, 0.01, 1.51, 1.58, 2.14},
+    {"r0.7", 4, 15, 0.208, 0.008, 0.173, 0.193, 0.251},
+    {"r0.7", 4, 30, 0.668, 0.01, 0.888, 0.943, 0.844},
+    {"r0.7", 6, 15, 0.599, 0.04, nan_v, 0.598, nan_v},
+    {"r0.7", 6, 30, 0.358, 0.006, 0.582, 0.622, 0.53},
+    {"rv", 1, 15, 0.323, 0.001, 0.316, 0.34, 0.523},
+    {"rv", 1, 30, 0.82, 0.008, 1.03, 1.11, 1.78},
+    {"rv", 2, 15, 0.334, 0.002, 0.342, 0.368, 0.51},
+    {"rv", 2, 30, 0.62, 0.005, 0.94, 1.02, 1.48},
+    {"rv", 4, 15, 0.187, 0.0002, 0.202, 0.219, 0.282},
+    {"rv", 4, 30, 0.388, 0.002, 0.636, 0.684, 0.823},
+    {"rv", 6, 15, 0.384, 0.02, 0.39, nan_v, 0.166},
+    {"rv", 6, 30, 0.2, 0.003, 0.413, 0.457, 0.6},
 };
 
 // [choice] A constant r of 0.8 or more is nearest the r = 0.9 scenes, below it the r = 0.7 ones;
@@ -72,8 +77,11 @@ std::string measured_model_error(const Scene& scene) {
     if (d < distance) distance = d, best = &r;
   }
   if (!best) return "";
-  const double P = aniso ? best->P_anisotropic : best->P_cycle;
-  const std::string model = aniso ? "the anisotropic model" : "the cycle model";
+  const bool isotropic_walls = settings(scene).wall_temperature == Settings::WallTemperature::isotropic;
+  const double P = aniso ? best->P_anisotropic : isotropic_walls ? best->P_cycle_isotropic_walls : best->P_cycle;
+  const std::string model = aniso ? "the anisotropic model"
+                            : isotropic_walls ? "the cycle model with walls at T"
+                                              : "the cycle model";
   if (!std::isfinite(P))
     return fmt::format("the stated error is the solver's; {} found no periodic state at the nearest studied regime "
                        "({}, n = {}, {:g} Hz; docs/hydro.md)", model, law_text(law), best->layers, best->frequency);

@@ -27,6 +27,9 @@ Settings read(TableReader& t) {
   h.time_tolerance = t.number("time_tolerance", h.time_tolerance, 0, 1e-2, true, false, "0 < time_tolerance <= 1e-2");
   h.periodic_tolerance =
       t.number("periodic_tolerance", h.periodic_tolerance, 0, 1e-1, true, false, "0 < periodic_tolerance <= 0.1");
+  h.wall_temperature = t.word("wall_temperature", "normal", {"normal", "isotropic"}) == "isotropic"
+                           ? Settings::WallTemperature::isotropic
+                           : Settings::WallTemperature::normal;
   if (auto c = t.sub("closure_scale")) {
     Settings::ClosureScale& k = h.closure_scale;
     for (auto [key, value] : {std::pair{"pressure", &k.pressure}, std::pair{"viscosity", &k.viscosity},
@@ -36,7 +39,7 @@ Settings read(TableReader& t) {
     c->reject_unknown({"pressure", "viscosity", "heat_flux", "cooling", "piston_loss", "lid_loss"});
   }
   t.reject_unknown({"cells", "grading", "tolerance", "sonine", "bottom", "model", "time_tolerance",
-                     "periodic_tolerance", "closure_scale"});
+                     "periodic_tolerance", "wall_temperature", "closure_scale"});
   return h;
 }
 
@@ -64,12 +67,19 @@ SceneSection settings_section() {
               model += fmt::format(", chosen by hydro.model = \"auto\": the stroke A = {:g} m is {} 0.2 (h - h0) = {:g} m{}",
                                    s.piston.stroke, resolves_cycle(s) ? "above" : "not above",
                                    0.2 * (s.lid_gap() - s.bed_height()),
-                                   resolves_cycle(s) ? "; the anisotropic model is never chosen (farther from the particles in 22 "
-                                                       "of the 24 studied scenes)"
+                                   resolves_cycle(s) ? "; the anisotropic model is never chosen (farther from the particles than "
+                                                       "the cycle model in 21 of the 24 studied scenes, nearer in 2, both "
+                                                       "failing in 1)"
                                                      : "");
-            return std::vector<SceneLine>{
+            std::vector<SceneLine> lines{
                 {"continuum model", model},
                 {"continuum model error", resolves_cycle(s) ? measured_model_error(s) : "not measured against the particles"}};
+            if (resolves_cycle(s) && !anisotropic(s))
+              lines.push_back({"continuum walls", settings(s).wall_temperature == Settings::WallTemperature::isotropic
+                                                      ? "at the cell's T (hydro.wall_temperature = \"isotropic\")"
+                                                      : "at the normal temperature T_z the Navier-Stokes stress implies "
+                                                        "(hydro.wall_temperature = \"normal\"; docs/hydro.md)"});
+            return lines;
           }};
 }
 

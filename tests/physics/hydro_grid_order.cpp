@@ -17,17 +17,20 @@ using namespace vgas;
 
 namespace {
 
-Result run(const std::string& model, int cells) {
+Result run(const std::string& model, int cells, const std::string& walls = "normal") {
   const Scene s = parse_scene(vgas_test::vibrated_bed_toml() + "[restitution]\nlaw = \"velocity-dependent\"\n", "grid-order",
-                              {"hydro.model=\"" + model + "\"", "hydro.cells=" + std::to_string(cells)}, vgas_test::hydro_only());
+                              {"hydro.model=\"" + model + "\"", "hydro.cells=" + std::to_string(cells),
+                               "hydro.wall_temperature=\"" + walls + "\""},
+                              vgas_test::hydro_only());
   Progress quiet;
   return hydro::solve(s, RunControl{}, quiet);
 }
 
 // log2 of the ratio of successive differences on cells, 2 cells, 4 cells.
-double observed_order(const std::string& model, int cells, const std::string& observable) {
-  const double f1 = run(model, cells).get(observable).value, f2 = run(model, 2 * cells).get(observable).value,
-               f3 = run(model, 4 * cells).get(observable).value;
+double observed_order(const std::string& model, int cells, const std::string& observable,
+                      const std::string& walls = "normal") {
+  const double f1 = run(model, cells, walls).get(observable).value, f2 = run(model, 2 * cells, walls).get(observable).value,
+               f3 = run(model, 4 * cells, walls).get(observable).value;
   INFO(model << " " << observable << ": " << f1 << " " << f2 << " " << f3);
   REQUIRE(std::abs(f2 - f3) > 0);
   return std::log2((f1 - f2) / (f2 - f3));
@@ -46,12 +49,29 @@ TEST_CASE("hydro steady: the grid error falls at second order", "[hydro][physics
 }
 
 TEST_CASE("hydro cycle-resolved: the grid error falls at first order", "[hydro][physics][slow]") {
-  // Measured: P 0.92, T_bed 1.11 (25, 50, 100 cells; `vgas accuracy`: 0.89 and 1.0 on 100, 200,
+  // The scheme's order, with walls that see the cell's T (a closure independent of the grid):
+  // measured P 0.92, T_bed 1.11 (25, 50, 100 cells; `vgas accuracy`: 0.89 and 1.0 on 100, 200,
   // 400). The periodic
   // tolerance (1e-4 relative per cycle) is below the differences (0.4% relative between 50 and 100).
   for (const std::string ob : {"P", "T_bed"}) {
-    const double p = observed_order("cycle", 25, ob);
+    const double p = observed_order("cycle", 25, ob, "isotropic");
     INFO(ob << " observed order " << p);
     CHECK(std::abs(p - 1.0) < 0.3);
+  }
+}
+
+TEST_CASE("hydro cycle-resolved: with the walls at the normal temperature, grid doubling moves P and T_bed < 1%",
+          "[hydro][physics][slow]") {
+  // The default walls see the T_z the edge cell's velocity gradient implies, which the grid resolves
+  // better as it is refined: the differences must fall and each doubling move P and T_bed < 1% (the
+  // continuum's grid criterion, docs/hydro.md). Measured (the default scene): P 0.49704, 0.49795,
+  // 0.49829, 0.49841 at 50, 100, 200, 400 cells (observed order 1.4-1.5), T_bed order 0.9-1.05.
+  for (const std::string ob : {"P", "T_bed"}) {
+    const double f1 = run("cycle", 50).get(ob).value, f2 = run("cycle", 100).get(ob).value,
+                 f3 = run("cycle", 200).get(ob).value;
+    INFO(ob << ": " << f1 << " " << f2 << " " << f3);
+    CHECK(std::abs(f2 / f1 - 1) < 0.01);
+    CHECK(std::abs(f3 / f2 - 1) < 0.01);
+    CHECK(std::abs(f3 - f2) < std::abs(f2 - f1));
   }
 }
