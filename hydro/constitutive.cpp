@@ -113,7 +113,7 @@ GranularGas::Viscosities GranularGas::viscosities(const LocalTransport& at, doub
   const double eta_k_star = std::max(0.0, 1.0 - 0.25 * ope * (1.0 - 3.0 * e) * nuchi) / (nu_eta_star - 0.5 * zeta_star);
   const double gamma_star = 8.0 / std::numbers::pi * at.nu * nuchi * ope;
   const double eta = eta0 * (eta_k_star * (1.0 + 0.5 * ope * nuchi) + 0.5 * gamma_star);
-  return {eta, eta0 * gamma_star};
+  return {eta, eta0 * gamma_star, eta0 * eta_k_star};
 }
 
 }  // namespace vgas::hydro

@@ -45,6 +45,7 @@ class GranularGas {
   // §4.4): in 2D with u = u_z(z) e_z, P_zz = p - (eta + gamma) du/dz and P_xx = p + (eta - gamma) du/dz.
   struct Viscosities {
     double eta, gamma;
+    double eta_kinetic;  // the kinetic part of eta: the velocity anisotropy n (T_z - T_x) = -2 eta_kinetic du/dz
   };
   Viscosities viscosities(const LocalTransport& at, double T) const;
   // eta + gamma, the coefficient of the 1D normal viscous stress (cycle-resolved model only).

@@ -113,11 +113,10 @@ bool CycleModel::evaluate_cell(const double* y, int j, CellState& c) const {
     c.stress = c.p + 0.5 * c.n * (c.T_z - c.T_x) - v.gamma * du / dz;
     // 2 nu + zeta = p / eta (the Navier–Stokes limit). [choice] nu >= 0: a gas never anisotropises itself.
     c.isotropisation = std::max(0.0, 0.5 * (c.p / eta - scale_.cooling * tr.zeta));
-    c.wall_T = c.T_z;
   } else {
     const GranularGas::Viscosities v = gas_.viscosities(tr, c.T);
     c.stress = c.p - scale_.viscosity * (v.eta + v.gamma) * du / dz;
-    c.wall_T = wall_temperature(c, scale_.viscosity * v.eta, du / dz);
+    c.normal_excess = -scale_.viscosity * v.eta_kinetic * (du / dz) / c.n;
   }
   if (du < 0) {
     const double sound = std::sqrt(2.0 * c.p / (m * c.n));
@@ -129,9 +128,10 @@ bool CycleModel::evaluate_cell(const double* y, int j, CellState& c) const {
   return std::isfinite(c.stress);
 }
 
-double CycleModel::wall_temperature(const CellState& c, double eta, double shear) const {
+double CycleModel::wall_temperature(const CellState& c) const {
+  if (anisotropic()) return c.T_z;
   if (wall_temperature_ == Settings::WallTemperature::isotropic) return c.T;
-  return c.T * (1.0 + std::tanh(-eta * shear / (c.n * c.T)));
+  return c.T * (1.0 + std::tanh(c.normal_excess / c.T));
 }
 
 bool CycleModel::evaluate_cells(const double* y) const {
@@ -156,8 +156,8 @@ bool CycleModel::rhs(double t, const double* y, double* ydot, WallContact contac
   const double m = gas_.mass();
   // The walls' heat fluxes: the inelastic loss of the gas at the wall, in the wall's frame, at the
   // normal velocities' spread (wall_temperature).
-  q_[0] = contact.piston ? -scale_.piston_loss * piston_wall_.loss(cell_[0].n, cell_[0].wall_T) : 0.0;
-  q_[K_] = contact.lid ? scale_.lid_loss * lid_wall_.loss(cell_[K_ - 1].n, cell_[K_ - 1].wall_T) : 0.0;
+  q_[0] = contact.piston ? -scale_.piston_loss * piston_wall_.loss(cell_[0].n, wall_temperature(cell_[0])) : 0.0;
+  q_[K_] = contact.lid ? scale_.lid_loss * lid_wall_.loss(cell_[K_ - 1].n, wall_temperature(cell_[K_ - 1])) : 0.0;
   ydot[0] = y[u_index(0)];
   for (int i = 0; i <= K_; ++i) {
     const double below = i == 0 ? 0.0 : cell_[i - 1].stress;
@@ -217,14 +217,15 @@ bool CycleModel::rates(double t, const double* y, WallContact contact, Rates& ou
     const double R = cell_[0].stress + m * Mn_[0] * (piston_acceleration(piston_, t) + g_);
     out[rate::piston_force] = R;
     out[rate::piston_work] = R * piston_velocity(piston_, t);
-    out[rate::piston_loss] = scale_.piston_loss * piston_wall_.loss(cell_[0].n, cell_[0].wall_T);
+    out[rate::piston_loss] = scale_.piston_loss * piston_wall_.loss(cell_[0].n, wall_temperature(cell_[0]));
     out[rate::piston_contact] = 1.0;
   }
   if (contact.lid) {
     const CellState& c = cell_[K_ - 1];
     out[rate::lid_force] = c.stress - m * g_ * Mn_[K_];
-    out[rate::lid_loss] = scale_.lid_loss * lid_wall_.loss(c.n, c.wall_T);
-    out[rate::lid_collisions] = lid_wall_.collision_rate(c.n, c.wall_T);
+    const double T_w = wall_temperature(c);
+    out[rate::lid_loss] = scale_.lid_loss * lid_wall_.loss(c.n, T_w);
+    out[rate::lid_collisions] = lid_wall_.collision_rate(c.n, T_w);
     out[rate::lid_contact] = 1.0;
   }
   double z = y[0];

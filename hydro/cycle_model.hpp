@@ -143,14 +143,15 @@ class CycleModel {
   struct CellState {
     double n, T, p, stress, zeta, conductance, mu_n;
     double T_z, T_x, isotropisation;  // T_z = T_x = T and nu = 0 in the Navier–Stokes model
-    double wall_T;                    // the temperature a wall beside the cell sees (wall_temperature below)
+    double normal_excess;             // T_z - T the Navier–Stokes stress implies, -eta_k (du/dz) / n
   };
   bool evaluate_cell(const double* y, int j, CellState& c) const;
   // The normal velocities' spread a wall sees: the anisotropic model's T_z; in the Navier–Stokes model
-  // (wall_temperature = normal) the T_z its stress implies, T_z - T = -eta (du/dz) / n, bounded to
+  // (wall_temperature = normal) the T_z its stress implies, T_z - T = -eta_k (du/dz) / n (eta_k the kinetic
+  // part of the shear viscosity: the collisional part moves momentum, not the velocities' spread), bounded to
   // (0, 2T) as T (1 + tanh((T_z - T)/T)) [choice: equal to first order; beside the walls Kn ~ 1 and
   // the linear form reaches T_z < 0]; or T (isotropic).
-  double wall_temperature(const CellState& c, double eta, double shear) const;
+  double wall_temperature(const CellState& c) const;
   // Adds dT/m (per disk, m^2/s^2) to a cell's temperature from an edge node's impact.
   void heat_by_impact(double* y, int cell, double dT_over_m) const;
   bool evaluate_cells(const double* y) const;
