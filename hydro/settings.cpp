@@ -68,8 +68,8 @@ SceneSection settings_section() {
                                    s.piston.stroke, resolves_cycle(s) ? "above" : "not above",
                                    0.2 * (s.lid_gap() - s.bed_height()),
                                    resolves_cycle(s) ? "; the anisotropic model is never chosen (farther from the particles than "
-                                                       "the cycle model in 21 of the 24 studied scenes, nearer in 2, both "
-                                                       "failing in 1)"
+                                                       "the cycle model in each of the 21 studied scenes where both reach a "
+                                                       "periodic state, of 24)"
                                                      : "");
             std::vector<SceneLine> lines{
                 {"continuum model", model},

@@ -47,8 +47,8 @@ def hydro_P(vgas, args, scales, model="cycle"):
             j = json.load(open(out))
         except ValueError:
             return None
-    if "cycle-resolved" not in j.get("messages", {}).get("model", "cycle-resolved"):
-        return None  # the steady model in place of the failed cycle-resolved one
+    if not j.get("complete", False) or "in place of" in j.get("messages", {}).get("model", ""):
+        return None  # no periodic state, or the steady model in place of the failed cycle-resolved one
     return j["observables"]["P"]["value"]
 
 

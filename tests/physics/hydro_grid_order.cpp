@@ -64,8 +64,8 @@ TEST_CASE("hydro cycle-resolved: with the walls at the normal temperature, grid 
           "[hydro][physics][slow]") {
   // The default walls see the T_z the edge cell's velocity gradient implies, which the grid resolves
   // better as it is refined: the differences must fall and each doubling move P and T_bed < 1% (the
-  // continuum's grid criterion, docs/hydro.md). Measured (the default scene): P 0.49704, 0.49795,
-  // 0.49829, 0.49841 at 50, 100, 200, 400 cells (observed order 1.4-1.5), T_bed order 0.9-1.05.
+  // continuum's grid criterion, docs/hydro.md). Measured (the default scene): P 0.50187, 0.50253,
+  // 0.50274, 0.50278 at 50, 100, 200, 400 cells (observed order 1.7-2.7), T_bed order 0.9-1.1.
   for (const std::string ob : {"P", "T_bed"}) {
     const double f1 = run("cycle", 50).get(ob).value, f2 = run("cycle", 100).get(ob).value,
                  f3 = run("cycle", 200).get(ob).value;

@@ -33,7 +33,7 @@ TEST_CASE("hydro model error: the walls' temperature picks the column, a regime 
   const std::string iso = error_of({"grains.layers=2", "piston.frequency=27", "hydro.wall_temperature=\"isotropic\""});
   CHECK(iso.find("the cycle model with walls at T") != std::string::npos);
   CHECK(iso.find("+65%") != std::string::npos);  // 1.02 against 0.62 (the rounded values of docs/hydro.md)
-  CHECK(error_of({"grains.layers=2", "piston.frequency=27"}).find("+52%") != std::string::npos);  // 0.94
+  CHECK(error_of({"grains.layers=2", "piston.frequency=27"}).find("+53%") != std::string::npos);  // 0.947
   const std::string failed = error_of({"restitution.law=constant", "restitution.r=0.7", "grains.layers=6", "piston.frequency=15"});
   CHECK(failed.find("found no periodic state") != std::string::npos);
 }
