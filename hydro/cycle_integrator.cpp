@@ -202,6 +202,53 @@ bool CycleIntegrator::catch_missed_impacts(double t, std::vector<double>& y, Wal
   return any;
 }
 
+void CycleIntegrator::switch_walls(double t, std::vector<double>& y, WallContact& contact, CycleTotals& totals) {
+  int found[2] = {0, 0};
+  sundials_check(CVodeGetRootInfo(s_->cvode, found), "CVodeGetRootInfo");
+  if (found[0]) {
+    if (contact.piston) {
+      contact.piston = false;
+      ++totals.piston_releases;
+    } else {
+      const double J = model_.impact_piston(t, y.data());
+      totals.piston_impulse += J;
+      totals.piston_impulse_work += J * piston_velocity(model_.piston(), t);
+      contact.piston = true;
+      ++totals.piston_impacts;
+    }
+  }
+  if (found[1]) {
+    if (contact.lid) {
+      contact.lid = false;
+      ++totals.lid_releases;
+    } else {
+      totals.lid_impulse -= model_.impact_lid(y.data());
+      contact.lid = true;
+      ++totals.lid_impacts;
+    }
+  }
+  // An edge that hits a wall which at once would pull it leaves again with the wall's velocity.
+  if (contact.piston && model_.piston_release_margin(t, y.data()) < 0) {
+    contact.piston = false;
+    ++totals.piston_releases;
+  }
+  if (contact.lid && model_.lid_release_margin(y.data()) < 0) {
+    contact.lid = false;
+    ++totals.lid_releases;
+  }
+}
+
+void CycleIntegrator::throw_failure(int flag, double reached, double t0, double t1, const WallContact& contact) const {
+  if (s_->data.stopped)
+    throw IntegrationInterrupted(fmt::format("hydro (cycle-resolved): {} at t = {:.9g} s, phase {:.3f} of a cycle",
+                                             *s_->data.stopped, reached, (reached - t0) / (t1 - t0)));
+  throw RuntimeFailure(fmt::format("hydro (cycle-resolved): CVODE failed at t = {:.9g} s, phase {:.3f} of the "
+                                   "cycle (flag {}, {}); {}; walls in contact: piston {}, lid {}",
+                                   reached, (reached - t0) / (t1 - t0), flag, CVodeGetReturnFlagName(flag),
+                                   model_.describe(N_VGetArrayPointer(s_->y)), contact.piston ? "yes" : "no",
+                                   contact.lid ? "yes" : "no"));
+}
+
 CycleTotals CycleIntegrator::advance(double t0, double t1, std::vector<double>& y, WallContact& contact,
                                      const std::vector<double>& sample_times, const Sampler& sample) {
   CycleTotals totals;
@@ -240,51 +287,12 @@ CycleTotals CycleIntegrator::advance(double t0, double t1, std::vector<double>& 
         continue;  // CVODE goes on from where it returned
       }
     }
-    if (flag < 0 && s_->data.stopped)
-      throw IntegrationInterrupted(fmt::format("hydro (cycle-resolved): {} at t = {:.9g} s, phase {:.3f} of a cycle",
-                                       *s_->data.stopped, reached, (reached - t0) / (t1 - t0)));
-    if (flag < 0)
-      throw RuntimeFailure(fmt::format("hydro (cycle-resolved): CVODE failed at t = {:.9g} s, phase {:.3f} of the "
-                                       "cycle (flag {}, {}); {}; walls in contact: piston {}, lid {}",
-                                       reached, (reached - t0) / (t1 - t0), flag, CVodeGetReturnFlagName(flag),
-                                       model_.describe(yv), contact.piston ? "yes" : "no", contact.lid ? "yes" : "no"));
+    if (flag < 0) throw_failure(flag, reached, t0, t1, contact);
     std::copy(yv, yv + y.size(), y.begin());
     t = reached;
     if (flag == CV_ROOT_RETURN) {
       harvest(totals);
-      int found[2] = {0, 0};
-      sundials_check(CVodeGetRootInfo(cv, found), "CVodeGetRootInfo");
-      if (found[0]) {
-        if (contact.piston) {
-          contact.piston = false;
-          ++totals.piston_releases;
-        } else {
-          const double J = model_.impact_piston(t, y.data());
-          totals.piston_impulse += J;
-          totals.piston_impulse_work += J * piston_velocity(model_.piston(), t);
-          contact.piston = true;
-          ++totals.piston_impacts;
-        }
-      }
-      if (found[1]) {
-        if (contact.lid) {
-          contact.lid = false;
-          ++totals.lid_releases;
-        } else {
-          totals.lid_impulse -= model_.impact_lid(y.data());
-          contact.lid = true;
-          ++totals.lid_impacts;
-        }
-      }
-      // An edge that hits a wall which at once would pull it leaves again with the wall's velocity.
-      if (contact.piston && model_.piston_release_margin(t, y.data()) < 0) {
-        contact.piston = false;
-        ++totals.piston_releases;
-      }
-      if (contact.lid && model_.lid_release_margin(y.data()) < 0) {
-        contact.lid = false;
-        ++totals.lid_releases;
-      }
+      switch_walls(t, y, contact, totals);
       if (++switches > options_.max_switches)
         throw RuntimeFailure(fmt::format("hydro (cycle-resolved): more than {} wall switches in one cycle at t = "
                                          "{:.9g} s (a chattering edge: piston {} impacts, {} releases; lid {} "

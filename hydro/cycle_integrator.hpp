@@ -74,6 +74,10 @@ class CycleIntegrator {
   void restart(double t, std::vector<double>& y, WallContact contact);
   bool catch_missed_impacts(double t, std::vector<double>& y, WallContact& contact, CycleTotals& totals) const;
   void harvest(CycleTotals& totals);
+  // At a root of the switching functions: impacts and releases, then an edge that would at once pull.
+  void switch_walls(double t, std::vector<double>& y, WallContact& contact, CycleTotals& totals);
+  // A negative CVODE flag: stopped by the stopping rule (IntegrationInterrupted) or failed (RuntimeFailure).
+  [[noreturn]] void throw_failure(int flag, double reached, double t0, double t1, const WallContact& contact) const;
   const CycleModel& model_;
   IntegratorOptions options_;
   struct Sundials;

@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
+#include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -130,6 +132,173 @@ MeasuredPeriod measure_period(const Scene& scene, const CycleModel& model, Cycle
   return out;
 }
 
+// The search for the periodic state: from the neighbour's state when one is given (30 cycles), then
+// from the steady start, so a warm start never loses a state.
+struct PeriodicSearch {
+  PeriodicStats stats;
+  std::vector<double> S;  // the state at phase 0 where the search ended
+  WallContact contact{};
+  bool warm = false;      // the state came from the neighbour's
+  std::string warm_failure;
+  int warm_cycles = 0;    // spent by a warm start that failed
+};
+
+PeriodicSearch find_periodic_state(const CycleModel& model, const MassGrid& grid, CycleIntegrator& integrator,
+                                   const CycleStart& start, const PeriodicOptions& po, const StoppingRule& rule,
+                                   double t0, double tau, double V) {
+  PeriodicSearch out;
+  out.warm = start.previous_periodic.size() == std::size_t(model.size()) + 1;
+  out.S = initial_state(model, grid, start, V);
+  // [choice] A warm start gets 30 cycles (where it helps it converges in 6-20); then the cold start.
+  PeriodicOptions warm_po = po;
+  warm_po.max_cycles = std::min(po.max_cycles, 30);
+  PeriodicSolver periodic(model, integrator, t0, tau, out.warm ? warm_po : po);
+  out.stats = periodic.solve(out.S, out.contact);
+  if (out.warm && !out.stats.converged && !rule.interruption()) {
+    // A neighbour's state can lie in another basin (measured at n = 6, 14-16 Hz, where the cold
+    // start converges).
+    out.warm_failure = fmt::format("warm start: {} cycles without a periodic state; then ", out.stats.cycles);
+    const CycleTotals spent = out.stats.work;
+    out.warm_cycles = out.stats.cycles;
+    CycleStart cold = start;
+    cold.previous_periodic.clear();
+    out.S = initial_state(model, grid, cold, V);
+    out.contact = WallContact{};
+    PeriodicSolver cold_periodic(model, integrator, t0, tau, po);
+    out.stats = cold_periodic.solve(out.S, out.contact);
+    out.stats.work.add(spent);
+    out.warm = false;
+  }
+  return out;
+}
+
+// The measured period runs even after the stopping rule said stop (its averages are the Result's),
+// but within a grace from the first stop (grace_after).
+std::function<std::optional<std::string>()> stop_after_grace(const StoppingRule& rule,
+                                                             std::chrono::steady_clock::time_point run_start,
+                                                             std::optional<std::chrono::steady_clock::time_point> first_stop) {
+  return [&rule, run_start, first_stop]() mutable -> std::optional<std::string> {
+    const auto now = std::chrono::steady_clock::now();
+    if (!first_stop) {
+      if (!rule.interruption()) return std::nullopt;
+      first_stop = now;
+    }
+    const double grace = grace_after(*first_stop, run_start);
+    if (std::chrono::duration<double>(now - *first_stop).count() <= grace) return std::nullopt;
+    return fmt::format("{}, and the measured cycle did not end within a grace of {:.3g} s",
+                       rule.interruption().value_or("stopped"), grace);
+  };
+}
+
+// How well the discrete balances close over the measured period once the change of energy and
+// momentum is accounted for (identities of the scheme): the integration error.
+struct BalanceClosures {
+  double weight, energy_scale, energy, momentum_scale, momentum;
+};
+
+BalanceClosures balance_closures(const CycleAverages& now, const MeasuredPeriod& period, double weight, double L,
+                                 double span) {
+  BalanceClosures b;
+  b.weight = weight;
+  b.energy_scale = std::max(std::abs(now.injected), now.losses());
+  b.energy = b.energy_scale > 0 ? std::abs(now.injected - now.losses() - L * period.energy_change / span) / b.energy_scale
+                                : 0.0;
+  b.momentum_scale = std::max({weight, std::abs(now.P), std::abs(now.piston_force)});
+  b.momentum = b.momentum_scale > 0
+                   ? std::abs(now.piston_force - now.P - weight - period.momentum_change / span) / b.momentum_scale
+                   : 0.0;
+  return b;
+}
+
+// The stated error of each average: its change from the previous period (how periodic the state
+// is), the integration error, or the tolerance the periodic state was asked for, whichever is
+// largest. The last is not idle: the one-cycle map carries the integrator's noise, so two starts
+// (cold, or warm along a scan's f) end on periodic states whose averages differ by up to 5e-5
+// relative; without this floor 3 of 176 such pairs differed by more than 3 combined errors (up
+// to 7). The discretisation error is measured apart, by refining (docs/hydro.md).
+void set_averages(Result& r, const CycleAverages& now, const CycleAverages& before, double floor_rel) {
+  auto est = [floor_rel](double a, double b) { return Estimate{a, std::max(std::abs(a - b), floor_rel * std::abs(a))}; };
+  r.observables[obs::pressure] = est(now.P, before.P);
+  r.observables[obs::piston_force] = est(now.piston_force, before.piston_force);
+  r.observables[obs::lid_rate] = est(now.lid_rate, before.lid_rate);
+  r.observables[obs::lid_impulse] = est(now.lid_impulse, before.lid_impulse);
+  r.observables[obs::T_bed] = est(now.T_bed, before.T_bed);
+  r.observables[obs::T_total] = est(now.T_total, before.T_total);
+  r.power[power::injected] = est(now.injected, before.injected);
+  r.power[power::piston] = est(now.lost_piston, before.lost_piston);
+  r.power[power::lid] = est(now.lost_lid, before.lost_lid);
+  r.power[power::disks] = est(now.lost_bulk, before.lost_bulk);
+  r.power[power::dissipated] = est(now.losses(), before.losses());
+}
+
+void set_diagnostics(std::map<std::string, double>& d, const CycleAverages& now, const BalanceClosures& b,
+                     const PeriodicSearch& search, const MeasuredPeriod& period, double span, double M_total) {
+  const PeriodicStats& stats = search.stats;
+  const CycleTotals& c = period.totals;
+  const auto& I = c.integral;
+  // Over the periodic cycle: in = out and F_p = P + N m g / L (the state repeats).
+  d["energy_balance_rel"] = b.energy_scale > 0 ? std::abs(now.injected - now.losses()) / b.energy_scale : 0.0;
+  d["energy_closure_rel"] = b.energy;
+  d["momentum_balance_rel"] =
+      b.momentum_scale > 0 ? std::abs(now.piston_force - now.P - b.weight) / b.momentum_scale : 0.0;
+  d["momentum_closure_rel"] = b.momentum;
+  d["lid_weight_share"] = b.weight > 0 ? now.P / b.weight : 0.0;
+  d["periodic_residual"] = stats.residual;
+  d["periodic_observable_change"] = stats.observable_change;
+  d["period_doubling"] = stats.period_doubling ? 1.0 : 0.0;
+  if (stats.two_cycle_change >= 0) d["two_cycle_observable_change"] = stats.two_cycle_change;
+  d["cycles"] = stats.cycles + period.cycles + search.warm_cycles;
+  if (search.warm_cycles) d["failed_warm_start_cycles"] = search.warm_cycles;
+  d["steps_per_cycle"] = double(c.steps) / period.cycles;
+  d["rhs_per_cycle"] = double(c.rhs_evaluations) / period.cycles;
+  d["restarts_per_cycle"] = double(c.restarts) / period.cycles;
+  d["piston_impacts"] = c.piston_impacts;
+  d["lid_impacts"] = c.lid_impacts;
+  d["missed_impacts"] = c.missed_impacts;
+  d["piston_contact_fraction"] = I[rate::piston_contact] / span;
+  d["lid_contact_fraction"] = I[rate::lid_contact] / span;
+  d["z_cm"] = I[rate::mass_height] / span / M_total;
+}
+
+void set_messages(Result& r, const Scene& scene, const CycleModel& model, const PeriodicSearch& search,
+                  const CycleStart& start) {
+  const PeriodicStats& stats = search.stats;
+  r.messages["model"] = model.anisotropic()
+                           ? "cycle-resolved, anisotropic (T_z and T_x apart; moving piston, walls that push but never pull)"
+                           : "cycle-resolved (moving piston, walls that push but never pull)";
+  r.messages["model_error"] = measured_model_error(scene);
+  r.messages["solver_path"] = search.warm_failure + stats.path;
+  r.messages["initial_state"] = search.warm ? "the periodic state of the previous scene (scaled to this piston speed)" : start.from;
+  if (stats.period_doubling)
+    r.messages["period_doubling"] = fmt::format(
+        "the state repeats every second cycle (observables change by {:.3g} over two cycles, {:.3g} over one); "
+        "averages are over two cycles",
+        stats.two_cycle_change, stats.observable_change);
+  if (!stats.converged) {
+    r.complete = false;
+    r.messages["stopped"] = "the cycle-resolved problem reached no periodic state: " + stats.failure +
+                            " (the averages are over the last cycle computed)";
+  }
+}
+
+// The profiles (when the scene asks), the Knudsen number of the time-averaged one, z_cm(phase).
+void set_profiles(Result& r, const Scene& scene, const MeasuredPeriod& period, double t0) {
+  auto sets = period.profiles->result();
+  const ProfileSet& mean = sets.front();
+  const auto& Kn = mean.field.at("Kn");
+  double max_kn = 0;
+  for (double k : Kn)
+    if (k > max_kn) max_kn = k;  // bins without gas are NaN
+  r.diagnostics["max_knudsen"] = max_kn;
+  r.messages["validity"] = knudsen_validity(mean.z, Kn) + " (time-averaged, n-weighted)";
+  if (!scene.measure.profiles) return;
+  r.profiles = std::move(sets);
+  TimeSeries& ts = r.time_series;
+  for (double t : period.times) ts.t.push_back(t - t0);
+  ts.value["phase"] = period.profiles->sample_phases();
+  ts.value["z_cm"] = period.profiles->centre_of_mass();
+}
+
 }  // namespace
 
 Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const CycleStart& start,
@@ -160,148 +329,30 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   po.tolerance = settings(scene).periodic_tolerance;
   po.should_stop = [&rule]() { return rule.interruption(); };
   const double t0 = phase_zero_time(scene);
-  bool warm = start.previous_periodic.size() == std::size_t(model.size()) + 1;
-  std::vector<double> S = initial_state(model, grid, start, scene.piston_speed());
-  WallContact contact{};
-  // [choice] A warm start gets 30 cycles (where it helps it converges in 6-20); then the cold start.
-  PeriodicOptions warm_po = po;
-  warm_po.max_cycles = std::min(po.max_cycles, 30);
-  PeriodicSolver periodic(model, integrator, t0, tau, warm ? warm_po : po);
-  PeriodicStats stats = periodic.solve(S, contact);
-  std::string warm_failure;
-  int warm_cycles = 0;  // spent by a warm start that failed
-  if (warm && !stats.converged && !rule.interruption()) {
-    // A neighbour's state can lie in another basin (measured at n = 6, 14-16 Hz, where the cold
-    // start converges): try again from the steady start, so a warm start never loses a state.
-    warm_failure = fmt::format("warm start: {} cycles without a periodic state; then ", stats.cycles);
-    const CycleTotals spent = stats.work;
-    warm_cycles = stats.cycles;
-    CycleStart cold = start;
-    cold.previous_periodic.clear();
-    S = initial_state(model, grid, cold, scene.piston_speed());
-    contact = WallContact{};
-    PeriodicSolver cold_periodic(model, integrator, t0, tau, po);
-    stats = cold_periodic.solve(S, contact);
-    stats.work.add(spent);
-    warm = false;
-  }
+  PeriodicSearch search = find_periodic_state(model, grid, integrator, start, po, rule, t0, tau, scene.piston_speed());
 
-  // The measured period runs even after the stopping rule said stop (its averages are the Result's),
-  // but within a grace from the first stop (grace_after).
-  integrator.set_should_stop([&rule, run_start, first_stop = start.stopped_at]() mutable -> std::optional<std::string> {
-    const auto now = std::chrono::steady_clock::now();
-    if (!first_stop) {
-      if (!rule.interruption()) return std::nullopt;
-      first_stop = now;
-    }
-    const double grace = grace_after(*first_stop, run_start);
-    if (std::chrono::duration<double>(now - *first_stop).count() <= grace) return std::nullopt;
-    return fmt::format("{}, and the measured cycle did not end within a grace of {:.3g} s",
-                       rule.interruption().value_or("stopped"), grace);
-  });
-  const MeasuredPeriod period = measure_period(scene, model, integrator, stats, t0, S, contact);
-  const CycleTotals& c = period.totals;
+  integrator.set_should_stop(stop_after_grace(rule, run_start, start.stopped_at));
+  const MeasuredPeriod period = measure_period(scene, model, integrator, search.stats, t0, search.S, search.contact);
   const double span = period.cycles * tau;
-  const CycleTotals& previous = period.previous;
 
   Result r;
   r.level = level_name;
   r.scene = scene;
-  const CycleAverages now = cycle_averages(c, L, span, M_total), before = cycle_averages(previous, L, span, M_total);
-  // The integration error, measured by how well the discrete balances close once the change of
-  // energy and momentum over the period is accounted for (identities of the scheme).
-  const double weight = M_total * m * scene.gravity_g();
-  const double energy_scale = std::max(std::abs(now.injected), now.losses());
-  const double energy_closure =
-      energy_scale > 0 ? std::abs(now.injected - now.losses() - L * period.energy_change / span) / energy_scale : 0.0;
-  const double momentum_scale = std::max({weight, std::abs(now.P), std::abs(now.piston_force)});
-  const double momentum_closure =
-      momentum_scale > 0 ? std::abs(now.piston_force - now.P - weight - period.momentum_change / span) / momentum_scale
-                         : 0.0;
-  // The stated error of each average: its change from the previous period (how periodic the state
-  // is), the integration error, or the tolerance the periodic state was asked for, whichever is
-  // largest. The last is not idle: the one-cycle map carries the integrator's noise, so two starts
-  // (cold, or warm along a scan's f) end on periodic states whose averages differ by up to 5e-5
-  // relative; without this floor 3 of 176 such pairs differed by more than 3 combined errors (up
-  // to 7). The discretisation error is measured apart, by refining (docs/hydro.md).
-  const double floor_rel = std::max({energy_closure, momentum_closure, po.tolerance});
-  auto est = [floor_rel](double a, double b) { return Estimate{a, std::max(std::abs(a - b), floor_rel * std::abs(a))}; };
-  r.observables[obs::pressure] = est(now.P, before.P);
-  r.observables[obs::piston_force] = est(now.piston_force, before.piston_force);
-  r.observables[obs::lid_rate] = est(now.lid_rate, before.lid_rate);
-  r.observables[obs::lid_impulse] = est(now.lid_impulse, before.lid_impulse);
-  r.observables[obs::T_bed] = est(now.T_bed, before.T_bed);
-  r.observables[obs::T_total] = est(now.T_total, before.T_total);
-  r.power[power::injected] = est(now.injected, before.injected);
-  r.power[power::piston] = est(now.lost_piston, before.lost_piston);
-  r.power[power::lid] = est(now.lost_lid, before.lost_lid);
-  r.power[power::disks] = est(now.lost_bulk, before.lost_bulk);
-  r.power[power::dissipated] = est(now.losses(), before.losses());
-  const auto& I = c.integral;
-  const double P = now.P, piston_force = now.piston_force, injected = now.injected, losses = now.losses();
-
-  auto& d = r.diagnostics;
-  // Over the periodic cycle: in = out and F_p = P + N m g / L (the state repeats).
-  d["energy_balance_rel"] = energy_scale > 0 ? std::abs(injected - losses) / energy_scale : 0.0;
-  d["energy_closure_rel"] = energy_closure;
-  d["momentum_balance_rel"] = momentum_scale > 0 ? std::abs(piston_force - P - weight) / momentum_scale : 0.0;
-  d["momentum_closure_rel"] = momentum_closure;
-  d["lid_weight_share"] = weight > 0 ? P / weight : 0.0;
-  d["periodic_residual"] = stats.residual;
-  d["periodic_observable_change"] = stats.observable_change;
-  d["period_doubling"] = stats.period_doubling ? 1.0 : 0.0;
-  if (stats.two_cycle_change >= 0) d["two_cycle_observable_change"] = stats.two_cycle_change;
-  d["cycles"] = stats.cycles + period.cycles + warm_cycles;
-  if (warm_cycles) d["failed_warm_start_cycles"] = warm_cycles;
-  d["steps_per_cycle"] = double(c.steps) / period.cycles;
-  d["rhs_per_cycle"] = double(c.rhs_evaluations) / period.cycles;
-  d["restarts_per_cycle"] = double(c.restarts) / period.cycles;
-  d["piston_impacts"] = c.piston_impacts;
-  d["lid_impacts"] = c.lid_impacts;
-  d["missed_impacts"] = c.missed_impacts;
-  d["piston_contact_fraction"] = I[rate::piston_contact] / span;
-  d["lid_contact_fraction"] = I[rate::lid_contact] / span;
-  d["z_cm"] = I[rate::mass_height] / span / M_total;
-  d["cells"] = model.cells();
-  d["table_clamped"] = double(gas.restitution().clamped());
-
-  auto sets = period.profiles->result();
-  const ProfileSet& mean = sets.front();
-  const auto& Kn = mean.field.at("Kn");
-  double max_kn = 0;
-  for (double k : Kn)
-    if (k > max_kn) max_kn = k;  // bins without gas are NaN
-  d["max_knudsen"] = max_kn;
-  d["capped_density_evaluations"] = double(model.capped_evaluations());
-  r.messages["validity"] = knudsen_validity(mean.z, Kn) + " (time-averaged, n-weighted)";
-  r.messages["model"] = model.anisotropic()
-                           ? "cycle-resolved, anisotropic (T_z and T_x apart; moving piston, walls that push but never pull)"
-                           : "cycle-resolved (moving piston, walls that push but never pull)";
-  r.messages["model_error"] = measured_model_error(scene);
-  r.messages["solver_path"] = warm_failure + stats.path;
-  r.messages["initial_state"] = warm ? "the periodic state of the previous scene (scaled to this piston speed)" : start.from;
-  if (stats.period_doubling)
-    r.messages["period_doubling"] = fmt::format(
-        "the state repeats every second cycle (observables change by {:.3g} over two cycles, {:.3g} over one); "
-        "averages are over two cycles",
-        stats.two_cycle_change, stats.observable_change);
-  if (!stats.converged) {
-    r.complete = false;
-    r.messages["stopped"] = "the cycle-resolved problem reached no periodic state: " + stats.failure +
-                            " (the averages are over the last cycle computed)";
-  }
-  if (scene.measure.profiles) {
-    r.profiles = std::move(sets);
-    TimeSeries& ts = r.time_series;
-    for (double t : period.times) ts.t.push_back(t - t0);
-    ts.value["phase"] = period.profiles->sample_phases();
-    ts.value["z_cm"] = period.profiles->centre_of_mass();
-  }
-  if (stats.converged) {
-    r.warm_state = S;
+  const CycleAverages now = cycle_averages(period.totals, L, span, M_total),
+                      before = cycle_averages(period.previous, L, span, M_total);
+  const BalanceClosures closures = balance_closures(now, period, M_total * m * scene.gravity_g(), L, span);
+  set_averages(r, now, before, std::max({closures.energy, closures.momentum, po.tolerance}));
+  set_diagnostics(r.diagnostics, now, closures, search, period, span, M_total);
+  r.diagnostics["cells"] = model.cells();
+  r.diagnostics["table_clamped"] = double(gas.restitution().clamped());
+  set_profiles(r, scene, period, t0);
+  r.diagnostics["capped_density_evaluations"] = double(model.capped_evaluations());
+  set_messages(r, scene, model, search, start);
+  if (search.stats.converged) {
+    r.warm_state = search.S;
     r.warm_state.push_back(scene.piston_speed());
   }
-  r.cost.steps = stats.work.steps + c.steps;
+  r.cost.steps = search.stats.work.steps + period.totals.steps;
   r.cost.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
   return r;
 }

@@ -65,6 +65,38 @@ ProfileSet profile_on_bins(const HydroFields& f, const std::vector<double>& Kn, 
   return p;
 }
 
+// The steady solve's diagnostics: the solver's work, the balances its fields close, their extremes.
+void set_steady_diagnostics(std::map<std::string, double>& d, const HydroModel& model, const HydroFields& f,
+                            const std::vector<double>& Kn, const SolverStats& stats, double L) {
+  const auto& gas = model.gas();
+  const auto& geo = model.geometry();
+  const int K = model.nodes() - 1;
+  d["newton_iterations"] = double(stats.newton_iterations);
+  d["newton_attempts"] = double(stats.newton_attempts);
+  d["function_evaluations"] = double(stats.function_evaluations);
+  d["pseudo_steps"] = double(stats.pseudo_steps);
+  d["residual_norm"] = stats.residual_norm;
+  d["fallbacks_used"] = double(stats.fallbacks_used);
+  const double budget_scale = std::max(std::abs(f.power_into_gas), f.lid_loss + f.bulk_loss);
+  d["energy_balance_rel"] = budget_scale > 0 ? std::abs(f.power_into_gas - f.lid_loss - f.bulk_loss) / budget_scale : 0.0;
+  // Mass from the heights: each cell holds dz / <1/n>, which sums to N/L when the z rows are solved.
+  double mass = 0;
+  for (int i = 0; i < K; ++i) mass += (f.z[i + 1] - f.z[i]) / (0.5 * (1.0 / f.n[i] + 1.0 / f.n[i + 1]));
+  d["mass_rel_error"] = std::abs(mass - geo.mass_per_width) / geo.mass_per_width;
+  d["max_knudsen"] = *std::max_element(Kn.begin(), Kn.end());
+  d["cells"] = K;
+  d["p_lid"] = f.p_lid;
+  d["T_piston"] = f.T[0];
+  d["T_lid"] = f.T[K];
+  d["n_lid"] = f.n[K];
+  double nu_max = 0;
+  for (double n : f.n) nu_max = std::max(nu_max, gas.area_fraction(n));
+  d["nu_max"] = nu_max;
+  d["z_bottom"] = geo.z_bottom;
+  d["power_into_gas"] = L * f.power_into_gas;
+  d["table_clamped"] = double(gas.restitution().clamped());
+}
+
 Result build_result(const Scene& scene, const HydroModel& model, const std::vector<double>& y, const SolverStats& stats) {
   Result r;
   r.level = level_name;
@@ -101,32 +133,7 @@ Result build_result(const Scene& scene, const HydroModel& model, const std::vect
   const auto Kn = local_knudsen(gas, f.z, f.n, f.T, geo.g);
   r.messages["validity"] = knudsen_validity(f.z, Kn);
 
-  // --- diagnostics ---
-  auto& d = r.diagnostics;
-  d["newton_iterations"] = double(stats.newton_iterations);
-  d["newton_attempts"] = double(stats.newton_attempts);
-  d["function_evaluations"] = double(stats.function_evaluations);
-  d["pseudo_steps"] = double(stats.pseudo_steps);
-  d["residual_norm"] = stats.residual_norm;
-  d["fallbacks_used"] = double(stats.fallbacks_used);
-  const double budget_scale = std::max(std::abs(f.power_into_gas), f.lid_loss + f.bulk_loss);
-  d["energy_balance_rel"] = budget_scale > 0 ? std::abs(f.power_into_gas - f.lid_loss - f.bulk_loss) / budget_scale : 0.0;
-  // Mass from the heights: each cell holds dz / <1/n>, which sums to N/L when the z rows are solved.
-  double mass = 0;
-  for (int i = 0; i < K; ++i) mass += (f.z[i + 1] - f.z[i]) / (0.5 * (1.0 / f.n[i] + 1.0 / f.n[i + 1]));
-  d["mass_rel_error"] = std::abs(mass - geo.mass_per_width) / geo.mass_per_width;
-  d["max_knudsen"] = *std::max_element(Kn.begin(), Kn.end());
-  d["cells"] = K;
-  d["p_lid"] = P;
-  d["T_piston"] = f.T[0];
-  d["T_lid"] = f.T[K];
-  d["n_lid"] = f.n[K];
-  double nu_max = 0;
-  for (double n : f.n) nu_max = std::max(nu_max, gas.area_fraction(n));
-  d["nu_max"] = nu_max;
-  d["z_bottom"] = geo.z_bottom;
-  d["power_into_gas"] = L * f.power_into_gas;
-  d["table_clamped"] = double(gas.restitution().clamped());
+  set_steady_diagnostics(r.diagnostics, model, f, Kn, stats, L);
   r.messages["solver_path"] = stats.path;
   r.cost.steps = stats.newton_iterations;
 

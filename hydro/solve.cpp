@@ -7,6 +7,9 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/errors.hpp"
 #include "core/kinetic.hpp"
@@ -84,6 +87,100 @@ Result rest_state(const Scene& scene) {
   return r;
 }
 
+// The starting state of the steady solve: the previous solution of a neighbouring scene when given,
+// else the dilute isothermal guess; with the words that say which.
+std::pair<std::vector<double>, std::string> steady_start(const Scene& scene, const HydroModel& model,
+                                                         const RunControl& control) {
+  if (control.previous && control.previous->level == level_name) {
+    if (auto T = previous_temperatures(model, *control.previous))
+      return {model.state_from(*T, model.lid_pressure_for(*T)), "previous solution"};
+  }
+  const auto T = dilute_balance_temperature(model);
+  // Elastic everywhere: no balance exists. Otherwise the balance lies outside the temperatures
+  // the model covers (T/m up to 2e4 m^2/s^2): issue 29, r0 = 0.95 at a 10 m stroke was refused
+  // as "nothing dissipates energy". Either way the key is named where it came from (--set or file).
+  if (!T && !scene_dissipates(scene))
+    throw_scene_error(scene, "restitution.r",
+                      "nothing dissipates energy (elastic disks and elastic walls): no steady state exists; "
+                      "allowed: r < 1 for the disks or the walls");
+  if (!T)
+    throw_scene_error(scene, scene.piston.stroke > 0 ? "piston.stroke" : "grains.layers",
+                      fmt::format("the dilute energy balance (piston input = collisional loss) has no root for T/m in "
+                                  "[1e-14, 2e4] m^2/s^2 at V = {:.4g} m/s, n = {:g}: the drive is outside what the "
+                                  "continuum level covers; allowed: a gentler drive (smaller piston.stroke or "
+                                  "piston.frequency)",
+                                  scene.piston_speed(), scene.grains.layers));
+  return {isothermal_state(model, *T), "dilute isothermal guess"};
+}
+
+// Newton's ladder, then continuation in the number of disks when it fails (and no stop was asked).
+SolverStats solve_steady(HydroModel& model, const SolverOptions& options, std::vector<double>& y) {
+  SolverStats stats;
+  {
+    SteadySolver solver(model, options);
+    stats = solver.solve(y);
+  }
+  if (!stats.converged && !options.stop_reason()) {
+    std::vector<double> continued = y;
+    if (continue_in_mass(model, options, continued, stats)) {
+      y = continued;
+      stats.converged = true;
+      stats.failure.clear();
+    }
+    SteadySolver check(model, options);
+    stats.residual_norm = check.residual_norm(y);
+  }
+  return stats;
+}
+
+// Along a scan at fixed bed: the neighbour's periodic state, when it was solved on the same disks,
+// grid, waveform, stroke and box.
+std::vector<double> neighbour_periodic_state(const Scene& scene, const RunControl& control) {
+  const Result* prev = control.previous;
+  if (prev && prev->level == level_name && prev->scene.disk_count() == scene.disk_count() &&
+      settings(prev->scene).cells == settings(scene).cells && settings(prev->scene).grading == settings(scene).grading &&
+      prev->scene.piston.waveform == scene.piston.waveform && prev->scene.piston.stroke == scene.piston.stroke &&
+      prev->scene.lid_height() == scene.lid_height())
+    return prev->warm_state;
+  return {};
+}
+
+// The cycle-resolved model, started from the steady solution (or the best state Newton found).
+// Nothing is lost when it stops or fails: the steady fields stand, flagged, with the reason.
+Result cycle_after_steady(const Scene& scene, const RunControl& control, const HydroModel& model,
+                          const std::vector<double>& y, const SolverStats& stats, const std::string& start_from,
+                          std::optional<std::chrono::steady_clock::time_point> first_stop,
+                          std::chrono::steady_clock::time_point start) {
+  const HydroFields f = model.fields(y.data());
+  const std::string from = fmt::format("the steady solution ({}; from a {})",
+                                       stats.converged ? "converged" : "not converged", start_from);
+  std::vector<double> s(f.M.size());
+  for (std::size_t i = 0; i < s.size(); ++i) s[i] = f.M[i] / f.M.back();
+  CycleStart cycle_start{s, f.z, f.T, from, {}, first_stop};
+  cycle_start.previous_periodic = neighbour_periodic_state(scene, control);
+  Result result;
+  try {
+    result = solve_cycle_resolved(scene, control, cycle_start, start);
+    result.diagnostics["steady_newton_iterations"] = double(stats.newton_iterations);
+    result.diagnostics["steady_P"] = f.p_lid;
+  } catch (const IntegrationInterrupted& e) {
+    // Stopped (wall time, cancelled) before a cycle could be measured.
+    result = build_result(scene, model, y, stats);
+    result.complete = false;
+    result.messages["model"] = "steady (time-averaged), in place of the cycle-resolved model, which was stopped";
+    result.messages["stopped"] = std::string(e.what()) + "; the fields are the steady model's" +
+                                 (stats.converged ? "" : " (not converged: " + stats.failure + ")") +
+                                 ", which does not hold for this drive";
+  } catch (const RuntimeFailure& e) {
+    result = build_result(scene, model, y, stats);
+    result.complete = false;
+    result.messages["model"] = "steady (time-averaged), in place of the cycle-resolved model, which failed";
+    result.messages["stopped"] = std::string("the cycle-resolved model failed (") + e.what() +
+                                 "); the fields are the steady model's, which does not hold for this drive";
+  }
+  return result;
+}
+
 }  // namespace
 
 Result solve(const Scene& scene, const RunControl& control, Progress& progress) {
@@ -104,34 +201,7 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
                     scene.gravity_g()};
   HydroModel model(gas, PistonWall::for_scene(scene), LidWall::for_scene(scene, gas),
                    MassGrid::graded(settings(scene).cells, settings(scene).grading), geo);
-
-  // Initial state: the previous solution of a neighbouring scene when given, else dilute isothermal.
-  std::vector<double> y;
-  std::string start_from = "dilute isothermal guess";
-  if (control.previous && control.previous->level == level_name) {
-    if (auto T = previous_temperatures(model, *control.previous)) {
-      y = model.state_from(*T, model.lid_pressure_for(*T));
-      start_from = "previous solution";
-    }
-  }
-  if (y.empty()) {
-    const auto T = dilute_balance_temperature(model);
-    // Elastic everywhere: no balance exists. Otherwise the balance lies outside the temperatures
-    // the model covers (T/m up to 2e4 m^2/s^2): issue 29, r0 = 0.95 at a 10 m stroke was refused
-    // as "nothing dissipates energy". Either way the key is named where it came from (--set or file).
-    if (!T && !scene_dissipates(scene))
-      throw_scene_error(scene, "restitution.r",
-                        "nothing dissipates energy (elastic disks and elastic walls): no steady state exists; "
-                        "allowed: r < 1 for the disks or the walls");
-    if (!T)
-      throw_scene_error(scene, scene.piston.stroke > 0 ? "piston.stroke" : "grains.layers",
-                        fmt::format("the dilute energy balance (piston input = collisional loss) has no root for T/m in "
-                                    "[1e-14, 2e4] m^2/s^2 at V = {:.4g} m/s, n = {:g}: the drive is outside what the "
-                                    "continuum level covers; allowed: a gentler drive (smaller piston.stroke or "
-                                    "piston.frequency)",
-                                    scene.piston_speed(), scene.grains.layers));
-    y = isothermal_state(model, *T);
-  }
+  auto [y, start_from] = steady_start(scene, model, control);
 
   SolverOptions options;
   options.tolerance = settings(scene).tolerance;
@@ -145,58 +215,11 @@ Result solve(const Scene& scene, const RunControl& control, Progress& progress) 
     if (why && !first_stop) first_stop = std::chrono::steady_clock::now();
     return why;
   };
-  SolverStats stats;
-  {
-    SteadySolver solver(model, options);
-    stats = solver.solve(y);
-  }
-  if (!stats.converged && !options.stop_reason()) {
-    std::vector<double> continued = y;
-    if (continue_in_mass(model, options, continued, stats)) {
-      y = continued;
-      stats.converged = true;
-      stats.failure.clear();
-    }
-    SteadySolver check(model, options);
-    stats.residual_norm = check.residual_norm(y);
-  }
+  const SolverStats stats = solve_steady(model, options, y);
 
   Result result;
   if (resolves_cycle(scene)) {
-    // The cycle-resolved model starts from the steady solution (or the best state Newton found).
-    const HydroFields f = model.fields(y.data());
-    const std::string from = fmt::format("the steady solution ({}; from a {})",
-                                         stats.converged ? "converged" : "not converged", start_from);
-    std::vector<double> s(f.M.size());
-    for (std::size_t i = 0; i < s.size(); ++i) s[i] = f.M[i] / f.M.back();
-    CycleStart cycle_start{s, f.z, f.T, from, {}, first_stop};
-    // Along a scan at fixed bed: start from the neighbour's periodic state (same disks, same grid).
-    const Result* prev = control.previous;
-    if (prev && prev->level == level_name && prev->scene.disk_count() == scene.disk_count() &&
-        settings(prev->scene).cells == settings(scene).cells && settings(prev->scene).grading == settings(scene).grading &&
-        prev->scene.piston.waveform == scene.piston.waveform && prev->scene.piston.stroke == scene.piston.stroke &&
-        prev->scene.lid_height() == scene.lid_height())
-      cycle_start.previous_periodic = prev->warm_state;
-    try {
-      result = solve_cycle_resolved(scene, control, cycle_start, start);
-      result.diagnostics["steady_newton_iterations"] = double(stats.newton_iterations);
-      result.diagnostics["steady_P"] = f.p_lid;
-    } catch (const IntegrationInterrupted& e) {
-      // Stopped (wall time, cancelled) before a cycle could be measured: the steady fields, flagged.
-      result = build_result(scene, model, y, stats);
-      result.complete = false;
-      result.messages["model"] = "steady (time-averaged), in place of the cycle-resolved model, which was stopped";
-      result.messages["stopped"] = std::string(e.what()) + "; the fields are the steady model's" +
-                                   (stats.converged ? "" : " (not converged: " + stats.failure + ")") +
-                                   ", which does not hold for this drive";
-    } catch (const RuntimeFailure& e) {
-      // Nothing is lost: the steady solution stands, flagged, with the reason the cycle failed.
-      result = build_result(scene, model, y, stats);
-      result.complete = false;
-      result.messages["model"] = "steady (time-averaged), in place of the cycle-resolved model, which failed";
-      result.messages["stopped"] = std::string("the cycle-resolved model failed (") + e.what() +
-                                   "); the fields are the steady model's, which does not hold for this drive";
-    }
+    result = cycle_after_steady(scene, control, model, y, stats, start_from, first_stop, start);
   } else {
     result = build_result(scene, model, y, stats);
     result.messages["initial_state"] = start_from;
