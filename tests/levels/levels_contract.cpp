@@ -69,12 +69,28 @@ TEST_CASE("every level honours the common contract and the balance laws", "[leve
   }
 }
 
-TEST_CASE("DSMC reproduces the exact particle dynamics within 10% on a moderately dilute bed", "[levels][slow]") {
-  // Enskog-Boltzmann DSMC assumes molecular chaos; at n = 2 (area fraction ~0.1) the lid
-  // observables should be within 10% of the exact event-driven dynamics.
+TEST_CASE("DSMC differs from the exact particle dynamics by its measured model error on a moderately dilute bed",
+          "[levels][slow]") {
+  // Enskog-Boltzmann DSMC assumes molecular chaos and Enskog's chi; at n = 2 (area fraction ~0.1)
+  // that costs a few percent, measured at the default scene (docs/dsmc.md, "Against the particle
+  // level": `vgas compare data/scenes/default.toml --levels particles,dsmc`, 200 cycles after 50):
+  // DSMC / particles - 1 and the error of that ratio. This run (60 cycles, seed 3) must find the same
+  // difference within 4 combined errors: a DSMC drifting from its model error fails, in either direction.
+  struct Measured {
+    const char* name;
+    double difference, error;
+  };
+  const Measured measured[] = {{"P", 0.4126 / 0.4273 - 1, std::hypot(0.0015 / 0.4126, 0.0029 / 0.4273)},
+                               {"N_c", 2229.0 / 2241.0 - 1, std::hypot(5.7 / 2229.0, 9.5 / 2241.0)},
+                               {"dI", 3.702 / 3.813 - 1, std::hypot(0.0078 / 3.702, 0.016 / 3.813)},
+                               {"T_total", 8.968 / 9.256 - 1, std::hypot(0.026 / 8.968, 0.051 / 9.256)}};
   const Result p = run_level("particles"), d = run_level("dsmc");
-  for (auto name : {"P", "N_c", "dI", "T_total"}) {
-    INFO(name << ": particles " << p.get(name).value << ", dsmc " << d.get(name).value);
-    CHECK(std::abs(d.get(name).value / p.get(name).value - 1) < 0.10);
+  for (const Measured& m : measured) {
+    const Estimate a = d.get(m.name), b = p.get(m.name);
+    const double difference = a.value / b.value - 1;
+    const double error = std::hypot(std::hypot(a.relative_error(), b.relative_error()), m.error);
+    INFO(m.name << ": particles " << b.value << " +- " << b.stderr_ << ", dsmc " << a.value << " +- " << a.stderr_
+                << ": difference " << difference << ", measured " << m.difference << ", combined error " << error);
+    CHECK(std::abs(difference - m.difference) <= 4 * error);
   }
 }
