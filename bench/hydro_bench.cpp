@@ -39,13 +39,9 @@ Scene scan_scene(double layers, double frequency, const std::string& model) {
                         "measure.profiles.bins=60", "hydro.cells=200", "hydro.model=" + model}, own_section());
 }
 
-}  // namespace
-
-int run_hydro(const BenchOptions& options) {
-  nlohmann::json out;
+// One steady solve from scratch (tables, dilute isothermal guess, Newton), and warm-started.
+void bench_steady_solve(const BenchOptions& options, nlohmann::json& out) {
   Progress quiet;
-
-  // --- one steady solve from scratch (tables, dilute isothermal guess, Newton) ---
   const int repeats = options.quick ? 3 : 15;
   const Scene one = default_scene({"hydro.cells=200", "hydro.model=steady"}, own_section());
   std::vector<double> ms;
@@ -79,113 +75,126 @@ int run_hydro(const BenchOptions& options) {
   out["solve_warm_ms"] = warm[warm.size() / 2];
   out["solve_newton_iterations"] = last.diagnostics.at("newton_iterations");
 
-  // --- one cycle-resolved periodic state from scratch (steady start, then the cycles) ---
-  {
-    const Scene cycle = default_scene({"hydro.cells=200", "hydro.model=cycle"}, own_section());
-    std::vector<double> s;
-    Result r;
-    for (int k = 0; k < (options.quick ? 1 : 3); ++k) {
-      const auto t0 = std::chrono::steady_clock::now();
-      r = hydro::solve(cycle, interruptible_run(), quiet);
-      s.push_back(seconds_since(t0));
-    }
-    std::sort(s.begin(), s.end());
-    fmt::print("  one cycle-resolved periodic state, 200 cells, same scene, from scratch:\n");
-    fmt::print("    {:8.3f} s wall (median of {}); {} cycles, {} steps per cycle, path {}; P = {:.5g} N/m\n", s[s.size() / 2],
-               s.size(), r.diagnostics.at("cycles"), r.diagnostics.at("steps_per_cycle"), r.messages.at("solver_path"),
-               r.get("P").value);
-    // Warm-started from the periodic state at 19 Hz, as along a scan's frequency sweep.
-    std::vector<double> ws;
-    Result w;
-    const Result from19 = hydro::solve(default_scene({"hydro.cells=200", "hydro.model=cycle", "piston.frequency=19"}, own_section()),
-                                       RunControl{}, quiet);
-    RunControl warm;
-    warm.previous = &from19;
-    for (int k = 0; k < (options.quick ? 1 : 3); ++k) {
-      const auto t0 = std::chrono::steady_clock::now();
-      w = hydro::solve(default_scene({"hydro.cells=200", "hydro.model=cycle"}, own_section()), warm, quiet);
-      ws.push_back(seconds_since(t0));
-    }
-    std::sort(ws.begin(), ws.end());
-    fmt::print("    {:8.3f} s wall warm-started from the 19 Hz periodic state (median of {}); {} cycles\n",
-               ws[ws.size() / 2], ws.size(), w.diagnostics.at("cycles"));
-    out["cycle_solve_s"] = s[s.size() / 2];
-    out["cycle_warm_solve_s"] = ws[ws.size() / 2];
-    out["cycle_warm_cycles"] = w.diagnostics.at("cycles");
-    out["cycle_cycles"] = r.diagnostics.at("cycles");
-    out["cycle_steps_per_cycle"] = r.diagnostics.at("steps_per_cycle");
-  }
+}
 
-  // --- the theta(n) scan with continuation, with each model ---
-  auto scan = [&](const std::string& model, const std::string& prefix) {
-    std::vector<double> layers, freqs;
-    if (options.quick) layers = {1.0, 3.0}, freqs = {10, 20, 30};
-    else {
-      for (double n = 0.5; n <= 6.0001; n += 0.5) layers.push_back(n);
-      for (double f = 10; f <= 30.0001; f += 2) freqs.push_back(f);
-    }
+// One cycle-resolved periodic state from scratch (steady start, then the cycles), and warm-started
+// from the 19 Hz state as along a scan's frequency sweep.
+void bench_cycle_solve(const BenchOptions& options, nlohmann::json& out) {
+  Progress quiet;
+  const Scene cycle = default_scene({"hydro.cells=200", "hydro.model=cycle"}, own_section());
+  std::vector<double> s;
+  Result r;
+  for (int k = 0; k < (options.quick ? 1 : 3); ++k) {
     const auto t0 = std::chrono::steady_clock::now();
-    const double scan_cpu0 = cpu_seconds();
-    int failures = 0;
-    long newton = 0, cycles = 0;
-    nlohmann::json rows = nlohmann::json::array();
-    Result first_of_previous_n;
-    bool have_first = false;
-    fmt::print("  theta(n) scan, {} model, {} n x {} f = {} solves with continuation:\n", model, layers.size(),
-               freqs.size(), layers.size() * freqs.size());
-    fmt::print("    {:>5} {:>9} {:>9} {:>9} {:>9} {:>8}\n", "n", "theta_T", "theta_P", "theta_Nc", "theta_dI", "failed");
-    for (double n : layers) {
-      std::vector<double> V, T, P, Nc, dI;
-      Result previous;
-      bool have_previous = false;
-      int failed_here = 0;
-      for (double f : freqs) {
-        RunControl control;
-        if (have_previous) control.previous = &previous;
-        else if (have_first) control.previous = &first_of_previous_n;
-        Result r = hydro::solve(scan_scene(n, f, model), control, quiet);
-        // Newton iterations of the steady solves (the cycle model's steady start included).
-        const auto& d = r.diagnostics;
-        newton += static_cast<long>(d.count("newton_iterations") ? d.at("newton_iterations")
-                                                                  : d.count("steady_newton_iterations")
-                                                                        ? d.at("steady_newton_iterations")
-                                                                        : 0.0);
-        if (d.count("cycles")) cycles += static_cast<long>(d.at("cycles"));
-        if (!r.complete) ++failures, ++failed_here;
-        V.push_back(r.scene.piston_speed());
-        T.push_back(r.get("T_bed").value);
-        P.push_back(r.get("P").value);
-        Nc.push_back(r.get("N_c").value);
-        dI.push_back(r.get("dI").value);
-        if (!have_previous) first_of_previous_n = r, have_first = true;
-        previous = std::move(r);
-        have_previous = true;
-      }
-      auto theta = [&](const std::vector<double>& X) {
-        try {
-          const auto fit = fit_power_law(V, X, 0.25);
-          return fit.is_power_law ? fmt::format("{:9.3f}", fit.theta) : fmt::format("{:>9}", "(none)");
-        } catch (const std::exception&) {
-          return fmt::format("{:>9}", "-");
-        }
-      };
-      fmt::print("    {:5.1f} {} {} {} {} {:8d}\n", n, theta(T), theta(P), theta(Nc), theta(dI), failed_here);
-      rows.push_back({{"n", n}, {"V", V}, {"T_bed", T}, {"P", P}, {"N_c", Nc}, {"dI", dI}, {"failed", failed_here}});
+    r = hydro::solve(cycle, interruptible_run(), quiet);
+    s.push_back(seconds_since(t0));
+  }
+  std::sort(s.begin(), s.end());
+  fmt::print("  one cycle-resolved periodic state, 200 cells, same scene, from scratch:\n");
+  fmt::print("    {:8.3f} s wall (median of {}); {} cycles, {} steps per cycle, path {}; P = {:.5g} N/m\n", s[s.size() / 2],
+             s.size(), r.diagnostics.at("cycles"), r.diagnostics.at("steps_per_cycle"), r.messages.at("solver_path"),
+             r.get("P").value);
+  // Warm-started from the periodic state at 19 Hz, as along a scan's frequency sweep.
+  std::vector<double> ws;
+  Result w;
+  const Result from19 = hydro::solve(default_scene({"hydro.cells=200", "hydro.model=cycle", "piston.frequency=19"}, own_section()),
+                                     RunControl{}, quiet);
+  RunControl warm;
+  warm.previous = &from19;
+  for (int k = 0; k < (options.quick ? 1 : 3); ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    w = hydro::solve(default_scene({"hydro.cells=200", "hydro.model=cycle"}, own_section()), warm, quiet);
+    ws.push_back(seconds_since(t0));
+  }
+  std::sort(ws.begin(), ws.end());
+  fmt::print("    {:8.3f} s wall warm-started from the 19 Hz periodic state (median of {}); {} cycles\n",
+             ws[ws.size() / 2], ws.size(), w.diagnostics.at("cycles"));
+  out["cycle_solve_s"] = s[s.size() / 2];
+  out["cycle_warm_solve_s"] = ws[ws.size() / 2];
+  out["cycle_warm_cycles"] = w.diagnostics.at("cycles");
+  out["cycle_cycles"] = r.diagnostics.at("cycles");
+  out["cycle_steps_per_cycle"] = r.diagnostics.at("steps_per_cycle");
+}
+
+// The theta(n) scan with continuation (each point from its neighbour's solution) with one model.
+void bench_theta_scan(const BenchOptions& options, const std::string& model, const std::string& prefix,
+                      nlohmann::json& out) {
+  Progress quiet;
+  std::vector<double> layers, freqs;
+  if (options.quick) layers = {1.0, 3.0}, freqs = {10, 20, 30};
+  else {
+    for (double n = 0.5; n <= 6.0001; n += 0.5) layers.push_back(n);
+    for (double f = 10; f <= 30.0001; f += 2) freqs.push_back(f);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const double scan_cpu0 = cpu_seconds();
+  int failures = 0;
+  long newton = 0, cycles = 0;
+  nlohmann::json rows = nlohmann::json::array();
+  Result first_of_previous_n;
+  bool have_first = false;
+  fmt::print("  theta(n) scan, {} model, {} n x {} f = {} solves with continuation:\n", model, layers.size(),
+             freqs.size(), layers.size() * freqs.size());
+  fmt::print("    {:>5} {:>9} {:>9} {:>9} {:>9} {:>8}\n", "n", "theta_T", "theta_P", "theta_Nc", "theta_dI", "failed");
+  for (double n : layers) {
+    std::vector<double> V, T, P, Nc, dI;
+    Result previous;
+    bool have_previous = false;
+    int failed_here = 0;
+    for (double f : freqs) {
+      RunControl control;
+      if (have_previous) control.previous = &previous;
+      else if (have_first) control.previous = &first_of_previous_n;
+      Result r = hydro::solve(scan_scene(n, f, model), control, quiet);
+      // Newton iterations of the steady solves (the cycle model's steady start included).
+      const auto& d = r.diagnostics;
+      newton += static_cast<long>(d.count("newton_iterations") ? d.at("newton_iterations")
+                                                                : d.count("steady_newton_iterations")
+                                                                      ? d.at("steady_newton_iterations")
+                                                                      : 0.0);
+      if (d.count("cycles")) cycles += static_cast<long>(d.at("cycles"));
+      if (!r.complete) ++failures, ++failed_here;
+      V.push_back(r.scene.piston_speed());
+      T.push_back(r.get("T_bed").value);
+      P.push_back(r.get("P").value);
+      Nc.push_back(r.get("N_c").value);
+      dI.push_back(r.get("dI").value);
+      if (!have_previous) first_of_previous_n = r, have_first = true;
+      previous = std::move(r);
+      have_previous = true;
     }
-    const double scan_s = seconds_since(t0), scan_cpu_s = cpu_seconds() - scan_cpu0;
-    fmt::print("    whole scan    {:8.3f} s wall, {:.3f} s CPU ({:.2f} ms per solve, {} Newton iterations, {} cycles in "
-               "all, {} not converged)\n",
-               scan_s, scan_cpu_s, 1e3 * scan_s / double(layers.size() * freqs.size()), newton, cycles, failures);
-    out[prefix + "scan_s"] = scan_s;
-    out[prefix + "scan_cpu_s"] = scan_cpu_s;
-    out[prefix + "scan_points"] = layers.size() * freqs.size();
-    out[prefix + "scan_failures"] = failures;
-    out[prefix + "scan_newton_iterations"] = newton;
-    out[prefix + "scan_cycles"] = cycles;
-    out[prefix + "scan"] = rows;
-  };
-  scan("steady", "");
-  scan("cycle", "cycle_");
+    auto theta = [&](const std::vector<double>& X) {
+      try {
+        const auto fit = fit_power_law(V, X, 0.25);
+        return fit.is_power_law ? fmt::format("{:9.3f}", fit.theta) : fmt::format("{:>9}", "(none)");
+      } catch (const std::exception&) {
+        return fmt::format("{:>9}", "-");
+      }
+    };
+    fmt::print("    {:5.1f} {} {} {} {} {:8d}\n", n, theta(T), theta(P), theta(Nc), theta(dI), failed_here);
+    rows.push_back({{"n", n}, {"V", V}, {"T_bed", T}, {"P", P}, {"N_c", Nc}, {"dI", dI}, {"failed", failed_here}});
+  }
+  const double scan_s = seconds_since(t0), scan_cpu_s = cpu_seconds() - scan_cpu0;
+  fmt::print("    whole scan    {:8.3f} s wall, {:.3f} s CPU ({:.2f} ms per solve, {} Newton iterations, {} cycles in "
+             "all, {} not converged)\n",
+             scan_s, scan_cpu_s, 1e3 * scan_s / double(layers.size() * freqs.size()), newton, cycles, failures);
+  out[prefix + "scan_s"] = scan_s;
+  out[prefix + "scan_cpu_s"] = scan_cpu_s;
+  out[prefix + "scan_points"] = layers.size() * freqs.size();
+  out[prefix + "scan_failures"] = failures;
+  out[prefix + "scan_newton_iterations"] = newton;
+  out[prefix + "scan_cycles"] = cycles;
+  out[prefix + "scan"] = rows;
+}
+
+}  // namespace
+
+int run_hydro(const BenchOptions& options) {
+  nlohmann::json out;
+  bench_steady_solve(options, out);
+  bench_cycle_solve(options, out);
+  bench_theta_scan(options, "steady", "", out);
+  bench_theta_scan(options, "cycle", "cycle_", out);
   out["quick"] = options.quick;
   // The figures are not independent rows: interrupted, they are all suspect and the JSON says so.
   if (compare::interrupt_requested()) out["interrupted"] = true;
