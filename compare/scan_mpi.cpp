@@ -217,26 +217,14 @@ std::vector<std::size_t> decode_chain(const std::string& bytes) {
   return {v.begin(), v.end()};
 }
 
-}  // namespace
+// Rank 0's book of outcomes: stores a result (the one writer: rank 0's main thread), or counts a
+// failure, and moves the progress on.
+struct OutcomeRecorder {
+  const std::vector<ScanTask>& tasks;
+  ScanSummary& summary;
+  Progress& progress;
 
-ScanSummary execute_tasks_mpi(const std::vector<ScanTask>& tasks, const SolverLookup& lookup, int threads,
-                              Progress& progress, const std::function<bool()>& cancelled) {
-  check_same_tasks(tasks);
-  ScanSummary summary;
-  summary.requested = static_cast<int>(tasks.size());
-  const auto chains = plan_chains(tasks, summary.skipped);
-  progress.set_total(summary.requested - summary.skipped, "points");
-  progress.message(fmt::format("{} MPI ranks{}", world_state.size,
-                               summary.skipped ? fmt::format("; {} of {} points already stored", summary.skipped, summary.requested) : ""));
-
-  std::size_t next = 0;  // the next chain to hand out; only the main thread touches it
-  auto stop = [&] { return cancelled && cancelled(); };
-  auto take_chain = [&]() -> std::optional<std::vector<std::size_t>> {
-    if (stop() || next >= chains.size()) return std::nullopt;
-    return chains[next++];
-  };
-
-  auto record = [&](Outcome& o) {
+  void operator()(Outcome& o) {
     const ScanTask& t = tasks.at(o.task);
     if (o.kind == Outcome::result) {
       try {
@@ -255,7 +243,61 @@ ScanSummary execute_tasks_mpi(const std::vector<ScanTask>& tasks, const SolverLo
       progress.message(fmt::format("point {} failed: {}", t.point.key(), o.why));
     }
     progress.add(1);
+  }
+};
+
+// One message from a worker rank: a request for a chain, a point's result or failure, or its end.
+void handle_worker_message(const Message& m, const std::function<std::optional<std::vector<std::size_t>>()>& take_chain,
+                           OutcomeRecorder& record, int& workers_finished) {
+  switch (m.tag) {
+    case request_chain:
+      if (auto c = take_chain()) send(m.source, chain, encode_chain(*c));
+      else send(m.source, no_more, {});
+      break;
+    case point_result: {
+      Outcome o{Outcome::result, index_of(m.bytes), std::nullopt, {}};
+      try {
+        o.r = result_from_image(m.bytes.substr(sizeof(std::uint64_t)), scene_sections());
+      } catch (const std::exception& e) {  // a point that cannot be read back counts as failed
+        o.kind = Outcome::failure;
+        o.why = fmt::format("its result from rank {} could not be read: {}", m.source, e.what());
+      }
+      record(o);
+      break;
+    }
+    case point_failure: {
+      Outcome o{Outcome::failure, index_of(m.bytes), std::nullopt, m.bytes.substr(sizeof(std::uint64_t))};
+      record(o);
+      break;
+    }
+    case finished: ++workers_finished; break;
+    default:  // a protocol error: end the job (throwing here would leave the threads running)
+      std::fprintf(stderr, "vgas: failed: MPI scan: unexpected message tag %d from rank %d\n", m.tag, m.source);
+      mpi_abort(1);
+  }
+}
+
+}  // namespace
+
+ScanSummary execute_tasks_mpi(const std::vector<ScanTask>& tasks, const SolverLookup& lookup, int threads,
+                              Progress& progress, const std::function<bool()>& cancelled) {
+  check_same_tasks(tasks);
+  ScanSummary summary;
+  summary.requested = static_cast<int>(tasks.size());
+  const auto chains = plan_chains(tasks, summary.skipped);
+  progress.set_total(summary.requested - summary.skipped, "points");
+  progress.message(fmt::format("{} MPI ranks{}", world_state.size,
+                               summary.skipped ? fmt::format("; {} of {} points already stored", summary.skipped, summary.requested) : ""));
+
+  std::size_t next = 0;  // the next chain to hand out; only the main thread touches it
+  auto stop = [&] { return cancelled && cancelled(); };
+  const std::function<std::optional<std::vector<std::size_t>>()> take_chain =
+      [&]() -> std::optional<std::vector<std::size_t>> {
+    if (stop() || next >= chains.size()) return std::nullopt;
+    return chains[next++];
   };
+
+  OutcomeRecorder record{tasks, summary, progress};
 
   // Rank 0's own threads take chains from the same plan, through its main thread.
   OutcomeQueue local;
@@ -282,32 +324,7 @@ ScanSummary execute_tasks_mpi(const std::vector<ScanTask>& tasks, const SolverLo
     bool busy = false;
     while (auto m = try_receive()) {
       busy = true;
-      switch (m->tag) {
-        case request_chain:
-          if (auto c = take_chain()) send(m->source, chain, encode_chain(*c));
-          else send(m->source, no_more, {});
-          break;
-        case point_result: {
-          Outcome o{Outcome::result, index_of(m->bytes), std::nullopt, {}};
-          try {
-            o.r = result_from_image(m->bytes.substr(sizeof(std::uint64_t)), scene_sections());
-          } catch (const std::exception& e) {  // a point that cannot be read back counts as failed
-            o.kind = Outcome::failure;
-            o.why = fmt::format("its result from rank {} could not be read: {}", m->source, e.what());
-          }
-          record(o);
-          break;
-        }
-        case point_failure: {
-          Outcome o{Outcome::failure, index_of(m->bytes), std::nullopt, m->bytes.substr(sizeof(std::uint64_t))};
-          record(o);
-          break;
-        }
-        case finished: ++workers_finished; break;
-        default:  // a protocol error: end the job (throwing here would leave the threads running)
-          std::fprintf(stderr, "vgas: failed: MPI scan: unexpected message tag %d from rank %d\n", m->tag, m->source);
-          mpi_abort(1);
-      }
+      handle_worker_message(*m, take_chain, record, workers_finished);
     }
     for (Outcome& o : local.take()) {
       busy = true;
