@@ -11,6 +11,22 @@
 
 namespace vgas {
 
+CycleTotals weighted(const CycleTotals& c, double W) {
+  CycleTotals real;
+  real.lid_impulse = W * c.lid_impulse;
+  real.lid_hits = W * c.lid_hits;
+  real.piston_impulse = W * c.piston_impulse;
+  real.piston_work = W * c.piston_work;
+  real.loss_disks = W * c.loss_disks;
+  real.loss_lid = W * c.loss_lid;
+  real.loss_piston = W * c.loss_piston;
+  real.kinetic_integral = W * c.kinetic_integral;
+  real.momentum_change = W * c.momentum_change;
+  real.energy_change = W * c.energy_change;
+  real.duration = c.duration;
+  return real;
+}
+
 void CycleLedger::add(const CycleTotals& c) {
   lid_impulse_.add(c.lid_impulse);
   lid_hits_.add(c.lid_hits);

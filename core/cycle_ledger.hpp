@@ -35,6 +35,10 @@ struct CycleTotals {
   double duration = 0;         // s
 };
 
+// A level with weighted disks (DSMC: each stands for W real ones) counts in its own disks and adds
+// this: every total times W, the duration as it is.
+CycleTotals weighted(const CycleTotals& c, double W);
+
 // What the ledger needs of the box to turn totals into observables.
 struct LedgerBox {
   double width = 0;  // L (m)

@@ -50,22 +50,9 @@ void BoxMeasurements::closure_sample(const ParticleArrays& p, double weight_time
   for (std::size_t i = 0; i < p.size(); ++i) closure_->sample_disk(p.z[i], p.vx[i], p.vz[i]);
 }
 
-void BoxMeasurements::add_cycle(const SimulatedCycleTotals& c) {
-  const double W = weight_;
-  CycleTotals real;
-  real.lid_impulse = W * c.walls.lid_impulse;
-  real.lid_hits = W * c.walls.lid_hits;
-  real.piston_impulse = W * c.walls.piston_impulse;
-  real.piston_work = W * c.walls.piston_work;
-  real.loss_disks = W * c.disk_loss;
-  real.loss_lid = W * c.walls.lid_loss;
-  real.loss_piston = W * c.walls.piston_loss;
-  real.kinetic_integral = W * c.kinetic_integral;
-  real.momentum_change = W * c.momentum_change;
-  real.energy_change = W * c.energy_change;
-  real.duration = c.duration;
-  ledger_.add(real);
-  if (stress_) stress_->close_cycle(c.duration, W);
+void BoxMeasurements::add_cycle(const CycleTotals& simulated) {
+  ledger_.add(weighted(simulated, weight_));
+  if (stress_) stress_->close_cycle(simulated.duration, weight_);
 }
 
 LedgerBox BoxMeasurements::ledger_box() const {

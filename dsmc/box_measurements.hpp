@@ -16,25 +16,15 @@
 #include "core/result.hpp"
 #include "dsmc/collisional_stress.hpp"
 #include "dsmc/particle_arrays.hpp"
-#include "dsmc/wall_streaming.hpp"
 
 namespace vgas::dsmc {
-
-// One cycle's totals in simulated-disk units (the ledger gets them times the weight W).
-struct SimulatedCycleTotals {
-  WallTally walls;
-  double disk_loss = 0;         // J
-  double kinetic_integral = 0;  // time integral of the translational kinetic energy (J s)
-  double energy_change = 0;     // stored (kinetic + rotational + potential) energy, end minus start (J)
-  double momentum_change = 0;   // total z momentum, end minus start (N s)
-  double duration = 0;          // s
-};
 
 class BoxMeasurements {
  public:
   BoxMeasurements(const Scene& scene, double weight);
 
-  void add_cycle(const SimulatedCycleTotals& c);
+  // One cycle's totals in simulated-disk units: the ledger gets them times the weight W.
+  void add_cycle(const CycleTotals& simulated);
   std::size_t cycles() const { return ledger_.cycles(); }
   // An observable of the cycle ledger, T_bed or the clustering contrast so far, for the stopping
   // rule's precision target.

@@ -230,7 +230,7 @@ Snapshot VibratedBox::snapshot_now() const {
 }
 
 template <bool Gravity, bool Spin>
-void VibratedBox::stream_with_closure_samples(WallTally& walls) {
+void VibratedBox::stream_with_closure_samples(CycleCounts& cycle) {
   const double end = t_ + dt_;
   double t = t_;
   // A sample at a step's start reads the state after that step's collisions; one at its end, the next
@@ -238,23 +238,23 @@ void VibratedBox::stream_with_closure_samples(WallTally& walls) {
   for (; closure_times_->next_sample() < end; closure_times_->advance()) {
     const double ts = closure_times_->next_sample();
     if (ts > t) {
-      streamer_.stream<Gravity, Spin>(p_, t, ts - t, walls, closure_);
+      streamer_.stream<Gravity, Spin>(p_, t, ts - t, cycle.totals, cycle.checks, closure_);
       t = ts;
     }
     if (measuring_)
       measurements_.closure_sample(p_, closure_times_->sample_weight(), piston_position(scene_.piston_motion(), ts),
                                    piston_velocity(scene_.piston_motion(), ts));
   }
-  if (end > t) streamer_.stream<Gravity, Spin>(p_, t, end - t, walls, closure_);
+  if (end > t) streamer_.stream<Gravity, Spin>(p_, t, end - t, cycle.totals, cycle.checks, closure_);
 }
 
 template <bool Gravity, class Law, bool Spin>
-void VibratedBox::step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals& cycle, bool bed_sample) {
-  if (closure_) [[unlikely]] stream_with_closure_samples<Gravity, Spin>(cycle.walls);
-  else streamer_.stream<Gravity, Spin>(p_, t_, dt_, cycle.walls);
+void VibratedBox::step(EnskogCollider<Law, Spin>& collider, CycleCounts& cycle, bool bed_sample) {
+  if (closure_) [[unlikely]] stream_with_closure_samples<Gravity, Spin>(cycle);
+  else streamer_.stream<Gravity, Spin>(p_, t_, dt_, cycle.totals, cycle.checks);
   t_ += dt_;
   const VelocitySums v = sorter_.sort<Spin>(p_, *grid_, occ_);
-  cycle.kinetic_integral += 0.5 * mass_ * (v.vx2 + v.vz2) * dt_;
+  cycle.totals.kinetic_integral += 0.5 * mass_ * (v.vx2 + v.vz2) * dt_;
   // T_bed from the same state as T_total's integral, so that T_total - T_bed is the mean flow's
   // energy: after the collisions the bed holds less energy by the step's loss (~2% of T_total at
   // the default scene; docs/physics.md §3.4).
@@ -267,7 +267,7 @@ void VibratedBox::step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals
   collider.collide(p_, *grid_, occ_, cell_density_, dt_, rng_, tally);
   expected_rate_ = tally.expected_peak_rate;
   if (measuring_) shortest_step_ = std::min(shortest_step_, dt_), longest_step_ = std::max(longest_step_, dt_);
-  cycle.disk_loss += tally.dissipated;
+  cycle.totals.loss_disks += tally.dissipated;
   collisions_.candidates += tally.candidates, collisions_.collisions += tally.collisions;
   collisions_.violations += tally.violations;
   if (measuring_) {
@@ -316,7 +316,7 @@ Result VibratedBox::run_with(const Law& law) {
     const bool snapshot_cycle = measuring_ && snapshot_count > 0 && measured % snapshot_spacing == snapshot_spacing / 2 &&
                                 static_cast<int>(result_.snapshots.size()) < snapshot_count;
     bool snapshot_taken = false;
-    SimulatedCycleTotals totals;
+    CycleCounts counts;
     const double e0 = stored_energy(), p0 = momentum_z();
     const double cycle_start = cycle * period_, cycle_end = (cycle + 1) * period_;
     const int samples = scene_.measure.profiles ? 100 : 30;
@@ -336,7 +336,7 @@ Result VibratedBox::run_with(const Law& law) {
       const TimeStep next = next_time_step(stop - t_);
       dt_ = next.dt;
       last = next.last && !inner;
-      step<Gravity, Law, Spin>(collider, totals, measuring_ && next.last && inner && stops_[next_stop].bed);
+      step<Gravity, Law, Spin>(collider, counts, measuring_ && next.last && inner && stops_[next_stop].bed);
       if (next.last) {
         t_ = stop;  // remove the round-off of the summed steps
         // A window's boundary, after the step's collisions: they belong to the window it closes.
@@ -375,14 +375,14 @@ Result VibratedBox::run_with(const Law& law) {
       result_.complete = false;
       break;
     }
-    totals.energy_change = stored_energy() - e0;
-    totals.momentum_change = momentum_z() - p0;
-    totals.duration = period_;
-    sticks_ += totals.walls.sticks;
-    outside_ = std::max(outside_, totals.walls.outside);
+    counts.totals.energy_change = stored_energy() - e0;
+    counts.totals.momentum_change = momentum_z() - p0;
+    counts.totals.duration = period_;
+    rides_ += counts.checks.rides;
+    outside_ = std::max(outside_, counts.checks.outside);
     if (measuring_) {
       ++cycles_measured_;
-      measurements_.add_cycle(totals);
+      measurements_.add_cycle(counts.totals);
       if (scene_.measure.clustering) measurements_.sample_clustering(p_);
       measurements_.next_profile_batch();  // a whole cycle ended (the accumulator groups them)
     }
@@ -462,7 +462,7 @@ void VibratedBox::finish(Result& out) {
   double sum_vx = 0;
   for (double v : p_.vx) sum_vx += v;
   dg["centre_of_mass_vx"] = p_.size() > 0 ? sum_vx / static_cast<double>(p_.size()) : 0.0;
-  dg["wall_rides"] = static_cast<double>(sticks_);
+  dg["wall_rides"] = static_cast<double>(rides_);
   dg["max_outside_over_d"] = outside_ / diameter_;
   dg["simulated_time"] = t_;
   dg["particle_steps_per_wall_s"] = wall > 0 ? steps_ * static_cast<double>(p_.size()) / wall : 0.0;
@@ -472,7 +472,8 @@ void VibratedBox::finish(Result& out) {
                                             "dsmc.dt_per_collision over the fastest cell's expected collision rate was shorter (a "
                                             "collapsing, overpacked layer?)", steps_cap_hits_, max_steps_factor);
   // Invariant (docs/architecture.md, "Errors"): nobody outside the box.
-  const double low = streamer_.lowest_centre(t_) - 1e-9 * diameter_, high = streamer_.highest_centre() + 1e-9 * diameter_;
+  const walls::Band band = streamer_.centre_band(t_);
+  const double low = band.lo - 1e-9 * diameter_, high = band.hi + 1e-9 * diameter_;
   for (std::size_t i = 0; i < p_.size(); ++i)
     if (p_.z[i] < low || p_.z[i] > high || p_.x[i] < 0 || p_.x[i] >= width_)
       throw RuntimeFailure(fmt::format("dsmc: disk {} outside the box at t = {:.9g} s: x = {:.9g}, z = {:.9g} "

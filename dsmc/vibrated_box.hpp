@@ -38,15 +38,20 @@ class VibratedBox {
  private:
   template <bool Gravity, class Law, bool Spin>
   Result run_with(const Law& law);
-  // One time step of length dt_.
+  // What a cycle counts: the ledger's totals in simulated-disk units (BoxMeasurements weights them)
+  // and the streaming's checks.
+  struct CycleCounts {
+    CycleTotals totals;
+    StreamChecks checks;
+  };
+  // One time step of length dt_; `bed_sample`: the step ends on one of T_bed's phases, sampled where
+  // the cycle's kinetic energy integral reads the disks (after streaming, before the collisions).
   template <bool Gravity, class Law, bool Spin>
-  // One step; `bed_sample`: the step ends on one of T_bed's phases, sampled where the cycle's kinetic
-  // energy integral reads the disks (after streaming, before the collisions).
-  void step(EnskogCollider<Law, Spin>& collider, SimulatedCycleTotals& cycle, bool bed_sample = false);
+  void step(EnskogCollider<Law, Spin>& collider, CycleCounts& cycle, bool bed_sample = false);
   // The streaming of one step with the closure test's kinetic samples that fall inside it, each at its
   // exact time: the streaming is split there (exact flights: the same trajectory up to round-off).
   template <bool Gravity, bool Spin>
-  void stream_with_closure_samples(WallTally& walls);
+  void stream_with_closure_samples(CycleCounts& cycle);
   // The next step's length with `remaining` seconds left in the cycle, and whether it ends it.
   struct TimeStep {
     double dt;
@@ -104,7 +109,7 @@ class VibratedBox {
   long long measured_steps_ = 0;
   double occupied_cells_sum_ = 0;
   long long rebuilds_ = 0;
-  long long sticks_ = 0;
+  long long rides_ = 0;
   double outside_ = 0;
   long long steps_cap_hits_ = 0;  // measured steps at the shortest allowed
   double max_collisions_per_disk_step_ = 0;

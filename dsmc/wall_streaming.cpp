@@ -1,6 +1,9 @@
 #include "dsmc/wall_streaming.hpp"
 
 #include <cmath>
+#include <limits>
+
+#include "dsmc/wall_bounce.hpp"
 
 namespace vgas::dsmc {
 
@@ -8,62 +11,70 @@ namespace {
 // Bounces allowed within one step before a Zeno cascade (a disk coming to rest on an inelastic
 // wall that pushes it) is ended by letting the disk ride the wall.
 constexpr int max_bounces_per_step = 16;
+constexpr std::size_t no_wall = std::numeric_limits<std::size_t>::max();
 }  // namespace
 
-void WallStreamer::stream_near_walls(double t, double dt, double& x, double& z, double& vx, double& vz, double* spin,
-                                     WallTally& tally, ClosureSampler* closure) const {
+void WallStreamer::stream_near_walls(double t, double dt, Disk d, CycleTotals& totals, StreamChecks& checks,
+                                     ClosureSampler* closure) const {
   const double t_end = t + dt;
   double tc = t;
-  Flight f{t, z, vz, g_};
-  for (int bounce = 0;; ++bounce) {
-    const double tl = next_lid_contact(f, radius_, z_lid_, t_end);
-    const double tp = next_piston_contact(f, radius_, piston_, t_end);
-    const double th = std::min(tl, tp);
-    if (th == no_contact) break;
-    x += vx * (th - tc);
-    z = f.position(th);
-    vz = f.velocity(th);
+  Flight f{t, d.z, d.vz, g_};
+  for (int bounce_count = 0;; ++bounce_count) {
+    // The earliest contact of all the walls; of two at the same instant, the first registered.
+    double th = no_contact;
+    std::size_t hit = no_wall;
+    walls::for_each_wall(walls_, [&](std::size_t k, const auto& wall) {
+      const double tk = wall.contact(f, radius_, t_end);
+      if (tk < th) th = tk, hit = k;
+    });
+    if (hit == no_wall) break;
+    d.x += d.vx * (th - tc);
+    d.z = f.position(th);
+    d.vz = f.velocity(th);
     tc = th;
-    const bool lid = tl <= tp;
-    if (bounce >= max_bounces_per_step) {
-      // Ride the wall until the end of the step: the wall supplies the impulse that cancels gravity
-      // and follows its motion. The loss is what makes the energy bookkeeping close.
-      const double u_end = lid ? 0.0 : piston_velocity(piston_, t_end);
-      const double z_end = lid ? z_lid_ - radius_ : piston_position(piston_, t_end) + radius_;
-      const double J = mass_ * (u_end - vz) + mass_ * g_ * (t_end - tc);
-      const double u_mid = lid ? 0.0 : piston_velocity(piston_, 0.5 * (tc + t_end));
-      const double de = 0.5 * mass_ * (u_end * u_end - vz * vz) + mass_ * g_ * (z_end - z);
-      const double work = J * u_mid;
-      if (lid) tally.lid_impulse -= J, tally.lid_loss += work - de;
-      else tally.piston_impulse += J, tally.piston_work += work, tally.piston_loss += work - de;
-      // For the closure fields, one contact at the height the ride starts: the wall's whole impulse
-      // and work (de: the gravity over the ride is what the kinetic samples see).
-      if (closure) [[unlikely]]
-        closure->wall(lid, z, std::abs(vz - (lid ? 0.0 : piston_velocity(piston_, tc))), J, de, u_mid);
-      x = wrap(x + vx * (t_end - tc));
-      z = z_end, vz = u_end;
-      ++tally.sticks;
+    if (bounce_count >= max_bounces_per_step) {
+      walls::with_wall(walls_, hit, [&](const auto& wall) { ride(wall, tc, t_end, d, totals, closure); });
+      ++checks.rides;
       return;
     }
-    const double u = lid ? 0.0 : piston_velocity(piston_, th);
-    const double impact = std::abs(vz - u);  // the normal impact speed relative to the wall
-    const WallBounceResult b = bounce_off_wall(law_, rotation_, diameter_, mass_, lid ? -1.0 : 1.0, u, vx, vz, spin);
-    if (closure) [[unlikely]] closure->wall(lid, z, impact, b.impulse_z, b.work - b.loss, u);
-    if (lid) {
-      tally.lid_hits += 1, tally.lid_impulse -= b.impulse_z, tally.lid_loss += b.loss;
-    } else {
-      tally.piston_hits += 1, tally.piston_impulse += b.impulse_z, tally.piston_work += b.work;
-      tally.piston_loss += b.loss;
-    }
-    f = Flight{th, z, vz, g_};
+    walls::with_wall(walls_, hit, [&](const auto& wall) { bounce(wall, th, d, totals, closure); });
+    f = Flight{th, d.z, d.vz, g_};
   }
-  x = wrap(x + vx * (t_end - tc));
-  z = f.position(t_end);
-  vz = f.velocity(t_end);
+  d.x = wrap(d.x + d.vx * (t_end - tc));
+  d.z = f.position(t_end);
+  d.vz = f.velocity(t_end);
   // Round-off can leave a centre a hair beyond a wall; put it back and remember how far it was.
-  const double lo = piston_position(piston_, t_end) + radius_, hi = z_lid_ - radius_;
-  if (z < lo) tally.outside = std::max(tally.outside, lo - z), z = lo;
-  if (z > hi) tally.outside = std::max(tally.outside, z - hi), z = hi;
+  const walls::Band band = centre_band(t_end);
+  if (d.z < band.lo) checks.outside = std::max(checks.outside, band.lo - d.z), d.z = band.lo;
+  if (d.z > band.hi) checks.outside = std::max(checks.outside, d.z - band.hi), d.z = band.hi;
+}
+
+// A contact at t, the disk at the wall.
+template <class Wall>
+void WallStreamer::bounce(const Wall& wall, double t, Disk d, CycleTotals& totals, ClosureSampler* closure) const {
+  const double u = wall.velocity(t);
+  const double impact = std::abs(d.vz - u);  // the normal impact speed relative to the wall
+  const WallBounceResult b = bounce_off_wall(wall, law_, rotation_, diameter_, mass_, u, d.vx, d.vz, d.spin);
+  if (closure) [[unlikely]] wall.sample(*closure, d.z, impact, b.impulse_z, b.gain, u);
+  wall.record(totals, b.impulse_z, b.gain, u);
+}
+
+// The disk, at the wall at t, rides it until the end of the step: the wall supplies the impulse that
+// cancels gravity and follows its motion. The loss is what makes the energy bookkeeping close.
+template <class Wall>
+void WallStreamer::ride(const Wall& wall, double t, double t_end, Disk d, CycleTotals& totals,
+                        ClosureSampler* closure) const {
+  const double u_end = wall.velocity(t_end);
+  const double z_end = wall.touching_centre(t_end, radius_);
+  const double J = mass_ * (u_end - d.vz) + mass_ * g_ * (t_end - t);
+  const double u_mid = wall.velocity(0.5 * (t + t_end));
+  const double de = 0.5 * mass_ * (u_end * u_end - d.vz * d.vz) + mass_ * g_ * (z_end - d.z);
+  wall.record_ride(totals, J, de, u_mid);
+  // For the closure fields, one contact at the height the ride starts: the wall's whole impulse
+  // and work (de: the gravity over the ride is what the kinetic samples see).
+  if (closure) [[unlikely]] wall.sample(*closure, d.z, std::abs(d.vz - wall.velocity(t)), J, de, u_mid);
+  d.x = wrap(d.x + d.vx * (t_end - t));
+  d.z = z_end, d.vz = u_end;
 }
 
 }  // namespace vgas::dsmc

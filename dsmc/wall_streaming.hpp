@@ -1,79 +1,85 @@
 #pragma once
 // The streaming step of the vibrated box (docs/physics.md §6.2): every disk flies exactly
-// (ballistic under gravity, straight without it) for one time step and bounces off the piston and
-// the lid, possibly several times, at the exact contact times given by core's intersection code
-// (next_piston_contact, next_lid_contact). Disks far from both walls over the whole step take a
-// fast path that provably has no contact, so the exact solvers run only near the walls.
+// (ballistic under gravity, straight without it) for one time step and bounces off the walls of
+// core/walls.hpp (the piston and the lid), possibly several times, at the exact contact times each
+// wall gives (core/flight.hpp), recording each contact into the cycle's totals as the wall does.
+// Disks far from every wall over the whole step take a fast path that provably has no contact, so
+// the exact solvers run only near the walls. The streamer knows no wall by name: a new wall is its
+// type in core/ and its line in `walls::BoxWalls`.
 #include <algorithm>
 #include <cmath>
 #include <optional>
 
 #include "core/closure_sampler.hpp"
+#include "core/cycle_ledger.hpp"
 #include "core/flight.hpp"
-#include "core/piston.hpp"
 #include "core/restitution.hpp"
 #include "core/scene.hpp"
+#include "core/walls.hpp"
 #include "dsmc/particle_arrays.hpp"
-#include "dsmc/wall_bounce.hpp"
 
 namespace vgas::dsmc {
 
-// Wall totals in simulated-disk units (multiply by the weight for real disks).
-struct WallTally {
-  double lid_hits = 0, lid_impulse = 0, lid_loss = 0;  // lid impulse counted positive (upward push on the lid)
-  double piston_hits = 0, piston_impulse = 0, piston_work = 0, piston_loss = 0;
-  long long sticks = 0;  // Zeno cascades ended by letting the disk ride the wall for the rest of a step
-  double outside = 0;    // largest round-off excursion beyond a wall, put back (m)
+// What streaming checks besides the ledger's totals, per cycle.
+struct StreamChecks {
+  long long rides = 0;  // Zeno cascades ended by letting the disk ride a wall for the rest of a step
+  double outside = 0;   // largest round-off excursion beyond a wall, put back (m)
 };
 
 class WallStreamer {
  public:
   WallStreamer(const Scene& scene)
-      : piston_(scene.piston_motion()),
+      : walls_(walls::box_walls(scene)),
         law_(BuiltinLaws::to_variant(scene.wall_law())),
         rotation_(scene.rotation),
         g_(scene.gravity_g()),
         radius_(0.5 * scene.grains.diameter),
         diameter_(scene.grains.diameter),
         mass_(scene.grains.mass),
-        z_lid_(scene.lid_height()),
-        width_(scene.box.width),
-        a_max_(std::visit([](const auto& p) { return p.max_acceleration(); }, piston_)),
-        moving_(scene.piston.stroke > 0) {}
+        width_(scene.box.width) {}
 
-  // `closure`: where each wall contact is booked for the closure test's fields (nullptr: nowhere,
-  // at no cost but a branch per contact).
+  // Streams every disk over [t, t + dt]; the wall contacts go to `totals` (simulated-disk units),
+  // and to `closure` for the closure test's fields (nullptr: nowhere, at no cost but a branch per contact).
   template <bool Gravity, bool Spin>
-  void stream(ParticleArrays& p, double t, double dt, WallTally& tally, ClosureSampler* closure = nullptr) const;
+  void stream(ParticleArrays& p, double t, double dt, CycleTotals& totals, StreamChecks& checks,
+              ClosureSampler* closure = nullptr) const;
 
-  double lowest_centre(double t) const { return piston_position(piston_, t) + radius_; }
-  double highest_centre() const { return z_lid_ - radius_; }
+  // The heights a centre may take at t, between the walls.
+  walls::Band centre_band(double t) const { return walls::centre_band(walls_, t, radius_); }
+  double lowest_centre(double t) const { return centre_band(t).lo; }
 
  private:
+  // What one disk near the walls carries through its contacts.
+  struct Disk {
+    double& x;
+    double& z;
+    double& vx;
+    double& vz;
+    double* spin;
+  };
   // The exact path for one disk that may touch a wall during [t, t + dt].
-  void stream_near_walls(double t, double dt, double& x, double& z, double& vx, double& vz, double* spin,
-                         WallTally& tally, ClosureSampler* closure) const;
+  void stream_near_walls(double t, double dt, Disk d, CycleTotals& totals, StreamChecks& checks,
+                         ClosureSampler* closure) const;
+  template <class Wall>
+  void bounce(const Wall& wall, double t, Disk d, CycleTotals& totals, ClosureSampler* closure) const;
+  template <class Wall>
+  void ride(const Wall& wall, double t, double t_end, Disk d, CycleTotals& totals, ClosureSampler* closure) const;
   double wrap(double x) const {
     if (x < 0 || x >= width_) x -= width_ * std::floor(x / width_);
     return x >= width_ ? 0.0 : x;
   }
 
-  PistonMotion piston_;
+  walls::BoxWalls walls_;
   BuiltinLaws::variant law_;  // the concrete law: one visit per bounce, r(v) inlined
   std::optional<RotationSpec> rotation_;
-  double g_, radius_, diameter_, mass_, z_lid_, width_, a_max_;
-  bool moving_;
+  double g_, radius_, diameter_, mass_, width_;
 };
 
 template <bool Gravity, bool Spin>
-void WallStreamer::stream(ParticleArrays& p, double t, double dt, WallTally& tally, ClosureSampler* closure) const {
+void WallStreamer::stream(ParticleArrays& p, double t, double dt, CycleTotals& totals, StreamChecks& checks,
+                          ClosureSampler* closure) const {
   const double g = Gravity ? g_ : 0.0;
-  // Highest piston surface during the step: above the chord by at most a_max dt^2 / 8.
-  const double zp_hi = std::max(piston_position(piston_, t), piston_position(piston_, t + dt)) +
-                       (moving_ ? 0.125 * a_max_ * dt * dt : 0.0);
-  const double margin = 4.0 * contact_tolerance(diameter_);
-  const double piston_clear = zp_hi + radius_ + margin;
-  const double lid_clear = z_lid_ - radius_ - margin;
+  const walls::Band clear = walls::free_band(walls_, t, dt, radius_, 4.0 * contact_tolerance(diameter_));
   const int n = static_cast<int>(p.size());
   for (int i = 0; i < n; ++i) {
     const double z0 = p.z[i], v0 = p.vz[i];
@@ -83,7 +89,7 @@ void WallStreamer::stream(ParticleArrays& p, double t, double dt, WallTally& tal
       if (v0 > 0 && v0 < g * dt) hi = z0 + 0.5 * v0 * v0 / g;  // apex inside the step
     }
     const double lo = std::min(z0, z1);  // the path is concave (or straight): lowest at an end
-    if (lo > piston_clear && hi < lid_clear) [[likely]] {
+    if (lo > clear.lo && hi < clear.hi) [[likely]] {
       p.z[i] = z1;
       p.vz[i] = v0 - g * dt;
       p.x[i] = wrap(p.x[i] + p.vx[i] * dt);
@@ -91,7 +97,7 @@ void WallStreamer::stream(ParticleArrays& p, double t, double dt, WallTally& tal
     }
     double* spin = nullptr;
     if constexpr (Spin) spin = &p.spin[i];
-    stream_near_walls(t, dt, p.x[i], p.z[i], p.vx[i], p.vz[i], spin, tally, closure);
+    stream_near_walls(t, dt, Disk{p.x[i], p.z[i], p.vx[i], p.vz[i], spin}, totals, checks, closure);
   }
 }
 

@@ -10,7 +10,9 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 
+#include "core/cycle_ledger.hpp"
 #include "core/restitution.hpp"
+#include "core/walls.hpp"
 #include "dsmc/cell_grid.hpp"
 #include "dsmc/cell_layout.hpp"
 #include "dsmc/cell_sort.hpp"
@@ -71,26 +73,64 @@ TEST_CASE("rough collision: tangential contact speed times -r_t, momentum and en
   }
 }
 
-TEST_CASE("wall bounce: v' = u - r (v - u), impulse, work and loss close the energy", "[dsmc][unit]") {
+TEST_CASE("wall bounce: v' = u - r (v - u), the wall records impulse, work and loss that close the energy",
+          "[dsmc][unit]") {
   const double m = 3e-5, d = 0.002;
   double vx = 0.3, vz = -1.0, u = 0.5;
-  const auto b = bounce_off_wall(ConstantRestitution{0.7}, std::nullopt, d, m, +1.0, u, vx, vz, nullptr);
+  const walls::Piston piston{ParabolicPiston{0.025, 20.0}, true, 2.0, 0.0125};
+  const auto b = bounce_off_wall(piston, ConstantRestitution{0.7}, std::nullopt, d, m, u, vx, vz, nullptr);
   CHECK(vz == Approx(0.5 + 0.7 * 1.5));
+  CHECK(vx == 0.3);
   CHECK(b.impulse_z == Approx(m * (vz + 1.0)));
-  CHECK(b.work == Approx(b.impulse_z * u));
-  CHECK(b.loss == Approx(b.work - 0.5 * m * (vz * vz - 1.0)));
-  CHECK(b.loss > 0);
-  // Rough wall: tangential contact speed reversed times r_t.
+  CHECK(b.gain == Approx(0.5 * m * (vz * vz - 1.0)));
+  CycleTotals c;
+  piston.record(c, b.impulse_z, b.gain, u);
+  CHECK(c.piston_impulse == b.impulse_z);
+  CHECK(c.piston_work == Approx(b.impulse_z * u));
+  CHECK(c.loss_piston == Approx(c.piston_work - 0.5 * m * (vz * vz - 1.0)));
+  CHECK(c.loss_piston > 0);
+  CHECK(c.lid_hits == 0);
+  // Rough lid: tangential contact speed reversed times r_t.
   double wx = 0.3, wz = 1.0, spin = 100.0;
   const RotationSpec rot{0.5, 0.5};
   const double I = 0.5 * m * d * d / 4;
   const double t_x = 1.0;  // lid: n = -z, t = (-n_z, n_x) = (1, 0)
   const double gt0 = (wx - 0.5 * d * spin * t_x) * t_x;
   const double e0 = 0.5 * m * (wx * wx + wz * wz) + 0.5 * I * spin * spin;
-  const auto r = bounce_off_wall(ConstantRestitution{0.9}, rot, d, m, -1.0, 0.0, wx, wz, &spin);
+  const walls::Lid lid{0.05};
+  const auto r = bounce_off_wall(lid, ConstantRestitution{0.9}, rot, d, m, 0.0, wx, wz, &spin);
   CHECK((wx - 0.5 * d * spin * t_x) * t_x == Approx(-0.5 * gt0));
   CHECK(wz == Approx(-0.9));
-  CHECK(r.loss == Approx(e0 - 0.5 * m * (wx * wx + wz * wz) - 0.5 * I * spin * spin));
+  const double e1 = 0.5 * m * (wx * wx + wz * wz) + 0.5 * I * spin * spin;
+  CHECK(r.gain == Approx(e1 - e0));
+  CycleTotals l;
+  lid.record(l, r.impulse_z, r.gain, 0.0);
+  CHECK(l.lid_hits == 1);
+  CHECK(l.lid_impulse == Approx(1.9 * m));  // counted positive: the lid is pushed up
+  CHECK(l.loss_lid == Approx(e0 - e1));
+  CHECK(l.loss_lid > 0);
+  // A ride (a Zeno cascade ended) records the wall's impulse and loss but no hit.
+  lid.record_ride(l, -m, 0.0, 0.0);
+  CHECK(l.lid_hits == 1);
+  CHECK(l.lid_impulse == Approx(2.9 * m));
+}
+
+TEST_CASE("box walls: the centre's band lies between the piston and the lid, the free band inside it",
+          "[dsmc][unit]") {
+  Scene s;
+  const walls::BoxWalls w = walls::box_walls(s);
+  const double radius = 0.5 * s.grains.diameter;
+  for (double t : {0.0, 0.3 * s.period(), 0.77 * s.period()}) {
+    const walls::Band b = walls::centre_band(w, t, radius);
+    CHECK(b.lo == piston_position(s.piston_motion(), t) + radius);
+    CHECK(b.hi == s.lid_height() - radius);
+    // Over a step the piston's surface may rise above its end points: the free band starts higher.
+    const double dt = 0.01 * s.period();
+    const walls::Band f = walls::free_band(w, t, dt, radius, 0.0);
+    CHECK(f.hi == b.hi);
+    for (int k = 0; k <= 100; ++k)
+      CHECK(f.lo >= piston_position(s.piston_motion(), t + k * dt / 100) + radius);
+  }
 }
 
 TEST_CASE("cell grid: lookup matches the edges and the reach covers one diameter", "[dsmc][unit]") {

@@ -1,0 +1,58 @@
+#pragma once
+// The lid at rest as a wall of the counting levels (particles, dsmc): when a disk in free flight meets
+// it (core/flight.hpp), what a contact does to the disk (core/collision_maps.hpp) and what the
+// cycle's totals record, the lid observables of docs/physics.md §3 (core/cycle_ledger.hpp). The
+// concept every wall follows is described in core/walls.hpp.
+#include "core/closure_sampler.hpp"
+#include "core/collision_maps.hpp"
+#include "core/cycle_ledger.hpp"
+#include "core/flight.hpp"
+#include "core/scene.hpp"
+#include "core/wall_band.hpp"
+
+namespace vgas::walls {
+
+struct Lid {
+  double height;  // the lid's surface (m)
+
+  static Lid for_scene(const Scene& scene) { return {scene.lid_height()}; }
+
+  static constexpr double normal = -1.0;  // the wall's normal, into the gas
+  static constexpr bool is_lid = true;
+  double position(double) const { return height; }
+  double velocity(double) const { return 0.0; }
+
+  // ---- where a centre can be ----
+  double touching_centre(double, double radius) const { return height - radius; }
+  Band centre_band(double t, double radius) const { return {Band{}.lo, touching_centre(t, radius)}; }
+  // Heights from which a centre cannot reach the lid, `margin` kept (the lid does not move).
+  Band free_band(double, double, double radius, double margin) const { return {Band{}.lo, height - radius - margin}; }
+  double overlap(double z, double, double radius) const { return z - (height - radius); }
+
+  // ---- prediction ----
+  double contact(const Flight& f, double radius, double t_max) const {
+    return next_lid_contact(f, radius, height, t_max);
+  }
+
+  // ---- the contact ----
+  template <bool Rough>
+  void collide(Motion& m, double u, double r, const RoughParams& rough, bool tangential) const {
+    collide_wall<Rough>(m, normal, u, r, rough, tangential);
+  }
+  // A contact: the disk's impulse and energy gain. The lid takes the opposite impulse (counted
+  // positive upwards) and the energy the disk loses.
+  void record(CycleTotals& c, double impulse, double gain, double u) const {
+    record_ride(c, impulse, gain, u);
+    c.lid_hits += 1;
+  }
+  // A disk riding the lid (dsmc/wall_streaming.cpp): its impulse and loss, no hit counted.
+  void record_ride(CycleTotals& c, double impulse, double gain, double) const {
+    c.lid_impulse += -impulse;
+    c.loss_lid += -gain;
+  }
+  void sample(ClosureSampler& s, double z, double impact, double impulse, double gain, double u) const {
+    s.wall(is_lid, z, impact, impulse, gain, u);
+  }
+};
+
+}  // namespace vgas::walls

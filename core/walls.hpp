@@ -1,0 +1,71 @@
+#pragma once
+// The walls of the vibrated box as the counting levels drive them (particles, dsmc): one type per
+// wall (core/wall_<name>.hpp), listed here once. DSMC's streamer (dsmc/wall_streaming.hpp) takes
+// every wall of `BoxWalls` through the operations below; the particle engine holds the same types
+// as members, with its own contact policy on top (particles/piston_wall.hpp, particles/lid_wall.hpp).
+//
+// A wall type W carries (docs/architecture.md, "How to add a wall"):
+//   static W for_scene(const Scene&);
+//   static constexpr double normal;   // its normal into the gas: +1 below the gas, -1 above
+//   static constexpr bool is_lid;     // which of the closure test's wall fields it feeds
+//   double position(t), velocity(t);  // its surface
+//   double touching_centre(t, radius);                  // the centre of a disk touching it at t
+//   walls::Band centre_band(t, radius);                 // the heights a centre may take at t
+//   walls::Band free_band(t, dt, radius, margin);       // heights that cannot reach it in [t, t + dt]
+//   double overlap(z, t, radius);                       // > 0: a centre at z is inside it
+//   double contact(const Flight&, radius, t_max);       // first contact (core/flight.hpp), or no_contact
+//   template <bool Rough> void collide(Motion&, u, r, const RoughParams&, bool tangential);
+//   void record(CycleTotals&, impulse, gain, u);        // a contact, in the cycle ledger's totals
+//   void record_ride(CycleTotals&, impulse, gain, u);   // a disk carried along it, not a contact
+//   void sample(ClosureSampler&, z, impact, impulse, gain, u);  // the closure test's hook
+// `impulse` and `gain` are the disk's momentum change (N s) and energy change (J), u the wall's velocity.
+#include <cstddef>
+#include <tuple>
+#include <utility>
+
+#include "core/scene.hpp"
+#include "core/wall_band.hpp"
+#include "core/wall_lid.hpp"
+#include "core/wall_piston.hpp"
+
+namespace vgas::walls {
+
+// The registration. The order decides a tie: of two contacts at the same instant, the first wall's
+// is taken (the lid's, as DSMC always did).
+using BoxWalls = std::tuple<Lid, Piston>;
+
+inline BoxWalls box_walls(const Scene& scene) {
+  return [&]<class... W>(std::tuple<W...>*) { return BoxWalls{W::for_scene(scene)...}; }(static_cast<BoxWalls*>(nullptr));
+}
+
+// f(index, wall) for every wall, in the registration's order.
+template <class F>
+void for_each_wall(const BoxWalls& walls, F&& f) {
+  [&]<std::size_t... k>(std::index_sequence<k...>) {
+    (f(k, std::get<k>(walls)), ...);
+  }(std::make_index_sequence<std::tuple_size_v<BoxWalls>>{});
+}
+
+// f(wall) for the wall at `index` (one of the registration's).
+template <class F>
+void with_wall(const BoxWalls& walls, std::size_t index, F&& f) {
+  [&]<std::size_t... k>(std::index_sequence<k...>) {
+    ((index == k ? void(f(std::get<k>(walls))) : void()), ...);
+  }(std::make_index_sequence<std::tuple_size_v<BoxWalls>>{});
+}
+
+// The heights a centre may take at t, between all the walls.
+inline Band centre_band(const BoxWalls& walls, double t, double radius) {
+  Band b;
+  for_each_wall(walls, [&](std::size_t, const auto& w) { b = b.intersect(w.centre_band(t, radius)); });
+  return b;
+}
+
+// The heights from which no wall can be reached during [t, t + dt], `margin` kept.
+inline Band free_band(const BoxWalls& walls, double t, double dt, double radius, double margin) {
+  Band b;
+  for_each_wall(walls, [&](std::size_t, const auto& w) { b = b.intersect(w.free_band(t, dt, radius, margin)); });
+  return b;
+}
+
+}  // namespace vgas::walls
