@@ -233,7 +233,7 @@ Engine<E>::Engine(const Scene& scene, const RunControl& control, Progress& progr
       radius_(0.5 * d_),
       d2_(d_ * d_),
       mass_(scene.grains.mass),
-      lid_{scene.lid_height()},
+      lid_{walls::Lid::for_scene(scene)},
       period_(scene.period()),
       flight_{scene.gravity_g()},
       piston_(PistonWall::for_scene(scene)),
@@ -488,7 +488,7 @@ void Engine<E>::count_collision(int i, bool at_wall) {
   if (guard_.count(i)) [[unlikely]] {
     const Disk& a = disk_[i];
     const double x = x_at(a, now_), z = z_at(a, now_);
-    stop(guard_.diagnose_disk(i, x, z, z - piston_z(now_) - radius_, lid_.z - radius_ - z, d_, now_, period_, at_wall));
+    stop(guard_.diagnose_disk(i, x, z, z - piston_z(now_) - radius_, lid_.height - radius_ - z, d_, now_, period_, at_wall));
   }
 }
 
@@ -572,7 +572,7 @@ void Engine<E>::collide_with(int i, const Wall& wall) {
     gain += 0.5 * mass_ * inertia * (ma.spin * ma.spin - spin_[i] * spin_[i]);
     spin_[i] = ma.spin;
   }
-  if (closure_) [[unlikely]] closure_->wall(Wall::normal < 0, a.z, impact, impulse, gain, u);
+  if (closure_) [[unlikely]] wall.sample(*closure_, a.z, impact, impulse, gain, u);
   a.vx = ma.vx, a.vz = ma.vz;
   wall.record(book_.cycle, impulse, gain, u);
   count_collision(i, true);
@@ -645,7 +645,7 @@ const DisksAt& Engine<E>::disks_at(double t) {
 
 template <class E>
 EngineConstants Engine<E>::constants() const {
-  return EngineConstants{N_, L_, d_, radius_, mass_, lid_.z, period_, flight_.g, Flight::has_gravity, kRough, rough_.q};
+  return EngineConstants{N_, L_, d_, radius_, mass_, lid_.height, period_, flight_.g, Flight::has_gravity, kRough, rough_.q};
 }
 
 template <class E>

@@ -44,7 +44,7 @@ template <class E>
 void Engine<E>::place_anchor(int i, const Here& h) {
   const double s = lists_.shell();
   Disk& a = disk_[i];
-  anchor_[i] = Anchor{h.x, h.z, h.z - s - radius_ <= piston_.half_stroke + 1e-9 * d_, h.z + s + radius_ >= lid_.z - 1e-9 * d_};
+  anchor_[i] = Anchor{h.x, h.z, h.z - s - radius_ <= piston_.half_stroke + 1e-9 * d_, h.z + s + radius_ >= lid_.height - 1e-9 * d_};
   a.column = grid_.column_of(h.x);
   a.row = grid_.row_of(h.z);
   grid_.insert(i, grid_.cell(a.column, a.row));
