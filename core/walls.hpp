@@ -34,35 +34,41 @@ namespace vgas::walls {
 // is taken (the lid's, as DSMC always did).
 using BoxWalls = std::tuple<Lid, Piston>;
 
-inline BoxWalls box_walls(const Scene& scene) {
-  return [&]<class... W>(std::tuple<W...>*) { return BoxWalls{W::for_scene(scene)...}; }(static_cast<BoxWalls*>(nullptr));
+// The operations below take any tuple of wall types (a test drives a test-only wall through them,
+// tests/unit/dsmc_walls.cpp); the levels use BoxWalls.
+template <class Walls = BoxWalls>
+Walls make_walls(const Scene& scene) {
+  return [&]<class... W>(std::tuple<W...>*) { return Walls{W::for_scene(scene)...}; }(static_cast<Walls*>(nullptr));
 }
+inline BoxWalls box_walls(const Scene& scene) { return make_walls<BoxWalls>(scene); }
 
 // f(index, wall) for every wall, in the registration's order.
-template <class F>
-void for_each_wall(const BoxWalls& walls, F&& f) {
+template <class... W, class F>
+void for_each_wall(const std::tuple<W...>& walls, F&& f) {
   [&]<std::size_t... k>(std::index_sequence<k...>) {
     (f(k, std::get<k>(walls)), ...);
-  }(std::make_index_sequence<std::tuple_size_v<BoxWalls>>{});
+  }(std::index_sequence_for<W...>{});
 }
 
 // f(wall) for the wall at `index` (one of the registration's).
-template <class F>
-void with_wall(const BoxWalls& walls, std::size_t index, F&& f) {
+template <class... W, class F>
+void with_wall(const std::tuple<W...>& walls, std::size_t index, F&& f) {
   [&]<std::size_t... k>(std::index_sequence<k...>) {
     ((index == k ? void(f(std::get<k>(walls))) : void()), ...);
-  }(std::make_index_sequence<std::tuple_size_v<BoxWalls>>{});
+  }(std::index_sequence_for<W...>{});
 }
 
 // The heights a centre may take at t, between all the walls.
-inline Band centre_band(const BoxWalls& walls, double t, double radius) {
+template <class... W>
+Band centre_band(const std::tuple<W...>& walls, double t, double radius) {
   Band b;
   for_each_wall(walls, [&](std::size_t, const auto& w) { b = b.intersect(w.centre_band(t, radius)); });
   return b;
 }
 
 // The heights from which no wall can be reached during [t, t + dt], `margin` kept.
-inline Band free_band(const BoxWalls& walls, double t, double dt, double radius, double margin) {
+template <class... W>
+Band free_band(const std::tuple<W...>& walls, double t, double dt, double radius, double margin) {
   Band b;
   for_each_wall(walls, [&](std::size_t, const auto& w) { b = b.intersect(w.free_band(t, dt, radius, margin)); });
   return b;

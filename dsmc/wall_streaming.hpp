@@ -26,10 +26,13 @@ struct StreamChecks {
   double outside = 0;   // largest round-off excursion beyond a wall, put back (m)
 };
 
-class WallStreamer {
+// `Walls`: a tuple of wall types (core/walls.hpp); the level's is walls::BoxWalls (WallStreamer,
+// compiled once in dsmc/wall_streaming.cpp), a test's may add its own (dsmc/wall_streaming_paths.hpp).
+template <class Walls>
+class BasicWallStreamer {
  public:
-  WallStreamer(const Scene& scene)
-      : walls_(walls::box_walls(scene)),
+  BasicWallStreamer(const Scene& scene)
+      : walls_(walls::make_walls<Walls>(scene)),
         law_(BuiltinLaws::to_variant(scene.wall_law())),
         rotation_(scene.rotation),
         g_(scene.gravity_g()),
@@ -69,14 +72,18 @@ class WallStreamer {
     return x >= width_ ? 0.0 : x;
   }
 
-  walls::BoxWalls walls_;
+  Walls walls_;
   BuiltinLaws::variant law_;  // the concrete law: one visit per bounce, r(v) inlined
   std::optional<RotationSpec> rotation_;
   double g_, radius_, diameter_, mass_, width_;
 };
 
+using WallStreamer = BasicWallStreamer<walls::BoxWalls>;
+extern template class BasicWallStreamer<walls::BoxWalls>;  // dsmc/wall_streaming.cpp
+
+template <class Walls>
 template <bool Gravity, bool Spin>
-void WallStreamer::stream(ParticleArrays& p, double t, double dt, CycleTotals& totals, StreamChecks& checks,
+void BasicWallStreamer<Walls>::stream(ParticleArrays& p, double t, double dt, CycleTotals& totals, StreamChecks& checks,
                           ClosureSampler* closure) const {
   const double g = Gravity ? g_ : 0.0;
   const walls::Band clear = walls::free_band(walls_, t, dt, radius_, 4.0 * contact_tolerance(diameter_));

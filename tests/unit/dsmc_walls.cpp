@@ -1,0 +1,121 @@
+// A wall that only this test knows, driven by DSMC's streamer through the concept of core/walls.hpp:
+// the proof that a new wall is its type plus its place in a tuple of walls, with no branch in the
+// streamer. The test wall is a ceiling rising at constant speed (a box that opens), whose contacts
+// and bounce have closed forms without gravity.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <tuple>
+
+#include "core/cycle_ledger.hpp"
+#include "core/flight.hpp"
+#include "core/restitution.hpp"
+#include "core/scene.hpp"
+#include "core/walls.hpp"
+#include "dsmc/particle_arrays.hpp"
+#include "dsmc/wall_streaming_paths.hpp"
+
+using namespace vgas;
+using namespace vgas::dsmc;
+
+namespace {
+
+// A ceiling at height0 + speed t, its normal down into the gas; it feeds the lid's totals.
+struct RisingCeiling {
+  double height0, speed;
+
+  static RisingCeiling for_scene(const Scene& s) { return {s.lid_height(), 0.25}; }
+  static constexpr double normal = -1.0;
+  static constexpr bool is_lid = true;
+  double position(double t) const { return height0 + speed * t; }
+  double velocity(double) const { return speed; }
+  double touching_centre(double t, double radius) const { return position(t) - radius; }
+  walls::Band centre_band(double t, double radius) const { return {walls::Band{}.lo, touching_centre(t, radius)}; }
+  // It rises: its lowest surface over a step is at the step's start.
+  walls::Band free_band(double t, double, double radius, double margin) const {
+    return {walls::Band{}.lo, touching_centre(t, radius) - margin};
+  }
+  double overlap(double z, double t, double radius) const { return z - touching_centre(t, radius); }
+  double contact(const Flight& f, double radius, double t_max) const {
+    // The gap position(t) - radius - z(t) as c0 + c1 tau + c2 tau^2 after f.t.
+    const double tau = first_closing_root(touching_centre(f.t, radius) - f.z, speed - f.v, 0.5 * f.g, t_max - f.t,
+                                          contact_tolerance(2.0 * radius));
+    return std::isfinite(tau) ? f.t + tau : no_contact;
+  }
+  template <bool Rough>
+  void collide(Motion& m, double u, double r, const RoughParams& rough, bool tangential) const {
+    collide_wall<Rough>(m, normal, u, r, rough, tangential);
+  }
+  void record(CycleTotals& c, double impulse, double gain, double u) const {
+    record_ride(c, impulse, gain, u);
+    c.lid_hits += 1;
+  }
+  void record_ride(CycleTotals& c, double impulse, double gain, double u) const {
+    c.lid_impulse += -impulse;
+    c.loss_lid += impulse * u - gain;  // the disk's impulse times u is the work the wall does on it
+  }
+  void sample(ClosureSampler& s, double z, double impact, double impulse, double gain, double u) const {
+    s.wall(is_lid, z, impact, impulse, gain, u);
+  }
+};
+
+using OpeningBox = std::tuple<RisingCeiling, walls::Piston>;
+
+Scene elastic_box_without_gravity() {
+  Scene s;
+  s.gravity.reset();
+  s.wall_restitution = RestitutionLaw(ConstantRestitution{1.0});
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("a test-only wall through the streamer: contact time, bounce and totals as its closed form",
+          "[dsmc][unit]") {
+  const Scene s = elastic_box_without_gravity();
+  const BasicWallStreamer<OpeningBox> streamer(s);
+  const RisingCeiling ceiling = RisingCeiling::for_scene(s);
+  const double radius = 0.5 * s.grains.diameter, m = s.grains.mass;
+  ParticleArrays p;
+  p.resize(1, false);
+  const double v = 1.5, gap = 0.002, dt = 0.01;
+  p.x[0] = 0.5 * s.box.width, p.vx[0] = 0.0;
+  p.z[0] = ceiling.touching_centre(0.0, radius) - gap, p.vz[0] = v;
+  CycleTotals totals;
+  StreamChecks checks;
+  streamer.stream<false, false>(p, 0.0, dt, totals, checks);
+  // Meets the ceiling at tau = gap / (v - u); leaves at 2u - v (an elastic wall moving at u).
+  const double u = ceiling.speed, tau = gap / (v - u), v_after = 2.0 * u - v;
+  const double z_contact = ceiling.touching_centre(tau, radius);
+  CHECK(p.vz[0] == Approx(v_after).epsilon(1e-12));
+  CHECK(p.z[0] == Approx(z_contact + v_after * (dt - tau)).epsilon(1e-12));
+  CHECK(totals.lid_hits == 1);
+  CHECK(totals.lid_impulse == Approx(m * (v - v_after)).epsilon(1e-12));
+  // Elastic: the disk's energy change is the wall's work, nothing lost (round-off of the work only).
+  const double work = m * (v_after - v) * u;
+  CHECK(std::abs(totals.loss_lid) < 1e-12 * std::abs(work));
+  CHECK(totals.piston_impulse == 0);
+  CHECK(checks.rides == 0);
+  CHECK(checks.outside == 0);
+  // The streamer's band follows the test wall, not a lid.
+  CHECK(streamer.centre_band(dt).hi == ceiling.touching_centre(dt, radius));
+}
+
+TEST_CASE("the level's walls through the same streamer: a disk at the lid bounces as off the lid", "[dsmc][unit]") {
+  const Scene s = elastic_box_without_gravity();
+  const WallStreamer streamer(s);
+  const double radius = 0.5 * s.grains.diameter, m = s.grains.mass;
+  ParticleArrays p;
+  p.resize(1, false);
+  const double v = 1.5, gap = 0.002, dt = 0.01;
+  p.x[0] = 0.5 * s.box.width, p.vx[0] = 0.0;
+  p.z[0] = s.lid_height() - radius - gap, p.vz[0] = v;
+  CycleTotals totals;
+  StreamChecks checks;
+  streamer.stream<false, false>(p, 0.0, dt, totals, checks);
+  CHECK(p.vz[0] == Approx(-v).epsilon(1e-14));
+  CHECK(p.z[0] == Approx(s.lid_height() - radius - v * (dt - gap / v)).epsilon(1e-12));
+  CHECK(totals.lid_hits == 1);
+  CHECK(totals.lid_impulse == Approx(2.0 * m * v).epsilon(1e-14));
+  CHECK(std::abs(totals.loss_lid) < 1e-14 * m * v * v);
+}
