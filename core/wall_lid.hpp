@@ -1,10 +1,8 @@
 #pragma once
 // The lid at rest as a wall of the counting levels (particles, dsmc): when a disk in free flight meets
-// it (core/flight.hpp), what a contact does to the disk (core/collision_maps.hpp) and what the
-// cycle's totals record, the lid observables of docs/physics.md §3 (core/cycle_ledger.hpp). The
-// concept every wall follows is described in core/walls.hpp.
-#include "core/closure_sampler.hpp"
-#include "core/collision_maps.hpp"
+// it (core/flight.hpp) and what the cycle's totals record of a contact, the lid observables of
+// docs/physics.md §3 (core/cycle_ledger.hpp); its map is every wall's. The concept every wall
+// follows is described in core/walls.hpp.
 #include "core/cycle_ledger.hpp"
 #include "core/flight.hpp"
 #include "core/scene.hpp"
@@ -34,24 +32,18 @@ struct Lid {
     return next_lid_contact(f, radius, height, t_max);
   }
 
-  // ---- the contact ----
-  template <bool Rough>
-  void collide(Motion& m, double u, double r, const RoughParams& rough, bool tangential) const {
-    collide_wall<Rough>(m, normal, u, r, rough, tangential);
-  }
-  // A contact: the disk's impulse and energy gain. The lid takes the opposite impulse (counted
-  // positive upwards) and the energy the disk loses.
+  // ---- the contact's record ----
+  // A contact: the disk's impulse and energy gain, the wall at u. The lid takes the opposite impulse
+  // (counted positive upwards) and loses what the disk's impulse times u (its work on the disk, 0 at
+  // rest) did not give the disk.
   void record(CycleTotals& c, double impulse, double gain, double u) const {
     record_ride(c, impulse, gain, u);
     c.lid_hits += 1;
   }
-  // A disk riding the lid (dsmc/wall_streaming.cpp): its impulse and loss, no hit counted.
-  void record_ride(CycleTotals& c, double impulse, double gain, double) const {
+  // A disk riding the lid (dsmc/wall_streaming_paths.hpp): its impulse and loss, no hit counted.
+  void record_ride(CycleTotals& c, double impulse, double gain, double u) const {
     c.lid_impulse += -impulse;
-    c.loss_lid += -gain;
-  }
-  void sample(ClosureSampler& s, double z, double impact, double impulse, double gain, double u) const {
-    s.wall(is_lid, z, impact, impulse, gain, u);
+    c.loss_lid += impulse * u - gain;
   }
 };
 

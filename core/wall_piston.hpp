@@ -1,13 +1,11 @@
 #pragma once
 // The piston as a wall of the counting levels (particles, dsmc; docs/physics.md §1-3): where it is and
-// how fast it moves, when a disk in free flight meets it (core/flight.hpp), what a contact does to
-// the disk (core/collision_maps.hpp) and what the cycle's totals record (core/cycle_ledger.hpp).
+// how fast it moves, when a disk in free flight meets it (core/flight.hpp) and what the cycle's
+// totals record of a contact (core/cycle_ledger.hpp); its map is every wall's (core/walls.hpp).
 // The concept every wall of core/walls.hpp follows is described there. Held by value and called
 // through its type: no virtual call in a hot loop.
 #include <algorithm>
 
-#include "core/closure_sampler.hpp"
-#include "core/collision_maps.hpp"
 #include "core/cycle_ledger.hpp"
 #include "core/flight.hpp"
 #include "core/piston.hpp"
@@ -57,12 +55,7 @@ struct Piston {
     return next_piston_contact(f, radius, motion, t_max);
   }
 
-  // ---- the contact ----
-  // The map v_n' = u - r (v_n - u) (rough disks: the wall version of the rough map).
-  template <bool Rough>
-  void collide(Motion& m, double u, double r, const RoughParams& rough, bool tangential) const {
-    collide_wall<Rough>(m, normal, u, r, rough, tangential);
-  }
+  // ---- the contact's record ----
   // A contact: the disk's impulse (its momentum change, N s) and energy gain (J), the wall at u.
   void record(CycleTotals& c, double impulse, double gain, double u) const {
     c.piston_impulse += impulse;
@@ -72,10 +65,6 @@ struct Piston {
   // A disk riding the wall (a Zeno cascade ended, dsmc/wall_streaming.cpp): the wall's impulse and
   // work over the ride, `u` its mean velocity then. Not a contact of its own.
   void record_ride(CycleTotals& c, double impulse, double gain, double u) const { record(c, impulse, gain, u); }
-  // The closure test's wall fields (core/closure_sampler.hpp).
-  void sample(ClosureSampler& s, double z, double impact, double impulse, double gain, double u) const {
-    s.wall(is_lid, z, impact, impulse, gain, u);
-  }
 };
 
 }  // namespace vgas::walls

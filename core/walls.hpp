@@ -14,21 +14,36 @@
 //   walls::Band free_band(t, dt, radius, margin);       // heights that cannot reach it in [t, t + dt]
 //   double overlap(z, t, radius);                       // > 0: a centre at z is inside it
 //   double contact(const Flight&, radius, t_max);       // first contact (core/flight.hpp), or no_contact
-//   template <bool Rough> void collide(Motion&, u, r, const RoughParams&, bool tangential);
 //   void record(CycleTotals&, impulse, gain, u);        // a contact, in the cycle ledger's totals
 //   void record_ride(CycleTotals&, impulse, gain, u);   // a disk carried along it, not a contact
-//   void sample(ClosureSampler&, z, impact, impulse, gain, u);  // the closure test's hook
 // `impulse` and `gain` are the disk's momentum change (N s) and energy change (J), u the wall's velocity.
+// Every wall is flat and horizontal: its map and its closure hook are the two functions below,
+// from `normal` and `is_lid`.
 #include <cstddef>
 #include <tuple>
 #include <utility>
 
+#include "core/closure_sampler.hpp"
+#include "core/collision_maps.hpp"
 #include "core/scene.hpp"
 #include "core/wall_band.hpp"
 #include "core/wall_lid.hpp"
 #include "core/wall_piston.hpp"
 
 namespace vgas::walls {
+
+// A wall's map, v_n' = u - r (v_n - u) along its normal (rough disks: the wall version of the rough
+// map, core/collision_maps.hpp).
+template <bool Rough, class W>
+void collide(const W&, Motion& m, double u, double r, const RoughParams& rough, bool tangential) {
+  collide_wall<Rough>(m, W::normal, u, r, rough, tangential);
+}
+
+// A contact into the closure test's wall fields (core/closure_sampler.hpp).
+template <class W>
+void sample(const W&, ClosureSampler& s, double z, double impact, double impulse, double gain, double u) {
+  s.wall(W::is_lid, z, impact, impulse, gain, u);
+}
 
 // The registration. The order decides a tie: of two contacts at the same instant, the first wall's
 // is taken (the lid's, as DSMC always did).

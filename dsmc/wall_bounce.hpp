@@ -8,6 +8,7 @@
 #include "core/collision_maps.hpp"
 #include "core/restitution.hpp"
 #include "core/scene.hpp"
+#include "core/walls.hpp"
 
 namespace vgas::dsmc {
 
@@ -29,9 +30,9 @@ inline WallBounceResult bounce_off_wall(const Wall& wall, const BuiltinLaws::var
   const double e_before = 0.5 * mass * (vx * vx + vz * vz) + (rough ? 0.5 * mass * inertia * (*spin) * (*spin) : 0.0);
   Motion a{vx, vz, rough ? *spin : 0.0};
   if (rough)
-    wall.template collide<true>(a, u, r, RoughParams{rotation->tangential, rotation->inertia, radius}, true);
+    walls::collide<true>(wall, a, u, r, RoughParams{rotation->tangential, rotation->inertia, radius}, true);
   else
-    wall.template collide<false>(a, u, r, RoughParams{}, false);
+    walls::collide<false>(wall, a, u, r, RoughParams{}, false);
   const double J = mass * (a.vz - vz);
   vx = a.vx, vz = a.vz;
   if (rough) *spin = a.spin;

@@ -61,7 +61,7 @@ void BasicWallStreamer<Walls>::bounce(const Wall& wall, double t, Disk d, CycleT
   const double u = wall.velocity(t);
   const double impact = std::abs(d.vz - u);  // the normal impact speed relative to the wall
   const WallBounceResult b = bounce_off_wall(wall, law_, rotation_, diameter_, mass_, u, d.vx, d.vz, d.spin);
-  if (closure) [[unlikely]] wall.sample(*closure, d.z, impact, b.impulse_z, b.gain, u);
+  if (closure) [[unlikely]] walls::sample(wall, *closure, d.z, impact, b.impulse_z, b.gain, u);
   wall.record(totals, b.impulse_z, b.gain, u);
 }
 
@@ -79,7 +79,7 @@ void BasicWallStreamer<Walls>::ride(const Wall& wall, double t, double t_end, Di
   wall.record_ride(totals, J, de, u_mid);
   // For the closure fields, one contact at the height the ride starts: the wall's whole impulse
   // and work (de: the gravity over the ride is what the kinetic samples see).
-  if (closure) [[unlikely]] wall.sample(*closure, d.z, std::abs(d.vz - wall.velocity(t)), J, de, u_mid);
+  if (closure) [[unlikely]] walls::sample(wall, *closure, d.z, std::abs(d.vz - wall.velocity(t)), J, de, u_mid);
   d.x = wrap(d.x + d.vx * (t_end - t));
   d.z = z_end, d.vz = u_end;
 }

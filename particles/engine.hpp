@@ -572,7 +572,7 @@ void Engine<E>::collide_with(int i, const Wall& wall) {
     gain += 0.5 * mass_ * inertia * (ma.spin * ma.spin - spin_[i] * spin_[i]);
     spin_[i] = ma.spin;
   }
-  if (closure_) [[unlikely]] wall.sample(*closure_, a.z, impact, impulse, gain, u);
+  if (closure_) [[unlikely]] walls::sample(wall, *closure_, a.z, impact, impulse, gain, u);
   a.vx = ma.vx, a.vz = ma.vz;
   wall.record(book_.cycle, impulse, gain, u);
   count_collision(i, true);

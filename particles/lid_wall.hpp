@@ -8,6 +8,7 @@
 #include "core/collision_maps.hpp"
 #include "core/flight.hpp"
 #include "core/wall_lid.hpp"
+#include "core/walls.hpp"
 #include "particles/event_counters.hpp"
 
 namespace vgas::particles {
@@ -24,7 +25,7 @@ struct LidWall : walls::Lid {
   template <bool Rough>
   void collide(Motion& m, double u, double r, double, const RoughParams& rough, bool dissipative,
                EventCounters&) const {
-    walls::Lid::collide<Rough>(m, u, r, rough, dissipative);
+    walls::collide<Rough>(*this, m, u, r, rough, dissipative);
   }
 
   void count(EventCounters& counts) const { ++counts.lid; }

@@ -11,6 +11,7 @@
 #include "core/flight.hpp"
 #include "core/scene.hpp"
 #include "core/wall_piston.hpp"
+#include "core/walls.hpp"
 #include "particles/event_counters.hpp"
 #include "particles/initial_state.hpp"
 
@@ -52,7 +53,7 @@ struct PistonWall : walls::Piston {
       ++counts.floor_activations;
       m.vz = u + floor_speed;  // normal rebound at the floor speed; no tangential impulse
     } else {
-      walls::Piston::collide<Rough>(m, u, r, rough, dissipative);
+      walls::collide<Rough>(*this, m, u, r, rough, dissipative);
     }
   }
 

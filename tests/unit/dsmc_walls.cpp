@@ -1,6 +1,6 @@
 // A wall that only this test knows, driven by DSMC's streamer through the concept of core/walls.hpp:
 // the proof that a new wall is its type plus its place in a tuple of walls, with no branch in the
-// streamer. The test wall is a ceiling rising at constant speed (a box that opens), whose contacts
+// streamer. The test wall is a ceiling rising at constant speed (a box that opens), whose contact
 // and bounce have closed forms without gravity.
 #include <catch2/catch.hpp>
 
@@ -20,14 +20,13 @@ using namespace vgas::dsmc;
 
 namespace {
 
-// A ceiling at height0 + speed t, its normal down into the gas; it feeds the lid's totals.
-struct RisingCeiling {
-  double height0, speed;
+// A lid that rises at constant speed from the lid's height: its own surface, bands and contacts;
+// its record (a moving wall's impulse, work and loss) and everything else are the lid's.
+struct RisingCeiling : walls::Lid {
+  double speed;
 
-  static RisingCeiling for_scene(const Scene& s) { return {s.lid_height(), 0.25}; }
-  static constexpr double normal = -1.0;
-  static constexpr bool is_lid = true;
-  double position(double t) const { return height0 + speed * t; }
+  static RisingCeiling for_scene(const Scene& s) { return {walls::Lid::for_scene(s), 0.25}; }
+  double position(double t) const { return height + speed * t; }
   double velocity(double) const { return speed; }
   double touching_centre(double t, double radius) const { return position(t) - radius; }
   walls::Band centre_band(double t, double radius) const { return {walls::Band{}.lo, touching_centre(t, radius)}; }
@@ -41,21 +40,6 @@ struct RisingCeiling {
     const double tau = first_closing_root(touching_centre(f.t, radius) - f.z, speed - f.v, 0.5 * f.g, t_max - f.t,
                                           contact_tolerance(2.0 * radius));
     return std::isfinite(tau) ? f.t + tau : no_contact;
-  }
-  template <bool Rough>
-  void collide(Motion& m, double u, double r, const RoughParams& rough, bool tangential) const {
-    collide_wall<Rough>(m, normal, u, r, rough, tangential);
-  }
-  void record(CycleTotals& c, double impulse, double gain, double u) const {
-    record_ride(c, impulse, gain, u);
-    c.lid_hits += 1;
-  }
-  void record_ride(CycleTotals& c, double impulse, double gain, double u) const {
-    c.lid_impulse += -impulse;
-    c.loss_lid += impulse * u - gain;  // the disk's impulse times u is the work the wall does on it
-  }
-  void sample(ClosureSampler& s, double z, double impact, double impulse, double gain, double u) const {
-    s.wall(is_lid, z, impact, impulse, gain, u);
   }
 };
 
