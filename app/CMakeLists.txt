@@ -1,8 +1,15 @@
-file(GLOB VGAS_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(vgas ${VGAS_APP_SOURCES})
-target_link_libraries(vgas PRIVATE vgas_bench vgas_compare CLI11::CLI11 vgas_warnings)
+# vgas_cli: the command line (app/cli.cpp) and its subcommands (app/commands/, one file each);
+# the executable is app/main.cpp on it, and so is fuzz/fuzz_cli_argv.cpp.
+file(GLOB VGAS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+list(REMOVE_ITEM VGAS_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(vgas_cli STATIC ${VGAS_CLI_SOURCES})
+target_link_libraries(vgas_cli PUBLIC vgas_bench vgas_compare CLI11::CLI11 PRIVATE vgas_warnings)
 
-# `vgas --version`: the commit is read at every build, not only at configure time.
+add_executable(vgas main.cpp)
+target_link_libraries(vgas PRIVATE vgas_cli vgas_warnings)
+
+# `vgas --version`: the commit is read at every build, not only at configure time; app/cli.cpp
+# includes it as "app/build_info.hpp" (the generated folder is on vgas_core's include path).
 set(VGAS_BUILD_INFO ${PROJECT_BINARY_DIR}/generated/app/build_info.hpp)
 add_custom_target(vgas_build_info
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${VGAS_BUILD_INFO}
@@ -11,8 +18,7 @@ add_custom_target(vgas_build_info
           -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
   BYPRODUCTS ${VGAS_BUILD_INFO}
   COMMENT "" VERBATIM)
-add_dependencies(vgas vgas_build_info)
-target_include_directories(vgas PRIVATE ${PROJECT_BINARY_DIR}/generated/app)
+add_dependencies(vgas_cli vgas_build_info)
 
 # `cmake --install`: the CLI into bin/ (the Python module installs itself: python/CMakeLists.txt).
 install(TARGETS vgas RUNTIME DESTINATION bin)

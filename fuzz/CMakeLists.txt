@@ -7,10 +7,7 @@ foreach(target fuzz_scene_text fuzz_set_override)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
-# The CLI itself (app/main.cpp without its main) under --dry-run.
-add_executable(fuzz_cli_argv fuzz_cli_argv.cpp ${PROJECT_SOURCE_DIR}/app/main.cpp)
-target_compile_definitions(fuzz_cli_argv PRIVATE VGAS_NO_MAIN)
-target_link_libraries(fuzz_cli_argv PRIVATE vgas_bench vgas_compare CLI11::CLI11 vgas_warnings)
-add_dependencies(fuzz_cli_argv vgas_build_info)
-target_include_directories(fuzz_cli_argv PRIVATE ${PROJECT_BINARY_DIR}/generated/app)
+# The CLI itself (vgas_cli: app/ without its main) under --dry-run.
+add_executable(fuzz_cli_argv fuzz_cli_argv.cpp)
+target_link_libraries(fuzz_cli_argv PRIVATE vgas_cli vgas_warnings)
 target_link_options(fuzz_cli_argv PRIVATE -fsanitize=fuzzer)

@@ -3,8 +3,9 @@
 // nothing runs and nothing is written. The input is split at NUL bytes into the words after
 // `vgas --dry-run`: paths, names and values may hold anything else (quotes, newlines, $(), ...).
 //
-// The contract: run_vgas returns 0 (valid) or 2 (refused, naming what); 1 would be a failure
-// that escaped as no InputError; a crash, a hang or a sanitizer report is caught by libFuzzer.
+// The contract: vgas::cli::run_vgas (app/cli.hpp) returns 0 (valid) or 2 (refused, naming what);
+// 1 would be a failure that escaped as no InputError; a crash, a hang or a sanitizer report is
+// caught by libFuzzer.
 // And nothing is written: the fuzzer works in a folder of its own that must hold nothing but its
 // link `data` to the repository's data/ (so that data/scenes/*.toml are found).
 #include <dirent.h>
@@ -17,7 +18,7 @@
 #include <string>
 #include <vector>
 
-int run_vgas(int argc, char** argv);  // app/main.cpp
+#include "app/cli.hpp"
 
 namespace {
 
@@ -51,7 +52,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<char*> argv;
   for (std::string& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
-  const int code = run_vgas(static_cast<int>(words.size()), argv.data());
+  const int code = vgas::cli::run_vgas(static_cast<int>(words.size()), argv.data());
   if (code != 0 && code != 2) {
     std::fprintf(stderr, "fuzz contract broken: exit %d (a failure that is not an InputError)\n", code);
     std::abort();
