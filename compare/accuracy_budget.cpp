@@ -79,4 +79,32 @@ std::string ErrorBudget::dominant() const {
   return best;
 }
 
+ErrorBudget error_budget(const LevelSweep& sweep, const Result* reference, const std::string& observable) {
+  ErrorBudget b;
+  if (!sweep.scene_default) return b;
+  const Result& def = *sweep.scene_default;
+  const RungError self = rung_error(def, def, reference, observable);
+  b.statistical = self.own;
+  double budget_sigma = std::isfinite(self.own) ? self.own : 0.0;
+  for (auto& [knob, runs] : sweep.knobs) {
+    if (runs.empty()) continue;
+    if (knob.kind == KnobKind::transient) {
+      const RungError e = rung_error(def, runs.back().result, reference, observable);
+      b.transient = e.to_finest > 2 * e.to_finest_sigma ? e.to_finest : 0.0;
+    }
+    if (knob.kind != KnobKind::discretisation) continue;
+    RungError e = rung_error(def, runs.back().result, reference, observable);
+    const Convergence c = convergence(knob, runs, observable);
+    if (c.extrapolated && c.resolved && std::isfinite(e.value)) e.to_finest = std::abs(e.value / *c.extrapolated - 1);
+    const double d = e.to_finest > 2 * e.to_finest_sigma || observable == "profile" ? e.to_finest : 0.0;
+    if (std::isfinite(d) && !(d <= b.discretisation)) b.discretisation = d, b.discretisation_knob = knob.key;
+  }
+  if (reference) {
+    const double sigma = std::isfinite(self.to_reference_sigma) ? self.to_reference_sigma : budget_sigma;
+    const double explained = std::hypot(2 * sigma, std::isfinite(b.discretisation) ? b.discretisation : 0.0);
+    b.model = self.to_reference > explained ? self.to_reference : 0.0;
+  }
+  return b;
+}
+
 }  // namespace vgas::compare

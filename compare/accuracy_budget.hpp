@@ -51,4 +51,16 @@ struct ErrorBudget {
   std::string dominant() const;
 };
 
+// One level's part of the study: each of its knobs with its runs (coarse to fine; cut short when
+// interrupted) and its run at the scene's settings, shared by its knobs (nullptr: not run).
+struct LevelSweep {
+  std::string level;
+  std::vector<std::pair<Knob, std::vector<KnobRun>>> knobs;
+  const Result* scene_default = nullptr;
+};
+
+// The level's error budget at the scene's default for one observable; `reference` nullptr (the
+// level is the reference, or it was not run): no model error.
+ErrorBudget error_budget(const LevelSweep& sweep, const Result* reference, const std::string& observable);
+
 }  // namespace vgas::compare

@@ -14,6 +14,16 @@ std::vector<Knob> accuracy_knobs(const std::string& level, const Scene& s, const
   throw InputError("--levels", "levels", fmt::format("\"{}\" has no accuracy knobs; allowed: {}", level, level_names_text(levels)));
 }
 
+std::string held_text(const Knob& knob, const char* separator) {
+  std::string out;
+  for (auto& h : knob.held) out += (out.empty() ? "" : separator) + h;
+  return out;
+}
+
+std::string knob_title(const Knob& knob) {
+  return knob.held.empty() ? knob.key : fmt::format("{} ({} held)", knob.key, held_text(knob, ", "));
+}
+
 std::vector<std::string> parse_accuracy_observables(const std::string& text) {
   static const std::set<std::string> allowed{"P", "N_c", "dI", "T_total", "T_bed", "piston_force", "profile"};
   std::vector<std::string> out;

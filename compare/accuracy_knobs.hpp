@@ -15,6 +15,12 @@ namespace vgas::compare {
 // or one that declares none.
 std::vector<Knob> accuracy_knobs(const std::string& level, const Scene& scene, const LevelRegistry& levels = registered_levels());
 
+// The settings the knob holds along its ladder, joined by `separator`: "" when none.
+std::string held_text(const Knob& knob, const char* separator);
+// The knob as a reader sees it: its key and, when it holds other settings, which
+// ("dsmc.min_per_cell (dsmc.cells_x=40 held)").
+std::string knob_title(const Knob& knob);
+
 // --observables: a comma-separated subset of P, N_c, dI, T_total, T_bed, piston_force, profile
 // (the distance of the density profile n(z)). InputError naming --observables otherwise.
 std::vector<std::string> parse_accuracy_observables(const std::string& comma_separated);

@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <functional>
 #include <mutex>
-#include <thread>
 
 #include "compare/closure_report.hpp"
 #include "compare/commands.hpp"
 #include "compare/interrupt.hpp"
+#include "compare/job_batches.hpp"
 #include "compare/levels.hpp"
 #include "core/errors.hpp"
 #include "core/hdf5_util.hpp"
@@ -29,9 +29,9 @@ Scene with_closure_fields(const Scene& s, int phase_bins) {
   return parse_scene(s.source_text, s.source_file, overrides, scene_sections());
 }
 
-}  // namespace
-
-int run_closure(const ClosureOptions& o) {
+// The continuum level whose closures are tested, once every level of --levels is found to measure
+// the closure fields.
+const LevelDescriptor& continuum_level(const ClosureOptions& o) {
   const LevelDescriptor* continuum = closure_level();
   if (!continuum) throw InputError("closure", "--levels", "no registered level declares continuum closures");
   std::vector<std::string> measuring;
@@ -42,65 +42,62 @@ int run_closure(const ClosureOptions& o) {
       throw InputError("closure", "--levels",
                        fmt::format("{} does not measure the closure fields (docs/closure.md); allowed: {}", level,
                                    fmt::join(measuring, ", ")));
-  const Scene scene = with_closure_fields(o.scene, o.phase_bins);
-  const ContinuumClosures closures = continuum->continuum_closures(scene);
-  std::filesystem::create_directories(o.out_dir);
+  return *continuum;
+}
 
-  // The counting levels side by side (one thread each, up to --threads); Ctrl-C stops them at their
-  // next cycle end and the closure test reads what they measured.
-  InterruptGuard interrupt;
-  std::map<std::string, Result> results;
+// What the runs gave: the counting levels' results (with closure fields), the continuum model's
+// own (for its P against theirs), and the levels that failed, with why.
+struct ClosureRuns {
+  std::map<std::string, Result> measured, model;
   std::map<std::string, std::string> failures;
+};
+
+// `solve` on the scene with its progress line; the interrupt stops it at its next cycle end.
+Result run_level(const SolveFunction& solve, const std::string& name, const Scene& scene, bool quiet,
+                 const InterruptGuard& interrupt) {
+  Progress progress = Progress::for_stderr(quiet, name);
+  RunControl control;
+  control.cancelled = interrupt.flag();
+  Result r = solve(scene, control, progress);
+  progress.finish();
+  return r;
+}
+
+// The counting levels and the continuum model side by side (one thread each, up to --threads).
+ClosureRuns run_levels(const ClosureOptions& o, const Scene& scene, const LevelDescriptor& continuum,
+                       const InterruptGuard& interrupt) {
+  ClosureRuns runs;
   std::mutex m;
-  auto run_one = [&](const std::string& level) {
-    try {
-      Progress progress = Progress::for_stderr(o.common.quiet, level);
-      RunControl control;
-      control.cancelled = interrupt.flag();
-      Result r = solver_for(level)(scene, control, progress);
-      progress.finish();
-      std::lock_guard lock(m);
-      if (r.closure.empty()) failures[level] = "the " + level + " level measured no closure fields";
-      else results[level] = std::move(r);
-    } catch (const std::exception& e) {
-      std::lock_guard lock(m);
-      failures[level] = e.what();
-    }
-  };
-  // The continuum model itself too, for its P against the counting levels'.
-  std::map<std::string, Result> model;
-  auto run_model = [&] {
-    try {
-      Progress progress = Progress::for_stderr(o.common.quiet, continuum->name);
-      RunControl control;
-      control.cancelled = interrupt.flag();
-      Result r = continuum->solve(scene, control, progress);
-      progress.finish();
-      std::lock_guard lock(m);
-      model[continuum->name] = std::move(r);
-    } catch (const std::exception& e) {
-      std::lock_guard lock(m);
-      failures[continuum->name] = e.what();
-    }
+  // `model`: the continuum level, kept as it is; a counting level is kept only with closure fields.
+  auto job = [&](const std::string& level, bool model) -> std::function<void()> {
+    return [&, level, model] {
+      try {
+        Result r = run_level(model ? continuum.solve : solver_for(level), level, scene, o.common.quiet, interrupt);
+        std::lock_guard lock(m);
+        if (model) runs.model[level] = std::move(r);
+        else if (r.closure.empty()) runs.failures[level] = "the " + level + " level measured no closure fields";
+        else runs.measured[level] = std::move(r);
+      } catch (const std::exception& e) {
+        std::lock_guard lock(m);
+        runs.failures[level] = e.what();
+      }
+    };
   };
   std::vector<std::function<void()>> jobs;
-  for (const auto& level : o.levels) jobs.emplace_back([&, level] { run_one(level); });
-  jobs.emplace_back(run_model);
-  std::size_t next = 0;
-  while (next < jobs.size()) {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < std::max(1, o.common.threads) && next < jobs.size(); ++t) pool.emplace_back(jobs[next++]);
-    for (auto& t : pool) t.join();
-  }
+  for (const auto& level : o.levels) jobs.push_back(job(level, false));
+  jobs.push_back(job(continuum.name, true));
+  run_in_batches(jobs, o.common.threads);
+  return runs;
+}
 
-  ClosureTests tests;
-  for (const auto& [level, r] : results) tests[level] = closure_test(r, closures);
-  std::map<std::string, Result> all = results;
-  for (auto& [level, r] : model) all[level] = r;
-  const std::string stem = (std::filesystem::path(o.out_dir) / "closure").string();
+// closure.h5 (the counting levels' results and the closure terms), closure.json, closure.md (also
+// printed) and the figures; whether every figure was drawn.
+bool write_closure_outputs(const std::string& stem, const Scene& scene, const ClosureTests& tests, const ClosureRuns& runs) {
+  std::map<std::string, Result> all = runs.measured;
+  for (auto& [level, r] : runs.model) all[level] = r;
   h5::write_file_atomic(stem + ".h5", [&](hid_t file) {
     h5::write_attr(file, "kind", std::string("closure"));
-    for (auto& [level, r] : results) {
+    for (auto& [level, r] : runs.measured) {
       auto g = h5::create_group(file, level);
       write_result(g.id(), r);
     }
@@ -111,14 +108,32 @@ int run_closure(const ClosureOptions& o) {
   write_text_file_atomic(stem + ".md", md);
   const bool drawn = draw_closure_figures(scene, tests, stem);
   fmt::print("{}", md);
-  for (const auto& [level, why] : failures) fmt::print(stderr, "vgas: closure: {} failed: {}\n", level, why);
+  return drawn;
+}
+
+}  // namespace
+
+int run_closure(const ClosureOptions& o) {
+  const LevelDescriptor& continuum = continuum_level(o);
+  const Scene scene = with_closure_fields(o.scene, o.phase_bins);
+  const ContinuumClosures closures = continuum.continuum_closures(scene);
+  std::filesystem::create_directories(o.out_dir);
+
+  // Ctrl-C stops the runs at their next cycle end, and the closure test reads what they measured.
+  InterruptGuard interrupt;
+  const ClosureRuns runs = run_levels(o, scene, continuum, interrupt);
+  ClosureTests tests;
+  for (const auto& [level, r] : runs.measured) tests[level] = closure_test(r, closures);
+  const std::string stem = (std::filesystem::path(o.out_dir) / "closure").string();
+  const bool drawn = write_closure_outputs(stem, scene, tests, runs);
+  for (const auto& [level, why] : runs.failures) fmt::print(stderr, "vgas: closure: {} failed: {}\n", level, why);
   fmt::print("files: {0}.h5 {0}.json {0}.md {0}_<term>.png {0}_<term>_map.png{1} {0}_walls.png{2}\n", stem,
-             results.size() > 1 ? fmt::format(" {}_<term>_map_<level>.png", stem) : "",
+             runs.measured.size() > 1 ? fmt::format(" {}_<term>_map_<level>.png", stem) : "",
              drawn ? "" : " (some figures failed: see the .gnuplot.log beside them)");
   bool complete = true;
-  for (const auto& [level, r] : results) complete = complete && r.complete;
+  for (const auto& [level, r] : runs.measured) complete = complete && r.complete;
   if (interrupt.fired()) fmt::print(stderr, "vgas: interrupted: the closure test read what was measured until then\n");
-  return failures.empty() && complete && !interrupt.fired() && drawn ? 0 : 1;
+  return runs.failures.empty() && complete && !interrupt.fired() && drawn ? 0 : 1;
 }
 
 }  // namespace vgas::compare

@@ -3,12 +3,13 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <functional>
 #include <mutex>
-#include <thread>
 
 #include "compare/csv_table.hpp"
 #include "compare/interrupt.hpp"
 #include "compare/gnuplot.hpp"
+#include "compare/job_batches.hpp"
 #include "compare/knudsen_map.hpp"
 #include "compare/levels.hpp"
 #include "compare/profile_distance.hpp"
@@ -84,13 +85,9 @@ LevelComparison compare_levels(const Scene& scene_in, const std::vector<std::str
       failures[level] = e.what();
     }
   };
-  std::vector<std::thread> pool;
-  std::size_t next = 0;
-  while (next < levels.size()) {
-    pool.clear();
-    for (int t = 0; t < std::max(1, threads) && next < levels.size(); ++t) pool.emplace_back(run_one, levels[next++]);
-    for (auto& t : pool) t.join();
-  }
+  std::vector<std::function<void()>> jobs;
+  for (const auto& level : levels) jobs.emplace_back([&run_one, level] { run_one(level); });
+  run_in_batches(jobs, threads);
   LevelComparison c = compare_results(scene, std::move(results));
   c.failures = failures;
   return c;

@@ -51,6 +51,92 @@ std::string draw_restitution_figure(const std::string& dir) {
   return stem + ".png";
 }
 
+// Every figure file of the report, by the paper's figure id ("1", "2b", "3", ...).
+using FigureFiles = std::map<std::string, std::vector<std::string>>;
+
+// The scans' resumable stores, one per scan (rank 0 only: the other ranks run the points it hands
+// out), and one pool of tasks over every point of every scan.
+std::vector<std::unique_ptr<ScanStore>> open_stores(const PaperPlan& plan, const std::vector<Scene>& bases,
+                                                    const std::string& data_dir, bool writer) {
+  std::vector<std::unique_ptr<ScanStore>> stores;
+  for (std::size_t i = 0; i < plan.scans.size(); ++i)
+    stores.push_back(writer ? std::make_unique<ScanStore>(data_dir + "/" + plan.scans[i].id + ".h5", bases[i]) : nullptr);
+  return stores;
+}
+
+std::vector<ScanTask> paper_tasks(const PaperPlan& plan, const std::vector<Scene>& bases,
+                                  const std::vector<std::unique_ptr<ScanStore>>& stores) {
+  std::vector<ScanTask> tasks;
+  for (std::size_t i = 0; i < plan.scans.size(); ++i)
+    for (const ScanPoint& p : scan_grid(plan.scans[i].levels, plan.scans[i].layers, plan.scans[i].frequencies))
+      tasks.push_back({&bases[i], stores[i].get(), p});
+  return tasks;
+}
+
+// A scan's points and fits, with its CSV summaries; its incomplete points added to `incomplete`.
+ScanData summarise_scan(const PaperScan& s, ScanStore& store, const std::string& data_dir, std::vector<std::string>& incomplete) {
+  ScanData d;
+  d.points = store.results();
+  for (auto& [k, r] : d.points)
+    if (!r.complete) {
+      auto why = r.messages.find("stopped");
+      incomplete.push_back(fmt::format("{} {}: {}", s.id, k, why != r.messages.end() ? why->second : "not complete"));
+    }
+  std::vector<Result> all;
+  for (auto& [k, r] : d.points) all.push_back(r);
+  d.fits = fit_exponents(all);
+  store.set_fits(d.fits);
+  write_points_csv(d.points, data_dir + "/" + s.id + ".csv");
+  write_fits_csv(d.fits, data_dir + "/" + s.id + "_fits.csv");
+  return d;
+}
+
+// A scan's own figures: Fig. 3's snapshots, or the scan's P(n) and theta(n) for Figs. 2 and 4.
+void draw_scan(const PaperScan& s, const ScanData& d, const std::string& fig_dir, FigureFiles& figure_files) {
+  if (s.is_snapshot_scan()) {
+    for (auto& [k, r] : d.points)
+      for (std::size_t j = 0; j < r.snapshots.size() && j < 1; ++j) {
+        const std::string stem = fmt::format("{}/{}_{}_snapshot", fig_dir, s.id, r.level);
+        draw_snapshot(r.snapshots[j], r.scene, stem,
+                      fmt::format("Fig. 3{}: {} level, {}, n = 3, f = 30 Hz, {}, piston lowest", s.id.back(), r.level,
+                                  drawn_disks(r.snapshots[j], r.scene), s.id == scan_id::fig3a ? "r(v)" : "r = 0.7"));
+        figure_files["3"].push_back(stem + ".png");
+      }
+  } else if (!s.is_check_scan()) {
+    const ScanFigures f = draw_scan_figures(d.points, d.fits, fig_dir + "/" + s.id, s.id + " (" + s.scene_file + ")");
+    for (auto& fig : s.figures)
+      for (auto& file : f.files)
+        if (((fig[0] == '2' || fig == "3.1") && file.find("_P.png") != std::string::npos) ||
+            (fig[0] == '4' && file.find("_theta.png") != std::string::npos))
+          figure_files[fig].push_back(file);
+  }
+}
+
+// The levels overlaid: P(n) and theta(n) per scan, the Fig. 3 profiles.
+void draw_overlays(const PaperPlan& plan, PaperScans& scans, const std::string& fig_dir, FigureFiles& figure_files) {
+  for (const PaperScan& s : plan.scans) {
+    if (s.is_snapshot_scan() || s.is_check_scan()) continue;
+    const ScanData& d = scans[s.id];
+    const std::string title = fmt::format("{} ({})", s.id, s.scene_file);
+    const std::string fig = s.figures.front();
+    if (auto f = draw_pressure_overlay(d, fig_dir + "/" + s.id, title); !f.empty()) figure_files[fig].push_back(f);
+    if (auto f = draw_exponent_overlay(d, fig_dir + "/" + s.id, title); !f.empty())
+      for (auto& g : s.figures)
+        if (g[0] == '4') figure_files[g].push_back(f);
+  }
+  if (auto f = draw_profile_overlay(scans, fig_dir); !f.empty()) figure_files["3"].push_back(f);
+}
+
+// The report's first line: resolution, levels, points, wall time and where it ran.
+std::string report_heading(const PaperOptions& o, const PaperPlan& plan, const ScanSummary& summary, double wall) {
+  return fmt::format("Resolution: **{}** ({}); levels: {}; {} points ({} reused from earlier runs, {} failed); "
+                     "wall time {:.0f} s on {}.",
+                     o.resolution == PaperOptions::Resolution::full ? "full" : "quick", fmt::join(plan.run_overrides, ", "),
+                     fmt::join(o.levels, ", "), summary.requested, summary.skipped, summary.failed, wall,
+                     mpi_world().size > 1 ? fmt::format("{} MPI ranks x {} threads", mpi_world().size, o.common.threads)
+                                          : fmt::format("{} threads", o.common.threads));
+}
+
 }  // namespace
 
 int run_paper(const PaperOptions& o) {
@@ -64,13 +150,8 @@ int run_paper(const PaperOptions& o) {
   // Under MPI only rank 0 opens the stores; the other ranks run the points it hands out.
   const bool writer = mpi_world().writer();
   const std::vector<Scene> bases = paper_base_scenes(plan);
-  std::vector<std::unique_ptr<ScanStore>> stores;
-  for (std::size_t i = 0; i < plan.scans.size(); ++i)
-    stores.push_back(writer ? std::make_unique<ScanStore>(data_dir + "/" + plan.scans[i].id + ".h5", bases[i]) : nullptr);
-  std::vector<ScanTask> tasks;
-  for (std::size_t i = 0; i < plan.scans.size(); ++i)
-    for (const ScanPoint& p : scan_grid(plan.scans[i].levels, plan.scans[i].layers, plan.scans[i].frequencies))
-      tasks.push_back({&bases[i], stores[i].get(), p});
+  const std::vector<std::unique_ptr<ScanStore>> stores = open_stores(plan, bases, data_dir, writer);
+  const std::vector<ScanTask> tasks = paper_tasks(plan, bases, stores);
   InterruptGuard interrupt;
   if (!writer) return serve_scan_tasks(tasks, solver_for, o.common.threads, interrupt.flag());
   Progress progress = Progress::for_stderr(o.common.quiet, "paper");
@@ -80,75 +161,27 @@ int run_paper(const PaperOptions& o) {
     return 1;
   }
 
-  // Fits, summaries and figures per scan.
+  // Fits, summaries and figures per scan, then the levels overlaid.
   PaperScans scans;
-  std::vector<std::string> ctx_incomplete;
-  std::map<std::string, std::vector<std::string>> figure_files;
+  ReportContext ctx;
+  FigureFiles figure_files;
   figure_files["1"].push_back(draw_restitution_figure(fig_dir));
   for (std::size_t i = 0; i < plan.scans.size(); ++i) {
     const PaperScan& s = plan.scans[i];
-    ScanData d;
-    d.points = stores[i]->results();
-    for (auto& [k, r] : d.points)
-      if (!r.complete) {
-        auto why = r.messages.find("stopped");
-        ctx_incomplete.push_back(fmt::format("{} {}: {}", s.id, k, why != r.messages.end() ? why->second : "not complete"));
-      }
-    std::vector<Result> all;
-    for (auto& [k, r] : d.points) all.push_back(r);
-    d.fits = fit_exponents(all);
-    stores[i]->set_fits(d.fits);
-    write_points_csv(d.points, data_dir + "/" + s.id + ".csv");
-    write_fits_csv(d.fits, data_dir + "/" + s.id + "_fits.csv");
-    if (s.is_snapshot_scan()) {
-      for (auto& [k, r] : d.points)
-        for (std::size_t j = 0; j < r.snapshots.size() && j < 1; ++j) {
-          const std::string stem = fmt::format("{}/{}_{}_snapshot", fig_dir, s.id, r.level);
-          draw_snapshot(r.snapshots[j], r.scene, stem,
-                        fmt::format("Fig. 3{}: {} level, {}, n = 3, f = 30 Hz, {}, piston lowest", s.id.back(), r.level,
-                                    drawn_disks(r.snapshots[j], r.scene), s.id == scan_id::fig3a ? "r(v)" : "r = 0.7"));
-          figure_files["3"].push_back(stem + ".png");
-        }
-    } else if (!s.is_check_scan()) {
-      const ScanFigures f = draw_scan_figures(d.points, d.fits, fig_dir + "/" + s.id, s.id + " (" + s.scene_file + ")");
-      for (auto& fig : s.figures)
-        for (auto& file : f.files)
-          if (((fig[0] == '2' || fig == "3.1") && file.find("_P.png") != std::string::npos) ||
-              (fig[0] == '4' && file.find("_theta.png") != std::string::npos))
-            figure_files[fig].push_back(file);
-    }
+    ScanData d = summarise_scan(s, *stores[i], data_dir, ctx.incomplete);
+    draw_scan(s, d, fig_dir, figure_files);
     scans[s.id] = std::move(d);
   }
-
-  // The levels overlaid: P(n) and theta(n) per scan, the Fig. 3 profiles.
-  for (const PaperScan& s : plan.scans) {
-    if (s.is_snapshot_scan() || s.is_check_scan()) continue;
-    const ScanData& d = scans[s.id];
-    const std::string title = fmt::format("{} ({})", s.id, s.scene_file);
-    const std::string fig = s.figures.front();
-    if (auto f = draw_pressure_overlay(d, fig_dir + "/" + s.id, title); !f.empty()) figure_files[fig].push_back(f);
-    if (auto f = draw_exponent_overlay(d, fig_dir + "/" + s.id, title); !f.empty())
-      for (auto& g : s.figures)
-        if (g[0] == '4') figure_files[g].push_back(f);
-  }
-  if (auto f = draw_profile_overlay(scans, fig_dir); !f.empty()) figure_files["3"].push_back(f);
+  draw_overlays(plan, scans, fig_dir, figure_files);
 
   const std::vector<Claim> claims = evaluate_claims(scans, o.levels);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  ReportContext ctx;
   ctx.levels = o.levels;
   ctx.quick = o.resolution != PaperOptions::Resolution::full;
   ctx.failures = summary.failures;
-  ctx.incomplete = ctx_incomplete;
   for (auto& [fig, files] : figure_files)
     for (auto& f : files) ctx.figures[fig].push_back(fs::relative(f, o.out_dir).string());
-  ctx.heading = fmt::format("Resolution: **{}** ({}); levels: {}; {} points ({} reused from earlier runs, {} failed); "
-                            "wall time {:.0f} s on {}.",
-                            o.resolution == PaperOptions::Resolution::full ? "full" : "quick",
-                            fmt::join(plan.run_overrides, ", "), fmt::join(o.levels, ", "), summary.requested, summary.skipped,
-                            summary.failed, wall,
-                            mpi_world().size > 1 ? fmt::format("{} MPI ranks x {} threads", mpi_world().size, o.common.threads)
-                                                 : fmt::format("{} threads", o.common.threads));
+  ctx.heading = report_heading(o, plan, summary, wall);
   const std::string md = paper_report(claims, ctx);
   write_text_file_atomic(o.out_dir + "/REPORT.md", md);
   fmt::print("{}\nreport: {}/REPORT.md\n", md, o.out_dir);
