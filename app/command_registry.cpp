@@ -1,6 +1,6 @@
 // The subcommands of `vgas`, in the order of `vgas --help`. A new command is a file
-// app/commands/<name>.cpp defining its factory, and its two lines here: the declaration and its
-// place in the list (docs/architecture.md, "How to add a subcommand").
+// app/commands/<name>.cpp that defines its factory, and two lines here: the factory's declaration
+// and its place in the list (docs/architecture.md, "How to add a subcommand").
 #include "app/command.hpp"
 
 namespace vgas::cli {
@@ -16,10 +16,20 @@ std::unique_ptr<Command> make_bench_command(CLI::App& vgas);     // app/commands
 std::unique_ptr<Command> make_plot_command(CLI::App& vgas);      // app/commands/plot.cpp
 
 std::vector<std::unique_ptr<Command>> register_commands(CLI::App& vgas) {
+  using Factory = std::unique_ptr<Command> (*)(CLI::App&);
+  const Factory factories[] = {
+      make_check_command,
+      make_run_command,
+      make_scan_command,
+      make_compare_command,
+      make_closure_command,
+      make_paper_command,
+      make_accuracy_command,
+      make_bench_command,
+      make_plot_command,
+  };
   std::vector<std::unique_ptr<Command>> commands;
-  for (auto make : {make_check_command, make_run_command, make_scan_command, make_compare_command, make_closure_command,
-                    make_paper_command, make_accuracy_command, make_bench_command, make_plot_command})
-    commands.push_back(make(vgas));
+  for (Factory make : factories) commands.push_back(make(vgas));
   return commands;
 }
 
