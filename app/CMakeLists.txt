@@ -3,6 +3,10 @@
 file(GLOB VGAS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
 list(REMOVE_ITEM VGAS_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(vgas_cli STATIC ${VGAS_CLI_SOURCES})
+# Compiled as one translation unit: every file here includes CLI11 2.1, whose header alone costs
+# about 5 s of CPU at -O3 (its validators are objects defined in every file that includes it);
+# fourteen files compiled apart took 103 s against 13 s for the one main.cpp they came from.
+set_target_properties(vgas_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 32)
 target_link_libraries(vgas_cli PUBLIC vgas_bench vgas_compare CLI11::CLI11 PRIVATE vgas_warnings)
 
 add_executable(vgas main.cpp)
