@@ -67,14 +67,6 @@ Estimate CycleLedger::observable(const std::string& name, const LedgerBox& box) 
 
 void CycleLedger::fill(Result& out, const LedgerBox& box, int batches) const {
   if (cycles() == 0) return;
-  const int b = batches;
-  const double L = box.width, M = box.disks * box.mass;
-  const std::size_t n = cycles();
-  const auto& lid = lid_impulse_.values();
-  const auto& piston = piston_impulse_.values();
-  const auto& work = piston_work_.values();
-  const auto& dt = duration_.values();
-
   // P = sum of lid impulses / (time L); N_c = lid hits / time; dI = impulse / hits (left out
   // without hits); T_total; the piston's force per length (docs/physics.md §3).
   for (const std::string& name : target_observables()) {
@@ -83,19 +75,34 @@ void CycleLedger::fill(Result& out, const LedgerBox& box, int batches) const {
   }
 
   CycleSeries loss;
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < cycles(); ++i)
     loss.add(loss_disks_.values()[i] + loss_lid_.values()[i] + loss_piston_.values()[i]);
-  const Estimate injected = rate(piston_work_), dissipated = rate(loss);
-  out.power[power::injected] = injected;
+  out.power[power::injected] = rate(piston_work_);
   out.power[power::disks] = rate(loss_disks_);
   out.power[power::lid] = rate(loss_lid_);
   out.power[power::piston] = rate(loss_piston_);
-  out.power[power::dissipated] = dissipated;
+  out.power[power::dissipated] = rate(loss);
 
-  // Balances (docs/physics.md §3): F_piston = P + N m g / L and injected = dissipated, within errors
-  // (statistical: the stored energy and momentum change little over the measured cycles).
+  fill_balances(out, box, loss);
+  fill_identities(out, box, loss);
+  auto& dg = out.diagnostics;
+  // How many cycles P and T_total stay correlated (0.5: independent cycles); a run of fewer than
+  // ~20 tau_int measured cycles has an uncertain error itself (Wolff 2004, Eq. 42).
+  dg["P_tau_int_cycles"] = correlated_ratio(lid_impulse_.values(), duration_.values()).tau_int;
+  dg["T_total_tau_int_cycles"] = correlated_ratio(kinetic_integral_.values(), duration_.values()).tau_int;
+  fill_drift(out, batches);
+}
+
+// Balances (docs/physics.md §3): F_piston = P + N m g / L and injected = dissipated, within errors
+// (statistical: the stored energy and momentum change little over the measured cycles).
+void CycleLedger::fill_balances(Result& out, const LedgerBox& box, const CycleSeries& loss) const {
+  const double L = box.width, M = box.disks * box.mass;
+  const auto& lid = lid_impulse_.values();
+  const auto& piston = piston_impulse_.values();
+  const auto& work = piston_work_.values();
+  const auto& dt = duration_.values();
   CycleSeries momentum_per_length, energy;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < cycles(); ++i) {
     momentum_per_length.add((piston[i] - lid[i] - M * box.g * dt[i]) / L);
     energy.add(work[i] - loss.values()[i]);
   }
@@ -110,39 +117,45 @@ void CycleLedger::fill(Result& out, const LedgerBox& box, int batches) const {
   dg["weight_per_length"] = M * box.g / L;
 
   const Estimate en_imb = rate(energy);
-  const double scale = std::max(std::abs(injected.value), std::abs(dissipated.value));
+  const double scale = std::max(std::abs(out.power[power::injected].value), std::abs(out.power[power::dissipated].value));
   dg["energy_imbalance"] = en_imb.value;  // W
   dg["energy_imbalance_stderr"] = en_imb.stderr_;
   dg["energy_imbalance_relative"] = scale > 0 ? en_imb.value / scale : 0.0;
   dg["energy_imbalance_relative_stderr"] = scale > 0 ? en_imb.stderr_ / scale : 0.0;
+}
 
-  // The exact bookkeeping identities (round-off only, and a level's rare approximations such as
-  // DSMC wall rides): impulses and weight against the momentum change, work against losses plus
-  // the change of stored energy, summed over all measured cycles.
+// The exact bookkeeping identities (round-off only, and a level's rare approximations such as
+// DSMC wall rides): impulses and weight against the momentum change, work against losses plus
+// the change of stored energy, summed over all measured cycles.
+void CycleLedger::fill_identities(Result& out, const LedgerBox& box, const CycleSeries& loss) const {
+  const double M = box.disks * box.mass;
+  const auto& lid = lid_impulse_.values();
+  const auto& piston = piston_impulse_.values();
+  const auto& work = piston_work_.values();
+  const auto& dt = duration_.values();
   double sum_mom = 0, sum_mom_scale = 0, sum_en = 0, sum_en_scale = 0;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < cycles(); ++i) {
     const double weight_impulse = M * box.g * dt[i];
     sum_mom += piston[i] - lid[i] - weight_impulse - momentum_change_.values()[i];
     sum_mom_scale += std::abs(piston[i]) + std::abs(lid[i]) + weight_impulse;
-    sum_en += energy.values()[i] - energy_change_.values()[i];
+    sum_en += (work[i] - loss.values()[i]) - energy_change_.values()[i];
     sum_en_scale += std::abs(work[i]) + std::abs(loss.values()[i]);
   }
+  auto& dg = out.diagnostics;
   dg["momentum_identity_residual"] = sum_mom_scale > 0 ? sum_mom / sum_mom_scale : 0.0;
   dg["energy_identity_residual"] = sum_en_scale > 0 ? sum_en / sum_en_scale : 0.0;
   double total_time = 0, stored = 0;
-  for (std::size_t i = 0; i < n; ++i) total_time += dt[i], stored += energy_change_.values()[i];
+  for (std::size_t i = 0; i < cycles(); ++i) total_time += dt[i], stored += energy_change_.values()[i];
   dg["stored_energy_rate"] = total_time > 0 ? stored / total_time : 0.0;  // W
   dg["measured_time"] = total_time;
+}
 
-  // How many cycles P and T_total stay correlated (0.5: independent cycles); a run of fewer than
-  // ~20 tau_int measured cycles has an uncertain error itself (Wolff 2004, Eq. 42).
-  dg["P_tau_int_cycles"] = correlated_ratio(lid, dt).tau_int;
-  dg["T_total_tau_int_cycles"] = correlated_ratio(kinetic_integral_.values(), dt).tau_int;
-
-  // A state still changing between the halves of the measurement is not the steady state.
+// A state still changing between the halves of the measurement is not the steady state.
+void CycleLedger::fill_drift(Result& out, int batches) const {
+  auto& dg = out.diagnostics;
   std::string drifting;
   for (auto [name, series] : {std::pair{"P", &lid_impulse_}, std::pair{"T_total", &kinetic_integral_}}) {
-    const auto d = drift_between_halves(series->values(), dt, b);
+    const auto d = drift_between_halves(series->values(), duration_.values(), batches);
     if (!d) continue;
     dg[std::string(name) + "_drift_relative"] = d->relative;
     dg[std::string(name) + "_drift_sigma"] = d->sigma();

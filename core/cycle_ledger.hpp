@@ -62,6 +62,10 @@ class CycleLedger {
  private:
   // Sum of a per-cycle total over the summed durations, its error from the correlated cycles.
   Estimate rate(const CycleSeries& total) const;
+  // Parts of fill(): the balances within errors, the exact bookkeeping identities, the drift alarm.
+  void fill_balances(Result& out, const LedgerBox& box, const CycleSeries& loss) const;
+  void fill_identities(Result& out, const LedgerBox& box, const CycleSeries& loss) const;
+  void fill_drift(Result& out, int batches) const;
 
   CycleSeries lid_impulse_, lid_hits_, piston_impulse_, piston_work_, loss_disks_, loss_lid_, loss_piston_,
       kinetic_integral_, momentum_change_, energy_change_, duration_;
