@@ -41,8 +41,11 @@ std::string restitution_probe_input(const Scene& s, const DemMaterial& material,
   return in;
 }
 
-LammpsCase lammps_case(const Scene& s, const DemMaterial& material, int transient_cycles, int measured_cycles,
-                       double damping_input) {
+namespace {
+
+// The scene the LAMMPS comparison can run: constant r shared by disks and walls, a sine piston,
+// smooth disks, no TC model; anything else is refused naming its key.
+void refuse_what_lammps_cannot_run(const Scene& s) {
   if (!s.restitution.get_if<ConstantRestitution>())
     throw_scene_error(s, "restitution.law", "the LAMMPS comparison needs law = \"constant\" (its damping gives one r)");
   if (s.wall_restitution && !s.wall_restitution->get_if<ConstantRestitution>())
@@ -58,6 +61,40 @@ LammpsCase lammps_case(const Scene& s, const DemMaterial& material, int transien
     throw_scene_error(s, "restitution.r", "the LAMMPS comparison needs 0 < r < 1 (a damped contact)");
   if (r_wall != r)
     throw_scene_error(s, "wall_restitution.r", "the LAMMPS comparison uses one restitution for disks and walls; remove [wall_restitution]");
+}
+
+// The disks' create_atoms lines.
+std::string disk_atoms(const Scene& s) {
+  const double d = s.grains.diameter, L = s.box.width, A = s.piston.stroke, z_lid = s.lid_height();
+  const int N = s.disk_count();
+  std::string in;
+  // Disks on a square lattice of spacing 1.1 d above the piston's highest position, each moved at
+  // random by up to 0.04 d in x and given Gaussian velocities of scale V/2 (as vgas starts): on an
+  // exact lattice at rest every row stays symmetric in x, and the disks only bounce up and down.
+  const double spacing = 1.1 * d;
+  const int per_row = std::max(1, static_cast<int>(std::floor(L / spacing)));
+  std::uint64_t state = s.run.seed * 0x9e3779b97f4a7c15ULL + 1;
+  auto uniform = [&state] {  // a 64-bit LCG (Knuth's MMIX constants): the input is reproducible
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (int i = 0; i < N; ++i) {
+    const double x = (i % per_row + 0.5) * (L / per_row) + 0.04 * d * (2 * uniform() - 1);
+    const double y = 0.5 * A + 0.6 * d + (i / per_row) * spacing;
+    if (y > z_lid - 0.6 * d)
+      throw_scene_error(s, "box.gap", "too small to place the disks in rows for LAMMPS; allowed: a larger gap");
+    in += fmt::format("create_atoms 1 single {:.9g} {:.9g} 0\n", x, y);
+  }
+  return in;
+}
+
+}  // namespace
+
+LammpsCase lammps_case(const Scene& s, const DemMaterial& material, int transient_cycles, int measured_cycles,
+                       double damping_input) {
+  refuse_what_lammps_cannot_run(s);
+  const double r = s.restitution.get_if<ConstantRestitution>()->r;
+  const double r_wall = s.wall_law().get_if<ConstantRestitution>()->r;
 
   LammpsCase c;
   c.transient_cycles = transient_cycles >= 0 ? transient_cycles : s.run.transient;
@@ -87,23 +124,7 @@ LammpsCase lammps_case(const Scene& s, const DemMaterial& material, int transien
   in += "units si\ndimension 2\natom_style sphere\nboundary p f p\ncomm_modify vel yes\n";
   in += fmt::format("region box block 0 {} {} {} {} {}\n", L, y_lo, y_hi, -0.5 * d, 0.5 * d);
   in += "create_box 1 box\n";
-  // Disks on a square lattice of spacing 1.1 d above the piston's highest position, each moved at
-  // random by up to 0.04 d in x and given Gaussian velocities of scale V/2 (as vgas starts): on an
-  // exact lattice at rest every row stays symmetric in x, and the disks only bounce up and down.
-  const double spacing = 1.1 * d;
-  const int per_row = std::max(1, static_cast<int>(std::floor(L / spacing)));
-  std::uint64_t state = s.run.seed * 0x9e3779b97f4a7c15ULL + 1;
-  auto uniform = [&state] {  // a 64-bit LCG (Knuth's MMIX constants): the input is reproducible
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<double>(state >> 11) / 9007199254740992.0;
-  };
-  for (int i = 0; i < N; ++i) {
-    const double x = (i % per_row + 0.5) * (L / per_row) + 0.04 * d * (2 * uniform() - 1);
-    const double y = 0.5 * A + 0.6 * d + (i / per_row) * spacing;
-    if (y > z_lid - 0.6 * d)
-      throw_scene_error(s, "box.gap", "too small to place the disks in rows for LAMMPS; allowed: a larger gap");
-    in += fmt::format("create_atoms 1 single {:.9g} {:.9g} 0\n", x, y);
-  }
+  in += disk_atoms(s);
   in += fmt::format("set type 1 diameter {}\nset type 1 mass {}\n", d, m);
   // velocity create takes a temperature: k_B T = m (V/2)^2 per degree of freedom (SI units).
   const double speed = s.initial.speed ? *s.initial.speed : 0.5 * V;
