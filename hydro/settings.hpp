@@ -18,9 +18,9 @@ struct Settings {
   enum class Bottom { mean, lowest } bottom = Bottom::mean;  // time-averaged piston position
   double time_tolerance = 1e-6;      // cycle model: relative tolerance of the time integration
   double periodic_tolerance = 1e-4;  // cycle model: relative change of the cycle observables per cycle
-  // The temperature the walls of the Navier–Stokes cycle model see (docs/hydro.md, "Walls that push
-  // but never pull"): normal: the normal velocities' spread T_z its stress implies,
-  // n (T_z - T_x)/2 = -eta du/dz; isotropic: T (the earlier model, for comparison). The anisotropic model
+  // The temperature the walls of the Navier–Stokes cycle model see (docs/hydro.md, "The walls' normal
+  // temperature"): normal: the normal velocities' spread T_z its stress implies,
+  // n (T_z - T_x)/2 = -eta_k du/dz (eta_k the kinetic part of eta); isotropic: T (the earlier model, for comparison). The anisotropic model
   // carries T_z itself.
   enum class WallTemperature { normal, isotropic } wall_temperature = WallTemperature::normal;
   // Each closure of the cycle-resolved model times a constant, for sensitivity studies: which
