@@ -48,11 +48,6 @@ class GranularGas {
     double eta_kinetic;  // the kinetic part of eta: the velocity anisotropy n (T_z - T_x) = -2 eta_kinetic du/dz
   };
   Viscosities viscosities(const LocalTransport& at, double T) const;
-  // eta + gamma, the coefficient of the 1D normal viscous stress (cycle-resolved model only).
-  double normal_viscosity(const LocalTransport& at, double T) const {
-    const Viscosities v = viscosities(at, T);
-    return v.eta + v.gamma;
-  }
   // Local mean free path l = 1 / (sqrt(8) n d chi).
   double mean_free_path(double n) const;
 

@@ -81,3 +81,30 @@ TEST_CASE("Mean free path l = 1/(sqrt(8) n d chi)", "[hydro][constitutive]") {
   const double n = 1e4;
   CHECK(gas.mean_free_path(n) == Approx(1.0 / (std::sqrt(8.0) * n * 0.002 * pair_correlation(gas.area_fraction(n)))));
 }
+
+TEST_CASE("The kinetic part of the shear viscosity: Enskog's eta0 (1/chi + nu) when elastic, all of eta when dilute",
+          "[hydro][constitutive]") {
+  // The cycle model's walls see the velocity anisotropy n (T_z - T_x) = -2 eta_k du/dz (docs/hydro.md,
+  // "The walls' normal temperature"): eta_k must be the kinetic part alone, which in 2D Enskog is
+  // eta0 (1/chi)(1 + nu chi) of eta = eta0 [1/chi + 2 nu + (1 + 8/pi) nu^2 chi].
+  const double m = 3e-5, d = 0.002, T = 1e-5;
+  const GranularGas elastic(m, d, ConstantRestitution{1.0}, false);
+  const double eta0 = std::sqrt(m * T / std::numbers::pi) / (2 * d);
+  for (double nu : {0.01, 0.2, 0.5}) {
+    const double n = nu * 4 / (std::numbers::pi * d * d), chi = pair_correlation(nu);
+    const auto v = elastic.viscosities(elastic.transport(n, T), T);
+    CHECK(v.eta_kinetic == Approx(eta0 * (1 / chi + nu)).epsilon(1e-12));
+    CHECK(v.eta == Approx(eta0 * (1 / chi + 2 * nu + (1 + 8 / std::numbers::pi) * nu * nu * chi)).epsilon(1e-12));
+  }
+  const GranularGas inelastic(m, d, ConstantRestitution{0.7}, false);
+  double previous_share = 1.0;
+  for (double nu : {1e-6, 0.1, 0.3, 0.6}) {
+    const auto v = inelastic.viscosities(inelastic.transport(nu * 4 / (std::numbers::pi * d * d), T), T);
+    const double share = v.eta_kinetic / v.eta;
+    INFO("nu " << nu << ": eta_k / eta " << share);
+    if (nu < 1e-5) CHECK(share == Approx(1.0).epsilon(1e-4));
+    CHECK(share <= previous_share);
+    previous_share = share;
+  }
+}
+
