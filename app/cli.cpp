@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <thread>
 
+#include "app/build_info.hpp"  // generated at every build (app/CMakeLists.txt)
 #include "app/command.hpp"
 #include "compare/scan_mpi.hpp"
-#include "core/errors.hpp"
-#include "app/build_info.hpp"  // generated at every build (app/CMakeLists.txt)
+#include "core/scene/errors.hpp"
 
 namespace vgas::cli {
 namespace {

@@ -1,7 +1,7 @@
 #include "app/scene_argument.hpp"
 
 #include "compare/levels.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
 
 namespace vgas::cli {
 

@@ -15,9 +15,9 @@
 
 #include "bench/bench.hpp"
 #include "compare/interrupt.hpp"
-#include "core/power_law_fit.hpp"
-#include "core/result_io.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/result_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/stats/power_law_fit.hpp"
 #include "hydro/settings.hpp"
 #include "hydro/solve.hpp"
 

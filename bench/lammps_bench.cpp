@@ -15,10 +15,10 @@
 #include "bench/lammps/lammps_input.hpp"
 #include "compare/interrupt.hpp"
 #include "compare/levels.hpp"
-#include "core/child_process.hpp"
-#include "core/errors.hpp"
-#include "core/result_io.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/child_process.hpp"
+#include "core/io/result_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::bench {
 namespace {

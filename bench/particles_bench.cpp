@@ -17,8 +17,8 @@
 
 #include "bench/bench.hpp"
 #include "compare/interrupt.hpp"
-#include "core/result_io.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/result_io.hpp"
+#include "core/io/scene_io.hpp"
 #include "particles/settings.hpp"
 #include "particles/solve.hpp"
 

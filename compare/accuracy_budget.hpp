@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "compare/accuracy_knobs.hpp"
-#include "core/result.hpp"
+#include "core/run/result.hpp"
 
 namespace vgas::compare {
 

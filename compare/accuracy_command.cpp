@@ -15,8 +15,8 @@
 #include "compare/commands.hpp"
 #include "compare/interrupt.hpp"
 #include "compare/levels.hpp"
-#include "core/result_io.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/result_io.hpp"
+#include "core/io/scene_io.hpp"
 
 namespace vgas::compare {
 namespace {

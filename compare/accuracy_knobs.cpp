@@ -4,7 +4,7 @@
 #include <set>
 #include <sstream>
 
-#include "core/errors.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::compare {
 

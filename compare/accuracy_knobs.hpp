@@ -1,13 +1,13 @@
 #pragma once
 // The knobs that set each level's error (issue 13): each level declares them in its descriptor
-// (core/accuracy_knob.hpp for what a knob is; particles/level.cpp, dsmc/level.cpp, hydro/level.cpp
+// (core/run/accuracy_knob.hpp for what a knob is; particles/level.cpp, dsmc/level.cpp, hydro/level.cpp
 // for the ladders); `vgas accuracy` reads them through the registry (compare/levels.hpp).
 #include <string>
 #include <vector>
 
 #include "compare/levels.hpp"
-#include "core/accuracy_knob.hpp"
-#include "core/scene.hpp"
+#include "core/run/accuracy_knob.hpp"
+#include "core/scene/scene.hpp"
 
 namespace vgas::compare {
 

@@ -3,7 +3,7 @@
 #include <fmt/core.h>
 
 #include "compare/gnuplot.hpp"
-#include "core/result_io.hpp"
+#include "core/io/result_io.hpp"
 
 namespace vgas::compare {
 namespace {

@@ -13,10 +13,10 @@
 #include "compare/interrupt.hpp"
 #include "compare/job_batches.hpp"
 #include "compare/levels.hpp"
-#include "core/errors.hpp"
-#include "core/hdf5_util.hpp"
-#include "core/result_io.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/hdf5_util.hpp"
+#include "core/io/result_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::compare {
 namespace {

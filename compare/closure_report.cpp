@@ -7,7 +7,7 @@
 #include "compare/csv_table.hpp"
 #include "compare/gnuplot.hpp"
 #include "compare/levels.hpp"
-#include "core/result_io.hpp"
+#include "core/io/result_io.hpp"
 
 namespace vgas::compare {
 namespace {

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compare/closure_test.hpp"
-#include "core/hdf5_util.hpp"
+#include "core/io/hdf5_util.hpp"
 
 namespace vgas::compare {
 

@@ -5,10 +5,10 @@
 #include <limits>
 #include <stdexcept>
 
-#include "core/closure_fields.hpp"
-#include "core/closure_sampler.hpp"
-#include "core/piston.hpp"
-#include "core/correlated_error.hpp"
+#include "core/model/piston.hpp"
+#include "core/run/closure_fields.hpp"
+#include "core/run/closure_sampler.hpp"
+#include "core/stats/correlated_error.hpp"
 
 namespace vgas::compare {
 namespace {

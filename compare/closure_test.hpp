@@ -1,13 +1,13 @@
 #pragma once
 // The a-priori closure test (docs/closure.md): every constitutive relation of the continuum level
-// evaluated at the fields a counting level measured (core/closure_fields.hpp), against the flux or
+// evaluated at the fields a counting level measured (core/run/closure_fields.hpp), against the flux or
 // rate it measured directly, per bin of height and window of the piston phase, with errors.
 #include <map>
 #include <string>
 #include <vector>
 
-#include "core/continuum_closures.hpp"
-#include "core/result.hpp"
+#include "core/model/continuum_closures.hpp"
+#include "core/run/result.hpp"
 
 namespace vgas::compare {
 
@@ -37,7 +37,7 @@ struct ClosureSetTest {
   std::map<std::string, WallTerm> walls;
 };
 
-// The balance laws at the nodes (core/closure_fields.hpp): the residuals in units of their errors.
+// The balance laws at the nodes (core/run/closure_fields.hpp): the residuals in units of their errors.
 struct BalanceSummary {
   int tests = 0;           // nodes x balances with a finite error
   double mean_square = 0;  // of residual / error: 1 within +-4 sqrt(2 / tests) when the fields are right

@@ -6,8 +6,8 @@
 
 #include "compare/levels.hpp"
 #include "compare/theta_precision.hpp"
-#include "core/output_file.hpp"
-#include "core/scene.hpp"
+#include "core/io/output_file.hpp"
+#include "core/scene/scene.hpp"
 
 namespace vgas::compare {
 

@@ -12,9 +12,9 @@
 #include "compare/level_comparison.hpp"
 #include "compare/levels.hpp"
 #include "compare/phase_comparison.hpp"
-#include "core/hdf5_util.hpp"
-#include "core/result_io.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/hdf5_util.hpp"
+#include "core/io/result_io.hpp"
+#include "core/io/scene_io.hpp"
 
 namespace vgas::compare {
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/result_io.hpp"
+#include "core/io/result_io.hpp"
 
 namespace vgas::compare {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/power_law_fit.hpp"
-#include "core/result.hpp"
+#include "core/run/result.hpp"
+#include "core/stats/power_law_fit.hpp"
 
 namespace vgas::compare {
 

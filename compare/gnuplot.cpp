@@ -7,9 +7,9 @@
 #include <fstream>
 
 #include "compare/interrupt.hpp"
-#include "core/child_process.hpp"
-#include "core/output_file.hpp"
-#include "core/result_io.hpp"
+#include "core/io/child_process.hpp"
+#include "core/io/output_file.hpp"
+#include "core/io/result_io.hpp"
 
 namespace vgas::compare {
 namespace {

@@ -3,7 +3,7 @@
 // restyle them; rendered to PNG (pngcairo) and SVG.
 //
 // No text reaches gnuplot as code (issue 29): every path, title and label goes into a script
-// through gp_quote, and gnuplot runs from an argument vector (core/child_process.hpp), never
+// through gp_quote, and gnuplot runs from an argument vector (core/io/child_process.hpp), never
 // through a shell.
 #include <functional>
 #include <string>

@@ -7,7 +7,7 @@
 // and puts back the handlers it found when it goes (the interpreter's own in the Python module).
 #include <functional>
 
-#include "core/result.hpp"
+#include "core/run/result.hpp"
 
 namespace vgas::compare {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/kinetic.hpp"
+#include "core/model/kinetic.hpp"
 
 namespace vgas::compare {
 

@@ -5,7 +5,7 @@
 // Kn >~ 0.1.
 #include <vector>
 
-#include "core/result.hpp"
+#include "core/run/result.hpp"
 
 namespace vgas::compare {
 

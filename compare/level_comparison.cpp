@@ -7,17 +7,17 @@
 #include <mutex>
 
 #include "compare/csv_table.hpp"
-#include "compare/interrupt.hpp"
 #include "compare/gnuplot.hpp"
+#include "compare/interrupt.hpp"
 #include "compare/job_batches.hpp"
 #include "compare/knudsen_map.hpp"
 #include "compare/levels.hpp"
 #include "compare/profile_distance.hpp"
-#include "core/errors.hpp"
-#include "core/hdf5_util.hpp"
-#include "core/result_io.hpp"
-#include "core/scene_io.hpp"
-#include "core/units.hpp"
+#include "core/io/hdf5_util.hpp"
+#include "core/io/result_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/run/units.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::compare {
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/result.hpp"
+#include "core/run/result.hpp"
 
 namespace vgas::compare {
 

@@ -2,8 +2,8 @@
 
 #include <sstream>
 
-#include "core/errors.hpp"
-#include "core/non_finite.hpp"
+#include "core/run/non_finite.hpp"
+#include "core/scene/errors.hpp"
 #include "dsmc/level.hpp"
 #include "hydro/level.hpp"
 #include "particles/level.hpp"
@@ -58,7 +58,7 @@ SceneSections scene_sections(const LevelRegistry& levels) {
 
 SolveFunction solver_for(const std::string& level) {
   // Every run the CLI makes goes through here: a non-finite observable or error is flagged once,
-  // whatever the level (core/non_finite.hpp).
+  // whatever the level (core/run/non_finite.hpp).
   return [solve = level_named(level).solve](const Scene& scene, const RunControl& control, Progress& progress) {
     Result r = solve(scene, control, progress);
     flag_non_finite(r);

@@ -1,13 +1,13 @@
 #pragma once
 // The registry of levels: compare/ is written once against the solver contract and asks a level's
-// descriptor (core/level_descriptor.hpp) what it needs to know, never its name. Adding a level is
+// descriptor (core/run/level_descriptor.hpp) what it needs to know, never its name. Adding a level is
 // its folder (with its `level()` descriptor) and one line in registered_levels().
 #include <string>
 #include <vector>
 
-#include "core/level_descriptor.hpp"
-#include "core/scene.hpp"
-#include "core/solver.hpp"
+#include "core/run/level_descriptor.hpp"
+#include "core/run/solver.hpp"
+#include "core/scene/scene.hpp"
 
 namespace vgas::compare {
 
@@ -30,7 +30,7 @@ std::vector<std::string> level_names(const LevelRegistry& levels = registered_le
 std::string level_names_text(const LevelRegistry& levels = registered_levels());
 
 // The levels' own scene sections ([particles], [dsmc], [hydro]), for the scene loader: every scene
-// the app and compare read (core/scene_io.hpp, core/result_io.hpp) is read with these.
+// the app and compare read (core/io/scene_io.hpp, core/io/result_io.hpp) is read with these.
 SceneSections scene_sections(const LevelRegistry& levels = registered_levels());
 
 // The registered level's functions (a SolverLookup, compare/scan.hpp); InputError for an unknown name.

@@ -9,10 +9,10 @@
 #include "compare/gnuplot.hpp"
 #include "compare/interrupt.hpp"
 #include "compare/snapshot_figure.hpp"
-#include "core/child_process.hpp"
-#include "core/errors.hpp"
-#include "core/output_file.hpp"
-#include "core/result_io.hpp"
+#include "core/io/child_process.hpp"
+#include "core/io/output_file.hpp"
+#include "core/io/result_io.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::compare {
 namespace {

@@ -5,7 +5,7 @@
 // the periodic edges.
 #include <string>
 
-#include "core/result.hpp"
+#include "core/run/result.hpp"
 
 namespace vgas::compare {
 

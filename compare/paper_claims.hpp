@@ -10,7 +10,7 @@
 
 #include "compare/exponents.hpp"
 #include "compare/paper_scan_ids.hpp"
-#include "core/result.hpp"
+#include "core/run/result.hpp"
 
 namespace vgas::compare {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "compare/paper_claims.hpp"
-#include "core/restitution.hpp"
+#include "core/model/restitution.hpp"
 
 namespace vgas::compare {
 

@@ -14,14 +14,14 @@
 #include "compare/levels.hpp"
 #include "compare/paper_claims.hpp"
 #include "compare/paper_overlays.hpp"
-#include "compare/paper_report.hpp"
 #include "compare/paper_plan.hpp"
+#include "compare/paper_report.hpp"
 #include "compare/scan.hpp"
 #include "compare/scan_mpi.hpp"
 #include "compare/scan_outputs.hpp"
 #include "compare/snapshot_figure.hpp"
-#include "core/result_io.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/result_io.hpp"
+#include "core/io/scene_io.hpp"
 
 namespace vgas::compare {
 namespace {

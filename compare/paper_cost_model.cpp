@@ -10,7 +10,7 @@
 #include <memory>
 
 #include "compare/levels.hpp"
-#include "core/errors.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::compare {
 

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 
 namespace vgas::compare {
 

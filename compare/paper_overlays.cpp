@@ -10,7 +10,7 @@
 #include "compare/gnuplot.hpp"
 #include "compare/levels.hpp"
 #include "compare/paper_curves.hpp"
-#include "core/result_io.hpp"
+#include "core/io/result_io.hpp"
 
 namespace vgas::compare {
 namespace {

@@ -6,8 +6,8 @@
 
 #include "compare/levels.hpp"
 #include "compare/paper_scan_ids.hpp"
-#include "core/errors.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::compare {
 

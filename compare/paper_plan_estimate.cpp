@@ -12,7 +12,7 @@
 #include "compare/levels.hpp"
 #include "compare/scan.hpp"
 #include "compare/scan_store.hpp"
-#include "core/errors.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::compare {
 

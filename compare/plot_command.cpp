@@ -9,9 +9,9 @@
 #include "compare/levels.hpp"
 #include "compare/movie_figure.hpp"
 #include "compare/snapshot_figure.hpp"
-#include "core/errors.hpp"
-#include "core/output_file.hpp"
-#include "core/result_io.hpp"
+#include "core/io/output_file.hpp"
+#include "core/io/result_io.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::compare {
 

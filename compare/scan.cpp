@@ -11,7 +11,7 @@
 
 #include "compare/levels.hpp"
 #include "compare/scan_mpi.hpp"
-#include "core/errors.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::compare {
 

@@ -7,7 +7,7 @@
 #include "compare/levels.hpp"
 #include "compare/scan_point.hpp"
 #include "compare/scan_store.hpp"
-#include "core/solver.hpp"
+#include "core/run/solver.hpp"
 
 namespace vgas::compare {
 

@@ -13,10 +13,10 @@
 #include "compare/scan_mpi.hpp"
 #include "compare/scan_outputs.hpp"
 #include "compare/theta_precision.hpp"
-#include "core/errors.hpp"
-#include "core/memory_estimate.hpp"
-#include "core/value_range.hpp"
-#include "core/result_io.hpp"
+#include "core/io/result_io.hpp"
+#include "core/run/memory_estimate.hpp"
+#include "core/scene/errors.hpp"
+#include "core/scene/value_range.hpp"
 
 namespace vgas::compare {
 

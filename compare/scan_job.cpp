@@ -4,9 +4,9 @@
 
 #include "compare/levels.hpp"
 #include "compare/theta_precision.hpp"
-#include "core/errors.hpp"
-#include "core/memory_estimate.hpp"
-#include "core/value_range.hpp"
+#include "core/run/memory_estimate.hpp"
+#include "core/scene/errors.hpp"
+#include "core/scene/value_range.hpp"
 
 namespace vgas::compare {
 namespace {

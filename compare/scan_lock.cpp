@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <string>
 
-#include "core/errors.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::compare {
 namespace {

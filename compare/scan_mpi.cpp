@@ -8,7 +8,7 @@
 #include <string>
 
 #include "compare/levels.hpp"
-#include "core/errors.hpp"
+#include "core/scene/errors.hpp"
 
 #ifdef VGAS_HAVE_MPI
 // The C API only: Open MPI's deprecated C++ bindings would need libmpi_cxx.
@@ -23,7 +23,7 @@
 #include <optional>
 #include <thread>
 
-#include "core/result_image.hpp"
+#include "core/io/result_image.hpp"
 #endif
 
 namespace vgas::compare {

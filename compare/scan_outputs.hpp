@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "compare/exponents.hpp"
-#include "core/result.hpp"
+#include "core/run/result.hpp"
 
 namespace vgas::compare {
 

@@ -6,7 +6,7 @@
 #include <cstring>
 
 #include "compare/levels.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
 
 namespace vgas::compare {
 

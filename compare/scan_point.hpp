@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 
 namespace vgas::compare {
 

@@ -7,9 +7,9 @@
 #include <sstream>
 
 #include "compare/levels.hpp"
-#include "core/errors.hpp"
-#include "core/hdf5_util.hpp"
-#include "core/result_io.hpp"
+#include "core/io/hdf5_util.hpp"
+#include "core/io/result_io.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::compare {
 namespace {

@@ -9,7 +9,7 @@
 
 #include "compare/exponents.hpp"
 #include "compare/scan_lock.hpp"
-#include "core/result.hpp"
+#include "core/run/result.hpp"
 
 namespace vgas::compare {
 

@@ -4,7 +4,7 @@
 
 #include "compare/csv_table.hpp"
 #include "compare/gnuplot.hpp"
-#include "core/result_io.hpp"
+#include "core/io/result_io.hpp"
 
 namespace vgas::compare {
 

@@ -8,8 +8,8 @@
 #include <stdexcept>
 
 #include "compare/levels.hpp"
-#include "core/stopping_rule.hpp"
-#include "core/errors.hpp"
+#include "core/run/stopping_rule.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::compare {
 

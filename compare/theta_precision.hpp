@@ -12,12 +12,12 @@
 #include <vector>
 
 #include "compare/exponents.hpp"
-#include "core/result.hpp"
+#include "core/run/result.hpp"
 
 namespace vgas::compare {
 
 // The exponents' observables (exponent_observables()) a run can target (precision_target_observables,
-// core/stopping_rule.hpp): all five, T_total, T_bed, N_c, dI, P.
+// core/run/stopping_rule.hpp): all five, T_total, T_bed, N_c, dI, P.
 const std::vector<std::string>& targetable_theta_observables();
 // "P,N_c" -> {"P", "N_c"}; an unknown or untargetable name is an InputError naming --theta-of and
 // the allowed names.

@@ -5,15 +5,15 @@
 // snapshots, time series and clustering are kept only when the scene's [measure] lists them
 // (T_bed is always measured on core's internal grid of z and phase bins, dsmc_bed_grid); the
 // profiles carry the collisional stress p_coll too (dsmc/collisional_stress.hpp); the closure test's
-// fields (core/closure_sampler.hpp) when [measure] closure asks, with the weight W applied at the end.
+// fields (core/run/closure_sampler.hpp) when [measure] closure asks, with the weight W applied at the end.
 #include <optional>
 #include <vector>
 
-#include "core/batch_means.hpp"
-#include "core/closure_sampler.hpp"
-#include "core/cycle_ledger.hpp"
-#include "core/profile_grid.hpp"
-#include "core/result.hpp"
+#include "core/run/closure_sampler.hpp"
+#include "core/run/cycle_ledger.hpp"
+#include "core/run/profile_grid.hpp"
+#include "core/run/result.hpp"
+#include "core/stats/batch_means.hpp"
 #include "dsmc/collisional_stress.hpp"
 #include "dsmc/particle_arrays.hpp"
 
@@ -59,7 +59,7 @@ class BoxMeasurements {
 
   const Scene& scene_;
   double weight_;
-  ProfileAccumulator bed_;  // the internal T_bed grid (core/profile_grid.hpp: dsmc_bed_grid), always
+  ProfileAccumulator bed_;  // the internal T_bed grid (core/run/profile_grid.hpp: dsmc_bed_grid), always
   std::optional<ProfileAccumulator> profiles_;  // the asked-for profiles
   std::optional<CollisionalStress> stress_;
   std::optional<ClosureSampler> closure_;

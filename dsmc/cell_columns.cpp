@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/profile_grid.hpp"
-#include "core/scene_io.hpp"
+#include "core/run/profile_grid.hpp"
+#include "core/scene/scene_error.hpp"
 
 namespace vgas::dsmc {
 

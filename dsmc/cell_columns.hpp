@@ -5,7 +5,7 @@
 // ladders of `vgas accuracy` (dsmc/level.cpp).
 #include <string>
 
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 #include "dsmc/settings.hpp"
 
 namespace vgas::dsmc {
@@ -36,7 +36,7 @@ CellColumns cell_columns(const Scene& scene);
 // a run, not when a scene is read: a result file holding such a scene stays readable.
 void refuse_too_few_rows(const Scene& scene);
 
-// Cells wider than the clustering measure's columns (core/profile_grid.hpp, about 5 d) while
+// Cells wider than the clustering measure's columns (core/run/profile_grid.hpp, about 5 d) while
 // measure.clustering (docs/accuracy.md, "Cells as narrow as the measure's columns"). Partners are
 // drawn uniformly in a cell and its collision rate is its mean density's, so density structure
 // inside a cell has no restoring force and a cluster cannot be narrower than a cell. Measured (the

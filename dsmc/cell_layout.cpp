@@ -5,7 +5,7 @@
 #include <limits>
 #include <numbers>
 
-#include "core/kinetic.hpp"
+#include "core/model/kinetic.hpp"
 #include "dsmc/enskog_collider.hpp"
 
 namespace vgas::dsmc {

@@ -1,5 +1,5 @@
 #pragma once
-// When the DSMC level measures the closure test's fields (docs/closure.md, core/closure_sampler.hpp):
+// When the DSMC level measures the closure test's fields (docs/closure.md, core/run/closure_sampler.hpp):
 // the windows' boundaries at phase k / phase_windows (phase 0 = piston lowest), which the step
 // schedule makes steps end on, and the kinetic samples, `samples` per window and cycle, offset by a
 // random fraction of their spacing drawn anew at each phase 0 (as at the particle level,
@@ -9,8 +9,8 @@
 #include <limits>
 #include <random>
 
-#include "core/piston.hpp"
-#include "core/scene.hpp"
+#include "core/model/piston.hpp"
+#include "core/scene/scene.hpp"
 
 namespace vgas::dsmc {
 

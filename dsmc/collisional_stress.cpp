@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/correlated_error.hpp"
+#include "core/stats/correlated_error.hpp"
 
 namespace vgas::dsmc {
 

@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "core/result.hpp"
+#include "core/run/result.hpp"
 
 namespace vgas::dsmc {
 
@@ -39,7 +39,7 @@ class CollisionalStress {
     const int b = static_cast<int>((z - z_lo_) / dz_);
     return b < 0 ? 0 : (b >= bins_ ? bins_ - 1 : b);
   }
-  static constexpr int max_blocks = 512;  // as the profiles' (core/profile_grid.hpp)
+  static constexpr int max_blocks = 512;  // as the profiles' (core/run/profile_grid.hpp)
   double z_lo_, dz_, width_;
   int bins_;
   std::vector<double> current_;

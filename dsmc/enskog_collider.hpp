@@ -25,8 +25,8 @@
 #include <numbers>
 #include <vector>
 
-#include "core/closure_sampler.hpp"
-#include "core/kinetic.hpp"
+#include "core/model/kinetic.hpp"
+#include "core/run/closure_sampler.hpp"
 #include "dsmc/cell_grid.hpp"
 #include "dsmc/cell_sort.hpp"
 #include "dsmc/collisional_stress.hpp"
@@ -114,7 +114,7 @@ class EnskogCollider {
 
   double d_, m_;
   Law law_;
-  RoughParams rough_;  // r_t, q and the radius (core/collision_maps.hpp)
+  RoughParams rough_;  // r_t, q and the radius (core/model/collision_maps.hpp)
   std::vector<double> ux_, uz_, dev_, chi_, var_, weighted_, expected_;
   std::vector<int> cell_collisions_;
   int rate_min_count_ = 10;

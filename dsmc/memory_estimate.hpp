@@ -3,9 +3,9 @@
 // the particle level's is particles/memory_estimate.hpp). Terms: the simulated disks (two sets of
 // arrays for the cell sort, the sort's cell index, the cells' counts and densities), the cell
 // columns' neighbour lists (dsmc.cells_x columns, each listing the columns within one diameter),
-// and what [measure] keeps (core/memory_estimate.hpp).
-#include "core/memory_estimate.hpp"
-#include "core/scene.hpp"
+// and what [measure] keeps (core/run/memory_estimate.hpp).
+#include "core/run/memory_estimate.hpp"
+#include "core/scene/scene.hpp"
 
 namespace vgas::dsmc {
 

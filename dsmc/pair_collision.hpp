@@ -1,10 +1,10 @@
 #pragma once
-// The binary collision maps of docs/physics.md §2 (core/collision_maps.hpp) at the DSMC collision step's
+// The binary collision maps of docs/physics.md §2 (core/model/collision_maps.hpp) at the DSMC collision step's
 // call site, which draws the partner j at x_i + d s (s a unit vector) with G = (v_i - v_j).s > 0 the
 // approaching normal speed: in core's convention n = (x_i - x_j)/d = -s and g_n = -G.
 // Each map returns the kinetic energy lost (J, per simulated pair).
-#include "core/collision_maps.hpp"
-#include "core/scene.hpp"
+#include "core/model/collision_maps.hpp"
+#include "core/scene/scene.hpp"
 
 namespace vgas::dsmc {
 

@@ -6,8 +6,8 @@
 #include <optional>
 #include <variant>
 
-#include "core/restitution.hpp"
-#include "core/scene.hpp"
+#include "core/model/restitution.hpp"
+#include "core/scene/scene.hpp"
 #include "dsmc/cell_grid.hpp"
 #include "dsmc/cell_sort.hpp"
 #include "dsmc/enskog_collider.hpp"

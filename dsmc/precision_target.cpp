@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "core/result.hpp"
-#include "core/scene_io.hpp"
-#include "core/stopping_rule.hpp"
+#include "core/run/result.hpp"
+#include "core/run/stopping_rule.hpp"
+#include "core/scene/scene_error.hpp"
 #include "dsmc/cell_columns.hpp"
 
 namespace vgas::dsmc {

@@ -4,7 +4,7 @@
 // default physics (docs/accuracy.md, "Cells as narrow as the measure's columns"): runs stopped on it
 // at the default 5 columns scatter 1.46 x their stated errors; on 20 columns (sim_per_real = 16, as
 // narrow as the measure's) 1.10, inside the band the particle level's 1.18 is held to.
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 
 namespace vgas::dsmc {
 

@@ -1,6 +1,6 @@
 #include "dsmc/settings.hpp"
 
-#include "core/table_reader.hpp"
+#include "core/scene/table_reader.hpp"
 #include "dsmc/cell_columns.hpp"
 
 namespace vgas::dsmc {

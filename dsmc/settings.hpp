@@ -1,8 +1,8 @@
 #pragma once
 // The [dsmc] section of a scene: the DSMC level's accuracy knobs (docs/physics.md §6, docs/dsmc.md).
 // Read and range-checked in dsmc/settings.cpp, declared through the level's descriptor (dsmc/level.cpp).
-#include "core/scene.hpp"
-#include "core/scene_section.hpp"
+#include "core/scene/scene.hpp"
+#include "core/scene/scene_section.hpp"
 
 namespace vgas::dsmc {
 

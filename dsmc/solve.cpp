@@ -1,7 +1,7 @@
 #include "dsmc/solve.hpp"
 
-#include "core/level_laws.hpp"
-#include "core/steady_state.hpp"
+#include "core/run/steady_state.hpp"
+#include "core/scene/level_laws.hpp"
 #include "dsmc/cell_columns.hpp"
 #include "dsmc/memory_estimate.hpp"
 #include "dsmc/precision_target.hpp"

@@ -6,11 +6,11 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/errors.hpp"
-#include "core/piston.hpp"
-#include "core/profile_grid.hpp"
-#include "core/kinetic.hpp"
-#include "core/stopping_rule.hpp"
+#include "core/model/kinetic.hpp"
+#include "core/model/piston.hpp"
+#include "core/run/profile_grid.hpp"
+#include "core/run/stopping_rule.hpp"
+#include "core/scene/errors.hpp"
 #include "dsmc/cell_columns.hpp"
 
 namespace vgas::dsmc {
@@ -67,7 +67,7 @@ VibratedBox::VibratedBox(const Scene& scene, const RunControl& control, Progress
   knobs_.width = width_;
   knobs_.gravity = g_;
   p_.resize(simulated_count(scene), scene.rotation.has_value());
-  // T_bed's phases (core/profile_grid.hpp: dsmc_bed_grid): the centres of its phase bins, as times
+  // T_bed's phases (core/run/profile_grid.hpp: dsmc_bed_grid): the centres of its phase bins, as times
   // after a cycle's start, so that each (z, phase) bin's mean velocity is the mean flow at one phase.
   const int phases = dsmc_bed_grid.phase_bins;
   bed_phases_ = phases;

@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/solver.hpp"
+#include "core/run/solver.hpp"
 #include "dsmc/box_measurements.hpp"
 #include "dsmc/cell_grid.hpp"
 #include "dsmc/cell_layout.hpp"

@@ -1,14 +1,14 @@
 #pragma once
-// A disk bouncing off a wall of core/walls.hpp (docs/physics.md §2.4): the wall's collision map
+// A disk bouncing off a wall of core/run/walls.hpp (docs/physics.md §2.4): the wall's collision map
 // (core's collide_wall: v_n' = u - r(|v_n - u|)(v_n - u); for rough disks the wall version of the
 // rough map) with the impulse and energy gain the wall records. The wall normal n points from the
 // wall into the gas: +z for the piston, -z for the lid.
 #include <optional>
 
-#include "core/collision_maps.hpp"
-#include "core/restitution.hpp"
-#include "core/scene.hpp"
-#include "core/walls.hpp"
+#include "core/model/collision_maps.hpp"
+#include "core/model/restitution.hpp"
+#include "core/run/walls.hpp"
+#include "core/scene/scene.hpp"
 
 namespace vgas::dsmc {
 
@@ -25,7 +25,7 @@ inline WallBounceResult bounce_off_wall(const Wall& wall, const BuiltinLaws::var
   const double gn = (vz - u) * Wall::normal;  // < 0 when approaching
   const double r = restitution(law, -gn);
   const bool rough = rotation && spin;
-  // I / m for the rotational energy; the map itself takes the radius (core/collision_maps.hpp).
+  // I / m for the rotational energy; the map itself takes the radius (core/model/collision_maps.hpp).
   const double radius = 0.5 * diameter, inertia = rough ? rotation->inertia * radius * radius : 0.0;
   const double e_before = 0.5 * mass * (vx * vx + vz * vz) + (rough ? 0.5 * mass * inertia * (*spin) * (*spin) : 0.0);
   Motion a{vx, vz, rough ? *spin : 0.0};

@@ -1,8 +1,8 @@
 #pragma once
 // The streaming step of the vibrated box (docs/physics.md §6.2): every disk flies exactly
 // (ballistic under gravity, straight without it) for one time step and bounces off the walls of
-// core/walls.hpp (the piston and the lid), possibly several times, at the exact contact times each
-// wall gives (core/flight.hpp), recording each contact into the cycle's totals as the wall does.
+// core/run/walls.hpp (the piston and the lid), possibly several times, at the exact contact times each
+// wall gives (core/model/flight.hpp), recording each contact into the cycle's totals as the wall does.
 // Disks far from every wall over the whole step take a fast path that provably has no contact, so
 // the exact solvers run only near the walls. The streamer knows no wall by name: a new wall is its
 // type in core/ and its line in `walls::BoxWalls`.
@@ -10,12 +10,12 @@
 #include <cmath>
 #include <optional>
 
-#include "core/closure_sampler.hpp"
-#include "core/cycle_ledger.hpp"
-#include "core/flight.hpp"
-#include "core/restitution.hpp"
-#include "core/scene.hpp"
-#include "core/walls.hpp"
+#include "core/model/flight.hpp"
+#include "core/model/restitution.hpp"
+#include "core/run/closure_sampler.hpp"
+#include "core/run/cycle_ledger.hpp"
+#include "core/run/walls.hpp"
+#include "core/scene/scene.hpp"
 #include "dsmc/particle_arrays.hpp"
 
 namespace vgas::dsmc {
@@ -26,7 +26,7 @@ struct StreamChecks {
   double outside = 0;   // largest round-off excursion beyond a wall, put back (m)
 };
 
-// `Walls`: a tuple of wall types (core/walls.hpp); the level's is walls::BoxWalls (WallStreamer,
+// `Walls`: a tuple of wall types (core/run/walls.hpp); the level's is walls::BoxWalls (WallStreamer,
 // compiled once in dsmc/wall_streaming.cpp), a test's may add its own (dsmc/wall_streaming_paths.hpp).
 template <class Walls>
 class BasicWallStreamer {

@@ -9,9 +9,9 @@
 #include <string>
 
 #include "compare/levels.hpp"
-#include "core/errors.hpp"
-#include "core/scene.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
+#include "core/scene/scene.hpp"
 
 namespace vgas::fuzz {
 

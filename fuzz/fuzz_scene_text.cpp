@@ -1,4 +1,4 @@
-// libFuzzer target: scene TOML text -> Scene (core/scene_io.hpp, parse_scene). Seeds: the shipped
+// libFuzzer target: scene TOML text -> Scene (core/io/scene_io.hpp, parse_scene). Seeds: the shipped
 // scenes (make fuzz copies data/scenes/**/*.toml into the build folder).
 #include <cstddef>
 #include <cstdint>

@@ -1,4 +1,4 @@
-// libFuzzer target: the `--set KEY=VALUE` overrides (core/scene_io.hpp, parse_scene's overrides)
+// libFuzzer target: the `--set KEY=VALUE` overrides (core/io/scene_io.hpp, parse_scene's overrides)
 // applied to the default scene. The input is split at newlines, one override per line, so that
 // sequences (a section replaced, then one of its keys set) are explored too.
 #include <cstddef>

@@ -4,7 +4,7 @@
 #include <memory>
 #include <numbers>
 
-#include "core/kinetic.hpp"
+#include "core/model/kinetic.hpp"
 #include "hydro/constitutive.hpp"
 #include "hydro/drifting_wall.hpp"
 #include "hydro/lid_wall.hpp"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/kinetic.hpp"
+#include "core/model/kinetic.hpp"
 
 namespace vgas::hydro {
 
@@ -65,7 +65,7 @@ double GranularGas::number_density(double p, double T) const {
     return to_n * (nuc - delta);
   }
   // Below freezing: safeguarded Newton on [0, nu_f] with the analytic derivative of
-  // nu + c nu^2 chi_H(nu) (chi_H: Henderson's chi, core/kinetic.hpp), from the second-virial guess.
+  // nu + c nu^2 chi_H(nu) (chi_H: Henderson's chi, core/model/kinetic.hpp), from the second-virial guess.
   double lo = 0, hi = nuf, nu = std::min(2.0 * a / (1.0 + std::sqrt(1.0 + 4.0 * c * a)), 0.9 * nuf);
   for (int it = 0; it < 60; ++it) {
     const double chi = henderson_chi(nu), dchi = henderson_chi_slope(nu);

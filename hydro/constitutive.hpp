@@ -1,7 +1,7 @@
 #pragma once
 // Constitutive relations of a 2D gas of inelastic disks (docs/physics.md §4): Garzó–Dufty (1999) at
 // d = 2 with the Sonine a2 dropped (or kept in the cooling rate when [hydro] sonine = true), the
-// Enskog chi of core/kinetic.hpp (Henderson, diverging at random close packing), and r(v) through
+// Enskog chi of core/model/kinetic.hpp (Henderson, diverging at random close packing), and r(v) through
 // e -> e_eff(T) and, in the pressure, (1 + e) -> 1 + e_p(T).
 #include "hydro/effective_restitution.hpp"
 

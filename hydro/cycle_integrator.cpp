@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <fmt/format.h>
 
-#include "core/errors.hpp"
+#include "core/scene/errors.hpp"
 #include "hydro/sundials_check.hpp"
 
 namespace vgas::hydro {

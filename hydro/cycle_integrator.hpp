@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
+#include "core/scene/errors.hpp"
 #include "hydro/cycle_model.hpp"
 
 namespace vgas::hydro {

@@ -4,7 +4,7 @@
 #include <numbers>
 #include <utility>
 
-#include "core/kinetic.hpp"
+#include "core/model/kinetic.hpp"
 
 namespace vgas::hydro {
 

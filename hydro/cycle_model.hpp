@@ -32,10 +32,10 @@
 #include <utility>
 #include <vector>
 
-#include "core/piston.hpp"
+#include "core/model/piston.hpp"
 #include "hydro/constitutive.hpp"
-#include "hydro/mass_grid.hpp"
 #include "hydro/lid_wall.hpp"
+#include "hydro/mass_grid.hpp"
 #include "hydro/settings.hpp"
 
 namespace vgas::hydro {

@@ -6,7 +6,7 @@
 // n-weighted mean velocity. Also the centre of mass at every sample: z_cm(phase).
 #include <vector>
 
-#include "core/result.hpp"
+#include "core/run/result.hpp"
 #include "hydro/cycle_model.hpp"
 
 namespace vgas::hydro {

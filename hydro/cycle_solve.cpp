@@ -1,7 +1,7 @@
 #include "hydro/cycle_solve.hpp"
 
-#include "hydro/model_error.hpp"
 #include "hydro/level.hpp"
+#include "hydro/model_error.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -13,8 +13,8 @@
 #include <optional>
 #include <string>
 
-#include "core/errors.hpp"
-#include "core/stopping_rule.hpp"
+#include "core/run/stopping_rule.hpp"
+#include "core/scene/errors.hpp"
 #include "hydro/cycle_integrator.hpp"
 #include "hydro/cycle_profiles.hpp"
 #include "hydro/knudsen.hpp"

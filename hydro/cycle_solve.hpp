@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/solver.hpp"
+#include "core/run/solver.hpp"
 
 namespace vgas::hydro {
 

@@ -5,7 +5,7 @@
 // (m/2) int_0^inf w^3 f (1 - r(w)^2) dw. At u = 0 these are LidWall's collision rate and loss D(n, T);
 // a bed thrown against a wall arrives with u of the order of the piston speed, far above the
 // thermal speed, and loses far more than D.
-#include "core/restitution.hpp"
+#include "core/model/restitution.hpp"
 
 namespace vgas::hydro {
 

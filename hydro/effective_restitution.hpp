@@ -6,12 +6,12 @@
 // s^2 = 2T/m), s^2 = T/m for a disk on a wall at rest (then D and Delta I of the lid follow, see
 // lid_wall.hpp). A law's closed forms are used where it has them (a constant r: eps = 1 - r^2,
 // e_p = r, no table, no quadrature); otherwise the integrals are split at the law's kinks (x0 = v0/s
-// for r(v)), done by GSL and tabulated in ln T. Any law of core/restitution_laws.hpp, or a law a test
+// for r(v)), done by GSL and tabulated in ln T. Any law of core/model/restitution_laws.hpp, or a law a test
 // defines, works here through RestitutionLaw's interface.
 #include <memory>
 #include <optional>
 
-#include "core/restitution.hpp"
+#include "core/model/restitution.hpp"
 #include "hydro/log_table.hpp"
 
 namespace vgas::hydro {

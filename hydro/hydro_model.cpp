@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/errors.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::hydro {
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/result.hpp"
+#include "core/run/result.hpp"
 #include "hydro/hydro_model.hpp"
 
 namespace vgas::hydro {

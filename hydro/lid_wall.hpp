@@ -5,8 +5,8 @@
 // each in its own frame (hydro/cycle_model.hpp).
 #include <optional>
 
-#include "core/restitution.hpp"
-#include "core/scene.hpp"
+#include "core/model/restitution.hpp"
+#include "core/scene/scene.hpp"
 #include "hydro/boundary.hpp"
 #include "hydro/constitutive.hpp"
 #include "hydro/effective_restitution.hpp"

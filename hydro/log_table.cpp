@@ -6,7 +6,7 @@
 #include <cmath>
 #include <utility>
 
-#include "core/errors.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::hydro {
 

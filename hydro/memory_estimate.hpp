@@ -3,8 +3,8 @@
 // the particle level's is particles/memory_estimate.hpp). Terms: the grid (3 unknowns per cell,
 // with the SUNDIALS vectors and banded Jacobians of the steady and cycle-resolved solvers) and the
 // profiles (per phase bin, as accumulated and as returned).
-#include "core/memory_estimate.hpp"
-#include "core/scene.hpp"
+#include "core/run/memory_estimate.hpp"
+#include "core/scene/scene.hpp"
 
 namespace vgas::hydro {
 

@@ -5,7 +5,7 @@
 // scene, so that a continuum result's stated error (the solver's) is never shown without it.
 #include <string>
 
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 
 namespace vgas::hydro {
 

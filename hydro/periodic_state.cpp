@@ -7,7 +7,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
-#include "core/errors.hpp"
+#include "core/scene/errors.hpp"
 #include "hydro/cycle_integrator.hpp"
 #include "hydro/sundials_check.hpp"
 

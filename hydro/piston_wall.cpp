@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/errors.hpp"
+#include "core/scene/errors.hpp"
 #include "hydro/quadrature.hpp"
 
 namespace vgas::hydro {

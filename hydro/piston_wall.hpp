@@ -3,9 +3,9 @@
 // contact value chi n_w is not used]; the wall's restitution law is the scene's wall_law().
 #include <optional>
 
-#include "core/piston.hpp"
-#include "core/restitution.hpp"
-#include "core/scene.hpp"
+#include "core/model/piston.hpp"
+#include "core/model/restitution.hpp"
+#include "core/scene/scene.hpp"
 #include "hydro/boundary.hpp"
 #include "hydro/effective_restitution.hpp"
 #include "hydro/log_table.hpp"

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "core/errors.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::hydro {
 namespace {

@@ -2,7 +2,7 @@
 // From a steady continuum solution to the Result every level returns (docs/physics.md §3–4):
 // observables with stderr 0 (deterministic), the power budget per channel, profiles on the scene's
 // z bins when [measure] asks for them, and the solver's diagnostics.
-#include "core/result.hpp"
+#include "core/run/result.hpp"
 #include "hydro/hydro_model.hpp"
 #include "hydro/steady_solver.hpp"
 

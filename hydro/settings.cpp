@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "core/table_reader.hpp"
+#include "core/scene/table_reader.hpp"
 #include "hydro/model_error.hpp"
 
 namespace vgas::hydro {

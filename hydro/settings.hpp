@@ -1,8 +1,8 @@
 #pragma once
 // The [hydro] section of a scene: the continuum level's knobs (docs/physics.md §5, §5b; docs/hydro.md).
 // Read and range-checked in hydro/settings.cpp, declared through the level's descriptor (hydro/level.cpp).
-#include "core/scene.hpp"
-#include "core/scene_section.hpp"
+#include "core/scene/scene.hpp"
+#include "core/scene/scene_section.hpp"
 
 namespace vgas::hydro {
 

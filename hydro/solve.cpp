@@ -1,5 +1,5 @@
-#include "hydro/solve.hpp"
 #include "hydro/level.hpp"
+#include "hydro/solve.hpp"
 
 #include <chrono>
 #include <optional>
@@ -11,11 +11,11 @@
 #include <utility>
 #include <vector>
 
-#include "core/errors.hpp"
-#include "core/kinetic.hpp"
-#include "core/scene_io.hpp"
-#include "core/steady_state.hpp"
-#include "core/stopping_rule.hpp"
+#include "core/model/kinetic.hpp"
+#include "core/run/steady_state.hpp"
+#include "core/run/stopping_rule.hpp"
+#include "core/scene/errors.hpp"
+#include "core/scene/scene_error.hpp"
 #include "hydro/constitutive.hpp"
 #include "hydro/cycle_integrator.hpp"
 #include "hydro/cycle_solve.hpp"

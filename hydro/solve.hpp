@@ -1,6 +1,6 @@
 #pragma once
 // The hydro level's entry point (docs/architecture.md, "The one idea").
-#include "core/solver.hpp"
+#include "core/run/solver.hpp"
 
 namespace vgas::hydro {
 

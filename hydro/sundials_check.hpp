@@ -3,7 +3,7 @@
 // or a null handle becomes a RuntimeFailure naming the call, instead of flag checks everywhere.
 #include <string>
 
-#include "core/errors.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::hydro {
 

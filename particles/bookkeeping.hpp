@@ -3,7 +3,7 @@
 // (filled by the collision handlers), the running translational kinetic energy and sum of v_z
 // (integrated exactly between collisions by Engine<E>::advance_sums, which knows the flight), the
 // stored energy and momentum at the start of the cycle, and the ledger of measured cycles.
-#include "core/cycle_ledger.hpp"
+#include "core/run/cycle_ledger.hpp"
 
 namespace vgas::particles {
 

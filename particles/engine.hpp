@@ -30,12 +30,12 @@
 
 #include <fmt/core.h>
 
-#include "core/collision_maps.hpp"
-#include "core/cycle_ledger.hpp"
-#include "core/errors.hpp"
-#include "core/flight.hpp"
-#include "core/law_list.hpp"
-#include "core/solver.hpp"
+#include "core/model/collision_maps.hpp"
+#include "core/model/flight.hpp"
+#include "core/model/law_list.hpp"
+#include "core/run/cycle_ledger.hpp"
+#include "core/run/solver.hpp"
+#include "core/scene/errors.hpp"
 #include "particles/bookkeeping.hpp"
 #include "particles/cell_grid.hpp"
 #include "particles/disk_state.hpp"
@@ -63,7 +63,7 @@ namespace vgas::particles {
 
 // The disk law is a compile-time type (r(v) inlined in the pair collision, the hottest path); the
 // wall law is any law of the list `Laws`, held as its std::variant and visited at each wall contact
-// (core/law_list.hpp `restitution`, as DSMC's wall streamer does): one jump per wall collision, and
+// (core/model/law_list.hpp `restitution`, as DSMC's wall streamer does): one jump per wall collision, and
 // the instantiations grow with the number of laws, not with its square (docs/particles.md,
 // "Compile-time effects", with the measurement).
 template <class FlightT, bool Rough, bool Tc, class DiskLaw, class Laws, bool Lists = false>
@@ -159,7 +159,7 @@ class Engine {
   double total_z_momentum() const;
   // The profile sample feeds the accumulator disk by disk (a warm path: samplers.hpp).
   void sample_profiles(double t);
-  // The closure test's window boundaries and samples (core/closure_sampler.hpp), disk by disk.
+  // The closure test's window boundaries and samples (core/run/closure_sampler.hpp), disk by disk.
   void sample_closure_boundary(double t, bool measuring);
   void sample_closure(double t);
   // ---- the way out to the cold paths (samplers, checks, Result assembly) ----

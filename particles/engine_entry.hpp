@@ -2,8 +2,8 @@
 // Entry points of the engine: the engines of one flight policy, spin choice and neighbour structure
 // (compiled in engine_<flight>_<spin>[_lists].cpp, eight files so that the build can use several
 // cores), and the dispatcher that picks the one a scene asks for.
-#include "core/restitution.hpp"
-#include "core/solver.hpp"
+#include "core/model/restitution.hpp"
+#include "core/run/solver.hpp"
 
 namespace vgas::particles {
 
@@ -19,7 +19,7 @@ Result run_selected_engine(const Scene& scene, const RunControl& control, Progre
 }  // namespace vgas::particles
 
 // Instantiates the (TC x disk law) engines of one flight policy, spin choice and neighbour
-// structure; the laws come from the one list in core/restitution_laws.hpp.
+// structure; the laws come from the one list in core/model/restitution_laws.hpp.
 #define VGAS_PARTICLES_INSTANTIATE(FLIGHT, ROUGH, LISTS)                                             \
   template vgas::Result vgas::particles::run_engines<vgas::particles::FLIGHT, ROUGH, LISTS>(          \
       const vgas::Scene&, const vgas::RunControl&, vgas::Progress&);

@@ -7,7 +7,7 @@
 #include <type_traits>
 #include <variant>
 
-#include "core/restitution_laws.hpp"
+#include "core/model/restitution_laws.hpp"
 #include "particles/engine.hpp"
 #include "particles/engine_entry.hpp"
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <string>
 
-#include "core/stopping_rule.hpp"
+#include "core/run/stopping_rule.hpp"
 #include "particles/invariants.hpp"
 #include "particles/result_assembly.hpp"
 

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/flight.hpp"
+#include "core/model/flight.hpp"
 
 namespace vgas::particles {
 

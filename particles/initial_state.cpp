@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "core/errors.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::particles {
 

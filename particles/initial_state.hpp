@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 
 namespace vgas::particles {
 

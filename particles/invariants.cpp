@@ -5,7 +5,7 @@
 
 #include <fmt/core.h>
 
-#include "core/errors.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::particles {
 

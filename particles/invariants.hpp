@@ -4,7 +4,7 @@
 // relies. Compiled once; the engine hands over every disk brought to the same time.
 #include <vector>
 
-#include "core/result.hpp"
+#include "core/run/result.hpp"
 #include "particles/cell_grid.hpp"
 #include "particles/disk_state.hpp"
 

@@ -1,7 +1,7 @@
 #pragma once
-// The particles level as compare/ and app/ see it (core/level_descriptor.hpp; registered in
+// The particles level as compare/ and app/ see it (core/run/level_descriptor.hpp; registered in
 // compare/levels.cpp).
-#include "core/level_descriptor.hpp"
+#include "core/run/level_descriptor.hpp"
 
 namespace vgas::particles {
 

@@ -1,14 +1,14 @@
 #pragma once
-// The lid as the particle engine drives it: core's wall (core/wall_lid.hpp: contact prediction
+// The lid as the particle engine drives it: core's wall (core/run/wall_lid.hpp: contact prediction
 // through core's flight, the collision map, the cycle ledger's record, the closure hook) with the
 // engine's stale-contact test and event counter. Held by value in the engine and called through its
 // type: no virtual call in the hot loop.
 #include <limits>
 
-#include "core/collision_maps.hpp"
-#include "core/flight.hpp"
-#include "core/wall_lid.hpp"
-#include "core/walls.hpp"
+#include "core/model/collision_maps.hpp"
+#include "core/model/flight.hpp"
+#include "core/run/wall_lid.hpp"
+#include "core/run/walls.hpp"
 #include "particles/event_counters.hpp"
 
 namespace vgas::particles {

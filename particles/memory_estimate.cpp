@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/scene_io.hpp"
+#include "core/scene/scene_error.hpp"
 #include "particles/cell_grid.hpp"
 #include "particles/neighbour_choice.hpp"
 #include "particles/neighbour_lists.hpp"

@@ -4,9 +4,9 @@
 // Terms: the cell grid (one int per cell: the head of its list), the per-disk state (disk, event
 // plan, event tree node, cell links, spin and collision times: 182 B per disk measured at N = 200,
 // grid included, diagnostics.bytes_per_disk; 256 B taken for margin; with neighbour lists 222-275 B
-// measured, 384 B taken), and what [measure] keeps (core/memory_estimate.hpp).
-#include "core/memory_estimate.hpp"
-#include "core/scene.hpp"
+// measured, 384 B taken), and what [measure] keeps (core/run/memory_estimate.hpp).
+#include "core/run/memory_estimate.hpp"
+#include "core/scene/scene.hpp"
 
 namespace vgas::particles {
 

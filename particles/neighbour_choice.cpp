@@ -1,6 +1,6 @@
 #include "particles/neighbour_choice.hpp"
 
-#include "core/scene_io.hpp"
+#include "core/scene/scene_error.hpp"
 
 namespace vgas::particles {
 

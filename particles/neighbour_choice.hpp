@@ -1,7 +1,7 @@
 #pragma once
 // Which neighbour structure a scene runs with ([particles] neighbours; docs/particles.md,
 // "Neighbour structures"): the scene's word, or for "auto" the structure measured faster there.
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 #include "particles/settings.hpp"
 
 namespace vgas::particles {

@@ -1,5 +1,5 @@
 #pragma once
-// The piston as the particle engine drives it: core's wall (core/wall_piston.hpp: waveform, contact
+// The piston as the particle engine drives it: core's wall (core/run/wall_piston.hpp: waveform, contact
 // prediction through core's flight, the collision map, the cycle ledger's record, the closure hook)
 // with the engine's own contact policy on top: the prediction's reach filter, the stale-contact
 // test, the rebound-speed floor and the event counter. Held by value in the engine and called
@@ -7,11 +7,11 @@
 #include <algorithm>
 #include <limits>
 
-#include "core/collision_maps.hpp"
-#include "core/flight.hpp"
-#include "core/scene.hpp"
-#include "core/wall_piston.hpp"
-#include "core/walls.hpp"
+#include "core/model/collision_maps.hpp"
+#include "core/model/flight.hpp"
+#include "core/run/wall_piston.hpp"
+#include "core/run/walls.hpp"
+#include "core/scene/scene.hpp"
 #include "particles/event_counters.hpp"
 #include "particles/initial_state.hpp"
 

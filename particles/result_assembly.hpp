@@ -3,8 +3,8 @@
 // event counts, rates and engine facts as diagnostics and cost. Compiled once.
 #include <cstddef>
 
-#include "core/cycle_ledger.hpp"
-#include "core/result.hpp"
+#include "core/run/cycle_ledger.hpp"
+#include "core/run/result.hpp"
 #include "particles/disk_state.hpp"
 #include "particles/event_counters.hpp"
 #include "particles/samplers.hpp"

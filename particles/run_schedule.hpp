@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 
 namespace vgas::particles {
 
@@ -23,7 +23,7 @@ class RunSchedule {
 
   explicit RunSchedule(const Scene& s) : jitter_rng_(s.run.seed ^ 0x636c6f73757265ULL) {
     const double tau = s.period();
-    // Phase 0 = piston lowest, where the waveform says (core/piston.hpp).
+    // Phase 0 = piston lowest, where the waveform says (core/model/piston.hpp).
     double phase0 = piston_lowest_phase(s.piston_motion());
     phase0 -= std::floor(phase0);
     if (s.measure.closure) {

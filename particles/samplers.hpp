@@ -7,11 +7,11 @@
 #include <optional>
 #include <vector>
 
-#include "core/batch_means.hpp"
-#include "core/closure_sampler.hpp"
-#include "core/profile_grid.hpp"
-#include "core/result.hpp"
-#include "core/scene.hpp"
+#include "core/run/closure_sampler.hpp"
+#include "core/run/profile_grid.hpp"
+#include "core/run/result.hpp"
+#include "core/scene/scene.hpp"
+#include "core/stats/batch_means.hpp"
 #include "particles/disk_state.hpp"
 
 namespace vgas::particles {
@@ -25,7 +25,7 @@ class Samplers {
   // disk (16 or 64 samples of every disk per cycle: as many as the events of a cycle at n = 3, too
   // many to copy the disks into a DisksAt first, which cost 1% of the instructions):
   //   auto s = samplers.profile_sample(t);  for each disk: s.add(z, vx, vz);  s.close();
-  // A sample feeds the T_bed grid (core/profile_grid.hpp: particle_bed_grid) when it is one of the grid's 16
+  // A sample feeds the T_bed grid (core/run/profile_grid.hpp: particle_bed_grid) when it is one of the grid's 16
   // per cycle, and the profiles when the scene asks for them: T_bed is the same observable whatever
   // profiles are asked.
   struct ProfileSample {
@@ -49,7 +49,7 @@ class Samplers {
   void sample_phase(const DisksAt& at, double piston_z, int measured);
   // Trigger::movie_frame: frame k at phase k / frames, as scheduled (exact times).
   void take_movie_frame(const DisksAt& at, double piston_z);
-  // The closure test's fields (core/closure_sampler.hpp), when [measure] closure asks for them; the
+  // The closure test's fields (core/run/closure_sampler.hpp), when [measure] closure asks for them; the
   // engine feeds it at its triggers and at every collision.
   ClosureSampler* closure() { return closure_ ? &*closure_ : nullptr; }
   // At each cycle end, after the ledger took the cycle.

@@ -1,6 +1,6 @@
 #include "particles/settings.hpp"
 
-#include "core/table_reader.hpp"
+#include "core/scene/table_reader.hpp"
 #include "particles/neighbour_choice.hpp"
 
 namespace vgas::particles {

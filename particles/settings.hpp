@@ -2,8 +2,8 @@
 // The [particles] section of a scene: the event-driven level's neighbour structure
 // (docs/particles.md, "Neighbour structures"). Read in particles/settings.cpp, declared through the
 // level's descriptor (particles/level.cpp).
-#include "core/scene.hpp"
-#include "core/scene_section.hpp"
+#include "core/scene/scene.hpp"
+#include "core/scene/scene_section.hpp"
 
 namespace vgas::particles {
 

@@ -1,7 +1,7 @@
 #include "particles/solve.hpp"
 
-#include "core/level_laws.hpp"
-#include "core/steady_state.hpp"
+#include "core/run/steady_state.hpp"
+#include "core/scene/level_laws.hpp"
 #include "particles/engine_entry.hpp"
 #include "particles/memory_estimate.hpp"
 

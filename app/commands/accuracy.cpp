@@ -4,7 +4,7 @@
 #include "app/scene_argument.hpp"
 #include "compare/accuracy_knobs.hpp"
 #include "compare/levels.hpp"
-#include "core/output_file.hpp"
+#include "core/io/output_file.hpp"
 
 namespace vgas::cli {
 namespace {

@@ -3,8 +3,8 @@
 #include "app/command.hpp"
 #include "bench/benches.hpp"
 #include "compare/interrupt.hpp"
-#include "core/errors.hpp"
-#include "core/output_file.hpp"
+#include "core/io/output_file.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::cli {
 namespace {

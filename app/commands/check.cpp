@@ -7,9 +7,9 @@
 #include "app/command.hpp"
 #include "app/scene_argument.hpp"
 #include "compare/levels.hpp"
-#include "core/errors.hpp"
-#include "core/memory_estimate.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/run/memory_estimate.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::cli {
 namespace {

@@ -2,7 +2,7 @@
 #include "app/command.hpp"
 #include "app/scene_argument.hpp"
 #include "compare/levels.hpp"
-#include "core/output_file.hpp"
+#include "core/io/output_file.hpp"
 
 namespace vgas::cli {
 namespace {

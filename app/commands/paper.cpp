@@ -5,8 +5,8 @@
 #include "app/command.hpp"
 #include "compare/levels.hpp"
 #include "compare/scan_mpi.hpp"
-#include "core/errors.hpp"
-#include "core/output_file.hpp"
+#include "core/io/output_file.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::cli {
 namespace {

@@ -4,10 +4,10 @@
 
 #include "app/command.hpp"
 #include "compare/levels.hpp"
-#include "core/h5md_trajectory.hpp"
-#include "core/output_file.hpp"
-#include "core/result_io.hpp"
-#include "core/xyz_snapshot.hpp"
+#include "core/io/h5md_trajectory.hpp"
+#include "core/io/output_file.hpp"
+#include "core/io/result_io.hpp"
+#include "core/io/xyz_snapshot.hpp"
 
 namespace vgas::cli {
 namespace {

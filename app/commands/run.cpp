@@ -8,10 +8,10 @@
 #include "app/scene_argument.hpp"
 #include "compare/interrupt.hpp"
 #include "compare/levels.hpp"
-#include "core/errors.hpp"
-#include "core/output_file.hpp"
-#include "core/result_io.hpp"
-#include "core/units.hpp"
+#include "core/io/output_file.hpp"
+#include "core/io/result_io.hpp"
+#include "core/run/units.hpp"
+#include "core/scene/errors.hpp"
 
 namespace vgas::cli {
 namespace {
@@ -58,7 +58,7 @@ void write_run_outputs(const Result& r, const std::string& out, const std::strin
 void print_result(const Result& r) {
   fmt::print("level {}  ({} disks, n = {:g}, f = {:g} Hz, V = {:.3g} m/s){}\n", r.level, r.scene.disk_count(),
              r.scene.grains.layers, r.scene.piston.frequency, r.scene.piston_speed(), r.complete ? "" : "  INCOMPLETE");
-  // SI units beside every value (core/units.hpp; "1" for a ratio).
+  // SI units beside every value (core/run/units.hpp; "1" for a ratio).
   std::size_t width = 14;
   for (auto& [k, e] : r.observables) width = std::max(width, k.size());
   for (auto& [k, e] : r.power) width = std::max(width, k.size() + 6);

@@ -7,7 +7,7 @@
 #include "app/command.hpp"
 #include "app/scene_argument.hpp"
 #include "compare/levels.hpp"
-#include "core/value_range.hpp"
+#include "core/scene/value_range.hpp"
 
 namespace vgas::cli {
 namespace {

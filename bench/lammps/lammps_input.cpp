@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <numbers>
 
-#include "core/scene_io.hpp"
+#include "core/scene/scene_error.hpp"
 
 namespace vgas::bench {
 
@@ -107,7 +107,7 @@ LammpsCase lammps_case(const Scene& s, const DemMaterial& material, int transien
   c.time_step = s.period() / static_cast<double>(c.steps_per_cycle);
 
   // LAMMPS is 2D in x-y: vgas's z is LAMMPS's y. The piston's surface is at (A/2) sin(wt), the
-  // lid's at A/2 + h (core/scene.hpp). fix wall/gran wiggle moves a wall from its position y0 to
+  // lid's at A/2 + h (core/scene/scene.hpp). fix wall/gran wiggle moves a wall from its position y0 to
   // y0 + amplitude (1 - cos(wt)), i.e. over twice the amplitude above y0 (measured: with y0 = 0 no
   // disk was ever below 0): so y0 = -A/2, amplitude A/2, and the piston is at
   // -(A/2) cos(wt) = (A/2) sin(wt - pi/2), a quarter period behind vgas's (time averages agree).

@@ -5,7 +5,7 @@
 // disks, no TC model (InputError naming the key otherwise).
 #include <string>
 
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 
 namespace vgas::bench {
 

@@ -4,7 +4,7 @@
 #include "compare/level_comparison.hpp"
 #include "compare/levels.hpp"
 #include "compare/phase_comparison.hpp"
-#include "core/errors.hpp"
+#include "core/scene/errors.hpp"
 #include "python/src/bindings.hpp"
 
 namespace vgas::python {

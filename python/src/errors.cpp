@@ -1,8 +1,8 @@
-// The two kinds of failure of core/errors.hpp as the Python exceptions of vgas.errors: an
+// The two kinds of failure of core/scene/errors.hpp as the Python exceptions of vgas.errors: an
 // InputError (the CLI's exit 2) as vgas.InputError with its file, key, line and problem; any other
 // failure of vgas (the CLI's exit 1: RuntimeFailure, NotBuilt, an HDF5 or library error) as
 // vgas.RuntimeFailure. The message is the CLI's, without its "vgas: error: " or "vgas: failed: ".
-#include "core/errors.hpp"
+#include "core/scene/errors.hpp"
 #include "python/src/bindings.hpp"
 
 namespace vgas::python {

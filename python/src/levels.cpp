@@ -1,7 +1,7 @@
 // vgas._vgas.levels: the level registry (compare/levels.hpp) as values: each level's name,
-// description, scene section and flags, and its knobs on a scene (core/accuracy_knob.hpp).
+// description, scene section and flags, and its knobs on a scene (core/run/accuracy_knob.hpp).
 #include "compare/levels.hpp"
-#include "core/accuracy_knob.hpp"
+#include "core/run/accuracy_knob.hpp"
 #include "python/src/bindings.hpp"
 
 namespace vgas::python {

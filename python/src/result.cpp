@@ -1,12 +1,12 @@
-// vgas._vgas.Result: a core Result (core/result.hpp) as plain Python values and NumPy arrays (the
+// vgas._vgas.Result: a core Result (core/run/result.hpp) as plain Python values and NumPy arrays (the
 // package's vgas.Result dresses them), written and read with the CLI's own files: result.save is
-// core/result_io's write_result_file (the file of `vgas run --out`), load its read_result_file,
-// save_h5md core/h5md_trajectory (the file of `vgas plot --h5md`).
+// core/io/result_io's write_result_file (the file of `vgas run --out`), load its read_result_file,
+// save_h5md core/io/h5md_trajectory (the file of `vgas plot --h5md`).
 #include "compare/levels.hpp"
-#include "core/h5md_trajectory.hpp"
-#include "core/result_io.hpp"
-#include "core/units.hpp"
-#include "core/xyz_snapshot.hpp"
+#include "core/io/h5md_trajectory.hpp"
+#include "core/io/result_io.hpp"
+#include "core/io/xyz_snapshot.hpp"
+#include "core/run/units.hpp"
 #include "python/src/bindings.hpp"
 
 namespace vgas::python {

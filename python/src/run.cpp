@@ -4,8 +4,8 @@
 
 #include "compare/interrupt.hpp"
 #include "compare/levels.hpp"
-#include "core/errors.hpp"
-#include "core/solver.hpp"
+#include "core/run/solver.hpp"
+#include "core/scene/errors.hpp"
 #include "python/src/bindings.hpp"
 
 namespace vgas::python {

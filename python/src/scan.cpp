@@ -4,9 +4,9 @@
 #include "compare/scan_job.hpp"
 #include "compare/scan_store.hpp"
 #include "compare/theta_precision.hpp"
-#include "core/errors.hpp"
-#include "core/output_file.hpp"
-#include "core/value_range.hpp"
+#include "core/io/output_file.hpp"
+#include "core/scene/errors.hpp"
+#include "core/scene/value_range.hpp"
 #include "python/src/bindings.hpp"
 
 namespace vgas::python {

@@ -1,4 +1,4 @@
-// vgas._vgas.Scene: a core Scene read through the CLI's own loader (core/scene_io.hpp) with the
+// vgas._vgas.Scene: a core Scene read through the CLI's own loader (core/io/scene_io.hpp) with the
 // registered levels' sections, so a scene from Python is validated as `vgas check` validates it
 // and its errors are the CLI's. A dict or a --set value from Python is written as TOML by toml++
 // and read back by that loader: there is no second reader.
@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "compare/levels.hpp"
-#include "core/errors.hpp"
-#include "core/memory_estimate.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/run/memory_estimate.hpp"
+#include "core/scene/errors.hpp"
 #include "python/src/bindings.hpp"
 
 namespace vgas::python {

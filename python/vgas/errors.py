@@ -36,7 +36,7 @@ class Interrupted(KeyboardInterrupt):
 
 
 def input_error(file, key, problem):
-    """An InputError worded as core/errors.cpp words one ("FILE: KEY: PROBLEM")."""
+    """An InputError worded as core/scene/errors.cpp words one ("FILE: KEY: PROBLEM")."""
     error = InputError(f"{file}: {key}: {problem}" if key else f"{file}: {problem}")
     error.file, error.key, error.problem = file, key, problem
     return error

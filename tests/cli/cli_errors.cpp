@@ -8,7 +8,7 @@
 #include <iterator>
 #include <string>
 
-#include "core/result_io.hpp"
+#include "core/io/result_io.hpp"
 #include "tests/support/cli_run.hpp"
 
 namespace fs = std::filesystem;

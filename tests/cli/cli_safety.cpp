@@ -12,7 +12,7 @@
 #include <string>
 
 #include "compare/scan_store.hpp"
-#include "core/result_io.hpp"
+#include "core/io/result_io.hpp"
 #include "tests/support/cli_run.hpp"
 #include "tests/support/temp_dir.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
 #include "dsmc/solve.hpp"
 #include "tests/support/level_sections.hpp"
 

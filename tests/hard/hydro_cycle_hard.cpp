@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
 #include "hydro/solve.hpp"
 #include "tests/support/level_sections.hpp"
 

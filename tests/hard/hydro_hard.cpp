@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/errors.hpp"
-#include "core/kinetic.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/model/kinetic.hpp"
+#include "core/scene/errors.hpp"
 #include "hydro/solve.hpp"
 #include "tests/support/level_sections.hpp"
 

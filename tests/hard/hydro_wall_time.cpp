@@ -8,7 +8,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
 #include "hydro/solve.hpp"
 #include "tests/support/level_sections.hpp"
 

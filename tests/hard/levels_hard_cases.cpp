@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "compare/levels.hpp"
-#include "core/errors.hpp"
-#include "core/measurement_drift.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
+#include "core/stats/measurement_drift.hpp"
 
 using namespace vgas;
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "core/errors.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
 #include "particles/solve.hpp"
 #include "tests/support/level_sections.hpp"
 

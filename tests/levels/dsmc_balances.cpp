@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "core/errors.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
 #include "dsmc/solve.hpp"
 #include "tests/support/level_sections.hpp"
 

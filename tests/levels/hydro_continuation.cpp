@@ -3,7 +3,7 @@
 // whether or not the neighbour carries profiles.
 #include <catch2/catch.hpp>
 
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
 #include "hydro/solve.hpp"
 #include "tests/support/level_sections.hpp"
 

@@ -1,4 +1,4 @@
-// The closure test's measured fields (core/closure_sampler.hpp, core/closure_fields.hpp;
+// The closure test's measured fields (core/run/closure_sampler.hpp, core/run/closure_fields.hpp;
 // docs/closure.md) at every level that measures them (the registry's measures_closure_fields: the
 // particle and DSMC levels), checked by the laws they must obey. Criteria written before the runs,
 // the same for every level:
@@ -32,10 +32,10 @@
 
 #include "compare/closure_test.hpp"
 #include "compare/levels.hpp"
-#include "core/batch_means.hpp"
-#include "core/closure_fields.hpp"
-#include "core/kinetic.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/model/kinetic.hpp"
+#include "core/run/closure_fields.hpp"
+#include "core/stats/batch_means.hpp"
 
 using namespace vgas;
 

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "compare/levels.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
 
 using namespace vgas;
 

@@ -4,7 +4,7 @@
 // lid pressure and the middle third's density and temperature (profiles of 3 bins).
 //
 // Criteria, written before these runs: at the DSMC level Z within 1.5% of its own kinetic theory,
-// the Enskog equation of state 1 + 2 eta chi(eta) with Henderson's chi (core/kinetic.hpp); at the
+// the Enskog equation of state 1 + 2 eta chi(eta) with Henderson's chi (core/model/kinetic.hpp); at the
 // particle level within 1.5% of the hard-disk fluid's, for which the reference is the fit of
 // H. Liu, "Global equation of state and phase transitions of the hard disc systems",
 // arXiv:2010.10624 (2020), Eq. 1 (within 0.1% of S. Luding, Phys. Rev. E 63, 042201 (2001), over
@@ -22,8 +22,8 @@
 #include <string>
 
 #include "compare/levels.hpp"
-#include "core/kinetic.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/model/kinetic.hpp"
 
 using namespace vgas;
 

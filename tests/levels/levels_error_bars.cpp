@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "compare/levels.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
 #include "tests/support/vibrated_bed.hpp"
 
 using namespace vgas;
@@ -232,7 +232,7 @@ TEST_CASE("dsmc: a run targeted on T_bed stops within its target with an honest 
 
 // Targeted on the clustering contrast (the samplers' per-cycle series), at the particle level: 1.15
 // on these 24 seeds, 1.01 over 96 (2001-2096; 99% band 0.82-1.19). Before the rule stated the
-// error's upper bound past its first test (core/stopping_rule.hpp) 1.25 and 1.18: stopping at the
+// error's upper bound past its first test (core/run/stopping_rule.hpp) 1.25 and 1.18: stopping at the
 // first look whose error is within the target selects low error estimates.
 TEST_CASE("particles: a run targeted on the clustering contrast stops within its target with an honest error",
           "[levels][slow]") {

@@ -14,9 +14,9 @@
 #include <fmt/core.h>
 
 #include "compare/levels.hpp"
-#include "core/errors.hpp"
-#include "core/restitution.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/model/restitution.hpp"
+#include "core/scene/errors.hpp"
 #include "dsmc/solve.hpp"
 #include "hydro/effective_restitution.hpp"
 #include "particles/engine_laws.hpp"
@@ -48,7 +48,7 @@ struct LinearRestitution {
 };
 
 // The registration: the built-in list plus the new law (in the library, one line in
-// core/restitution_laws.hpp).
+// core/model/restitution_laws.hpp).
 using TestLaws = BuiltinLaws::with<LinearRestitution>;
 const LawCatalog& test_catalog() {
   static const LawCatalog catalog = TestLaws::catalog(DefaultLaw::key);

@@ -1,10 +1,10 @@
 // Units everywhere (issue 16): every observable and power any level fills has its SI unit in
-// core/units.hpp, so the run summary and the comparison table never print a bare number.
+// core/run/units.hpp, so the run summary and the comparison table never print a bare number.
 #include <catch2/catch.hpp>
 
 #include "compare/levels.hpp"
-#include "core/scene_io.hpp"
-#include "core/units.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/run/units.hpp"
 
 using namespace vgas;
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/kinetic.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/model/kinetic.hpp"
 #include "dsmc/vibrated_box.hpp"
 #include "tests/support/level_sections.hpp"
 

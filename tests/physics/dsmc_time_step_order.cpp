@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
 #include "dsmc/solve.hpp"
 #include "tests/support/level_sections.hpp"
 

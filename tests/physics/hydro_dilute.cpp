@@ -7,9 +7,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/kinetic.hpp"
-#include "core/power_law_fit.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/model/kinetic.hpp"
+#include "core/stats/power_law_fit.hpp"
 #include "hydro/solve.hpp"
 #include "tests/support/level_sections.hpp"
 

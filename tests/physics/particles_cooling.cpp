@@ -12,7 +12,7 @@
 #include <functional>
 #include <numbers>
 
-#include "core/kinetic.hpp"
+#include "core/model/kinetic.hpp"
 #include "particles_support.hpp"
 
 using namespace vgas;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/kinetic.hpp"
+#include "core/model/kinetic.hpp"
 #include "particles_support.hpp"
 
 using namespace vgas;

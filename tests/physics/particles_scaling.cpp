@@ -4,7 +4,7 @@
 
 #include <fmt/core.h>
 
-#include "core/power_law_fit.hpp"
+#include "core/stats/power_law_fit.hpp"
 #include "particles_support.hpp"
 
 using namespace vgas;

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/batch_means.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/stats/batch_means.hpp"
 #include "particles/solve.hpp"
 #include "tests/support/level_sections.hpp"
 

@@ -2,7 +2,7 @@
 // The scene sections a level's own tests read scenes with: each test executable of a level links
 // that level alone (tests/CMakeLists.txt), not compare's registry of all levels
 // (compare::scene_sections()), so it passes its level's section to the scene loader itself.
-#include "core/scene_section.hpp"
+#include "core/scene/scene_section.hpp"
 #include "dsmc/settings.hpp"
 #include "hydro/settings.hpp"
 #include "particles/settings.hpp"

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "core/result.hpp"
+#include "core/run/result.hpp"
 #include "tests/support/bitwise_equal.hpp"
 
 namespace vgas_test {

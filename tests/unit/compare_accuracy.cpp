@@ -8,8 +8,8 @@
 #include "compare/accuracy_budget.hpp"
 #include "compare/accuracy_knobs.hpp"
 #include "compare/levels.hpp"
-#include "core/errors.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
 #include "dsmc/cell_columns.hpp"
 
 using namespace vgas;

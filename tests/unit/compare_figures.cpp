@@ -7,7 +7,7 @@
 #include "compare/gnuplot.hpp"
 #include "compare/levels.hpp"
 #include "compare/scan_outputs.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
 
 using namespace vgas;
 using namespace vgas::compare;

@@ -10,7 +10,7 @@
 #include <iterator>
 
 #include "compare/gnuplot.hpp"
-#include "core/child_process.hpp"
+#include "core/io/child_process.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace vgas;

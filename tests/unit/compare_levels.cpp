@@ -1,5 +1,5 @@
 // The level registry (issue 15): every level declares itself in one descriptor
-// (core/level_descriptor.hpp), registered in one list (compare/levels.cpp), and compare/ asks the
+// (core/run/level_descriptor.hpp), registered in one list (compare/levels.cpp), and compare/ asks the
 // descriptor, never the name; a level added to a registry is found by the generic code.
 #include <catch2/catch.hpp>
 #include <fmt/core.h>
@@ -10,9 +10,9 @@
 #include "compare/accuracy_knobs.hpp"
 #include "compare/levels.hpp"
 #include "compare/scan.hpp"  // uses_continuation
-#include "core/errors.hpp"
-#include "core/scene_io.hpp"
-#include "core/table_reader.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
+#include "core/scene/table_reader.hpp"
 
 using namespace vgas;
 using namespace vgas::compare;

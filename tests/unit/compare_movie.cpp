@@ -12,8 +12,8 @@
 
 #include "compare/movie_figure.hpp"
 #include "compare/snapshot_figure.hpp"
-#include "core/errors.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
 #include "tests/support/gif_frames.hpp"
 #include "tests/support/read_text.hpp"
 

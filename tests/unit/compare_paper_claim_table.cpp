@@ -17,7 +17,7 @@
 #include "compare/levels.hpp"
 #include "compare/paper_claims.hpp"
 #include "compare/paper_report.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
 
 using namespace vgas;
 using namespace vgas::compare;

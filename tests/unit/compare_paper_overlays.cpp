@@ -11,9 +11,9 @@
 #include "compare/gnuplot.hpp"
 #include "compare/levels.hpp"
 #include "compare/paper_overlays.hpp"
-#include "core/scene_io.hpp"
-#include "tests/support/temp_dir.hpp"
+#include "core/io/scene_io.hpp"
 #include "tests/support/read_text.hpp"
+#include "tests/support/temp_dir.hpp"
 
 using namespace vgas;
 using namespace vgas::compare;

@@ -8,7 +8,7 @@
 #include "compare/paper_cost_model.hpp"
 #include "compare/paper_plan_estimate.hpp"
 #include "compare/scan.hpp"
-#include "core/errors.hpp"
+#include "core/scene/errors.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace vgas;

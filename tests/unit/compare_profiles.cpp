@@ -7,8 +7,8 @@
 #include "compare/levels.hpp"
 #include "compare/phase_comparison.hpp"
 #include "compare/profile_distance.hpp"
-#include "core/kinetic.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/model/kinetic.hpp"
 
 using namespace vgas::compare;
 

@@ -10,7 +10,7 @@
 #include "compare/exponents.hpp"
 #include "compare/levels.hpp"
 #include "compare/scan.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
 
 using namespace vgas;
 using namespace vgas::compare;

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "compare/theta_precision.hpp"
-#include "core/errors.hpp"
-#include "core/power_law_fit.hpp"
+#include "core/scene/errors.hpp"
+#include "core/stats/power_law_fit.hpp"
 
 using namespace vgas;
 using namespace vgas::compare;

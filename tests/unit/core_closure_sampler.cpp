@@ -1,4 +1,4 @@
-// The closure sampler's construction on hand-made events (core/closure_sampler.hpp): the
+// The closure sampler's construction on hand-made events (core/run/closure_sampler.hpp): the
 // Irving–Kirkwood spread of a pair's transfer along its line of centres, the energy halves and the
 // loss at the contact point, the windows' chaining from phase 0, and the delta method's errors.
 #include <catch2/catch.hpp>
@@ -7,9 +7,9 @@
 #include <numeric>
 #include <random>
 
-#include "core/closure_fields.hpp"
-#include "core/closure_sampler.hpp"
-#include "core/correlated_error.hpp"
+#include "core/run/closure_fields.hpp"
+#include "core/run/closure_sampler.hpp"
+#include "core/stats/correlated_error.hpp"
 
 using namespace vgas;
 using Catch::Matchers::WithinAbs;

@@ -1,4 +1,4 @@
-// The Gamma-method error of a mean and of a ratio over correlated samples (core/correlated_error.hpp),
+// The Gamma-method error of a mean and of a ratio over correlated samples (core/stats/correlated_error.hpp),
 // on synthetic series whose variance of the mean is known exactly, at the short lengths of quick runs.
 #include <catch2/catch.hpp>
 
@@ -7,8 +7,8 @@
 #include <gsl/gsl_rng.h>
 #include <vector>
 
-#include "core/correlated_error.hpp"
-#include "core/profile_grid.hpp"
+#include "core/run/profile_grid.hpp"
+#include "core/stats/correlated_error.hpp"
 
 using namespace vgas;
 

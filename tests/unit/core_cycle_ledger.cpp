@@ -1,10 +1,10 @@
-// The one cycle ledger (core/cycle_ledger.hpp) on totals made by hand: the observables are the
+// The one cycle ledger (core/run/cycle_ledger.hpp) on totals made by hand: the observables are the
 // ratios of docs/physics.md §3, and the three conventions that had drifted between two copies hold.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
-#include "core/cycle_ledger.hpp"
+#include "core/run/cycle_ledger.hpp"
 
 using namespace vgas;
 

@@ -1,4 +1,4 @@
-// The exact contact-time solvers (core/flight.hpp) against a brute-force oracle: a fine time scan of
+// The exact contact-time solvers (core/model/flight.hpp) against a brute-force oracle: a fine time scan of
 // the gap with bisection refinement, on >= 1e5 random cases (lid and piston, parabolic and sine,
 // with and without gravity), including grazing, touching and round-off-overlapping starts.
 //
@@ -17,7 +17,7 @@
 #include <random>
 #include <vector>
 
-#include "core/flight.hpp"
+#include "core/model/flight.hpp"
 
 using namespace vgas;
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
 
 using namespace vgas;
 using Catch::Matchers::Contains;

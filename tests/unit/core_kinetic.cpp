@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/kinetic.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/model/kinetic.hpp"
 
 using namespace vgas;
 

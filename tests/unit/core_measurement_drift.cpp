@@ -1,10 +1,10 @@
-// The drift test between the two halves of a measurement (core/measurement_drift.hpp).
+// The drift test between the two halves of a measurement (core/stats/measurement_drift.hpp).
 #include <catch2/catch.hpp>
 
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
-#include "core/measurement_drift.hpp"
+#include "core/stats/measurement_drift.hpp"
 
 using namespace vgas;
 

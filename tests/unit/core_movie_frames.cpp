@@ -3,10 +3,10 @@
 #include "tests/support/temp_dir.hpp"
 #include <catch2/catch.hpp>
 
-#include "core/errors.hpp"
-#include "core/hdf5_util.hpp"
-#include "core/result_io.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/hdf5_util.hpp"
+#include "core/io/result_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
 
 using namespace vgas;
 using Catch::Matchers::Contains;

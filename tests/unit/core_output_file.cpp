@@ -1,4 +1,4 @@
-// Outputs that cannot lose data (core/output_file.hpp, core/result_io.hpp; issue 14): refused
+// Outputs that cannot lose data (core/io/output_file.hpp, core/io/result_io.hpp; issue 14): refused
 // targets, atomic replacement, a full disk simulated by a file-size limit in a forked child.
 #include "tests/support/temp_dir.hpp"
 #include <catch2/catch.hpp>
@@ -15,11 +15,11 @@
 #include <sstream>
 #include <string>
 
-#include "core/errors.hpp"
-#include "core/hdf5_util.hpp"
-#include "core/output_file.hpp"
-#include "core/result_io.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/hdf5_util.hpp"
+#include "core/io/output_file.hpp"
+#include "core/io/result_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
 
 using namespace vgas;
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-// The guards of core/output_file, core/value_range and core/non_finite (issue 29).
+// The guards of core/io/output_file, core/scene/value_range and core/run/non_finite (issue 29).
 #include <catch2/catch.hpp>
 #include <sys/stat.h>
 
@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/errors.hpp"
-#include "core/non_finite.hpp"
-#include "core/output_file.hpp"
-#include "core/value_range.hpp"
+#include "core/io/output_file.hpp"
+#include "core/run/non_finite.hpp"
+#include "core/scene/errors.hpp"
+#include "core/scene/value_range.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace vgas;

@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "core/piston.hpp"
+#include "core/model/piston.hpp"
 
 using namespace vgas;
 

@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "core/profile_grid.hpp"
+#include "core/run/profile_grid.hpp"
 
 using namespace vgas;
 
@@ -200,7 +200,7 @@ TEST_CASE("clustering: ~1 for uniform random positions, >> 1 for a cluster", "[p
 }
 
 // A DSMC measure on N_sim = 16 N simulated disks, rescaled to the N real ones, must read what a
-// measure on N disks of the same density field reads (core/profile_grid.hpp, real_disk_contrast):
+// measure on N disks of the same density field reads (core/run/profile_grid.hpp, real_disk_contrast):
 // E[contrast^2] of a field with a dense third and a dilute rest, over many draws each.
 TEST_CASE("clustering: the contrast of simulated disks rescaled to the real count matches the real count's", "[profiles]") {
   std::mt19937_64 rng(77);

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/restitution.hpp"
+#include "core/model/restitution.hpp"
 
 using namespace vgas;
 

@@ -1,4 +1,4 @@
-// HDF5 and JSON round trips of a Result (docs/architecture.md, "Results and files"; core/result_io.hpp).
+// HDF5 and JSON round trips of a Result (docs/architecture.md, "Results and files"; core/io/result_io.hpp).
 #include "tests/support/temp_dir.hpp"
 #include <catch2/catch.hpp>
 
@@ -10,9 +10,9 @@
 #include <string>
 #include <unistd.h>
 
-#include "core/errors.hpp"
-#include "core/result_io.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/result_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
 #include "tests/support/bitwise_equal.hpp"
 
 using namespace vgas;

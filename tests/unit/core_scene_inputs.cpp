@@ -1,4 +1,4 @@
-// Scene inputs refused early and clearly (core/scene_io.cpp; issue 14): paths that are not scene
+// Scene inputs refused early and clearly (core/io/scene_io.cpp; issue 14): paths that are not scene
 // files, endless streams, disk counts that overflow, --set values blamed on --set.
 #include <catch2/catch.hpp>
 #include <unistd.h>
@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <string>
 
-#include "core/errors.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
 
 using namespace vgas;
 using Catch::Matchers::Contains;

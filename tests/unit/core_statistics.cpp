@@ -6,10 +6,10 @@
 #include <random>
 #include <vector>
 
-#include "core/batch_means.hpp"
-#include "core/errors.hpp"
-#include "core/power_law_fit.hpp"
-#include "core/value_range.hpp"
+#include "core/scene/errors.hpp"
+#include "core/scene/value_range.hpp"
+#include "core/stats/batch_means.hpp"
+#include "core/stats/power_law_fit.hpp"
 
 using namespace vgas;
 

@@ -1,11 +1,11 @@
-// The one stopping rule (core/stopping_rule.hpp): fixed length, precision target with its cap,
+// The one stopping rule (core/run/stopping_rule.hpp): fixed length, precision target with its cap,
 // wall time and cancel.
 #include <catch2/catch.hpp>
 
 #include <chrono>
 
-#include "core/scene_io.hpp"
-#include "core/stopping_rule.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/run/stopping_rule.hpp"
 
 using namespace vgas;
 
@@ -80,7 +80,7 @@ TEST_CASE("stopping rule: a precision target on several observables needs all of
 }
 
 // Past its first test a run is stopped on, and states, the upper bound stderr (1 + delta) of a
-// targeted error (core/stopping_rule.hpp): here 0.009 with delta = 0.2 against a target of 0.01.
+// targeted error (core/run/stopping_rule.hpp): here 0.009 with delta = 0.2 against a target of 0.01.
 TEST_CASE("stopping rule: past the first test the target holds for the error's upper bound, which the run states",
           "[core][unit]") {
   const Scene s = scene_with("cycles = 50\nbatches = 5\nrel_error = 0.01\nmax_cycles = 300\n");

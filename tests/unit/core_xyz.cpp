@@ -1,9 +1,9 @@
-// Extended-XYZ snapshots (issue 16, core/xyz_snapshot.hpp): a known snapshot round-trips exactly,
+// Extended-XYZ snapshots (issue 16, core/io/xyz_snapshot.hpp): a known snapshot round-trips exactly,
 // and the frame header carries what OVITO needs (cell, columns, periodicity).
 #include <catch2/catch.hpp>
 
-#include "core/scene_io.hpp"
-#include "core/xyz_snapshot.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/io/xyz_snapshot.hpp"
 
 using namespace vgas;
 using Catch::Matchers::Contains;

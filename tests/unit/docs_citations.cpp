@@ -61,7 +61,7 @@ std::regex outside_file() {
 
 TEST_CASE("docs: the tree is found from the test's working directory", "[docs]") {
   REQUIRE(fs::exists("docs/physics.md"));
-  REQUIRE(fs::exists("core/scene_io.cpp"));
+  REQUIRE(fs::exists("core/io/scene_io.cpp"));
   CHECK(tree_files().size() > 200);
 }
 

@@ -1,4 +1,4 @@
-// docs/scenes.md's key table against the loader (core/scene_io.hpp, scene_keys()): a row for every
+// docs/scenes.md's key table against the loader (core/io/scene_io.hpp, scene_keys()): a row for every
 // key the loader accepts with the registered levels' sections and the built-in laws, no row for a
 // key it does not accept, each row's default and allowed range the loader's own, a unit and the
 // levels that read it.
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "compare/levels.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
 #include "tests/support/read_text.hpp"
 
 namespace {
@@ -121,7 +121,7 @@ TEST_CASE("docs: the loader lists every key it accepts, with defaults and ranges
   const auto keys = vgas::scene_keys(vgas::compare::scene_sections());
   std::map<std::string, vgas::SceneKey> by_key;
   for (const auto& k : keys) by_key[k.key] = k;
-  // Spot checks against the readers (core/scene_io.cpp, the levels' settings.cpp, the laws).
+  // Spot checks against the readers (core/io/scene_io.cpp, the levels' settings.cpp, the laws).
   REQUIRE(by_key.count("box.width"));
   CHECK(by_key["box.width"].fallback == "0.2");
   CHECK(by_key["box.width"].allowed == "width > 0 (m)");

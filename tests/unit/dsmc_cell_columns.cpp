@@ -3,8 +3,8 @@
 // dynamics follows the geometry, not the clustering flag that chooses it.
 #include <catch2/catch.hpp>
 
-#include "core/errors.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
 #include "dsmc/cell_columns.hpp"
 #include "dsmc/solve.hpp"
 #include "tests/support/level_sections.hpp"

@@ -11,7 +11,7 @@
 #include <numbers>
 #include <vector>
 
-#include "core/restitution.hpp"
+#include "core/model/restitution.hpp"
 #include "dsmc/cell_grid.hpp"
 #include "dsmc/cell_sort.hpp"
 #include "dsmc/enskog_collider.hpp"

@@ -2,8 +2,8 @@
 // key, before anything is allocated.
 #include <catch2/catch.hpp>
 
-#include "core/errors.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
 #include "dsmc/memory_estimate.hpp"
 #include "dsmc/solve.hpp"
 #include "tests/support/level_sections.hpp"

@@ -10,9 +10,9 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 
-#include "core/cycle_ledger.hpp"
-#include "core/restitution.hpp"
-#include "core/walls.hpp"
+#include "core/model/restitution.hpp"
+#include "core/run/cycle_ledger.hpp"
+#include "core/run/walls.hpp"
 #include "dsmc/cell_grid.hpp"
 #include "dsmc/cell_layout.hpp"
 #include "dsmc/cell_sort.hpp"

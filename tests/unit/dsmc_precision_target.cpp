@@ -3,8 +3,8 @@
 // as narrow as the measure's columns").
 #include <catch2/catch.hpp>
 
-#include "core/errors.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
 #include "dsmc/precision_target.hpp"
 #include "dsmc/solve.hpp"
 #include "tests/support/level_sections.hpp"

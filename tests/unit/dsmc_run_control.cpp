@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
 #include "dsmc/vibrated_box.hpp"
 #include "tests/support/level_sections.hpp"
 

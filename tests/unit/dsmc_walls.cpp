@@ -1,4 +1,4 @@
-// A wall that only this test knows, driven by DSMC's streamer through the concept of core/walls.hpp:
+// A wall that only this test knows, driven by DSMC's streamer through the concept of core/run/walls.hpp:
 // the proof that a new wall is its type plus its place in a tuple of walls, with no branch in the
 // streamer. The test wall is a ceiling rising at constant speed (a box that opens), whose contact
 // and bounce have closed forms without gravity.
@@ -7,11 +7,11 @@
 #include <cmath>
 #include <tuple>
 
-#include "core/cycle_ledger.hpp"
-#include "core/flight.hpp"
-#include "core/restitution.hpp"
-#include "core/scene.hpp"
-#include "core/walls.hpp"
+#include "core/model/flight.hpp"
+#include "core/model/restitution.hpp"
+#include "core/run/cycle_ledger.hpp"
+#include "core/run/walls.hpp"
+#include "core/scene/scene.hpp"
 #include "dsmc/particle_arrays.hpp"
 #include "dsmc/wall_streaming_paths.hpp"
 

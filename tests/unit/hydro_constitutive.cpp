@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/kinetic.hpp"
+#include "core/model/kinetic.hpp"
 #include "hydro/constitutive.hpp"
 
 using namespace vgas;

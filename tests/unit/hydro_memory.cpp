@@ -2,8 +2,8 @@
 // refused with the figure, naming the key, before anything is allocated.
 #include <catch2/catch.hpp>
 
-#include "core/errors.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
 #include "hydro/memory_estimate.hpp"
 #include "tests/support/level_sections.hpp"
 

@@ -2,7 +2,7 @@
 // scene is the one quoted, for the model the scene runs; the steady model is not in the map.
 #include <catch2/catch.hpp>
 
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
 #include "hydro/model_error.hpp"
 #include "tests/support/level_sections.hpp"
 

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
 #include "hydro/initial_guess.hpp"
 #include "hydro/mass_continuation.hpp"
 #include "hydro/steady_solver.hpp"

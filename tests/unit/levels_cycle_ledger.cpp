@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "compare/levels.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
 #include "tests/support/vibrated_bed.hpp"
 
 using namespace vgas;

@@ -7,8 +7,8 @@
 #include <utility>
 
 #include "compare/levels.hpp"
-#include "core/errors.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
 #include "dsmc/settings.hpp"
 #include "hydro/settings.hpp"
 #include "particles/settings.hpp"

@@ -10,10 +10,10 @@
 #include <random>
 #include <tuple>
 
-#include "core/flight.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/model/collision_maps.hpp"
+#include "core/model/flight.hpp"
 #include "particles/cell_grid.hpp"
-#include "core/collision_maps.hpp"
 #include "particles/event_tree.hpp"
 #include "particles/initial_state.hpp"
 #include "particles/solve.hpp"

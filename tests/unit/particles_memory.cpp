@@ -2,8 +2,8 @@
 // measures, and the refusals of grids and beds that cannot fit, before anything is allocated.
 #include <catch2/catch.hpp>
 
-#include "core/errors.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
 #include "particles/memory_estimate.hpp"
 #include "particles/solve.hpp"
 #include "tests/support/level_sections.hpp"

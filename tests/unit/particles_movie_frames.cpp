@@ -3,7 +3,7 @@
 // only observe: the run measures the same bit for bit with or without them.
 #include <catch2/catch.hpp>
 
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
 #include "particles/solve.hpp"
 #include "tests/support/level_sections.hpp"
 #include "tests/support/same_result.hpp"

@@ -11,8 +11,8 @@
 #include <random>
 #include <string>
 
-#include "core/errors.hpp"
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
+#include "core/scene/errors.hpp"
 #include "particles/neighbour_choice.hpp"
 #include "particles/neighbour_lists.hpp"
 #include "particles/solve.hpp"

@@ -2,7 +2,7 @@
 // given seed gives identical results.
 #include <catch2/catch.hpp>
 
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
 #include "particles/solve.hpp"
 #include "tests/support/level_sections.hpp"
 #include "tests/support/vibrated_bed.hpp"

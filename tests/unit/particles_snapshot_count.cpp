@@ -1,7 +1,7 @@
 // A scene asking for k snapshots gets k, evenly spread over the measured cycles, at the asked phase.
 #include <catch2/catch.hpp>
 
-#include "core/scene_io.hpp"
+#include "core/io/scene_io.hpp"
 #include "particles/solve.hpp"
 #include "tests/support/level_sections.hpp"
 
