@@ -46,8 +46,8 @@
 #include "particles/lid_wall.hpp"
 #include "particles/neighbour_lists.hpp"
 #include "particles/piston_wall.hpp"
-#include "particles/run_clock.hpp"
-#include "particles/run_schedule.hpp"
+#include "core/run/run_clock.hpp"
+#include "core/run/run_schedule.hpp"
 #include "particles/samplers.hpp"
 #include "particles/zeno_guard.hpp"
 
@@ -157,10 +157,11 @@ class Engine {
   void resync_sums();
   double stored_energy() const;
   double total_z_momentum() const;
-  // The profile sample feeds the accumulator disk by disk (a warm path: samplers.hpp).
-  void sample_profiles(double t);
+  // The profile sample feeds the accumulator disk by disk (a warm path: samplers.hpp); `bed`: one of
+  // T_bed's samples too.
+  void sample_profiles(double t, bool bed);
   // The closure test's window boundaries and samples (core/run/closure_sampler.hpp), disk by disk.
-  void sample_closure_boundary(double t, bool measuring);
+  void sample_closure_boundary(double t, int window, bool measuring);
   void sample_closure(double t);
   // ---- the way out to the cold paths (samplers, checks, Result assembly) ----
   const DisksAt& disks_at(double t);  // every disk brought to t, into a reused buffer

@@ -1,11 +1,11 @@
 #pragma once
 // The engine's run loop and its end (included by engine.hpp): the start, the inner loop of disk
-// events, the scheduled operations (RunSchedule) handed to the samplers and the bookkeeping, and
+// events, the scheduled operations (core/run/run_schedule.hpp) handed to the samplers and the bookkeeping, and
 // the end-of-run check and Result assembly (both compiled once: invariants.cpp, result_assembly.cpp).
 #include <algorithm>
 #include <string>
 
-#include "core/run/stopping_rule.hpp"
+#include "core/run/run_cycles.hpp"
 #include "particles/invariants.hpp"
 #include "particles/result_assembly.hpp"
 
@@ -42,31 +42,28 @@ Result Engine<E>::run() {
 
   // The measurement operations from [measure] were created with the engine (samplers_).
   closure_ = samplers_.closure();
-  const int transient = scene_.run.transient;
-  const StoppingRule rule(scene_, control_, clock_.wall_start);
-  progress_.set_total(transient + rule.target_cycles(), "cycles");
+  RunCycles cycles(scene_, control_, clock_.wall_start, progress_);
 
-  int cycle = 0;  // cycles completed
   while (!stopped_) {
     // ---- the inner loop: disk events until the next timed operation ----
     const double t_op = schedule_.next_time();
     while (tree_.top_time() < t_op && !stopped_) {
       process_next();
       if ((counts_.events & 0xFFFF) == 0) [[unlikely]] {
-        if (const auto why = rule.interruption()) stop(fmt::format("{} at t = {:.6g} s (cycle {})", *why, now_, cycle));
+        if (const auto why = cycles.interruption(now_)) stop(*why);
         // All events (bookkeeping included) are bounded too, so no loop of any kind can hang a run.
         if (static_cast<double>(counts_.events - counts_.cycle_start_events) > 20.0 * scene_.run.max_events_per_disk_cycle * N_ + 1e7)
           stop(fmt::format("Zeno guard: {} events (collisions and bookkeeping) in cycle {} at t = {:.6g} s, over 20 x "
                            "run.max_events_per_disk_cycle x N; no single disk broke the collision bound",
-                           counts_.events - counts_.cycle_start_events, cycle, now_));
+                           counts_.events - counts_.cycle_start_events, cycles.completed(), now_));
       }
     }
     if (stopped_) break;
     now_ = t_op;
-    const Trigger kind = schedule_.next_kind();
+    const RunSchedule::Due due = schedule_.next();
     schedule_.advance();
-    const bool measuring = cycle >= transient;
-    switch (kind) {
+    const bool measuring = cycles.measuring();
+    switch (due.kind) {
       case Trigger::cycle_end: {
         advance_sums(now_);
         book_.close_cycle(stored_energy(), total_z_momentum(), period_, measuring);
@@ -74,8 +71,6 @@ Result Engine<E>::run() {
         samplers_.end_cycle(measuring);
         guard_.new_cycle();
         counts_.cycle_start_events = counts_.events;
-        ++cycle;
-        progress_.advance_to(cycle);
         // A normal end: complete stays true.
         // Asked only for the targeted observables: T_bed's block sums cost nothing unless targeted.
         const auto observable = [&](const std::string& name) {
@@ -83,41 +78,40 @@ Result Engine<E>::run() {
           if (name == obs::clustering_contrast) return samplers_.clustering_contrast();
           return book_.ledger.observable(name, LedgerBox{L_, N_, mass_, flight_.g});
         };
-        if (rule.cycles_done(cycle - transient, observable, result_)) stopped_ = true;
+        if (cycles.end_cycle(observable, result_)) stopped_ = true;
         break;
       }
+      case Trigger::bed_sample:
       case Trigger::profile_sample:
-        if (measuring) sample_profiles(now_);
+        if (measuring) sample_profiles(now_, due.kind == Trigger::bed_sample);
         break;
       case Trigger::series_sample: samplers_.sample_series(disks_at(now_), spin_); break;
       case Trigger::phase_sample:
-        if (measuring) samplers_.sample_phase(disks_at(now_), piston_z(now_), cycle - transient);
+        if (measuring) samplers_.sample_phase(disks_at(now_), piston_z(now_), cycles.measured());
         break;
       case Trigger::movie_frame: samplers_.take_movie_frame(disks_at(now_), piston_z(now_)); break;
-      case Trigger::closure_boundary: sample_closure_boundary(now_, measuring); break;
+      case Trigger::closure_boundary:
+        sample_closure_boundary(now_, static_cast<int>(due.index % scene_.measure.closure->phase_bins), measuring);
+        break;
       case Trigger::closure_sample:
         if (measuring) sample_closure(now_);
         break;
     }
   }
-  result_.diagnostics["cycles_completed"] = cycle;
-  result_.diagnostics["measured_cycles"] = std::max(0, cycle - transient);
   Result r = finish();
-  rule.state_targeted_errors(r);
+  cycles.finish(r);
   return r;
 }
 
 template <class E>
-void Engine<E>::sample_profiles(double t) {
-  auto sample = samplers_.profile_sample(t);
+void Engine<E>::sample_profiles(double t, bool bed) {
+  auto sample = samplers_.profile_sample(t, bed);
   for (const Disk& a : disk_) sample.add(z_at(a, t), a.vx, vz_at(a, t));
   sample.close();
 }
 
 template <class E>
-void Engine<E>::sample_closure_boundary(double t, bool measuring) {
-  const int windows = scene_.measure.closure->phase_bins;
-  const int window = static_cast<int>(std::lround(scene_.piston_phase(t) * windows)) % windows;
+void Engine<E>::sample_closure_boundary(double t, int window, bool measuring) {
   closure_->begin_boundary(window, measuring);
   if (closure_->boundary_wanted())
     for (const Disk& a : disk_) closure_->boundary_disk(z_at(a, t), a.vx, vz_at(a, t));

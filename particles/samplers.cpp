@@ -4,16 +4,18 @@
 #include <cmath>
 #include <utility>
 
-#include "particles/run_schedule.hpp"
 
 namespace vgas::particles {
 
 Samplers::Samplers(const Scene& scene, const EngineConstants& constants)
-    : scene_(scene), c_(constants), bed_(bed_temperature_grid(particle_bed_grid, -0.5 * scene.piston.stroke, c_.z_lid, c_.L, c_.mass)) {
+    : scene_(scene),
+      c_(constants),
+      grid_(RunSchedule::profile_grid(scene)),
+      cadence_(scene.measure.snapshots ? scene.measure.snapshots->count : 0, scene.run.cycles),
+      bed_(bed_temperature_grid(particle_bed_grid, -0.5 * scene.piston.stroke, c_.z_lid, c_.L, c_.mass)) {
   const double z_lo = -0.5 * scene.piston.stroke;
   if (scene.measure.profiles)
     profiles_.emplace(z_lo, c_.z_lid, scene.measure.profiles->bins, c_.L, c_.mass, scene.measure.profiles->phase_bins);
-  snapshot_count_ = scene.measure.snapshots ? scene.measure.snapshots->count : 0;
   // The closure grid spans the heights a centre can reach, so that no bin is partly inaccessible
   // (a bin astride the contact height would read the density at the wall too low).
   if (const auto& cs = scene.measure.closure)
@@ -28,18 +30,13 @@ Samplers::Samplers(const Scene& scene, const EngineConstants& constants)
                                  .g = c_.g});
 }
 
-Samplers::ProfileSample Samplers::profile_sample(double t) {
+Samplers::ProfileSample Samplers::profile_sample(double t, bool bed) {
   // T_bed's phase bins each hold one sampling phase, the same every cycle, so that each (z, phase)
   // bin's mean velocity is the mean flow at that phase, not an average over the bin's width (which
   // keeps part of the coherent oscillation: docs/validation/2026-12-23-tbed-phase-bins.md). Of the
-  // profiles' 64 samples per cycle the grid takes every 4th.
-  static_assert(particle_bed_grid.phase_bins == RunSchedule::bed_samples_per_cycle);
-  const int per_cycle = profiles_ ? RunSchedule::profile_samples_per_cycle : RunSchedule::bed_samples_per_cycle;
-  const int stride = per_cycle / RunSchedule::bed_samples_per_cycle;
-  const double weight = c_.period / per_cycle;
-  const long long index = std::llround(t / weight - 0.5);  // the schedule's times are (index + 1/2) weight
-  return ProfileSample{index % stride == 0 ? &bed_ : nullptr, profiles_ ? &*profiles_ : nullptr, weight,
-                       stride * weight, scene_.piston_phase(t)};
+  // profiles' 64 samples per cycle the grid takes every 4th (core/run/run_schedule.hpp).
+  return ProfileSample{bed ? &bed_ : nullptr, profiles_ ? &*profiles_ : nullptr, grid_.spacing, grid_.bed_spacing,
+                       scene_.piston_phase(t)};
 }
 
 void Samplers::sample_series(const DisksAt& at, const std::vector<double>& spin) {
@@ -76,17 +73,10 @@ Snapshot Samplers::snapshot(const DisksAt& at, double phase, double piston_z) co
 }
 
 void Samplers::sample_phase(const DisksAt& at, double piston_z, int measured) {
-  if (snapshot_count_ > 0) {
-    // Snapshots spread evenly over the measured cycles. A threshold, not an equality: when the
-    // phase sample and the cycle end fall on the same time, their order can flip from one cycle
-    // to the next (1 ulp), so `measured` may step by 2 between phase samples.
-    const int spacing = std::max(1, scene_.run.cycles / snapshot_count_);
-    const int taken = static_cast<int>(snapshots_.size());
-    // The schedule puts snapshots at the asked phase; report it as asked (piston_phase(t) of an
-    // exact multiple of the period can round to 1 - 1e-16).
-    if (taken < snapshot_count_ && measured >= spacing / 2 + taken * spacing)
-      snapshots_.push_back(snapshot(at, scene_.measure.snapshots->phase, piston_z));
-  }
+  // The schedule puts snapshots at the asked phase; report it as asked (piston_phase(t) of an
+  // exact multiple of the period can round to 1 - 1e-16).
+  if (cadence_.due(measured, static_cast<int>(snapshots_.size())))
+    snapshots_.push_back(snapshot(at, scene_.measure.snapshots->phase, piston_z));
   if (scene_.measure.clustering) {
     const Clustering c = clustering_measure(at.x, c_.L, clustering_columns(c_.L, c_.d));
     cluster_contrast_cycle_.push_back(c.contrast);

@@ -1,6 +1,6 @@
 #pragma once
 // The engine's measurement operations (HOOMD-style: created from the scene's [measure], called by
-// the run loop when their trigger in RunSchedule is due): the T_bed grid and the profiles,
+// the run loop when their trigger in core/run/run_schedule.hpp is due): the T_bed grid and the profiles,
 // the time series, the snapshots and the clustering measure at the snapshot phase, and the movie
 // frames. They read every disk brought to the sample time (DisksAt, filled by the engine), so they
 // are compiled once rather than once per instantiation of Engine<E>.
@@ -10,6 +10,7 @@
 #include "core/run/closure_sampler.hpp"
 #include "core/run/profile_grid.hpp"
 #include "core/run/result.hpp"
+#include "core/run/run_schedule.hpp"
 #include "core/scene/scene.hpp"
 #include "core/stats/batch_means.hpp"
 #include "particles/disk_state.hpp"
@@ -21,7 +22,7 @@ class Samplers {
   // References: the scene outlives the engine that owns these (engine_entry.hpp).
   Samplers(const Scene& scene, const EngineConstants& constants);
 
-  // Trigger::profile_sample, measured cycles only. The one sampler the engine feeds itself, disk by
+  // Trigger::bed_sample and Trigger::profile_sample, measured cycles only. The one sampler the engine feeds itself, disk by
   // disk (16 or 64 samples of every disk per cycle: as many as the events of a cycle at n = 3, too
   // many to copy the disks into a DisksAt first, which cost 1% of the instructions):
   //   auto s = samplers.profile_sample(t);  for each disk: s.add(z, vx, vz);  s.close();
@@ -41,11 +42,11 @@ class Samplers {
       if (profiles) profiles->add_time(weight, phase);
     }
   };
-  ProfileSample profile_sample(double t);
+  ProfileSample profile_sample(double t, bool bed);
   // Trigger::series_sample (all cycles); `spin` is empty for smooth disks.
   void sample_series(const DisksAt& at, const std::vector<double>& spin);
-  // Trigger::phase_sample, measured cycles only (`measured` of them completed): a snapshot when the
-  // next one is due, and the clustering measure.
+  // Trigger::phase_sample, measured cycles only (in measured cycle `measured`, from 0): a snapshot
+  // when SnapshotCadence says one is due, and the clustering measure.
   void sample_phase(const DisksAt& at, double piston_z, int measured);
   // Trigger::movie_frame: frame k at phase k / frames, as scheduled (exact times).
   void take_movie_frame(const DisksAt& at, double piston_z);
@@ -67,10 +68,11 @@ class Samplers {
 
   const Scene& scene_;
   EngineConstants c_;
+  ProfileGridTimes grid_;  // the profile samples' spacing (core/run/run_schedule.hpp)
+  SnapshotCadence cadence_;
   ProfileAccumulator bed_;  // the internal T_bed grid, always
   std::optional<ProfileAccumulator> profiles_;  // the asked-for profiles
   std::optional<ClosureSampler> closure_;
-  int snapshot_count_ = 0;
   CycleSeries cluster_contrast_, cluster_quarter_;
   std::vector<double> cluster_contrast_cycle_, cluster_quarter_cycle_;
   std::vector<Snapshot> snapshots_, movie_;

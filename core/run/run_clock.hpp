@@ -1,9 +1,10 @@
 #pragma once
-// The run's wall and CPU clocks (cost and the speed diagnostics of the Result).
+// A run's wall and CPU clocks (its cost, the speed diagnostics of the Result, the stopping rule's wall
+// time), at both counting levels.
 #include <chrono>
 #include <ctime>
 
-namespace vgas::particles {
+namespace vgas {
 
 // CPU time of the calling thread (s).
 inline double thread_cpu_seconds() {
@@ -23,4 +24,4 @@ struct RunClock {
   double cpu_s() const { return thread_cpu_seconds() - cpu_start; }
 };
 
-}  // namespace vgas::particles
+}  // namespace vgas
