@@ -18,4 +18,15 @@ struct ParticleArrays {
   }
 };
 
+// The disks' stored energy (J, simulated-disk units): kinetic, potential over z = 0 and, with
+// spin, rotational with moment of inertia `spin_inertia` (kg m^2).
+inline double stored_energy(const ParticleArrays& p, double mass, double g, double spin_inertia) {
+  double e = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    e += 0.5 * mass * (p.vx[i] * p.vx[i] + p.vz[i] * p.vz[i]) + mass * g * p.z[i];
+  if (p.has_spin())
+    for (double w : p.spin) e += 0.5 * spin_inertia * w * w;
+  return e;
+}
+
 }  // namespace vgas::dsmc

@@ -2,22 +2,30 @@
 // The DSMC simulation of the vibrated box (docs/physics.md §6): simulated disks of weight W = N / N_sim
 // between the piston and the lid, periodic in x. One time step = exact streaming with wall bounces
 // (WallStreamer), a counting sort into cells (CellSorter), the Enskog collision step
-// (EnskogCollider), then the measurements. The grid is re-planned from the time-averaged profile
-// (cell_layout) and the time step re-chosen at cycle boundaries, so steps tile whole cycles.
-#include <chrono>
+// (EnskogCollider), then the measurements. The run steps to the next trigger of core's run schedule
+// (core/run/run_schedule.hpp; docs/dsmc.md, "Run schedule"): steps end on the stops (cycle ends,
+// T_bed's samples, the closure windows' boundaries), the reads (profile samples, time series, the
+// phase sample, movie frames) see the disks streamed to their exact times on a copy, the closure
+// samples inside the run's own streaming. The grid is re-planned from the time-averaged profile
+// (cell_layout) at cycle ends.
 #include <optional>
 #include <vector>
 
+#include "core/run/run_clock.hpp"
+#include "core/run/run_cycles.hpp"
+#include "core/run/run_schedule.hpp"
 #include "core/run/solver.hpp"
 #include "dsmc/box_measurements.hpp"
+#include "dsmc/box_samples.hpp"
 #include "dsmc/cell_grid.hpp"
 #include "dsmc/cell_layout.hpp"
 #include "dsmc/cell_sort.hpp"
-#include "dsmc/closure_times.hpp"
 #include "dsmc/enskog_collider.hpp"
 #include "dsmc/particle_arrays.hpp"
 #include "dsmc/random_stream.hpp"
 #include "dsmc/settings.hpp"
+#include "dsmc/step_counters.hpp"
+#include "dsmc/time_step_rule.hpp"
 #include "dsmc/wall_streaming.hpp"
 
 namespace vgas::dsmc {
@@ -38,26 +46,39 @@ class VibratedBox {
  private:
   template <bool Gravity, class Law, bool Spin>
   Result run_with(const Law& law);
-  // What a cycle counts: the ledger's totals in simulated-disk units (BoxMeasurements weights them)
-  // and the streaming's checks.
+  // What a cycle counts: the ledger's totals in simulated-disk units (BoxMeasurements weights them),
+  // the streaming's checks, and the stored energy and z momentum at its start.
   struct CycleCounts {
     CycleTotals totals;
     StreamChecks checks;
+    double start_energy = 0, start_momentum = 0;
   };
-  // One time step of length dt_; `bed_sample`: the step ends on one of T_bed's phases, sampled where
-  // the cycle's kinetic energy integral reads the disks (after streaming, before the collisions).
+  // One time step from t_ to `end`; `bed_sample`: the step ends on one of T_bed's samples, taken
+  // where the cycle's kinetic energy integral reads the disks (after streaming, before the collisions).
   template <bool Gravity, class Law, bool Spin>
-  void step(EnskogCollider<Law, Spin>& collider, CycleCounts& cycle, bool bed_sample = false);
-  // The streaming of one step with the closure test's kinetic samples that fall inside it, each at its
-  // exact time: the streaming is split there (exact flights: the same trajectory up to round-off).
+  void step(EnskogCollider<Law, Spin>& collider, CycleCounts& cycle, const RunCycles& cycles, double end, bool bed_sample);
+  // The streaming of one step, split at the closure test's kinetic samples that fall inside it, each
+  // read at its exact time (exact flights: the same trajectory up to round-off).
   template <bool Gravity, bool Spin>
-  void stream_with_closure_samples(CycleCounts& cycle);
-  // The next step's length with `remaining` seconds left in the cycle, and whether it ends it.
-  struct TimeStep {
-    double dt;
-    bool last;
-  };
-  TimeStep next_time_step(double remaining);
+  void stream(CycleCounts& cycle, bool measuring);
+  // The step's counters and the check on the time-step rule (its densest cell).
+  template <class Law, bool Spin>
+  void count_step(const EnskogCollider<Law, Spin>& collider, const CollisionTally& tally, bool measuring);
+  // The reads due in [t_, end), each from the disks at its time (state_at), before the step moves them.
+  template <bool Gravity, bool Spin>
+  void read_until(double end, const RunCycles& cycles);
+  // The disks at t in [t_, t_ + dt_]: the run's own at t_, else a copy streamed there (the run's
+  // disks untouched: a read changes no measurement).
+  template <bool Gravity, bool Spin>
+  const ParticleArrays& state_at(double t);
+  void read(const RunSchedule::Due& due, const ParticleArrays& at, const RunCycles& cycles);
+  // The stop due at t_ (after the collisions of the step that ended there); true: the run is complete.
+  template <class Law, bool Spin>
+  bool meet_stop(EnskogCollider<Law, Spin>& collider, CycleCounts& cycle, RunCycles& cycles);
+  template <class Law, bool Spin>
+  bool end_cycle(EnskogCollider<Law, Spin>& collider, CycleCounts& cycle, RunCycles& cycles);
+  template <class Law, bool Spin>
+  void begin_cycle(EnskogCollider<Law, Spin>& collider, CycleCounts& cycle, bool measuring);
 
   void place_initial_disks();
   void sample_histogram();
@@ -65,8 +86,6 @@ class VibratedBox {
   void update_cell_density();
   double stored_energy() const;
   double momentum_z() const;
-  void record_time_series();
-  Snapshot snapshot_now() const;  // the simulated disks and the piston at t_
   void finish(Result& out);
 
   Scene scene_;
@@ -77,21 +96,18 @@ class VibratedBox {
   Progress& progress_;
   int real_disks_;
   double weight_, diameter_, radius_, mass_, width_, z_lid_, period_, g_;
-  // Where the steps of a cycle end (besides its end), as times after the cycle's start, ascending:
-  // T_bed's phases (sampled after streaming, before the collisions) and, when the closure fields are
-  // asked, the windows' boundaries (after the collisions); a boundary on the cycle's end is end_window_.
-  struct Stop {
-    double offset;
-    bool bed;
-    int window;  // the closure window starting here, or -1
-  };
-  std::vector<Stop> stops_;
-  int end_window_ = -1;
-  int bed_phases_ = 0;
-  std::optional<ClosureTimes> closure_times_;  // [measure] closure only
-  ClosureSampler* closure_ = nullptr;          // owned by measurements_
+  // Core's run schedule split by how the run meets each trigger (docs/dsmc.md, "Run schedule"):
+  // steps end on the stops, the reads see the disks at their times, the closure samples split the
+  // streaming. Times within round-off of each other (1e-9 period) count as one.
+  double same_;
+  RunSchedule stops_, reads_, closure_samples_;
+  ProfileGridTimes grid_times_;
+  ClosureSampler* closure_ = nullptr;  // owned by measurements_
   int columns_;
   ParticleArrays p_;
+  ParticleArrays look_;       // the disks streamed to a read's time (state_at)
+  double look_t_ = 0;
+  long long look_step_ = -1;  // the step look_ was copied in
   std::optional<CellGrid> grid_;
   CellSorter sorter_;
   CellOccupancy occ_;
@@ -101,29 +117,13 @@ class VibratedBox {
   DensityHistogram histogram_;
   LayoutKnobs knobs_;
   BoxMeasurements measurements_;
+  BoxSamples samples_;
+  TimeStepRule time_step_;
+  StepCounters counters_;
 
   double dt_ = 0, t_ = 0;
-  long long steps_ = 0;
-  double next_series_ = 0;
-  CollisionTally collisions_, measured_collisions_;
-  long long measured_steps_ = 0;
-  double occupied_cells_sum_ = 0;
-  long long rebuilds_ = 0;
-  long long rides_ = 0;
-  double outside_ = 0;
-  long long steps_cap_hits_ = 0;  // measured steps at the shortest allowed
-  double max_collisions_per_disk_step_ = 0;
-  double histogram_rate_ = 0;  // collision frequency from the time-averaged profile (1/s)
-  double expected_rate_ = 0;   // of the fastest cell in the last step: sets the time step (1/s)
-  double rule_collisions_ = 0;  // the rule's rate times the step, summed over the measured steps
-  long long rule_steps_ = 0;
-  double shortest_step_ = 1e300, longest_step_ = 0;  // over the measured steps
-  int cycles_measured_ = 0;
-  double densest_cell_collisions_ = 0;  // summed over the measured steps (a check on the rule)
-  long long densest_cell_steps_ = 0;
-  bool measuring_ = false;
   Result result_;
-  std::chrono::steady_clock::time_point wall_start_;
+  RunClock clock_;
 };
 
 }  // namespace vgas::dsmc
