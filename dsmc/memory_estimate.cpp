@@ -26,11 +26,14 @@ MemoryEstimate estimate_memory(const Scene& s) {
     m.add("dsmc.cells_x", fmt::format("{:.3g} cell columns listing {:.3g} neighbours each", columns, listed),
           columns * listed * sizeof(int) * 2);
   }
-  // At most one time-series sample per step, at most 100 x steps_per_period steps per cycle.
-  const double cycles = s.run.transient + longest_measurement(s);
-  double samples = 0;
-  if (s.measure.time_series)
-    samples = std::min(cycles * s.period() / s.measure.time_series->interval, cycles * 100.0 * settings(s).steps_per_period);
+  // The reads at exact times (profiles, time series, snapshots, clustering, movie frames) see a
+  // copy of the disks streamed there (dsmc/vibrated_box.hpp): x, z, vx, vz and the spin.
+  const MeasureSpec& ms = s.measure;
+  if (ms.profiles || ms.time_series || ms.snapshots || ms.clustering || ms.movie_frames > 0)
+    m.add("dsmc.sim_per_real", fmt::format("a copy of {:.3g} simulated disks for the reads", sims), (s.rotation ? 40.0 : 32.0) * sims);
+  // One time-series sample per interval, at its exact time.
+  const double run_time = (s.run.transient + longest_measurement(s)) * s.period();
+  const double samples = s.measure.time_series ? run_time / s.measure.time_series->interval : 0;
   add_measurement_terms(s, sims, samples, dsmc_bed_grid, m);
   return m;
 }

@@ -58,6 +58,7 @@ RunSchedule::RunSchedule(const Scene& s, TriggerSet kinds, double tie)
 }
 
 void RunSchedule::add(Item it) {
+  if (it.stride == 1) it.other = it.kind;  // every count is `kind` (the profile grid without profiles)
   if (!kinds_.has(it.kind) && !kinds_.has(it.other)) return;
   if (it.per_cycle > 0) it.jitter = std::uniform_real_distribution<double>(0.0, 1.0)(jitter_rng_);
   // The first count whose kind the schedule holds.

@@ -116,6 +116,9 @@ TEST_CASE("run schedule: without profiles 16 samples per cycle, all of them T_be
       }
       for (int n : per_bin) CHECK(n == 1);
       CHECK(others == (profiles ? 48 * 5 : 0));
+      // A schedule of the profiles' own samples (DSMC's reads) holds none without profiles.
+      const RunSchedule own(s, {Trigger::profile_sample});
+      CHECK(own.next_time() == (profiles ? 0.5 * s.period() / 64 + s.period() / 64 : std::numeric_limits<double>::infinity()));
     }
   }
 }
