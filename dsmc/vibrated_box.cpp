@@ -18,6 +18,11 @@ namespace {
 
 constexpr int rebuild_every_cycle_until = 10;  // cycles; then every `rebuild_interval` cycles
 constexpr int rebuild_interval = 10;
+// The cell planner's time-averaged profile: sampled after the step that completes each 1/30 of a
+// period and at each cycle's end, at phases that drift from cycle to cycle. Fixed phases (T_bed's
+// 16) alias the piston's stroke in the bins it sweeps: they moved the 5 Hz bed's T_bed by -2.6%
+// (5 seeds, 2.9 errors each; docs/dsmc.md, "Run schedule") [choice].
+constexpr int planner_samples_per_cycle = 30;
 
 int simulated_count(const Scene& s) {
   const double n = std::round(settings(s).sim_per_real * s.disk_count());
@@ -106,6 +111,14 @@ void VibratedBox::sample_histogram() {
   histogram_.close_sample(streamer_.lowest_centre(t_));
 }
 
+void VibratedBox::feed_planner(bool cycle_ends) {
+  since_planner_sample_ += dt_;
+  if (cycle_ends || since_planner_sample_ >= (1.0 - 1e-9) * period_ / planner_samples_per_cycle) {
+    sample_histogram();
+    since_planner_sample_ = 0;
+  }
+}
+
 void VibratedBox::plan_grid() {
   grid_.emplace(plan_row_edges(histogram_, knobs_), columns_, width_, diameter_, false);
   cell_density_.assign(grid_->cells(), 0.0);
@@ -175,6 +188,7 @@ Result VibratedBox::run_with(const Law& law) {
     dt_ = next.dt;
     const bool bed = next.last && stops_.next_time_of(Trigger::bed_sample) <= stop + same_;
     step<Gravity, Law, Spin>(collider, cycle, cycles, next.last ? stop : t_ + dt_, bed);
+    feed_planner(next.last && stops_.next_time_of(Trigger::cycle_end) <= stop + same_);
     if ((counters_.steps & 255) == 0)
       if (const auto why = cycles.interruption(t_)) {
         result_.messages["stopped"] = *why;
@@ -199,8 +213,8 @@ bool VibratedBox::meet_stop(EnskogCollider<Law, Spin>& collider, CycleCounts& cy
   const RunSchedule::Due due = stops_.next();
   stops_.advance();
   switch (due.kind) {
-    // T_bed itself was sampled in the step that ended here (after its streaming, before its collisions).
-    case Trigger::bed_sample: sample_histogram(); break;
+    // T_bed was sampled in the step that ended here (after its streaming, before its collisions).
+    case Trigger::bed_sample: break;
     // After the step's collisions: they belong to the window the boundary closes.
     case Trigger::closure_boundary:
       measurements_.closure_boundary(p_, static_cast<int>(due.index % scene_.measure.closure->phase_bins), cycles.measuring());
@@ -308,14 +322,11 @@ void VibratedBox::read_until(double end, const RunCycles& cycles) {
 template <bool Gravity, bool Spin>
 const ParticleArrays& VibratedBox::state_at(double t) {
   if (t <= t_) return p_;
-  if (look_step_ != counters_.steps) {
-    look_ = p_;  // the vectors keep their capacity: no allocation after the first
-    look_t_ = t_, look_step_ = counters_.steps;
-  }
+  // From the step's start every time, so that no read depends on another (their round-off included).
+  look_ = p_;  // the vectors keep their capacity: no allocation after the first
   CycleTotals uncounted;
   StreamChecks unchecked;
-  streamer_.stream<Gravity, Spin>(look_, look_t_, t - look_t_, uncounted, unchecked);
-  look_t_ = t;
+  streamer_.stream<Gravity, Spin>(look_, t_, t - t_, uncounted, unchecked);
   return look_;
 }
 

@@ -67,8 +67,8 @@ class VibratedBox {
   // The reads due in [t_, end), each from the disks at its time (state_at), before the step moves them.
   template <bool Gravity, bool Spin>
   void read_until(double end, const RunCycles& cycles);
-  // The disks at t in [t_, t_ + dt_]: the run's own at t_, else a copy streamed there (the run's
-  // disks untouched: a read changes no measurement).
+  // The disks at t in [t_, t_ + dt_]: the run's own at t_, else a copy streamed there from t_ (the
+  // run's disks untouched: a read changes no measurement and no other read).
   template <bool Gravity, bool Spin>
   const ParticleArrays& state_at(double t);
   void read(const RunSchedule::Due& due, const ParticleArrays& at, const RunCycles& cycles);
@@ -82,6 +82,8 @@ class VibratedBox {
 
   void place_initial_disks();
   void sample_histogram();
+  // After each step: the cell planner's profile, on its own cadence (vibrated_box.cpp).
+  void feed_planner(bool cycle_ends);
   void plan_grid();
   void update_cell_density();
   double stored_energy() const;
@@ -105,9 +107,7 @@ class VibratedBox {
   ClosureSampler* closure_ = nullptr;  // owned by measurements_
   int columns_;
   ParticleArrays p_;
-  ParticleArrays look_;       // the disks streamed to a read's time (state_at)
-  double look_t_ = 0;
-  long long look_step_ = -1;  // the step look_ was copied in
+  ParticleArrays look_;  // the disks streamed to a read's time (state_at)
   std::optional<CellGrid> grid_;
   CellSorter sorter_;
   CellOccupancy occ_;
@@ -122,6 +122,7 @@ class VibratedBox {
   StepCounters counters_;
 
   double dt_ = 0, t_ = 0;
+  double since_planner_sample_ = 0;
   Result result_;
   RunClock clock_;
 };

@@ -47,6 +47,7 @@
 #include "particles/neighbour_lists.hpp"
 #include "particles/piston_wall.hpp"
 #include "core/run/run_clock.hpp"
+#include "core/run/run_cycles.hpp"
 #include "core/run/run_schedule.hpp"
 #include "particles/samplers.hpp"
 #include "particles/zeno_guard.hpp"
@@ -157,6 +158,12 @@ class Engine {
   void resync_sums();
   double stored_energy() const;
   double total_z_momentum() const;
+  // ---- the run (engine_run.hpp) ----
+  void place_start();  // the initial disks, their events and the running sums
+  // Every 65536 events: the stopping rule's interruption and the bound on all events of a cycle.
+  void poll(const RunCycles& cycles);
+  void meet(const RunSchedule::Due& due, RunCycles& cycles);  // the timed operation due now
+  void end_cycle(RunCycles& cycles);
   // The profile sample feeds the accumulator disk by disk (a warm path: samplers.hpp); `bed`: one of
   // T_bed's samples too.
   void sample_profiles(double t, bool bed);

@@ -16,8 +16,30 @@ Result Engine<E>::run() {
   clock_.start();
   result_.level = "particles";
   result_.scene = scene_;
+  place_start();
+  // The measurement operations from [measure] were created with the engine (samplers_).
+  closure_ = samplers_.closure();
+  RunCycles cycles(scene_, control_, clock_.wall_start, progress_);
+  while (!stopped_) {
+    // ---- the inner loop: disk events until the next timed operation ----
+    const double t_op = schedule_.next_time();
+    while (tree_.top_time() < t_op && !stopped_) {
+      process_next();
+      if ((counts_.events & 0xFFFF) == 0) [[unlikely]] poll(cycles);
+    }
+    if (stopped_) break;
+    now_ = t_op;
+    const RunSchedule::Due due = schedule_.next();
+    schedule_.advance();
+    meet(due, cycles);
+  }
+  Result r = finish();
+  cycles.finish(r);
+  return r;
+}
 
-  // ---- the start ----
+template <class E>
+void Engine<E>::place_start() {
   std::mt19937_64 rng(scene_.run.seed);
   const InitialDisks start = initial_disks(scene_, rng);
   disk_.resize(N_);
@@ -39,68 +61,58 @@ Result Engine<E>::run() {
   resync_sums();
   book_.start_energy = stored_energy();
   book_.start_momentum = total_z_momentum();
+}
 
-  // The measurement operations from [measure] were created with the engine (samplers_).
-  closure_ = samplers_.closure();
-  RunCycles cycles(scene_, control_, clock_.wall_start, progress_);
+template <class E>
+void Engine<E>::poll(const RunCycles& cycles) {
+  if (const auto why = cycles.interruption(now_)) stop(*why);
+  // All events (bookkeeping included) are bounded too, so no loop of any kind can hang a run.
+  if (static_cast<double>(counts_.events - counts_.cycle_start_events) > 20.0 * scene_.run.max_events_per_disk_cycle * N_ + 1e7)
+    stop(fmt::format("Zeno guard: {} events (collisions and bookkeeping) in cycle {} at t = {:.6g} s, over 20 x "
+                     "run.max_events_per_disk_cycle x N; no single disk broke the collision bound",
+                     counts_.events - counts_.cycle_start_events, cycles.completed(), now_));
+}
 
-  while (!stopped_) {
-    // ---- the inner loop: disk events until the next timed operation ----
-    const double t_op = schedule_.next_time();
-    while (tree_.top_time() < t_op && !stopped_) {
-      process_next();
-      if ((counts_.events & 0xFFFF) == 0) [[unlikely]] {
-        if (const auto why = cycles.interruption(now_)) stop(*why);
-        // All events (bookkeeping included) are bounded too, so no loop of any kind can hang a run.
-        if (static_cast<double>(counts_.events - counts_.cycle_start_events) > 20.0 * scene_.run.max_events_per_disk_cycle * N_ + 1e7)
-          stop(fmt::format("Zeno guard: {} events (collisions and bookkeeping) in cycle {} at t = {:.6g} s, over 20 x "
-                           "run.max_events_per_disk_cycle x N; no single disk broke the collision bound",
-                           counts_.events - counts_.cycle_start_events, cycles.completed(), now_));
-      }
-    }
-    if (stopped_) break;
-    now_ = t_op;
-    const RunSchedule::Due due = schedule_.next();
-    schedule_.advance();
-    const bool measuring = cycles.measuring();
-    switch (due.kind) {
-      case Trigger::cycle_end: {
-        advance_sums(now_);
-        book_.close_cycle(stored_energy(), total_z_momentum(), period_, measuring);
-        resync_sums();  // remove the round-off drift of the running sums once per cycle
-        samplers_.end_cycle(measuring);
-        guard_.new_cycle();
-        counts_.cycle_start_events = counts_.events;
-        // A normal end: complete stays true.
-        // Asked only for the targeted observables: T_bed's block sums cost nothing unless targeted.
-        const auto observable = [&](const std::string& name) {
-          if (name == obs::T_bed) return samplers_.bed_temperature();
-          if (name == obs::clustering_contrast) return samplers_.clustering_contrast();
-          return book_.ledger.observable(name, LedgerBox{L_, N_, mass_, flight_.g});
-        };
-        if (cycles.end_cycle(observable, result_)) stopped_ = true;
-        break;
-      }
-      case Trigger::bed_sample:
-      case Trigger::profile_sample:
-        if (measuring) sample_profiles(now_, due.kind == Trigger::bed_sample);
-        break;
-      case Trigger::series_sample: samplers_.sample_series(disks_at(now_), spin_); break;
-      case Trigger::phase_sample:
-        if (measuring) samplers_.sample_phase(disks_at(now_), piston_z(now_), cycles.measured());
-        break;
-      case Trigger::movie_frame: samplers_.take_movie_frame(disks_at(now_), piston_z(now_)); break;
-      case Trigger::closure_boundary:
-        sample_closure_boundary(now_, static_cast<int>(due.index % scene_.measure.closure->phase_bins), measuring);
-        break;
-      case Trigger::closure_sample:
-        if (measuring) sample_closure(now_);
-        break;
-    }
+template <class E>
+void Engine<E>::meet(const RunSchedule::Due& due, RunCycles& cycles) {
+  const bool measuring = cycles.measuring();
+  switch (due.kind) {
+    case Trigger::cycle_end: end_cycle(cycles); break;
+    case Trigger::bed_sample:
+    case Trigger::profile_sample:
+      if (measuring) sample_profiles(now_, due.kind == Trigger::bed_sample);
+      break;
+    case Trigger::series_sample: samplers_.sample_series(disks_at(now_), spin_); break;
+    case Trigger::phase_sample:
+      if (measuring) samplers_.sample_phase(disks_at(now_), piston_z(now_), cycles.measured());
+      break;
+    case Trigger::movie_frame: samplers_.take_movie_frame(disks_at(now_), piston_z(now_)); break;
+    case Trigger::closure_boundary:
+      sample_closure_boundary(now_, static_cast<int>(due.index % scene_.measure.closure->phase_bins), measuring);
+      break;
+    case Trigger::closure_sample:
+      if (measuring) sample_closure(now_);
+      break;
   }
-  Result r = finish();
-  cycles.finish(r);
-  return r;
+}
+
+template <class E>
+void Engine<E>::end_cycle(RunCycles& cycles) {
+  const bool measuring = cycles.measuring();
+  advance_sums(now_);
+  book_.close_cycle(stored_energy(), total_z_momentum(), period_, measuring);
+  resync_sums();  // remove the round-off drift of the running sums once per cycle
+  samplers_.end_cycle(measuring);
+  guard_.new_cycle();
+  counts_.cycle_start_events = counts_.events;
+  // A normal end: complete stays true.
+  // Asked only for the targeted observables: T_bed's block sums cost nothing unless targeted.
+  const auto observable = [&](const std::string& name) {
+    if (name == obs::T_bed) return samplers_.bed_temperature();
+    if (name == obs::clustering_contrast) return samplers_.clustering_contrast();
+    return book_.ledger.observable(name, LedgerBox{L_, N_, mass_, flight_.g});
+  };
+  if (cycles.end_cycle(observable, result_)) stopped_ = true;
 }
 
 template <class E>

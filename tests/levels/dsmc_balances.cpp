@@ -90,12 +90,19 @@ TEST_CASE("dsmc: rough disks, constant r, sine piston, with every optional measu
   const double dz = r.profiles[0].z[1] - r.profiles[0].z[0];
   for (double n : r.profiles[0].field.at("n")) column += std::isfinite(n) ? n * dz : 0.0;
   CHECK(column == Approx(r.scene.disk_count() / r.scene.box.width).epsilon(1e-6));
+  // Snapshots at the phase's exact time in measured cycles 6, 20 and 33 (of 40: SnapshotCadence).
   REQUIRE(r.snapshots.size() == 3);
-  for (const auto& s : r.snapshots) {
-    CHECK(std::abs(s.phase - 0.25) <= 0.5 / r.diagnostics.at("steps_per_cycle") + 1e-9);
+  const int cycle_of[] = {6, 20, 33};
+  for (int j = 0; j < 3; ++j) {
+    const Snapshot& s = r.snapshots[j];
+    CHECK(s.phase == 0.25);
+    CHECK(std::abs(r.scene.piston_phase(s.time) - 0.25) < 1e-12);
+    CHECK(static_cast<int>(std::floor(s.time / r.scene.period() + 1e-9)) - 10 == cycle_of[j]);
     CHECK(s.x.size() == static_cast<std::size_t>(r.diagnostics.at("sim_disks")));
   }
-  CHECK(r.time_series.t.size() >= 45);
+  // One time-series sample every 10 ms from t = 0, exactly, over the 50 cycles of 40 ms.
+  REQUIRE(r.time_series.t.size() == 200);
+  for (std::size_t k = 0; k < r.time_series.t.size(); ++k) CHECK(r.time_series.t[k] == static_cast<double>(k) * 0.01);
   CHECK(r.time_series.value.at("T_total").size() == r.time_series.t.size());
   CHECK(r.get("clustering_contrast").known());
   CHECK(r.diagnostics.at("cell_columns") > 1);  // clustering asks for horizontal structure: 2D cells

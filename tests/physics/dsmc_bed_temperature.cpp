@@ -1,12 +1,11 @@
 // DSMC's T_bed is the thermal part of the kinetic energy (docs/physics.md §3.4), sampled at 16 fixed
-// phases on which the steps end (dsmc/vibrated_box.cpp). At n = 2, 20 Hz (the default scene's
-// physics) the bed oscillates coherently with the piston, so T_total - T_bed is the mean flow's
-// energy, which the phase-resolved profiles measure independently: 60 z bins x 64 phase bins from
-// 100 samples per cycle at phases that drift from cycle to cycle, against T_bed's 30 x 16 at fixed
-// phases. (Asking for profiles changes a DSMC trajectory: their 100 samples per cycle also feed the
-// cell planner's density histogram, 30 without profiles.) The mean flow's energy is the same before
-// and after a step's collisions (they conserve momentum), the thermal part is not: T_bed is taken
-// before them, where T_total's integral reads the disks.
+// phases on which the steps end (core/run/run_schedule.hpp, dsmc/vibrated_box.cpp). At n = 2, 20 Hz
+// (the default scene's physics) the bed oscillates coherently with the piston, so T_total - T_bed is
+// the mean flow's energy, which the phase-resolved profiles measure independently: 60 z bins x 64
+// phase bins from the schedule's 64 samples per cycle (one fixed phase per bin, read at their exact
+// times), against T_bed's 30 x 16, every 4th of the same samples. The mean flow's energy is the same
+// before and after a step's collisions (they conserve momentum), the thermal part is not: T_bed is
+// taken before them, where T_total's integral reads the disks.
 #include <catch2/catch.hpp>
 
 #include <cmath>

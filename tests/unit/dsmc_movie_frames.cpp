@@ -1,6 +1,6 @@
-// The DSMC level's movie frames (issue 16): k frames of the cycle after the transient, each at a
-// time step within a step of phase j / k, the piston where the waveform puts it at that step's time; and
-// they only observe: the run measures the same bit for bit with or without them.
+// The DSMC level's movie frames (issue 16): k frames of the cycle after the transient, each at the
+// exact time of phase j / k (the disks streamed there on a copy), the piston where the waveform puts
+// it then; and they only observe: the run measures the same bit for bit with or without them.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -29,7 +29,7 @@ double phase_distance(double a, double b) {
 
 }  // namespace
 
-TEST_CASE("dsmc: movie frames near the asked phases of one cycle, the piston on its waveform", "[dsmc][movie]") {
+TEST_CASE("dsmc: movie frames at the asked phases of one cycle, the piston on its waveform", "[dsmc][movie]") {
   for (const char* waveform : {"parabolic", "sine"}) {
     INFO(waveform);
     const std::vector<std::string> set = {"measure.movie_frames=10", std::string("piston.waveform=") + waveform};
@@ -37,21 +37,27 @@ TEST_CASE("dsmc: movie frames near the asked phases of one cycle, the piston on 
     const Result r = run(set);
     REQUIRE(r.movie.size() == 10);
     const PistonMotion motion = s.piston_motion();
-    // The steps are at most period / steps_per_period long (200 by default), usually finer; a frame
-    // is taken at the step nearest its time, within one step where the step length changes.
-    const double step = 1.0 / dsmc::settings(s).steps_per_period;
+    const double radius = 0.5 * s.grains.diameter;
+    // At the schedule's exact times (core/run/run_schedule.hpp), the disks streamed there.
     for (int k = 0; k < 10; ++k) {
       INFO("frame " << k);
       const Snapshot& f = r.movie[k];
-      CHECK(std::abs(f.time - s.movie_frame_time(k)) <= step * s.period() * (1 + 1e-9));
-      CHECK(phase_distance(f.phase, k / 10.0) <= step * (1 + 1e-9));
-      CHECK(f.phase == s.piston_phase(f.time));
+      CHECK(f.time == Approx(s.movie_frame_time(k)).epsilon(1e-14));
+      CHECK(f.phase == k / 10.0);
+      CHECK(phase_distance(s.piston_phase(f.time), k / 10.0) < 1e-12);
       CHECK(f.piston_z == piston_position(motion, f.time));
-      CHECK(f.x.size() == r.movie[0].x.size());
+      REQUIRE(f.x.size() == r.movie[0].x.size());
+      for (std::size_t i = 0; i < f.x.size(); ++i) {
+        CHECK(f.x[i] >= 0);
+        CHECK(f.x[i] < s.box.width);
+        CHECK(f.z[i] >= f.piston_z + radius * (1 - 1e-9));
+        CHECK(f.z[i] <= s.lid_height() - radius * (1 - 1e-9));
+      }
       if (k > 0) CHECK(f.time > r.movie[k - 1].time);
     }
-    CHECK(r.movie[0].piston_z == Approx(-0.5 * s.piston.stroke).margin(1e-3 * s.piston.stroke));
-    CHECK(r.movie[5].piston_z == Approx(0.5 * s.piston.stroke).margin(1e-3 * s.piston.stroke));
+    CHECK(r.movie[0].piston_z == Approx(-0.5 * s.piston.stroke).margin(1e-12));
+    CHECK(r.movie[5].piston_z == Approx(0.5 * s.piston.stroke).margin(1e-12));
+    CHECK(r.movie[0].z != r.movie[5].z);
   }
 }
 
@@ -63,5 +69,18 @@ TEST_CASE("dsmc: movie frames change no measurement, and 0 frames is the run wit
   CHECK(zero.movie.empty());
   CHECK(with.movie.size() == 12);
   vgas_test::require_same_measurements(plain, zero);
+  vgas_test::require_same_measurements(plain, with);
+}
+
+TEST_CASE("dsmc: the reads at exact times change no measurement and no other read", "[dsmc][movie]") {
+  // Each reads a copy of the disks streamed from the step's start to its time (dsmc/vibrated_box.hpp,
+  // state_at): the profiles and snapshots are the same bit for bit with a time series and movie frames.
+  const Result plain = run({});
+  Result with = run({"measure.time_series.interval=0.0013", "measure.movie_frames=7"});
+  CHECK(plain.time_series.t.empty());
+  CHECK(with.time_series.t.size() > 300);
+  CHECK(with.movie.size() == 7);
+  REQUIRE(plain.snapshots.size() == 2);
+  with.time_series = TimeSeries{};
   vgas_test::require_same_measurements(plain, with);
 }
