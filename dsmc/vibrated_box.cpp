@@ -19,9 +19,9 @@ namespace {
 constexpr int rebuild_every_cycle_until = 10;  // cycles; then every `rebuild_interval` cycles
 constexpr int rebuild_interval = 10;
 // The cell planner's time-averaged profile: sampled after the step that completes each 1/30 of a
-// period and at each cycle's end, at phases that drift from cycle to cycle. Fixed phases (T_bed's
-// 16) alias the piston's stroke in the bins it sweeps: they moved the 5 Hz bed's T_bed by -2.6%
-// (5 seeds, 2.9 errors each; docs/dsmc.md, "Run schedule") [choice].
+// period and at each cycle's end, at phases that drift from cycle to cycle [choice]. On T_bed's 16
+// fixed phases it aliased the piston's stroke in the bins the piston sweeps (the 5 Hz bed: P -7%,
+// T_bed -2.6%, 5 seeds; docs/validation/2026-12-24-run-schedule.md).
 constexpr int planner_samples_per_cycle = 30;
 
 int simulated_count(const Scene& s) {

@@ -1,5 +1,5 @@
 #pragma once
-// The run skeleton both counting levels walk (docs/architecture.md, "Run schedule"): the transient,
+// The run skeleton both counting levels walk (docs/architecture.md, "The run schedule"): the transient,
 // the cycles completed, the measured cycles, the stopping rule's checks (core/run/stopping_rule.hpp)
 // with the progress bar, and the "stopped" message of an interrupted run. A level calls
 // interruption() now and then (a clock read) and end_cycle() at each cycle's end.
