@@ -8,6 +8,7 @@
 #include "compare/gnuplot.hpp"
 #include "compare/levels.hpp"
 #include "core/io/result_io.hpp"
+#include "core/run/balance.hpp"
 
 namespace vgas::compare {
 namespace {
@@ -19,8 +20,7 @@ std::string estimate_text(const Estimate& e) {
 
 // P over the bed's weight per length, N m g / L: the lid's share of the weight.
 Estimate lid_share(const Result& r) {
-  const Scene& s = r.scene;
-  const double weight = s.disk_count() * s.grains.mass * s.gravity_g() / s.box.width;
+  const double weight = weight_per_length(r.scene);
   const Estimate P = r.get(obs::pressure);
   if (!(weight > 0)) return {};
   return Estimate{P.value / weight, P.stderr_ / weight};

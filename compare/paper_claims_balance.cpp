@@ -1,5 +1,6 @@
 // The momentum balance of every point of every scan: not a claim of the paper but of the physics
-// every level must obey, checked on the same points.
+// every level must obey, checked on the same points through the balance every level writes
+// (core/run/balance.hpp): its imbalance, that imbalance's error and its relative size.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 
 #include "compare/paper_claims.hpp"
 #include "compare/paper_curves.hpp"
+#include "core/run/balance.hpp"
 
 namespace vgas::compare {
 
@@ -19,19 +21,18 @@ std::vector<ClaimSpec> balance_claims() {
   c.scans = {"*"};
   c.measure = [](const ClaimScans& declared, const std::string& level) {
     const PaperScans& scans = declared.every();
+    const BalanceNames& names = balance::momentum;
     int count = 0, bad = 0;
     double worst = 0;
     for (auto& [id, s] : scans)
       for (const Result* r : level_points(s, level)) {
-        if (!r->complete) continue;
-        const Estimate P = r->get(obs::pressure), F = r->get(obs::piston_force);
-        if (!P.known() || !F.known()) continue;
-        const double weight = r->scene.disk_count() * r->scene.grains.mass * r->scene.gravity_g() / r->scene.box.width;
-        const double diff = F.value - P.value - weight;
-        const double err = std::hypot(error_or_zero(P), error_or_zero(F));
+        if (!r->complete || !r->diagnostics.count(names.imbalance)) continue;
+        const auto& d = r->diagnostics;
+        const double imbalance = d.at(names.imbalance), relative = d.at(names.relative);
+        const double err = d.at(names.stderr_);
         ++count;
-        worst = std::max(worst, std::abs(diff) / (P.value + weight));
-        if (std::abs(diff) > 4 * err && std::abs(diff) > 1e-9 * (P.value + weight)) ++bad;
+        worst = std::max(worst, std::abs(relative));
+        if (std::abs(imbalance) > 4 * (std::isfinite(err) ? err : 0.0) && std::abs(relative) > 1e-9) ++bad;
       }
     std::vector<Claim> rows;
     if (count)

@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 
+#include "core/run/balance.hpp"
 #include "core/run/stopping_rule.hpp"
 #include "core/scene/errors.hpp"
 #include "hydro/cycle_integrator.hpp"
@@ -190,24 +191,24 @@ std::function<std::optional<std::string>()> stop_after_grace(const StoppingRule&
   };
 }
 
-// How well the discrete balances close over the measured period once the change of energy and
-// momentum is accounted for (identities of the scheme): the integration error.
-struct BalanceClosures {
-  double weight, energy_scale, energy, momentum_scale, momentum;
-};
+// The measured period's averages for its balances (core/run/balance.hpp), without errors, and what
+// it stored (the energy and z-momentum per width, end minus start, per second): the balances'
+// identities are then the scheme's, their residuals the integration error.
+PeriodAverages period_of(const CycleAverages& now, const MeasuredPeriod& period, double weight, double L, double span) {
+  PeriodAverages a;
+  a.piston_force.value = now.piston_force;
+  a.pressure.value = now.P;
+  a.weight_per_length = weight;
+  a.injected.value = now.injected;
+  a.dissipated.value = now.losses();
+  a.stored_momentum_rate = period.momentum_change / span;
+  a.stored_energy_rate = L * period.energy_change / span;
+  return a;
+}
 
-BalanceClosures balance_closures(const CycleAverages& now, const MeasuredPeriod& period, double weight, double L,
-                                 double span) {
-  BalanceClosures b;
-  b.weight = weight;
-  b.energy_scale = std::max(std::abs(now.injected), now.losses());
-  b.energy = b.energy_scale > 0 ? std::abs(now.injected - now.losses() - L * period.energy_change / span) / b.energy_scale
-                                : 0.0;
-  b.momentum_scale = std::max({weight, std::abs(now.P), std::abs(now.piston_force)});
-  b.momentum = b.momentum_scale > 0
-                   ? std::abs(now.piston_force - now.P - weight - period.momentum_change / span) / b.momentum_scale
-                   : 0.0;
-  return b;
+// The larger of the two identities' residuals.
+double integration_error(const PeriodAverages& a) {
+  return std::max(std::abs(*momentum_balance(a).identity_residual), std::abs(*energy_balance(a).identity_residual));
 }
 
 // The stated error of each average: its change from the previous period (how periodic the state
@@ -231,18 +232,12 @@ void set_averages(Result& r, const CycleAverages& now, const CycleAverages& befo
   r.power[power::dissipated] = est(now.losses(), before.losses());
 }
 
-void set_diagnostics(std::map<std::string, double>& d, const CycleAverages& now, const BalanceClosures& b,
+void set_diagnostics(std::map<std::string, double>& d, const CycleAverages& now, double weight,
                      const PeriodicSearch& search, const MeasuredPeriod& period, double span, double M_total) {
   const PeriodicStats& stats = search.stats;
   const CycleTotals& c = period.totals;
   const auto& I = c.integral;
-  // Over the periodic cycle: in = out and F_p = P + N m g / L (the state repeats).
-  d["energy_balance_rel"] = b.energy_scale > 0 ? std::abs(now.injected - now.losses()) / b.energy_scale : 0.0;
-  d["energy_closure_rel"] = b.energy;
-  d["momentum_balance_rel"] =
-      b.momentum_scale > 0 ? std::abs(now.piston_force - now.P - b.weight) / b.momentum_scale : 0.0;
-  d["momentum_closure_rel"] = b.momentum;
-  d["lid_weight_share"] = b.weight > 0 ? now.P / b.weight : 0.0;
+  d["lid_weight_share"] = weight > 0 ? now.P / weight : 0.0;
   d["periodic_residual"] = stats.residual;
   d["periodic_observable_change"] = stats.observable_change;
   d["period_doubling"] = stats.period_doubling ? 1.0 : 0.0;
@@ -340,9 +335,15 @@ Result solve_cycle_resolved(const Scene& scene, const RunControl& control, const
   r.scene = scene;
   const CycleAverages now = cycle_averages(period.totals, L, span, M_total),
                       before = cycle_averages(period.previous, L, span, M_total);
-  const BalanceClosures closures = balance_closures(now, period, M_total * m * scene.gravity_g(), L, span);
-  set_averages(r, now, before, std::max({closures.energy, closures.momentum, po.tolerance}));
-  set_diagnostics(r.diagnostics, now, closures, search, period, span, M_total);
+  // Over the periodic cycle in = out and F_p = P + N m g / L (the state repeats): the balances with
+  // the averages' errors, their identities with what the period stored.
+  const PeriodAverages unstated = period_of(now, period, weight_per_length(scene), L, span);
+  set_averages(r, now, before, std::max(integration_error(unstated), po.tolerance));
+  PeriodAverages measured = period_averages(r);
+  measured.stored_momentum_rate = unstated.stored_momentum_rate;
+  measured.stored_energy_rate = unstated.stored_energy_rate;
+  write_balances(r.diagnostics, measured);
+  set_diagnostics(r.diagnostics, now, measured.weight_per_length, search, period, span, M_total);
   r.diagnostics["cells"] = model.cells();
   r.diagnostics["table_clamped"] = double(gas.restitution().clamped());
   set_profiles(r, scene, period, t0);

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <numbers>
 
+#include "core/run/balance.hpp"
 #include "hydro/knudsen.hpp"
 
 namespace vgas::hydro {
@@ -65,7 +66,7 @@ ProfileSet profile_on_bins(const HydroFields& f, const std::vector<double>& Kn, 
   return p;
 }
 
-// The steady solve's diagnostics: the solver's work, the balances its fields close, their extremes.
+// The steady solve's diagnostics: the solver's work, the mass its fields hold, their extremes.
 void set_steady_diagnostics(std::map<std::string, double>& d, const HydroModel& model, const HydroFields& f,
                             const std::vector<double>& Kn, const SolverStats& stats, double L) {
   const auto& gas = model.gas();
@@ -77,8 +78,6 @@ void set_steady_diagnostics(std::map<std::string, double>& d, const HydroModel& 
   d["pseudo_steps"] = double(stats.pseudo_steps);
   d["residual_norm"] = stats.residual_norm;
   d["fallbacks_used"] = double(stats.fallbacks_used);
-  const double budget_scale = std::max(std::abs(f.power_into_gas), f.lid_loss + f.bulk_loss);
-  d["energy_balance_rel"] = budget_scale > 0 ? std::abs(f.power_into_gas - f.lid_loss - f.bulk_loss) / budget_scale : 0.0;
   // Mass from the heights: each cell holds dz / <1/n>, which sums to N/L when the z rows are solved.
   double mass = 0;
   for (int i = 0; i < K; ++i) mass += (f.z[i + 1] - f.z[i]) / (0.5 * (1.0 / f.n[i] + 1.0 / f.n[i + 1]));
@@ -119,7 +118,8 @@ Result build_result(const Scene& scene, const HydroModel& model, const std::vect
   r.observables[obs::T_bed] = exact(T_bed);
   // The time-averaged model has no mean flow: the kinetic energy per disk is the thermal one.
   r.observables[obs::T_total] = exact(T_bed);
-  // Momentum balance holds by construction: p(0) - p(M_total) = m g N / L.
+  // The pressure falls by m g per unit mass: p(0) - p(M_total) = m g N / L, the piston carries the lid's
+  // push and the weight, and the momentum balance below closes by construction, to round-off.
   r.observables[obs::piston_force] = exact(P + geo.mass_per_width * m * geo.g);
 
   // --- power budget, W for the whole box ---
@@ -128,6 +128,10 @@ Result build_result(const Scene& scene, const HydroModel& model, const std::vect
   r.power[power::lid] = exact(L * f.lid_loss);
   r.power[power::disks] = exact(L * f.bulk_loss);
   r.power[power::dissipated] = exact(L * (f.piston_loss + f.lid_loss + f.bulk_loss));
+
+  // --- balances (core/run/balance.hpp): momentum to round-off, energy to the solver's tolerance; a
+  // steady state stores nothing, so there is no identity apart from the balance ---
+  write_balances(r.diagnostics, period_averages(r));
 
   // --- validity ---
   const auto Kn = local_knudsen(gas, f.z, f.n, f.T, geo.g);

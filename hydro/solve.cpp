@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/model/kinetic.hpp"
+#include "core/run/balance.hpp"
 #include "core/run/steady_state.hpp"
 #include "core/run/stopping_rule.hpp"
 #include "core/scene/errors.hpp"
@@ -56,15 +57,15 @@ Result rest_state(const Scene& scene) {
   Result r;
   r.level = level_name;
   r.scene = scene;
-  const double weight = scene.disk_count() * scene.grains.mass * scene.gravity_g() / scene.box.width;
+  const double weight = weight_per_length(scene);
   for (const char* name : {obs::pressure, obs::lid_rate, obs::lid_impulse, obs::T_total, obs::T_bed})
     r.observables[name] = Estimate{0.0, 0.0};
   r.observables[obs::piston_force] = Estimate{weight, 0.0};
   for (const char* name : {power::injected, power::dissipated, power::disks, power::lid, power::piston})
     r.power[name] = Estimate{0.0, 0.0};
-  for (const char* name : {"newton_iterations", "residual_norm", "fallbacks_used", "energy_balance_rel",
-                           "mass_rel_error", "max_knudsen"})
+  for (const char* name : {"newton_iterations", "residual_norm", "fallbacks_used", "mass_rel_error", "max_knudsen"})
     r.diagnostics[name] = 0.0;
+  write_balances(r.diagnostics, period_averages(r));
   r.messages["validity"] = "no energy input (piston at rest): the steady state is the bed at rest, T = 0";
   r.messages["solver_path"] = "rest state (no solve)";
   if (scene.measure.profiles) {

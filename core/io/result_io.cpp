@@ -10,6 +10,7 @@
 #include "core/io/hdf5_util.hpp"
 #include "core/io/output_file.hpp"
 #include "core/io/scene_io.hpp"
+#include "core/run/balance.hpp"
 #include "core/scene/errors.hpp"
 
 namespace vgas {
@@ -257,6 +258,9 @@ Result read_result(hid_t group, const SceneSections& levels) {
       else r.time_series.value[k] = read_vector(g.id(), k);
     }
   }
+  // The balances are a function of the stored averages: recomputed, a file written before their
+  // one formulation reads as if written today (a file of today reads back unchanged).
+  recompute_stored_balances(r);
   return r;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "core/run/balance.hpp"
 #include "core/stats/correlated_error.hpp"
 #include "core/stats/measurement_drift.hpp"
 
@@ -83,8 +84,7 @@ void CycleLedger::fill(Result& out, const LedgerBox& box, int batches) const {
   out.power[power::piston] = rate(loss_piston_);
   out.power[power::dissipated] = rate(loss);
 
-  fill_balances(out, box, loss);
-  fill_identities(out, box, loss);
+  fill_balances(out, box);
   auto& dg = out.diagnostics;
   // How many cycles P and T_total stay correlated (0.5: independent cycles); a run of fewer than
   // ~20 tau_int measured cycles has an uncertain error itself (Wolff 2004, Eq. 42).
@@ -93,61 +93,27 @@ void CycleLedger::fill(Result& out, const LedgerBox& box, int batches) const {
   fill_drift(out, batches);
 }
 
-// Balances (docs/physics.md §3): F_piston = P + N m g / L and injected = dissipated, within errors
-// (statistical: the stored energy and momentum change little over the measured cycles).
-void CycleLedger::fill_balances(Result& out, const LedgerBox& box, const CycleSeries& loss) const {
-  const double L = box.width, M = box.disks * box.mass;
-  const auto& lid = lid_impulse_.values();
-  const auto& piston = piston_impulse_.values();
-  const auto& work = piston_work_.values();
-  const auto& dt = duration_.values();
-  CycleSeries momentum_per_length, energy;
+// The period's balances (core/run/balance.hpp): the averages just filled, the weight, and what the
+// measured cycles stored (the stored energy and the z-momentum, end minus start, per second).
+void CycleLedger::fill_balances(Result& out, const LedgerBox& box) const {
+  double total_time = 0, momentum = 0, energy = 0;
   for (std::size_t i = 0; i < cycles(); ++i) {
-    momentum_per_length.add((piston[i] - lid[i] - M * box.g * dt[i]) / L);
-    energy.add(work[i] - loss.values()[i]);
+    total_time += duration_.values()[i];
+    momentum += momentum_change_.values()[i];
+    energy += energy_change_.values()[i];
   }
-  auto& dg = out.diagnostics;
-  const Estimate mom_imb = rate(momentum_per_length);
-  const double F = std::abs(out.observables[obs::piston_force].value);
-  const double F_scale = F > 0 ? F : 1.0;
-  dg["momentum_imbalance"] = mom_imb.value;  // N/m
-  dg["momentum_imbalance_stderr"] = mom_imb.stderr_;
-  dg["momentum_imbalance_relative"] = mom_imb.value / F_scale;
-  dg["momentum_imbalance_relative_stderr"] = mom_imb.stderr_ / F_scale;
-  dg["weight_per_length"] = M * box.g / L;
-
-  const Estimate en_imb = rate(energy);
-  const double scale = std::max(std::abs(out.power[power::injected].value), std::abs(out.power[power::dissipated].value));
-  dg["energy_imbalance"] = en_imb.value;  // W
-  dg["energy_imbalance_stderr"] = en_imb.stderr_;
-  dg["energy_imbalance_relative"] = scale > 0 ? en_imb.value / scale : 0.0;
-  dg["energy_imbalance_relative_stderr"] = scale > 0 ? en_imb.stderr_ / scale : 0.0;
-}
-
-// The exact bookkeeping identities (round-off only, and a level's rare approximations such as
-// DSMC wall rides): impulses and weight against the momentum change, work against losses plus
-// the change of stored energy, summed over all measured cycles.
-void CycleLedger::fill_identities(Result& out, const LedgerBox& box, const CycleSeries& loss) const {
-  const double M = box.disks * box.mass;
-  const auto& lid = lid_impulse_.values();
-  const auto& piston = piston_impulse_.values();
-  const auto& work = piston_work_.values();
-  const auto& dt = duration_.values();
-  double sum_mom = 0, sum_mom_scale = 0, sum_en = 0, sum_en_scale = 0;
-  for (std::size_t i = 0; i < cycles(); ++i) {
-    const double weight_impulse = M * box.g * dt[i];
-    sum_mom += piston[i] - lid[i] - weight_impulse - momentum_change_.values()[i];
-    sum_mom_scale += std::abs(piston[i]) + std::abs(lid[i]) + weight_impulse;
-    sum_en += (work[i] - loss.values()[i]) - energy_change_.values()[i];
-    sum_en_scale += std::abs(work[i]) + std::abs(loss.values()[i]);
+  PeriodAverages a;
+  a.piston_force = out.observables[obs::piston_force];
+  a.pressure = out.observables[obs::pressure];
+  a.weight_per_length = weight_per_length(box.disks, box.mass, box.g, box.width);
+  a.injected = out.power[power::injected];
+  a.dissipated = out.power[power::dissipated];
+  if (total_time > 0) {
+    a.stored_momentum_rate = momentum / (box.width * total_time);
+    a.stored_energy_rate = energy / total_time;
   }
-  auto& dg = out.diagnostics;
-  dg["momentum_identity_residual"] = sum_mom_scale > 0 ? sum_mom / sum_mom_scale : 0.0;
-  dg["energy_identity_residual"] = sum_en_scale > 0 ? sum_en / sum_en_scale : 0.0;
-  double total_time = 0, stored = 0;
-  for (std::size_t i = 0; i < cycles(); ++i) total_time += dt[i], stored += energy_change_.values()[i];
-  dg["stored_energy_rate"] = total_time > 0 ? stored / total_time : 0.0;  // W
-  dg["measured_time"] = total_time;
+  write_balances(out.diagnostics, a);
+  out.diagnostics["measured_time"] = total_time;
 }
 
 // A state still changing between the halves of the measurement is not the steady state.

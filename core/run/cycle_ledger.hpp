@@ -1,16 +1,13 @@
 #pragma once
 // The cycle ledger (docs/physics.md §3), one for every level that counts wall collisions cycle by cycle
 // (particles, dsmc): per-cycle totals -> observables (P, N_c, dI, T_total, F_piston), power per
-// channel, the momentum and energy balances and the exact bookkeeping identities, with their
-// scales. Every total is over one whole cycle, in real-disk units (a level with weighted disks
+// channel, and the period's averages and stored changes from which core/run/balance.hpp writes the
+// momentum and energy balances and their exact bookkeeping identities. Every total is over one whole cycle, in real-disk units (a level with weighted disks
 // multiplies before adding); errors from the autocorrelation of the cycles (core/stats/correlated_error.hpp).
 //
 // Conventions, chosen once (they had drifted between two copies; docs/architecture.md):
 // - dI = lid impulse / lid hits is left out (unknown) when no disk reached the lid, not 0/0.
-// - The energy imbalance is relative to max(|injected|, |dissipated|): the two sides of one
-//   balance, so neither side's vanishing blows the ratio up.
-// - The momentum identity's round-off scale is the sum of the magnitudes of all three terms,
-//   piston impulse, lid impulse and the weight's impulse M g dt.
+// - The balances' conventions (signs, scales, errors) are those of every level, in core/run/balance.hpp.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -62,9 +59,8 @@ class CycleLedger {
  private:
   // Sum of a per-cycle total over the summed durations, its error from the correlated cycles.
   Estimate rate(const CycleSeries& total) const;
-  // Parts of fill(): the balances within errors, the exact bookkeeping identities, the drift alarm.
-  void fill_balances(Result& out, const LedgerBox& box, const CycleSeries& loss) const;
-  void fill_identities(Result& out, const LedgerBox& box, const CycleSeries& loss) const;
+  // Parts of fill(): the balances and their identities (core/run/balance.hpp), the drift alarm.
+  void fill_balances(Result& out, const LedgerBox& box) const;
   void fill_drift(Result& out, int batches) const;
 
   CycleSeries lid_impulse_, lid_hits_, piston_impulse_, piston_work_, loss_disks_, loss_lid_, loss_piston_,

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/io/scene_io.hpp"
+#include "core/run/balance.hpp"
 #include "hydro/solve.hpp"
 #include "tests/support/level_sections.hpp"
 
@@ -47,8 +48,8 @@ void check_periodic(const Result& r) {
   REQUIRE(r.complete);
   CHECK(r.messages.at("model").find("cycle-resolved") != std::string::npos);
   check_sane(r);
-  CHECK(r.diagnostics.at("momentum_balance_rel") < 1e-4);
-  CHECK(r.diagnostics.at("energy_balance_rel") < 1e-4);
+  CHECK(std::abs(r.diagnostics.at(balance::momentum.relative)) < 1e-4);
+  CHECK(std::abs(r.diagnostics.at(balance::energy.relative)) < 1e-4);
 }
 
 }  // namespace

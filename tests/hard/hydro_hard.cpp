@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/io/scene_io.hpp"
+#include "core/run/balance.hpp"
 #include "core/model/kinetic.hpp"
 #include "core/scene/errors.hpp"
 #include "hydro/solve.hpp"
@@ -49,7 +50,7 @@ void check_converged(const Result& r) {
   REQUIRE(r.complete);
   check_sane(r);
   CHECK(r.diagnostics.at("residual_norm") <= 10 * hydro::settings(r.scene).tolerance);
-  CHECK(r.diagnostics.at("energy_balance_rel") < 1e-5);
+  CHECK(std::abs(r.diagnostics.at(balance::energy.relative)) < 1e-5);
 }
 
 }  // namespace

@@ -30,10 +30,10 @@ void check_balances(const Result& r) {
   INFO("momentum imbalance " << dg.at("momentum_imbalance") << " +- " << dg.at("momentum_imbalance_stderr")
                              << ", energy imbalance " << dg.at("energy_imbalance") << " +- "
                              << dg.at("energy_imbalance_stderr"));
-  // Statistical balances (docs/physics.md §3): F_piston = P + N m g / L, injected = dissipated. The
-  // stored energy and momentum change between the first and the last measured cycle enter at 1/cycles.
-  CHECK(std::abs(dg.at("momentum_imbalance")) < 4 * dg.at("momentum_imbalance_stderr") + 1e-3 * r.get(obs::piston_force).value);
-  CHECK(std::abs(dg.at("energy_imbalance")) < 4 * dg.at("energy_imbalance_stderr") + 1e-3 * r.power.at(power::injected).value);
+  // Statistical balances (docs/physics.md §3): F_piston = P + N m g / L, injected = dissipated,
+  // within 4 of the sides' combined errors (core/run/balance.hpp: an upper bound of the imbalance's).
+  CHECK(std::abs(dg.at("momentum_imbalance")) < 4 * dg.at("momentum_imbalance_stderr"));
+  CHECK(std::abs(dg.at("energy_imbalance")) < 4 * dg.at("energy_imbalance_stderr"));
   // Exact bookkeeping: per cycle, the changes of stored momentum and energy equal what the walls,
   // gravity and collisions put in, to round-off.
   CHECK(std::abs(dg.at("momentum_identity_residual")) < 1e-9);

@@ -2,10 +2,15 @@
 // physical, and obey the balance laws of docs/physics.md §3 within each level's own error.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "compare/levels.hpp"
+#include "core/io/result_io.hpp"
 #include "core/io/scene_io.hpp"
+#include "core/run/balance.hpp"
+#include "tests/support/bitwise_equal.hpp"
+#include "tests/support/temp_dir.hpp"
 #include "tests/support/vibrated_bed.hpp"
 
 using namespace vgas;
@@ -53,18 +58,46 @@ TEST_CASE("every level honours the common contract and the balance laws", "[leve
       const Estimate P = r.get("P"), Nc = r.get("N_c"), dI = r.get("dI");
       CHECK(std::abs(P.value - Nc.value * dI.value / L) <=
             std::max(4 * P.stderr_, 1e-6 * P.value) + 4 * P.value * std::hypot(Nc.relative_error(), dI.relative_error()));
-      // Momentum balance: mean piston force = P + N m g / L.
+      // The balances (docs/physics.md §3), recomputed here from the level's averages: at the counting
+      // levels and the cycle-resolved continuum model (the one this scene runs) both sides are
+      // measured apart (the two walls' impulses or forces, the piston's work against the losses).
+      // Within 4 combined standard errors of the sides, or a round-off floor at an exact level.
       const double weight = r.scene.disk_count() * r.scene.grains.mass * r.scene.gravity_g() / L;
+      const Estimate F = r.get("piston_force");
       Estimate expected = P;
       expected.value += weight;
-      INFO("piston force " << r.get("piston_force").value << " +- " << r.get("piston_force").stderr_ << ", P + Nmg/L "
-                           << expected.value);
-      CHECK(consistent(r.get("piston_force"), expected, 4, 1e-6));
-      // Energy balance: injected = dissipated in a steady state.
+      INFO("piston force " << F.value << " +- " << F.stderr_ << ", P + Nmg/L " << expected.value << " +- " << P.stderr_);
+      CHECK(consistent(F, expected, 4, 1e-6));
       REQUIRE(r.power.count("injected"));
       REQUIRE(r.power.count("dissipated"));
-      INFO("injected " << r.power.at("injected").value << " dissipated " << r.power.at("dissipated").value);
-      CHECK(consistent(r.power.at("injected"), r.power.at("dissipated"), 4, 1e-5));
+      const Estimate in = r.power.at("injected"), out = r.power.at("dissipated");
+      INFO("injected " << in.value << " +- " << in.stderr_ << ", dissipated " << out.value << " +- " << out.stderr_);
+      CHECK(consistent(in, out, 4, 1e-5));
+      // Every level states them under the same names, as this test computes them (core/run/balance.hpp).
+      const auto& d = r.diagnostics;
+      CHECK(d.at(balance::weight) == Approx(weight).epsilon(1e-14));
+      CHECK(d.at(balance::momentum.imbalance) == Approx(F.value - expected.value).margin(1e-12 * F.value));
+      CHECK(d.at(balance::momentum.stderr_) == Approx(std::hypot(F.stderr_, P.stderr_)));
+      CHECK(d.at(balance::momentum.relative) ==
+            Approx((F.value - expected.value) / std::max(F.value, expected.value)).margin(1e-12));
+      CHECK(d.at(balance::energy.imbalance) == Approx(in.value - out.value).margin(1e-12 * in.value));
+      CHECK(d.at(balance::energy.relative) ==
+            Approx((in.value - out.value) / std::max(in.value, out.value)).margin(1e-12));
+      // What the level's period stored closes each balance exactly: the counting levels' bookkeeping
+      // to round-off, the continuum model's time integration below its periodic tolerance, 1e-4
+      // (beyond it the integration error, not the periodicity, would set its stated errors).
+      CHECK(std::abs(d.at(balance::momentum.identity)) < 1e-4);
+      CHECK(std::abs(d.at(balance::energy.identity)) < 1e-4);
+      // Stored and read back (a scan resumes from its file), the balances are those written, to the bit.
+      const vgas_test::TempDir dir("contract_" + level);
+      write_result_file(dir / "r.h5", r);
+      const Result back = read_result_file(dir / "r.h5", compare::scene_sections());
+      for (const auto& [name, value] : d) {
+        INFO(name);
+        REQUIRE(back.diagnostics.count(name));
+        CHECK(vgas_test::same(back.diagnostics.at(name), value));
+      }
+      CHECK(back.diagnostics.size() == d.size());
     }
   }
 }

@@ -1,10 +1,14 @@
-// Conservation in the steady continuum solution (docs/physics.md §3, §5): mass exact, energy balance
-// <Pi> = int Gamma dz + D to the solver's tolerance, injected = dissipated per box, and the
-// pressure linear in the mass coordinate with slope m g (momentum balance, piston force).
+// Conservation in the steady continuum solution (docs/physics.md §3, §5), computed from the solved
+// fields: mass exact, injected = dissipated per box to the solver's tolerance with the collisional
+// loss recomputed from the profile, and the pressure linear in the mass coordinate with slope m g,
+// whose ends are P and the piston force (the momentum balance).
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/io/scene_io.hpp"
+#include "core/run/balance.hpp"
 #include "hydro/constitutive.hpp"
 #include "hydro/solve.hpp"
 #include "tests/support/level_sections.hpp"
@@ -18,16 +22,73 @@ Result run(const std::vector<std::string>& overrides) {
   o.push_back("hydro.model=steady");  // the steady model's own balances
   return hydro::solve(default_scene(o, vgas_test::hydro_only()), RunControl{}, progress);
 }
+
+// p(M) recomputed from the solved profile (n and T per bin, p = p(n, T)), mass M counted from the
+// lid down: its least-squares line over the bins inside the gas (the bins at the two walls are partial).
+struct PressureLine {
+  double slope = 0, intercept = 0, mass = 0;  // mass: the whole column, N / L from the bins
+};
+PressureLine pressure_line(const Result& r) {
+  const Scene& s = r.scene;
+  const hydro::GranularGas gas(s.grains.mass, s.grains.diameter, s.restitution, hydro::settings(s).sonine);
+  const auto& prof = r.profiles.front();
+  const auto& n = prof.field.at("n");
+  const auto& T = prof.field.at("T");
+  const double dz = prof.z[1] - prof.z[0];
+  double M_above = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int count = 0;
+  for (int b = int(n.size()) - 1; b >= 0; --b) {
+    if (n[b] <= 0) break;
+    const double M_mid = M_above + 0.5 * n[b] * dz;
+    M_above += n[b] * dz;
+    if (b == int(n.size()) - 1 || b == 0 || n[b - 1] <= 0) continue;
+    const double p = gas.pressure(n[b], T[b]);
+    sx += M_mid, sy += p, sxx += M_mid * M_mid, sxy += M_mid * p, ++count;
+  }
+  PressureLine line;
+  line.slope = (count * sxy - sx * sy) / (count * sxx - sx * sx);
+  line.intercept = (sy - line.slope * sx) / count;
+  line.mass = M_above;
+  return line;
+}
+
+// The collisional loss recomputed from the profile, L * sum n zeta(n, T) T dz (W), and the share
+// of it in the bins at the two ends of the gas, which are partial (their n is a bin's average).
+std::pair<double, double> bulk_loss(const Result& r) {
+  const Scene& s = r.scene;
+  const hydro::GranularGas gas(s.grains.mass, s.grains.diameter, s.restitution, hydro::settings(s).sonine);
+  const auto& prof = r.profiles.front();
+  const auto& n = prof.field.at("n");
+  const auto& T = prof.field.at("T");
+  const double dz = prof.z[1] - prof.z[0];
+  double total = 0, edges = 0;
+  for (std::size_t b = 0; b < n.size(); ++b) {
+    if (!(n[b] > 0)) continue;
+    const double loss = n[b] * gas.transport(n[b], T[b]).zeta * T[b] * dz * s.box.width;
+    total += loss;
+    const bool edge = b == 0 || b + 1 == n.size() || !(n[b - 1] > 0) || !(n[b + 1] > 0);
+    if (edge) edges += loss;
+  }
+  return {total, edges};
+}
 }  // namespace
 
-TEST_CASE("Mass, energy and momentum balance of the steady solution", "[hydro][physics]") {
+// Computed from the solved fields, not from what the result builder states: the piston force and
+// P are the ends of the recomputed p(M) line, whose slope is m g; the collisional loss is the
+// recomputed integral. The binning averages n and T over each bin, an O(dz^2) error below 1e-3
+// with 400 bins; the loss integral also differs from the model's own quadrature on its cells by
+// up to 1e-3 (measured: 0 to 1.1e-3 over the five scenes), and the two partial bins at the ends of
+// the gas can misstate up to their own share of it (0.2-0.4%).
+TEST_CASE("Mass, energy and momentum balance of the steady solution, from its fields", "[hydro][physics]") {
   for (const auto& overrides : std::vector<std::vector<std::string>>{
            {},
            {"grains.layers=4", "piston.frequency=26"},
            {"restitution.law=constant", "restitution.r=0.9"},
            {"hydro.bottom=lowest", "wall_restitution.law=constant", "wall_restitution.r=0.8"},
            {"piston.waveform=sine", "hydro.sonine=true", "hydro.grading=4"}}) {
-    const Result r = run(overrides);
+    auto o = overrides;
+    o.push_back("measure.profiles.bins=400");
+    const Result r = run(o);
     INFO("overrides: " << (overrides.empty() ? "none" : overrides.front()) << " path " << r.messages.at("solver_path"));
     const double z_bottom = hydro::settings(r.scene).bottom == hydro::Settings::Bottom::lowest ? -0.5 * r.scene.piston.stroke : 0.0;
     CHECK(r.diagnostics.at("z_bottom") == z_bottom);
@@ -35,45 +96,34 @@ TEST_CASE("Mass, energy and momentum balance of the steady solution", "[hydro][p
     const double tol = hydro::settings(r.scene).tolerance;
     CHECK(r.diagnostics.at("residual_norm") <= 10 * tol);
     CHECK(r.diagnostics.at("mass_rel_error") < 1e3 * tol);
-    CHECK(r.diagnostics.at("energy_balance_rel") < 1e4 * tol);
+    const Scene& s = r.scene;
+    const double weight = s.disk_count() * s.grains.mass * s.gravity_g() / s.box.width;
+
+    // Momentum: F_piston = P + N m g / L, with both sides read off the fields.
+    const PressureLine line = pressure_line(r);
+    CHECK(line.mass == Approx(s.disk_count() / s.box.width).epsilon(1e-9));  // mass exact in the bins
+    CHECK(line.slope == Approx(s.grains.mass * s.gravity_g()).epsilon(1e-3));
+    const double F_fields = line.intercept + line.slope * line.mass, P_fields = line.intercept;
+    INFO("from the fields: F_piston " << F_fields << ", P " << P_fields << ", weight " << weight);
+    CHECK(P_fields == Approx(r.get("P").value).epsilon(1e-3));
+    CHECK(F_fields == Approx(r.get("piston_force").value).epsilon(1e-3));
+    CHECK(std::abs(F_fields - P_fields - weight) < 1e-3 * F_fields);
+    // The level states the same balance through the shared formulation: exact by construction.
+    const auto& d = r.diagnostics;
+    CHECK(std::abs(d.at(balance::momentum.relative)) < 1e-12);
+    CHECK(d.at(balance::weight) == Approx(weight).epsilon(1e-14));
+
+    // Energy: injected = dissipated to the solver's tolerance, the collisional part recomputed.
     const double in = r.power.at("injected").value, out = r.power.at("dissipated").value;
     CHECK(in > 0);
-    CHECK(std::abs(in - out) / in < 1e4 * tol);
-    // The steady model's piston force and N_c are P + weight and P L / ΔI by construction
-    // (hydro/result_builder.cpp): the test below checks P and the piston force against the solved fields.
+    CHECK(std::abs(in - out) / std::max(in, out) < 1e4 * tol);
+    CHECK(d.at(balance::energy.relative) == Approx((in - out) / std::max(in, out)).margin(1e-15));
+    CHECK(d.at(balance::energy.imbalance) == Approx(in - out).margin(1e-15 * in));
+    const auto [bulk, edges] = bulk_loss(r);
+    INFO("collisional loss from the fields " << bulk << " W (" << edges << " W in the two edge bins), stated "
+                                              << r.power.at("dissipated_disks").value << " W");
+    CHECK(std::abs(bulk - r.power.at("dissipated_disks").value) <= edges + 1e-3 * bulk);
   }
-}
-
-TEST_CASE("p(M) recomputed from the solved n and T is linear in M with slope m g", "[hydro][physics]") {
-  const Result r = run({"measure.profiles.bins=400"});
-  REQUIRE(r.complete);
-  const Scene& s = r.scene;
-  const hydro::GranularGas gas(s.grains.mass, s.grains.diameter, s.restitution, false);
-  // Integrate the profile from the lid down: M(z) = int_z^{z_lid} n dz; and p = p(n, T).
-  const auto& prof = r.profiles.front();
-  const auto& n = prof.field.at("n");
-  const auto& T = prof.field.at("T");
-  const double dz = prof.z[1] - prof.z[0];
-  // Least-squares slope of p against the mass above, over bins well inside the gas.
-  double M_above = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-  int count = 0;
-  for (int b = int(n.size()) - 1; b >= 0; --b) {
-    if (n[b] <= 0) break;
-    const double M_mid = M_above + 0.5 * n[b] * dz;
-    M_above += n[b] * dz;
-    if (b == int(n.size()) - 1 || n[b - 1] <= 0) continue;  // the bins at the two walls are partial
-    const double p = gas.pressure(n[b], T[b]);
-    sx += M_mid, sy += p, sxx += M_mid * M_mid, sxy += M_mid * p, ++count;
-  }
-  const double slope = (count * sxy - sx * sy) / (count * sxx - sx * sx);
-  // Binning averages n and T over each bin, so the recomputed p carries an O(dz^2) error; with 400
-  // bins that is far below 1e-3.
-  CHECK(slope == Approx(s.grains.mass * s.gravity_g()).epsilon(1e-3));
-  // The line's ends are the reported lid pressure (no mass above) and the piston force (all of it).
-  const double intercept = (sy - slope * sx) / count;
-  CHECK(intercept == Approx(r.get("P").value).epsilon(1e-3));
-  CHECK(intercept + slope * s.disk_count() / s.box.width == Approx(r.get("piston_force").value).epsilon(1e-3));
-  CHECK(M_above == Approx(s.disk_count() / s.box.width).epsilon(1e-9));  // mass exact in the bins too
 }
 
 TEST_CASE("No gravity and constant r: P ~ V^2, Delta I ~ V, N_c ~ V, T ~ V^2 exactly (time rescaling)",

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/io/scene_io.hpp"
+#include "core/run/balance.hpp"
 #include "hydro/solve.hpp"
 #include "tests/support/level_sections.hpp"
 
@@ -31,8 +32,8 @@ TEST_CASE("Cycle model: momentum and energy balance over the periodic cycle", "[
     REQUIRE(r.complete);
     CHECK(r.messages.at("model").find("cycle-resolved") != std::string::npos);
     // Piston force = P + N m g / L and power in = power out, both to 1e-4 of their size.
-    CHECK(r.diagnostics.at("momentum_balance_rel") < 1e-4);
-    CHECK(r.diagnostics.at("energy_balance_rel") < 1e-4);
+    CHECK(std::abs(r.diagnostics.at(balance::momentum.relative)) < 1e-4);
+    CHECK(std::abs(r.diagnostics.at(balance::energy.relative)) < 1e-4);
     const double weight = r.scene.disk_count() * r.scene.grains.mass * r.scene.gravity_g() / r.scene.box.width;
     CHECK(r.get("piston_force").value == Approx(r.get("P").value + weight).epsilon(1e-4));
     CHECK(r.power.at("injected").value == Approx(r.power.at("dissipated").value).epsilon(1e-4));
@@ -143,8 +144,8 @@ TEST_CASE("Anisotropic model: momentum and energy balance over the periodic cycl
                           << (r.messages.count("stopped") ? r.messages.at("stopped") : ""));
     REQUIRE(r.complete);
     CHECK(r.messages.at("model").find("anisotropic") != std::string::npos);
-    CHECK(r.diagnostics.at("momentum_balance_rel") < 1e-4);
-    CHECK(r.diagnostics.at("energy_balance_rel") < 1e-4);
+    CHECK(std::abs(r.diagnostics.at(balance::momentum.relative)) < 1e-4);
+    CHECK(std::abs(r.diagnostics.at(balance::energy.relative)) < 1e-4);
     const double weight = r.scene.disk_count() * r.scene.grains.mass * r.scene.gravity_g() / r.scene.box.width;
     CHECK(r.get("piston_force").value == Approx(r.get("P").value + weight).epsilon(1e-4));
     CHECK(r.power.at("injected").value == Approx(r.power.at("dissipated").value).epsilon(1e-4));

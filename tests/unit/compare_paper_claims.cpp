@@ -5,12 +5,15 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include <string>
 #include <vector>
 
 #include "compare/levels.hpp"
 #include "compare/paper_claims.hpp"
 #include "core/io/scene_io.hpp"
+#include "core/run/balance.hpp"
 
 using namespace vgas;
 using namespace vgas::compare;
@@ -83,5 +86,60 @@ TEST_CASE("paper claims: Fig. 2b maximum below the resonance, and the resonance 
     const auto claims = claims_2b(gravity_rv({0.5, 1, 2, 3, 4}, {20}));
     CHECK(claims.size() == 3);
     CHECK(resonance_claim(claims) == nullptr);
+  }
+}
+
+namespace {
+
+// Points whose balances are written as a level writes them (core/run/balance.hpp): F and P with
+// errors of 1% of P, the imbalance `imbalance` (in units of the sides' combined error, or absolute
+// when `exact`, a level without statistical errors).
+ScanData balance_points(const std::vector<double>& imbalances, bool exact = false) {
+  ScanData s;
+  int k = 0;
+  for (double imbalance : imbalances) {
+    Result r;
+    r.level = "particles";
+    r.complete = true;
+    r.scene = default_scene({fmt::format("grains.layers={}", 1 + k)}, compare::scene_sections());
+    const double P = 0.4, err = exact ? 0.0 : 0.01 * P, W = weight_per_length(r.scene);
+    r.observables["P"] = Estimate{P, err};
+    r.observables["piston_force"] = Estimate{P + W + (exact ? imbalance : imbalance * std::hypot(err, err)), err};
+    write_balances(r.diagnostics, period_averages(r));
+    s.points[fmt::format("n{}", 1 + k++)] = r;
+  }
+  return s;
+}
+
+const Claim& balance_claim(const ScanData& s) {
+  static std::vector<Claim> claims;
+  claims = evaluate_claims({{"gravity_rv", s}}, {"particles"});
+  for (const Claim& c : claims)
+    if (c.figure == "balance") return c;
+  FAIL("no balance claim");
+  return claims.front();
+}
+
+}  // namespace
+
+TEST_CASE("paper claims: the momentum balance reads the balance every level writes", "[compare][paper]") {
+  SECTION("every imbalance within 4 combined errors (one at 3.9): agrees") {
+    const Claim& c = balance_claim(balance_points({0.0, -1.5, 3.9}));
+    CHECK(c.verdict == Verdict::agrees);
+    CHECK(c.measured.find("3 points: 0 outside") != std::string::npos);
+  }
+  SECTION("one imbalance at 4.5 combined errors: disagrees") {
+    const Claim& c = balance_claim(balance_points({0.0, 4.5, -1.0}));
+    CHECK(c.verdict == Verdict::disagrees);
+    CHECK(c.measured.find("3 points: 1 outside") != std::string::npos);
+  }
+  SECTION("an exact level: round-off agrees, a real imbalance does not") {
+    CHECK(balance_claim(balance_points({1e-13, -1e-13}, true)).verdict == Verdict::agrees);
+    CHECK(balance_claim(balance_points({1e-13, 1e-6}, true)).verdict == Verdict::disagrees);
+  }
+  SECTION("a point without balances is not counted") {
+    ScanData s = balance_points({0.0, 1.0});
+    s.points.at("n1").diagnostics.clear();
+    CHECK(balance_claim(s).measured.find("1 points: 0 outside") != std::string::npos);
   }
 }

@@ -11,6 +11,7 @@
 #include "compare/levels.hpp"
 #include "compare/scan.hpp"
 #include "core/io/scene_io.hpp"
+#include "core/run/balance.hpp"
 
 using namespace vgas;
 using namespace vgas::compare;
@@ -242,4 +243,38 @@ TEST_CASE("a resumed continuing sweep reruns its stored points as warm-ups and g
     INFO(key);
     CHECK(r.observables.at("P").value == b.at(key).observables.at("P").value);
   }
+}
+
+TEST_CASE("a scan point stored with the old balance names resumes with today's balances", "[compare][scan]") {
+  // As the cycle-resolved continuum level stored a point before the one balance formulation
+  // (core/run/balance.hpp): unsigned relative balances and closures under its own names.
+  const Scene base = parse_scene("[run]\ncycles = 40\n", "scan-test", {}, compare::scene_sections());
+  Result old;
+  old.level = "hydro";
+  old.complete = true;
+  old.scene = base;
+  const double W = weight_per_length(base);
+  old.observables["P"] = Estimate{0.5, 5e-5};
+  old.observables["piston_force"] = Estimate{0.5 + W - 3e-5, 6e-5};
+  old.power["injected"] = Estimate{0.2, 2e-5};
+  old.power["dissipated"] = Estimate{0.2, 2e-5};
+  old.diagnostics = {{"energy_balance_rel", 0.0}, {"momentum_balance_rel", 3e-5 / (0.5 + W)},
+                     {"energy_closure_rel", 1e-6}, {"momentum_closure_rel", 1e-5}, {"cycles", 12}};
+  const std::string path = temp_path("old_balances.h5");
+  {
+    ScanStore store(path, base);
+    store.add("hydro/n=2,f=20", old);
+  }
+  ScanStore resumed(path, base);  // the file as a resumed scan reads it
+  REQUIRE(resumed.loaded_points() == 1);
+  CHECK(resumed.has("hydro/n=2,f=20"));
+  const Result r = resumed.results().at("hydro/n=2,f=20");
+  for (const char* name : {"energy_balance_rel", "momentum_balance_rel", "energy_closure_rel", "momentum_closure_rel"})
+    CHECK(r.diagnostics.count(name) == 0);
+  CHECK(r.diagnostics.at(balance::momentum.imbalance) == Approx(-3e-5).epsilon(1e-6));  // signed now
+  CHECK(r.diagnostics.at(balance::momentum.stderr_) == Approx(std::hypot(5e-5, 6e-5)));
+  CHECK(r.diagnostics.at(balance::momentum.relative) == Approx(-3e-5 / (0.5 + W)).epsilon(1e-6));
+  CHECK(r.diagnostics.at(balance::energy.imbalance) == 0.0);
+  CHECK(r.diagnostics.at("cycles") == 12);
+  CHECK(read_scan_points(path).at("hydro/n=2,f=20").diagnostics == r.diagnostics);
 }

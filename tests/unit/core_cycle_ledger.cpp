@@ -2,6 +2,7 @@
 // ratios of docs/physics.md §3, and the three conventions that had drifted between two copies hold.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/run/cycle_ledger.hpp"
@@ -82,7 +83,7 @@ TEST_CASE("cycle ledger: the energy imbalance is relative to the larger side of 
   }
 }
 
-TEST_CASE("cycle ledger: the momentum identity's scale includes the weight's impulse", "[core][unit]") {
+TEST_CASE("cycle ledger: the momentum identity's scale is the larger side, the weight's impulse included", "[core][unit]") {
   CycleTotals c = consistent_cycle(0);
   const double error = 1e-9;  // a bookkeeping error of known size
   c.momentum_change += error;
@@ -90,8 +91,10 @@ TEST_CASE("cycle ledger: the momentum identity's scale includes the weight's imp
   l.add(c);
   Result r;
   l.fill(r, box, 1);
-  const double scale = std::abs(c.piston_impulse) + std::abs(c.lid_impulse) + M * box.g * c.duration;
+  // The sides of F_piston = P + N m g / L over the cycle, in N s: I_piston and I_lid + M g dt.
+  const double scale = std::max(std::abs(c.piston_impulse), std::abs(c.lid_impulse + M * box.g * c.duration));
   CHECK(r.diagnostics.at("momentum_identity_residual") == Approx(-error / scale).epsilon(1e-6));
+  CHECK(r.diagnostics.at("stored_momentum_rate") == Approx(c.momentum_change / (box.width * c.duration)));
 }
 
 TEST_CASE("cycle ledger: an empty ledger writes nothing", "[core][unit]") {
