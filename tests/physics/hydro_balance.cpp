@@ -23,26 +23,33 @@ Result run(const std::vector<std::string>& overrides) {
   return hydro::solve(default_scene(o, vgas_test::hydro_only()), RunControl{}, progress);
 }
 
-// p(M) recomputed from the solved profile (n and T per bin, p = p(n, T)), mass M counted from the
-// lid down: its least-squares line over the bins inside the gas (the bins at the two walls are partial).
+// The solved profile as read back: n and T per bin (400 bins here), the bins' width, and the
+// gas's closures for p(n, T) and zeta(n, T).
+struct SolvedProfile {
+  hydro::GranularGas gas;
+  const std::vector<double>& n;
+  const std::vector<double>& T;
+  double dz, width;
+  explicit SolvedProfile(const Result& r)
+      : gas(r.scene.grains.mass, r.scene.grains.diameter, r.scene.restitution, hydro::settings(r.scene).sonine),
+        n(r.profiles.front().field.at("n")), T(r.profiles.front().field.at("T")),
+        dz(r.profiles.front().z[1] - r.profiles.front().z[0]), width(r.scene.box.width) {}
+};
+
+// p(M) recomputed from the profile, p = p(n, T), mass M counted from the lid down: its
+// least-squares line over the bins inside the gas (the bins at the two walls are partial).
 struct PressureLine {
   double slope = 0, intercept = 0, mass = 0;  // mass: the whole column, N / L from the bins
 };
-PressureLine pressure_line(const Result& r) {
-  const Scene& s = r.scene;
-  const hydro::GranularGas gas(s.grains.mass, s.grains.diameter, s.restitution, hydro::settings(s).sonine);
-  const auto& prof = r.profiles.front();
-  const auto& n = prof.field.at("n");
-  const auto& T = prof.field.at("T");
-  const double dz = prof.z[1] - prof.z[0];
+PressureLine pressure_line(const SolvedProfile& f) {
   double M_above = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
   int count = 0;
-  for (int b = int(n.size()) - 1; b >= 0; --b) {
-    if (n[b] <= 0) break;
-    const double M_mid = M_above + 0.5 * n[b] * dz;
-    M_above += n[b] * dz;
-    if (b == int(n.size()) - 1 || b == 0 || n[b - 1] <= 0) continue;
-    const double p = gas.pressure(n[b], T[b]);
+  for (int b = int(f.n.size()) - 1; b >= 0; --b) {
+    if (f.n[b] <= 0) break;
+    const double M_mid = M_above + 0.5 * f.n[b] * f.dz;
+    M_above += f.n[b] * f.dz;
+    if (b == int(f.n.size()) - 1 || b == 0 || f.n[b - 1] <= 0) continue;
+    const double p = f.gas.pressure(f.n[b], f.T[b]);
     sx += M_mid, sy += p, sxx += M_mid * M_mid, sxy += M_mid * p, ++count;
   }
   PressureLine line;
@@ -54,19 +61,13 @@ PressureLine pressure_line(const Result& r) {
 
 // The collisional loss recomputed from the profile, L * sum n zeta(n, T) T dz (W), and the share
 // of it in the bins at the two ends of the gas, which are partial (their n is a bin's average).
-std::pair<double, double> bulk_loss(const Result& r) {
-  const Scene& s = r.scene;
-  const hydro::GranularGas gas(s.grains.mass, s.grains.diameter, s.restitution, hydro::settings(s).sonine);
-  const auto& prof = r.profiles.front();
-  const auto& n = prof.field.at("n");
-  const auto& T = prof.field.at("T");
-  const double dz = prof.z[1] - prof.z[0];
+std::pair<double, double> bulk_loss(const SolvedProfile& f) {
   double total = 0, edges = 0;
-  for (std::size_t b = 0; b < n.size(); ++b) {
-    if (!(n[b] > 0)) continue;
-    const double loss = n[b] * gas.transport(n[b], T[b]).zeta * T[b] * dz * s.box.width;
+  for (std::size_t b = 0; b < f.n.size(); ++b) {
+    if (!(f.n[b] > 0)) continue;
+    const double loss = f.n[b] * f.gas.transport(f.n[b], f.T[b]).zeta * f.T[b] * f.dz * f.width;
     total += loss;
-    const bool edge = b == 0 || b + 1 == n.size() || !(n[b - 1] > 0) || !(n[b + 1] > 0);
+    const bool edge = b == 0 || b + 1 == f.n.size() || !(f.n[b - 1] > 0) || !(f.n[b + 1] > 0);
     if (edge) edges += loss;
   }
   return {total, edges};
@@ -100,7 +101,8 @@ TEST_CASE("Mass, energy and momentum balance of the steady solution, from its fi
     const double weight = s.disk_count() * s.grains.mass * s.gravity_g() / s.box.width;
 
     // Momentum: F_piston = P + N m g / L, with both sides read off the fields.
-    const PressureLine line = pressure_line(r);
+    const SolvedProfile fields(r);
+    const PressureLine line = pressure_line(fields);
     CHECK(line.mass == Approx(s.disk_count() / s.box.width).epsilon(1e-9));  // mass exact in the bins
     CHECK(line.slope == Approx(s.grains.mass * s.gravity_g()).epsilon(1e-3));
     const double F_fields = line.intercept + line.slope * line.mass, P_fields = line.intercept;
@@ -119,7 +121,7 @@ TEST_CASE("Mass, energy and momentum balance of the steady solution, from its fi
     CHECK(std::abs(in - out) / std::max(in, out) < 1e4 * tol);
     CHECK(d.at(balance::energy.relative) == Approx((in - out) / std::max(in, out)).margin(1e-15));
     CHECK(d.at(balance::energy.imbalance) == Approx(in - out).margin(1e-15 * in));
-    const auto [bulk, edges] = bulk_loss(r);
+    const auto [bulk, edges] = bulk_loss(fields);
     INFO("collisional loss from the fields " << bulk << " W (" << edges << " W in the two edge bins), stated "
                                               << r.power.at("dissipated_disks").value << " W");
     CHECK(std::abs(bulk - r.power.at("dissipated_disks").value) <= edges + 1e-3 * bulk);
