@@ -98,11 +98,11 @@ class ProfileAccumulator {
 struct BedGrid {
   int z_bins, phase_bins;
 };
-// The particle level samples it 16 times per cycle at the same phases (particles/run_schedule.hpp):
-// one sampling phase per phase bin, exact.
+// Both counting levels sample it at the run schedule's 16 T_bed samples per cycle, the same phases
+// every cycle, one per phase bin (core/run/run_schedule.hpp): the particle level exactly,
 inline constexpr BedGrid particle_bed_grid{60, 16};
-// DSMC steps onto the 16 phases (dsmc/vibrated_box.cpp), one per phase bin, as the particles sample
-// them. Its z bins are coarser: fewer disks per bin (the bias of a bin's sample mean, §3.4).
+// DSMC by ending steps on them (dsmc/vibrated_box.cpp). DSMC's z bins are coarser: fewer disks per
+// bin (the bias of a bin's sample mean, §3.4).
 inline constexpr BedGrid dsmc_bed_grid{30, 16};
 ProfileAccumulator bed_temperature_grid(const BedGrid& grid, double z_lo, double z_hi, double width, double mass);
 
