@@ -7,6 +7,8 @@ pybind11_add_module(vgas_python MODULE ${VGAS_PYTHON_SOURCES})
 set(VGAS_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/vgas)
 set_target_properties(vgas_python PROPERTIES OUTPUT_NAME _vgas LIBRARY_OUTPUT_DIRECTORY ${VGAS_PYTHON_PACKAGE_DIR})
 target_link_libraries(vgas_python PRIVATE vgas_compare vgas_warnings)
+# One translation unit: pybind11's headers cost ~10 s of CPU per file (docs/architecture.md, "Build time").
+set_target_properties(vgas_python PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
 
 # The package's Python files, copied beside the extension at every build that changes them.
 file(GLOB VGAS_PYTHON_PACKAGE CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vgas/*.py)

@@ -4,6 +4,29 @@ include(Catch)
 add_library(vgas_catch_main OBJECT catch_main.cpp)
 target_link_libraries(vgas_catch_main PUBLIC Catch2::Catch2)
 
+# Build time (a fresh clone's `make test` builds ~110 test files): the test code is compiled at -O1
+# (what runs long is the levels' code, compiled as the build type says; -O1 halves the files' code
+# generation), with one precompiled header of the third-party headers most tests include, built once
+# and reused by every test executable. A test file that instantiates a level's hot loop itself (a
+# test-only law or wall through the engine's templates) keeps the build type's optimisation
+# (VGAS_TEST_HOT_FILES) and parses its headers.
+# gcc 12 at -O1 warns of std::string copies out of bounds that are not (-Warray-bounds false
+# positives, gcc bug 105329): off for the test files only.
+set(VGAS_TEST_OPT -O1 -Wno-array-bounds)
+if(VGAS_SANITIZE OR CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(VGAS_TEST_OPT "")
+endif()
+set(VGAS_TEST_HOT_FILES levels/levels_third_law.cpp physics/dsmc_barometric.cpp unit/dsmc_collision_rate.cpp
+    unit/dsmc_parts.cpp unit/dsmc_run_control.cpp unit/dsmc_walls.cpp unit/particles_machinery.cpp)
+list(TRANSFORM VGAS_TEST_HOT_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+# An executable, so that it compiles with the test executables' flags (-fPIE): gcc ignores a
+# precompiled header built with other code-generation settings.
+add_executable(vgas_test_pch support/precompiled_main.cpp)
+target_link_libraries(vgas_test_pch PRIVATE vgas_core Catch2::Catch2 vgas_warnings)  # -Wpedantic changes the predefined macros
+target_compile_options(vgas_test_pch PRIVATE ${VGAS_TEST_OPT})
+target_precompile_headers(vgas_test_pch PRIVATE <catch2/catch.hpp> <nlohmann/json.hpp> <fmt/format.h>
+                          <toml++/toml.h> <filesystem> <map> <string> <vector>)
+
 # Labels: `slow` for the tests Catch tags [slow], `fast` for the others, so `ctest -L fast` runs the
 # fast tests (`make test-asan`); the kind is the name's prefix (`ctest -R '^unit\.'`). A group with
 # [slow] tests is registered twice, once per side of the tag: names and count stay those of one
@@ -35,6 +58,11 @@ function(vgas_discover_tests exe has_slow has_lists prefix spec)
   endif()
 endfunction()
 
+# The hot files: the build type's optimisation, so no -O1 precompiled header (gcc refuses a header
+# built at another level of optimisation).
+if(VGAS_TEST_OPT)
+  set_source_files_properties(${VGAS_TEST_HOT_FILES} PROPERTIES SKIP_PRECOMPILE_HEADERS ON COMPILE_OPTIONS -O3)
+endif()
 foreach(kind unit physics levels hard cli)
   file(GLOB files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*.cpp)
   set(groups "")
@@ -48,6 +76,8 @@ foreach(kind unit physics levels hard cli)
   foreach(level ${groups})
     set(exe test_${kind}_${level})
     add_executable(${exe} ${files_${kind}_${level}} $<TARGET_OBJECTS:vgas_catch_main>)
+    target_compile_options(${exe} PRIVATE ${VGAS_TEST_OPT})
+    target_precompile_headers(${exe} REUSE_FROM vgas_test_pch)
     if(TARGET vgas_${level})
       target_link_libraries(${exe} PRIVATE vgas_${level})
     else()
