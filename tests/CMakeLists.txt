@@ -63,6 +63,13 @@ endfunction()
 if(VGAS_TEST_OPT)
   set_source_files_properties(${VGAS_TEST_HOT_FILES} PROPERTIES SKIP_PRECOMPILE_HEADERS ON COMPILE_OPTIONS -O3)
 endif()
+# Each executable compiles its files in unity batches of 8 (2.5x less CPU than one file each: the
+# headers are parsed once per batch), so the names in a test file's anonymous namespace must differ
+# from its neighbours' (the compiler says so if not). These files keep the paper's one-letter
+# constants (m, d, layers) that their neighbours share, and compile alone.
+set(VGAS_TEST_ALONE_FILES physics/hydro_cycle_exact.cpp physics/hydro_dilute.cpp unit/hydro_walls.cpp)
+list(TRANSFORM VGAS_TEST_ALONE_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+set_source_files_properties(${VGAS_TEST_HOT_FILES} ${VGAS_TEST_ALONE_FILES} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 foreach(kind unit physics levels hard cli)
   file(GLOB files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*.cpp)
   set(groups "")
@@ -78,6 +85,7 @@ foreach(kind unit physics levels hard cli)
     add_executable(${exe} ${files_${kind}_${level}} $<TARGET_OBJECTS:vgas_catch_main>)
     target_compile_options(${exe} PRIVATE ${VGAS_TEST_OPT})
     target_precompile_headers(${exe} REUSE_FROM vgas_test_pch)
+    set_target_properties(${exe} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
     if(TARGET vgas_${level})
       target_link_libraries(${exe} PRIVATE vgas_${level})
     else()

@@ -13,7 +13,7 @@ using cli_test::run_vgas;
 
 namespace {
 // A few milliseconds of a half-layer bed.
-const std::string quick = " -q --set grains.layers=0.5 --set run.cycles=4 --set run.transient=1 --set run.batches=2 ";
+const std::string movie_quick = " -q --set grains.layers=0.5 --set run.cycles=4 --set run.transient=1 --set run.batches=2 ";
 }  // namespace
 
 TEST_CASE("vgas plot --movie draws the frames of a run as one GIF", "[cli][movie]") {
@@ -21,7 +21,7 @@ TEST_CASE("vgas plot --movie draws the frames of a run as one GIF", "[cli][movie
   for (const char* level : {"particles", "dsmc"}) {
     INFO(level);
     const std::string h5 = dir / (std::string(level) + ".h5");
-    const auto ran = run_vgas("run --level " + std::string(level) + quick + "--set measure.movie_frames=6 --out " + h5);
+    const auto ran = run_vgas("run --level " + std::string(level) + movie_quick + "--set measure.movie_frames=6 --out " + h5);
     REQUIRE(ran.status == 0);
     const auto drawn = run_vgas("plot " + h5 + " --movie");
     INFO(drawn.output);
@@ -38,7 +38,7 @@ TEST_CASE("vgas plot --movie draws the frames of a run as one GIF", "[cli][movie
 
 TEST_CASE("vgas plot --movie on a result without frames exits 2, naming the key", "[cli][movie]") {
   vgas_test::TempDir dir("cli_movie_none");
-  REQUIRE(run_vgas("run" + quick + "--out " + dir / "plain.h5").status == 0);
+  REQUIRE(run_vgas("run" + movie_quick + "--out " + dir / "plain.h5").status == 0);
   const auto refused = run_vgas("plot " + dir / "plain.h5" + " --movie");
   CHECK(refused.status == 2);
   CHECK_THAT(refused.output, Contains("plain.h5"));
@@ -46,7 +46,7 @@ TEST_CASE("vgas plot --movie on a result without frames exits 2, naming the key"
   CHECK_THAT(refused.output, Contains("[measure] movie_frames"));
   CHECK_FALSE(std::filesystem::exists(dir / "plain_movie.gif"));
   CHECK(run_vgas("plot " + dir / "plain.h5" + " --movie --xyz " + dir / "f.xyz").status == 2);
-  const auto bad = run_vgas("run" + quick + "--set measure.movie_frames=1000");
+  const auto bad = run_vgas("run" + movie_quick + "--set measure.movie_frames=1000");
   CHECK(bad.status == 2);
   CHECK_THAT(bad.output, Contains("measure.movie_frames"));
   CHECK_THAT(bad.output, Contains("[0, 500]"));

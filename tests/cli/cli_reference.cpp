@@ -20,7 +20,7 @@ struct Argument {
   std::string fallback;  // the default the help shows, or empty
 };
 
-std::vector<std::string> lines_of(const std::string& text) {
+std::vector<std::string> help_lines_of(const std::string& text) {
   std::vector<std::string> out;
   std::size_t start = 0;
   while (start < text.size()) {
@@ -45,7 +45,7 @@ Help parse_help(const std::string& text) {
   const std::regex option(R"(^  (?:-[A-Za-z],)?(--[a-z][a-z0-9-]*)(.*?)(?:\s{2,}|$))");
   const std::regex positional(R"(^  ([a-z][a-z_]*) ([A-Z]+.*?)(?:\s{2,}|$))");
   const std::regex subcommand(R"(^  ([a-z][a-z-]*)\s{2,})");
-  for (const auto& line : lines_of(text)) {
+  for (const auto& line : help_lines_of(text)) {
     if (!line.empty() && line[0] != ' ') {
       part = line;
       continue;
@@ -80,7 +80,7 @@ std::map<std::string, std::map<std::string, Row>> page_sections(const std::strin
   std::string section;
   const std::regex heading(R"(^## (?:`vgas ([a-z]+)|(Global options)))");
   const std::regex name(R"(`([^`]+)`)");
-  for (const auto& line : lines_of(page)) {
+  for (const auto& line : help_lines_of(page)) {
     std::smatch m;
     if (std::regex_search(line, m, heading)) {
       section = m[1].matched ? std::string(m[1]) : "vgas";

@@ -14,7 +14,7 @@ using namespace vgas;
 
 namespace {
 
-Result run(const std::vector<std::string>& overrides) {
+Result run_steady(const std::vector<std::string>& overrides) {
   Progress progress;
   auto o = overrides;
   o.push_back("measure.profiles.bins=80");
@@ -22,7 +22,7 @@ Result run(const std::vector<std::string>& overrides) {
   return hydro::solve(default_scene(o, vgas_test::hydro_only()), RunControl{}, progress);
 }
 
-void check_sane(const Result& r) {
+void check_sane_steady(const Result& r) {
   for (const auto& [name, e] : r.observables) {
     INFO(name);
     CHECK(std::isfinite(e.value));
@@ -47,17 +47,17 @@ void check_sane(const Result& r) {
 void check_converged(const Result& r) {
   INFO("path " << r.messages.at("solver_path") << (r.complete ? "" : " stopped: " + r.messages.at("stopped")));
   REQUIRE(r.complete);
-  check_sane(r);
+  check_sane_steady(r);
   CHECK(r.diagnostics.at("residual_norm") <= 10 * hydro::settings(r.scene).tolerance);
   CHECK(r.diagnostics.at("energy_balance_rel") < 1e-5);
 }
 
 }  // namespace
 
-TEST_CASE("Hard: n = 10 under gravity (a dense slab)", "[hydro][hard]") { check_converged(run({"grains.layers=10"})); }
+TEST_CASE("Hard: n = 10 under gravity (a dense slab)", "[hydro][hard]") { check_converged(run_steady({"grains.layers=10"})); }
 
 TEST_CASE("Hard: n = 10 without gravity (a dense cluster under the lid)", "[hydro][hard]") {
-  const Result r = run({"grains.layers=10", "gravity.g=0"});
+  const Result r = run_steady({"grains.layers=10", "gravity.g=0"});
   check_converged(r);
   // The cluster sits at the lid: density rises towards it.
   const auto& n = r.profiles[0].field.at("n");
@@ -65,13 +65,13 @@ TEST_CASE("Hard: n = 10 without gravity (a dense cluster under the lid)", "[hydr
 }
 
 TEST_CASE("Hard: constant r = 0.7 (n = 3, gravity)", "[hydro][hard]") {
-  check_converged(run({"restitution.law=constant", "restitution.r=0.7", "grains.layers=3"}));
+  check_converged(run_steady({"restitution.law=constant", "restitution.r=0.7", "grains.layers=3"}));
 }
 
-TEST_CASE("Hard: r(v) at f = 50 Hz", "[hydro][hard]") { check_converged(run({"piston.frequency=50"})); }
+TEST_CASE("Hard: r(v) at f = 50 Hz", "[hydro][hard]") { check_converged(run_steady({"piston.frequency=50"})); }
 
 TEST_CASE("Hard: n = 0.1 (Knudsen regime, flagged)", "[hydro][hard]") {
-  const Result r = run({"grains.layers=0.1"});
+  const Result r = run_steady({"grains.layers=0.1"});
   check_converged(r);
   CHECK(r.diagnostics.at("max_knudsen") > 0.1);
   CHECK(r.messages.at("validity").find("not valid") != std::string::npos);
@@ -99,7 +99,7 @@ TEST_CASE("Hard: the piston at rest gives the bed at rest, T = 0, without a solv
 
 TEST_CASE("Hard: n = 10, r = 0.7 under gravity: a floating cluster, reached by continuation in N",
           "[hydro][hard][slow]") {
-  const Result r = run({"grains.layers=10", "restitution.law=constant", "restitution.r=0.7"});
+  const Result r = run_steady({"grains.layers=10", "restitution.law=constant", "restitution.r=0.7"});
   check_converged(r);
   CHECK(r.messages.at("solver_path").find("continuation-N") != std::string::npos);
   // The cluster is close to random close packing, and far colder than the gas at the piston.
@@ -117,7 +117,7 @@ TEST_CASE("Hard: a cancelled solve stops between rungs and says so", "[hydro][ha
                                 control, progress);
   if (!r.complete) {
     CHECK(r.messages.at("stopped").find("cancelled") != std::string::npos);
-    check_sane(r);
+    check_sane_steady(r);
   }
 }
 

@@ -22,7 +22,7 @@ std::string fig3b(const std::string& more) {
          more;
 }
 
-Result run(const std::string& level, const std::string& text) {
+Result run_on_cells(const std::string& level, const std::string& text) {
   Progress quiet;
   const Result r = compare::solver_for(level)(parse_scene(text, "fig3b", {}, compare::scene_sections()), RunControl{}, quiet);
   REQUIRE(r.complete);
@@ -35,9 +35,9 @@ double sigmas(const Estimate& a, const Estimate& b) { return (a.value - b.value)
 
 TEST_CASE("dsmc: cells that resolve the r = 0.7 cluster give the particles' P and T_bed, wider cells do not",
           "[dsmc][levels][slow]") {
-  const Result exact = run("particles", fig3b(""));
-  const Result resolved = run("dsmc", fig3b("[dsmc]\nsim_per_real = 12\n"));  // 3600 / (8 * 20): 20 columns
-  const Result coarse = run("dsmc", fig3b(""));                              // 1200 / (8 * 20): 7 columns
+  const Result exact = run_on_cells("particles", fig3b(""));
+  const Result resolved = run_on_cells("dsmc", fig3b("[dsmc]\nsim_per_real = 12\n"));  // 3600 / (8 * 20): 20 columns
+  const Result coarse = run_on_cells("dsmc", fig3b(""));                              // 1200 / (8 * 20): 7 columns
   REQUIRE(resolved.diagnostics.at("cell_columns") == 20);
   REQUIRE(coarse.diagnostics.at("cell_columns") == 7);
   CHECK_FALSE(resolved.messages.count("clustering"));

@@ -31,7 +31,7 @@ const char* bed =
     "[restitution]\nlaw = \"constant\"\nr = 0.9\n[run]\ncycles = 240\ntransient = 20\nbatches = 10\nseed = 4\n"
     "[dsmc]\nsim_per_real = 8\n";
 
-Result run(const std::vector<std::string>& knobs) {
+Result run_with_knobs(const std::vector<std::string>& knobs) {
   Progress quiet;
   const Result r = dsmc::solve(parse_scene(bed, "time step order", knobs, vgas_test::dsmc_only()), RunControl{}, quiet);
   REQUIRE(r.complete);
@@ -80,7 +80,7 @@ TEST_CASE("dsmc: the time-step error of the lid pressure is a small first-order 
   std::vector<double> x, P, err;
   const int coarsest = 32;
   for (int steps : {32, 64, 128, 256, 512}) {
-    const Result r = run({"dsmc.dt_per_collision=10", "dsmc.steps_per_period=" + std::to_string(steps)});
+    const Result r = run_with_knobs({"dsmc.dt_per_collision=10", "dsmc.steps_per_period=" + std::to_string(steps)});
     REQUIRE(r.diagnostics.at("steps_per_cycle") == steps);  // uniform steps: the ladder is what it says
     REQUIRE(r.diagnostics.at("time_step_min") == Approx(r.diagnostics.at("time_step_max")).epsilon(1e-9));
     x.push_back(double(coarsest) / steps);
@@ -88,7 +88,7 @@ TEST_CASE("dsmc: the time-step error of the lid pressure is a small first-order 
     err.push_back(r.get(obs::pressure).stderr_);
   }
   // The default's steps: the realised collision rate sets them (more than 200 per period here).
-  const Result def = run({});
+  const Result def = run_with_knobs({});
   const double x_default = coarsest / def.diagnostics.at("steps_per_cycle");
   const QuadraticFit f = fit(x, P, err);
   const double dof = double(x.size()) - 3;

@@ -18,7 +18,7 @@ Result run_model(std::vector<std::string> overrides, const std::string& model) {
   Progress progress;
   return hydro::solve(default_scene(overrides, vgas_test::hydro_only()), RunControl{}, progress);
 }
-Result run(std::vector<std::string> overrides) { return run_model(std::move(overrides), "cycle"); }
+Result run_cycle(std::vector<std::string> overrides) { return run_model(std::move(overrides), "cycle"); }
 }  // namespace
 
 TEST_CASE("Cycle model: momentum and energy balance over the periodic cycle", "[hydro][physics]") {
@@ -26,7 +26,7 @@ TEST_CASE("Cycle model: momentum and energy balance over the periodic cycle", "[
            {"hydro.cells=100"},
            {"hydro.cells=100", "piston.waveform=sine", "grains.layers=3"},
            {"hydro.cells=100", "restitution.law=constant", "restitution.r=0.9", "piston.frequency=26"}}) {
-    const Result r = run(overrides);
+    const Result r = run_cycle(overrides);
     INFO(overrides.back() << ": path " << r.messages.at("solver_path"));
     REQUIRE(r.complete);
     CHECK(r.messages.at("model").find("cycle-resolved") != std::string::npos);
@@ -49,7 +49,7 @@ TEST_CASE("Cycle model: without gravity and with constant r, P scales exactly as
   // g = 0, constant r: time scales with 1/V and every force with V^2 (docs/physics.md §3); theta_P = 2
   // up to the periodic state's tolerance.
   auto P_at = [](double f) {
-    const Result r = run({"gravity.g=0", "restitution.law=constant", "restitution.r=0.9", "hydro.cells=60",
+    const Result r = run_cycle({"gravity.g=0", "restitution.law=constant", "restitution.r=0.9", "hydro.cells=60",
                           "piston.frequency=" + std::to_string(f), "hydro.periodic_tolerance=1e-6",
                           "hydro.time_tolerance=1e-7"});
     REQUIRE(r.complete);
@@ -65,7 +65,7 @@ TEST_CASE("Cycle model: with gravity and constant r, g x k^2 with f x k scales P
   // gravity (tests/physics/particles_similarity.cpp for the particles; r(v) breaks it).
   const double k = 1.5;
   auto at = [](double g, double f) {
-    const Result r = run({"restitution.law=constant", "restitution.r=0.9", "hydro.cells=60", "gravity.g=" + std::to_string(g),
+    const Result r = run_cycle({"restitution.law=constant", "restitution.r=0.9", "hydro.cells=60", "gravity.g=" + std::to_string(g),
                           "piston.frequency=" + std::to_string(f), "hydro.periodic_tolerance=1e-6", "hydro.time_tolerance=1e-7"});
     REQUIRE(r.complete);
     return r;
@@ -105,7 +105,7 @@ TEST_CASE("Cycle model: a warm start from the neighbouring frequency reaches the
 }
 
 TEST_CASE("Cycle model: doubling the cells changes P by less than 1%", "[hydro][physics]") {
-  const Result coarse = run({"hydro.cells=50"}), fine = run({"hydro.cells=100"});
+  const Result coarse = run_cycle({"hydro.cells=50"}), fine = run_cycle({"hydro.cells=100"});
   REQUIRE(coarse.complete);
   REQUIRE(fine.complete);
   INFO("P(50 cells) = " << coarse.get("P").value << ", P(100 cells) = " << fine.get("P").value);
@@ -113,7 +113,7 @@ TEST_CASE("Cycle model: doubling the cells changes P by less than 1%", "[hydro][
 }
 
 TEST_CASE("Cycle model: phase-resolved profiles hold all the disks in every phase bin", "[hydro][physics]") {
-  const Result r = run({"hydro.cells=100", "measure.profiles.bins=80", "measure.profiles.phase_bins=8"});
+  const Result r = run_cycle({"hydro.cells=100", "measure.profiles.bins=80", "measure.profiles.phase_bins=8"});
   REQUIRE(r.complete);
   REQUIRE(r.profiles.size() == 9);
   const double per_width = r.scene.disk_count() / r.scene.box.width;

@@ -17,7 +17,7 @@ using Catch::Matchers::Contains;
 namespace {
 
 // The InputError a text (and overrides) must raise; fails the test if it is accepted.
-InputError rejection(const std::string& toml, const std::vector<std::string>& overrides = {}) {
+InputError scene_rejection(const std::string& toml, const std::vector<std::string>& overrides = {}) {
   try {
     parse_scene(toml, "broken.toml", overrides);
   } catch (const InputError& e) {
@@ -336,7 +336,7 @@ TEST_CASE("rejections name the key, the line and the allowed range", "[scene]") 
   };
   for (const Case& c : cases) {
     INFO(c.what << ":\n" << c.toml);
-    const InputError e = rejection(c.toml);
+    const InputError e = scene_rejection(c.toml);
     CHECK(e.key() == c.key);
     CHECK(e.file() == "broken.toml");
     CHECK(e.line() == c.line);
@@ -348,7 +348,7 @@ TEST_CASE("rejections name the key, the line and the allowed range", "[scene]") 
 }
 
 TEST_CASE("unparsable TOML is an InputError with the line", "[scene]") {
-  const InputError e = rejection("[box]\nwidth = 0.2\ngap = = 3\n");
+  const InputError e = scene_rejection("[box]\nwidth = 0.2\ngap = = 3\n");
   CHECK(e.line() == 3);
   CHECK_THAT(std::string(e.what()), Contains("broken.toml:3"));
   CHECK_THROWS_AS(load_scene("/nonexistent/scene.toml"), InputError);
@@ -395,30 +395,30 @@ TEST_CASE("scene overrides (--set KEY=VALUE)", "[scene]") {
   }
   SECTION("an override wins over the file and gap/height conflicts are still caught") {
     CHECK(parse_scene("[piston]\nfrequency = 30\n", "t.toml", {"piston.frequency=14"}).piston.frequency == 14);
-    const InputError e = rejection("[box]\ngap = 0.01\n", {"box.height=0.03"});
+    const InputError e = scene_rejection("[box]\ngap = 0.01\n", {"box.height=0.03"});
     CHECK(e.key() == "box.height");
   }
   SECTION("an invalid key") {
-    CHECK(rejection("", {"piston.frequncy=20"}).key() == "piston.frequncy");
-    CHECK(rejection("", {"pistn.frequency=20"}).key() == "pistn");
-    CHECK_THAT(std::string(rejection("", {"frequency=20"}).what()), Contains("SECTION.KEY"));
-    CHECK_THAT(std::string(rejection("", {"piston.frequency"}).what()), Contains("KEY=VALUE"));
-    CHECK_THAT(std::string(rejection("", {"=20"}).what()), Contains("KEY=VALUE"));
-    CHECK(rejection("[piston]\nfrequency = 20\n", {"piston.frequency.x=1"}).key() == "piston.frequency.x");
-    CHECK(rejection("", {"piston.frequency.x=1"}).key() == "piston.frequency");  // a table where a number goes
+    CHECK(scene_rejection("", {"piston.frequncy=20"}).key() == "piston.frequncy");
+    CHECK(scene_rejection("", {"pistn.frequency=20"}).key() == "pistn");
+    CHECK_THAT(std::string(scene_rejection("", {"frequency=20"}).what()), Contains("SECTION.KEY"));
+    CHECK_THAT(std::string(scene_rejection("", {"piston.frequency"}).what()), Contains("KEY=VALUE"));
+    CHECK_THAT(std::string(scene_rejection("", {"=20"}).what()), Contains("KEY=VALUE"));
+    CHECK(scene_rejection("[piston]\nfrequency = 20\n", {"piston.frequency.x=1"}).key() == "piston.frequency.x");
+    CHECK(scene_rejection("", {"piston.frequency.x=1"}).key() == "piston.frequency");  // a table where a number goes
   }
   SECTION("an invalid value") {
-    const InputError e = rejection("", {"piston.frequency=-3"});
+    const InputError e = scene_rejection("", {"piston.frequency=-3"});
     CHECK(e.key() == "piston.frequency");
     CHECK_THAT(std::string(e.what()), Contains("1e-3 <= frequency <= 1e6"));
-    CHECK(rejection("", {"piston.frequency=fast"}).key() == "piston.frequency");
-    CHECK(rejection("", {"restitution.r0=1.2"}).key() == "restitution.r0");
-    CHECK(rejection("", {"measure.profiles.bins=0"}).key() == "measure.profiles.bins");
-    CHECK(rejection("", {"measure.profiles.bins=4.5"}).key() == "measure.profiles.bins");
-    CHECK(rejection("", {"piston.waveform=square"}).key() == "piston.waveform");
+    CHECK(scene_rejection("", {"piston.frequency=fast"}).key() == "piston.frequency");
+    CHECK(scene_rejection("", {"restitution.r0=1.2"}).key() == "restitution.r0");
+    CHECK(scene_rejection("", {"measure.profiles.bins=0"}).key() == "measure.profiles.bins");
+    CHECK(scene_rejection("", {"measure.profiles.bins=4.5"}).key() == "measure.profiles.bins");
+    CHECK(scene_rejection("", {"piston.waveform=square"}).key() == "piston.waveform");
     // Switching the law drops the file's r0, v0, but an explicit r0 for a constant law is still wrong.
-    CHECK(rejection("", {"restitution.law=constant", "restitution.r0=0.9"}).key() == "restitution.r0");
-    CHECK(rejection("[restitution]\nlaw = \"constant\"\nr = 0.7\n", {"restitution.law=velocity-dependent",
+    CHECK(scene_rejection("", {"restitution.law=constant", "restitution.r0=0.9"}).key() == "restitution.r0");
+    CHECK(scene_rejection("[restitution]\nlaw = \"constant\"\nr = 0.7\n", {"restitution.law=velocity-dependent",
                                                                           "restitution.r=0.5"}).key() == "restitution.r");
   }
 }

@@ -38,7 +38,7 @@ std::vector<fs::path> study_notes() {
 }
 
 // The repository's text files (as docs_citations.cpp reads them).
-std::vector<fs::path> tree_files() {
+std::vector<fs::path> reference_tree_files() {
   const std::set<std::string> exts{".cpp", ".hpp", ".h", ".md", ".txt", ".py", ".toml", ".in", ".gp", ".sh"};
   const std::set<std::string> names{"Makefile", "CMakeLists.txt", "run", "install-deps", "accuracy-tables"};
   std::vector<fs::path> out;
@@ -144,7 +144,7 @@ TEST_CASE("docs: every study note is dated, linked from a reference page, and ev
     if (references.find("validation/" + name) == std::string::npos) problems.push_back(name + ": linked from no reference page");
   }
   const std::regex link(R"(validation/([A-Za-z0-9_.-]+\.md))");
-  for (const fs::path& f : tree_files()) {
+  for (const fs::path& f : reference_tree_files()) {
     const std::string text = vgas_test::read_text(f.string());
     for (auto it = std::sregex_iterator(text.begin(), text.end(), link); it != std::sregex_iterator(); ++it)
       if (!fs::exists("docs/validation/" + std::string((*it)[1])))
@@ -160,7 +160,7 @@ TEST_CASE("docs: every cited page exists and every cited section is one of its h
   const std::regex page_cited(R"(docs/([a-z0-9_/-]+\.md))");
   std::vector<std::string> problems;
   int sections = 0;
-  for (const fs::path& f : tree_files()) {
+  for (const fs::path& f : reference_tree_files()) {
     const std::string text = vgas_test::read_text(f.string());
     for (auto it = std::sregex_iterator(text.begin(), text.end(), page_cited); it != std::sregex_iterator(); ++it)
       if (!fs::exists("docs/" + std::string((*it)[1])))

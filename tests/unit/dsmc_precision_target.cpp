@@ -13,7 +13,7 @@ using namespace vgas;
 using Catch::Matchers::Contains;
 
 namespace {
-Scene scene(std::vector<std::string> overrides) { return default_scene(overrides, vgas_test::dsmc_only()); }
+Scene target_scene(std::vector<std::string> overrides) { return default_scene(overrides, vgas_test::dsmc_only()); }
 }  // namespace
 
 // Refused before the run on the default 5 columns, naming the key and the remedy; on 20 columns, other
@@ -21,7 +21,7 @@ Scene scene(std::vector<std::string> overrides) { return default_scene(overrides
 TEST_CASE("dsmc: a precision target on the clustering contrast is refused on unresolving cells", "[dsmc][unit]") {
   const std::vector<std::string> target = {"run.rel_error=0.02", "run.rel_error_of=[\"P\", \"clustering_contrast\"]"};
   try {
-    dsmc::refuse_untrusted_targets(scene(target));
+    dsmc::refuse_untrusted_targets(target_scene(target));
     FAIL("accepted");
   } catch (const InputError& e) {
     CHECK(e.key() == "run.rel_error_of");
@@ -30,10 +30,10 @@ TEST_CASE("dsmc: a precision target on the clustering contrast is refused on unr
                              Contains("dsmc.sim_per_real to >= 16"));
   }
   Progress quiet;
-  CHECK_THROWS_AS(dsmc::solve(scene(target), RunControl{}, quiet), InputError);
-  CHECK_NOTHROW(dsmc::refuse_untrusted_targets(scene({"run.rel_error=0.02", "run.rel_error_of=[\"P\", \"T_bed\"]"})));
+  CHECK_THROWS_AS(dsmc::solve(target_scene(target), RunControl{}, quiet), InputError);
+  CHECK_NOTHROW(dsmc::refuse_untrusted_targets(target_scene({"run.rel_error=0.02", "run.rel_error_of=[\"P\", \"T_bed\"]"})));
   std::vector<std::string> resolved = target;
   resolved.push_back("dsmc.sim_per_real=16");  // 3200 / (8 * 20): the measure's 20 columns
-  CHECK_NOTHROW(dsmc::refuse_untrusted_targets(scene(resolved)));
-  CHECK_NOTHROW(dsmc::refuse_untrusted_targets(scene({"run.rel_error_of=[\"clustering_contrast\"]"})));  // no rel_error
+  CHECK_NOTHROW(dsmc::refuse_untrusted_targets(target_scene(resolved)));
+  CHECK_NOTHROW(dsmc::refuse_untrusted_targets(target_scene({"run.rel_error_of=[\"clustering_contrast\"]"})));  // no rel_error
 }
