@@ -315,6 +315,9 @@ template <bool Gravity, bool Spin>
 void VibratedBox::read_until(double end, const RunCycles& cycles) {
   for (; reads_.next_time() < end; reads_.advance()) {
     const RunSchedule::Due due = reads_.next();
+    // Profiles and the phase sample are kept only once measuring: no streamed copy in the transient.
+    const bool measured_only = due.kind == Trigger::profile_sample || due.kind == Trigger::phase_sample;
+    if (measured_only && !cycles.measuring()) continue;
     read(due, state_at<Gravity, Spin>(due.time), cycles);
   }
 }
