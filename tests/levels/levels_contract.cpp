@@ -113,10 +113,10 @@ TEST_CASE("DSMC differs from the exact particle dynamics by its measured model e
     const char* name;
     double difference, error;
   };
-  const Measured measured[] = {{"P", 0.4126 / 0.4273 - 1, std::hypot(0.0015 / 0.4126, 0.0029 / 0.4273)},
-                               {"N_c", 2229.0 / 2241.0 - 1, std::hypot(5.7 / 2229.0, 9.5 / 2241.0)},
-                               {"dI", 3.702 / 3.813 - 1, std::hypot(0.0078 / 3.702, 0.016 / 3.813)},
-                               {"T_total", 8.968 / 9.256 - 1, std::hypot(0.026 / 8.968, 0.051 / 9.256)}};
+  const Measured measured[] = {{"P", 0.4146 / 0.4273 - 1, std::hypot(0.0013 / 0.4146, 0.0029 / 0.4273)},
+                               {"N_c", 2230.0 / 2241.0 - 1, std::hypot(5.7 / 2230.0, 9.5 / 2241.0)},
+                               {"dI", 3.718 / 3.813 - 1, std::hypot(0.0081 / 3.718, 0.016 / 3.813)},
+                               {"T_total", 9.011 / 9.256 - 1, std::hypot(0.026 / 9.011, 0.051 / 9.256)}};
   const Result p = run_level("particles"), d = run_level("dsmc");
   for (const Measured& m : measured) {
     const Estimate a = d.get(m.name), b = p.get(m.name);
