@@ -8,10 +8,13 @@
 // Machinery: one pending event per disk in a tournament tree; each disk keeps its state at its own
 // last event time (lazy update) and an invalidation counter bumped whenever its trajectory
 // changes; a pair event stores the partner's counter and is discarded when it no longer matches.
-// A disk's plan holds its earliest "hit" (pair, piston or lid contact) and, separately, its next
-// cell crossing, so a crossing only searches the newly adjacent cells. Only disks in rows the
-// piston can reach predict piston contacts (up to their next crossing, which bounds the search over
-// the piston's constant-acceleration segments); only disks in the top row predict lid contacts.
+// A disk's plan holds its earliest "hit" (pair or wall contact) and, separately, its next cell
+// crossing, so a crossing only searches the newly adjacent cells. The walls are a tuple of engine
+// walls (particles/engine_wall.hpp) built from E::walls (walls::BoxWalls): a hit names the wall by its
+// place there, and the prediction and the dispatch run over the tuple at compile time. Which disks
+// predict a wall is its `reach`: only disks in rows the piston can reach predict piston contacts (up
+// to their next crossing, which bounds the search over the piston's constant-acceleration segments);
+// only disks in the top row predict lid contacts.
 // With neighbour lists (E::lists, docs/particles.md "Neighbour structures") the crossing is the exit
 // from the disk's displacement shell instead: it rebuilds the disk's list and searches only the
 // disks new to it; pair predictions run over the list instead of the 3 x 3 cells.
@@ -23,9 +26,12 @@
 // assembly (result_assembly.hpp) are plain data and non-template code, compiled once: the engine
 // hands them every disk brought to one time (disks_at), the only thing they need from the flight.
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <fmt/core.h>
@@ -35,10 +41,12 @@
 #include "core/model/law_list.hpp"
 #include "core/run/cycle_ledger.hpp"
 #include "core/run/solver.hpp"
+#include "core/run/walls.hpp"
 #include "core/scene/errors.hpp"
 #include "particles/bookkeeping.hpp"
 #include "particles/cell_grid.hpp"
 #include "particles/disk_state.hpp"
+#include "particles/engine_wall.hpp"
 #include "particles/event_counters.hpp"
 #include "particles/event_tree.hpp"
 #include "particles/flight_policy.hpp"
@@ -66,8 +74,10 @@ namespace vgas::particles {
 // wall law is any law of the list `Laws`, held as its std::variant and visited at each wall contact
 // (core/model/law_list.hpp `restitution`, as DSMC's wall streamer does): one jump per wall collision, and
 // the instantiations grow with the number of laws, not with its square (docs/particles.md,
-// "Compile-time effects", with the measurement).
-template <class FlightT, bool Rough, bool Tc, class DiskLaw, class Laws, bool Lists = false>
+// "Compile-time effects", with the measurement). The walls are core's (walls::BoxWalls; a test
+// passes a tuple of its own, which holds the box's piston and lid and may add walls).
+template <class FlightT, bool Rough, bool Tc, class DiskLaw, class Laws, bool Lists = false,
+          class Walls = walls::BoxWalls>
 struct Effects {
   using Flight = FlightT;
   static constexpr bool rough = Rough;
@@ -75,6 +85,7 @@ struct Effects {
   static constexpr bool lists = Lists;  // neighbour lists with a displacement shell instead of cells
   using disk_law = DiskLaw;
   using laws = Laws;  // the wall law is one of these, chosen at run time
+  using walls = Walls;
 };
 
 template <class E>
@@ -84,6 +95,7 @@ class Engine {
   static constexpr bool kTc = E::tc;
   static constexpr bool kLists = E::lists;
   static constexpr double inf = std::numeric_limits<double>::infinity();
+  using Walls = engine_walls_t<typename E::walls>;  // particles/engine_wall.hpp
 
  public:
   Engine(const Scene& scene, const RunControl& control, Progress& progress);
@@ -91,7 +103,9 @@ class Engine {
 
  private:
   // ---- state (Disk and Anchor: particles/disk_state.hpp) ----
-  enum Hit : std::int8_t { hit_none, hit_pair, hit_piston, hit_lid };
+  // A hit is a pair, none, or the wall at place k of Walls (hit_wall + k).
+  enum Hit : std::int8_t { hit_none, hit_pair, hit_wall };
+  static Hit wall_hit(std::size_t k) { return static_cast<Hit>(hit_wall + k); }
   enum Cross : std::int8_t { cross_none, cross_right, cross_left, cross_up, cross_down, cross_recheck, cross_shell };
   struct Plan {
     double t_hit = inf, t_cross = inf;
@@ -111,7 +125,10 @@ class Engine {
     a.vz = vz_at(a, t);
     a.t = t;
   }
-  double piston_z(double t) const { return piston_.position(t); }
+  // The box's piston and lid: the grid, the rows, the samplers and the guard are built on them.
+  const PistonWall& piston() const { return std::get<PistonWall>(walls_); }
+  const LidWall& lid() const { return std::get<LidWall>(walls_); }
+  double piston_z(double t) const { return piston().position(t); }
   // A disk's position and vertical speed now, computed once per prediction and shared by its parts.
   struct Here {
     double x, z, vz;
@@ -135,6 +152,19 @@ class Engine {
     if constexpr (kLists) return anchor_[i].near_lid;
     else return disk_[i].row == grid_.rows() - 1;
   }
+  template <class Wall>
+  bool may_meet(int i, const Wall&) const {
+    if constexpr (Wall::reach == WallReach::piston_rows) return may_meet_piston(i);
+    else if constexpr (Wall::reach == WallReach::top_row) return may_meet_lid(i);
+    else return (void)i, true;
+  }
+  // A hit whose wall predicts only up to the disk's next crossing: dropped at the crossing (it could
+  // only lie before it, so it has fired already) and predicted anew.
+  static bool ends_at_crossing(Hit hit) {
+    return [&]<std::size_t... k>(std::index_sequence<k...>) {
+      return ((std::tuple_element_t<k, Walls>::bounded && hit == wall_hit(k)) || ...);
+    }(std::make_index_sequence<std::tuple_size_v<Walls>>{});
+  }
   // ---- neighbour lists ----
   void predict_shell_exit(int i, const Here& h);
   void search_list(int i, const Here& h, bool only_new);
@@ -147,9 +177,12 @@ class Engine {
   void process_next();
   void process_crossing(int i);
   void collide_pair(int i, int j);
-  // A contact with a wall (PistonWall, LidWall): the shared flow here, the wall's physics in its type.
+  // A contact with a wall (one of Walls): the shared flow here, the wall's physics in its type.
   template <class Wall>
   void collide_with(int i, const Wall& wall);
+  void collide_with_wall(int i, std::size_t k) {
+    walls::with_wall(walls_, k, [&](const auto& wall) { collide_with(i, wall); });
+  }
   bool elastic_by_tc(int i, int j) const;
   void count_collision(int i, bool at_wall);
 
@@ -187,10 +220,9 @@ class Engine {
   Progress& progress_;
   int N_;
   double L_, d_, radius_, d2_, mass_;
-  LidWall lid_;  // one double, where the lid height always was: the hot members keep their places
   double period_;
   Flight flight_;
-  PistonWall piston_;
+  Walls walls_;
   typename E::disk_law disk_law_;
   RoughParams rough_;
   double tc_time_ = 0;
@@ -241,10 +273,9 @@ Engine<E>::Engine(const Scene& scene, const RunControl& control, Progress& progr
       radius_(0.5 * d_),
       d2_(d_ * d_),
       mass_(scene.grains.mass),
-      lid_{walls::Lid::for_scene(scene)},
       period_(scene.period()),
       flight_{scene.gravity_g()},
-      piston_(PistonWall::for_scene(scene)),
+      walls_(walls::make_walls<Walls>(scene)),
       disk_law_(*scene.restitution.get_if<typename E::disk_law>()),  // the dispatcher chose E from these
       rough_(rough_params(scene, radius_)),
       contact_tol2_(2.0 * contact_tolerance(d_) * d_),
@@ -359,7 +390,7 @@ template <class E>
     p.cross = dir > 0 ? cross_up : cross_down;
   }
   // Bound the piston search: a disk that stays in a piston row is re-examined every period.
-  if (a.row < piston_rows_ && piston_.moves && p.t_cross > now_ + period_) {
+  if (a.row < piston_rows_ && piston().moves && p.t_cross > now_ + period_) {
     p.t_cross = now_ + period_;
     p.cross = cross_recheck;
   }
@@ -370,17 +401,16 @@ template <class E>
   const Disk& a = disk_[i];
   Plan& p = plan_[i];
   const double horizon = std::isfinite(p.t_cross) ? p.t_cross : now_ + period_;
-  if (may_meet_piston(i)) {
-    // Before the disk leaves its cell; its lowest point in the window is at one of its ends (a
-    // parabola opening downwards, or a line).
-    const double z_low = std::min(h.z, flight_.height(a.z, a.vz, horizon - a.t));
-    const double t = piston_.predict(::vgas::Flight{now_, h.z, h.vz, flight_.g}, z_low, now_, horizon, radius_, 1e-9 * d_);
-    if (t < p.t_hit) p.t_hit = t, p.hit = hit_piston;
-  }
-  if (may_meet_lid(i)) {
-    const double t = lid_.predict(::vgas::Flight{now_, h.z, h.vz, flight_.g}, radius_);
-    if (t < p.t_hit) p.t_hit = t, p.hit = hit_lid;
-  }
+  // Before the disk leaves its cell; its lowest point in the window is at one of its ends (a
+  // parabola opening downwards, or a line).
+  const WallWindow window{::vgas::Flight{now_, h.z, h.vz, flight_.g}, horizon, radius_, 1e-9 * d_,
+                          [&] { return std::min(h.z, flight_.height(a.z, a.vz, horizon - a.t)); }};
+  // In the tuple's order: of two contacts at one instant, the first wall's is taken.
+  walls::for_each_wall(walls_, [&](std::size_t k, const auto& wall) {
+    if (!may_meet(i, wall)) return;
+    const double t = wall.predict(window);
+    if (t < p.t_hit) p.t_hit = t, p.hit = wall_hit(k);
+  });
 }
 
 template <class E>
@@ -421,9 +451,8 @@ void Engine<E>::process_next() {
       }
       break;
     }
-    case hit_piston: collide_with(i, piston_); break;
-    case hit_lid: collide_with(i, lid_); break;
-    default: predict_full(i); break;
+    case hit_none: predict_full(i); break;
+    default: collide_with_wall(i, p.hit - hit_wall); break;
   }
 }
 
@@ -469,9 +498,9 @@ void Engine<E>::process_crossing(int i) {
       ++counts_.recheck;
       break;
   }
-  // The kept hit stays valid (its partner's counter is checked when it fires); a piston hit could
-  // only lie before the old crossing, so it has fired already.
-  if (p.hit == hit_piston) p.t_hit = inf, p.hit = hit_none;
+  // The kept hit stays valid (its partner's counter is checked when it fires), unless its wall
+  // predicts only up to the crossing (the piston).
+  if (ends_at_crossing(p.hit)) p.t_hit = inf, p.hit = hit_none;
   const Here h = here(a);  // after a periodic wrap
   predict_crossing(i, h);
   predict_walls(i, h);
@@ -496,7 +525,7 @@ void Engine<E>::count_collision(int i, bool at_wall) {
   if (guard_.count(i)) [[unlikely]] {
     const Disk& a = disk_[i];
     const double x = x_at(a, now_), z = z_at(a, now_);
-    stop(guard_.diagnose_disk(i, x, z, z - piston_z(now_) - radius_, lid_.height - radius_ - z, d_, now_, period_, at_wall));
+    stop(guard_.diagnose_disk(i, x, z, z - piston_z(now_) - radius_, lid().height - radius_ - z, d_, now_, period_, at_wall));
   }
 }
 
@@ -531,7 +560,7 @@ void Engine<E>::collide_pair(int i, int j) {
   const double r = elastic ? 1.0 : disk_law_(-gn);
   collide_disks<kRough>(ma, mb, nx, nz, gn, r, rough_, !elastic);
   if (closure_) [[unlikely]]
-    closure_->pair({a.z, b.z, rx, rz, a.vx, a.vz, b.vx, b.vz, ma.vx, ma.vz, mb.vx, mb.vz, -gn, piston_z(now_), piston_.velocity(now_)});
+    closure_->pair({a.z, b.z, rx, rz, a.vx, a.vz, b.vx, b.vz, ma.vx, ma.vz, mb.vx, mb.vz, -gn, piston_z(now_), piston().velocity(now_)});
   a.vx = ma.vx, a.vz = ma.vz, b.vx = mb.vx, b.vz = mb.vz;
   const double after = 0.5 * (a.vx * a.vx + a.vz * a.vz + b.vx * b.vx + b.vz * b.vz);
   double loss = mass_ * (before - after);
@@ -653,7 +682,7 @@ const DisksAt& Engine<E>::disks_at(double t) {
 
 template <class E>
 EngineConstants Engine<E>::constants() const {
-  return EngineConstants{N_, L_, d_, radius_, mass_, lid_.height, period_, flight_.g, Flight::has_gravity, kRough, rough_.q};
+  return EngineConstants{N_, L_, d_, radius_, mass_, lid().height, period_, flight_.g, Flight::has_gravity, kRough, rough_.q};
 }
 
 template <class E>

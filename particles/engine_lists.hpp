@@ -24,7 +24,7 @@ void Engine<E>::predict_shell_exit(int i, const Here& h) {
   p.t_cross = now_ + std::min(tx, tz);
   p.cross = cross_shell;
   // Bound the piston search, as with cells: a disk that can meet the piston is re-examined every period.
-  if (an.near_piston && piston_.moves && p.t_cross > now_ + period_) {
+  if (an.near_piston && piston().moves && p.t_cross > now_ + period_) {
     p.t_cross = now_ + period_;
     p.cross = cross_recheck;
   }
@@ -44,7 +44,7 @@ template <class E>
 void Engine<E>::place_anchor(int i, const Here& h) {
   const double s = lists_.shell();
   Disk& a = disk_[i];
-  anchor_[i] = Anchor{h.x, h.z, h.z - s - radius_ <= piston_.half_stroke + 1e-9 * d_, h.z + s + radius_ >= lid_.height - 1e-9 * d_};
+  anchor_[i] = Anchor{h.x, h.z, h.z - s - radius_ <= piston().half_stroke + 1e-9 * d_, h.z + s + radius_ >= lid().height - 1e-9 * d_};
   a.column = grid_.column_of(h.x);
   a.row = grid_.row_of(h.z);
   grid_.insert(i, grid_.cell(a.column, a.row));
@@ -96,7 +96,7 @@ void Engine<E>::rebuild(int i) {
   } else {
     ++counts_.recheck;
   }
-  if (p.hit == hit_piston) p.t_hit = inf, p.hit = hit_none;  // as after a cell crossing
+  if (ends_at_crossing(p.hit)) p.t_hit = inf, p.hit = hit_none;  // as after a cell crossing
   const Here h = here(a);
   predict_shell_exit(i, h);
   predict_walls(i, h);

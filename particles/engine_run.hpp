@@ -133,7 +133,7 @@ void Engine<E>::sample_closure_boundary(double t, int window, bool measuring) {
 template <class E>
 void Engine<E>::sample_closure(double t) {
   if (!closure_->open()) return;
-  closure_->begin_sample(schedule_.closure_sample_weight(), piston_z(t), piston_.velocity(t));
+  closure_->begin_sample(schedule_.closure_sample_weight(), piston_z(t), piston().velocity(t));
   for (const Disk& a : disk_) closure_->sample_disk(z_at(a, t), a.vx, vz_at(a, t));
 }
 
@@ -162,7 +162,7 @@ Result Engine<E>::finish() {
                           .cpu_s = cpu,
                           .lists = kLists,
                           .shell = kLists ? lists_.shell() : 0.0,
-                          .piston_floor_speed = piston_.floor_speed,
+                          .piston_floor_speed = piston().floor_speed,
                           .bytes_per_disk = bytes_per_disk(),
                           .simulated_time = now_,
                           .grid_columns = grid_.columns(),

@@ -1,34 +1,22 @@
 #pragma once
 // The lid as the particle engine drives it: core's wall (core/run/wall_lid.hpp: contact prediction
 // through core's flight, the collision map, the cycle ledger's record, the closure hook) with the
-// engine's stale-contact test and event counter. Held by value in the engine and called through its
-// type: no virtual call in the hot loop.
-#include <limits>
-
-#include "core/model/collision_maps.hpp"
-#include "core/model/flight.hpp"
+// engine's default contact policy (particles/engine_wall.hpp), but predicted by the top row's disks
+// only: the rows below cannot reach it before they cross into the top row.
 #include "core/run/wall_lid.hpp"
-#include "core/run/walls.hpp"
-#include "particles/event_counters.hpp"
+#include "core/scene/scene.hpp"
+#include "particles/engine_wall.hpp"
 
 namespace vgas::particles {
 
-struct LidWall : walls::Lid {
-  // The contact of a disk in flight f, or infinity.
-  double predict(const ::vgas::Flight& f, double radius) const {
-    return contact(f, radius, std::numeric_limits<double>::infinity());
-  }
+struct LidWall : EngineWall<walls::Lid> {
+  static LidWall for_scene(const Scene& scene) { return {{walls::Lid::for_scene(scene)}}; }
+  static constexpr WallReach reach = WallReach::top_row;
+};
 
-  double impact_speed(double vz, double) const { return vz; }
-  bool receding(double vz, double) const { return vz <= 0; }
-
-  template <bool Rough>
-  void collide(Motion& m, double u, double r, double, const RoughParams& rough, bool dissipative,
-               EventCounters&) const {
-    walls::collide<Rough>(*this, m, u, r, rough, dissipative);
-  }
-
-  void count(EventCounters& counts) const { ++counts.lid; }
+template <>
+struct engine_wall<walls::Lid> {
+  using type = LidWall;
 };
 
 }  // namespace vgas::particles

@@ -1,9 +1,9 @@
 #pragma once
 // The piston as the particle engine drives it: core's wall (core/run/wall_piston.hpp: waveform, contact
 // prediction through core's flight, the collision map, the cycle ledger's record, the closure hook)
-// with the engine's own contact policy on top: the prediction's reach filter, the stale-contact
-// test, the rebound-speed floor and the event counter. Held by value in the engine and called
-// through its type: no virtual call in the hot loop.
+// with the engine's own contact policy on top of the default one (particles/engine_wall.hpp): the
+// rows that predict it, the prediction's reach filter and window, the stale-contact test and the
+// rebound-speed floor.
 #include <algorithm>
 #include <limits>
 
@@ -12,20 +12,30 @@
 #include "core/run/wall_piston.hpp"
 #include "core/run/walls.hpp"
 #include "core/scene/scene.hpp"
+#include "particles/engine_wall.hpp"
 #include "particles/event_counters.hpp"
 #include "particles/initial_state.hpp"
 
 namespace vgas::particles {
 
-struct PistonWall : walls::Piston {
+struct PistonWall : EngineWall<walls::Piston> {
   double floor_speed;  // smallest rebound speed off the piston (m/s)
 
   static PistonWall for_scene(const Scene& scene) {
     const walls::Piston core = walls::Piston::for_scene(scene);
     // The floor: 1e-4 of the velocity scale of the run (V, or the initial speed for a piston at rest).
-    return {core, 1e-4 * (core.moves ? scene.piston_speed() : initial_speed(scene))};
+    return {{core}, 1e-4 * (core.moves ? scene.piston_speed() : initial_speed(scene))};
   }
 
+  // Only disks in the rows it can reach predict it, up to their next crossing (which bounds the
+  // search over its constant-acceleration segments); a disk that stays in such a row is re-examined
+  // every period (Engine::predict_crossing).
+  static constexpr WallReach reach = WallReach::piston_rows;
+  static constexpr bool bounded = true;
+  template <class L>
+  [[gnu::always_inline]] double predict(const WallWindow<L>& w) const {
+    return predict(w.flight, w.lowest(), w.flight.t, w.horizon, w.radius, w.tolerance);
+  }
   // The contact of a disk in flight f (its state at f's start, `now`) before horizon, or infinity.
   // Only if the piston can come up to the disk first; z_low is the disk's lowest centre over the
   // window (at one of its ends).
@@ -37,8 +47,6 @@ struct PistonWall : walls::Piston {
     return contact(f, radius, horizon);
   }
 
-  // Speed of approach of a disk with vertical velocity vz to the wall moving at u.
-  double impact_speed(double vz, double u) const { return std::max(-(vz - u), 0.0); }
   // Moving away from the piston (round-off): the contact is stale.
   bool receding(double vz, double u) const { return vz - u > floor_speed; }
 
@@ -56,8 +64,11 @@ struct PistonWall : walls::Piston {
       walls::collide<Rough>(*this, m, u, r, rough, dissipative);
     }
   }
+};
 
-  void count(EventCounters& counts) const { ++counts.piston; }
+template <>
+struct engine_wall<walls::Piston> {
+  using type = PistonWall;
 };
 
 }  // namespace vgas::particles
