@@ -1,8 +1,8 @@
 #pragma once
 // The walls of the vibrated box as the counting levels drive them (particles, dsmc): one type per
 // wall (core/run/wall_<name>.hpp), listed here once. DSMC's streamer (dsmc/wall_streaming.hpp) takes
-// every wall of `BoxWalls` through the operations below; the particle engine holds the same types
-// as members, with its own contact policy on top (particles/piston_wall.hpp, particles/lid_wall.hpp).
+// every wall of `BoxWalls` through the operations below; the particle engine holds a tuple of the
+// same types, with its own contact policy on top (particles/engine_wall.hpp).
 //
 // A wall type W carries (docs/architecture.md, "How to add a wall"):
 //   static W for_scene(const Scene&);

@@ -1,7 +1,7 @@
-// A wall that only this test knows, driven by DSMC's streamer through the concept of core/run/walls.hpp:
-// the proof that a new wall is its type plus its place in a tuple of walls, with no branch in the
-// streamer. The test wall is a ceiling rising at constant speed (a box that opens), whose contact
-// and bounce have closed forms without gravity.
+// A wall that only the tests know (tests/support/rising_ceiling.hpp), driven by DSMC's streamer through
+// the concept of core/run/walls.hpp: the proof that a new wall is its type plus its place in a tuple
+// of walls, with no branch in the streamer. The test wall is a ceiling rising at constant speed (a box
+// that opens), whose contact and bounce have closed forms without gravity.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -14,34 +14,13 @@
 #include "core/scene/scene.hpp"
 #include "dsmc/particle_arrays.hpp"
 #include "dsmc/wall_streaming_paths.hpp"
+#include "tests/support/rising_ceiling.hpp"
 
 using namespace vgas;
 using namespace vgas::dsmc;
+using vgas_test::RisingCeiling;
 
 namespace {
-
-// A lid that rises at constant speed from the lid's height: its own surface, bands and contacts;
-// its record (a moving wall's impulse, work and loss) and everything else are the lid's.
-struct RisingCeiling : walls::Lid {
-  double speed;
-
-  static RisingCeiling for_scene(const Scene& s) { return {walls::Lid::for_scene(s), 0.25}; }
-  double position(double t) const { return height + speed * t; }
-  double velocity(double) const { return speed; }
-  double touching_centre(double t, double radius) const { return position(t) - radius; }
-  walls::Band centre_band(double t, double radius) const { return {walls::Band{}.lo, touching_centre(t, radius)}; }
-  // It rises: its lowest surface over a step is at the step's start.
-  walls::Band free_band(double t, double, double radius, double margin) const {
-    return {walls::Band{}.lo, touching_centre(t, radius) - margin};
-  }
-  double overlap(double z, double t, double radius) const { return z - touching_centre(t, radius); }
-  double contact(const Flight& f, double radius, double t_max) const {
-    // The gap position(t) - radius - z(t) as c0 + c1 tau + c2 tau^2 after f.t.
-    const double tau = first_closing_root(touching_centre(f.t, radius) - f.z, speed - f.v, 0.5 * f.g, t_max - f.t,
-                                          contact_tolerance(2.0 * radius));
-    return std::isfinite(tau) ? f.t + tau : no_contact;
-  }
-};
 
 using OpeningBox = std::tuple<RisingCeiling, walls::Piston>;
 

@@ -7,17 +7,21 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <tuple>
 
 #include "core/io/scene_io.hpp"
 #include "core/model/collision_maps.hpp"
 #include "core/model/flight.hpp"
+#include "core/model/restitution_laws.hpp"
 #include "particles/cell_grid.hpp"
+#include "particles/engine.hpp"
 #include "particles/event_tree.hpp"
 #include "particles/initial_state.hpp"
 #include "particles/solve.hpp"
 #include "tests/support/level_sections.hpp"
+#include "tests/support/rising_ceiling.hpp"
 
 using namespace vgas;
 using namespace vgas::particles;
@@ -147,12 +151,16 @@ TEST_CASE("initial state: no overlap, inside the box, zero x-momentum, reproduci
 }
 
 namespace {
-// The oracle: all pairs and all periodic images, walls solved with the core contact solvers;
-// straight or parabolic flights, constant r. Advances the disks to time t_end.
+// The oracle: all pairs and all periodic images, walls solved with the core contact solvers (and a
+// test-only third wall, if given, with its own); straight or parabolic flights, constant r.
+// Advances the disks to time t_end.
+template <class Ceiling = vgas_test::RisingCeiling>
 struct Oracle {
   double L, d, g, z_lid, r_disk, r_wall;
   ParabolicPiston piston;
   std::vector<double> t, x, z, vx, vz;
+  std::optional<Ceiling> ceiling = std::nullopt;
+  long ceiling_hits = 0;
   int N() const { return static_cast<int>(x.size()); }
   void bring(int i, double now) {
     const double tau = now - t[i];
@@ -173,6 +181,8 @@ struct Oracle {
         if (tp < best) best = tp, kind = 1, bi = i;
         const double tl = next_lid_contact(f, 0.5 * d, z_lid, best);
         if (tl < best) best = tl, kind = 2, bi = i;
+        const double tc = ceiling ? ceiling->contact(f, 0.5 * d, best) : no_contact;
+        if (tc < best) best = tc, kind = 4, bi = i;
         for (int j = i + 1; j < N(); ++j)
           for (double shift : {-L, 0.0, L}) {
             const double rx = x[i] - x[j] + shift, rz = z[i] - z[j];
@@ -193,6 +203,10 @@ struct Oracle {
         vz[bi] = u - r_wall * (vz[bi] - u);
       } else if (kind == 2) {
         vz[bi] = -r_wall * vz[bi];
+      } else if (kind == 4) {
+        const double u = ceiling->velocity(now);
+        vz[bi] = u - r_wall * (vz[bi] - u);
+        ++ceiling_hits;
       } else {
         bring(bj, now);
         double rx = x[bi] - x[bj];
@@ -206,16 +220,10 @@ struct Oracle {
   }
 };
 
-// The engine with `structure` ("cells" or "lists") against the oracle in four vibrated boxes.
-void follow_oracle_in_beds(const char* structure) {
-  // 10 columns; 3 (both periodic images are neighbours); dilute boxes with cells of 1.5 d and 1.9 d,
-  // elastic there: with r = 0.8 a sparse bed collapses into a cluster (1216 collisions of 15 disks
-  // in two cycles), which the oracle, without the engine's rebound floor, did not finish in minutes.
-  const std::tuple<const char*, const char*, double> boxes[] = {
-      {"0.02", "2", 0.8}, {"0.007", "2", 0.8}, {"0.06", "0.5", 1.0}, {"0.1", "0.3", 1.0}};
-  for (const auto& [width, layers, r_const] : boxes)
-  for (const char* gravity : {"", "[gravity]\ng = 9.8\n"}) {
-    const std::string text = std::string(R"(
+// A bed on a vibrating piston, with gravity or without: pair, piston and lid collisions and many
+// cell crossings.
+Scene oracle_bed(const char* width, const char* layers, double r_const, bool gravity, const char* structure) {
+  const std::string text = std::string(R"(
 [box]
 width = )") + width + R"(
 height = 0.016
@@ -233,27 +241,51 @@ transient = 0
 batches = 1
 [measure]
 snapshots = { phase = 0.3, count = 1 }
-)" + std::string(gravity);
-    // A bed on a vibrating piston: pair, piston and lid collisions and many cell crossings.
-    const Scene s = parse_scene(text, "oracle", {"run.batches=2", "run.cycles=2", std::string("particles.neighbours=") + structure}, vgas_test::particles_only());
+)" + std::string(gravity ? "[gravity]\ng = 9.8\n" : "");
+  return parse_scene(text, "oracle", {"run.batches=2", "run.cycles=2", std::string("particles.neighbours=") + structure}, vgas_test::particles_only());
+}
+
+// The oracle from the scene's initial disks (the engine's, from the same seed).
+template <class Ceiling = vgas_test::RisingCeiling>
+Oracle<Ceiling> oracle_for(const Scene& s, double r_const) {
+  std::mt19937_64 rng(s.run.seed);
+  const InitialDisks start = initial_disks(s, rng);
+  return Oracle<Ceiling>{s.box.width, s.grains.diameter, s.gravity_g(), s.lid_height(), r_const, r_const,
+                         ParabolicPiston{s.piston.stroke, s.piston.frequency}, std::vector<double>(start.x.size(), 0.0),
+                         start.x, start.z, start.vx, start.vz};
+}
+
+// The largest difference of a disk's position between the oracle and the engine's snapshot (m).
+template <class O>
+double largest_difference(const O& o, const Snapshot& snap) {
+  double worst = 0;
+  for (int i = 0; i < o.N(); ++i) {
+    double dx = o.x[i] - snap.x[i];
+    dx -= o.L * std::round(dx / o.L);
+    worst = std::max({worst, std::abs(dx), std::abs(o.z[i] - snap.z[i])});
+  }
+  return worst;
+}
+
+// The engine with `structure` ("cells" or "lists") against the oracle in four vibrated boxes.
+void follow_oracle_in_beds(const char* structure) {
+  // 10 columns; 3 (both periodic images are neighbours); dilute boxes with cells of 1.5 d and 1.9 d,
+  // elastic there: with r = 0.8 a sparse bed collapses into a cluster (1216 collisions of 15 disks
+  // in two cycles), which the oracle, without the engine's rebound floor, did not finish in minutes.
+  const std::tuple<const char*, const char*, double> boxes[] = {
+      {"0.02", "2", 0.8}, {"0.007", "2", 0.8}, {"0.06", "0.5", 1.0}, {"0.1", "0.3", 1.0}};
+  for (const auto& [width, layers, r_const] : boxes)
+  for (const bool gravity : {false, true}) {
+    const Scene s = oracle_bed(width, layers, r_const, gravity, structure);
     Progress quiet;
     const Result r = particles::solve(s, RunControl{}, quiet);
     REQUIRE(r.snapshots.size() == 1);
     const Snapshot& snap = r.snapshots[0];
-    std::mt19937_64 rng(s.run.seed);
-    const InitialDisks start = initial_disks(s, rng);
-    Oracle o{s.box.width, s.grains.diameter, s.gravity_g(), s.lid_height(), r_const, r_const,
-             ParabolicPiston{s.piston.stroke, s.piston.frequency}, std::vector<double>(start.x.size(), 0.0),
-             start.x, start.z, start.vx, start.vz};
+    Oracle o = oracle_for(s, r_const);
     o.run(snap.time);
-    double worst = 0;
-    for (int i = 0; i < o.N(); ++i) {
-      double dx = o.x[i] - snap.x[i];
-      dx -= o.L * std::round(dx / o.L);
-      worst = std::max({worst, std::abs(dx), std::abs(o.z[i] - snap.z[i])});
-    }
+    const double worst = largest_difference(o, snap);
     INFO("width " << width << ", layers " << layers << " (cells " << cell_size_for(s.grains.diameter, s.area_fraction()) / s.grains.diameter
-                  << " d), gravity: " << (*gravity ? "on" : "off") << ", neighbours " << structure << ", collisions " << r.diagnostics.at("collisions")
+                  << " d), gravity: " << (gravity ? "on" : "off") << ", neighbours " << structure << ", collisions " << r.diagnostics.at("collisions")
                      << ", largest position difference " << worst << " m at t = " << snap.time);
     CHECK(r.diagnostics.at("collisions") > 50);
     CHECK(r.diagnostics.at("neighbour_lists") == (std::string(structure) == "lists" ? 1 : 0));
@@ -295,18 +327,9 @@ snapshots = { phase = 0.15, count = 2 }  # the first at t = 0.15 s
     const Result r = particles::solve(s, RunControl{}, quiet);
     REQUIRE(r.snapshots.size() == 2);
     const Snapshot& snap = r.snapshots[0];
-    std::mt19937_64 rng(s.run.seed);
-    const InitialDisks start = initial_disks(s, rng);
-    Oracle o{s.box.width, s.grains.diameter, s.gravity_g(), s.lid_height(), 1.0, 1.0,
-             ParabolicPiston{s.piston.stroke, s.piston.frequency}, std::vector<double>(start.x.size(), 0.0),
-             start.x, start.z, start.vx, start.vz};
+    Oracle o = oracle_for(s, 1.0);
     o.run(snap.time);
-    double worst = 0;
-    for (int i = 0; i < o.N(); ++i) {
-      double dx = o.x[i] - snap.x[i];
-      dx -= o.L * std::round(dx / o.L);
-      worst = std::max({worst, std::abs(dx), std::abs(o.z[i] - snap.z[i])});
-    }
+    const double worst = largest_difference(o, snap);
     INFO(structure << ": largest position difference " << worst << " m at t = " << snap.time);
     CHECK(r.diagnostics.at("neighbour_lists") == (std::string(structure) == "lists" ? 1 : 0));
     CHECK(worst < 1e-9);
@@ -329,4 +352,51 @@ TEST_CASE("the engine with neighbour lists follows the oracle in a dilute gas un
           "at every flight",
           "[particles][unit][lists]") {
   follow_oracle_in_dilute_gas("lists");
+}
+
+namespace {
+// A third wall, known to this test only (tests/support/rising_ceiling.hpp), through the engine: a
+// ceiling that starts at 60% of the lid's height, above the bed, and rises at 0.1 m/s, so that it
+// stays below the lid over the two cycles. It has no engine policy of its own, so the engine drives
+// it through the default one (particles/engine_wall.hpp): every disk predicts it.
+struct OpeningCeiling : vgas_test::RisingCeiling {
+  static OpeningCeiling for_scene(const Scene& s) { return {{{0.6 * s.lid_height()}, 0.1}}; }
+};
+// The registration: the box's walls and the test's, in one tuple.
+using BoxWithCeiling = std::tuple<walls::Lid, walls::Piston, OpeningCeiling>;
+
+template <class Flight>
+Result run_with_ceiling(const Scene& s) {
+  using E = Effects<Flight, false, false, ConstantRestitution, BuiltinLaws, false, BoxWithCeiling>;
+  Progress quiet;
+  const RunControl control{};
+  return Engine<E>(s, control, quiet).run();
+}
+}  // namespace
+
+TEST_CASE("a test-only third wall runs through the engine: disk by disk as the oracle with that wall",
+          "[particles][unit]") {
+  for (const bool gravity : {false, true}) {
+    const Scene s = oracle_bed("0.02", "2", 0.8, gravity, "cells");
+    const OpeningCeiling ceiling = OpeningCeiling::for_scene(s);
+    std::mt19937_64 rng(s.run.seed);
+    const InitialDisks start = initial_disks(s, rng);
+    REQUIRE(*std::max_element(start.z.begin(), start.z.end()) < ceiling.touching_centre(0.0, 0.5 * s.grains.diameter));
+    const Result r = gravity ? run_with_ceiling<GravityFlight>(s) : run_with_ceiling<StraightFlight>(s);
+    REQUIRE(r.complete);
+    REQUIRE(r.snapshots.size() == 1);
+    const Snapshot& snap = r.snapshots[0];
+    // Below the ceiling at the snapshot, whose surface is then under the lid's.
+    REQUIRE(ceiling.position(snap.time) < s.lid_height());
+    for (double z : snap.z) CHECK(z <= ceiling.touching_centre(snap.time, 0.5 * s.grains.diameter) + 1e-12);
+    Oracle<OpeningCeiling> o = oracle_for<OpeningCeiling>(s, 0.8);
+    o.ceiling = ceiling;
+    o.run(snap.time);
+    const double worst = largest_difference(o, snap);
+    INFO("gravity: " << (gravity ? "on" : "off") << ", ceiling contacts before t = " << snap.time << ": " << o.ceiling_hits
+                     << " (the engine's run: " << r.diagnostics.at("events_lid") << " lid and ceiling contacts), largest position difference " << worst << " m");
+    CHECK(o.ceiling_hits >= 10);
+    CHECK(r.diagnostics.at("events_lid") >= o.ceiling_hits);
+    CHECK(worst < 1e-9);
+  }
 }
