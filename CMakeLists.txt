@@ -67,6 +67,17 @@ include(cmake/python.cmake)
 add_library(vgas_warnings INTERFACE)
 target_compile_options(vgas_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
+# Build time (docs/architecture.md, "Build time"): each library compiles in unity batches of 8 files,
+# which parse their shared headers once. The files that hold a level's hot loop compile alone, so that
+# their code generation (inlining, hence speed) is the one each level was benchmarked with.
+function(vgas_unity_batches target)
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  foreach(f ${ARGN})
+    set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/${f} TARGET_DIRECTORY ${target}
+                                PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  endforeach()
+endfunction()
+
 add_subdirectory(core)
 add_subdirectory(particles)
 add_subdirectory(dsmc)

@@ -28,6 +28,10 @@ struct BenchOptions {
 // written (--json), and the benchmark returns 1. The run control of every row.
 RunControl interruptible_run();
 
+// CPU seconds of this process (every thread): the machine is shared, so rates per CPU second are the
+// figures that mean something (wall seconds are reported beside them).
+double process_cpu_seconds();
+
 int run_particles(const BenchOptions&);
 int run_dsmc(const BenchOptions&);
 int run_hydro(const BenchOptions&);

@@ -10,7 +10,6 @@
 #include <fmt/core.h>
 
 #include <cmath>
-#include <ctime>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -31,14 +30,6 @@ namespace {
 
 // A benchmark of one level reads its scenes with that level's section alone.
 SceneSections own_section() { return {dsmc::settings_section()}; }
-
-// CPU seconds of this process: the machine is shared, so rates per CPU second of one core are the
-// figures that mean something (wall seconds are reported beside them).
-double cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 struct Row {
   std::string kind;
@@ -67,9 +58,9 @@ Row standard_case(int sims, double particle_steps_budget) {
   box.advance(dt, 3);  // warm-up (first touches of memory)
   const auto c0 = box.tally();
   const int steps = std::max(5, static_cast<int>(particle_steps_budget / sims));
-  const double t0 = cpu_seconds();
+  const double t0 = process_cpu_seconds();
   box.advance(dt, steps);
-  const double cpu = cpu_seconds() - t0;
+  const double cpu = process_cpu_seconds() - t0;
   const auto c1 = box.tally();
   Row r;
   r.kind = "standard";
@@ -106,9 +97,9 @@ Row vibrated_case(int sims, int cycles) {
   const Scene s = default_scene({fmt::format("dsmc.sim_per_real={}", spr), fmt::format("run.cycles={}", cycles),
                                  "run.transient=1", "run.batches=2"}, own_section());
   Progress quiet;
-  const double t0 = cpu_seconds();
+  const double t0 = process_cpu_seconds();
   const Result res = dsmc::solve(s, interruptible_run(), quiet);
-  const double cpu = cpu_seconds() - t0;
+  const double cpu = process_cpu_seconds() - t0;
   return whole_run_row("vibrated", res, cpu);
 }
 
@@ -117,12 +108,12 @@ Row dense_case(int transient, int cycles) {
                                        fmt::format("run.transient={}", transient), "run.batches=2"};
   const Scene s = load_scene(std::string(VGAS_SOURCE_DIR) + "/data/scenes/fig2b.toml", knobs, compare::scene_sections());
   Progress quiet;
-  double t0 = cpu_seconds();
+  double t0 = process_cpu_seconds();
   const Result dsmc = dsmc::solve(s, interruptible_run(), quiet);
-  const double cpu = cpu_seconds() - t0;
-  t0 = cpu_seconds();
+  const double cpu = process_cpu_seconds() - t0;
+  t0 = process_cpu_seconds();
   compare::solver_for("particles")(s, interruptible_run(), quiet);
-  const double particles_cpu = cpu_seconds() - t0;
+  const double particles_cpu = process_cpu_seconds() - t0;
   Row r = whole_run_row("dense", dsmc, cpu);
   r.cpu_s_per_cycle = cpu / (transient + cycles);
   r.particles_cpu_s_per_cycle = particles_cpu / (transient + cycles);

@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -27,7 +26,6 @@ namespace {
 // A benchmark of one level reads its scenes with that level's section alone.
 SceneSections own_section() { return {hydro::settings_section()}; }
 
-double cpu_seconds() { return double(std::clock()) / CLOCKS_PER_SEC; }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -46,13 +44,13 @@ void bench_steady_solve(const BenchOptions& options, nlohmann::json& out) {
   const Scene one = default_scene({"hydro.cells=200", "hydro.model=steady"}, own_section());
   std::vector<double> ms;
   Result last;
-  const double cpu0 = cpu_seconds();
+  const double cpu0 = process_cpu_seconds();
   for (int k = 0; k < repeats; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     last = hydro::solve(one, interruptible_run(), quiet);
     ms.push_back(1e3 * seconds_since(t0));
   }
-  const double solve_cpu_ms = 1e3 * (cpu_seconds() - cpu0) / repeats;
+  const double solve_cpu_ms = 1e3 * (process_cpu_seconds() - cpu0) / repeats;
   std::sort(ms.begin(), ms.end());
   const double solve_ms = ms[ms.size() / 2];
   // The same solve warm-started from its own solution (the cost of Newton alone, as in a scan).
@@ -127,7 +125,7 @@ void bench_theta_scan(const BenchOptions& options, const std::string& model, con
     for (double f = 10; f <= 30.0001; f += 2) freqs.push_back(f);
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const double scan_cpu0 = cpu_seconds();
+  const double scan_cpu0 = process_cpu_seconds();
   int failures = 0;
   long newton = 0, cycles = 0;
   nlohmann::json rows = nlohmann::json::array();
@@ -174,7 +172,7 @@ void bench_theta_scan(const BenchOptions& options, const std::string& model, con
     fmt::print("    {:5.1f} {} {} {} {} {:8d}\n", n, theta(T), theta(P), theta(Nc), theta(dI), failed_here);
     rows.push_back({{"n", n}, {"V", V}, {"T_bed", T}, {"P", P}, {"N_c", Nc}, {"dI", dI}, {"failed", failed_here}});
   }
-  const double scan_s = seconds_since(t0), scan_cpu_s = cpu_seconds() - scan_cpu0;
+  const double scan_s = seconds_since(t0), scan_cpu_s = process_cpu_seconds() - scan_cpu0;
   fmt::print("    whole scan    {:8.3f} s wall, {:.3f} s CPU ({:.2f} ms per solve, {} Newton iterations, {} cycles in "
              "all, {} not converged)\n",
              scan_s, scan_cpu_s, 1e3 * scan_s / double(layers.size() * freqs.size()), newton, cycles, failures);

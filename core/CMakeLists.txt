@@ -2,6 +2,7 @@
 # it: model < stats < scene < run < io (docs/architecture.md, "core/"; tests/core_layers.py checks it).
 file(GLOB VGAS_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 add_library(vgas_core STATIC ${VGAS_CORE_SOURCES})
+vgas_unity_batches(vgas_core)
 target_include_directories(vgas_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(vgas_core PUBLIC VGAS_VERSION="${PROJECT_VERSION}"
   VGAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

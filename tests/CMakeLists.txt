@@ -1,8 +1,6 @@
 # One test executable per (kind, level): tests/<kind>/<level>_*.cpp -> test_<kind>_<level>,
 # linked against vgas_<level> (so a level's tests build without the others).
 include(Catch)
-add_library(vgas_catch_main OBJECT catch_main.cpp)
-target_link_libraries(vgas_catch_main PUBLIC Catch2::Catch2)
 
 # Build time (a fresh clone's `make test` builds ~110 test files): the test code is compiled at -O1
 # (what runs long is the levels' code, compiled as the build type says; -O1 halves the files' code
@@ -11,11 +9,16 @@ target_link_libraries(vgas_catch_main PUBLIC Catch2::Catch2)
 # test-only law or wall through the engine's templates) keeps the build type's optimisation
 # (VGAS_TEST_HOT_FILES) and parses its headers.
 # gcc 12 at -O1 warns of std::string copies out of bounds that are not (-Warray-bounds false
-# positives, gcc bug 105329): off for the test files only.
-set(VGAS_TEST_OPT -O1 -Wno-array-bounds)
+# positives, gcc bug 105329), and of a string's memcpy overflowing (-Wstringop-overflow, the same
+# family): off for the test files only.
+set(VGAS_TEST_OPT -O1 -Wno-array-bounds -Wno-stringop-overflow)
 if(VGAS_SANITIZE OR CMAKE_BUILD_TYPE STREQUAL "Debug")
   set(VGAS_TEST_OPT "")
 endif()
+# Catch2's own runner (its whole implementation, CATCH_CONFIG_MAIN) too: 17 s of CPU at -O3.
+add_library(vgas_catch_main OBJECT catch_main.cpp)
+target_link_libraries(vgas_catch_main PUBLIC Catch2::Catch2)
+target_compile_options(vgas_catch_main PRIVATE ${VGAS_TEST_OPT})
 set(VGAS_TEST_HOT_FILES levels/levels_third_law.cpp physics/dsmc_barometric.cpp unit/dsmc_collision_rate.cpp
     unit/dsmc_parts.cpp unit/dsmc_run_control.cpp unit/dsmc_walls.cpp unit/particles_machinery.cpp)
 list(TRANSFORM VGAS_TEST_HOT_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
