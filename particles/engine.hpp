@@ -105,7 +105,8 @@ class Engine {
   // ---- state (Disk and Anchor: particles/disk_state.hpp) ----
   // A hit is a pair, none, or the wall at place k of Walls (hit_wall + k).
   enum Hit : std::int8_t { hit_none, hit_pair, hit_wall };
-  static Hit wall_hit(std::size_t k) { return static_cast<Hit>(hit_wall + k); }
+  static constexpr Hit wall_hit(std::size_t k) { return static_cast<Hit>(hit_wall + k); }
+  static constexpr auto wall_places = std::make_index_sequence<std::tuple_size_v<Walls>>{};
   enum Cross : std::int8_t { cross_none, cross_right, cross_left, cross_up, cross_down, cross_recheck, cross_shell };
   struct Plan {
     double t_hit = inf, t_cross = inf;
@@ -144,6 +145,19 @@ class Engine {
   void search_pair(int i, const Disk& a, double xa, double za, double vza, int j, double shift);
   void predict_crossing(int i, const Here& h);
   void predict_walls(int i, const Here& h);
+  // The walls in the tuple's order, unrolled at compile time (inlined: a call here measured 6% more
+  // instructions in the default scene).
+  template <class Window, std::size_t... k>
+  [[gnu::always_inline]] void predict_each_wall(int i, const Window& window, std::index_sequence<k...>) {
+    (predict_wall(i, window, std::get<k>(walls_), wall_hit(k)), ...);
+  }
+  template <class Window, class Wall>
+  [[gnu::always_inline]] void predict_wall(int i, const Window& window, const Wall& wall, Hit hit) {
+    if (!may_meet(i, wall)) return;
+    const double t = wall.predict(window);
+    Plan& p = plan_[i];
+    if (t < p.t_hit) p.t_hit = t, p.hit = hit;
+  }
   bool may_meet_piston(int i) const {
     if constexpr (kLists) return anchor_[i].near_piston;
     else return disk_[i].row < piston_rows_;
@@ -163,7 +177,7 @@ class Engine {
   static bool ends_at_crossing(Hit hit) {
     return [&]<std::size_t... k>(std::index_sequence<k...>) {
       return ((std::tuple_element_t<k, Walls>::bounded && hit == wall_hit(k)) || ...);
-    }(std::make_index_sequence<std::tuple_size_v<Walls>>{});
+    }(wall_places);
   }
   // ---- neighbour lists ----
   void predict_shell_exit(int i, const Here& h);
@@ -180,8 +194,9 @@ class Engine {
   // A contact with a wall (one of Walls): the shared flow here, the wall's physics in its type.
   template <class Wall>
   void collide_with(int i, const Wall& wall);
-  void collide_with_wall(int i, std::size_t k) {
-    walls::with_wall(walls_, k, [&](const auto& wall) { collide_with(i, wall); });
+  template <std::size_t... k>
+  [[gnu::always_inline]] void collide_with_wall(int i, Hit hit, std::index_sequence<k...>) {
+    ((hit == wall_hit(k) ? collide_with(i, std::get<k>(walls_)) : void()), ...);
   }
   bool elastic_by_tc(int i, int j) const;
   void count_collision(int i, bool at_wall);
@@ -403,14 +418,10 @@ template <class E>
   const double horizon = std::isfinite(p.t_cross) ? p.t_cross : now_ + period_;
   // Before the disk leaves its cell; its lowest point in the window is at one of its ends (a
   // parabola opening downwards, or a line).
-  const WallWindow window{::vgas::Flight{now_, h.z, h.vz, flight_.g}, horizon, radius_, 1e-9 * d_,
+  const WallWindow window{now_, h.z, h.vz, flight_.g, horizon, radius_, 1e-9 * d_,
                           [&] { return std::min(h.z, flight_.height(a.z, a.vz, horizon - a.t)); }};
   // In the tuple's order: of two contacts at one instant, the first wall's is taken.
-  walls::for_each_wall(walls_, [&](std::size_t k, const auto& wall) {
-    if (!may_meet(i, wall)) return;
-    const double t = wall.predict(window);
-    if (t < p.t_hit) p.t_hit = t, p.hit = wall_hit(k);
-  });
+  predict_each_wall(i, window, wall_places);
 }
 
 template <class E>
@@ -452,7 +463,7 @@ void Engine<E>::process_next() {
       break;
     }
     case hit_none: predict_full(i); break;
-    default: collide_with_wall(i, p.hit - hit_wall); break;
+    default: collide_with_wall(i, p.hit, wall_places); break;
   }
 }
 

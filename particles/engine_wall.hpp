@@ -30,13 +30,16 @@ namespace vgas::particles {
 // neighbour lists the anchors near it), those in the top row (near the lid), or every disk.
 enum class WallReach { piston_rows, top_row, anywhere };
 
-// A disk's wall prediction: its flight from now, the window up to its next crossing (`horizon`), and
-// its lowest centre over the window, computed only by a wall that asks (`lowest()`).
+// A disk's wall prediction: its flight from now (`flight()`), the window up to its next crossing
+// (`horizon`), and its lowest centre over the window (`lowest()`). Both are formed only by a wall that
+// asks, in the branch of a disk that can meet it (formed for every disk, the flight measured 3% more
+// instructions in the default scene).
 template <class Lowest>
 struct WallWindow {
-  ::vgas::Flight flight;
+  double now, z, vz, g;  // the disk's height and vertical speed now; gravity
   double horizon, radius, tolerance;
   Lowest lowest;
+  ::vgas::Flight flight() const { return {now, z, vz, g}; }
 };
 
 template <class W>
@@ -49,7 +52,7 @@ struct EngineWall : W {
   static constexpr bool bounded = false;
   template <class L>
   double predict(const WallWindow<L>& w) const {
-    return W::contact(w.flight, w.radius, no_contact);
+    return W::contact(w.flight(), w.radius, no_contact);
   }
 
   // The speed of approach along the wall's normal into the gas, and a contact found stale when it

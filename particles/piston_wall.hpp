@@ -34,7 +34,7 @@ struct PistonWall : EngineWall<walls::Piston> {
   static constexpr bool bounded = true;
   template <class L>
   [[gnu::always_inline]] double predict(const WallWindow<L>& w) const {
-    return predict(w.flight, w.lowest(), w.flight.t, w.horizon, w.radius, w.tolerance);
+    return predict(w.flight(), w.lowest(), w.now, w.horizon, w.radius, w.tolerance);
   }
   // The contact of a disk in flight f (its state at f's start, `now`) before horizon, or infinity.
   // Only if the piston can come up to the disk first; z_low is the disk's lowest centre over the
