@@ -56,7 +56,8 @@ VibratedBox::VibratedBox(const Scene& scene, const RunControl& control, Progress
       stops_(scene, {Trigger::cycle_end, Trigger::bed_sample, Trigger::closure_boundary}, same_),
       reads_(scene, {Trigger::profile_sample, Trigger::series_sample, Trigger::phase_sample, Trigger::movie_frame}, same_),
       closure_samples_(scene, {Trigger::closure_sample}, same_),
-      grid_times_(RunSchedule::profile_grid(scene)),
+      bed_weight_(RunSchedule::bed_samples(scene).spacing),
+      profile_weight_(RunSchedule::profile_samples(scene).spacing),
       columns_(cell_columns(scene).count),
       streamer_(scene_),
       rng_(scene.run.seed),
@@ -255,12 +256,8 @@ void VibratedBox::step(EnskogCollider<Law, Spin>& collider, CycleCounts& cycle, 
   cycle.totals.kinetic_integral += 0.5 * mass_ * (v.vx2 + v.vz2) * dt_;
   // T_bed from the same state as T_total's integral, so that T_total - T_bed is the mean flow's
   // energy: after the collisions the bed holds less energy by the step's loss (~2% of T_total at
-  // the default scene; docs/physics.md §3.4). With profiles, the sample is one of theirs too.
-  if (bed_sample && measuring) {
-    const double phase = scene_.piston_phase(t_);
-    measurements_.sample_bed(p_, phase, grid_times_.bed_spacing);
-    measurements_.sample_profiles(p_, phase, grid_times_.spacing);
-  }
+  // the default scene; docs/physics.md §3.4). The profiles' samples are all reads.
+  if (bed_sample && measuring) measurements_.sample_bed(p_, scene_.piston_phase(t_), bed_weight_);
   update_cell_density();
   if (closure_) [[unlikely]]
     collider.set_closure(closure_->open() ? closure_ : nullptr, piston_position(scene_.piston_motion(), t_),
@@ -336,7 +333,7 @@ const ParticleArrays& VibratedBox::state_at(double t) {
 void VibratedBox::read(const RunSchedule::Due& due, const ParticleArrays& at, const RunCycles& cycles) {
   switch (due.kind) {
     case Trigger::profile_sample:
-      if (cycles.measuring()) measurements_.sample_profiles(at, scene_.piston_phase(due.time), grid_times_.spacing);
+      if (cycles.measuring()) measurements_.sample_profiles(at, scene_.piston_phase(due.time), profile_weight_);
       break;
     case Trigger::series_sample: samples_.series(at, due.time); break;
     case Trigger::phase_sample:

@@ -103,7 +103,7 @@ class VibratedBox {
   // streaming. Times within round-off of each other (1e-9 period) count as one.
   double same_;
   RunSchedule stops_, reads_, closure_samples_;
-  ProfileGridTimes grid_times_;
+  double bed_weight_, profile_weight_;  // the seconds a T_bed or profile sample stands for
   ClosureSampler* closure_ = nullptr;  // owned by measurements_
   int columns_;
   ParticleArrays p_;

@@ -117,7 +117,7 @@ void Engine<E>::end_cycle(RunCycles& cycles) {
 
 template <class E>
 void Engine<E>::sample_profiles(double t, bool bed) {
-  auto sample = samplers_.profile_sample(t, bed);
+  auto sample = bed ? samplers_.bed_sample(t) : samplers_.profile_sample(t);
   for (const Disk& a : disk_) sample.add(z_at(a, t), a.vx, vz_at(a, t));
   sample.close();
 }

@@ -10,7 +10,8 @@ namespace vgas::particles {
 Samplers::Samplers(const Scene& scene, const EngineConstants& constants)
     : scene_(scene),
       c_(constants),
-      grid_(RunSchedule::profile_grid(scene)),
+      bed_weight_(RunSchedule::bed_samples(scene).spacing),
+      profile_weight_(RunSchedule::profile_samples(scene).spacing),
       cadence_(scene.measure.snapshots ? scene.measure.snapshots->count : 0, scene.run.cycles),
       bed_(bed_temperature_grid(particle_bed_grid, -0.5 * scene.piston.stroke, c_.z_lid, c_.L, c_.mass)) {
   const double z_lo = -0.5 * scene.piston.stroke;
@@ -30,13 +31,15 @@ Samplers::Samplers(const Scene& scene, const EngineConstants& constants)
                                  .g = c_.g});
 }
 
-Samplers::ProfileSample Samplers::profile_sample(double t, bool bed) {
-  // T_bed's phase bins each hold one sampling phase, the same every cycle, so that each (z, phase)
-  // bin's mean velocity is the mean flow at that phase, not an average over the bin's width (which
-  // keeps part of the coherent oscillation: docs/validation/2026-12-23-tbed-phase-bins.md). Of the
-  // profiles' 64 samples per cycle the grid takes every 4th (core/run/run_schedule.hpp).
-  return ProfileSample{bed ? &bed_ : nullptr, profiles_ ? &*profiles_ : nullptr, grid_.spacing, grid_.bed_spacing,
-                       scene_.piston_phase(t)};
+Samplers::GridSample Samplers::bed_sample(double t) {
+  // T_bed's phase bins each hold one sampling phase, their centre, the same every cycle, so that each
+  // (z, phase) bin's mean velocity is the mean flow at that phase, not an average over the bin's width
+  // (which keeps part of the coherent oscillation: docs/validation/2026-12-23-tbed-phase-bins.md).
+  return GridSample{bed_, bed_weight_, scene_.piston_phase(t)};
+}
+
+Samplers::GridSample Samplers::profile_sample(double t) {
+  return GridSample{*profiles_, profile_weight_, scene_.piston_phase(t)};
 }
 
 void Samplers::sample_series(const DisksAt& at, const std::vector<double>& spin) {

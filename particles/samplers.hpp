@@ -22,27 +22,21 @@ class Samplers {
   // References: the scene outlives the engine that owns these (engine_entry.hpp).
   Samplers(const Scene& scene, const EngineConstants& constants);
 
-  // Trigger::bed_sample and Trigger::profile_sample, measured cycles only. The one sampler the engine feeds itself, disk by
-  // disk (16 or 64 samples of every disk per cycle: as many as the events of a cycle at n = 3, too
-  // many to copy the disks into a DisksAt first, which cost 1% of the instructions):
-  //   auto s = samplers.profile_sample(t);  for each disk: s.add(z, vx, vz);  s.close();
-  // A sample feeds the T_bed grid (core/run/profile_grid.hpp: particle_bed_grid) when it is one of the grid's 16
-  // per cycle, and the profiles when the scene asks for them: T_bed is the same observable whatever
-  // profiles are asked.
-  struct ProfileSample {
-    ProfileAccumulator* bed;
-    ProfileAccumulator* profiles;
-    double weight, bed_weight, phase;
-    void add(double z, double vx, double vz) {
-      if (bed) bed->add(z, vx, vz, bed_weight, phase);
-      if (profiles) profiles->add(z, vx, vz, weight, phase);
-    }
-    void close() {
-      if (bed) bed->add_time(bed_weight, phase);
-      if (profiles) profiles->add_time(weight, phase);
-    }
+  // Trigger::bed_sample and Trigger::profile_sample, measured cycles only. The one sampler the engine
+  // feeds itself, disk by disk (16 samples of every disk per cycle, 80 with profiles: as many as the
+  // events of a cycle at n = 3, too many to copy the disks into a DisksAt first, which cost 1% of the
+  // instructions):
+  //   auto s = samplers.bed_sample(t);  for each disk: s.add(z, vx, vz);  s.close();
+  // A bed sample feeds the T_bed grid (core/run/profile_grid.hpp: particle_bed_grid) alone, a profile
+  // sample the asked-for profiles alone: T_bed is the same observable whatever profiles are asked.
+  struct GridSample {
+    ProfileAccumulator& grid;
+    double weight, phase;
+    void add(double z, double vx, double vz) { grid.add(z, vx, vz, weight, phase); }
+    void close() { grid.add_time(weight, phase); }
   };
-  ProfileSample profile_sample(double t, bool bed);
+  GridSample bed_sample(double t);
+  GridSample profile_sample(double t);  // only with [measure] profiles (the schedule has none without)
   // Trigger::series_sample (all cycles); `spin` is empty for smooth disks.
   void sample_series(const DisksAt& at, const std::vector<double>& spin);
   // Trigger::phase_sample, measured cycles only (in measured cycle `measured`, from 0): a snapshot
@@ -68,7 +62,7 @@ class Samplers {
 
   const Scene& scene_;
   EngineConstants c_;
-  ProfileGridTimes grid_;  // the profile samples' spacing (core/run/run_schedule.hpp)
+  double bed_weight_, profile_weight_;  // the seconds a sample stands for (core/run/run_schedule.hpp)
   SnapshotCadence cadence_;
   ProfileAccumulator bed_;  // the internal T_bed grid, always
   std::optional<ProfileAccumulator> profiles_;  // the asked-for profiles

@@ -15,14 +15,19 @@ constexpr long long unlimited = std::numeric_limits<long long>::max();
 // One T_bed sample per phase bin of either level's T_bed grid.
 static_assert(particle_bed_grid.phase_bins == RunSchedule::bed_samples_per_cycle);
 static_assert(dsmc_bed_grid.phase_bins == RunSchedule::bed_samples_per_cycle);
-static_assert(RunSchedule::profile_samples_per_cycle % RunSchedule::bed_samples_per_cycle == 0);
 
-ProfileGridTimes RunSchedule::profile_grid(const Scene& s) {
-  const int per_cycle = s.measure.profiles ? profile_samples_per_cycle : bed_samples_per_cycle;
-  const int stride = per_cycle / bed_samples_per_cycle;
+namespace {
+// The centres of `per_cycle` phase bins from the piston's lowest phase, the first after t = 0.
+PhaseCentres phase_centres(const Scene& s, int per_cycle) {
   const double spacing = s.period() / per_cycle;
-  return ProfileGridTimes{per_cycle, stride, spacing, stride * spacing};
+  double offset = piston_lowest_phase(s.piston_motion()) * per_cycle + 0.5;
+  offset -= std::floor(offset);
+  return PhaseCentres{per_cycle, offset * spacing, spacing};
 }
+}  // namespace
+
+PhaseCentres RunSchedule::bed_samples(const Scene& s) { return phase_centres(s, bed_samples_per_cycle); }
+PhaseCentres RunSchedule::profile_samples(const Scene& s) { return phase_centres(s, profile_samples_per_cycle); }
 
 RunSchedule::RunSchedule(const Scene& s, TriggerSet kinds, double tie)
     : kinds_(kinds), tie_(tie), jitter_rng_(s.run.seed ^ 0x636c6f73757265ULL) {
@@ -34,35 +39,35 @@ RunSchedule::RunSchedule(const Scene& s, TriggerSet kinds, double tie)
     // First, so that a window boundary at a cycle's end is taken before the cycle closes (the
     // last window of a run is then complete).
     const int windows = s.measure.closure->phase_bins, samples = s.measure.closure->samples;
-    add({Trigger::closure_boundary, Trigger::closure_boundary, 1, phase0 * tau, tau / windows, 0, 0, unlimited});
+    add({Trigger::closure_boundary, phase0 * tau, tau / windows, 0, 0, unlimited});
     // The window's samples at a random offset, drawn anew each cycle: unbiased time integrals.
-    Item sample{Trigger::closure_sample, Trigger::closure_sample, 1, phase0 * tau, tau / (windows * samples), 0, 0, unlimited};
+    Item sample{Trigger::closure_sample, phase0 * tau, tau / (windows * samples), 0, 0, unlimited};
     sample.per_cycle = static_cast<long long>(windows) * samples;
     if (kinds_.has(Trigger::closure_sample)) closure_spacing_ = sample.step;
     add(sample);
   }
-  add({Trigger::cycle_end, Trigger::cycle_end, 1, tau, tau, 0, 0, unlimited});
-  const ProfileGridTimes grid = profile_grid(s);
-  add({Trigger::bed_sample, Trigger::profile_sample, grid.bed_stride, 0.5 * tau / grid.per_cycle, tau / grid.per_cycle, 0, 0, unlimited});
-  if (s.measure.time_series)
-    add({Trigger::series_sample, Trigger::series_sample, 1, 0.0, s.measure.time_series->interval, 0, 0, unlimited});
+  add({Trigger::cycle_end, tau, tau, 0, 0, unlimited});
+  const PhaseCentres bed = bed_samples(s);
+  add({Trigger::bed_sample, bed.first, bed.spacing, 0, 0, unlimited});
+  if (s.measure.profiles) {
+    const PhaseCentres profile = profile_samples(s);
+    add({Trigger::profile_sample, profile.first, profile.spacing, 0, 0, unlimited});
+  }
+  if (s.measure.time_series) add({Trigger::series_sample, 0.0, s.measure.time_series->interval, 0, 0, unlimited});
   if (s.measure.snapshots || s.measure.clustering) {
     const double phase = s.measure.snapshots ? s.measure.snapshots->phase : 0.0;
     double offset = phase + piston_lowest_phase(s.piston_motion());
     offset -= std::floor(offset);
-    add({Trigger::phase_sample, Trigger::phase_sample, 1, offset * tau, tau, 0, 0, unlimited});
+    add({Trigger::phase_sample, offset * tau, tau, 0, 0, unlimited});
   }
   if (const int frames = s.measure.movie_frames; frames > 0)
-    add({Trigger::movie_frame, Trigger::movie_frame, 1, s.movie_frame_time(0), tau / frames, 0, 0, frames});
+    add({Trigger::movie_frame, s.movie_frame_time(0), tau / frames, 0, 0, frames});
   pick();
 }
 
 void RunSchedule::add(Item it) {
-  if (it.stride == 1) it.other = it.kind;  // every count is `kind` (the profile grid without profiles)
-  if (!kinds_.has(it.kind) && !kinds_.has(it.other)) return;
+  if (!kinds_.has(it.kind)) return;
   if (it.per_cycle > 0) it.jitter = std::uniform_real_distribution<double>(0.0, 1.0)(jitter_rng_);
-  // The first count whose kind the schedule holds.
-  while (!kinds_.has(kind_at(it, it.count))) ++it.count;
   place(it);
   items_.push_back(it);
 }
@@ -74,23 +79,17 @@ void RunSchedule::place(Item& it) {
 
 void RunSchedule::advance() {
   Item& it = items_[next_];
-  do {
-    ++it.count;
-    if (it.per_cycle > 0 && it.count % it.per_cycle == 0)
-      it.jitter = std::uniform_real_distribution<double>(0.0, 1.0)(jitter_rng_);
-  } while (!kinds_.has(kind_at(it, it.count)));
+  ++it.count;
+  if (it.per_cycle > 0 && it.count % it.per_cycle == 0)
+    it.jitter = std::uniform_real_distribution<double>(0.0, 1.0)(jitter_rng_);
   place(it);
   pick();
 }
 
 double RunSchedule::next_time_of(Trigger kind) const {
   double t = std::numeric_limits<double>::infinity();
-  for (const Item& it : items_) {
-    if (!(it.kind == kind || it.other == kind) || !kinds_.has(kind)) continue;
-    long long c = it.count;
-    while (c < it.limit && kind_at(it, c) != kind) ++c;  // at most `stride` counts (no jitter on the profile grid)
-    if (c < it.limit) t = std::min(t, c == it.count ? it.time : it.first + static_cast<double>(c) * it.step);
-  }
+  for (const Item& it : items_)
+    if (it.kind == kind) t = std::min(t, it.time);
   return t;
 }
 

@@ -5,12 +5,12 @@
 // WHEN; each level says HOW it meets a time: the particle engine exactly, between two events; DSMC
 // by ending a step on it or by reading its streamed state there (docs/dsmc.md, "Run schedule").
 //  - cycle_end: t = k period.
-//  - bed_sample, profile_sample: the profile grid, `profile_samples_per_cycle` times per cycle
-//    when the scene asks for profiles, `bed_samples_per_cycle` otherwise, at t = (k + 1/2) period /
-//    samples; every (samples / bed_samples_per_cycle)-th, from k = 0, is a bed sample (T_bed's
-//    internal grid, core/run/profile_grid.hpp, and the profiles when asked), the others feed the
-//    profiles only. The waveforms' lowest phases are multiples of 1/64 (tests/unit/core_run_schedule.cpp),
-//    so the grid's phases are the same set in every cycle and one per T_bed phase bin.
+//  - bed_sample: T_bed's internal grid (core/run/profile_grid.hpp), `bed_samples_per_cycle` times
+//    per cycle at the centres of its phase bins, (k + 1/2) period / 16 from the piston's lowest
+//    phase, the same with and without profiles: T_bed is one estimator whatever else is asked
+//    (docs/validation/2026-12-24-tbed-phases.md). Always scheduled.
+//  - profile_sample: the asked-for profiles only, `profile_samples_per_cycle` times per cycle at the
+//    centres of as many phase bins; never on a bed sample (half a profile spacing apart).
 //  - series_sample: t = k measure.time_series.interval.
 //  - phase_sample: once per cycle at the snapshot phase (phase 0 without snapshots): the snapshots,
 //    by SnapshotCadence, and the clustering measure.
@@ -54,26 +54,25 @@ class TriggerSet {
   unsigned bits_ = 0;
 };
 
-// The profile grid's rule: samples per cycle, how many of them T_bed takes, and the seconds each
-// stands for.
-struct ProfileGridTimes {
-  int per_cycle;   // profile_samples_per_cycle with profiles, bed_samples_per_cycle without
-  int bed_stride;  // every bed_stride-th sample (from the first) is a bed sample
-  double spacing;  // period / per_cycle
-  double bed_spacing;  // bed_stride x spacing = period / bed_samples_per_cycle
+// Samples at the centres of `per_cycle` equal bins of the piston's phase, first + k x spacing; each
+// stands for `spacing` seconds.
+struct PhaseCentres {
+  int per_cycle;
+  double first, spacing;
 };
 
 class RunSchedule {
  public:
   static constexpr int profile_samples_per_cycle = 64;
   static constexpr int bed_samples_per_cycle = 16;
-  static ProfileGridTimes profile_grid(const Scene& s);
+  static PhaseCentres bed_samples(const Scene& s);
+  static PhaseCentres profile_samples(const Scene& s);  // scheduled only with [measure] profiles
 
   // The triggers of `kinds` that the scene asks for. Due times less than `tie` apart count as one:
   // the trigger added first is due first, in this order: closure boundary (so that a window that
-  // ends on a cycle's end is complete before the cycle closes), closure sample, cycle end, profile
-  // grid, time series, phase sample, movie frame. The particle engine meets exact times (tie 0);
-  // DSMC takes 1e-9 period, the round-off of its summed steps.
+  // ends on a cycle's end is complete before the cycle closes), closure sample, cycle end, T_bed
+  // sample, profile sample, time series, phase sample, movie frame. The particle engine meets exact
+  // times (tie 0); DSMC takes 1e-9 period, the round-off of its summed steps.
   explicit RunSchedule(const Scene& s, TriggerSet kinds = TriggerSet::all(), double tie = 0.0);
 
   struct Due {
@@ -84,7 +83,7 @@ class RunSchedule {
   double next_time() const { return next_time_; }
   Due next() const {
     const Item& it = items_[next_];
-    return Due{kind_at(it, it.count), it.count, it.time};
+    return Due{it.kind, it.count, it.time};
   }
   // The next time of one kind (infinity when it is not scheduled or is over).
   double next_time_of(Trigger kind) const;
@@ -95,14 +94,12 @@ class RunSchedule {
 
  private:
   struct Item {
-    Trigger kind, other;  // `kind` at counts that are multiples of `stride`, `other` at the rest
-    long long stride;
+    Trigger kind;
     double first, step, time;
     long long count, limit;   // fires `limit` times, then never again
     long long per_cycle = 0;  // > 0: the times are offset by jitter x step, drawn every per_cycle
     double jitter = 0;
   };
-  static Trigger kind_at(const Item& it, long long count) { return count % it.stride == 0 ? it.kind : it.other; }
   void add(Item it);
   void place(Item& it);   // the time of it.count, or infinity past the limit
   void redraw(Item& it);

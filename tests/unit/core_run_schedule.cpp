@@ -1,6 +1,6 @@
 // The run schedule both counting levels use (core/run/run_schedule.hpp): trigger times exactly
-// first + k step, the counts per cycle, the profile grid one sample per T_bed phase bin, the
-// schedules a level splits it into together the whole, the tie rule, the snapshot cadence spread
+// first + k step, the counts per cycle, T_bed's samples at the centres of its phase bins with and
+// without profiles, the schedules a level splits it into together the whole, the tie rule, the snapshot cadence spread
 // evenly, and the closure samples' jitter drawn anew each cycle, unbiased for a known integral.
 #include <catch2/catch.hpp>
 
@@ -57,11 +57,10 @@ TEST_CASE("run schedule: each trigger at first + k step exactly, as many per cyc
       const long long k = f.index;
       switch (f.kind) {
         case Trigger::cycle_end: CHECK(f.time == tau + static_cast<double>(k) * tau); break;
-        case Trigger::bed_sample:
-        case Trigger::profile_sample:
-          CHECK(f.time == 0.5 * tau / 64 + static_cast<double>(k) * (tau / 64));
-          CHECK((f.kind == Trigger::bed_sample) == (k % 4 == 0));
-          break;
+        // Both waveforms' phase 0 is a multiple of 1/16 of the period, so both grids start half a
+        // spacing after t = 0.
+        case Trigger::bed_sample: CHECK(f.time == 0.5 * (tau / 16) + static_cast<double>(k) * (tau / 16)); break;
+        case Trigger::profile_sample: CHECK(f.time == 0.5 * (tau / 64) + static_cast<double>(k) * (tau / 64)); break;
         case Trigger::series_sample: CHECK(f.time == static_cast<double>(k) * 0.0037); break;
         case Trigger::phase_sample: CHECK(f.time == snapshot_offset * tau + static_cast<double>(k) * tau); break;
         case Trigger::movie_frame: CHECK(f.time == s.movie_frame_time(0) + static_cast<double>(k) * (tau / 10)); break;
@@ -74,15 +73,15 @@ TEST_CASE("run schedule: each trigger at first + k step exactly, as many per cyc
           break;
         }
       }
-      // Each trigger's index counts its own firings (the profile grid's both kinds together).
-      CHECK(k == index[f.kind == Trigger::profile_sample ? Trigger::bed_sample : f.kind]++);
+      // Each trigger's index counts its own firings.
+      CHECK(k == index[f.kind]++);
       ++seen[f.kind];
     }
-    // Per cycle (12 cycles): 16 bed and 48 other profile samples, one phase sample, 8 windows of 3 samples each,
-    // the time series every 3.7 ms, the 10 movie frames of one cycle.
+    // Per cycle (12 cycles): 16 T_bed and 64 profile samples, one phase sample, 8 windows of 3 samples
+    // each, the time series every 3.7 ms, the 10 movie frames of one cycle.
     CHECK(seen[Trigger::cycle_end] == cycles - 1);  // the 12th ends at 12 tau, not before it
     CHECK(seen[Trigger::bed_sample] == 16 * cycles);
-    CHECK(seen[Trigger::profile_sample] == 48 * cycles);
+    CHECK(seen[Trigger::profile_sample] == 64 * cycles);
     CHECK(seen[Trigger::phase_sample] == cycles);
     CHECK(seen[Trigger::closure_sample] == 24 * cycles - (phase0 > 0 ? 18 : 0));  // the sine's phase 0 is at 3/4 tau
     CHECK(seen[Trigger::series_sample] == static_cast<long long>(std::ceil(cycles * tau / 0.0037)));
@@ -92,34 +91,47 @@ TEST_CASE("run schedule: each trigger at first + k step exactly, as many per cyc
   }
 }
 
-TEST_CASE("run schedule: without profiles 16 samples per cycle, all of them T_bed's, one per phase bin", "[core][schedule]") {
+TEST_CASE("run schedule: T_bed's samples at the centres of its 16 phase bins, the same times with and without profiles",
+          "[core][schedule]") {
+  // T_bed's estimator depends on where in its phase bin it samples (0.1-0.3%): an output switch
+  // must not move it (docs/validation/2026-12-24-tbed-phases.md).
+  const int cycles = 5;
   for (const std::string& waveform : waveform_keys()) {
     INFO(waveform);
-    // The grid's phases are the same set every cycle only if the waveform's phase 0 is on it.
-    CHECK(std::fmod(piston_lowest_phase(make_piston(waveform, 0.02, 20)) * 64, 1.0) == 0.0);
+    std::vector<double> bed_times[2];
     for (bool profiles : {false, true}) {
-      const std::vector<std::string> set = {"piston.waveform=" + waveform};
+      INFO("profiles " << profiles);
+      const std::vector<std::string> set = {"piston.waveform=" + waveform, "piston.frequency=20"};
       const Scene s = profiles ? default_scene(set) : parse_scene("[grains]\nlayers = 2\n", "plain.toml", set);
       REQUIRE(s.measure.profiles.has_value() == profiles);
-      const ProfileGridTimes grid = RunSchedule::profile_grid(s);
-      CHECK(grid.per_cycle == (profiles ? 64 : 16));
-      CHECK(grid.bed_spacing == s.period() / 16);
-      std::vector<int> per_bin(16 * 5, 0);
-      int others = 0;
-      for (const Fired& f : fire(RunSchedule(s, {Trigger::bed_sample, Trigger::profile_sample}), 5 * s.period())) {
-        if (f.kind == Trigger::profile_sample) {
-          ++others;
-          continue;
+      REQUIRE(s.period() == 1.0 / 20);
+      const double tau = s.period();
+      CHECK(RunSchedule::bed_samples(s).spacing == tau / 16);
+      CHECK(RunSchedule::profile_samples(s).spacing == tau / 64);
+      std::vector<int> per_bin(16 * cycles, 0), per_profile_bin(64 * cycles, 0);
+      for (const Fired& f : fire(RunSchedule(s, {Trigger::bed_sample, Trigger::profile_sample}), cycles * tau)) {
+        // Where in its bin of the piston's phase (0 = lowest) each sample sits: the centre, 1/2.
+        const int bins = f.kind == Trigger::bed_sample ? 16 : 64;
+        const double u = s.piston_phase(f.time) * bins;
+        const int bin = static_cast<int>(u);
+        CHECK(u - bin == Approx(0.5).margin(1e-9));
+        const int cycle = static_cast<int>(f.time / tau);
+        if (f.kind == Trigger::bed_sample) {
+          ++per_bin[cycle * 16 + bin];
+          bed_times[profiles].push_back(f.time);
+        } else {
+          ++per_profile_bin[cycle * 64 + bin];
         }
-        const int cycle = static_cast<int>(f.time / s.period());
-        ++per_bin[cycle * 16 + static_cast<int>(s.piston_phase(f.time) * 16)];
       }
       for (int n : per_bin) CHECK(n == 1);
-      CHECK(others == (profiles ? 48 * 5 : 0));
+      for (int n : per_profile_bin) CHECK(n == (profiles ? 1 : 0));
       // A schedule of the profiles' own samples (DSMC's reads) holds none without profiles.
       const RunSchedule own(s, {Trigger::profile_sample});
-      CHECK(own.next_time() == (profiles ? 0.5 * s.period() / 64 + s.period() / 64 : std::numeric_limits<double>::infinity()));
+      CHECK(own.next_time() == (profiles ? 0.5 * (tau / 64) : std::numeric_limits<double>::infinity()));
     }
+    // The same times bit for bit: T_bed reads the same states whatever else is asked.
+    REQUIRE(bed_times[0].size() == 16u * cycles);
+    CHECK(bed_times[0] == bed_times[1]);
   }
 }
 
@@ -143,11 +155,14 @@ TEST_CASE("run schedule: the schedules a level splits it into hand out the whole
     CHECK(parts[i].kind == sorted[i].kind);
     CHECK(parts[i].index == sorted[i].index);
   }
-  // next_time_of: the next bed sample while an ordinary profile sample is due.
+  // next_time_of: the next T_bed sample while a profile sample is due.
   RunSchedule grid(s, {Trigger::bed_sample, Trigger::profile_sample});
-  grid.advance();  // sample 1: a profile sample
-  REQUIRE(grid.next().kind == Trigger::profile_sample);
-  CHECK(grid.next_time_of(Trigger::bed_sample) == 0.5 * s.period() / 64 + 4 * (s.period() / 64));
+  REQUIRE(grid.next().kind == Trigger::profile_sample);  // at tau / 128, T_bed's first at tau / 32
+  CHECK(grid.next_time_of(Trigger::bed_sample) == 0.5 * (s.period() / 16));
+  grid.advance();
+  grid.advance();
+  REQUIRE(grid.next().kind == Trigger::bed_sample);  // tau / 32, between the profiles' second and third
+  CHECK(grid.next_time_of(Trigger::profile_sample) == 2.5 * (s.period() / 64));
   CHECK(grid.next_time_of(Trigger::cycle_end) == std::numeric_limits<double>::infinity());
 }
 
