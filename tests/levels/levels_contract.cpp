@@ -107,16 +107,18 @@ TEST_CASE("DSMC differs from the exact particle dynamics by its measured model e
   // Enskog-Boltzmann DSMC assumes molecular chaos and Enskog's chi; at n = 2 (area fraction ~0.1)
   // that costs a few percent, measured at the default scene (docs/dsmc.md, "Against the particle
   // level": `vgas compare data/scenes/default.toml --levels particles,dsmc`, 200 cycles after 50):
-  // DSMC / particles - 1 and the error of that ratio. This run (60 cycles, seed 3) must find the same
+  // DSMC / particles - 1 and the error of that ratio (re-measured with T_bed at its bins' centres,
+  // docs/validation/2026-12-24-tbed-phases.md). This run (60 cycles, seed 3) must find the same
   // difference within 4 combined errors: a DSMC drifting from its model error fails, in either direction.
   struct Measured {
     const char* name;
     double difference, error;
   };
-  const Measured measured[] = {{"P", 0.4146 / 0.4273 - 1, std::hypot(0.0013 / 0.4146, 0.0029 / 0.4273)},
-                               {"N_c", 2230.0 / 2241.0 - 1, std::hypot(5.7 / 2230.0, 9.5 / 2241.0)},
-                               {"dI", 3.718 / 3.813 - 1, std::hypot(0.0081 / 3.718, 0.016 / 3.813)},
-                               {"T_total", 9.011 / 9.256 - 1, std::hypot(0.026 / 9.011, 0.051 / 9.256)}};
+  const Measured measured[] = {{"P", 0.4118 / 0.4273 - 1, std::hypot(0.0014 / 0.4118, 0.0029 / 0.4273)},
+                               {"N_c", 2226.5 / 2241.4 - 1, std::hypot(6.9 / 2226.5, 9.5 / 2241.4)},
+                               {"dI", 3.699 / 3.813 - 1, std::hypot(0.0079 / 3.699, 0.016 / 3.813)},
+                               {"T_total", 8.953 / 9.256 - 1, std::hypot(0.022 / 8.953, 0.051 / 9.256)},
+                               {"T_bed", 6.154 / 6.242 - 1, std::hypot(0.014 / 6.154, 0.033 / 6.242)}};
   const Result p = run_level("particles"), d = run_level("dsmc");
   for (const Measured& m : measured) {
     const Estimate a = d.get(m.name), b = p.get(m.name);

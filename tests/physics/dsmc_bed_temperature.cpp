@@ -3,7 +3,7 @@
 // (the default scene's physics) the bed oscillates coherently with the piston, so T_total - T_bed is
 // the mean flow's energy, which the phase-resolved profiles measure independently: 60 z bins x 64
 // phase bins from the schedule's 64 samples per cycle (one fixed phase per bin, read at their exact
-// times), against T_bed's 30 x 16, every 4th of the same samples. The mean flow's energy is the same
+// times), against T_bed's 30 x 16 at its bins' centres, between those samples. The mean flow's energy is the same
 // before and after a step's collisions (they conserve momentum), the thermal part is not: T_bed is
 // taken before them, where T_total's integral reads the disks.
 #include <catch2/catch.hpp>
@@ -61,4 +61,29 @@ TEST_CASE("dsmc: T_bed lies below T_total by the mean flow's energy (n = 2, 20 H
   // profiles' 64 drifting phase bins keep ~0.4% of T_bed of the flow inside their width, the
   // 16-phase quadrature +-0.1% (docs/validation/2026-12-23-tbed-phase-bins.md): 0.5% of T_total.
   CHECK(std::abs(coherent - flow) < 4 * sigma + 0.005 * Tt.value);
+}
+
+TEST_CASE("dsmc: T_bed does not depend on the profiles a scene asks for", "[dsmc][physics]") {
+  // T_bed's samples sit at the centres of its phase bins with and without profiles (core/run/
+  // run_schedule.hpp), the steps end on the same stops, and the profiles are read from a streamed
+  // copy: the same run, bit for bit. Before, with profiles the samples and the stops were 1/8 into
+  // each bin and T_bed moved by -0.29% on the sine waveform (docs/validation/2026-12-24-tbed-phases.md).
+  for (const char* waveform : {"parabolic", "sine"}) {
+    INFO(waveform);
+    const std::vector<std::string> knobs = {"run.cycles=40", "run.transient=10", std::string("piston.waveform=") + waveform};
+    std::vector<std::string> with_profiles = knobs;
+    with_profiles.push_back("measure.profiles.bins=60");
+    const Result plain = run(knobs), with = run(with_profiles);
+    REQUIRE(plain.complete);
+    REQUIRE(with.complete);
+    REQUIRE(plain.profiles.empty());
+    REQUIRE_FALSE(with.profiles.empty());
+    for (const auto& [name, e] : plain.observables) {
+      INFO(name << ": " << e.value << " +- " << e.stderr_ << " without profiles, " << with.get(name).value << " +- "
+                << with.get(name).stderr_ << " with");
+      CHECK(e.value == with.get(name).value);
+      CHECK(e.stderr_ == with.get(name).stderr_);
+    }
+    CHECK(plain.get(obs::T_bed).value > 0);
+  }
 }

@@ -80,9 +80,10 @@ TEST_CASE("particles: T_bed lies below T_total by the mean flow's energy (n = 2,
 }
 
 TEST_CASE("particles: T_bed does not depend on the profiles a scene asks for", "[particles][physics]") {
-  // The sampling does not change the trajectory; with profiles T_bed's grid takes every 4th of the
-  // 64 samples per cycle (phases (j + 1/8)/16), without them its own 16 ((j + 1/2)/16): the same
-  // observable at other sampling phases.
+  // The sampling does not change the trajectory, and T_bed's 16 samples per cycle sit at the centres
+  // of its phase bins with and without profiles (core/run/run_schedule.hpp): the same states read,
+  // bit for bit. Before, with profiles they were every 4th of the profiles' 64, 1/8 into each bin,
+  // and T_bed moved by up to 0.25% (docs/validation/2026-12-24-tbed-phases.md).
   const Result plain = run_scene(bed_scene);
   const Result with = run_scene(bed_scene, {"measure.profiles.bins=30", "measure.profiles.phase_bins=4"});
   REQUIRE(plain.complete);
@@ -90,7 +91,6 @@ TEST_CASE("particles: T_bed does not depend on the profiles a scene asks for", "
   REQUIRE(plain.get(obs::T_total).value == with.get(obs::T_total).value);  // the same trajectory
   const Estimate a = plain.get(obs::T_bed), b = with.get(obs::T_bed);
   INFO("T_bed " << a.value << " +- " << a.stderr_ << " without profiles, " << b.value << " +- " << b.stderr_ << " with");
-  // The same disks at phases 3/32 of a cycle apart: closer than either's statistical error, within
-  // the 16-phase quadrature's +-0.1% (study) [criterion set before the numbers were seen].
-  CHECK(std::abs(a.value - b.value) < a.stderr_ + 0.002 * a.value);
+  CHECK(a.value == b.value);
+  CHECK(a.stderr_ == b.stderr_);
 }
