@@ -3,6 +3,9 @@
 # tree; `cmake --install` puts the same folder into the interpreter's dist-packages (or
 # site-packages) under the install prefix, -DVGAS_PYTHON_INSTALL_DIR=... elsewhere.
 file(GLOB VGAS_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# Without link-time optimisation (pybind11 adds it by default): the bindings only call into the
+# libraries, which are not built for it, and it was 7 s of a serial link in every fresh build.
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(vgas_python MODULE ${VGAS_PYTHON_SOURCES})
 set(VGAS_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/vgas)
 set_target_properties(vgas_python PROPERTIES OUTPUT_NAME _vgas LIBRARY_OUTPUT_DIRECTORY ${VGAS_PYTHON_PACKAGE_DIR})

@@ -53,11 +53,14 @@ TEST_CASE("every level honours the common contract and the balance laws", "[leve
         CHECK(r.get(name).value > 0);
       }
       CHECK(r.cost.wall_s > 0);
-      // P = N_c dI / L (the lid pressure is rate times mean impulse).
+      // P = N_c dI / L: the three lid observables are reported consistently. It is a definition at
+      // every level, not a measured law (the ledger's dI is the run's total impulse over its total
+      // hits, so P, N_c and dI share their totals; the continuum models derive one of the three from
+      // the other two), so it holds to round-off: a level that averaged per-cycle ratios, or stated
+      // a dI of other cycles than its P, fails here.
       const double L = r.scene.box.width;
       const Estimate P = r.get("P"), Nc = r.get("N_c"), dI = r.get("dI");
-      CHECK(std::abs(P.value - Nc.value * dI.value / L) <=
-            std::max(4 * P.stderr_, 1e-6 * P.value) + 4 * P.value * std::hypot(Nc.relative_error(), dI.relative_error()));
+      CHECK(Nc.value * dI.value / L == Approx(P.value).epsilon(1e-12));
       // The balances (docs/physics.md §3), recomputed here from the level's averages: at the counting
       // levels and the cycle-resolved continuum model (the one this scene runs) both sides are
       // measured apart (the two walls' impulses or forces, the piston's work against the losses).
