@@ -69,6 +69,12 @@ CorrelatedMean gamma_method(const std::vector<double>& x, double mean, bool at_l
   // again: the window stops at the first negative lag and leaves the further negative ones out (an
   // AR(1) with phi = -0.6 read 1.2x its variance paired once; tests/unit/core_correlated_error.cpp).
   const double pair_below = paired_before ? 0.5 - 1 / std::sqrt(double(n)) : 0.25;
+  // Too short to pair (a precision target's first test can come at 20 cycles): an anticorrelated-
+  // looking sum is as likely the noise of a few lags, and it shrank errors toward zero (2-5% of
+  // independent series of 16-24 samples below a third of their error; tests/unit/core_correlated_error.cpp).
+  // The error of independent samples: an upper bound where the anticorrelation is real.
+  if (!at_least_independent && !paired_before && out.tau_int < pair_below && n < 2 * min_paired_samples)
+    return gamma_method(x, mean, true);
   if (!at_least_independent && out.tau_int < pair_below && n >= 2 * min_paired_samples) {
     std::vector<double> pairs(n / 2);
     for (std::size_t j = 0; j < pairs.size(); ++j) pairs[j] = 0.5 * (x[2 * j] + x[2 * j + 1]);

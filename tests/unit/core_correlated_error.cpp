@@ -92,6 +92,38 @@ TEST_CASE("Gamma method: the stated variance of alternating and anticorrelated m
   gsl_rng_free(rng);
 }
 
+// Shorter than a quick run's 40 cycles (a precision target first tested at 2 x run.batches = 20
+// cycles): a windowed autocorrelation sum that noise makes negative must not shrink the error toward
+// zero. Before, with too few samples to pair (< 32), it did: the DSMC clustering contrast targeted at
+// 0.2% with run.batches = 10 stopped 15 of 96 seeds at 20 cycles, whose values scattered by 9.8
+// times their stated errors (one stated 0.00019 where 20 independent cycles give 0.0021;
+// docs/validation/2026-12-24-short-series-error.md). Criterion (set before the numbers): over 4000
+// series at n = 16, 20 and 24, fewer than 1% state an error below a third of the exact one, and
+// the mean stated variance is within the tolerance of the first test case.
+TEST_CASE("Gamma method: a short series' error does not collapse on a noisy negative autocorrelation", "[statistics]") {
+  gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, 29);
+  for (double phi : {0.0, 0.3})
+    for (int n : {16, 20, 24}) {
+      const int reps = 4000;
+      const double exact = ar1_variance_of_mean(phi, n);
+      double stated = 0, stated2 = 0;
+      int collapsed = 0;
+      for (int r = 0; r < reps; ++r) {
+        const double e = correlated_mean(ar1(rng, phi, n)).mean.stderr_;
+        stated += e * e, stated2 += e * e * e * e;
+        if (e < std::sqrt(exact) / 3) ++collapsed;
+      }
+      stated /= reps;
+      const double sd_of_mean_stated = std::sqrt((stated2 / reps - stated * stated) / reps);
+      INFO("phi " << phi << ", n " << n << ": " << collapsed << " of " << reps
+                  << " below a third of the exact error; mean stated variance / exact " << stated / exact);
+      CHECK(collapsed < reps / 100);
+      CHECK(std::abs(stated / exact - 1) < 0.15 + 4 * sd_of_mean_stated / exact);
+    }
+  gsl_rng_free(rng);
+}
+
 TEST_CASE("Gamma method: tau_int of an AR(1) series and the edge cases", "[statistics]") {
   gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, 5);
