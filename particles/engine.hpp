@@ -145,11 +145,12 @@ class Engine {
   void search_pair(int i, const Disk& a, double xa, double za, double vza, int j, double shift);
   void predict_crossing(int i, const Here& h);
   void predict_walls(int i, const Here& h);
-  // The walls in the tuple's order, unrolled at compile time (inlined: a call here measured 6% more
-  // instructions in the default scene).
+  // The walls from the tuple's last to its first (the piston before the lid, the engine's order before
+  // the tuple: 0.6% fewer instructions in `vgas bench particles --quick` than the other way), unrolled
+  // at compile time (inlined: a call here measured 6% more instructions in the default scene).
   template <class Window, std::size_t... k>
   [[gnu::always_inline]] void predict_each_wall(int i, const Window& window, std::index_sequence<k...>) {
-    (predict_wall(i, window, std::get<k>(walls_), wall_hit(k)), ...);
+    (..., predict_wall(i, window, std::get<sizeof...(k) - 1 - k>(walls_), wall_hit(sizeof...(k) - 1 - k)));
   }
   template <class Window, class Wall>
   [[gnu::always_inline]] void predict_wall(int i, const Window& window, const Wall& wall, Hit hit) {
@@ -420,7 +421,7 @@ template <class E>
   // parabola opening downwards, or a line).
   const WallWindow window{now_, h.z, h.vz, flight_.g, horizon, radius_, 1e-9 * d_,
                           [&] { return std::min(h.z, flight_.height(a.z, a.vz, horizon - a.t)); }};
-  // In the tuple's order: of two contacts at one instant, the first wall's is taken.
+  // Of two walls' contacts at one instant (a disk touching both), the one predicted first is kept.
   predict_each_wall(i, window, wall_places);
 }
 
