@@ -26,7 +26,6 @@ namespace {
 // A benchmark of one level reads its scenes with that level's section alone.
 SceneSections own_section() { return {hydro::settings_section()}; }
 
-
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
