@@ -243,7 +243,10 @@ TEST_CASE("particles: a run targeted on the clustering contrast stops within its
 // on these 24 seeds, 1.09 over 96 (2001-2096), median 168 cycles at 0.15% (its contrast of the real
 // bed, ~1.00, is near the random value, so its errors are small; before the upper-bound rule 0.84,
 // 1.10 and 108 cycles). On the default 5 columns the level
-// refuses the target (dsmc/precision_target.hpp: 1.46 over 96 seeds at 0.6%).
+// refuses the target (dsmc/precision_target.hpp: 1.46 over 96 seeds at 0.6%). Its cheaper variant,
+// 0.2% with run.batches = 10 (first test at 20 cycles), reads 1.20 over 96 seeds (1.26 before the
+// short-series fix of the Gamma method): runs stopped that early state errors low
+// (docs/validation/2026-12-24-short-series-error.md), so the test keeps this operating point.
 TEST_CASE("dsmc: a run targeted on the clustering contrast on resolving cells stops within its target, honestly",
           "[levels][slow]") {
   check_precision_target("dsmc", bed(40, 20) + "[dsmc]\nsim_per_real = 16\n", 0.0015, {"clustering_contrast"});
