@@ -204,6 +204,8 @@ bool draw_comparison_profiles(const LevelComparison& c, const std::string& stem)
   write_text_file_atomic(stem + ".dat", data);
   // The band the piston sweeps (z from -A/2 to A/2): time averages there mix the piston's absence with the
   // gas, so its thin n and large Kn are no local state of a gas. T in µJ, so that its ticks do not collide.
+  // The key below each panel: where the curves run depends on the bed (a dense layer at the lid or
+  // at the piston), so no corner inside a panel is always empty.
   const double half = c.scene.piston.stroke / 2;
   const std::string swept =
       half > 0 ? fmt::format("set object 1 rect from graph 0, first {0:g} to graph 1, first {1:g} behind fc rgb '#ececec' fs solid noborder\n",
@@ -211,8 +213,8 @@ bool draw_comparison_profiles(const LevelComparison& c, const std::string& stem)
                : std::string();
   const std::string cmds = fmt::format(
       "set multiplot layout 1,3 title 'n = {:g}, f = {:g} Hz: time-averaged profiles of each level (grey: swept by the piston)'\n"
-      "set grid\n{}"
-      "set ylabel 'z (m)'\nset xlabel 'n(z) (1/m^2)'\n{}\nset xlabel 'T(z) (µJ)'\n{}\n"
+      "set grid\nset key outside bottom center horizontal\nset bmargin 6\n{}"
+      "set ylabel 'z (m)'\nset xlabel 'n(z) (1/m^2)'\nset format x '%.0s%c'\n{}\nset format x '%g'\nset xlabel 'T(z) (µJ)'\n{}\n"
       "set xlabel 'local Knudsen number (dashed: Kn = 0.1)'\nset logscale x\nset xrange [0.01:*]\n"
       "set arrow from 0.1, graph 0 to 0.1, graph 1 nohead dt 2\n{}\n"
       "unset multiplot\n",
