@@ -2,8 +2,9 @@
 // The cycle ledger (docs/physics.md §3), one for every level that counts wall collisions cycle by cycle
 // (particles, dsmc): per-cycle totals -> observables (P, N_c, dI, T_total, F_piston), power per
 // channel, and the period's averages and stored changes from which core/run/balance.hpp writes the
-// momentum and energy balances and their exact bookkeeping identities. Every total is over one whole cycle, in real-disk units (a level with weighted disks
-// multiplies before adding); errors from the autocorrelation of the cycles (core/stats/correlated_error.hpp).
+// momentum and energy balances and their exact bookkeeping identities. Every total is over one whole
+// cycle, in real-disk units (a level with weighted disks multiplies before adding); errors from the
+// autocorrelation of the cycles (core/stats/correlated_error.hpp).
 //
 // Conventions, chosen once (they had drifted between two copies; docs/architecture.md):
 // - dI = lid impulse / lid hits is left out (unknown) when no disk reached the lid, not 0/0.

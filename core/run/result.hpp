@@ -82,7 +82,7 @@ struct TimeSeries {
 
 struct Cost {
   double wall_s = 0;
-  long long events = 0;  // particle level: all events (collisions and bookkeeping)
+  long long events = 0;  // particle level: all events (collisions and bookkeeping); DSMC: its collisions; 0 at the continuum level
   long long steps = 0;   // DSMC time steps, Newton iterations, ...
 };
 

@@ -26,7 +26,9 @@ struct CorrelatedMean {
 // [choice] Wolff's S: the window is where exp(-W/tau) falls below tau/sqrt(W n), tau from S.
 inline constexpr double gamma_method_S = 1.5;
 
-// Mean of equally spaced samples with its error. n < 2: the error is unknown (NaN).
+// Mean of equally spaced samples with its error. n < 2: the error is unknown (NaN). A series too
+// short to pair (< 32 samples) whose windowed sum reads anticorrelated gets the error of
+// independent samples, as with `at_least_independent` (docs/accuracy.md, "Honest error bars").
 // `at_least_independent`: the integrated autocorrelation time is at least 1/2, so the error is never
 // below that of independent samples. For short series of long blocks (the closure fields' ~30
 // blocks): there a noisy negative Gamma(1) otherwise shrinks an error toward zero (measured: the

@@ -86,11 +86,12 @@ TEST_CASE("every level honours the common contract and the balance laws", "[leve
       CHECK(d.at(balance::energy.imbalance) == Approx(in.value - out.value).margin(1e-12 * in.value));
       CHECK(d.at(balance::energy.relative) ==
             Approx((in.value - out.value) / std::max(in.value, out.value)).margin(1e-12));
-      // What the level's period stored closes each balance exactly: the counting levels' bookkeeping
-      // to round-off, the continuum model's time integration below its periodic tolerance, 1e-4
-      // (beyond it the integration error, not the periodicity, would set its stated errors).
-      CHECK(std::abs(d.at(balance::momentum.identity)) < 1e-4);
-      CHECK(std::abs(d.at(balance::energy.identity)) < 1e-4);
+      // What the level's period stored closes each balance exactly: a counting level's bookkeeping
+      // (it counts events) to round-off, the continuum model's time integration below its periodic
+      // tolerance, 1e-4 (beyond it the integration error, not the periodicity, would set its errors).
+      const double identity_bound = r.cost.events > 0 ? 1e-9 : 1e-4;
+      CHECK(std::abs(d.at(balance::momentum.identity)) < identity_bound);
+      CHECK(std::abs(d.at(balance::energy.identity)) < identity_bound);
       // Stored and read back (a scan resumes from its file), the balances are those written, to the bit.
       const vgas_test::TempDir dir("contract_" + level);
       write_result_file(dir / "r.h5", r);
